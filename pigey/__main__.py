@@ -1,0 +1,3 @@
+from pigey.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,148 @@
+"""The ``pigey`` command line.
+
+Exit codes: 0 success, 1 the work itself failed, 2 a usage, configuration or system error.
+Results go to stdout (one JSON object with ``--json`` or for ``bench``); logs go to stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import signal
+import sys
+import threading
+from typing import Callable
+
+from pigey_protocol.errors import PigeyProtocolError
+from pigey_protocol.services import SERVICES
+
+from .errors import PigeyError
+from .runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
+from .runtime.logs import setup_logging
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+
+
+def _cmd_serve(args: argparse.Namespace) -> int:
+    from .runtime.host import run_service
+
+    return run_service(args.service, load_config(args))
+
+
+def _cmd_up(args: argparse.Namespace) -> int:
+    from .runtime.up import STACK_ORDER, run_up
+
+    config = load_config(args)
+    setup_logging(config.log_level, config.log_format, service="up")
+    services = args.services.split(",") if args.services else list(STACK_ORDER)
+    extra_env = {"PIGEY_HTTP_PORT": str(args.http_port)} if args.http_port is not None else {}
+    return run_up(
+        config,
+        services,
+        router_listen=args.router_listen,
+        start_router=not args.no_router,
+        startup_timeout_s=args.startup_timeout,
+        extra_env=extra_env,
+    )
+
+
+def _cmd_router(args: argparse.Namespace) -> int:
+    from pigey_protocol.transport import ZenohConfig, open_session
+
+    config = load_config(args)
+    setup_logging(config.log_level, config.log_format, service="router")
+    router = open_session(
+        ZenohConfig(mode="router", connect=(), listen=tuple(args.listen), config_file=config.zenoh.config_file)
+    )
+    logging.getLogger("pigey.router").info("zenoh router listening on %s", ", ".join(args.listen))
+    stop = threading.Event()
+    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    while not stop.wait(0.5):
+        pass
+    router.close()
+    return EXIT_OK
+
+
+def _cmd_smoke(args: argparse.Namespace) -> int:
+    from .runtime.smoke import run_smoke
+
+    config = load_config(args)
+    setup_logging(config.log_level, config.log_format, service="smoke")
+    return run_smoke(config, router_listen=args.router_listen, as_json=args.json)
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    benches: dict[str, Callable[[], dict]] = _bench_registry()
+    if args.target not in benches:
+        known = ", ".join(sorted(benches))
+        print(f"pigey bench: {args.target!r} is not built yet; available: {known}", file=sys.stderr)
+        return EXIT_USAGE
+    config = load_config(args)
+    setup_logging(config.log_level, config.log_format, service="bench")
+    result = benches[args.target]()
+    print(json.dumps(result, indent=2 if not args.json else None))
+    return EXIT_OK
+
+
+def _bench_registry() -> dict[str, Callable[[], dict]]:
+    """One entry per benchmark that exists; later issues add sim, perception, tamp, vla, episode."""
+
+    def rpc() -> dict:
+        from .bench.rpc import run_rpc_bench
+
+        return run_rpc_bench()
+
+    return {"rpc": rpc}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="pigey", description="Pigey: a closed-loop physical agent orchestrator.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("up", help="start a zenoh router and every service locally (foreground)")
+    add_runtime_arguments(p)
+    p.add_argument("--router-listen", default=DEFAULT_ROUTER_ENDPOINT, help="router endpoint [%(default)s]")
+    p.add_argument("--no-router", action="store_true", help="use the router in --zenoh-connect instead of starting one")
+    p.add_argument("--services", help=f"comma-separated subset of: {', '.join(SERVICES)}")
+    p.add_argument("--http-port", type=int, help="orchestrator HTTP port [PIGEY_HTTP_PORT, default 8080]")
+    p.add_argument("--startup-timeout", type=float, default=120.0, help="seconds to wait for every service [%(default)s]")
+    p.set_defaults(func=_cmd_up)
+
+    p = sub.add_parser("serve", help="run one service (for compose or another machine)")
+    p.add_argument("service", choices=list(SERVICES))
+    add_runtime_arguments(p)
+    p.set_defaults(func=_cmd_serve)
+
+    p = sub.add_parser("router", help="run a zenoh router (what the eclipse/zenoh image does in compose)")
+    add_runtime_arguments(p)
+    p.add_argument("--listen", action="append", default=None, metavar="ENDPOINT", help="repeatable")
+    p.set_defaults(func=_cmd_router)
+
+    p = sub.add_parser("smoke", help="bring the local stack up, check every service over the protocol, stop it")
+    add_runtime_arguments(p)
+    p.add_argument("--router-listen", default=None, help="router endpoint [a free loopback port]")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_cmd_smoke)
+
+    p = sub.add_parser("bench", help="benchmarks; each prints one JSON object on stdout")
+    p.add_argument("target", help="rpc (more as the services land: sim, perception, tamp, vla, episode)")
+    p.add_argument("--json", action="store_true", help="compact JSON (always JSON)")
+    add_runtime_arguments(p)
+    p.set_defaults(func=_cmd_bench)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command == "router" and not args.listen:
+        args.listen = [DEFAULT_ROUTER_ENDPOINT]
+    try:
+        return args.func(args)
+    except (PigeyError, PigeyProtocolError) as exc:
+        print(f"pigey {args.command}: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        return EXIT_FAILED

@@ -1,0 +1,1 @@
+"""The runtime every Pigey service shares: configuration, logging, serving, bring-up."""

@@ -1,0 +1,204 @@
+"""Runtime configuration of a service or client process: CLI flags over environment over defaults.
+
+Environment variables (all optional):
+
+========================  ==========================================================  ======================
+variable                  meaning                                                     default
+========================  ==========================================================  ======================
+PIGEY_NAMESPACE           key namespace shared by one stack                           ``default``
+PIGEY_ZENOH_MODE          ``client`` (through a router), ``peer`` or ``router``       ``client``
+PIGEY_ZENOH_CONNECT       comma-separated zenoh endpoints to connect to               ``tcp/127.0.0.1:7447``
+PIGEY_ZENOH_LISTEN        comma-separated zenoh endpoints to listen on                (none)
+PIGEY_ZENOH_CONFIG        a zenoh JSON5 file (TLS, access control)                    (none)
+PIGEY_TRANSPORTS          what a service serves on: ``zenoh``, ``jsonl`` or both      ``zenoh``
+PIGEY_JSONL_HOST          JSON-lines listen address                                   ``127.0.0.1``
+PIGEY_JSONL_PORT          JSON-lines port (0 = any free port)                         per service, 7611-7615
+PIGEY_ENDPOINT_<SERVICE>  how clients reach SERVICE: ``zenoh`` or ``jsonl://HOST:PORT``  ``zenoh``
+PIGEY_MAX_PAYLOAD_BYTES   largest request or reply on any transport                   67108864
+PIGEY_LOG_LEVEL           ``debug``, ``info``, ``warning``, ``error``                 ``info``
+PIGEY_LOG_FORMAT          ``json``, ``text`` or ``auto`` (text on a terminal)         ``auto``
+========================  ==========================================================  ======================
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import re
+from typing import Mapping
+
+from pigey_protocol import keys
+from pigey_protocol.services import SERVICES
+from pigey_protocol.transport.base import DEFAULT_MAX_PAYLOAD_BYTES
+from pigey_protocol.transport.zenoh import ZenohConfig, ZenohConfigError
+
+from ..errors import ConfigError
+
+TRANSPORTS = ("zenoh", "jsonl")
+DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
+DEFAULT_JSONL_PORTS = {"robot_bridge": 7611, "perception": 7612, "tamp": 7613, "vla_server": 7614, "orchestrator": 7615}
+_JSONL_ENDPOINT = re.compile(r"^jsonl://(?P<host>[^:/\s]+|\[[0-9a-fA-F:]+\]):(?P<port>\d{1,5})$")
+
+
+@dataclasses.dataclass(frozen=True)
+class Endpoint:
+    """How a client reaches one service."""
+
+    kind: str  # "zenoh" or "jsonl"
+    host: str = ""
+    port: int = 0
+
+    @staticmethod
+    def parse(text: str, service: str) -> "Endpoint":
+        text = text.strip()
+        if text == "zenoh":
+            return Endpoint("zenoh")
+        match = _JSONL_ENDPOINT.match(text)
+        if not match or not 0 < int(match["port"]) < 65536:
+            raise ConfigError(f"endpoint for {service} is {text!r}; use 'zenoh' or 'jsonl://HOST:PORT'")
+        return Endpoint("jsonl", match["host"].strip("[]"), int(match["port"]))
+
+
+@dataclasses.dataclass(frozen=True)
+class RuntimeConfig:
+    namespace: str = keys.DEFAULT_NAMESPACE
+    zenoh: ZenohConfig = ZenohConfig()
+    transports: tuple[str, ...] = ("zenoh",)
+    jsonl_host: str = "127.0.0.1"
+    jsonl_port: int | None = None  # None: the service's default port
+    endpoints: Mapping[str, Endpoint] = dataclasses.field(default_factory=dict)
+    max_payload_bytes: int = DEFAULT_MAX_PAYLOAD_BYTES
+    log_level: str = "info"
+    log_format: str = "auto"
+
+    def jsonl_port_for(self, service: str) -> int:
+        return self.jsonl_port if self.jsonl_port is not None else DEFAULT_JSONL_PORTS.get(service, 0)
+
+    def endpoint_for(self, service: str) -> Endpoint:
+        return self.endpoints.get(service, Endpoint("zenoh"))
+
+    def child_env(self) -> dict[str, str]:
+        """Environment variables that reproduce this configuration in a child process."""
+        env = {
+            "PIGEY_NAMESPACE": self.namespace,
+            "PIGEY_ZENOH_MODE": self.zenoh.mode,
+            "PIGEY_ZENOH_CONNECT": ",".join(self.zenoh.connect),
+            "PIGEY_ZENOH_LISTEN": ",".join(self.zenoh.listen),
+            "PIGEY_TRANSPORTS": ",".join(self.transports),
+            "PIGEY_JSONL_HOST": self.jsonl_host,
+            "PIGEY_MAX_PAYLOAD_BYTES": str(self.max_payload_bytes),
+            "PIGEY_LOG_LEVEL": self.log_level,
+            "PIGEY_LOG_FORMAT": self.log_format,
+        }
+        if self.zenoh.config_file:
+            env["PIGEY_ZENOH_CONFIG"] = self.zenoh.config_file
+        for service, endpoint in self.endpoints.items():
+            env[f"PIGEY_ENDPOINT_{service.upper()}"] = (
+                "zenoh" if endpoint.kind == "zenoh" else f"jsonl://{endpoint.host}:{endpoint.port}"
+            )
+        return env
+
+
+def add_runtime_arguments(parser: argparse.ArgumentParser) -> None:
+    """The connection flags every Pigey program shares (each overrides its environment variable)."""
+    g = parser.add_argument_group("connection (flags override PIGEY_* environment variables)")
+    g.add_argument("--namespace", help="key namespace of this stack [PIGEY_NAMESPACE, default 'default']")
+    g.add_argument("--zenoh-mode", choices=["client", "peer", "router"], help="[PIGEY_ZENOH_MODE, default client]")
+    g.add_argument(
+        "--zenoh-connect", action="append", metavar="ENDPOINT",
+        help=f"zenoh endpoint to connect to, repeatable [PIGEY_ZENOH_CONNECT, default {DEFAULT_ROUTER_ENDPOINT}]",
+    )
+    g.add_argument("--zenoh-listen", action="append", metavar="ENDPOINT", help="zenoh endpoint to listen on, repeatable")
+    g.add_argument("--zenoh-config", metavar="FILE", help="zenoh JSON5 config file (TLS, ACL) [PIGEY_ZENOH_CONFIG]")
+    g.add_argument("--transport", action="append", choices=TRANSPORTS, help="serve on this transport, repeatable")
+    g.add_argument("--jsonl-host", help="JSON-lines listen address [PIGEY_JSONL_HOST, default 127.0.0.1]")
+    g.add_argument("--jsonl-port", type=int, help="JSON-lines port, 0 = any free [PIGEY_JSONL_PORT]")
+    g.add_argument("--log-level", help="[PIGEY_LOG_LEVEL, default info]")
+    g.add_argument("--log-format", choices=["json", "text", "auto"], help="[PIGEY_LOG_FORMAT, default auto]")
+
+
+def _split(value: str | None) -> tuple[str, ...] | None:
+    if value is None:
+        return None
+    return tuple(item.strip() for item in value.split(",") if item.strip())
+
+
+def _int(value: str, name: str, low: int, high: int) -> int:
+    try:
+        number = int(value)
+    except ValueError:
+        raise ConfigError(f"{name}={value!r} is not an integer") from None
+    if not low <= number <= high:
+        raise ConfigError(f"{name}={number} is out of range [{low}, {high}]")
+    return number
+
+
+def load_config(args: argparse.Namespace | None = None, env: Mapping[str, str] | None = None) -> RuntimeConfig:
+    """Build the configuration from parsed flags (see :func:`add_runtime_arguments`) and ``env``."""
+    env = os.environ if env is None else env
+    a = vars(args) if args is not None else {}
+
+    def pick(flag: str, var: str) -> str | None:
+        value = a.get(flag)
+        return value if value is not None else env.get(var)
+
+    namespace = pick("namespace", "PIGEY_NAMESPACE") or keys.DEFAULT_NAMESPACE
+    try:
+        keys.check_chunk(namespace, "namespace")
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
+
+    connect = tuple(a["zenoh_connect"]) if a.get("zenoh_connect") else _split(env.get("PIGEY_ZENOH_CONNECT"))
+    listen = tuple(a["zenoh_listen"]) if a.get("zenoh_listen") else _split(env.get("PIGEY_ZENOH_LISTEN"))
+    mode = pick("zenoh_mode", "PIGEY_ZENOH_MODE") or "client"
+    try:
+        zenoh_config = ZenohConfig(
+            mode=mode,  # type: ignore[arg-type]
+            connect=connect if connect is not None else (DEFAULT_ROUTER_ENDPOINT,),
+            listen=listen or (),
+            config_file=pick("zenoh_config", "PIGEY_ZENOH_CONFIG") or None,
+        )
+    except ZenohConfigError as exc:
+        raise ConfigError(str(exc)) from None
+
+    transports = tuple(a["transport"]) if a.get("transport") else _split(env.get("PIGEY_TRANSPORTS")) or ("zenoh",)
+    for t in transports:
+        if t not in TRANSPORTS:
+            raise ConfigError(f"transport {t!r} unknown; use {' or '.join(TRANSPORTS)}")
+    transports = tuple(dict.fromkeys(transports))
+
+    port_value = a.get("jsonl_port")
+    if port_value is None and env.get("PIGEY_JSONL_PORT"):
+        port_value = _int(env["PIGEY_JSONL_PORT"], "PIGEY_JSONL_PORT", 0, 65535)
+    if port_value is not None and not 0 <= port_value <= 65535:
+        raise ConfigError(f"--jsonl-port {port_value} is out of range [0, 65535]")
+
+    endpoints = {}
+    for service in SERVICES:
+        text = env.get(f"PIGEY_ENDPOINT_{service.upper()}")
+        if text:
+            endpoints[service] = Endpoint.parse(text, service)
+
+    max_payload = DEFAULT_MAX_PAYLOAD_BYTES
+    if env.get("PIGEY_MAX_PAYLOAD_BYTES"):
+        max_payload = _int(env["PIGEY_MAX_PAYLOAD_BYTES"], "PIGEY_MAX_PAYLOAD_BYTES", 1024, 1 << 31)
+
+    log_format = pick("log_format", "PIGEY_LOG_FORMAT") or "auto"
+    if log_format not in ("json", "text", "auto"):
+        raise ConfigError(f"PIGEY_LOG_FORMAT={log_format!r}; use json, text or auto")
+    log_level = (pick("log_level", "PIGEY_LOG_LEVEL") or "info").lower()
+    if log_level not in ("debug", "info", "warning", "error", "critical"):
+        raise ConfigError(f"log level {log_level!r} unknown; use debug, info, warning or error")
+
+    return RuntimeConfig(
+        namespace=namespace,
+        zenoh=zenoh_config,
+        transports=transports,
+        jsonl_host=pick("jsonl_host", "PIGEY_JSONL_HOST") or "127.0.0.1",
+        jsonl_port=port_value,
+        endpoints=endpoints,
+        max_payload_bytes=max_payload,
+        log_level=log_level,
+        log_format=log_format,
+    )

@@ -1,0 +1,157 @@
+"""The one codec: typed messages to bytes and back, as msgpack (zenoh) or JSON (JSON lines).
+
+Both encodings carry the same structure. A numpy array travels as a map::
+
+    {"__ndarray__": true, "dtype": "<f4", "shape": [480, 640], "data": <bytes>}
+
+where ``data`` is raw bytes (C order) in msgpack and base64 text in JSON. Object, string and
+void dtypes are refused when encoding. Decoding validates every field against the declared
+type and reports the path of the first problem (``... - at `$.dx_m```).
+"""
+
+from __future__ import annotations
+
+import abc
+import base64
+import binascii
+from typing import Any, TypeVar
+
+import msgspec
+import numpy as np
+
+from .errors import CodecError
+from .message import ALLOWED_DTYPE_KINDS
+
+T = TypeVar("T")
+
+_ARRAY_KEYS = frozenset({"__ndarray__", "dtype", "shape", "data"})
+MAX_ARRAY_NDIM = 32
+
+
+def _enc_hook(obj: Any) -> Any:
+    if isinstance(obj, np.ndarray):
+        if obj.dtype.kind not in ALLOWED_DTYPE_KINDS:
+            raise CodecError(
+                f"numpy arrays of dtype {obj.dtype} cannot be sent; convert to a numeric or bool dtype"
+            )
+        contiguous = np.ascontiguousarray(obj)
+        return {
+            "__ndarray__": True,
+            "dtype": contiguous.dtype.str,
+            "shape": list(contiguous.shape),
+            "data": memoryview(contiguous).cast("B") if contiguous.size else b"",
+        }
+    if isinstance(obj, np.generic) and obj.dtype.kind in ALLOWED_DTYPE_KINDS:
+        return obj.item()
+    raise CodecError(f"values of type {type(obj).__name__} cannot be encoded; use a message field type")
+
+
+def _array_from_wire(obj: Any, data_is_text: bool) -> np.ndarray:
+    if not isinstance(obj, dict) or obj.keys() != _ARRAY_KEYS or obj.get("__ndarray__") is not True:
+        raise ValueError('expected an array map {"__ndarray__": true, "dtype", "shape", "data"}')
+    try:
+        dtype = np.dtype(obj["dtype"])
+    except (TypeError, ValueError):
+        raise ValueError(f"unknown dtype {obj['dtype']!r}") from None
+    if dtype.kind not in ALLOWED_DTYPE_KINDS or dtype.fields is not None or dtype.subdtype is not None:
+        raise ValueError(f"dtype {obj['dtype']!r} is refused; only bool, int, uint, float, complex travel")
+    shape = obj["shape"]
+    if (
+        not isinstance(shape, list)
+        or len(shape) > MAX_ARRAY_NDIM
+        or not all(isinstance(d, int) and not isinstance(d, bool) and d >= 0 for d in shape)
+    ):
+        raise ValueError(f"shape must be a list of at most {MAX_ARRAY_NDIM} non-negative ints, got {shape!r}")
+    data = obj["data"]
+    if data_is_text:
+        if not isinstance(data, str):
+            raise ValueError("array data must be a base64 string")
+        try:
+            data = base64.b64decode(data, validate=True)
+        except (binascii.Error, ValueError):
+            raise ValueError("array data is not valid base64") from None
+    elif not isinstance(data, (bytes, bytearray, memoryview)):
+        raise ValueError("array data must be binary")
+    expected = int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
+    if len(data) != expected:
+        raise ValueError(f"array data has {len(data)} bytes; dtype {dtype.str} and shape {shape} need {expected}")
+    return np.frombuffer(data, dtype=dtype).reshape(shape)
+
+
+class Codec(abc.ABC):
+    """Encodes messages to bytes and decodes bytes into a given message type."""
+
+    name: str
+
+    def __init__(self) -> None:
+        self._decoders: dict[Any, Any] = {}
+
+    def encode(self, message: Any) -> bytes:
+        try:
+            return self._encoder.encode(message)
+        except CodecError:
+            raise
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise CodecError(f"cannot encode {type(message).__name__}: {exc}") from exc
+
+    def decode(self, data: bytes | memoryview, type_: type[T]) -> T:
+        decoder = self._decoders.get(type_)
+        if decoder is None:
+            decoder = self._decoders[type_] = self._make_decoder(type_)
+        try:
+            return decoder.decode(data)
+        except (msgspec.ValidationError, msgspec.DecodeError) as exc:
+            raise CodecError(f"cannot decode {getattr(type_, '__name__', type_)}: {exc}") from exc
+
+    @property
+    @abc.abstractmethod
+    def _encoder(self) -> Any: ...
+
+    @abc.abstractmethod
+    def _make_decoder(self, type_: Any) -> Any: ...
+
+
+class MsgpackCodec(Codec):
+    name = "msgpack"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._enc = msgspec.msgpack.Encoder(enc_hook=_enc_hook)
+
+    @property
+    def _encoder(self) -> Any:
+        return self._enc
+
+    def _make_decoder(self, type_: Any) -> Any:
+        return msgspec.msgpack.Decoder(type_, dec_hook=_msgpack_dec_hook)
+
+
+class JsonCodec(Codec):
+    name = "json"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._enc = msgspec.json.Encoder(enc_hook=_enc_hook)
+
+    @property
+    def _encoder(self) -> Any:
+        return self._enc
+
+    def _make_decoder(self, type_: Any) -> Any:
+        return msgspec.json.Decoder(type_, dec_hook=_json_dec_hook)
+
+
+def _msgpack_dec_hook(type_: Any, obj: Any) -> Any:
+    if type_ is np.ndarray:
+        return _array_from_wire(obj, data_is_text=False)
+    raise NotImplementedError(f"no decoder for {type_!r}")
+
+
+def _json_dec_hook(type_: Any, obj: Any) -> Any:
+    if type_ is np.ndarray:
+        return _array_from_wire(obj, data_is_text=True)
+    raise NotImplementedError(f"no decoder for {type_!r}")
+
+
+MSGPACK = MsgpackCodec()
+JSON = JsonCodec()

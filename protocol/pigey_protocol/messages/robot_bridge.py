@@ -1,0 +1,152 @@
+"""robot_bridge: the robot or simulator. Observations, motion, gripper, scene reset.
+
+Every motion command is checked against joint, velocity and workspace limits before anything
+moves; a violation is answered with a ``refused`` error naming the limit. Methods whose name
+starts with ``sim_`` exist only in simulation (segmentation, ground truth): they are for the
+perception sim backend and the evaluation harness, never for the orchestrator.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import msgspec
+
+from ..message import Array, Message
+from .common import FR3_DOF, CameraIntrinsics, NonNegative, Observation, Pose, RobotState, Trajectory
+
+NamedPose = Literal["home", "capture", "look_away"]
+ActionSpace = Literal["joint_velocity", "cartesian_velocity"]
+
+
+class ResetRequest(Message):
+    """Reset the world to a scene. Give a scene name (``pigey scenes``) or a task/scene YAML text."""
+
+    scene: str | None = None  # a built-in scene name
+    scene_yaml: str | None = None  # a task file or scene, as YAML text
+    seed: Annotated[int, msgspec.Meta(ge=0)] = 0  # pose randomisation and perturbation seed
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if (self.scene is None) == (self.scene_yaml is None):
+            raise ValueError("give exactly one of `scene` (a scene name) or `scene_yaml` (YAML text)")
+
+    @classmethod
+    def example(cls) -> "ResetRequest":
+        return cls(scene="tabletop", seed=3)
+
+
+class ResetReply(Message):
+    scene: str  # the scene's name
+    seed: int
+    object_count: int
+    observation: Observation
+
+
+class ObserveRequest(Message):
+    cameras: list[str] | None = None  # None = every camera
+    depth: bool = True  # include depth images
+
+
+class ExecuteTrajectoryRequest(Message):
+    """Follow a joint trajectory; positions are interpolated between the time stamps."""
+
+    trajectory: Trajectory
+    gripper: Literal["open", "close"] | None = None  # gripper command at the end, if any
+
+
+class MotionReply(Message):
+    """Outcome of a motion: where the robot ended and whether it was stopped early."""
+
+    completed: bool  # False when stopped (stop request) or halted by contact
+    stopped_reason: str | None = None
+    elapsed_s: NonNegative
+    state: RobotState
+
+
+class StepActionRequest(Message):
+    """One DROID-style control step (15 Hz): velocities in [-1, 1] plus a gripper position."""
+
+    action: Array((FR3_DOF + 1,), "float32", "float64")  # 7 joint or 6(+pad) cartesian velocities + gripper
+    action_space: ActionSpace = "joint_velocity"
+    observe: bool = False  # include a fresh observation in the reply
+    cameras: list[str] | None = None  # with observe: which cameras (None = all)
+
+
+class StepActionReply(Message):
+    applied_action: Array((FR3_DOF + 1,), "float64")  # the action actually sent, after clipping
+    state: RobotState
+    observation: Observation | None = None
+
+
+class GripperRequest(Message):
+    position: Annotated[float, msgspec.Meta(ge=0, le=1)]  # 0 = fully open ... 1 = fully closed
+    wait: bool = True  # return once the fingers have settled
+
+
+class GripperReply(Message):
+    state: RobotState
+
+
+class MoveToNamedRequest(Message):
+    pose: NamedPose
+
+
+class CameraInfoReply(Message):
+    intrinsics: dict[str, CameraIntrinsics]
+    camera_to_base: dict[str, Pose]  # for fixed cameras; the wrist camera's moves with the arm
+
+
+class LimitsReply(Message):
+    """The limits the bridge enforces on every command."""
+
+    joint_lower_rad: Array((FR3_DOF,), "float64")
+    joint_upper_rad: Array((FR3_DOF,), "float64")
+    joint_velocity_max_rad_s: Array((FR3_DOF,), "float64")
+    workspace_min_m: tuple[float, float, float]  # TCP box in the base frame
+    workspace_max_m: tuple[float, float, float]
+    control_hz: float
+
+
+# --- simulator-only -------------------------------------------------------------------------
+
+
+class SegmentationRequest(Message):
+    cameras: list[str] | None = None
+
+
+class SegmentedObject(Message):
+    segment_id: int  # value in the segmentation image
+    object_id: str  # the scene's object id
+    label: str  # the scene's label for it
+
+
+class SegmentationReply(Message):
+    masks: dict[str, Array((None, None), "int32")]  # camera -> (H, W) segment ids, -1 = none
+    objects: list[SegmentedObject]
+
+
+class ObjectState(Message):
+    object_id: str
+    kind: str
+    label: str
+    pose: Pose
+    extents_m: tuple[float, float, float]  # axis-aligned in the object frame
+    colour: str | None = None
+    size: str | None = None
+
+
+class SimEvent(Message):
+    """Something recorded during the episode (contacts, releases, perturbations fired)."""
+
+    time_s: float
+    kind: str
+    objects: list[str]
+    detail: str = ""
+
+
+class SimStateReply(Message):
+    time_s: float
+    objects: list[ObjectState]
+    grasped_object: str | None
+    events: list[SimEvent]

@@ -1,0 +1,56 @@
+"""vla_server: a language-conditioned visuomotor policy (``infer``) and server-side rollouts.
+
+``infer`` mirrors the openpi policy server (one observation in, one action chunk out);
+``rollout`` runs the whole closed loop on the server against robot_bridge.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import msgspec
+
+from ..message import Array, Message
+from .common import FailureCode, NonNegative, Observation
+
+Prompt = Annotated[str, msgspec.Meta(min_length=1, max_length=2000)]
+
+
+class InferRequest(Message):
+    """One policy query, DROID-style."""
+
+    images: dict[str, Array((None, None, 3), "uint8")]  # e.g. "exterior_image_1_left", "wrist_image_left"
+    joint_position: Array((7,), "float32", "float64")
+    gripper_position: Array((1,), "float32", "float64")  # 0 open ... 1 closed
+    prompt: Prompt
+
+
+class InferReply(Message):
+    actions: Array((None, None), "float32", "float64")  # (chunk, action_dim), e.g. (15, 8)
+    server_timing: dict[str, float] = {}  # "infer_ms", ...
+
+
+class RolloutRequest(Message):
+    """Run the policy on ``subgoal`` for up to ``max_steps`` control steps."""
+
+    subgoal: Prompt
+    max_steps: Annotated[int, msgspec.Meta(ge=1, le=10_000)] = 300
+    open_loop_horizon: Annotated[int, msgspec.Meta(ge=1, le=100)] = 8  # re-query every H steps
+    record_frames: bool = False
+
+
+class RolloutReply(Message):
+    steps: int
+    failure: FailureCode | None = None  # e.g. step_budget_exhausted, cancelled
+    elapsed_s: NonNegative
+    observation: Observation  # after the rollout
+    frames: dict[str, Array((None, None, None, 3), "uint8")] = {}  # camera -> (T, H, W, 3)
+
+
+class PolicyMetadata(Message):
+    backend: str  # "scripted", "openpi", "torch"
+    action_dim: int
+    chunk_size: int
+    control_hz: float
+    image_size: tuple[int, int]  # (height, width) the policy expects
+    extra: dict[str, str] = {}

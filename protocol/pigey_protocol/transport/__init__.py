@@ -1,0 +1,19 @@
+"""Transports: zenoh (default, msgpack) and JSON lines over TCP. Same client/server API."""
+
+from .base import ClientTransport, IncomingCall, ServerTransport
+from .jsonl import JsonLinesClientTransport, JsonLinesServerTransport
+from .zenoh import ZenohClientTransport, ZenohConfig, ZenohConfigError, ZenohServerTransport, live_services, open_session
+
+__all__ = [
+    "ClientTransport",
+    "IncomingCall",
+    "ServerTransport",
+    "JsonLinesClientTransport",
+    "JsonLinesServerTransport",
+    "ZenohClientTransport",
+    "ZenohConfig",
+    "ZenohConfigError",
+    "ZenohServerTransport",
+    "live_services",
+    "open_session",
+]

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Set up everything Pigey needs on a fresh Debian/Ubuntu machine, idempotently:
+#   1. Debian packages for headless MuJoCo rendering (EGL / OSMesa via Mesa),
+#   2. the virtual environment .venv/ with the exact versions in requirements.lock,
+#   3. this repository (protocol/ and the services) installed editable, giving .venv/bin/pigey.
+# Re-running is cheap: each step is skipped when already done.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+DEBIAN_PACKAGES=(libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6)
+PYTHON="${PYTHON:-python3}"
+VENV=.venv
+
+log() { printf '[setup] %s\n' "$*" >&2; }
+
+install_debian_packages() {
+  command -v dpkg-query >/dev/null 2>&1 || { log "not a Debian system; install EGL/OSMesa (Mesa) yourself"; return; }
+  local missing=()
+  for pkg in "${DEBIAN_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done
+  [ ${#missing[@]} -eq 0 ] && return
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null 2>&1 || { log "need root to install: ${missing[*]} (run: sudo apt-get install ${missing[*]})"; exit 2; }
+    sudo="sudo"
+  fi
+  log "installing Debian packages: ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+make_venv() {
+  if ! "$PYTHON" -c 'import sys; sys.exit(sys.version_info < (3, 11))' 2>/dev/null; then
+    log "Python 3.11 or newer is needed (found: $("$PYTHON" --version 2>&1)); set PYTHON=/path/to/python3.11"
+    exit 2
+  fi
+  if [ ! -x "$VENV/bin/python" ]; then
+    log "creating $VENV with $("$PYTHON" --version)"
+    "$PYTHON" -m venv "$VENV"
+  fi
+}
+
+install_python_packages() {
+  local stamp="$VENV/.pigey-setup"
+  local want
+  want="$(cat requirements.lock pyproject.toml protocol/pyproject.toml | sha256sum | cut -d' ' -f1)"
+  if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && [ -x "$VENV/bin/pigey" ]; then
+    return
+  fi
+  log "installing pinned Python packages into $VENV"
+  "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements.lock
+  "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation \
+    -e ./protocol -e .
+  echo "$want" > "$stamp"
+}
+
+install_debian_packages
+make_venv
+install_python_packages
+log "ready: $VENV/bin/pigey"

@@ -1,0 +1,1 @@
+"""tamp: Pick / DropAbove / Release / GoHome / LookAway / LookBack: grasp synthesis, pinocchio IK, OMPL plans."""
