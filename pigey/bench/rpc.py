@@ -5,7 +5,7 @@ process connected to the router. The child serves a small bench service through 
 ServiceServer (zenoh and JSON lines) and, on the same zenoh session, two raw queryables that
 reply with the same bytes from a plain callback. Payloads: a 1 KB request echoed back
 ("small"), and a 640x480x3 uint8 image reply ("image"). Measurements of the project path and
-of raw zenoh are interleaved in rounds so machine noise hits both alike.
+of raw zenoh are interleaved call by call so machine noise hits both alike.
 """
 
 from __future__ import annotations
@@ -137,7 +137,7 @@ def _stats(samples: list[float]) -> tuple[float, float]:
     return statistics.median(ordered) * 1e3, ordered[min(len(ordered) - 1, int(0.9 * len(ordered)))] * 1e3
 
 
-def run_rpc_bench(iterations: int = 400, rounds: int = 5) -> dict:
+def run_rpc_bench(iterations: int = 1000) -> dict:
     """Measure and return the JSON-ready result (milliseconds)."""
     namespace = private_namespace("bench")
     with local_router() as router_endpoint, bench_server(router_endpoint, namespace) as jsonl_port:
@@ -169,13 +169,16 @@ def run_rpc_bench(iterations: int = 400, rounds: int = 5) -> dict:
             checks = zclient.call(IMAGE, image).image
             assert checks.shape == IMAGE_SHAPE and zclient.call(ECHO, small).data == small.data
             samples: dict[tuple[str, str], list[float]] = {k: [] for k in cases}
-            per_round = max(1, iterations // rounds)
             for fn in cases.values():  # warm up every path
                 _time_calls(fn, 20)
-            for _ in range(rounds):
+            # Interleave call by call, so drift and noise from other load hit every path alike.
+            for i in range(iterations):
                 for key, fn in cases.items():
-                    n = per_round if key[1] == "small" else max(1, per_round // 2)
-                    samples[key].extend(_time_calls(fn, n))
+                    if key[1] == "image" and i % 2:
+                        continue  # half as many image samples: each is ~1 MB
+                    t0 = time.perf_counter()
+                    fn()
+                    samples[key].append(time.perf_counter() - t0)
             jclient.close()
         finally:
             session.close()

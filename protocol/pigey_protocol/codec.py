@@ -1,12 +1,14 @@
 """The one codec: typed messages to bytes and back, as msgpack (zenoh) or JSON (JSON lines).
 
-Both encodings carry the same structure. A numpy array travels as a map::
+Both encodings carry the same structure; only numpy arrays differ in form:
 
-    {"__ndarray__": true, "dtype": "<f4", "shape": [480, 640], "data": <bytes>}
+* msgpack: ``{"__ndarray__": true, "dtype": "<f4", "shape": [480, 640], "data": ext(1, bytes)}``,
+  the raw C-order bytes as msgpack extension type 1, so decoding is zero-copy (the array views
+  the received buffer). Plain binary ``data`` is accepted too, for other clients.
+* JSON: the same map with ``"data": "<base64>"``.
 
-where ``data`` is raw bytes (C order) in msgpack and base64 text in JSON. Object, string and
-void dtypes are refused when encoding. Decoding validates every field against the declared
-type and reports the path of the first problem (``... - at `$.dx_m```).
+Object, string and void dtypes are refused when encoding. Decoding validates every field
+against the declared type and reports the path of the first problem (``... - at `$.dx_m```).
 """
 
 from __future__ import annotations
@@ -26,35 +28,73 @@ T = TypeVar("T")
 
 _ARRAY_KEYS = frozenset({"__ndarray__", "dtype", "shape", "data"})
 MAX_ARRAY_NDIM = 32
+NDARRAY_DATA_EXT = 1  # msgpack extension type carrying raw array bytes
 
 
-def _enc_hook(obj: Any) -> Any:
-    if isinstance(obj, np.ndarray):
-        if obj.dtype.kind not in ALLOWED_DTYPE_KINDS:
-            raise CodecError(
-                f"numpy arrays of dtype {obj.dtype} cannot be sent; convert to a numeric or bool dtype"
-            )
-        contiguous = np.ascontiguousarray(obj)
-        return {
-            "__ndarray__": True,
-            "dtype": contiguous.dtype.str,
-            "shape": list(contiguous.shape),
-            "data": memoryview(contiguous).cast("B") if contiguous.size else b"",
-        }
+def _contiguous(obj: np.ndarray) -> np.ndarray:
+    if obj.dtype.kind not in ALLOWED_DTYPE_KINDS:
+        raise CodecError(f"numpy arrays of dtype {obj.dtype} cannot be sent; convert to a numeric or bool dtype")
+    # not np.ascontiguousarray: it turns 0-d arrays into 1-d ones
+    return obj if obj.flags.c_contiguous else obj.copy(order="C")
+
+
+def _plain_scalar(obj: Any) -> Any:
     if isinstance(obj, np.generic) and obj.dtype.kind in ALLOWED_DTYPE_KINDS:
         return obj.item()
     raise CodecError(f"values of type {type(obj).__name__} cannot be encoded; use a message field type")
 
 
-def _array_from_wire(obj: Any, data_is_text: bool) -> np.ndarray:
+def _json_enc_hook(obj: Any) -> Any:
+    if isinstance(obj, np.ndarray):
+        arr = _contiguous(obj)
+        return {
+            "__ndarray__": True,
+            "dtype": arr.dtype.str,
+            "shape": list(arr.shape),
+            "data": memoryview(arr).cast("B") if arr.size else b"",
+        }
+    return _plain_scalar(obj)
+
+
+def _msgpack_enc_hook(obj: Any) -> Any:
+    if isinstance(obj, np.ndarray):
+        arr = _contiguous(obj)
+        return {
+            "__ndarray__": True,
+            "dtype": arr.dtype.str,
+            "shape": list(arr.shape),
+            "data": msgspec.msgpack.Ext(NDARRAY_DATA_EXT, memoryview(arr).cast("B") if arr.size else b""),
+        }
+    return _plain_scalar(obj)
+
+
+def _msgpack_ext_hook(code: int, data: memoryview) -> memoryview:
+    if code != NDARRAY_DATA_EXT:
+        raise ValueError(f"unknown msgpack extension type {code}")
+    return data  # a view of the received buffer: arrays decode without a copy
+
+
+def _checked_dtype(text: Any) -> np.dtype:
+    try:
+        dtype = np.dtype(text)
+    except (TypeError, ValueError):
+        raise ValueError(f"unknown dtype {text!r}") from None
+    if dtype.kind not in ALLOWED_DTYPE_KINDS or dtype.fields is not None or dtype.subdtype is not None:
+        raise ValueError(f"dtype {text!r} is refused; only bool, int, uint, float, complex travel")
+    return dtype
+
+
+def _array_from_buffer(data: Any, dtype: np.dtype, shape: list[int]) -> np.ndarray:
+    expected = int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
+    if len(data) != expected:
+        raise ValueError(f"array data has {len(data)} bytes; dtype {dtype.str} and shape {shape} need {expected}")
+    return np.frombuffer(data, dtype=dtype).reshape(shape)
+
+
+def _array_from_map(obj: Any, data_is_text: bool) -> np.ndarray:
     if not isinstance(obj, dict) or obj.keys() != _ARRAY_KEYS or obj.get("__ndarray__") is not True:
         raise ValueError('expected an array map {"__ndarray__": true, "dtype", "shape", "data"}')
-    try:
-        dtype = np.dtype(obj["dtype"])
-    except (TypeError, ValueError):
-        raise ValueError(f"unknown dtype {obj['dtype']!r}") from None
-    if dtype.kind not in ALLOWED_DTYPE_KINDS or dtype.fields is not None or dtype.subdtype is not None:
-        raise ValueError(f"dtype {obj['dtype']!r} is refused; only bool, int, uint, float, complex travel")
+    dtype = _checked_dtype(obj["dtype"])
     shape = obj["shape"]
     if (
         not isinstance(shape, list)
@@ -70,12 +110,9 @@ def _array_from_wire(obj: Any, data_is_text: bool) -> np.ndarray:
             data = base64.b64decode(data, validate=True)
         except (binascii.Error, ValueError):
             raise ValueError("array data is not valid base64") from None
-    elif not isinstance(data, (bytes, bytearray, memoryview)):
+    elif not isinstance(data, (bytes, memoryview)):
         raise ValueError("array data must be binary")
-    expected = int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
-    if len(data) != expected:
-        raise ValueError(f"array data has {len(data)} bytes; dtype {dtype.str} and shape {shape} need {expected}")
-    return np.frombuffer(data, dtype=dtype).reshape(shape)
+    return _array_from_buffer(data, dtype, shape)
 
 
 class Codec(abc.ABC):
@@ -100,7 +137,8 @@ class Codec(abc.ABC):
             decoder = self._decoders[type_] = self._make_decoder(type_)
         try:
             return decoder.decode(data)
-        except (msgspec.ValidationError, msgspec.DecodeError) as exc:
+        except (msgspec.ValidationError, msgspec.DecodeError, ValueError, TypeError) as exc:
+            # ValueError/TypeError: raised by the extension hook, which msgspec does not wrap
             raise CodecError(f"cannot decode {getattr(type_, '__name__', type_)}: {exc}") from exc
 
     @property
@@ -116,14 +154,14 @@ class MsgpackCodec(Codec):
 
     def __init__(self) -> None:
         super().__init__()
-        self._enc = msgspec.msgpack.Encoder(enc_hook=_enc_hook)
+        self._enc = msgspec.msgpack.Encoder(enc_hook=_msgpack_enc_hook)
 
     @property
     def _encoder(self) -> Any:
         return self._enc
 
     def _make_decoder(self, type_: Any) -> Any:
-        return msgspec.msgpack.Decoder(type_, dec_hook=_msgpack_dec_hook)
+        return msgspec.msgpack.Decoder(type_, dec_hook=_msgpack_dec_hook, ext_hook=_msgpack_ext_hook)
 
 
 class JsonCodec(Codec):
@@ -131,7 +169,7 @@ class JsonCodec(Codec):
 
     def __init__(self) -> None:
         super().__init__()
-        self._enc = msgspec.json.Encoder(enc_hook=_enc_hook)
+        self._enc = msgspec.json.Encoder(enc_hook=_json_enc_hook)
 
     @property
     def _encoder(self) -> Any:
@@ -143,13 +181,13 @@ class JsonCodec(Codec):
 
 def _msgpack_dec_hook(type_: Any, obj: Any) -> Any:
     if type_ is np.ndarray:
-        return _array_from_wire(obj, data_is_text=False)
+        return _array_from_map(obj, data_is_text=False)
     raise NotImplementedError(f"no decoder for {type_!r}")
 
 
 def _json_dec_hook(type_: Any, obj: Any) -> Any:
     if type_ is np.ndarray:
-        return _array_from_wire(obj, data_is_text=True)
+        return _array_from_map(obj, data_is_text=True)
     raise NotImplementedError(f"no decoder for {type_!r}")
 
 

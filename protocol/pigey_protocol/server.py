@@ -118,11 +118,8 @@ class ServiceServer:
         if not self._running:
             return
         self._running = False
-        for transport in self.transports:
-            try:
-                transport.stop()
-            except Exception:  # noqa: BLE001 - keep stopping the others
-                log.exception("stopping transport %s failed", transport.address())
+        # New calls are already refused (_stopping is set); answer the queued ones while the
+        # transports can still deliver the answers, then stop the transports.
         while True:
             try:
                 item = self._queue.get_nowait()
@@ -131,6 +128,11 @@ class ServiceServer:
             if item is not _STOP:
                 call, method, _ = item
                 self._answer_error(call, Unavailable(f"{self.spec.name} is shutting down; {method.name} did not run"))
+        for transport in self.transports:
+            try:
+                transport.stop()
+            except Exception:  # noqa: BLE001 - keep stopping the others
+                log.exception("stopping transport %s failed", transport.address())
         close = getattr(self.core, "close", None)
         if callable(close):
             try:

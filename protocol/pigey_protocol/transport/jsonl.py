@@ -36,10 +36,13 @@ class _RequestEnvelope(msgspec.Struct, forbid_unknown_fields=True):
     service: str | None = None
 
 
+_ABSENT = msgspec.Raw(b"")
+
+
 class _ReplyEnvelope(msgspec.Struct):
     id: int | str | None
-    result: msgspec.Raw | None = None
-    error: msgspec.Raw | None = None
+    result: msgspec.Raw = _ABSENT  # empty when absent
+    error: msgspec.Raw = _ABSENT
 
 
 _decode_request = msgspec.json.Decoder(_RequestEnvelope).decode
@@ -266,11 +269,11 @@ class JsonLinesClientTransport(ClientTransport):
                 with self._lock:
                     pending = self._pending.pop(env.id, None) if isinstance(env.id, int) else None
                 if pending is None:
-                    if env.error is not None:
+                    if len(env.error):
                         log.warning("error reply without a matching request: %s", bytes(env.error)[:500])
                     continue
-                pending.ok = env.result is not None
-                pending.body = bytes(env.result if env.result is not None else env.error or b"null")
+                pending.ok = len(env.result) > 0
+                pending.body = bytes(env.result) if pending.ok else bytes(env.error)
                 pending.event.set()
         except OSError:
             pass
