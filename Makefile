@@ -24,3 +24,7 @@ bench: setup
 
 clean:
 	rm -rf $(VENV) .pytest_cache
+
+lint: setup
+	$(VENV)/bin/ruff check protocol pigey services tests
+	$(VENV)/bin/ruff format --check protocol pigey services tests

@@ -12,7 +12,7 @@ import logging
 import signal
 import sys
 import threading
-from typing import Callable
+from collections.abc import Callable
 
 from pigey_protocol.errors import PigeyProtocolError
 from pigey_protocol.services import SERVICES
@@ -36,14 +36,12 @@ def _cmd_up(args: argparse.Namespace) -> int:
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="up")
     services = args.services.split(",") if args.services else list(STACK_ORDER)
-    extra_env = {"PIGEY_HTTP_PORT": str(args.http_port)} if args.http_port is not None else {}
     return run_up(
         config,
         services,
         router_listen=args.router_listen,
         start_router=not args.no_router,
         startup_timeout_s=args.startup_timeout,
-        extra_env=extra_env,
     )
 
 
@@ -106,8 +104,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--router-listen", default=DEFAULT_ROUTER_ENDPOINT, help="router endpoint [%(default)s]")
     p.add_argument("--no-router", action="store_true", help="use the router in --zenoh-connect instead of starting one")
     p.add_argument("--services", help=f"comma-separated subset of: {', '.join(SERVICES)}")
-    p.add_argument("--http-port", type=int, help="orchestrator HTTP port [PIGEY_HTTP_PORT, default 8080]")
-    p.add_argument("--startup-timeout", type=float, default=120.0, help="seconds to wait for every service [%(default)s]")
+    p.add_argument(
+        "--startup-timeout", type=float, default=120.0, help="seconds to wait for every service [%(default)s]"
+    )
     p.set_defaults(func=_cmd_up)
 
     p = sub.add_parser("serve", help="run one service (for compose or another machine)")

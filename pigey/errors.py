@@ -11,4 +11,4 @@ class ConfigError(PigeyError, ValueError):
     """A flag, environment variable or file has an invalid value; the message says which and how to fix it."""
 
 
-__all__ = ["PigeyError", "ConfigError", "PigeyProtocolError"]
+__all__ = ["ConfigError", "PigeyError", "PigeyProtocolError"]

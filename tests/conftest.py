@@ -7,10 +7,10 @@ parametrised with (``transport`` fixture: zenoh and jsonl), and returns a client
 from __future__ import annotations
 
 import contextlib
-from typing import Any, Callable, Iterator
+from collections.abc import Callable, Iterator
+from typing import Any
 
 import pytest
-
 from pigey_protocol import ServiceClient
 from pigey_protocol.services import ServiceSpec
 from pigey_protocol.testing import TRANSPORT_KINDS, local_router, served_service

@@ -6,12 +6,10 @@ import json
 import socket
 
 import pytest
-
 from pigey_protocol.server import ServiceServer
 from pigey_protocol.services import tamp
 from pigey_protocol.testing import serve_in_thread
 from pigey_protocol.transport import JsonLinesServerTransport
-
 from test_rpc_contract import TampCore
 
 

@@ -10,15 +10,11 @@ from __future__ import annotations
 import threading
 import time
 
-import numpy as np
 import pytest
-
 from pigey_protocol import (
     SERVICES,
-    BadRequest,
     Busy,
     Internal,
-    NotFound,
     Refused,
     RpcTimeout,
     TooLarge,
@@ -247,8 +243,9 @@ def test_server_refuses_oversize_zenoh_payloads_from_any_client(router_endpoint)
     from pigey_protocol.testing import served_service
 
     namespace = private_namespace()
-    with served_service(tamp.SPEC, TampCore(), "zenoh", router_endpoint=router_endpoint, namespace=namespace,
-                        max_payload_bytes=4096) as client:
+    with served_service(
+        tamp.SPEC, TampCore(), "zenoh", router_endpoint=router_endpoint, namespace=namespace, max_payload_bytes=4096
+    ) as client:
         client.health()  # served
         session = client_session(router_endpoint)
         try:

@@ -18,13 +18,13 @@ import statistics
 import subprocess
 import sys
 import time
-from typing import Callable, Iterator
+from collections.abc import Callable, Iterator
 
 import numpy as np
 import zenoh
 from pigey_protocol import Array, Message, ServiceClient, ServiceServer
 from pigey_protocol.services import HEALTH, MethodSpec, ServiceSpec
-from pigey_protocol.testing import free_port, local_router, private_namespace
+from pigey_protocol.testing import local_router, private_namespace
 from pigey_protocol.transport import (
     JsonLinesClientTransport,
     JsonLinesServerTransport,
@@ -91,9 +91,7 @@ def serve_bench(router_endpoint: str, namespace: str) -> None:
         session.declare_queryable(f"rawbench/{namespace}/image", raw_image),
     ]
     jsonl = JsonLinesServerTransport("127.0.0.1", 0)
-    server = ServiceServer(
-        BENCH_SPEC, BenchCore(), [ZenohServerTransport(session), jsonl], namespace=namespace
-    )
+    server = ServiceServer(BENCH_SPEC, BenchCore(), [ZenohServerTransport(session), jsonl], namespace=namespace)
     server.start()
     print(f"READY {jsonl.port}", flush=True)
     try:
@@ -211,7 +209,7 @@ def _wait_for(fn: Callable[[], object], timeout_s: float = 20.0) -> None:
         try:
             fn()
             return
-        except Exception:  # noqa: BLE001 - the server may still be declaring its queryable
+        except Exception:
             if time.monotonic() > deadline:
                 raise
             time.sleep(0.1)

@@ -26,7 +26,7 @@ import argparse
 import dataclasses
 import os
 import re
-from typing import Mapping
+from collections.abc import Mapping
 
 from pigey_protocol import keys
 from pigey_protocol.services import SERVICES
@@ -50,7 +50,7 @@ class Endpoint:
     port: int = 0
 
     @staticmethod
-    def parse(text: str, service: str) -> "Endpoint":
+    def parse(text: str, service: str) -> Endpoint:
         text = text.strip()
         if text == "zenoh":
             return Endpoint("zenoh")
@@ -106,10 +106,14 @@ def add_runtime_arguments(parser: argparse.ArgumentParser) -> None:
     g.add_argument("--namespace", help="key namespace of this stack [PIGEY_NAMESPACE, default 'default']")
     g.add_argument("--zenoh-mode", choices=["client", "peer", "router"], help="[PIGEY_ZENOH_MODE, default client]")
     g.add_argument(
-        "--zenoh-connect", action="append", metavar="ENDPOINT",
+        "--zenoh-connect",
+        action="append",
+        metavar="ENDPOINT",
         help=f"zenoh endpoint to connect to, repeatable [PIGEY_ZENOH_CONNECT, default {DEFAULT_ROUTER_ENDPOINT}]",
     )
-    g.add_argument("--zenoh-listen", action="append", metavar="ENDPOINT", help="zenoh endpoint to listen on, repeatable")
+    g.add_argument(
+        "--zenoh-listen", action="append", metavar="ENDPOINT", help="zenoh endpoint to listen on, repeatable"
+    )
     g.add_argument("--zenoh-config", metavar="FILE", help="zenoh JSON5 config file (TLS, ACL) [PIGEY_ZENOH_CONFIG]")
     g.add_argument("--transport", action="append", choices=TRANSPORTS, help="serve on this transport, repeatable")
     g.add_argument("--jsonl-host", help="JSON-lines listen address [PIGEY_JSONL_HOST, default 127.0.0.1]")

@@ -11,7 +11,8 @@ from __future__ import annotations
 import logging
 import signal
 import threading
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from pigey_protocol import ServiceServer
 from pigey_protocol.services import service_spec

@@ -14,5 +14,5 @@ class NotBuiltYet:
         self.service = service
 
 
-def build(context) -> NotBuiltYet:  # noqa: ANN001 - a ServiceContext (import cycle otherwise)
+def build(context) -> NotBuiltYet:
     return NotBuiltYet(context.service)

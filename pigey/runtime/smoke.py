@@ -71,6 +71,9 @@ def run_smoke(config: RuntimeConfig, *, router_listen: str | None, as_json: bool
         out.write(f"\n{'call':36} answer\n")
         for c in calls:
             out.write(f"{c['service'] + '.' + c['method']:36} {c['answer']} ({c['ms']} ms)\n")
-        out.write(f"\nsmoke {'passed' if ok else 'FAILED'}: {len(calls)} calls, every one answered a typed reply\n"
-                  if ok else f"\nsmoke FAILED: see the rows above\n")
+        out.write(
+            f"\nsmoke {'passed' if ok else 'FAILED'}: {len(calls)} calls, every one answered a typed reply\n"
+            if ok
+            else "\nsmoke FAILED: see the rows above\n"
+        )
     return 0 if ok else 1

@@ -16,7 +16,8 @@ import subprocess
 import sys
 import threading
 import time
-from typing import Sequence, TextIO
+from collections.abc import Sequence
+from typing import TextIO
 
 import zenoh
 from pigey_protocol import ServiceClient
@@ -69,7 +70,7 @@ class LocalStack:
 
     # -- start ---------------------------------------------------------------------------------
 
-    def __enter__(self) -> "LocalStack":
+    def __enter__(self) -> LocalStack:
         try:
             self.start()
         except BaseException:
@@ -84,7 +85,7 @@ class LocalStack:
         if self.start_router:
             try:
                 self.router = open_session(ZenohConfig(mode="router", connect=(), listen=(self.router_endpoint,)))
-            except Exception as exc:  # noqa: BLE001
+            except Exception as exc:
                 raise PigeyError(
                     f"cannot start the zenoh router on {self.router_endpoint}: {exc}. "
                     "Is another `pigey up` running? Pick another port with --router-listen."

@@ -37,6 +37,9 @@ from .services import SERVICES, MethodSpec, ServiceSpec, service_spec
 __version__ = VERSION
 
 __all__ = [
+    "JSON",
+    "MSGPACK",
+    "SERVICES",
     "Array",
     "ArraySpec",
     "BadRequest",
@@ -46,8 +49,6 @@ __all__ = [
     "ErrorCode",
     "ErrorReply",
     "Internal",
-    "JSON",
-    "MSGPACK",
     "Message",
     "MethodSpec",
     "NotFound",
@@ -55,7 +56,6 @@ __all__ = [
     "Refused",
     "RpcError",
     "RpcTimeout",
-    "SERVICES",
     "ServiceClient",
     "ServiceServer",
     "ServiceSpec",

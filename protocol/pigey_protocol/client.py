@@ -40,7 +40,9 @@ class ServiceClient:
         self.backoff_s = backoff_s
 
     @overload
-    def call(self, method: MethodSpec[Req, Rep], request: Req | None = None, *, timeout_s: float | None = None) -> Rep: ...
+    def call(
+        self, method: MethodSpec[Req, Rep], request: Req | None = None, *, timeout_s: float | None = None
+    ) -> Rep: ...
 
     @overload
     def call(self, method: str, request: Message | None = None, *, timeout_s: float | None = None) -> Message: ...
@@ -53,9 +55,7 @@ class ServiceClient:
         if request is None:
             request = spec.request()
         if not isinstance(request, spec.request):
-            raise TypeError(
-                f"{self.spec.name}.{spec.name} takes {spec.request.__name__}, got {type(request).__name__}"
-            )
+            raise TypeError(f"{self.spec.name}.{spec.name} takes {spec.request.__name__}, got {type(request).__name__}")
         codec = self.transport.codec
         payload = codec.encode(request)
         deadline_s = timeout_s if timeout_s is not None else (self.timeout_s or spec.timeout_s)

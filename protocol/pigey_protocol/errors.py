@@ -12,7 +12,7 @@ import enum
 import msgspec
 
 
-class ErrorCode(str, enum.Enum):
+class ErrorCode(enum.StrEnum):
     """Why a call failed. The string values are the wire form."""
 
     BAD_REQUEST = "bad_request"  # the payload does not decode or validate; fix the request
@@ -63,7 +63,7 @@ class RpcError(PigeyProtocolError):
         return ErrorReply(code=self.code, message=self.message, retryable=self.retryable)
 
     @staticmethod
-    def from_reply(reply: ErrorReply) -> "RpcError":
+    def from_reply(reply: ErrorReply) -> RpcError:
         cls = _ERROR_CLASSES.get(reply.code, Internal)
         return cls(reply.message, retryable=reply.retryable)
 

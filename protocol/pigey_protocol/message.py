@@ -18,7 +18,8 @@ import dataclasses
 import enum
 import types
 import typing
-from typing import Annotated, Any, Iterator, Union
+from collections.abc import Iterator
+from typing import Annotated, Any, Union
 
 import msgspec
 import numpy as np
@@ -43,7 +44,7 @@ class ArraySpec:
             raise TypeError(f"{where}: dtype {value.dtype.name} not allowed; expected one of {', '.join(self.dtypes)}")
         if self.shape is not None:
             ok = value.ndim == len(self.shape) and all(
-                want is None or want == got for want, got in zip(self.shape, value.shape)
+                want is None or want == got for want, got in zip(self.shape, value.shape, strict=True)
             )
             if not ok:
                 want_txt = "(" + ", ".join("N" if d is None else str(d) for d in self.shape) + ")"
@@ -82,7 +83,7 @@ class Message(msgspec.Struct, metaclass=_MessageMeta):
                 spec.check(value, where)
 
     @classmethod
-    def example(cls) -> "Message":
+    def example(cls) -> Message:
         """A valid instance built from the field types (overridden where that is not enough)."""
         return example_value(cls)
 
@@ -154,6 +155,7 @@ def _walk(value: Any, path: tuple[str, ...], where: str) -> Iterator[tuple[str, 
 
 # ---------------------------------------------------------------------------------------------
 # Example values from types (used by Message.example and the contract tests).
+
 
 def example_value(tp: Any) -> Any:
     """Build a small valid value of type ``tp`` (structs recurse; optionals get a value)."""

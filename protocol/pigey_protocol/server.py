@@ -23,7 +23,8 @@ import os
 import queue
 import threading
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from .codec import CodecError
 from .errors import BadRequest, Busy, Internal, NotFound, RpcError, RpcTimeout, Unavailable
@@ -131,13 +132,13 @@ class ServiceServer:
         for transport in self.transports:
             try:
                 transport.stop()
-            except Exception:  # noqa: BLE001 - keep stopping the others
+            except Exception:
                 log.exception("stopping transport %s failed", transport.address())
         close = getattr(self.core, "close", None)
         if callable(close):
             try:
                 close()
-            except Exception:  # noqa: BLE001
+            except Exception:
                 log.exception("closing the %s core failed", self.spec.name)
 
     # -- dispatch ------------------------------------------------------------------------------
@@ -186,7 +187,9 @@ class ServiceServer:
     def _run_queued(self, call: IncomingCall, method: MethodSpec, request: Message) -> None:
         if call.expired():
             waited = time.monotonic() - call.received_at
-            log.warning("dropping %s.%s: waited %.2f s, past the caller's deadline", self.spec.name, method.name, waited)
+            log.warning(
+                "dropping %s.%s: waited %.2f s, past the caller's deadline", self.spec.name, method.name, waited
+            )
             self._answer_error(call, RpcTimeout(f"{method.name} waited {waited:.1f} s in the queue; not run"))
             return
         self._busy = True
@@ -207,7 +210,7 @@ class ServiceServer:
             log.info("%s.%s -> %s", self.spec.name, method.name, err)
             self._answer_error(call, err)
             return
-        except Exception as exc:  # noqa: BLE001 - a handler bug must not kill the service
+        except Exception as exc:
             log.exception("%s.%s failed", self.spec.name, method.name)
             self._answer_error(call, Internal(f"{self.spec.name}.{method.name} failed: {type(exc).__name__}: {exc}"))
             return
@@ -242,4 +245,3 @@ class ServiceServer:
             busy=self._busy,
             queued=self._queued,
         )
-

@@ -12,12 +12,12 @@ import difflib
 from typing import Generic, TypeVar
 
 from .errors import NotFound
+from .message import Message
 from .messages import perception as perc
 from .messages import robot_bridge as rb
 from .messages import tamp as tp
 from .messages import vla_server as vla
 from .messages.common import CancelReply, Empty, HealthReply, Observation
-from .message import Message
 
 Req = TypeVar("Req", bound=Message)
 Rep = TypeVar("Rep", bound=Message)
@@ -77,7 +77,7 @@ def _service(name: str, doc: str, *methods: MethodSpec) -> ServiceSpec:
 
 
 # --- robot_bridge -----------------------------------------------------------------------------
-class robot_bridge:  # noqa: N801 - a namespace of method specs, read as robot_bridge.OBSERVE
+class robot_bridge:
     RESET = MethodSpec("reset", rb.ResetRequest, rb.ResetReply, "Reset the world to a scene (seeded).", 60.0)
     OBSERVE = MethodSpec("observe", rb.ObserveRequest, Observation, "Camera frames and robot state.", 10.0)
     EXECUTE_TRAJECTORY = MethodSpec(
@@ -92,48 +92,77 @@ class robot_bridge:  # noqa: N801 - a namespace of method specs, read as robot_b
     CAMERA_INFO = MethodSpec("camera_info", Empty, rb.CameraInfoReply, "Camera intrinsics and extrinsics.", 5.0)
     LIMITS = MethodSpec("limits", Empty, rb.LimitsReply, "Joint, velocity and workspace limits enforced.", 5.0)
     SIM_SEGMENTATION = MethodSpec(
-        "sim_segmentation", rb.SegmentationRequest, rb.SegmentationReply, "Instance masks (simulator only).", 10.0,
+        "sim_segmentation",
+        rb.SegmentationRequest,
+        rb.SegmentationReply,
+        "Instance masks (simulator only).",
+        10.0,
         simulator_only=True,
     )
     SIM_STATE = MethodSpec(
-        "sim_state", Empty, rb.SimStateReply, "Ground-truth objects and events (simulator only).", 10.0,
+        "sim_state",
+        Empty,
+        rb.SimStateReply,
+        "Ground-truth objects and events (simulator only).",
+        10.0,
         simulator_only=True,
     )
     SPEC = _service(
-        "robot_bridge", "The robot or simulator.",
-        RESET, OBSERVE, EXECUTE_TRAJECTORY, STEP_ACTION, GRIPPER, MOVE_TO_NAMED, STOP, CAMERA_INFO, LIMITS,
-        SIM_SEGMENTATION, SIM_STATE,
+        "robot_bridge",
+        "The robot or simulator.",
+        RESET,
+        OBSERVE,
+        EXECUTE_TRAJECTORY,
+        STEP_ACTION,
+        GRIPPER,
+        MOVE_TO_NAMED,
+        STOP,
+        CAMERA_INFO,
+        LIMITS,
+        SIM_SEGMENTATION,
+        SIM_STATE,
     )
 
 
 # --- perception -------------------------------------------------------------------------------
-class perception:  # noqa: N801
+class perception:
     PERCEIVE = MethodSpec("perceive", perc.PerceiveRequest, perc.PerceiveReply, "Labelled 3-D detections.", 30.0)
     VERIFY_CANDIDATE = MethodSpec(
-        "verify_candidate", perc.VerifyCandidateRequest, perc.VerifyCandidateReply, "Does an object match a query.",
+        "verify_candidate",
+        perc.VerifyCandidateRequest,
+        perc.VerifyCandidateReply,
+        "Does an object match a query.",
         30.0,
     )
     SPEC = _service("perception", "Observations to labelled objects with geometry.", PERCEIVE, VERIFY_CANDIDATE)
 
 
 # --- tamp -------------------------------------------------------------------------------------
-class tamp:  # noqa: N801
+class tamp:
     PICK = MethodSpec("pick", tp.PickRequest, tp.ActionResult, "Grasp a detected object and lift it.", 180.0)
     DROP_ABOVE = MethodSpec("drop_above", tp.DropAboveRequest, tp.ActionResult, "Place the held object.", 180.0)
     RELEASE = MethodSpec("release", Empty, tp.ActionResult, "Open the gripper unconditionally.", 30.0)
     GO_HOME = MethodSpec("go_home", Empty, tp.ActionResult, "Return to the home pose.", 120.0)
     LOOK_AWAY = MethodSpec("look_away", tp.LookAwayRequest, tp.ActionResult, "Turn the wrist camera away.", 720.0)
     LOOK_BACK = MethodSpec("look_back", tp.LookBackRequest, tp.ActionResult, "Poll or return from look-away.", 720.0)
-    CANCEL = MethodSpec("cancel", Empty, CancelReply, "Abort the running action and stop the arm.", 5.0,
-                        concurrent=True)
+    CANCEL = MethodSpec(
+        "cancel", Empty, CancelReply, "Abort the running action and stop the arm.", 5.0, concurrent=True
+    )
     SPEC = _service(
-        "tamp", "Grasp synthesis, IK and collision-free planning.",
-        PICK, DROP_ABOVE, RELEASE, GO_HOME, LOOK_AWAY, LOOK_BACK, CANCEL,
+        "tamp",
+        "Grasp synthesis, IK and collision-free planning.",
+        PICK,
+        DROP_ABOVE,
+        RELEASE,
+        GO_HOME,
+        LOOK_AWAY,
+        LOOK_BACK,
+        CANCEL,
     )
 
 
 # --- vla_server -------------------------------------------------------------------------------
-class vla_server:  # noqa: N801
+class vla_server:
     INFER = MethodSpec("infer", vla.InferRequest, vla.InferReply, "One action chunk for one observation.", 30.0)
     ROLLOUT = MethodSpec("rollout", vla.RolloutRequest, vla.RolloutReply, "Closed-loop rollout of a subgoal.", 1800.0)
     RESET = MethodSpec("reset", Empty, Empty, "Reset the policy's internal state.", 10.0)
@@ -143,14 +172,13 @@ class vla_server:  # noqa: N801
 
 
 # --- orchestrator -----------------------------------------------------------------------------
-class orchestrator:  # noqa: N801
+class orchestrator:
     # Episodes are driven over HTTP (DESIGN.md section 4); over zenoh the orchestrator reports health.
     SPEC = _service("orchestrator", "The agent loop, reasoners, traces and HTTP API.")
 
 
 SERVICES: dict[str, ServiceSpec] = {
-    spec.name: spec
-    for spec in (robot_bridge.SPEC, perception.SPEC, tamp.SPEC, vla_server.SPEC, orchestrator.SPEC)
+    spec.name: spec for spec in (robot_bridge.SPEC, perception.SPEC, tamp.SPEC, vla_server.SPEC, orchestrator.SPEC)
 }
 
 

@@ -10,7 +10,8 @@ import contextlib
 import socket
 import threading
 import uuid
-from typing import Any, Iterator, Literal
+from collections.abc import Iterator
+from typing import Any, Literal
 
 import numpy as np
 import zenoh
@@ -107,7 +108,9 @@ def served_service(
             server_transport = JsonLinesServerTransport("127.0.0.1", 0, **limit)
         else:
             raise ValueError(f"unknown transport {kind!r}; use one of {TRANSPORT_KINDS}")
-        server = ServiceServer(spec, core, [server_transport], namespace=namespace, backend=backend, max_queue=max_queue)
+        server = ServiceServer(
+            spec, core, [server_transport], namespace=namespace, backend=backend, max_queue=max_queue
+        )
         with serve_in_thread(server):
             if kind == "zenoh":
                 session = client_session(router_endpoint)  # type: ignore[arg-type]
@@ -137,11 +140,9 @@ def messages_equal(a: Any, b: Any) -> bool:
             and bool(np.array_equal(a, b, equal_nan=a.dtype.kind in "fc"))
         )
     if isinstance(a, Message) or isinstance(b, Message):
-        return type(a) is type(b) and all(
-            messages_equal(getattr(a, f), getattr(b, f)) for f in a.__struct_fields__
-        )
+        return type(a) is type(b) and all(messages_equal(getattr(a, f), getattr(b, f)) for f in a.__struct_fields__)
     if isinstance(a, dict) and isinstance(b, dict):
         return a.keys() == b.keys() and all(messages_equal(a[k], b[k]) for k in a)
     if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
-        return type(a) is type(b) and len(a) == len(b) and all(messages_equal(x, y) for x, y in zip(a, b))
+        return type(a) is type(b) and len(a) == len(b) and all(messages_equal(x, y) for x, y in zip(a, b, strict=True))
     return type(a) is type(b) and a == b

@@ -10,7 +10,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
-
 from pigey_protocol import JSON, MSGPACK, Array, CodecError, Message
 from pigey_protocol.testing import messages_equal
 
@@ -87,8 +86,13 @@ def test_msgpack_arrays_decode_as_read_only_views_without_copying():
 @settings(max_examples=60, deadline=None)
 @given(
     hnp.arrays(
-        dtype=st.one_of(hnp.integer_dtypes(), hnp.unsigned_integer_dtypes(), hnp.floating_dtypes(),
-                        hnp.complex_number_dtypes(), hnp.boolean_dtypes()),
+        dtype=st.one_of(
+            hnp.integer_dtypes(),
+            hnp.unsigned_integer_dtypes(),
+            hnp.floating_dtypes(),
+            hnp.complex_number_dtypes(),
+            hnp.boolean_dtypes(),
+        ),
         shape=hnp.array_shapes(min_dims=0, max_dims=4, min_side=0, max_side=5),
     )
 )

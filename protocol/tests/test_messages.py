@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from pigey_protocol import JSON, MSGPACK, SERVICES, Message, NotFound, service_spec
 from pigey_protocol.errors import ErrorCode, ErrorReply, RpcError, RpcTimeout, Unavailable
 from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, FailureCode, Pose, Trajectory
@@ -95,8 +94,9 @@ def test_camera_frame_sizes_must_agree():
     with pytest.raises(ValueError, match="intrinsics say 6x4"):
         CameraFrame(rgb=np.zeros((5, 6, 3), np.uint8), intrinsics=intr, camera_to_base=pose)
     with pytest.raises(ValueError, match="depth shape"):
-        CameraFrame(rgb=np.zeros((4, 6, 3), np.uint8), depth=np.zeros((4, 5), np.float32), intrinsics=intr,
-                    camera_to_base=pose)
+        CameraFrame(
+            rgb=np.zeros((4, 6, 3), np.uint8), depth=np.zeros((4, 5), np.float32), intrinsics=intr, camera_to_base=pose
+        )
 
 
 def test_trajectory_lengths_must_agree():

@@ -25,7 +25,7 @@ Label = Annotated[str, msgspec.Meta(min_length=1, max_length=200)]
 FR3_DOF = 7
 
 
-class FailureCode(str, enum.Enum):
+class FailureCode(enum.StrEnum):
     """Why a robot action did not achieve its goal (a result, not an RPC error).
 
     Tool results carry these so a reasoner learns *why* a step failed.
@@ -95,7 +95,7 @@ class CameraFrame(Message):
             raise ValueError(f"depth shape {self.depth.shape} differs from rgb {(h, w)}")
 
     @classmethod
-    def example(cls) -> "CameraFrame":
+    def example(cls) -> CameraFrame:
         h, w = 4, 6
         return cls(
             rgb=np.full((h, w, 3), 128, np.uint8),

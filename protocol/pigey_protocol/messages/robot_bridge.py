@@ -32,7 +32,7 @@ class ResetRequest(Message):
             raise ValueError("give exactly one of `scene` (a scene name) or `scene_yaml` (YAML text)")
 
     @classmethod
-    def example(cls) -> "ResetRequest":
+    def example(cls) -> ResetRequest:
         return cls(scene="tabletop", seed=3)
 
 

@@ -83,7 +83,7 @@ class ActionResult(Message):
             raise ValueError("a failed result needs a failure code")
 
     @classmethod
-    def example(cls) -> "ActionResult":
+    def example(cls) -> ActionResult:
         from ..message import example_value
 
         return cls(

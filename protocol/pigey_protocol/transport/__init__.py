@@ -2,14 +2,21 @@
 
 from .base import ClientTransport, IncomingCall, ServerTransport
 from .jsonl import JsonLinesClientTransport, JsonLinesServerTransport
-from .zenoh import ZenohClientTransport, ZenohConfig, ZenohConfigError, ZenohServerTransport, live_services, open_session
+from .zenoh import (
+    ZenohClientTransport,
+    ZenohConfig,
+    ZenohConfigError,
+    ZenohServerTransport,
+    live_services,
+    open_session,
+)
 
 __all__ = [
     "ClientTransport",
     "IncomingCall",
-    "ServerTransport",
     "JsonLinesClientTransport",
     "JsonLinesServerTransport",
+    "ServerTransport",
     "ZenohClientTransport",
     "ZenohConfig",
     "ZenohConfigError",

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import abc
 import time
-from typing import Callable
+from collections.abc import Callable
 
 from ..codec import Codec
 
@@ -72,5 +72,5 @@ class ClientTransport(abc.ABC):
         :class:`~pigey_protocol.errors.TooLarge` for payloads over the transport's limit.
         """
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - optional for transports that hold nothing
         """Release connections; idempotent."""

@@ -57,7 +57,7 @@ def _reply_line(request_id: Any, field: bytes, body: bytes) -> bytes:
 class _Connection:
     """One accepted client socket: reads lines, writes replies under a lock."""
 
-    def __init__(self, sock: socket.socket, server: "JsonLinesServerTransport") -> None:
+    def __init__(self, sock: socket.socket, server: JsonLinesServerTransport) -> None:
         self.sock = sock
         self.server = server
         self.write_lock = threading.Lock()
@@ -205,7 +205,7 @@ class JsonLinesServerTransport(ServerTransport):
 
 
 class _Pending:
-    __slots__ = ("event", "ok", "body")
+    __slots__ = ("body", "event", "ok")
 
     def __init__(self) -> None:
         self.event = threading.Event()
@@ -321,7 +321,8 @@ class JsonLinesClientTransport(ClientTransport):
             raise RpcTimeout(f"{service}.{method} did not answer within {timeout_s:.1f} s (the call may have run)")
         if pending.body is None:
             raise Unavailable(
-                f"connection to {self.host}:{self.port} closed before {service}.{method} answered (the call may have run)",
+                f"connection to {self.host}:{self.port} closed before {service}.{method} answered "
+                "(the call may have run)",
                 retryable=False,
             )
         return pending.ok, pending.body
@@ -337,4 +338,4 @@ class JsonLinesClientTransport(ClientTransport):
             self._drop_connection(sock)
 
 
-__all__ = ["JsonLinesServerTransport", "JsonLinesClientTransport"]
+__all__ = ["JsonLinesClientTransport", "JsonLinesServerTransport"]

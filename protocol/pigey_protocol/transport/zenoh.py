@@ -222,10 +222,10 @@ def live_services(session: zenoh.Session, namespace: str, timeout_s: float = 1.0
 
 
 __all__ = [
+    "ZenohClientTransport",
     "ZenohConfig",
     "ZenohConfigError",
     "ZenohServerTransport",
-    "ZenohClientTransport",
-    "open_session",
     "live_services",
+    "open_session",
 ]
