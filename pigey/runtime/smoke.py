@@ -25,7 +25,8 @@ CALL_TIMEOUT_S = 10.0
 
 
 def run_smoke(config: RuntimeConfig, *, router_listen: str | None, as_json: bool) -> int:
-    config = dataclasses.replace(config, namespace=private_namespace("smoke"))
+    # A private namespace, and quiet children: the report on stdout is the point here.
+    config = dataclasses.replace(config, namespace=private_namespace("smoke"), log_level="warning")
     router = router_listen or f"tcp/127.0.0.1:{free_port()}"
     out = sys.stdout
     started = time.monotonic()
