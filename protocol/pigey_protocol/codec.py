@@ -13,9 +13,9 @@ against the declared type and reports the path of the first problem (``... - at 
 
 from __future__ import annotations
 
-import abc
 import base64
 import binascii
+from collections.abc import Callable
 from typing import Any, TypeVar
 
 import msgspec
@@ -115,12 +115,13 @@ def _array_from_map(obj: Any, data_is_text: bool) -> np.ndarray:
     return _array_from_buffer(data, dtype, shape)
 
 
-class Codec(abc.ABC):
-    """Encodes messages to bytes and decodes bytes into a given message type."""
+class Codec:
+    """Encodes messages to bytes and decodes bytes into a given message type (decoders cached)."""
 
-    name: str
-
-    def __init__(self) -> None:
+    def __init__(self, name: str, encoder: Any, make_decoder: Callable[[Any], Any]) -> None:
+        self.name = name
+        self._encoder = encoder
+        self._make_decoder = make_decoder
         self._decoders: dict[Any, Any] = {}
 
     def encode(self, message: Any) -> bytes:
@@ -141,42 +142,8 @@ class Codec(abc.ABC):
             # ValueError/TypeError: raised by the extension hook, which msgspec does not wrap
             raise CodecError(f"cannot decode {getattr(type_, '__name__', type_)}: {exc}") from exc
 
-    @property
-    @abc.abstractmethod
-    def _encoder(self) -> Any: ...
-
-    @abc.abstractmethod
-    def _make_decoder(self, type_: Any) -> Any: ...
-
-
-class MsgpackCodec(Codec):
-    name = "msgpack"
-
-    def __init__(self) -> None:
-        super().__init__()
-        self._enc = msgspec.msgpack.Encoder(enc_hook=_msgpack_enc_hook)
-
-    @property
-    def _encoder(self) -> Any:
-        return self._enc
-
-    def _make_decoder(self, type_: Any) -> Any:
-        return msgspec.msgpack.Decoder(type_, dec_hook=_msgpack_dec_hook, ext_hook=_msgpack_ext_hook)
-
-
-class JsonCodec(Codec):
-    name = "json"
-
-    def __init__(self) -> None:
-        super().__init__()
-        self._enc = msgspec.json.Encoder(enc_hook=_json_enc_hook)
-
-    @property
-    def _encoder(self) -> Any:
-        return self._enc
-
-    def _make_decoder(self, type_: Any) -> Any:
-        return msgspec.json.Decoder(type_, dec_hook=_json_dec_hook)
+    def __repr__(self) -> str:
+        return f"Codec({self.name!r})"
 
 
 def _msgpack_dec_hook(type_: Any, obj: Any) -> Any:
@@ -191,5 +158,11 @@ def _json_dec_hook(type_: Any, obj: Any) -> Any:
     raise NotImplementedError(f"no decoder for {type_!r}")
 
 
-MSGPACK = MsgpackCodec()
-JSON = JsonCodec()
+MSGPACK = Codec(
+    "msgpack",
+    msgspec.msgpack.Encoder(enc_hook=_msgpack_enc_hook),
+    lambda t: msgspec.msgpack.Decoder(t, dec_hook=_msgpack_dec_hook, ext_hook=_msgpack_ext_hook),
+)
+JSON = Codec(
+    "json", msgspec.json.Encoder(enc_hook=_json_enc_hook), lambda t: msgspec.json.Decoder(t, dec_hook=_json_dec_hook)
+)

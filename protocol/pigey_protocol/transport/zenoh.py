@@ -219,13 +219,3 @@ def live_services(session: zenoh.Session, namespace: str, timeout_s: float = 1.0
         if reply.ok is not None:
             found.add(str(reply.ok.key_expr).rsplit("/", 1)[-1])
     return found
-
-
-__all__ = [
-    "ZenohClientTransport",
-    "ZenohConfig",
-    "ZenohConfigError",
-    "ZenohServerTransport",
-    "live_services",
-    "open_session",
-]
