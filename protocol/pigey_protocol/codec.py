@@ -38,34 +38,27 @@ def _contiguous(obj: np.ndarray) -> np.ndarray:
     return obj if obj.flags.c_contiguous else obj.copy(order="C")
 
 
-def _plain_scalar(obj: Any) -> Any:
-    if isinstance(obj, np.generic) and obj.dtype.kind in ALLOWED_DTYPE_KINDS:
-        return obj.item()
-    raise CodecError(f"values of type {type(obj).__name__} cannot be encoded; use a message field type")
+def _make_enc_hook(wrap_data: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    """An encoder hook writing arrays as maps; ``wrap_data`` decides how the raw bytes travel."""
+
+    def enc_hook(obj: Any) -> Any:
+        if isinstance(obj, np.ndarray):
+            arr = _contiguous(obj)
+            return {
+                "__ndarray__": True,
+                "dtype": arr.dtype.str,
+                "shape": list(arr.shape),
+                "data": wrap_data(memoryview(arr).cast("B") if arr.size else b""),
+            }
+        if isinstance(obj, np.generic) and obj.dtype.kind in ALLOWED_DTYPE_KINDS:
+            return obj.item()
+        raise CodecError(f"values of type {type(obj).__name__} cannot be encoded; use a message field type")
+
+    return enc_hook
 
 
-def _json_enc_hook(obj: Any) -> Any:
-    if isinstance(obj, np.ndarray):
-        arr = _contiguous(obj)
-        return {
-            "__ndarray__": True,
-            "dtype": arr.dtype.str,
-            "shape": list(arr.shape),
-            "data": memoryview(arr).cast("B") if arr.size else b"",
-        }
-    return _plain_scalar(obj)
-
-
-def _msgpack_enc_hook(obj: Any) -> Any:
-    if isinstance(obj, np.ndarray):
-        arr = _contiguous(obj)
-        return {
-            "__ndarray__": True,
-            "dtype": arr.dtype.str,
-            "shape": list(arr.shape),
-            "data": msgspec.msgpack.Ext(NDARRAY_DATA_EXT, memoryview(arr).cast("B") if arr.size else b""),
-        }
-    return _plain_scalar(obj)
+_json_enc_hook = _make_enc_hook(lambda data: data)  # msgspec writes bytes as base64 in JSON
+_msgpack_enc_hook = _make_enc_hook(lambda data: msgspec.msgpack.Ext(NDARRAY_DATA_EXT, data))
 
 
 def _msgpack_ext_hook(code: int, data: memoryview) -> memoryview:
