@@ -49,7 +49,7 @@ install_python_packages() {
     return
   fi
   log "installing pinned Python packages into $VENV"
-  "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements.lock
+  "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps -r requirements.lock
   "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation \
     -e ./protocol -e .
   echo "$want" > "$stamp"

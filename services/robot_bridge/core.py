@@ -1,0 +1,154 @@
+"""The robot bridge core: protocol requests in, checked commands to a :class:`Robot` out.
+
+Every motion command passes :class:`SafetyGuard` before the backend sees it. ``stop`` is a
+concurrent method: it is answered at once, even while a trajectory runs, and ends it.
+Simulator-only methods (``sim_*``) exist only when the backend is simulated.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+from pigey_protocol.errors import BadRequest, NotFound, Unavailable
+from pigey_protocol.messages import robot_bridge as rb
+from pigey_protocol.messages.common import CancelReply, Empty, Observation
+
+from .robot import MotionOutcome, Robot
+from .safety import SafetyGuard
+
+NAMED_MOVE_SPEED_RAD_S = 0.9  # peak joint speed of moves between named poses
+NAMED_MOVE_HZ = 50.0
+
+
+def eased_joint_path(q_from: np.ndarray, q_to: np.ndarray, speed_rad_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """(times, positions) of a cosine-eased joint-space move whose peak speed is ``speed_rad_s``."""
+    distance = float(np.max(np.abs(q_to - q_from)))
+    duration = max(0.2, distance * np.pi / 2 / speed_rad_s)  # cosine easing peaks at pi/2 x the mean speed
+    times = np.linspace(0.0, duration, max(2, int(duration * NAMED_MOVE_HZ)))
+    s = (1 - np.cos(np.pi * times / duration)) / 2
+    return times, q_from + s[:, None] * (q_to - q_from)
+
+
+class RobotBridgeCore:
+    """Serves robot_bridge methods on one robot. ``scene_loader`` resets simulated worlds."""
+
+    def __init__(self, robot: Robot, scene_loader: Callable[[rb.ResetRequest], tuple[str, int]] | None = None):
+        self.robot = robot
+        self.backend_name = robot.backend_name
+        self.guard = SafetyGuard(robot.limits(), robot.tcp_position)
+        self._scene_loader = scene_loader
+        self._moving = threading.Event()
+        self._stop_requested = threading.Event()
+        if not robot.simulated:
+            # Simulator-only methods do not exist on a real robot: the server answers `unavailable`.
+            for name in ("reset", "sim_segmentation", "sim_state"):
+                setattr(self, name, None)
+
+    # -- observation ---------------------------------------------------------------------------
+
+    def observe(self, request: rb.ObserveRequest) -> Observation:
+        try:
+            return self.robot.observe(request.cameras, request.depth)
+        except ValueError as exc:  # unknown camera name
+            raise BadRequest(str(exc)) from None
+
+    def camera_info(self, request: Empty) -> rb.CameraInfoReply:
+        intrinsics, extrinsics = self.robot.camera_info()
+        return rb.CameraInfoReply(intrinsics=intrinsics, camera_to_base=extrinsics)
+
+    def limits(self, request: Empty) -> rb.LimitsReply:
+        lim = self.robot.limits()
+        return rb.LimitsReply(
+            joint_lower_rad=lim.joint_lower_rad,
+            joint_upper_rad=lim.joint_upper_rad,
+            joint_velocity_max_rad_s=lim.joint_velocity_max_rad_s,
+            workspace_min_m=lim.workspace_min_m,
+            workspace_max_m=lim.workspace_max_m,
+            control_hz=lim.control_hz,
+        )
+
+    # -- motion --------------------------------------------------------------------------------
+
+    def _run_motion(self, times: np.ndarray, positions: np.ndarray) -> MotionOutcome:
+        self._stop_requested.clear()
+        self._moving.set()
+        try:
+            return self.robot.execute_trajectory(times, positions, self._stop_requested.is_set)
+        finally:
+            self._moving.clear()
+
+    def _reply(self, outcome: MotionOutcome) -> rb.MotionReply:
+        return rb.MotionReply(
+            completed=outcome.completed,
+            stopped_reason=outcome.stopped_reason,
+            elapsed_s=outcome.elapsed_s,
+            state=self.robot.state(),
+        )
+
+    def execute_trajectory(self, request: rb.ExecuteTrajectoryRequest) -> rb.MotionReply:
+        traj = request.trajectory
+        self.guard.check_trajectory(traj.times_s, traj.positions_rad, self.robot.state().joint_positions)
+        outcome = self._run_motion(traj.times_s, traj.positions_rad)
+        if outcome.completed and request.gripper is not None:
+            self.robot.set_gripper(1.0 if request.gripper == "close" else 0.0, wait=True)
+        return self._reply(outcome)
+
+    def move_to_named(self, request: rb.MoveToNamedRequest) -> rb.MotionReply:
+        current = self.robot.state().joint_positions
+        times, positions = eased_joint_path(current, self.robot.named_pose(request.pose), NAMED_MOVE_SPEED_RAD_S)
+        positions[0] = current
+        self.guard.check_trajectory(times, positions, current, workspace=False)
+        return self._reply(self._run_motion(times, positions))
+
+    def step_action(self, request: rb.StepActionRequest) -> rb.StepActionReply:
+        self.guard.check_step_action(request.action, request.action_space, self.robot.state().joint_positions)
+        applied = self.robot.step_action(np.asarray(request.action, dtype=np.float64), request.action_space)
+        observation = self.observe(rb.ObserveRequest(cameras=request.cameras)) if request.observe else None
+        return rb.StepActionReply(applied_action=applied, state=self.robot.state(), observation=observation)
+
+    def gripper(self, request: rb.GripperRequest) -> rb.GripperReply:
+        self.robot.set_gripper(request.position, request.wait)
+        return rb.GripperReply(state=self.robot.state())
+
+    def stop(self, request: Empty) -> CancelReply:
+        """Concurrent: ends a running motion at its next control step; the arm holds position."""
+        was_running = self._moving.is_set()
+        self._stop_requested.set()
+        self.robot.request_stop()
+        return CancelReply(was_running=was_running)
+
+    def interrupt(self) -> None:
+        """Called by the runtime on SIGTERM: stop the arm before the service exits."""
+        self._stop_requested.set()
+        self.robot.request_stop()
+
+    # -- simulator only ------------------------------------------------------------------------
+
+    def reset(self, request: rb.ResetRequest) -> rb.ResetReply:
+        if self._scene_loader is None:
+            raise Unavailable("this robot bridge has no scene loader", retryable=False)
+        name, count = self._scene_loader(request)
+        self.guard = SafetyGuard(self.robot.limits(), self.robot.tcp_position)
+        return rb.ResetReply(
+            scene=name, seed=request.seed, object_count=count, observation=self.robot.observe(None, True)
+        )
+
+    def sim_segmentation(self, request: rb.SegmentationRequest) -> rb.SegmentationReply:
+        sim: Any = self.robot
+        names = request.cameras or sim.camera_names()
+        unknown = [n for n in names if n not in sim.camera_names()]
+        if unknown:
+            raise NotFound(f"unknown camera {unknown[0]!r}; cameras: {', '.join(sim.camera_names())}")
+        masks = {name: sim.segmentation(name) for name in names}
+        objects = [
+            rb.SegmentedObject(segment_id=i, object_id=oid, label=sim.labels.get(oid, oid))
+            for i, oid in enumerate(sim.world.object_ids)
+        ]
+        return rb.SegmentationReply(masks=masks, objects=objects)
+
+    def sim_state(self, request: Empty) -> rb.SimStateReply:
+        sim: Any = self.robot
+        return sim.ground_truth()

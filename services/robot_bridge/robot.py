@@ -1,0 +1,110 @@
+"""The ``Robot`` interface: what the bridge needs from a simulator or a real arm.
+
+Two implementations: ``MujocoRobot`` (the simulated FR3 + Robotiq 2F-85) and ``DroidRobot`` (a
+real Franka behind the DROID NUC's zerorpc server). Backends do not check limits: the bridge
+core checks every command against :class:`RobotLimits` (joints, velocities, workspace) before a
+backend sees it, whoever sent it.
+
+Units: radians, metres, seconds, robot base frame. Gripper position 0 = open ... 1 = closed.
+"""
+
+from __future__ import annotations
+
+import abc
+import dataclasses
+from collections.abc import Callable
+from typing import Literal
+
+import numpy as np
+from pigey_protocol.messages.common import CameraIntrinsics, Observation, Pose, RobotState
+
+NamedPose = Literal["home", "capture", "look_away"]
+ActionSpace = Literal["joint_velocity", "cartesian_velocity"]
+StopCheck = Callable[[], bool]
+
+# DROID's reset joints, used as "home" by both backends.
+HOME_Q = np.array([0.0, -np.pi / 5, 0.0, -4 * np.pi / 5, 0.0, 3 * np.pi / 5, 0.0])
+
+
+@dataclasses.dataclass(frozen=True)
+class RobotLimits:
+    """The limits the bridge enforces on every command."""
+
+    joint_lower_rad: np.ndarray  # (7,)
+    joint_upper_rad: np.ndarray  # (7,)
+    joint_velocity_max_rad_s: np.ndarray  # (7,)
+    workspace_min_m: tuple[float, float, float]  # tool centre point box, base frame
+    workspace_max_m: tuple[float, float, float]
+    control_hz: float = 15.0
+
+
+@dataclasses.dataclass(frozen=True)
+class MotionOutcome:
+    completed: bool  # False when stopped early
+    stopped_reason: str | None
+    elapsed_s: float  # robot time the motion took
+
+
+class Robot(abc.ABC):
+    """A 7-DoF arm with a parallel gripper and cameras.
+
+    Calls come from one thread (the service's worker), except :meth:`request_stop`, which may
+    come from any thread while a motion runs and must make it end promptly.
+    """
+
+    backend_name: str
+    simulated: bool
+
+    @abc.abstractmethod
+    def limits(self) -> RobotLimits: ...
+
+    @abc.abstractmethod
+    def state(self) -> RobotState:
+        """Current proprioception (joints, gripper, ``is_grasped``, TCP pose)."""
+
+    @abc.abstractmethod
+    def observe(self, cameras: list[str] | None, depth: bool) -> Observation:
+        """Camera frames (all cameras when ``cameras`` is None) and robot state at one instant."""
+
+    @abc.abstractmethod
+    def camera_info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:
+        """Intrinsics of every camera, and extrinsics (camera in base frame) of the fixed ones."""
+
+    @abc.abstractmethod
+    def tcp_position(self, q: np.ndarray) -> np.ndarray:
+        """Forward kinematics: the tool centre point (m, base frame) at joint positions ``q``."""
+
+    @abc.abstractmethod
+    def named_pose(self, name: NamedPose) -> np.ndarray:
+        """Joint positions (7,) of a named pose."""
+
+    @abc.abstractmethod
+    def execute_trajectory(
+        self, times_s: np.ndarray, positions_rad: np.ndarray, should_stop: StopCheck
+    ) -> MotionOutcome:
+        """Follow (N,) times and (N, 7) joint positions, interpolating linearly; poll ``should_stop``."""
+
+    @abc.abstractmethod
+    def step_action(self, action: np.ndarray, action_space: ActionSpace) -> np.ndarray:
+        """Apply one control-period action: 7 (or 6 + pad) velocities in [-1, 1] and a gripper position.
+
+        Returns the action actually applied (8,).
+        """
+
+    @abc.abstractmethod
+    def set_gripper(self, position: float, wait: bool) -> None:
+        """Command the gripper (0 open ... 1 closed); with ``wait``, return once the fingers settle."""
+
+    @abc.abstractmethod
+    def request_stop(self) -> None:
+        """Stop any motion now (thread-safe). The arm holds its current position."""
+
+    def reset(self, scene_yaml: str | None, scene_name: str | None, seed: int) -> tuple[str, int]:
+        """Reset the world to a scene; returns (scene name, number of objects).
+
+        A real robot cannot rearrange its table: the default refuses anything but moving home.
+        """
+        raise NotImplementedError(f"{self.backend_name} cannot reset a scene")
+
+    def close(self) -> None:  # noqa: B027 - optional: backends holding nothing need not override
+        """Release the backend (idempotent)."""

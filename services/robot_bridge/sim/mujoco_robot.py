@@ -1,0 +1,384 @@
+"""``MujocoRobot``: the simulated FR3 + 2F-85 behind the :class:`Robot` interface.
+
+Control: the arm's position servos get ``q_des + 0.1 * qdot_des`` (velocity feed-forward; the
+FR3 model's servos have kv = kp / 10), the gripper actuator 0 (open) ... 255 (closed). Time runs
+as fast as the CPU allows (physics in 2 ms steps); ``elapsed_s`` values are simulated seconds.
+
+``is_grasped`` reads the finger sensor the way the real gripper would be read: commanded
+closed, the pad gap wider than 3 mm, and both pads touching the same object (REFERENCES.md).
+
+Calls come from one thread at a time (the service's worker), except :meth:`request_stop`. An
+EGL context is current on one thread only, so each render releases it again afterwards; that
+way a robot built on one thread can render on another (and be closed from any thread).
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from typing import Any
+
+import numpy as np
+from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState
+from pigey_protocol.messages.robot_bridge import ObjectState, SimStateReply
+
+from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
+from .objects import object_kind
+from .world import CAMERAS, GRIPPER_CTRL_CLOSED, WRIST_CAMERA, World, build_world, mujoco
+
+FEED_FORWARD_S = 0.1
+GRASP_MIN_GAP_M = 0.003
+GRIPPER_SETTLE_MAX_S = 0.8
+FR3_VELOCITY_MAX = np.array([2.62, 2.62, 2.62, 2.62, 5.26, 4.18, 5.26])
+WORKSPACE_MIN = (0.15, -0.6, -0.005)
+WORKSPACE_MAX = (0.9, 0.6, 0.75)
+CONTROL_HZ = 15.0
+# Named poses (radians). "capture" looks down at the middle of the table from above; "look_away"
+# turns the base as far as the FR3 allows (2.74 rad; it cannot turn a full pi) so the wrist
+# camera faces away from the table.
+CAPTURE_Q = np.array([0.0, -0.35, 0.0, -2.2, 0.0, 1.95, 0.0])
+LOOK_AWAY_Q = np.array([2.7, -0.3, 0.0, -2.2, 0.0, 1.95, 0.0])
+
+
+class MujocoRobot(Robot):
+    backend_name = "mujoco"
+    simulated = True
+
+    def __init__(
+        self, world: World, placements: list[Any] = (), *, width: int | None = None, height: int | None = None
+    ) -> None:
+        self._stop = threading.Event()
+        self.placements = {p.id: p for p in placements}
+        self._renderers: dict[tuple[int, int], Any] = {}
+        self._closed_cmd = False
+        self._size_override = (width, height)
+        self._install(world)
+
+    # -- world lifecycle -----------------------------------------------------------------------
+
+    def _install(self, world: World) -> None:
+        self._close_renderers()
+        self.world = world
+        m, d = world.model, world.data
+        self._fk_data = mujoco.MjData(m)
+        self._limits = RobotLimits(
+            joint_lower_rad=m.jnt_range[[m.joint(f"joint{i}").id for i in range(1, 8)], 0].copy(),
+            joint_upper_rad=m.jnt_range[[m.joint(f"joint{i}").id for i in range(1, 8)], 1].copy(),
+            joint_velocity_max_rad_s=FR3_VELOCITY_MAX.copy(),
+            workspace_min_m=WORKSPACE_MIN,
+            workspace_max_m=WORKSPACE_MAX,
+            control_hz=CONTROL_HZ,
+        )
+        d.qpos[world.arm_qpos] = HOME_Q
+        d.ctrl[world.arm_actuators] = HOME_Q
+        d.ctrl[world.gripper_actuator] = 0.0
+        self._closed_cmd = False
+        self._named: str | None = "home"
+        mujoco.mj_forward(m, d)
+        self._step_for(0.3)  # let objects settle on the table
+
+    def replace_world(self, world: World, placements: list[Any]) -> None:
+        """Swap in a newly built world (scene reset)."""
+        self.placements = {p.id: p for p in placements}
+        self._install(world)
+
+    @property
+    def labels(self) -> dict[str, str]:
+        return {oid: getattr(p, "label", oid) for oid, p in self.placements.items()}
+
+    def ground_truth(self) -> SimStateReply:
+        """Object poses and the grasped object, straight from the simulator (harness and sim perception only)."""
+        w, d = self.world, self.world.data
+        objects = []
+        for oid in w.object_ids:
+            p = self.placements[oid]
+            body = w.object_bodies[oid]
+            kind = object_kind(p.kind)
+            objects.append(
+                ObjectState(
+                    object_id=oid,
+                    kind=p.kind,
+                    label=getattr(p, "label", oid),
+                    pose=Pose(position=tuple(d.xpos[body]), quaternion_wxyz=tuple(d.xquat[body])),
+                    extents_m=tuple(2 * kind.half_extents(p.size)),
+                    colour=p.colour,
+                    size=p.size,
+                )
+            )
+        return SimStateReply(time_s=float(d.time), objects=objects, grasped_object=self.grasped_object(), events=[])
+
+    def _close_renderers(self) -> None:
+        for renderer in self._renderers.values():
+            renderer.close()
+            release_gl_context()
+        self._renderers.clear()
+
+    def close(self) -> None:
+        self._close_renderers()
+
+    # -- physics helpers -----------------------------------------------------------------------
+
+    def _arm_q(self) -> np.ndarray:
+        return self.world.data.qpos[self.world.arm_qpos].copy()
+
+    def _step_for(self, seconds: float) -> None:
+        m, d = self.world.model, self.world.data
+        for _ in range(max(1, int(round(seconds / m.opt.timestep)))):
+            mujoco.mj_step(m, d)
+
+    def step_physics(self, n: int = 1) -> None:
+        """Advance the simulation ``n`` steps holding the current commands (for perturbations, tests)."""
+        for _ in range(n):
+            mujoco.mj_step(self.world.model, self.world.data)
+
+    # -- Robot interface -----------------------------------------------------------------------
+
+    def limits(self) -> RobotLimits:
+        return self._limits
+
+    def tcp_position(self, q: np.ndarray) -> np.ndarray:
+        m, d = self.world.model, self._fk_data
+        d.qpos[self.world.arm_qpos] = q
+        mujoco.mj_kinematics(m, d)
+        return d.site_xpos[self.world.tcp_site].copy()
+
+    def named_pose(self, name: NamedPose) -> np.ndarray:
+        return {"home": HOME_Q, "capture": CAPTURE_Q, "look_away": LOOK_AWAY_Q}[name].copy()
+
+    def pad_gap_m(self) -> float:
+        """Distance between the two finger pads' contact surfaces."""
+        w, d = self.world, self.world.data
+        axis = d.xmat[w.gripper_body].reshape(3, 3)[:, 1]  # finger travel axis (gripper base y)
+        separation = abs(float(np.dot(d.xpos[w.left_pad_body] - d.xpos[w.right_pad_body], axis)))
+        return max(0.0, separation - PAD_OFFSET_M)
+
+    def grasped_object(self) -> str | None:
+        """The object both pads touch while closed with a gap over 3 mm, else None."""
+        if not self._closed_cmd or self.pad_gap_m() <= GRASP_MIN_GAP_M:
+            return None
+        w, d = self.world, self.world.data
+        left: set[int] = set()
+        right: set[int] = set()
+        for i in range(d.ncon):
+            c = d.contact[i]
+            for pad_geom, other in ((c.geom1, c.geom2), (c.geom2, c.geom1)):
+                obj = w.geom_object[other]
+                if obj < 0:
+                    continue
+                if pad_geom in w.left_pad_geoms:
+                    left.add(int(obj))
+                elif pad_geom in w.right_pad_geoms:
+                    right.add(int(obj))
+        both = left & right
+        return w.object_ids[min(both)] if both else None
+
+    def state(self) -> RobotState:
+        w, d = self.world, self.world.data
+        rot = d.site_xmat[w.tcp_site].reshape(3, 3)
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, rot.flatten())
+        return RobotState(
+            joint_positions=self._arm_q(),
+            joint_velocities=d.qvel[w.arm_dofs].copy(),
+            gripper_aperture_m=self.pad_gap_m(),
+            gripper_closed=self._closed_cmd,
+            is_grasped=self.grasped_object() is not None,
+            ee_pose=Pose(position=tuple(d.site_xpos[w.tcp_site]), quaternion_wxyz=tuple(quat)),
+            named_pose=self._named,
+            time_s=float(d.time),
+        )
+
+    def _renderer(self, width: int, height: int):
+        key = (width, height)
+        if key not in self._renderers:
+            renderer = mujoco.Renderer(self.world.model, height=height, width=width)
+            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+            self._renderers[key] = renderer
+        return self._renderers[key]
+
+    def _camera_size(self, name: str) -> tuple[int, int]:
+        spec = next(c for c in CAMERAS if c.name == name)
+        w, h = self._size_override
+        return (w or spec.width, h or spec.height)
+
+    def camera_names(self) -> list[str]:
+        return [c.name for c in CAMERAS]
+
+    def _check_cameras(self, cameras: list[str] | None) -> list[str]:
+        names = self.camera_names()
+        if cameras is None:
+            return names
+        unknown = [c for c in cameras if c not in names]
+        if unknown:
+            raise ValueError(f"unknown camera {unknown[0]!r}; cameras: {', '.join(names)}")
+        return list(cameras)
+
+    def intrinsics(self, name: str) -> CameraIntrinsics:
+        width, height = self._camera_size(name)
+        fovy = np.deg2rad(self.world.model.camera(name).fovy[0])
+        f = (height / 2) / np.tan(fovy / 2)
+        return CameraIntrinsics(width=width, height=height, fx=f, fy=f, cx=width / 2, cy=height / 2)
+
+    def camera_pose(self, name: str) -> Pose:
+        """The camera's optical frame (OpenCV: x right, y down, z forward) in the base frame."""
+        d, cam = self.world.data, self.world.model.camera(name).id
+        rot = d.cam_xmat[cam].reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, rot.flatten())
+        return Pose(position=tuple(d.cam_xpos[cam]), quaternion_wxyz=tuple(quat))
+
+    def render(self, name: str, *, depth: bool = False, segmentation: bool = False) -> np.ndarray:
+        width, height = self._camera_size(name)
+        renderer = self._renderer(width, height)
+        option = mujoco.MjvOption()
+        option.sitegroup[:] = 0
+        if depth:
+            renderer.enable_depth_rendering()
+        elif segmentation:
+            renderer.enable_segmentation_rendering()
+        try:
+            renderer.update_scene(self.world.data, camera=name, scene_option=option)
+            return renderer.render()
+        finally:
+            renderer.disable_depth_rendering()
+            renderer.disable_segmentation_rendering()
+            release_gl_context()
+
+    def observe(self, cameras: list[str] | None, depth: bool) -> Observation:
+        names = self._check_cameras(cameras)
+        mujoco.mj_forward(self.world.model, self.world.data)
+        frames = {}
+        now = float(self.world.data.time)
+        for name in names:
+            depth_image = self.render(name, depth=True).astype(np.float32) if depth else None
+            frames[name] = CameraFrame(
+                rgb=self.render(name),
+                depth=depth_image,
+                intrinsics=self.intrinsics(name),
+                camera_to_base=self.camera_pose(name),
+                time_s=now,
+            )
+        return Observation(cameras=frames, robot=self.state())
+
+    def camera_info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:
+        mujoco.mj_forward(self.world.model, self.world.data)
+        names = self.camera_names()
+        fixed = {n: self.camera_pose(n) for n in names if n != WRIST_CAMERA}
+        return {n: self.intrinsics(n) for n in names}, fixed
+
+    def segmentation(self, name: str) -> np.ndarray:
+        """(H, W) int32 object index per pixel (into ``world.object_ids``), -1 elsewhere. Simulator only."""
+        seg = self.render(name, segmentation=True)
+        geom_ids = seg[..., 0]
+        is_geom = seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)
+        out = np.full(geom_ids.shape, -1, dtype=np.int32)
+        valid = is_geom & (geom_ids >= 0)
+        out[valid] = self.world.geom_object[geom_ids[valid]]
+        return out
+
+    def execute_trajectory(
+        self, times_s: np.ndarray, positions_rad: np.ndarray, should_stop: StopCheck
+    ) -> MotionOutcome:
+        self._stop.clear()
+        m, d = self.world.model, self.world.data
+        start = d.time
+        times = np.asarray(times_s, dtype=np.float64) - float(times_s[0])
+        q = np.asarray(positions_rad, dtype=np.float64)
+        velocities = np.gradient(q, times, axis=0) if len(times) > 1 else np.zeros_like(q)
+        duration = float(times[-1])
+        self._named = None
+        steps = int(np.ceil(duration / m.opt.timestep))
+        for i in range(steps + 1):
+            if self._stop.is_set() or (i % 25 == 0 and should_stop()):
+                self._hold()
+                return MotionOutcome(False, "stopped", float(d.time - start))
+            t = min(i * m.opt.timestep, duration)
+            target = np.array([np.interp(t, times, q[:, j]) for j in range(7)])
+            qdot = np.array([np.interp(t, times, velocities[:, j]) for j in range(7)])
+            d.ctrl[self.world.arm_actuators] = target + FEED_FORWARD_S * qdot
+            mujoco.mj_step(m, d)
+        d.ctrl[self.world.arm_actuators] = q[-1]
+        self._step_for(0.15)  # settle on the final waypoint
+        return MotionOutcome(True, None, float(d.time - start))
+
+    def _hold(self) -> None:
+        self.world.data.ctrl[self.world.arm_actuators] = self._arm_q()
+
+    def step_action(self, action: np.ndarray, action_space: ActionSpace) -> np.ndarray:
+        applied = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0)
+        applied[7] = np.clip(applied[7], 0.0, 1.0)
+        dt = 1.0 / CONTROL_HZ
+        q = self._arm_q()
+        if action_space == "joint_velocity":
+            qdot = applied[:7] * self._limits.joint_velocity_max_rad_s
+        else:
+            qdot = self._cartesian_to_joint_velocity(applied[:6])
+        target = np.clip(q + qdot * dt, self._limits.joint_lower_rad, self._limits.joint_upper_rad)
+        self._named = None
+        self._command_gripper(applied[7])
+        m, d = self.world.model, self.world.data
+        d.ctrl[self.world.arm_actuators] = target + FEED_FORWARD_S * qdot
+        for _ in range(int(round(dt / m.opt.timestep))):
+            mujoco.mj_step(m, d)
+        return applied
+
+    def _cartesian_to_joint_velocity(self, twist: np.ndarray) -> np.ndarray:
+        """DROID-style cartesian velocity (linear m/s scaled by 1, angular rad/s) via damped least squares."""
+        m, d, w = self.world.model, self.world.data, self.world
+        jacp = np.zeros((3, m.nv))
+        jacr = np.zeros((3, m.nv))
+        mujoco.mj_jacSite(m, d, jacp, jacr, w.tcp_site)
+        jac = np.vstack([jacp[:, w.arm_dofs], jacr[:, w.arm_dofs]])
+        scaled = np.concatenate([twist[:3] * CARTESIAN_LINEAR_MAX_M_S, twist[3:6] * CARTESIAN_ANGULAR_MAX_RAD_S])
+        damping = 1e-3
+        return jac.T @ np.linalg.solve(jac @ jac.T + damping * np.eye(6), scaled)
+
+    def _command_gripper(self, position: float) -> None:
+        closed = position >= 0.5
+        self._closed_cmd = closed
+        self.world.data.ctrl[self.world.gripper_actuator] = float(position) * GRIPPER_CTRL_CLOSED
+
+    def set_gripper(self, position: float, wait: bool) -> None:
+        self._command_gripper(position)
+        if not wait:
+            return
+        m, d = self.world.model, self.world.data
+        steps_max = int(GRIPPER_SETTLE_MAX_S / m.opt.timestep)
+        last = self.pad_gap_m()
+        for i in range(steps_max):
+            mujoco.mj_step(m, d)
+            if i % 25 == 24:
+                gap = self.pad_gap_m()
+                if abs(gap - last) < 2e-4 and i > 100:
+                    break
+                last = gap
+
+    def request_stop(self) -> None:
+        self._stop.set()
+
+    def settle(self, seconds: float = 0.2) -> None:
+        self._step_for(seconds)
+
+    def wall_clock(self) -> float:
+        return time.perf_counter()
+
+
+PAD_OFFSET_M = 0.0132  # pad-body separation minus this = 85.1 mm fully open, 1.7 mm closed on nothing
+CARTESIAN_LINEAR_MAX_M_S = 0.2
+CARTESIAN_ANGULAR_MAX_RAD_S = 0.6
+
+
+def release_gl_context() -> None:
+    """Detach the current EGL context from this thread so another thread may use it."""
+    if os.environ.get("MUJOCO_GL") != "egl":
+        return
+    from mujoco import egl
+    from OpenGL import EGL
+
+    if egl.EGL_DISPLAY is not None:
+        EGL.eglMakeCurrent(egl.EGL_DISPLAY, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, EGL.EGL_NO_CONTEXT)
+
+
+def make_robot(placements: list[Any], **kwargs: Any) -> MujocoRobot:
+    return MujocoRobot(build_world(placements), placements, **kwargs)
