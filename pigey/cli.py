@@ -13,6 +13,7 @@ import signal
 import sys
 import threading
 from collections.abc import Callable
+from pathlib import Path
 
 from pigey_protocol.errors import PigeyProtocolError
 from pigey_protocol.services import SERVICES
@@ -71,6 +72,30 @@ def _cmd_smoke(args: argparse.Namespace) -> int:
     return run_smoke(config, router_listen=args.router_listen, as_json=args.json)
 
 
+def _cmd_scenes(args: argparse.Namespace) -> int:
+    from services.robot_bridge.sim.scene import BUILTIN_SCENES, scene_names
+
+    names = args.names or list(scene_names())
+    for name in names:
+        if name not in BUILTIN_SCENES and not Path(name).exists():
+            print(
+                f"pigey scenes: no built-in scene or file {name!r}; built-in: {', '.join(scene_names())}",
+                file=sys.stderr,
+            )
+            return EXIT_USAGE
+    if not args.render:
+        for name in names:
+            objects = BUILTIN_SCENES[name]["objects"] if name in BUILTIN_SCENES else []
+            print(f"{name:14} {', '.join(o['id'] for o in objects)}")
+        return EXIT_OK
+    from services.robot_bridge.sim.snapshot import render_scene
+
+    for name in names:
+        out = render_scene(name, Path(args.render) / f"{Path(name).stem}.png", seed=args.seed)
+        print(out)
+    return EXIT_OK
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     benches: dict[str, Callable[[], dict]] = _bench_registry()
     if args.target not in benches:
@@ -92,7 +117,12 @@ def _bench_registry() -> dict[str, Callable[[], dict]]:
 
         return run_rpc_bench()
 
-    return {"rpc": rpc}
+    def sim() -> dict:
+        from .bench.sim import run_sim_bench
+
+        return run_sim_bench()
+
+    return {"rpc": rpc, "sim": sim}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -125,8 +155,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_smoke)
 
+    p = sub.add_parser("scenes", help="list the built-in scenes, or render them to PNG files")
+    p.add_argument("names", nargs="*", help="built-in scene names or scene/task files [all built-in scenes]")
+    p.add_argument("--render", metavar="DIR", help="write DIR/<scene>.png with every camera side by side")
+    p.add_argument("--seed", type=int, default=0, help="placement seed [%(default)s]")
+    p.set_defaults(func=_cmd_scenes)
+
     p = sub.add_parser("bench", help="benchmarks; each prints one JSON object on stdout")
-    p.add_argument("target", help="rpc (more as the services land: sim, perception, tamp, vla, episode)")
+    p.add_argument("target", help="rpc or sim (more as the services land: perception, tamp, vla, episode)")
     p.add_argument("--json", action="store_true", help="compact JSON (always JSON)")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_bench)

@@ -15,7 +15,7 @@ import time
 import pytest
 from pigey_protocol import ServiceClient, Unavailable
 from pigey_protocol.messages.robot_bridge import ObserveRequest
-from pigey_protocol.services import SERVICES, robot_bridge
+from pigey_protocol.services import SERVICES, robot_bridge, vla_server
 from pigey_protocol.testing import client_session, free_port, private_namespace
 from pigey_protocol.transport import JsonLinesClientTransport, ZenohClientTransport, live_services
 
@@ -49,25 +49,25 @@ def session(router_endpoint):
 def test_serve_answers_health_and_placeholder_methods_unavailable_then_stops_on_sigterm(router_endpoint, session):
     namespace = private_namespace()
     proc = subprocess.Popen(
-        [*PIGEY, "serve", "robot_bridge"], env=_env(router_endpoint, namespace), stderr=subprocess.PIPE, text=True
+        [*PIGEY, "serve", "vla_server"], env=_env(router_endpoint, namespace), stderr=subprocess.PIPE, text=True
     )
     try:
-        _wait_live(session, namespace, {"robot_bridge"})
-        client = ServiceClient(robot_bridge.SPEC, ZenohClientTransport(session, namespace))
+        _wait_live(session, namespace, {"vla_server"})
+        client = ServiceClient(vla_server.SPEC, ZenohClientTransport(session, namespace))
         health, _ = client.health()
         assert health.backend == "placeholder" and health.methods == [] and health.pid == proc.pid
         with pytest.raises(Unavailable, match="not implemented by the placeholder backend"):
-            client.call(robot_bridge.OBSERVE, ObserveRequest())
+            client.call(vla_server.METADATA)
         proc.send_signal(signal.SIGTERM)
         assert proc.wait(timeout=10) == 0
-        assert "robot_bridge" not in live_services(session, namespace, 0.5)
+        assert "vla_server" not in live_services(session, namespace, 0.5)
     finally:
         proc.kill()
         stderr = proc.communicate()[1]
     lines = [json.loads(line) for line in stderr.splitlines() if line.startswith("{")]
     events = [line.get("event") for line in lines]
     assert "serving" in events and "stopped" in events
-    assert all(line["service"] == "robot_bridge" and line["namespace"] == namespace for line in lines)
+    assert all(line["service"] == "vla_server" and line["namespace"] == namespace for line in lines)
 
 
 def test_a_killed_service_yields_unavailable_quickly(router_endpoint, session):
@@ -117,6 +117,24 @@ def test_serve_over_json_lines_only(router_endpoint):
         assert proc.wait(timeout=10) == 0
     finally:
         client.close()
+        proc.kill()
+
+
+def test_the_simulated_robot_bridge_serves_observations(router_endpoint, session):
+    namespace = private_namespace()
+    proc = subprocess.Popen(
+        [*PIGEY, "serve", "robot_bridge"], env=_env(router_endpoint, namespace), stderr=subprocess.DEVNULL
+    )
+    try:
+        _wait_live(session, namespace, {"robot_bridge"}, timeout_s=60)
+        client = ServiceClient(robot_bridge.SPEC, ZenohClientTransport(session, namespace))
+        health, _ = client.health()
+        assert health.backend == "mujoco" and "observe" in health.methods
+        obs = client.call(robot_bridge.OBSERVE, ObserveRequest(cameras=["wrist"]))
+        assert obs.cameras["wrist"].rgb.shape == (240, 320, 3)
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(timeout=20) == 0
+    finally:
         proc.kill()
 
 
@@ -191,8 +209,11 @@ def test_smoke_brings_up_the_stack_and_every_call_answers():
     assert summary["ok"] and {s["service"] for s in summary["services"]} == set(SERVICES)
     calls = {(c["service"], c["method"]): c["answer"] for c in summary["calls"]}
     assert len(calls) == sum(len(s.methods) for s in SERVICES.values())
-    assert all(answer in {"ok", "unavailable"} for answer in calls.values())
-    assert calls[("tamp", "health")] == "ok"
+    # Every call answered in time with its reply or a typed error (examples may be refused by limits).
+    assert "timeout" not in calls.values() and "internal" not in calls.values(), calls
+    assert calls[("tamp", "health")] == "ok" and calls[("tamp", "pick")] == "unavailable"
+    assert calls[("robot_bridge", "sim_state")] == "ok"
+    assert calls[("robot_bridge", "observe")] == "bad_request"  # the example asks for a camera named "example"
 
 
 def test_bench_rpc_prints_one_json_object_with_the_documented_keys():

@@ -244,3 +244,27 @@ def test_a_real_robot_has_no_simulator_methods(serve):
     for method in (robot_bridge.SIM_STATE, robot_bridge.SIM_SEGMENTATION, robot_bridge.RESET):
         with pytest.raises(Unavailable, match="not implemented"):
             client.call(method, method.request.example())
+
+
+def test_scenes_render_to_png_files(tmp_path):
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-m", "pigey", "scenes", "tabletop", "hidden_doll", "--render", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert result.returncode == 0, result.stderr
+    for name in ("tabletop", "hidden_doll"):
+        data = (tmp_path / f"{name}.png").read_bytes()
+        assert data.startswith(b"\x89PNG\r\n\x1a\n") and len(data) > 10_000
+
+
+def test_sim_bench_reports_the_documented_keys():
+    from pigey.bench.sim import run_sim_bench
+
+    result = run_sim_bench(physics_steps=500, control_steps=5)
+    assert result["physics_steps_per_s"] > 0 and result["raw_mujoco_steps_per_s"] > 0
+    assert result["control_loop_realtime_factor"] > 0

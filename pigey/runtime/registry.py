@@ -22,7 +22,7 @@ from .connections import ServiceConnections
 # method answers `unavailable`; each service's issue replaces its line with its own factory.
 _PLACEHOLDER = "pigey.runtime.placeholder:build"
 SERVICE_FACTORIES: dict[str, str] = {
-    "robot_bridge": _PLACEHOLDER,
+    "robot_bridge": "services.robot_bridge.service:build",
     "perception": _PLACEHOLDER,
     "tamp": _PLACEHOLDER,
     "vla_server": _PLACEHOLDER,

@@ -51,6 +51,12 @@ class MujocoRobot(Robot):
         self._stop = threading.Event()
         self.placements = {p.id: p for p in placements}
         self._renderers: dict[tuple[int, int], Any] = {}
+        # Draw the arm and gripper with their collision meshes (group 3) instead of the detailed
+        # visual meshes (group 2): half the render time on software GL, same silhouette. No sites.
+        self._scene_option = mujoco.MjvOption()
+        self._scene_option.sitegroup[:] = 0
+        self._scene_option.geomgroup[2] = 0
+        self._scene_option.geomgroup[3] = 1
         self._closed_cmd = False
         self._size_override = (width, height)
         self._install(world)
@@ -193,7 +199,12 @@ class MujocoRobot(Robot):
         key = (width, height)
         if key not in self._renderers:
             renderer = mujoco.Renderer(self.world.model, height=height, width=width)
-            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+            for flag in (
+                mujoco.mjtRndFlag.mjRND_SHADOW,
+                mujoco.mjtRndFlag.mjRND_REFLECTION,
+                mujoco.mjtRndFlag.mjRND_SKYBOX,
+            ):
+                renderer.scene.flags[flag] = False
             self._renderers[key] = renderer
         return self._renderers[key]
 
@@ -231,8 +242,7 @@ class MujocoRobot(Robot):
     def render(self, name: str, *, depth: bool = False, segmentation: bool = False) -> np.ndarray:
         width, height = self._camera_size(name)
         renderer = self._renderer(width, height)
-        option = mujoco.MjvOption()
-        option.sitegroup[:] = 0
+        option = self._scene_option
         if depth:
             renderer.enable_depth_rendering()
         elif segmentation:

@@ -112,6 +112,8 @@ def _look_at_quat(pos: np.ndarray, target: np.ndarray, up: np.ndarray | None = N
 
 def _add_scene_dressing(spec: mujoco.MjSpec) -> None:
     spec.visual.quality.offsamples = 0
+    spec.visual.quality.numslices = 12  # coarser tessellation of round primitives: faster software GL
+    spec.visual.quality.numstacks = 12
     spec.visual.headlight.ambient = (0.45, 0.45, 0.45)
     spec.visual.headlight.diffuse = (0.5, 0.5, 0.5)
     world = spec.worldbody
