@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import threading
 import time
 
@@ -17,19 +16,13 @@ from sim_motion import joint_path, solve_ik, top_down
 from services.robot_bridge.core import RobotBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.robot_bridge.sim.objects import OBJECT_KINDS
+from services.robot_bridge.sim.scene import Placement
 
 
-@dataclasses.dataclass
-class Placed:
-    id: str
-    kind: str
-    colour: str
-    size: str
-    x: float
-    y: float
-    z: float = 0.0
-    yaw: float = 0.0
-    label: str = ""
+def Placed(  # noqa: N802 - reads like the dataclass it builds
+    id: str, kind: str, colour: str, size: str, x: float, y: float, z: float = 0.0, yaw: float = 0.0, label: str = ""
+) -> Placement:
+    return Placement(id=id, kind=kind, label=label or id, colour=colour, size=size, x=x, y=y, z=z, yaw=yaw)
 
 
 def scene(*objects: Placed) -> RobotBridgeCore:
