@@ -13,7 +13,7 @@ from pigey_protocol.messages.common import Empty, Trajectory
 from pigey_protocol.services import robot_bridge
 from sim_motion import joint_path, solve_ik, top_down
 
-from services.robot_bridge.core import RobotBridgeCore
+from services.robot_bridge.core import RobotBridgeCore, SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.robot_bridge.sim.objects import OBJECT_KINDS
 from services.robot_bridge.sim.scene import Placement
@@ -25,8 +25,11 @@ def Placed(  # noqa: N802 - reads like the dataclass it builds
     return Placement(id=id, kind=kind, label=label or id, colour=colour, size=size, x=x, y=y, z=z, yaw=yaw)
 
 
-def scene(*objects: Placed) -> RobotBridgeCore:
-    return RobotBridgeCore(make_robot(list(objects)))
+def scene(*objects: Placement) -> SimulatedBridgeCore:
+    def no_reset(request):
+        raise AssertionError("these tests build their worlds directly")
+
+    return SimulatedBridgeCore(make_robot(list(objects)), no_reset)
 
 
 @pytest.fixture

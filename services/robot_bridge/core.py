@@ -12,7 +12,7 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
-from pigey_protocol.errors import BadRequest, NotFound, Unavailable
+from pigey_protocol.errors import BadRequest, NotFound
 from pigey_protocol.messages import robot_bridge as rb
 from pigey_protocol.messages.common import CancelReply, Empty, Observation
 
@@ -33,19 +33,18 @@ def eased_joint_path(q_from: np.ndarray, q_to: np.ndarray, speed_rad_s: float) -
 
 
 class RobotBridgeCore:
-    """Serves robot_bridge methods on one robot. ``scene_loader`` resets simulated worlds."""
+    """Serves the robot_bridge methods every robot has (real or simulated).
 
-    def __init__(self, robot: Robot, scene_loader: Callable[[rb.ResetRequest], tuple[str, int]] | None = None):
+    It has no ``reset`` or ``sim_*`` methods, so on a real robot the server answers those
+    ``unavailable``; :class:`SimulatedBridgeCore` adds them.
+    """
+
+    def __init__(self, robot: Robot):
         self.robot = robot
         self.backend_name = robot.backend_name
         self.guard = SafetyGuard(robot.limits(), robot.tcp_position)
-        self._scene_loader = scene_loader
         self._moving = threading.Event()
         self._stop_requested = threading.Event()
-        if not robot.simulated:
-            # Simulator-only methods do not exist on a real robot: the server answers `unavailable`.
-            for name in ("reset", "sim_segmentation", "sim_state"):
-                setattr(self, name, None)
 
     # -- observation ---------------------------------------------------------------------------
 
@@ -125,11 +124,20 @@ class RobotBridgeCore:
         self._stop_requested.set()
         self.robot.request_stop()
 
-    # -- simulator only ------------------------------------------------------------------------
+
+class SimulatedBridgeCore(RobotBridgeCore):
+    """Adds the simulator-only methods: scene reset, segmentation and ground truth.
+
+    ``scene_loader(request)`` rebuilds the world for a reset and returns (scene name, object count).
+    """
+
+    def __init__(self, robot: Robot, scene_loader: Callable[[rb.ResetRequest], tuple[str, int]]):
+        if not robot.simulated:
+            raise TypeError(f"{robot.backend_name} is not a simulator; serve it with RobotBridgeCore")
+        super().__init__(robot)
+        self._scene_loader = scene_loader
 
     def reset(self, request: rb.ResetRequest) -> rb.ResetReply:
-        if self._scene_loader is None:
-            raise Unavailable("this robot bridge has no scene loader", retryable=False)
         name, count = self._scene_loader(request)
         self.guard = SafetyGuard(self.robot.limits(), self.robot.tcp_position)
         return rb.ResetReply(

@@ -17,7 +17,7 @@ from pigey_protocol.messages.robot_bridge import ResetRequest
 from pigey.errors import ConfigError
 from pigey.runtime.registry import ServiceContext
 
-from .core import RobotBridgeCore
+from .core import RobotBridgeCore, SimulatedBridgeCore
 
 
 def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
@@ -47,7 +47,7 @@ def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
         robot.replace_world(build_world(placements), placements)
         return scene.name, len(placements)
 
-    return RobotBridgeCore(robot, scene_loader=load)
+    return SimulatedBridgeCore(robot, scene_loader=load)
 
 
 def _build_droid(context: ServiceContext) -> RobotBridgeCore:

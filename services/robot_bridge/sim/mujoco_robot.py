@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import os
 import threading
-import time
 from typing import Any
 
 import numpy as np
@@ -366,12 +365,6 @@ class MujocoRobot(Robot):
 
     def request_stop(self) -> None:
         self._stop.set()
-
-    def settle(self, seconds: float = 0.2) -> None:
-        self._step_for(seconds)
-
-    def wall_clock(self) -> float:
-        return time.perf_counter()
 
 
 PAD_OFFSET_M = 0.0132  # pad-body separation minus this = 85.1 mm fully open, 1.7 mm closed on nothing
