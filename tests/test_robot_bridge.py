@@ -74,7 +74,7 @@ def test_contract_over_the_transport(serve, bridge_core):
         client.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=["top"]))
 
     moved = client.call(robot_bridge.MOVE_TO_NAMED, rb.MoveToNamedRequest(pose="capture"))
-    assert moved.completed and moved.state.named_pose is None
+    assert moved.completed and moved.state.named_pose == "capture"
     back = client.call(robot_bridge.MOVE_TO_NAMED, rb.MoveToNamedRequest(pose="home"))
     assert back.completed
 
@@ -237,7 +237,12 @@ def test_a_real_robot_has_no_simulator_methods(serve):
             return np.array([0.5, 0.0, 0.3])
 
     client = serve(robot_bridge.SPEC, RobotBridgeCore(FakeRealRobot()))  # type: ignore[arg-type]
-    for method in (robot_bridge.SIM_STATE, robot_bridge.SIM_SEGMENTATION, robot_bridge.RESET):
+    for method in (
+        robot_bridge.SIM_STATE,
+        robot_bridge.SIM_SEGMENTATION,
+        robot_bridge.SIM_EVALUATE,
+        robot_bridge.RESET,
+    ):
         with pytest.raises(Unavailable, match="not implemented"):
             client.call(method, method.request.example())
 

@@ -88,6 +88,7 @@ class robot_bridge:
     MOVE_TO_NAMED = MethodSpec(
         "move_to_named", rb.MoveToNamedRequest, rb.MotionReply, "Move to home, capture or look_away.", 60.0
     )
+    HOLD = MethodSpec("hold", rb.HoldRequest, rb.MotionReply, "Hold the current pose for a while.", 660.0)
     STOP = MethodSpec("stop", Empty, CancelReply, "Stop the arm now; cancels any running motion.", 5.0, concurrent=True)
     CAMERA_INFO = MethodSpec("camera_info", Empty, rb.CameraInfoReply, "Camera intrinsics and extrinsics.", 5.0)
     LIMITS = MethodSpec("limits", Empty, rb.LimitsReply, "Joint, velocity and workspace limits enforced.", 5.0)
@@ -107,6 +108,14 @@ class robot_bridge:
         10.0,
         simulator_only=True,
     )
+    SIM_EVALUATE = MethodSpec(
+        "sim_evaluate",
+        rb.EvaluateRequest,
+        rb.EvaluateReply,
+        "Evaluate a success predicate on ground truth (simulator only).",
+        10.0,
+        simulator_only=True,
+    )
     SPEC = _service(
         "robot_bridge",
         "The robot or simulator.",
@@ -116,11 +125,13 @@ class robot_bridge:
         STEP_ACTION,
         GRIPPER,
         MOVE_TO_NAMED,
+        HOLD,
         STOP,
         CAMERA_INFO,
         LIMITS,
         SIM_SEGMENTATION,
         SIM_STATE,
+        SIM_EVALUATE,
     )
 
 

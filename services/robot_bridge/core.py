@@ -102,6 +102,14 @@ class RobotBridgeCore:
         self.guard.check_trajectory(times, positions, current, workspace=False)
         return self._reply(self._run_motion(times, positions))
 
+    def hold(self, request: rb.HoldRequest) -> rb.MotionReply:
+        self._stop_requested.clear()
+        self._moving.set()
+        try:
+            return self._reply(self.robot.hold(request.seconds, self._stop_requested.is_set))
+        finally:
+            self._moving.clear()
+
     def step_action(self, request: rb.StepActionRequest) -> rb.StepActionReply:
         self.guard.check_step_action(request.action, request.action_space, self.robot.state().joint_positions)
         applied = self.robot.step_action(np.asarray(request.action, dtype=np.float64), request.action_space)
@@ -160,3 +168,15 @@ class SimulatedBridgeCore(RobotBridgeCore):
     def sim_state(self, request: Empty) -> rb.SimStateReply:
         sim: Any = self.robot
         return sim.ground_truth()
+
+    def sim_evaluate(self, request: rb.EvaluateRequest) -> rb.EvaluateReply:
+        from .sim.predicates import PredicateError, check_ids, parse
+
+        sim: Any = self.robot
+        try:
+            predicate = parse(request.predicate)
+            check_ids(predicate, list(sim.placements))
+        except PredicateError as exc:
+            raise BadRequest(f"invalid predicate: {exc}") from None
+        record = sim.episode.record(sim)
+        return rb.EvaluateReply(holds=bool(predicate.evaluate(record)), snapshots=len(record.snapshots) + 1)

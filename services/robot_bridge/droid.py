@@ -516,6 +516,16 @@ class DroidRobot(Robot):
         """Make a running ``execute_trajectory`` hold position at its next waypoint (any thread)."""
         self._stop.set()
 
+    def hold(self, seconds: float, should_stop: StopCheck) -> MotionOutcome:
+        """Wait ``seconds`` of wall time; the controller keeps the last commanded pose."""
+        self._stop.clear()
+        start = self._clock()
+        while self._clock() - start < seconds:
+            if self._stop.is_set() or should_stop():
+                return MotionOutcome(False, "stopped", self._clock() - start)
+            self._sleep(min(1.0 / CONTROL_HZ, seconds - (self._clock() - start)))
+        return MotionOutcome(True, None, self._clock() - start)
+
     def close(self) -> None:
         self._stop.set()
         self._connection.close()

@@ -96,6 +96,10 @@ class Robot(abc.ABC):
         """Command the gripper (0 open ... 1 closed); with ``wait``, return once the fingers settle."""
 
     @abc.abstractmethod
+    def hold(self, seconds: float, should_stop: StopCheck) -> MotionOutcome:
+        """Keep the current pose for ``seconds`` (the world goes on); poll ``should_stop``."""
+
+    @abc.abstractmethod
     def request_stop(self) -> None:
         """Stop any motion now (thread-safe). The arm holds its current position."""
 

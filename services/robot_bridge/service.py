@@ -25,26 +25,29 @@ def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
     from .sim.scene import SceneError, load_scene, load_task, place
     from .sim.world import build_world
 
-    def placements_for(request: ResetRequest):
+    def task_for(request: ResetRequest):
+        """(scene, placements, perturbations) for a reset request."""
         try:
             if request.scene is not None:
-                scene = load_scene(request.scene)
+                scene, perturbations = load_scene(request.scene), ()
             else:
                 parsed = yaml.safe_load(request.scene_yaml or "")
-                scene = (
-                    load_task(parsed).scene if isinstance(parsed, dict) and "scene" in parsed else load_scene(parsed)
-                )
-            return scene, place(scene, request.seed)
+                if isinstance(parsed, dict) and "scene" in parsed:
+                    task = load_task(parsed)
+                    scene, perturbations = task.scene, task.perturbations
+                else:
+                    scene, perturbations = load_scene(parsed), ()
+            return scene, place(scene, request.seed), perturbations
         except (SceneError, yaml.YAMLError) as exc:
             raise BadRequest(f"invalid scene: {exc}") from None
 
     initial = os.environ.get("PIGEY_ROBOT_SCENE", "tabletop")
-    scene, placements = placements_for(ResetRequest(scene=initial))
+    _, placements, _ = task_for(ResetRequest(scene=initial))
     robot = MujocoRobot(build_world(placements), placements)
 
     def load(request: ResetRequest) -> tuple[str, int]:
-        scene, placements = placements_for(request)
-        robot.replace_world(build_world(placements), placements)
+        scene, placements, perturbations = task_for(request)
+        robot.replace_world(build_world(placements), placements, perturbations, request.seed)
         return scene.name, len(placements)
 
     return SimulatedBridgeCore(robot, scene_loader=load)

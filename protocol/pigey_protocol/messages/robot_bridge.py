@@ -92,6 +92,12 @@ class MoveToNamedRequest(Message):
     pose: NamedPose
 
 
+class HoldRequest(Message):
+    """Hold the current pose for ``seconds`` (the world goes on: in simulation, time passes)."""
+
+    seconds: Annotated[float, msgspec.Meta(ge=0, le=600)]
+
+
 class CameraInfoReply(Message):
     intrinsics: dict[str, CameraIntrinsics]
     camera_to_base: dict[str, Pose]  # for fixed cameras; the wrist camera's moves with the arm
@@ -147,6 +153,21 @@ class SimEvent(Message):
 
 class SimStateReply(Message):
     time_s: float
-    objects: list[ObjectState]
+    objects: list[ObjectState]  # objects removed by a perturbation are not listed
     grasped_object: str | None
     events: list[SimEvent]
+
+
+class EvaluateRequest(Message):
+    """A success predicate (task-file syntax, e.g. ``in(cup, basket)``) over the episode so far."""
+
+    predicate: Annotated[str, msgspec.Meta(min_length=1, max_length=10_000)]
+
+    @classmethod
+    def example(cls) -> EvaluateRequest:
+        return cls(predicate="true")
+
+
+class EvaluateReply(Message):
+    holds: bool
+    snapshots: int  # world snapshots the predicate was evaluated over (initial, each release, now)

@@ -14,6 +14,7 @@ way a robot built on one thread can render on another (and be closed from any th
 
 from __future__ import annotations
 
+import math
 import os
 import threading
 from typing import Any
@@ -23,10 +24,26 @@ from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observ
 from pigey_protocol.messages.robot_bridge import ObjectState, SimStateReply
 
 from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
+from .episode import SimEpisode
 from .objects import object_kind
-from .world import CAMERAS, GRIPPER_CTRL_CLOSED, WRIST_CAMERA, World, build_world, mujoco
+from .predicates import GRIPPER_ID, TABLE_ID
+from .scene import Perturbation, Placement
+from .world import (
+    CAMERAS,
+    GRIPPER_CTRL_CLOSED,
+    HAND,
+    OBJECT_PREFIX,
+    OCCLUDER,
+    PARKED_Z,
+    WRIST_CAMERA,
+    World,
+    build_world,
+    mujoco,
+)
 
 FEED_FORWARD_S = 0.1
+MONITOR_EVERY_STEPS = 10  # the episode checks events and perturbation triggers every 20 ms
+PARK_Z = -5.0
 GRASP_MIN_GAP_M = 0.003
 GRIPPER_SETTLE_MAX_S = 0.8
 FR3_VELOCITY_MAX = np.array([2.62, 2.62, 2.62, 2.62, 5.26, 4.18, 5.26])
@@ -45,10 +62,18 @@ class MujocoRobot(Robot):
     simulated = True
 
     def __init__(
-        self, world: World, placements: list[Any] = (), *, width: int | None = None, height: int | None = None
+        self,
+        world: World,
+        placements: list[Placement] = (),
+        *,
+        perturbations: tuple[Perturbation, ...] = (),
+        seed: int = 0,
+        width: int | None = None,
+        height: int | None = None,
     ) -> None:
         self._stop = threading.Event()
         self.placements = {p.id: p for p in placements}
+        self.episode = SimEpisode(list(placements), perturbations, seed)
         self._renderers: dict[tuple[int, int], Any] = {}
         # Draw the arm and gripper with their collision meshes (group 3) instead of the detailed
         # visual meshes (group 2): half the render time on software GL, same silhouette. No sites.
@@ -79,13 +104,20 @@ class MujocoRobot(Robot):
         d.ctrl[world.arm_actuators] = HOME_Q
         d.ctrl[world.gripper_actuator] = 0.0
         self._closed_cmd = False
-        self._named: str | None = "home"
+        self._steps = 0
+        self._parked: set[str] = set()
+        self._contype = m.geom_contype.copy()
+        self._conaffinity = m.geom_conaffinity.copy()
         mujoco.mj_forward(m, d)
         self._step_for(0.3)  # let objects settle on the table
+        self.episode.start(self)
 
-    def replace_world(self, world: World, placements: list[Any]) -> None:
-        """Swap in a newly built world (scene reset)."""
+    def replace_world(
+        self, world: World, placements: list[Placement], perturbations: tuple[Perturbation, ...] = (), seed: int = 0
+    ) -> None:
+        """Swap in a newly built world (scene reset) with its episode's perturbations."""
         self.placements = {p.id: p for p in placements}
+        self.episode = SimEpisode(list(placements), perturbations, seed)
         self._install(world)
 
     @property
@@ -97,6 +129,8 @@ class MujocoRobot(Robot):
         w, d = self.world, self.world.data
         objects = []
         for oid in w.object_ids:
+            if oid in self.episode.removed:
+                continue
             p = self.placements[oid]
             body = w.object_bodies[oid]
             kind = object_kind(p.kind)
@@ -111,7 +145,12 @@ class MujocoRobot(Robot):
                     size=p.size,
                 )
             )
-        return SimStateReply(time_s=float(d.time), objects=objects, grasped_object=self.grasped_object(), events=[])
+        return SimStateReply(
+            time_s=float(d.time),
+            objects=objects,
+            grasped_object=self.grasped_object(),
+            events=list(self.episode.events),
+        )
 
     def _close_renderers(self) -> None:
         for renderer in self._renderers.values():
@@ -127,15 +166,21 @@ class MujocoRobot(Robot):
     def _arm_q(self) -> np.ndarray:
         return self.world.data.qpos[self.world.arm_qpos].copy()
 
+    def _physics_step(self) -> None:
+        mujoco.mj_step(self.world.model, self.world.data)
+        self._steps += 1
+        if self._steps % MONITOR_EVERY_STEPS == 0:
+            self.episode.monitor(self)
+
     def _step_for(self, seconds: float) -> None:
-        m, d = self.world.model, self.world.data
+        m = self.world.model
         for _ in range(max(1, int(round(seconds / m.opt.timestep)))):
-            mujoco.mj_step(m, d)
+            self._physics_step()
 
     def step_physics(self, n: int = 1) -> None:
         """Advance the simulation ``n`` steps holding the current commands (for perturbations, tests)."""
         for _ in range(n):
-            mujoco.mj_step(self.world.model, self.world.data)
+            self._physics_step()
 
     # -- Robot interface -----------------------------------------------------------------------
 
@@ -190,7 +235,7 @@ class MujocoRobot(Robot):
             gripper_closed=self._closed_cmd,
             is_grasped=self.grasped_object() is not None,
             ee_pose=Pose(position=tuple(d.site_xpos[w.tcp_site]), quaternion_wxyz=tuple(quat)),
-            named_pose=self._named,
+            named_pose=next((n for n in ("home", "capture", "look_away") if self.at_named_pose(n)), None),
             time_s=float(d.time),
         )
 
@@ -256,6 +301,7 @@ class MujocoRobot(Robot):
 
     def observe(self, cameras: list[str] | None, depth: bool) -> Observation:
         names = self._check_cameras(cameras)
+        self.episode.on_observe(self)
         mujoco.mj_forward(self.world.model, self.world.data)
         frames = {}
         now = float(self.world.data.time)
@@ -296,7 +342,6 @@ class MujocoRobot(Robot):
         q = np.asarray(positions_rad, dtype=np.float64)
         velocities = np.gradient(q, times, axis=0) if len(times) > 1 else np.zeros_like(q)
         duration = float(times[-1])
-        self._named = None
         steps = int(np.ceil(duration / m.opt.timestep))
         for i in range(steps + 1):
             if self._stop.is_set() or (i % 25 == 0 and should_stop()):
@@ -306,7 +351,7 @@ class MujocoRobot(Robot):
             target = np.array([np.interp(t, times, q[:, j]) for j in range(7)])
             qdot = np.array([np.interp(t, times, velocities[:, j]) for j in range(7)])
             d.ctrl[self.world.arm_actuators] = target + FEED_FORWARD_S * qdot
-            mujoco.mj_step(m, d)
+            self._physics_step()
         d.ctrl[self.world.arm_actuators] = q[-1]
         self._step_for(0.15)  # settle on the final waypoint
         return MotionOutcome(True, None, float(d.time - start))
@@ -324,12 +369,11 @@ class MujocoRobot(Robot):
         else:
             qdot = self._cartesian_to_joint_velocity(applied[:6])
         target = np.clip(q + qdot * dt, self._limits.joint_lower_rad, self._limits.joint_upper_rad)
-        self._named = None
         self._command_gripper(applied[7])
         m, d = self.world.model, self.world.data
         d.ctrl[self.world.arm_actuators] = target + FEED_FORWARD_S * qdot
         for _ in range(int(round(dt / m.opt.timestep))):
-            mujoco.mj_step(m, d)
+            self._physics_step()
         return applied
 
     def _cartesian_to_joint_velocity(self, twist: np.ndarray) -> np.ndarray:
@@ -352,11 +396,11 @@ class MujocoRobot(Robot):
         self._command_gripper(position)
         if not wait:
             return
-        m, d = self.world.model, self.world.data
+        m = self.world.model
         steps_max = int(GRIPPER_SETTLE_MAX_S / m.opt.timestep)
         last = self.pad_gap_m()
         for i in range(steps_max):
-            mujoco.mj_step(m, d)
+            self._physics_step()
             if i % 25 == 24:
                 gap = self.pad_gap_m()
                 if abs(gap - last) < 2e-4 and i > 100:
@@ -365,6 +409,113 @@ class MujocoRobot(Robot):
 
     def request_stop(self) -> None:
         self._stop.set()
+
+    def hold(self, seconds: float, should_stop: StopCheck) -> MotionOutcome:
+        self._stop.clear()
+        self._hold()
+        d, start = self.world.data, self.world.data.time
+        for i in range(int(round(seconds / self.world.model.opt.timestep))):
+            if self._stop.is_set() or (i % 25 == 0 and should_stop()):
+                return MotionOutcome(False, "stopped", float(d.time - start))
+            self._physics_step()
+        return MotionOutcome(True, None, float(d.time - start))
+
+    # -- object state (simulator only: perturbations, snapshots, tests) -------------------------
+
+    @property
+    def gripper_closed(self) -> bool:
+        return self._closed_cmd
+
+    def at_named_pose(self, name: NamedPose, tolerance_rad: float = 0.02) -> bool:
+        return bool(np.max(np.abs(self._arm_q() - self.named_pose(name))) < tolerance_rad)
+
+    def tcp_now(self) -> np.ndarray:
+        return self.world.data.site_xpos[self.world.tcp_site].copy()
+
+    def object_pose(self, oid: str) -> tuple[float, float, float, float]:
+        """(x, y, z, yaw) of an object's frame, metres and radians."""
+        adr = self.world.object_qpos[oid]
+        x, y, z, qw, qx, qy, qz = self.world.data.qpos[adr : adr + 7]
+        return float(x), float(y), float(z), math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))
+
+    def object_aabb(self, oid: str) -> tuple[np.ndarray, np.ndarray]:
+        """World-aligned bounding box (min, max) of an object's geoms, metres."""
+        m, d, body = self.world.model, self.world.data, self.world.object_bodies[oid]
+        first, count = m.body_geomadr[body], m.body_geomnum[body]
+        lows, highs = [], []
+        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+        for g in range(first, first + count):
+            centre, half = m.geom_aabb[g, :3], m.geom_aabb[g, 3:]
+            corners = (centre + signs * half) @ d.geom_xmat[g].reshape(3, 3).T + d.geom_xpos[g]
+            lows.append(corners.min(axis=0))
+            highs.append(corners.max(axis=0))
+        return np.min(lows, axis=0), np.max(highs, axis=0)
+
+    def geom_owner(self, geom: int) -> str | None:
+        """Who a geom belongs to, in predicate terms: an object id, "table", "gripper" or None."""
+        w = self.world
+        index = w.geom_object[geom]
+        if index >= 0:
+            return w.object_ids[index]
+        if geom == w.table_geom:
+            return TABLE_ID
+        if geom in w.gripper_geoms:
+            return GRIPPER_ID
+        return None
+
+    def gripper_contacts(self) -> set[str]:
+        """Objects the gripper touches now."""
+        w, d = self.world, self.world.data
+        touched = set()
+        for i in range(d.ncon):
+            c = d.contact[i]
+            for mine, other in ((c.geom1, c.geom2), (c.geom2, c.geom1)):
+                if mine in w.gripper_geoms and w.geom_object[other] >= 0:
+                    touched.add(w.object_ids[w.geom_object[other]])
+        return touched
+
+    def _set_collisions(self, oid: str, enabled: bool) -> None:
+        m, body = self.world.model, self.world.object_bodies[oid]
+        geoms = slice(m.body_geomadr[body], m.body_geomadr[body] + m.body_geomnum[body])
+        m.geom_contype[geoms] = self._contype[geoms] if enabled else 0
+        m.geom_conaffinity[geoms] = self._conaffinity[geoms] if enabled else 0
+        m.body_gravcomp[body] = 0.0 if enabled else 1.0
+
+    def teleport(self, oid: str, x: float, y: float, z: float, yaw: float) -> None:
+        """Put an object at a pose at rest (it rejoins the scene if it was parked)."""
+        if oid in self._parked:
+            self._parked.discard(oid)
+            self._set_collisions(oid, True)
+        adr, dof = self.world.object_qpos[oid], self._object_dof(oid)
+        self.world.data.qpos[adr : adr + 7] = (x, y, z + 0.001, math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+        self.world.data.qvel[dof : dof + 6] = 0.0
+        mujoco.mj_forward(self.world.model, self.world.data)
+
+    def park(self, oid: str) -> None:
+        """Take an object out of the scene: far below the floor, floating, colliding with nothing."""
+        index = self.world.object_ids.index(oid)
+        self.teleport(oid, -3.0 - 0.3 * index, 0.0, PARK_Z, 0.0)
+        self._parked.add(oid)
+        self._set_collisions(oid, False)
+
+    def is_parked(self, oid: str) -> bool:
+        return oid in self._parked
+
+    def _object_dof(self, oid: str) -> int:
+        joint = self.world.model.joint(f"{OBJECT_PREFIX}{oid}_free")
+        return int(joint.dofadr[0])
+
+    def place_prop(self, name: str, pos: tuple[float, float, float] | None) -> None:
+        """Show a visual prop ("occluder" or "hand") at ``pos``, or hide it (None)."""
+        w = self.world
+        mocap = {OCCLUDER: w.occluder_mocap, HAND: w.hand_mocap}[name]
+        w.data.mocap_pos[mocap] = pos if pos is not None else (0.0, 0.0, PARKED_Z)
+        mujoco.mj_forward(w.model, w.data)
+
+    def settle_objects(self, seconds: float = 0.3) -> None:
+        """Let moved objects come to rest, the arm holding still."""
+        self._hold()
+        self._step_for(seconds)
 
 
 PAD_OFFSET_M = 0.0132  # pad-body separation minus this = 85.1 mm fully open, 1.7 mm closed on nothing

@@ -220,9 +220,13 @@ class Relocate:
     kind: Literal["relocate"] = dataclasses.field(default="relocate", init=False)
 
 
+ANY_OBJECT = "any"
+
+
 @dataclasses.dataclass(frozen=True)
 class RemoveOnContact:
-    """Remove ``object`` from the scene when the gripper first touches it."""
+    """Remove ``object`` from the scene when the gripper first touches it (``any``: whichever
+    object the gripper touches first, e.g. "the container being grasped")."""
 
     object: str
     kind: Literal["remove_on_contact"] = dataclasses.field(default="remove_on_contact", init=False)
@@ -648,6 +652,8 @@ class _Loader:
             )
         if kind == "remove_on_contact":
             d = self.mapping(data, path, ("kind", "object"), required=("object",))
+            if d["object"] == ANY_OBJECT:
+                return RemoveOnContact(ANY_OBJECT)
             return RemoveOnContact(self.ref(d["object"], f"{path}.object", ids))
         if kind == "drop_onto":
             d = self.mapping(data, path, ("kind", "object", "target"), required=("object", "target"))

@@ -127,6 +127,44 @@ def _add_scene_dressing(spec: mujoco.MjSpec) -> None:
             world.add_camera(name=cam.name, pos=cam.pos, quat=_look_at_quat(pos, target), fovy=cam.fovy_deg)
 
 
+PARKED_Z = -5.0  # mocap props wait far below the floor, out of every camera's view
+OCCLUDER = "occluder"  # panels in front of the exterior cameras ("the view is occluded")
+HAND = "hand"  # a demonstrator's hand (visual only) during a demonstration
+
+
+def _add_props(spec: mujoco.MjSpec) -> None:
+    """Visual-only mocap bodies the perturbations move: an occluder and a demonstrator's hand."""
+    occluder = spec.worldbody.add_body(name=OCCLUDER, mocap=True, pos=(0, 0, PARKED_Z))
+    for cam in CAMERAS:
+        if cam.name == WRIST_CAMERA:
+            continue
+        pos, target = np.array(cam.pos), np.array(cam.lookat)
+        ahead = pos + 0.08 * (target - pos) / np.linalg.norm(target - pos)
+        occluder.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=(0.12, 0.12, 0.005),
+            pos=ahead,
+            quat=_look_at_quat(pos, target),
+            rgba=(0.9, 0.8, 0.7, 1),
+            contype=0,
+            conaffinity=0,
+            group=1,
+        )
+    hand = spec.worldbody.add_body(name=HAND, mocap=True, pos=(0, 0, PARKED_Z))
+    skin = (0.87, 0.68, 0.55, 1)
+    hand.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(0.045, 0.04, 0.012), rgba=skin, contype=0, conaffinity=0)
+    for i in range(4):
+        hand.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+            size=(0.009, 0.025),
+            pos=(0.07, -0.03 + 0.02 * i, 0),
+            quat=(0.7071, 0, 0.7071, 0),
+            rgba=skin,
+            contype=0,
+            conaffinity=0,
+        )
+
+
 _SHAPES = {
     "box": mujoco.mjtGeom.mjGEOM_BOX,
     "cylinder": mujoco.mjtGeom.mjGEOM_CYLINDER,
@@ -184,11 +222,16 @@ class World:
     left_pad_body: int
     right_pad_body: int
     gripper_body: int
+    table_geom: int
+    gripper_geoms: frozenset[int]
+    occluder_mocap: int
+    hand_mocap: int
 
 
 def build_world(placements: list[Placement]) -> World:
     spec = build_robot_spec()
     _add_scene_dressing(spec)
+    _add_props(spec)
     for placement in placements:
         _add_object(spec, placement)
     model = spec.compile()
@@ -228,4 +271,10 @@ def build_world(placements: list[Placement]) -> World:
         left_pad_body=model.body(f"{GRIPPER_PREFIX}left_pad").id,
         right_pad_body=model.body(f"{GRIPPER_PREFIX}right_pad").id,
         gripper_body=model.body(f"{GRIPPER_PREFIX}base").id,
+        table_geom=model.geom("table").id,
+        gripper_geoms=frozenset(
+            g for g in range(model.ngeom) if model.body(int(model.geom_bodyid[g])).name.startswith(GRIPPER_PREFIX)
+        ),
+        occluder_mocap=int(model.body_mocapid[model.body(OCCLUDER).id]),
+        hand_mocap=int(model.body_mocapid[model.body(HAND).id]),
     )
