@@ -22,8 +22,9 @@ conditions, once each, and are logged as events (``perturbation`` with the kind 
   destination id, or detail "x,y"), ``demo_reset`` and ``hands_free`` record it.
 
 Other events: ``contact`` (the gripper starts touching an object), ``grasp`` and ``release``
-(the finger sensor's verdict changes). A world snapshot is recorded after the scene settles, at
-every release and whenever a predicate is evaluated.
+(the finger sensor's verdict changes). World snapshots (for ``sequence``) are recorded after the
+scene settles, at every grasp (the world just before the pick), when a released object comes to
+rest, and whenever a predicate is evaluated.
 """
 
 from __future__ import annotations
@@ -60,6 +61,10 @@ LOOK_AWAY_TOLERANCE_RAD = 0.1
 REACHABLE_X = (0.28, 0.72)  # where perturbations put objects: on the table and within reach
 REACHABLE_Y = (-0.4, 0.4)
 CLEARANCE_M = 0.01
+RESTING_Z_M = 0.02
+REST_SPEED_M_S = 0.01  # a released object at rest: a snapshot is taken
+SETTLE_MIN_S = 0.2
+SETTLE_MAX_S = 1.5  # an object whose bottom is lower than this rests on the table
 
 
 class SimEpisode:
@@ -76,6 +81,7 @@ class SimEpisode:
         self._touching: set[str] = set()
         self._grasped: str | None = None
         self._shuffle_ends: float | None = None
+        self._settling: tuple[str, float] | None = None  # released object, release time
         self._demo: Demonstrate | None = next((p for p in self.pending if isinstance(p, Demonstrate)), None)
         self._demo_stage = 0
         self._demo_start: dict[str, tuple[float, float, float, float]] = {}
@@ -129,14 +135,22 @@ class SimEpisode:
             self._fire_remove(robot, oid)
         self._touching = touching
         grasped = robot.grasped_object()
+        now = float(robot.world.data.time)
         if grasped != self._grasped:
             if self._grasped is not None:
                 self.log(robot, "release", (self._grasped,))
-                self.snapshots.append(self.snapshot(robot))
+                self._settling = (self._grasped, now)
                 self._fire_displace(robot)
             if grasped is not None:
+                self.snapshots.append(self.snapshot(robot))  # the world as it was just before this pick
                 self.log(robot, "grasp", (grasped,))
             self._grasped = grasped
+        if self._settling is not None:
+            oid, since = self._settling
+            at_rest = oid in self.removed or robot.object_speed(oid) < REST_SPEED_M_S
+            if (at_rest and now - since > SETTLE_MIN_S) or now - since > SETTLE_MAX_S:
+                self.snapshots.append(self.snapshot(robot))  # where the released object came to rest
+                self._settling = None
         self._fire_relocate(robot)
         self._fire_drop_onto(robot)
         self._run_shuffle(robot)
@@ -273,10 +287,14 @@ class SimEpisode:
         when given (the closest feasible distance otherwise), anywhere at least ``min_move`` away."""
         p = self.placements[oid]
         radius = object_kind(p.kind).footprint_radius_m(p.size)
+        # Obstacles: objects resting on the table (not parked, held or in the air).
         others = [
             (robot.object_pose(o)[:2], object_kind(q.kind).footprint_radius_m(q.size))
             for o, q in self.placements.items()
-            if o != oid and o not in self.removed and not robot.is_parked(o)
+            if o != oid
+            and o not in self.removed
+            and not robot.is_parked(o)
+            and robot.object_aabb(o)[0][2] < RESTING_Z_M
         ]
         best, best_err = None, math.inf
         for _ in range(tries):

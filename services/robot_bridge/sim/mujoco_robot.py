@@ -498,6 +498,11 @@ class MujocoRobot(Robot):
         self._parked.add(oid)
         self._set_collisions(oid, False)
 
+    def object_speed(self, oid: str) -> float:
+        """Linear speed of an object, m/s."""
+        dof = self._object_dof(oid)
+        return float(np.linalg.norm(self.world.data.qvel[dof : dof + 3]))
+
     def is_parked(self, oid: str) -> bool:
         return oid in self._parked
 
