@@ -75,12 +75,14 @@ class MujocoRobot(Robot):
         self.placements = {p.id: p for p in placements}
         self.episode = SimEpisode(list(placements), perturbations, seed)
         self._renderers: dict[tuple[int, int], Any] = {}
-        # Draw the arm and gripper with their collision meshes (group 3) instead of the detailed
-        # visual meshes (group 2): half the render time on software GL, same silhouette. No sites.
+        # Draw the arm and gripper as the convex hulls of their collision meshes (group 3), the very
+        # shapes the physics collides with, instead of the detailed visual meshes (group 2): a
+        # render costs ~3.5 ms instead of ~23 ms on software GL. Sites are hidden.
         self._scene_option = mujoco.MjvOption()
         self._scene_option.sitegroup[:] = 0
         self._scene_option.geomgroup[2] = 0
         self._scene_option.geomgroup[3] = 1
+        self._scene_option.flags[mujoco.mjtVisFlag.mjVIS_CONVEXHULL] = 1
         self._closed_cmd = False
         self._size_override = (width, height)
         self._install(world)
