@@ -493,3 +493,12 @@ def test_a_closed_robot_answers_unavailable(fake, robot):
 def test_a_malformed_address_is_refused_at_construction():
     with pytest.raises(ValueError, match="tcp://HOST:PORT"):
         DroidRobot("nuc.local:4242")
+
+
+def test_hold_waits_without_commanding_and_can_be_stopped(fake, robot, clock):
+    before = len(fake.calls())
+    outcome = robot.hold(1.0, lambda: False)
+    assert outcome.completed and outcome.elapsed_s == pytest.approx(1.0)
+    assert len(fake.calls()) == before  # the controller keeps the last commanded pose
+    stopped = robot.hold(5.0, lambda: clock.now > 100.5 + 1.0)
+    assert not stopped.completed and stopped.stopped_reason == "stopped" and stopped.elapsed_s < 1.0

@@ -269,3 +269,13 @@ def test_sim_bench_reports_the_documented_keys():
     result = run_sim_bench(physics_steps=500, control_steps=5)
     assert result["physics_steps_per_s"] > 0 and result["raw_mujoco_steps_per_s"] > 0
     assert result["control_loop_realtime_factor"] > 0
+
+
+def test_cartesian_step_actions_leaving_the_workspace_are_refused():
+    core = scene(Placed("block", "block", "red", "medium", 0.55, 0.0))
+    robot = core.robot
+    q = solve_ik(robot, np.array([0.5, 0.0, 0.005]), top_down(0.0), robot.state().joint_positions)
+    core.execute_trajectory(rb.ExecuteTrajectoryRequest(trajectory=_trajectory_to(core, q)))
+    down = np.array([0, 0, -1.0, 0, 0, 0, 0, 0])
+    with pytest.raises(Refused, match="below the table top"):
+        core.step_action(rb.StepActionRequest(action=down, action_space="cartesian_velocity"))

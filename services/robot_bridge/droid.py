@@ -315,6 +315,8 @@ class DroidRobot(Robot):
             workspace_min_m=WORKSPACE_MIN_M,
             workspace_max_m=WORKSPACE_MAX_M,
             control_hz=CONTROL_HZ,
+            joint_step_rad_s=np.full(7, 0.2 * CONTROL_HZ),  # DROID: 0.2 rad per step at 1.0
+            cartesian_step_m_s=0.075 * CONTROL_HZ,  # DROID: 0.075 m per step at 1.0
         )
         self._connection = _NucConnection(address, HEARTBEAT_S)
 

@@ -36,6 +36,9 @@ class RobotLimits:
     workspace_min_m: tuple[float, float, float]  # tool centre point box, base frame
     workspace_max_m: tuple[float, float, float]
     control_hz: float = 15.0
+    # What a step action of 1.0 means on this backend (the safety check predicts the target with it):
+    joint_step_rad_s: np.ndarray | None = None  # (7,) joint speed at 1.0; None = joint_velocity_max_rad_s
+    cartesian_step_m_s: float = 0.2  # TCP speed at a linear cartesian action of 1.0
 
 
 @dataclasses.dataclass(frozen=True)

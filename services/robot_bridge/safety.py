@@ -7,8 +7,9 @@ what to do. Checked:
 * joint velocities between consecutive waypoints (linear interpolation) within the maximum;
 * the tool centre point of every waypoint (and of points between them) inside the workspace box;
 * trajectories start at the arm's current joint positions (no jump) and have increasing times;
-* step actions: finite, velocities in [-1, 1], gripper in [0, 1], and the joint target one
-  control period ahead inside the joint range and the workspace box.
+* step actions: finite, velocities in [-1, 1], gripper in [0, 1], and the target one control
+  period ahead (joint actions: joints and TCP; cartesian actions: TCP) inside the joint range and
+  the workspace box, using the backend's meaning of a full-scale action (``RobotLimits``).
 
 Named poses (home, capture, look_away) are vetted configurations: moves between them are
 checked for joint and velocity limits and for the TCP staying above the table, but not for the
@@ -85,14 +86,19 @@ class SafetyGuard:
             raise Refused(f"velocity actions must lie in [-1, 1]; got max |v| = {np.max(np.abs(action[:7])):.3f}")
         if not 0.0 <= action[7] <= 1.0:
             raise Refused(f"the gripper position must lie in [0, 1]; got {action[7]:.3f}")
+        dt = 1.0 / self.limits.control_hz
         if action_space == "joint_velocity":
-            target = current_q + action[:7] * self.limits.joint_velocity_max_rad_s / self.limits.control_hz
-            self._check_joints(target, "the joint target of this action", margin_only=True)
+            scale = self.limits.joint_step_rad_s
+            target = current_q + action[:7] * (self.limits.joint_velocity_max_rad_s if scale is None else scale) * dt
+            self._check_joints(target, "the joint target of this action")
             self._check_tcp(target, "the TCP target of this action", workspace=True)
+        else:
+            tcp = self.tcp_position(current_q) + action[:3] * self.limits.cartesian_step_m_s * dt
+            self._check_point(tcp, "the TCP target of this action", workspace=True)
 
     # -- pieces --------------------------------------------------------------------------------
 
-    def _check_joints(self, q: np.ndarray, where: str, margin_only: bool = False) -> None:
+    def _check_joints(self, q: np.ndarray, where: str) -> None:
         lower, upper = self.limits.joint_lower_rad, self.limits.joint_upper_rad
         bad = np.nonzero((q < lower - 1e-9) | (q > upper + 1e-9))[0]
         if len(bad):
@@ -102,7 +108,9 @@ class SafetyGuard:
             )
 
     def _check_tcp(self, q: np.ndarray, where: str, *, workspace: bool) -> None:
-        p = self.tcp_position(q)
+        self._check_point(self.tcp_position(q), where, workspace=workspace)
+
+    def _check_point(self, p: np.ndarray, where: str, *, workspace: bool) -> None:
         if p[2] < TABLE_CLEARANCE_M:
             raise Refused(f"{where}: the TCP would be at z = {p[2]:.3f} m, below the table top; stay above z = 0")
         if not workspace:

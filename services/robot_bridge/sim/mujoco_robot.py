@@ -42,6 +42,9 @@ from .world import (
 )
 
 FEED_FORWARD_S = 0.1
+PAD_OFFSET_M = 0.0132  # pad-body separation minus this = 85.1 mm fully open, 1.7 mm closed on nothing
+CARTESIAN_LINEAR_MAX_M_S = 0.2
+CARTESIAN_ANGULAR_MAX_RAD_S = 0.6
 MONITOR_EVERY_STEPS = 10  # the episode checks events and perturbation triggers every 20 ms
 PARK_Z = -5.0
 GRASP_MIN_GAP_M = 0.003
@@ -101,6 +104,7 @@ class MujocoRobot(Robot):
             workspace_min_m=WORKSPACE_MIN,
             workspace_max_m=WORKSPACE_MAX,
             control_hz=CONTROL_HZ,
+            cartesian_step_m_s=CARTESIAN_LINEAR_MAX_M_S,
         )
         d.qpos[world.arm_qpos] = HOME_Q
         d.ctrl[world.arm_actuators] = HOME_Q
@@ -523,11 +527,6 @@ class MujocoRobot(Robot):
         """Let moved objects come to rest, the arm holding still."""
         self._hold()
         self._step_for(seconds)
-
-
-PAD_OFFSET_M = 0.0132  # pad-body separation minus this = 85.1 mm fully open, 1.7 mm closed on nothing
-CARTESIAN_LINEAR_MAX_M_S = 0.2
-CARTESIAN_ANGULAR_MAX_RAD_S = 0.6
 
 
 def release_gl_context() -> None:
