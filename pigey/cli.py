@@ -7,6 +7,8 @@ Results go to stdout (one JSON object with ``--json`` or for ``bench``); logs go
 from __future__ import annotations
 
 import argparse
+import importlib
+import importlib.util
 import json
 import logging
 import signal
@@ -28,7 +30,8 @@ EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 def _cmd_serve(args: argparse.Namespace) -> int:
     from .runtime.host import run_service
 
-    return run_service(args.service, load_config(args))
+    options = {"ws_port": args.ws_port} if args.ws_port is not None else {}
+    return run_service(args.service, load_config(args), options=options)
 
 
 def _cmd_up(args: argparse.Namespace) -> int:
@@ -96,33 +99,29 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# One entry per benchmark: name -> "module:function" returning a JSON-able dict (imported lazily).
+BENCHMARKS: dict[str, str] = {
+    "rpc": "pigey.bench.rpc:run_rpc_bench",
+    "sim": "pigey.bench.sim:run_sim_bench",
+    "perception": "pigey.bench.perception:run_perception_bench",
+    "tamp": "pigey.bench.tamp:run_tamp_bench",
+    "vla": "pigey.bench.vla:run_vla_bench",
+}
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
-    benches: dict[str, Callable[[], dict]] = _bench_registry()
-    if args.target not in benches:
-        known = ", ".join(sorted(benches))
+    target = BENCHMARKS.get(args.target)
+    module_name, _, attr = (target or "").partition(":")
+    if target is None or importlib.util.find_spec(module_name) is None:
+        known = ", ".join(name for name, t in BENCHMARKS.items() if importlib.util.find_spec(t.split(":")[0]))
         print(f"pigey bench: {args.target!r} is not built yet; available: {known}", file=sys.stderr)
         return EXIT_USAGE
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="bench")
-    result = benches[args.target]()
+    run: Callable[[], dict] = getattr(importlib.import_module(module_name), attr)
+    result = run()
     print(json.dumps(result, indent=2 if not args.json else None))
     return EXIT_OK
-
-
-def _bench_registry() -> dict[str, Callable[[], dict]]:
-    """One entry per benchmark that exists; later issues add sim, perception, tamp, vla, episode."""
-
-    def rpc() -> dict:
-        from .bench.rpc import run_rpc_bench
-
-        return run_rpc_bench()
-
-    def sim() -> dict:
-        from .bench.sim import run_sim_bench
-
-        return run_sim_bench()
-
-    return {"rpc": rpc, "sim": sim}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -141,6 +140,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("serve", help="run one service (for compose or another machine)")
     p.add_argument("service", choices=list(SERVICES))
+    p.add_argument(
+        "--ws-port",
+        type=int,
+        metavar="PORT",
+        help="vla_server: openpi websocket port (default $PIGEY_VLA_WS_PORT or 8000; 0 = no websocket)",
+    )
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_serve)
 
@@ -162,7 +167,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_scenes)
 
     p = sub.add_parser("bench", help="benchmarks; each prints one JSON object on stdout")
-    p.add_argument("target", help="rpc or sim (more as the services land: perception, tamp, vla, episode)")
+    p.add_argument("target", help=f"one of: {', '.join(BENCHMARKS)}")
     p.add_argument("--json", action="store_true", help="compact JSON (always JSON)")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_bench)

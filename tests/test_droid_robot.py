@@ -228,6 +228,8 @@ def test_observe_without_a_camera_source_returns_robot_state_only(fake, robot):
     assert robot.camera_info() == ({}, {})
     with pytest.raises(ValueError, match="no camera source"):
         robot.observe(["wrist"], depth=False)
+    with pytest.raises(ValueError, match="simulator channel"):
+        robot.observe(None, depth=True, segmentation=True)
 
 
 def test_observe_passes_the_camera_source_frames_through(fake, clock):

@@ -69,6 +69,11 @@ def test_contract_over_the_transport(serve, bridge_core):
     assert {o.object_id for o in gt.objects} == {"cup", "doll"}
     seg = client.call(robot_bridge.SIM_SEGMENTATION, rb.SegmentationRequest(cameras=["exterior_1"]))
     assert set(np.unique(seg.masks["exterior_1"])) >= {-1, 0, 1}
+    with_seg = client.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=["exterior_1"], segmentation=True))
+    assert np.array_equal(with_seg.cameras["exterior_1"].segmentation, seg.masks["exterior_1"])
+    assert {(s.segment_id, s.label) for s in with_seg.segments} == {(o.segment_id, o.label) for o in seg.objects}
+    assert obs.segments == [] and frame.segmentation is None  # only on request
+    assert with_seg.without_segmentation().cameras["exterior_1"].segmentation is None
 
     with pytest.raises(BadRequest, match="unknown camera 'top'"):
         client.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=["top"]))

@@ -50,8 +50,8 @@ class RobotBridgeCore:
 
     def observe(self, request: rb.ObserveRequest) -> Observation:
         try:
-            return self.robot.observe(request.cameras, request.depth)
-        except ValueError as exc:  # unknown camera name
+            return self.robot.observe(request.cameras, request.depth, request.segmentation)
+        except ValueError as exc:  # unknown camera name, or no segmentation channel
             raise BadRequest(str(exc)) from None
 
     def camera_info(self, request: Empty) -> rb.CameraInfoReply:

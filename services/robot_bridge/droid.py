@@ -404,8 +404,13 @@ class DroidRobot(Robot):
             time_s=max(0.0, float(now)),
         )
 
-    def observe(self, cameras: list[str] | None, depth: bool) -> Observation:
+    def observe(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
         """Frames from the camera source, then robot state. Without a source: no cameras."""
+        if segmentation:
+            raise ValueError(
+                "segmentation is a simulator channel and a real robot has none; "
+                "run perception with a real detector (PIGEY_DETECTOR) instead"
+            )
         if self._cameras is None:
             if cameras:
                 raise ValueError(

@@ -66,8 +66,12 @@ class Robot(abc.ABC):
         """Current proprioception (joints, gripper, ``is_grasped``, TCP pose)."""
 
     @abc.abstractmethod
-    def observe(self, cameras: list[str] | None, depth: bool) -> Observation:
-        """Camera frames (all cameras when ``cameras`` is None) and robot state at one instant."""
+    def observe(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
+        """Camera frames (all cameras when ``cameras`` is None) and robot state at one instant.
+
+        ``segmentation`` asks for the simulator's instance-segmentation channel; a robot without
+        one raises ``ValueError`` saying so.
+        """
 
     @abc.abstractmethod
     def camera_info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:

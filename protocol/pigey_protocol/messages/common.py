@@ -85,6 +85,8 @@ class CameraFrame(Message):
     intrinsics: CameraIntrinsics
     camera_to_base: Pose  # extrinsics: the camera's optical frame in the robot base frame
     time_s: NonNegative = 0.0
+    # Simulator only: (H, W) instance ids per pixel (see Observation.segments), -1 = no object.
+    segmentation: Array((None, None), "int32") | None = None
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -93,6 +95,8 @@ class CameraFrame(Message):
             raise ValueError(f"rgb is {w}x{h} but intrinsics say {self.intrinsics.width}x{self.intrinsics.height}")
         if self.depth is not None and self.depth.shape != (h, w):
             raise ValueError(f"depth shape {self.depth.shape} differs from rgb {(h, w)}")
+        if self.segmentation is not None and self.segmentation.shape != (h, w):
+            raise ValueError(f"segmentation shape {self.segmentation.shape} differs from rgb {(h, w)}")
 
     @classmethod
     def example(cls) -> CameraFrame:
@@ -106,11 +110,32 @@ class CameraFrame(Message):
         )
 
 
+class Segment(Message):
+    """One instance of the simulator's segmentation channel: its id in the masks and its label.
+
+    This is what a simulated instance-segmentation sensor reports (the scene's object label),
+    not ground-truth state: no poses, no scene ids.
+    """
+
+    segment_id: Annotated[int, msgspec.Meta(ge=0)]
+    label: Label
+
+
 class Observation(Message):
-    """What the robot senses: named camera frames and robot state."""
+    """What the robot senses: named camera frames and robot state.
+
+    In simulation an observe may also carry the segmentation channel: per-camera instance masks
+    (``CameraFrame.segmentation``) and ``segments`` naming their ids. Real robots have neither.
+    """
 
     cameras: dict[str, CameraFrame]  # e.g. "exterior_1", "exterior_2", "wrist"
     robot: RobotState
+    segments: list[Segment] = []
+
+    def without_segmentation(self) -> Observation:
+        """The same observation with the simulator's segmentation channel removed."""
+        frames = {n: msgspec.structs.replace(f, segmentation=None) for n, f in self.cameras.items()}
+        return msgspec.structs.replace(self, cameras=frames, segments=[])
 
 
 class Trajectory(Message):

@@ -46,6 +46,7 @@ class ResetReply(Message):
 class ObserveRequest(Message):
     cameras: list[str] | None = None  # None = every camera
     depth: bool = True  # include depth images
+    segmentation: bool = False  # include the simulator's segmentation channel (simulator only)
 
 
 class ExecuteTrajectoryRequest(Message):

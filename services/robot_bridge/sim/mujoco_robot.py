@@ -20,7 +20,7 @@ import threading
 from typing import Any
 
 import numpy as np
-from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState
+from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState, Segment
 from pigey_protocol.messages.robot_bridge import ObjectState, SimStateReply
 
 from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
@@ -305,7 +305,7 @@ class MujocoRobot(Robot):
             renderer.disable_segmentation_rendering()
             release_gl_context()
 
-    def observe(self, cameras: list[str] | None, depth: bool) -> Observation:
+    def observe(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
         names = self._check_cameras(cameras)
         self.episode.on_observe(self)
         mujoco.mj_forward(self.world.model, self.world.data)
@@ -319,8 +319,10 @@ class MujocoRobot(Robot):
                 intrinsics=self.intrinsics(name),
                 camera_to_base=self.camera_pose(name),
                 time_s=now,
+                segmentation=self.segmentation(name) if segmentation else None,
             )
-        return Observation(cameras=frames, robot=self.state())
+        segments = [Segment(segment_id=i, label=self.labels.get(oid, oid)) for i, oid in enumerate(self.world.object_ids)]
+        return Observation(cameras=frames, robot=self.state(), segments=segments if segmentation else [])
 
     def camera_info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:
         mujoco.mj_forward(self.world.model, self.world.data)
