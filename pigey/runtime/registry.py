@@ -25,7 +25,7 @@ SERVICE_FACTORIES: dict[str, str] = {
     "robot_bridge": "services.robot_bridge.service:build",
     "perception": _PLACEHOLDER,
     "tamp": _PLACEHOLDER,
-    "vla_server": _PLACEHOLDER,
+    "vla_server": "services.vla_server.service:build",
     "orchestrator": _PLACEHOLDER,
 }
 assert SERVICE_FACTORIES.keys() == SERVICES.keys(), "every service in the protocol needs a factory"

@@ -23,6 +23,9 @@ class InferRequest(Message):
     joint_position: Array((7,), "float32", "float64")
     gripper_position: Array((1,), "float32", "float64")  # 0 open ... 1 closed
     prompt: Prompt
+    # Optional: the full robot_bridge observation (depth, camera parameters and, in simulation, the
+    # segmentation channel) for policies that localise objects in 3-D, such as the scripted one.
+    observation: Observation | None = None
 
 
 class InferReply(Message):
@@ -36,12 +39,14 @@ class RolloutRequest(Message):
     subgoal: Prompt
     max_steps: Annotated[int, msgspec.Meta(ge=1, le=10_000)] = 300
     open_loop_horizon: Annotated[int, msgspec.Meta(ge=1, le=100)] = 8  # re-query every H steps
-    record_frames: bool = False
+    record_frames: bool = False  # frames of the policy's cameras, half resolution, every frame_stride steps
+    frame_stride: Annotated[int, msgspec.Meta(ge=1, le=1000)] = 1
 
 
 class RolloutReply(Message):
     steps: int
-    failure: FailureCode | None = None  # e.g. step_budget_exhausted, cancelled
+    failure: FailureCode | None = None  # e.g. step_budget_exhausted, cancelled; None: the policy said done
+    detail: str = ""  # a deterministic annotation of how the rollout ended (for the reasoner)
     elapsed_s: NonNegative
     observation: Observation  # after the rollout
     frames: dict[str, Array((None, None, None, 3), "uint8")] = {}  # camera -> (T, H, W, 3)

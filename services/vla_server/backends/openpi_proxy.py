@@ -1,0 +1,206 @@
+"""``openpi`` backend: forwards every query to a real openpi policy server (pi0.5-DROID, pi0.5-LIBERO, ...).
+
+Uses the PyPI ``openpi-client`` package (``WebsocketClientPolicy``), imported when this backend
+is built. The connection is opened on first use and re-opened once after it drops. Pigey
+extras (``pigey/...`` keys) are stripped before sending: openpi servers do not read them.
+
+``observation_format`` adapts our DROID-style observation to what the server's policy expects:
+
+* ``droid`` (default): sent as is; actions (chunk, 8) are DROID joint velocities + gripper.
+* ``libero``: keys ``observation/image``, ``observation/wrist_image`` (rotated 180 degrees, as
+  LIBERO renders them) and ``observation/state`` (8: TCP position 3, axis-angle 3, gripper 2 =
+  finger positions, m); the (chunk, 7) end-effector delta actions (xyz, rotation, gripper -1
+  open ... +1 closed) become 8-column ``cartesian_velocity`` rows (6 velocities, a zero pad,
+  gripper 0 ... 1). The TCP pose comes from the extras ``pigey/tcp_position`` and
+  ``pigey/tcp_axis_angle`` when present, else from forward kinematics of the joints.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import threading
+from collections.abc import Callable
+from typing import Any
+from urllib.parse import urlparse
+
+import numpy as np
+from pigey_protocol.messages.vla_server import PolicyMetadata
+
+from ..errors import PolicyLoadError, PolicyUnavailable, VlaError
+from ..policy import EXTERIOR_KEY, EXTRA_PREFIX, GRIPPER_KEY, JOINT_KEY, PROMPT_KEY, WRIST_KEY, Policy, resize_with_pad
+
+log = logging.getLogger("pigey.vla_server.openpi")
+
+LIBERO_FINGER_OPEN_M = 0.04  # one finger's travel, fully open (the LIBERO Panda gripper qpos)
+
+
+@dataclasses.dataclass(frozen=True)
+class ObservationFormat:
+    """How one kind of openpi policy reads observations and what its actions mean."""
+
+    name: str
+    to_server: Callable[[dict[str, Any]], dict[str, Any]]
+    from_server: Callable[[np.ndarray], np.ndarray]
+    action_space: str
+    chunk_size: int
+    server_action_dim: int
+
+
+def _droid_in(obs: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in obs.items() if not k.startswith(EXTRA_PREFIX)}
+
+
+def _droid_out(actions: np.ndarray) -> np.ndarray:
+    return actions[:, :8]
+
+
+def _axis_angle(rotation: np.ndarray) -> np.ndarray:
+    angle = float(np.arccos(np.clip((np.trace(rotation) - 1) / 2, -1.0, 1.0)))
+    if angle < 1e-9:
+        return np.zeros(3)
+    axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
+    norm = np.linalg.norm(axis)
+    if norm < 1e-9:  # angle ~ pi: the axis is the dominant column of (R + I)
+        column = (rotation + np.eye(3))[:, int(np.argmax(np.diag(rotation)))]
+        return column / np.linalg.norm(column) * angle
+    return axis / norm * angle
+
+
+def _libero_in(obs: dict[str, Any]) -> dict[str, Any]:
+    if "pigey/tcp_position" in obs:
+        position = np.asarray(obs["pigey/tcp_position"], dtype=np.float64)
+        axis_angle = np.asarray(obs["pigey/tcp_axis_angle"], dtype=np.float64)
+    else:
+        from pigey.kinematics import fk
+
+        pose = fk(np.asarray(obs[JOINT_KEY], dtype=np.float64))
+        position, axis_angle = pose.position, _axis_angle(pose.rotation)
+    finger = LIBERO_FINGER_OPEN_M * (1.0 - float(np.asarray(obs[GRIPPER_KEY]).reshape(-1)[0]))
+    state = np.concatenate([position, axis_angle, [finger, -finger]]).astype(np.float32)
+    return {
+        "observation/image": resize_with_pad(np.asarray(obs[EXTERIOR_KEY])[::-1, ::-1], 224, 224),
+        "observation/wrist_image": resize_with_pad(np.asarray(obs[WRIST_KEY])[::-1, ::-1], 224, 224),
+        "observation/state": state,
+        PROMPT_KEY: obs[PROMPT_KEY],
+    }
+
+
+def _libero_out(actions: np.ndarray) -> np.ndarray:
+    out = np.zeros((len(actions), 8))
+    out[:, :6] = np.clip(actions[:, :6], -1.0, 1.0)
+    out[:, 7] = (np.clip(actions[:, 6], -1.0, 1.0) + 1.0) / 2.0
+    return out
+
+
+FORMATS: dict[str, ObservationFormat] = {
+    "droid": ObservationFormat("droid", _droid_in, _droid_out, "joint_velocity", 15, 8),
+    "libero": ObservationFormat("libero", _libero_in, _libero_out, "cartesian_velocity", 10, 7),
+}
+
+
+def parse_address(url: str) -> tuple[str, int]:
+    """(host, port) of ``ws://host:port``, ``host:port`` or ``host`` (port 8000, openpi's default)."""
+    parsed = urlparse(url if "://" in url else f"ws://{url}")
+    if parsed.scheme not in ("ws", "wss") or not parsed.hostname:
+        raise PolicyLoadError(f"openpi server address {url!r} is not ws://HOST:PORT; set PIGEY_OPENPI_URL")
+    return parsed.hostname, parsed.port or 8000
+
+
+class OpenpiPolicy(Policy):
+    """A remote openpi policy (module docstring). ``url``: ``ws://host:port``; ``api_key``: optional."""
+
+    def __init__(self, url: str, *, api_key: str | None = None, observation_format: str = "droid") -> None:
+        try:
+            from openpi_client import websocket_client_policy
+        except ImportError as exc:
+            raise PolicyLoadError(
+                f"the openpi backend needs the openpi-client package ({exc}); pip install openpi-client==0.1.2"
+            ) from None
+        if observation_format not in FORMATS:
+            raise PolicyLoadError(
+                f"unknown openpi observation format {observation_format!r}; use one of {', '.join(FORMATS)}"
+            )
+        self._client_class = websocket_client_policy.WebsocketClientPolicy
+        self.url = url
+        self.host, self.port = parse_address(url)
+        self.api_key = api_key or None
+        self.format = FORMATS[observation_format]
+        self._client: Any = None
+        self._server_metadata: dict[str, Any] = {}
+        self._lock = threading.Lock()
+
+    # -- connection ----------------------------------------------------------------------------
+
+    def _connect(self) -> Any:
+        if self._client is None:
+            try:
+                self._client = self._client_class(f"ws://{self.host}", self.port, api_key=self.api_key)
+            except Exception as exc:  # noqa: BLE001 - refused, DNS, handshake: all mean "not reachable"
+                raise PolicyUnavailable(
+                    f"cannot reach the openpi server at ws://{self.host}:{self.port} ({type(exc).__name__}: {exc}); "
+                    "start it (openpi scripts/serve_policy.py) or fix PIGEY_OPENPI_URL"
+                ) from None
+            metadata = self._client.get_server_metadata()
+            self._server_metadata = metadata if isinstance(metadata, dict) else {}
+        return self._client
+
+    def _drop(self) -> None:
+        client, self._client = self._client, None
+        ws = getattr(client, "_ws", None)
+        if ws is not None:
+            try:
+                ws.close()
+            except Exception:  # noqa: BLE001 - closing a dead connection
+                pass
+
+    # -- Policy --------------------------------------------------------------------------------
+
+    @property
+    def metadata(self) -> PolicyMetadata:
+        with self._lock:
+            try:
+                self._connect()
+            except PolicyUnavailable:
+                pass  # metadata must answer even while the server is down: report the defaults
+            server = self._server_metadata
+        extra = {"action_space": self.format.action_space, "url": f"ws://{self.host}:{self.port}"}
+        extra["observation_format"] = self.format.name
+        extra.update({f"server/{k}": str(v) for k, v in server.items() if isinstance(v, (str, int, float, bool))})
+        return PolicyMetadata(
+            backend="openpi",
+            action_dim=8,
+            chunk_size=int(server.get("chunk_size", server.get("action_horizon", self.format.chunk_size))),
+            control_hz=float(server.get("control_hz", 15.0)),
+            image_size=(224, 224),
+            extra=extra,
+        )
+
+    def infer(self, obs: dict[str, Any]) -> dict[str, Any]:
+        request = self.format.to_server(obs)
+        with self._lock:
+            for attempt in (1, 2):
+                client = self._connect()
+                try:
+                    result = client.infer(request)
+                    break
+                except RuntimeError as exc:  # a text frame: the server's traceback; its policy failed
+                    self._drop()
+                    raise VlaError(f"the openpi server at ws://{self.host}:{self.port} failed: {exc}") from None
+                except Exception as exc:  # noqa: BLE001 - connection dropped: reconnect once
+                    self._drop()
+                    if attempt == 2:
+                        raise PolicyUnavailable(
+                            f"the openpi server at ws://{self.host}:{self.port} dropped the connection "
+                            f"({type(exc).__name__}: {exc}); is it still running?"
+                        ) from None
+        out = dict(result)
+        out["actions"] = self.format.from_server(np.asarray(result["actions"], dtype=np.float64))
+        return out
+
+    def reset(self) -> None:
+        pass  # openpi policies are stateless between queries; the client's reset does nothing
+
+    def close(self) -> None:
+        with self._lock:
+            self._drop()

@@ -1,0 +1,349 @@
+"""``scripted`` backend: a simulator policy that understands only short concrete subgoals.
+
+It reads only the observation it is given (never simulator state): the prompt, the joint and
+gripper positions, and the pigey extras (depth, segmentation, camera parameters of every camera;
+:mod:`services.vla_server.policy`). Words of the prompt are matched to segment labels
+(:mod:`.scripted_language`), the named objects are localised from depth + segmentation
+(:mod:`.scripted_perception`), and a short sequence of phases (approach, descend, close, lift,
+carry, lower, release, retreat) is followed with a resolved-rate controller on the TCP
+(``pigey.kinematics`` Jacobian, damped least squares, a null-space pull to the home posture).
+Each query returns a DROID chunk (15 rows: 7 joint velocities in [-1, 1] as fractions of the
+simulator's joint speed limits, then the gripper position 0 open ... 1 closed) predicted by
+running that controller forward from the observed joints.
+
+Closed loop: phase changes are decided on the *observed* state at each query (TCP at the target,
+gripper settled between two queries); after a lift it checks the gripper (closed on nothing:
+re-localise and try again, twice). The reply carries ``pigey/done`` once the subgoal's last phase
+is over. Prompts it does not understand get its best guess from recognised label words, or it
+holds still; it never raises for an instruction.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Literal
+
+import numpy as np
+from pigey_protocol.messages.vla_server import PolicyMetadata
+
+from ..errors import PolicyInputError
+from ..policy import DONE_KEY, GRIPPER_KEY, JOINT_KEY, PROMPT_KEY, ObservationNeeds, Policy
+from .scripted_language import Intent, parse
+from .scripted_perception import ObjectEstimate, estimate, segment_labels, segment_points
+
+CHUNK = 15
+CONTROL_HZ = 15.0
+DT = 1.0 / CONTROL_HZ
+CAMERAS = ("exterior_1", "exterior_2", "wrist")
+# What a joint action of 1.0 means in the simulator (robot_bridge's FR3 velocity limits), rad/s.
+JOINT_SPEED_FULL_SCALE = np.array([2.62, 2.62, 2.62, 2.62, 5.26, 4.18, 5.26])
+HOME_Q = np.array([0.0, -np.pi / 5, 0.0, -4 * np.pi / 5, 0.0, 3 * np.pi / 5, 0.0])
+ACTION_MAX = 0.9
+TAU_S = 0.15  # time constant of the TCP servo: speed = error / TAU_S, capped
+FAST_M_S, MEDIUM_M_S, SLOW_M_S = 0.3, 0.12, 0.06
+ANGULAR_RAD_S = 1.2
+NULL_GAIN = 0.5
+DAMPING = 1e-3
+LIMIT_MARGIN_RAD = 0.02
+EMPTY_GRIPPER = 0.96  # gripper position above this after closing: the fingers met (nothing held)
+GRIP_SETTLED = 0.01  # change in gripper position between two queries that counts as settled
+MAX_QUERIES_PER_PHASE = 14
+MAX_GRASP_TRIES = 3
+TALL_M = 0.12
+WALL_INSET_M = 0.003
+RIM_BELOW_TOP_M = 0.012
+PUSH_DISTANCE_M = 0.15
+
+_DOWN = np.array([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])
+
+
+def top_down(yaw: float) -> np.ndarray:
+    """TCP rotation pointing down; at yaw 0 the fingers close along the base y axis."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ _DOWN
+
+
+def rotation_vector(rotation: np.ndarray) -> np.ndarray:
+    """Axis * angle (rad) of a rotation matrix."""
+    cos = np.clip((np.trace(rotation) - 1.0) / 2.0, -1.0, 1.0)
+    angle = float(np.arccos(cos))
+    axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
+    norm = float(np.linalg.norm(axis))
+    if angle < 1e-9:
+        return np.zeros(3)
+    if norm < 1e-9:  # angle ~ pi
+        column = (rotation + np.eye(3))[:, int(np.argmax(np.diag(rotation)))]
+        return column / np.linalg.norm(column) * angle
+    return axis / norm * angle
+
+
+@dataclasses.dataclass
+class Phase:
+    """One step of a plan: move the TCP to ``position`` at ``yaw`` (or hold it there while the
+    gripper acts, ``kind="grip"``), with the gripper at ``gripper``."""
+
+    name: str
+    kind: Literal["move", "grip"]
+    position: np.ndarray
+    yaw: float
+    gripper: float
+    speed_m_s: float = FAST_M_S
+    tolerance_m: float = 0.01
+    check_grasp: bool = False  # after this phase: an empty gripper restarts the grasp
+
+
+@dataclasses.dataclass
+class _Progress:
+    queries: int = 0
+    best_error_m: float = np.inf
+    stalled: int = 0
+    last_gripper: float | None = None
+
+
+class ScriptedPolicy(Policy):
+    """The embedded sim policy (module docstring). One instance serves one robot at a time."""
+
+    def __init__(self) -> None:
+        from pigey.kinematics import ArmKinematics
+
+        self.kin = ArmKinematics()
+        self._metadata = PolicyMetadata(
+            backend="scripted",
+            action_dim=8,
+            chunk_size=CHUNK,
+            control_hz=CONTROL_HZ,
+            image_size=(224, 224),
+            extra={"action_space": "joint_velocity", "cameras": ",".join(CAMERAS)},
+        )
+        self.reset()
+
+    @property
+    def metadata(self) -> PolicyMetadata:
+        return self._metadata
+
+    @property
+    def needs(self) -> ObservationNeeds:
+        return ObservationNeeds(depth=True, segmentation=True, extra_cameras=CAMERAS)
+
+    def reset(self) -> None:
+        self._prompt: str | None = None
+        self._intent: Intent | None = None
+        self._phases: list[Phase] = []
+        self._index = 0
+        self._progress = _Progress()
+        self._tries = 0
+        self._done = False
+
+    # -- one query -----------------------------------------------------------------------------
+
+    def infer(self, obs: dict[str, Any]) -> dict[str, Any]:
+        q, gripper, prompt = self._read(obs)
+        if prompt != self._prompt:
+            self.reset()
+            self._prompt = prompt
+        if not self._phases and not self._done:
+            self._plan(obs, q)
+        elif self._index == 0 and self._phases and self._intent is not None:
+            self._plan(obs, q)  # still approaching: refine the plan with the newest view
+        self._advance(q, gripper, obs)
+        actions = self._chunk(q, gripper)
+        return {"actions": actions, DONE_KEY: self._done, "pigey/phase": self._phase_name()}
+
+    def _read(self, obs: dict[str, Any]) -> tuple[np.ndarray, float, str]:
+        try:
+            q = np.asarray(obs[JOINT_KEY], dtype=np.float64).reshape(7)
+            gripper = float(np.asarray(obs[GRIPPER_KEY], dtype=np.float64).reshape(-1)[0])
+        except KeyError as exc:
+            raise PolicyInputError(f"the observation lacks {exc.args[0]!r}") from None
+        except (ValueError, TypeError) as exc:
+            raise PolicyInputError(f"joint_position must be (7,) and gripper_position (1,): {exc}") from None
+        if not np.all(np.isfinite(q)):
+            raise PolicyInputError("joint_position contains NaN or infinite values")
+        return q, gripper, str(obs.get(PROMPT_KEY, ""))
+
+    def _phase_name(self) -> str:
+        if self._done:
+            return "done"
+        return self._phases[self._index].name if self._phases else "idle"
+
+    # -- planning ------------------------------------------------------------------------------
+
+    def _plan(self, obs: dict[str, Any], q: np.ndarray) -> None:
+        labels = segment_labels(obs)
+        # Keep the intent while a plan runs (labels do not change); without one, read the prompt
+        # again: the objects it names may have come into view.
+        intent = self._intent if self._intent is not None and self._phases else parse(self._prompt or "", labels)
+        tcp = self.kin.fk(q)
+        yaw_now = float(np.arctan2(tcp.rotation[1, 0], tcp.rotation[0, 0]))
+        phases: list[Phase] | None = None
+        if intent.action == "open":
+            phases = [Phase("open", "grip", tcp.position.copy(), yaw_now, 0.0)]
+        elif intent.action in ("pick", "put", "push") and intent.obj is not None:
+            obj = estimate(obs, intent.obj, labels.get(intent.obj, ""))
+            if obj is not None:
+                if intent.action == "push":
+                    phases = self._push_phases(obj, intent, yaw_now)
+                else:
+                    phases = self._grasp_phases(obs, intent.obj, obj, yaw_now)
+                    if phases is not None and intent.action == "put":
+                        target = estimate(obs, intent.target, labels.get(intent.target, "")) if intent.target else None
+                        phases = None if target is None else phases + self._place_phases(phases, obj, target, intent)
+        self._intent = intent
+        refining = bool(self._phases) and self._index == 0
+        if phases is None:  # nothing to act on (not understood, or not visible): hold still
+            if not refining:  # while refining, an object hidden for a moment keeps the last plan
+                self._phases = []
+            return
+        if refining:
+            self._phases = phases  # refined plan, same phase
+            return
+        self._phases, self._index, self._progress = phases, 0, _Progress()
+
+    def _grasp_phases(self, obs: dict[str, Any], segment: int, obj: ObjectEstimate, yaw_now: float) -> list[Phase]:
+        if obj.hollow:  # rim grasp on the far (+x) wall, fingers closing radially
+            points = segment_points(obs, segment)
+            row = points[np.abs(points[:, 1] - obj.centre[1]) < 0.012]
+            rim_x = float(np.percentile(row[:, 0], 99)) if len(row) >= 5 else obj.centre[0] + obj.half_extents[0]
+            grasp = np.array([rim_x - WALL_INSET_M, obj.centre[1], obj.top_z - RIM_BELOW_TOP_M])
+            yaw = np.pi / 2
+        else:
+            h = obj.top_z
+            z = h - 0.04 if h > TALL_M else max(0.01, min(h * 0.5, h - 0.02))
+            grasp = np.array([obj.centre[0], obj.centre[1], z])
+            yaw = obj.yaw  # fingers close across the footprint's short axis
+        yaw = _nearest_equivalent(yaw, yaw_now)
+        above = grasp + np.array([0.0, 0.0, max(0.10, obj.top_z + 0.06 - grasp[2])])
+        lift = grasp.copy()
+        lift[2] = max(0.22, grasp[2] + 0.15)
+        return [
+            Phase("approach", "move", above, yaw, 0.0, FAST_M_S, 0.01),
+            Phase("descend", "move", grasp, yaw, 0.0, SLOW_M_S, 0.006),
+            Phase("close", "grip", grasp, yaw, 1.0),
+            Phase("lift", "move", lift, yaw, 1.0, MEDIUM_M_S, 0.02, check_grasp=True),
+        ]
+
+    def _place_phases(
+        self, grasp_phases: list[Phase], obj: ObjectEstimate, target: ObjectEstimate, intent: Intent
+    ) -> list[Phase]:
+        grasp = grasp_phases[1].position
+        yaw = grasp_phases[1].yaw
+        hang = grasp[2]  # the object's bottom hangs this far below the TCP (it stood on the table)
+        offset = grasp[:2] - obj.centre  # TCP relative to the object's middle
+        xy = target.centre + offset
+        clearance = 0.02 if intent.relation == "in" else 0.015
+        release_z = target.top_z + hang + clearance
+        carry_z = max(grasp_phases[3].position[2], release_z + 0.08)
+        return [
+            Phase("carry", "move", np.array([xy[0], xy[1], carry_z]), yaw, 1.0, FAST_M_S, 0.015),
+            Phase("lower", "move", np.array([xy[0], xy[1], release_z]), yaw, 1.0, SLOW_M_S, 0.008),
+            Phase("release", "grip", np.array([xy[0], xy[1], release_z]), yaw, 0.0),
+            Phase("retreat", "move", np.array([xy[0], xy[1], release_z + 0.12]), yaw, 0.0, MEDIUM_M_S, 0.02),
+        ]
+
+    def _push_phases(self, obj: ObjectEstimate, intent: Intent, yaw_now: float) -> list[Phase]:
+        direction = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0), "back": (-1.0, 0.0)}[
+            intent.direction or "left"
+        ]
+        d = np.array(direction)
+        reach = max(obj.half_extents) + 0.035
+        start = obj.centre - d * reach
+        z = float(np.clip(obj.top_z * 0.5, 0.015, 0.04))
+        end = obj.centre + d * (PUSH_DISTANCE_M - reach + 0.02)
+        # Fingers closed, the gripper's flat side facing the push direction.
+        yaw = _nearest_equivalent(float(np.arctan2(d[1], d[0])), yaw_now)
+        high = max(obj.top_z + 0.08, 0.12)
+        return [
+            Phase("approach", "move", np.array([start[0], start[1], high]), yaw, 1.0, FAST_M_S, 0.01),
+            Phase("descend", "move", np.array([start[0], start[1], z]), yaw, 1.0, SLOW_M_S, 0.006),
+            Phase("push", "move", np.array([end[0], end[1], z]), yaw, 1.0, SLOW_M_S, 0.01),
+            Phase("retreat", "move", np.array([end[0], end[1], high]), yaw, 1.0, MEDIUM_M_S, 0.02),
+        ]
+
+    # -- progress on the observed state --------------------------------------------------------
+
+    def _advance(self, q: np.ndarray, gripper: float, obs: dict[str, Any]) -> None:
+        while self._phases and not self._done:
+            phase = self._phases[self._index]
+            progress = self._progress
+            progress.queries += 1
+            if phase.kind == "grip":
+                settled = progress.last_gripper is not None and abs(gripper - progress.last_gripper) < GRIP_SETTLED
+                opened = phase.gripper < 0.5 and gripper < 0.05
+                complete = progress.queries >= 2 and (settled or opened)
+                progress.last_gripper = gripper
+            else:
+                tcp = self.kin.fk(q)
+                error = float(np.linalg.norm(phase.position - tcp.position))
+                if error < progress.best_error_m - 0.001:
+                    progress.best_error_m, progress.stalled = error, 0
+                else:
+                    progress.stalled += 1
+                complete = error < phase.tolerance_m or progress.stalled >= 3
+            if progress.queries > MAX_QUERIES_PER_PHASE:
+                complete = True
+            if not complete:
+                return
+            if phase.check_grasp and gripper > EMPTY_GRIPPER:
+                self._tries += 1
+                if self._tries < MAX_GRASP_TRIES:  # nothing held: look again and retry
+                    self._phases, self._index, self._progress = [], 0, _Progress()
+                    self._plan(obs, q)
+                    return
+            self._index += 1
+            self._progress = _Progress()
+            if self._index >= len(self._phases):
+                self._done = True
+                self._index = len(self._phases) - 1
+                return
+
+    # -- the chunk -----------------------------------------------------------------------------
+
+    def _chunk(self, q: np.ndarray, gripper: float) -> np.ndarray:
+        actions = np.zeros((CHUNK, 8))
+        if not self._phases:
+            actions[:, 7] = 1.0 if gripper >= 0.5 else 0.0
+            return actions
+        index = self._index
+        q_pred = q.copy()
+        for k in range(CHUNK):
+            phase = self._phases[index]
+            if self._done:
+                actions[k, 7] = phase.gripper
+                continue
+            velocity, q_next, error = self._servo(q_pred, phase)
+            actions[k, :7] = velocity
+            actions[k, 7] = phase.gripper
+            q_pred = q_next
+            # Chain motion phases in the prediction; gripper phases wait for an observed check.
+            if phase.kind == "move" and error < phase.tolerance_m * 0.5 and not phase.check_grasp:
+                if index + 1 < len(self._phases) and self._phases[index + 1].kind == "move":
+                    index += 1
+        return actions
+
+    def _servo(self, q: np.ndarray, phase: Phase) -> tuple[np.ndarray, np.ndarray, float]:
+        """(action (7,), predicted next joints, position error m) of one control step towards ``phase``."""
+        tcp = self.kin.fk(q)
+        error_p = phase.position - tcp.position
+        error_r = rotation_vector(top_down(phase.yaw) @ tcp.rotation.T)
+        v = _cap(error_p / TAU_S, phase.speed_m_s)
+        w = _cap(error_r / TAU_S, ANGULAR_RAD_S)
+        jac = self.kin.jacobian(q)
+        pinv = jac.T @ np.linalg.inv(jac @ jac.T + DAMPING * np.eye(6))
+        qdot = pinv @ np.concatenate([v, w]) + (np.eye(7) - pinv @ jac) @ (NULL_GAIN * (HOME_Q - q))
+        q_next = np.clip(q + qdot * DT, self.kin.lower + LIMIT_MARGIN_RAD, self.kin.upper - LIMIT_MARGIN_RAD)
+        action = (q_next - q) / (JOINT_SPEED_FULL_SCALE * DT)
+        peak = float(np.max(np.abs(action)))
+        if peak > ACTION_MAX:
+            action *= ACTION_MAX / peak
+        return action, q + action * JOINT_SPEED_FULL_SCALE * DT, float(np.linalg.norm(error_p))
+
+
+def _cap(vector: np.ndarray, limit: float) -> np.ndarray:
+    norm = float(np.linalg.norm(vector))
+    return vector if norm <= limit else vector * (limit / norm)
+
+
+def _nearest_equivalent(yaw: float, reference: float) -> float:
+    """``yaw`` or ``yaw + pi`` (the same grasp for a two-finger gripper), whichever is nearer ``reference``."""
+    candidates = [yaw + k * np.pi for k in range(-2, 3)]
+    return float(min(candidates, key=lambda a: abs((a - reference + np.pi) % (2 * np.pi) - np.pi)))

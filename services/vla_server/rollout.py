@@ -1,0 +1,123 @@
+"""Server-side VLARollout: the paper's pi0.5 inference loop (Appendix "pi0.5 Inference Loop") against robot_bridge.
+
+For t = 1 .. K (``max_steps``): when the chunk is empty or ``H`` (``open_loop_horizon``) of its
+actions have run, observe (the cameras and channels the policy ``needs``), resize the images to
+the policy's input size and infer a new chunk; take the next action, binarise its gripper value
+at 0.5, clip velocities to [-1, 1] and send it with robot_bridge ``step_action``; record a
+frame if asked. On a real robot the loop is paced to the control rate; in simulation it runs as
+fast as the simulator steps (``realtime=False``). Observations are fetched only when the policy
+is queried: between queries the policy does not look, so a per-step observation would be waste.
+
+How it ends (``RolloutReply.failure``):
+
+* ``None``: the policy said the instruction is done (reply extra ``pigey/done``); openpi
+  policies never say so, so their rollouts end by the budget;
+* ``step_budget_exhausted``: ``max_steps`` actions ran;
+* ``cancelled``: ``should_stop()`` became true (the ``cancel`` RPC, or SIGTERM);
+* ``limit_violation``: robot_bridge refused an action (the refusal is in ``detail``).
+
+Other robot_bridge errors (unavailable, timeout) propagate: the rollout did not run as asked.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable
+
+import numpy as np
+from pigey_protocol import ServiceClient
+from pigey_protocol.errors import Refused
+from pigey_protocol.messages import robot_bridge as rb
+from pigey_protocol.messages.common import FailureCode, Observation
+from pigey_protocol.messages.vla_server import RolloutReply, RolloutRequest
+from pigey_protocol.services import robot_bridge
+
+from .policy import DONE_KEY, Policy, check_actions, observation_to_input, resize_with_pad
+
+log = logging.getLogger("pigey.vla_server.rollout")
+
+GRIPPER_THRESHOLD = 0.5
+
+
+def prepare_action(action: np.ndarray) -> np.ndarray:
+    """One chunk row ready for the robot: velocities clipped to [-1, 1], gripper binarised at 0.5."""
+    out = np.clip(np.asarray(action, dtype=np.float64)[:8], -1.0, 1.0)
+    out[7] = 1.0 if action[7] >= GRIPPER_THRESHOLD else 0.0
+    return out
+
+
+def run_rollout(
+    policy: Policy,
+    robot: ServiceClient,
+    request: RolloutRequest,
+    *,
+    should_stop: Callable[[], bool] = lambda: False,
+    realtime: bool = False,
+) -> RolloutReply:
+    """Run ``request.subgoal`` for up to ``request.max_steps`` control steps (module docstring)."""
+    metadata = policy.metadata
+    needs = policy.needs
+    action_space = metadata.extra.get("action_space", "joint_velocity")
+    period_s = 1.0 / metadata.control_hz
+    record_cameras = list(dict.fromkeys(needs.images.values()))
+    frames: dict[str, list[np.ndarray]] = {name: [] for name in record_cameras} if request.record_frames else {}
+    observe_request = rb.ObserveRequest(cameras=needs.cameras(), depth=needs.depth, segmentation=needs.segmentation)
+
+    chunk: np.ndarray | None = None
+    index = 0
+    steps = 0
+    failure: FailureCode | None = FailureCode.STEP_BUDGET_EXHAUSTED
+    detail = ""
+    started = time.monotonic()
+    while steps < request.max_steps:
+        if should_stop():
+            failure, detail = FailureCode.CANCELLED, f"cancelled after {steps} steps"
+            break
+        if chunk is None or index >= request.open_loop_horizon or index >= len(chunk):
+            observation = robot.call(robot_bridge.OBSERVE, observe_request)
+            result = policy.infer(observation_to_input(observation, request.subgoal, needs, metadata.image_size))
+            chunk, index = check_actions(result, metadata), 0
+            if bool(result.get(DONE_KEY, False)):
+                failure, detail = None, f"the policy reported the subgoal done after {steps} steps"
+                break
+        action = prepare_action(chunk[index])
+        record = request.record_frames and steps % request.frame_stride == 0
+        try:
+            reply = robot.call(
+                robot_bridge.STEP_ACTION,
+                rb.StepActionRequest(
+                    action=action, action_space=action_space, observe=record, cameras=record_cameras if record else None
+                ),
+            )
+        except Refused as err:
+            failure, detail = FailureCode.LIMIT_VIOLATION, f"robot_bridge refused step {steps + 1}: {err.message}"
+            break
+        if record and reply.observation is not None:
+            _record(frames, reply.observation)
+        index += 1
+        steps += 1
+        if realtime:
+            delay = started + steps * period_s - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+    else:
+        detail = f"ran all {steps} steps of the budget without the policy reporting done"
+    final = robot.call(robot_bridge.OBSERVE, rb.ObserveRequest(depth=True))
+    log.info("rollout %r: %d steps, %s", request.subgoal, steps, failure or "done")
+    return RolloutReply(
+        steps=steps,
+        failure=failure,
+        detail=detail,
+        elapsed_s=time.monotonic() - started,
+        observation=final,
+        frames={name: np.stack(images) for name, images in frames.items() if images},
+    )
+
+
+def _record(frames: dict[str, list[np.ndarray]], observation: Observation) -> None:
+    for name, images in frames.items():
+        frame = observation.cameras.get(name)
+        if frame is not None:
+            h, w = frame.rgb.shape[:2]
+            images.append(resize_with_pad(frame.rgb, max(1, h // 2), max(1, w // 2)))

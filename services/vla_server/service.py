@@ -1,0 +1,133 @@
+"""Factory the runtime calls to build the vla_server core, with one registry of policy backends.
+
+Environment:
+
+* ``PIGEY_VLA_BACKEND``: ``scripted`` (default, the embedded sim policy), ``openpi`` or ``torch``.
+* ``PIGEY_OPENPI_URL``: the openpi server for the ``openpi`` backend (default ``ws://127.0.0.1:8000``;
+  use another port than our own websocket's when both run on one machine), ``PIGEY_OPENPI_API_KEY``
+  its key, ``PIGEY_OPENPI_FORMAT`` ``droid`` (default) or ``libero``.
+* ``PIGEY_VLA_TORCH_PATH``: the policy file for the ``torch`` backend; ``PIGEY_VLA_TORCH_CONFIG``
+  its JSON config (default: next to the file); ``PIGEY_VLA_TORCH_DEVICE`` (default ``cpu``).
+* ``PIGEY_VLA_WS_PORT``: the openpi websocket port we serve on (default 8000; 0 = none);
+  ``pigey serve vla_server --ws-port N`` overrides it. ``PIGEY_VLA_WS_HOST`` (default ``0.0.0.0``).
+  ``PIGEY_VLA_API_KEY``: when set, websocket clients must send ``Authorization: Api-Key <key>``.
+
+The websocket server runs on its own threads beside the zenoh transports and stops with the core.
+"""
+
+from __future__ import annotations
+
+import difflib
+import errno
+import logging
+import os
+from collections.abc import Callable
+
+from pigey_protocol.services import robot_bridge
+
+from pigey.errors import ConfigError
+from pigey.runtime.registry import ServiceContext
+
+from .core import VlaServerCore
+from .policy import LockedPolicy, Policy
+from .websocket_server import PolicyWebsocketServer
+
+log = logging.getLogger("pigey.vla_server")
+
+DEFAULT_WS_PORT = 8000
+
+
+def _build_scripted(context: ServiceContext) -> Policy:
+    from .backends.scripted import ScriptedPolicy
+
+    return ScriptedPolicy()
+
+
+def _build_openpi(context: ServiceContext) -> Policy:
+    from .backends.openpi_proxy import OpenpiPolicy
+
+    return OpenpiPolicy(
+        os.environ.get("PIGEY_OPENPI_URL", "ws://127.0.0.1:8000"),
+        api_key=os.environ.get("PIGEY_OPENPI_API_KEY"),
+        observation_format=os.environ.get("PIGEY_OPENPI_FORMAT", "droid"),
+    )
+
+
+def _build_torch(context: ServiceContext) -> Policy:
+    from .backends.torch_file import TorchPolicy
+
+    path = os.environ.get("PIGEY_VLA_TORCH_PATH")
+    if not path:
+        raise ConfigError("the torch backend needs PIGEY_VLA_TORCH_PATH: a TorchScript .pt or a .safetensors file")
+    return TorchPolicy(
+        path,
+        config_path=os.environ.get("PIGEY_VLA_TORCH_CONFIG") or None,
+        device=os.environ.get("PIGEY_VLA_TORCH_DEVICE", "cpu"),
+    )
+
+
+BACKENDS: dict[str, Callable[[ServiceContext], Policy]] = {
+    "scripted": _build_scripted,
+    "openpi": _build_openpi,
+    "torch": _build_torch,
+}
+
+
+def build_policy(context: ServiceContext) -> Policy:
+    """The policy named by ``context.options["backend"]`` or ``PIGEY_VLA_BACKEND`` (default ``scripted``)."""
+    name = context.options.get("backend") or os.environ.get("PIGEY_VLA_BACKEND", "scripted")
+    factory = BACKENDS.get(name)
+    if factory is None:
+        close = difflib.get_close_matches(name, list(BACKENDS), n=1)
+        hint = f" Did you mean {close[0]!r}?" if close else ""
+        raise ConfigError(f"unknown vla backend {name!r}.{hint} Use one of: {', '.join(BACKENDS)}")
+    return factory(context)
+
+
+def _ws_port(context: ServiceContext) -> tuple[int, bool]:
+    """(port, explicit): the websocket port, and whether the user asked for it (vs the default)."""
+    if context.options.get("ws_port") is not None:
+        return int(context.options["ws_port"]), True
+    raw = os.environ.get("PIGEY_VLA_WS_PORT")
+    if raw is None or raw == "":
+        return DEFAULT_WS_PORT, False
+    try:
+        return int(raw), True
+    except ValueError:
+        raise ConfigError(f"PIGEY_VLA_WS_PORT={raw!r} is not a port number; use e.g. 8000, or 0 for none") from None
+
+
+class ServedVlaCore(VlaServerCore):
+    """The core plus the websocket server it owns (stopped when the runtime closes the core)."""
+
+    websocket: PolicyWebsocketServer | None = None
+
+    def close(self) -> None:
+        if self.websocket is not None:
+            self.websocket.stop()
+            self.websocket = None
+        super().close()
+
+
+def build(context: ServiceContext) -> VlaServerCore:
+    policy = LockedPolicy(build_policy(context))
+    core = ServedVlaCore(policy, lambda: context.connections.client(robot_bridge.SPEC))
+    port, explicit = _ws_port(context)
+    if port:
+        host = os.environ.get("PIGEY_VLA_WS_HOST", "0.0.0.0")
+        try:
+            core.websocket = PolicyWebsocketServer(
+                policy, host, port, api_key=os.environ.get("PIGEY_VLA_API_KEY")
+            ).start()
+        except OSError as exc:
+            if explicit or exc.errno != errno.EADDRINUSE:
+                policy.close()
+                raise ConfigError(
+                    f"cannot serve the openpi websocket on {host}:{port} ({exc.strerror}); "
+                    "pick another port with --ws-port or PIGEY_VLA_WS_PORT (0 = no websocket)"
+                ) from None
+            log.warning(
+                "port %d is in use: serving zenoh only, no openpi websocket (set PIGEY_VLA_WS_PORT to choose one)",
+                port,
+            )
+    return core
