@@ -23,7 +23,7 @@ from .connections import ServiceConnections
 _PLACEHOLDER = "pigey.runtime.placeholder:build"
 SERVICE_FACTORIES: dict[str, str] = {
     "robot_bridge": "services.robot_bridge.service:build",
-    "perception": _PLACEHOLDER,
+    "perception": "services.perception.service:build",
     "tamp": _PLACEHOLDER,
     "vla_server": "services.vla_server.service:build",
     "orchestrator": _PLACEHOLDER,
