@@ -15,7 +15,7 @@ import time
 import pytest
 from pigey_protocol import ServiceClient, Unavailable
 from pigey_protocol.messages.robot_bridge import ObserveRequest
-from pigey_protocol.services import SERVICES, robot_bridge, vla_server
+from pigey_protocol.services import SERVICES, orchestrator, robot_bridge
 from pigey_protocol.testing import client_session, free_port, private_namespace
 from pigey_protocol.transport import JsonLinesClientTransport, ZenohClientTransport, live_services
 
@@ -46,28 +46,26 @@ def session(router_endpoint):
     s.close()
 
 
-def test_serve_answers_health_and_placeholder_methods_unavailable_then_stops_on_sigterm(router_endpoint, session):
+def test_serve_answers_health_then_stops_on_sigterm(router_endpoint, session):
     namespace = private_namespace()
     proc = subprocess.Popen(
-        [*PIGEY, "serve", "vla_server"], env=_env(router_endpoint, namespace), stderr=subprocess.PIPE, text=True
+        [*PIGEY, "serve", "orchestrator"], env=_env(router_endpoint, namespace), stderr=subprocess.PIPE, text=True
     )
     try:
-        _wait_live(session, namespace, {"vla_server"})
-        client = ServiceClient(vla_server.SPEC, ZenohClientTransport(session, namespace))
+        _wait_live(session, namespace, {"orchestrator"})
+        client = ServiceClient(orchestrator.SPEC, ZenohClientTransport(session, namespace))
         health, _ = client.health()
         assert health.backend == "placeholder" and health.methods == [] and health.pid == proc.pid
-        with pytest.raises(Unavailable, match="not implemented by the placeholder backend"):
-            client.call(vla_server.METADATA)
         proc.send_signal(signal.SIGTERM)
         assert proc.wait(timeout=10) == 0
-        assert "vla_server" not in live_services(session, namespace, 0.5)
+        assert "orchestrator" not in live_services(session, namespace, 0.5)
     finally:
         proc.kill()
         stderr = proc.communicate()[1]
     lines = [json.loads(line) for line in stderr.splitlines() if line.startswith("{")]
     events = [line.get("event") for line in lines]
     assert "serving" in events and "stopped" in events
-    assert all(line["service"] == "vla_server" and line["namespace"] == namespace for line in lines)
+    assert all(line["service"] == "orchestrator" and line["namespace"] == namespace for line in lines)
 
 
 def test_a_killed_service_yields_unavailable_quickly(router_endpoint, session):
