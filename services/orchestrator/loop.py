@@ -1,0 +1,311 @@
+"""The closed agent loop (paper, Algorithm 1) and the two baseline conditions (DESIGN.md section 6).
+
+``agentic``: each turn the reasoner sees the last result, the memory and the newest images and
+picks one tool; :mod:`.rules` may refuse it; the executor runs it; the trace records it. The
+episode ends on ``Done`` (``done``), at ``max_steps`` tool calls (``max_steps``), after
+``max_consecutive_failures`` failed or refused calls in a row (``aborted_consecutive_fails``),
+when the reasoner gives up (``reasoner_error``), on cancel (``cancelled``, the arm is stopped) or
+when a backend is gone (``error``, the arm is stopped).
+
+``direct``: the whole instruction goes to VLARollout once, then Perceive and Done.
+``open_loop``: one Perceive; the reasoner then plans every step without seeing any outcome
+(results say only "queued"); the plan's Pick/DropAbove/Release/GoHome/VLARollout calls run in
+order without verification or re-perception; then Done.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+import time
+import uuid
+from collections.abc import Callable
+from typing import Any
+
+from pigey_protocol.errors import Cancelled
+
+from .backends import Backends
+from .errors import ReasonerError, ToolArgumentError
+from .executor import BackendDown, ToolExecutor
+from .memory import EpisodeMemory
+from .reasoners.base import Decision, Reasoner, TurnView
+from .rules import apply_grasp_sensor, check
+from .tools import TOOLS, ToolCall, ToolResult, validate
+from .trace import TraceWriter
+
+FINAL_STATUSES = ("done", "max_steps", "aborted_consecutive_fails", "reasoner_error", "cancelled", "error")
+OPEN_LOOP_ACTIONS = ("Pick", "DropAbove", "Release", "GoHome", "VLARollout")
+
+
+@dataclasses.dataclass
+class EpisodeConfig:
+    condition: str = "agentic"
+    max_steps: int = 40  # T_max: tool calls, refused ones included
+    max_consecutive_failures: int = 5
+    rollout_steps: int = 300
+
+
+@dataclasses.dataclass
+class EpisodeResult:
+    episode_id: str
+    instruction: str
+    condition: str
+    reasoner: str
+    final_status: str
+    message: str
+    steps: int
+    tool_calls: list[dict[str, Any]]
+    wall_s: float
+    trace_dir: str
+
+    def to_json(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+class _Stop(Exception):
+    def __init__(self, status: str, message: str) -> None:
+        self.status, self.message = status, message
+
+
+Listener = Callable[[dict[str, Any]], None]
+
+
+class Episode:
+    """One episode: construct, then :meth:`run` (blocking). :meth:`cancel` may come from any thread."""
+
+    def __init__(
+        self,
+        instruction: str,
+        reasoner: Reasoner,
+        backends: Backends,
+        trace_root: str,
+        config: EpisodeConfig | None = None,
+        *,
+        episode_id: str | None = None,
+        listener: Listener | None = None,
+    ) -> None:
+        self.instruction = instruction
+        self.reasoner = reasoner
+        self.backends = backends
+        self.config = config or EpisodeConfig()
+        if self.config.condition not in CONDITIONS:
+            raise ValueError(f"unknown condition {self.config.condition!r}; use one of {', '.join(CONDITIONS)}")
+        self.id = episode_id or time.strftime("%Y%m%d-%H%M%S-") + uuid.uuid4().hex[:6]
+        self.trace = TraceWriter(trace_root, self.id)
+        self.memory = EpisodeMemory(instruction)
+        self.executor = ToolExecutor(backends, self.memory, self.config.rollout_steps)
+        self.listener = listener
+        self.cancelled = threading.Event()
+        self.step = 0
+        self.calls: list[dict[str, Any]] = []
+        self.images: dict = {}
+        self.last_call: ToolCall | None = None
+        self.last_result: ToolResult | None = None
+        self.result: EpisodeResult | None = None
+
+    def cancel(self) -> None:
+        self.cancelled.set()
+        self.backends.stop()
+
+    # -- running ------------------------------------------------------------------------------------
+
+    def run(self) -> EpisodeResult:
+        started = time.monotonic()
+        self._emit(
+            "episode_start",
+            instruction=self.instruction,
+            condition=self.config.condition,
+            reasoner=self.reasoner.name,
+            max_steps=self.config.max_steps,
+        )
+        status, message = "error", ""
+        try:
+            self.reasoner.begin(self.instruction, TOOLS)
+            CONDITIONS[self.config.condition](self)
+            status, message = "max_steps", f"used all {self.config.max_steps} tool calls without Done"
+        except _Stop as stop:
+            status, message = stop.status, stop.message
+        except ReasonerError as exc:
+            status, message = "reasoner_error", str(exc)
+        except (BackendDown, Cancelled) as exc:
+            status = "cancelled" if self.cancelled.is_set() else "error"
+            message = str(exc)
+            self.backends.stop()
+        except Exception as exc:  # noqa: BLE001 - an orchestrator bug ends the episode, typed, with the trace kept
+            status, message = "error", f"{type(exc).__name__}: {exc}"
+            self.backends.stop()
+        finally:
+            self.reasoner.close()
+        self.result = EpisodeResult(
+            episode_id=self.id,
+            instruction=self.instruction,
+            condition=self.config.condition,
+            reasoner=self.reasoner.name,
+            final_status=status,
+            message=message,
+            steps=self.step,
+            tool_calls=self.calls,
+            wall_s=round(time.monotonic() - started, 3),
+            trace_dir=str(self.trace.dir),
+        )
+        self._emit(
+            "episode_end", **{k: v for k, v in self.result.to_json().items() if k not in ("tool_calls", "episode_id")}
+        )
+        self.trace.memory(self.memory.to_json())
+        self.trace.finish(self.result.to_json())
+        return self.result
+
+    def view(self, open_loop: bool = False) -> TurnView:
+        return TurnView(
+            instruction=self.instruction,
+            step=self.step,
+            max_steps=self.config.max_steps,
+            tools=TOOLS,
+            last_call=self.last_call,
+            last_result=self.last_result,
+            memory=self.memory.to_json(),
+            detections=[dict(d) for d in (self.last_detections or [])],
+            images=self.images,
+            open_loop=open_loop,
+        )
+
+    @property
+    def last_detections(self) -> list[dict[str, Any]]:
+        return [
+            {
+                "label": s.label,
+                "centroid_m": s.centroid_m,
+                "extents_m": s.extents_m,
+                "colour": s.colour,
+                "visible_fraction": s.visible_fraction,
+            }
+            for label in self.memory.latest_labels
+            if (s := self.memory.objects_seen.get(label)) is not None
+        ]
+
+    def decide(self, open_loop: bool = False) -> ToolCall:
+        self._check_cancel()
+        t0 = time.monotonic()
+        decision: Decision = self.reasoner.decide(self.view(open_loop))
+        self._emit(
+            "reasoner_turn",
+            step=self.step,
+            thought=decision.thought,
+            call=decision.call.to_json() if decision.call else None,
+            reasoner_s=round(time.monotonic() - t0, 3),
+        )
+        if decision.call is None:
+            raise _Stop("reasoner_error", f"the reasoner made no tool call: {decision.thought}")
+        return decision.call
+
+    def act(self, call: ToolCall, *, enforce_rules: bool = True) -> ToolResult:
+        """Validate, check the rules, run, record. Raises _Stop when the episode ends."""
+        self._check_cancel()
+        t0 = time.monotonic()
+        try:
+            call = validate(call)
+            violation = check(call, self.memory) if enforce_rules else None
+        except ToolArgumentError as exc:
+            violation = None
+            result = ToolResult(ok=False, rule_violated="invalid_arguments", message=str(exc))
+        else:
+            if violation is not None:
+                result = ToolResult(ok=False, rule_violated=violation.rule, message=violation.message)
+            else:
+                result = apply_grasp_sensor(call, self.executor.run(call, self.step))
+        self.step += 1
+        overhead_ms = (time.monotonic() - t0 - result.elapsed_s) * 1e3
+        self.memory.record_action(self.step, call.name, call.args, result.ok, result.failure or result.rule_violated)
+        files = self.trace.images(self.step, result.images) if result.images else []
+        if result.images:
+            self.images = {**self.images, **result.images} if call.name != "Perceive" else dict(result.images)
+            self.trace.video_frame(self.images)
+        if call.name == "VLARollout" and self.executor.rollout_frames:
+            self.trace.rollout_frames(self.executor.rollout_frames)
+        self.calls.append(
+            {"name": call.name, "args": call.args, "ok": result.ok, "failure": result.failure or result.rule_violated}
+        )
+        self._emit(
+            "tool_result",
+            step=self.step,
+            call=call.to_json(),
+            result=result.to_json(),
+            images=files,
+            elapsed_s=result.elapsed_s,
+            overhead_ms=round(overhead_ms, 3),
+        )
+        self.trace.memory(self.memory.to_json())
+        self.last_call, self.last_result = call, result
+        if call.name == "Done" and result.ok:
+            raise _Stop("done", "the reasoner called Done after Perceive")
+        if self.memory.consecutive_failures >= self.config.max_consecutive_failures:
+            raise _Stop("aborted_consecutive_fails", f"{self.memory.consecutive_failures} failed calls in a row")
+        if self.step >= self.config.max_steps:
+            raise _Stop("max_steps", f"used all {self.config.max_steps} tool calls without Done")
+        return result
+
+    def _check_cancel(self) -> None:
+        if self.cancelled.is_set():
+            raise _Stop("cancelled", "the episode was cancelled; the arm was stopped")
+
+    def _emit(self, kind: str, **fields: Any) -> None:
+        record = self.trace.event(kind, episode_id=self.id, **fields)
+        if self.listener is not None:
+            try:
+                self.listener(record)
+            except Exception:  # noqa: BLE001 - a broken listener must not end the episode
+                pass
+
+
+# -- conditions -------------------------------------------------------------------------------------
+
+
+def run_agentic(episode: Episode) -> None:
+    while True:
+        episode.act(episode.decide())
+
+
+def run_direct(episode: Episode) -> None:
+    episode.act(ToolCall("VLARollout", {"subgoal": episode.instruction}), enforce_rules=False)
+    episode.act(ToolCall("Perceive"), enforce_rules=False)
+    episode.act(ToolCall("Done"), enforce_rules=False)
+
+
+def run_open_loop(episode: Episode) -> None:
+    episode.act(ToolCall("Perceive"))
+    memory = episode.memory
+    before = (memory.holding, list(memory.placed))
+    plan: list[ToolCall] = []
+    while len(plan) < episode.config.max_steps:
+        call = episode.decide(open_loop=True)
+        if call.name == "Done":
+            break
+        if call.name in OPEN_LOOP_ACTIONS:
+            plan.append(call)
+        queued = ToolResult(ok=True, message="queued; open loop: the outcome will not be observed")
+        episode.last_call, episode.last_result = call, queued
+        _note_planned(episode, call)
+    memory.holding, memory.placed = before
+    episode._emit("open_loop_plan", plan=[c.to_json() for c in plan])
+    for call in plan:
+        episode.act(call, enforce_rules=False)
+    episode.act(ToolCall("Perceive"), enforce_rules=False)
+    episode.act(ToolCall("Done"), enforce_rules=False)
+
+
+def _note_planned(episode: Episode, call: ToolCall) -> None:
+    """What the planner assumes happened: a planned Pick holds its object, a DropAbove places it."""
+    memory = episode.memory
+    if call.name == "Pick":
+        memory.holding = call.args.get("label")
+    elif call.name in ("DropAbove", "Release"):
+        if call.name == "DropAbove" and memory.holding:
+            memory.placed.append({"object": memory.holding, "target": call.args.get("target_label"), "step": None})
+        memory.holding = None
+
+
+CONDITIONS: dict[str, Callable[[Episode], None]] = {
+    "agentic": run_agentic,
+    "direct": run_direct,
+    "open_loop": run_open_loop,
+}

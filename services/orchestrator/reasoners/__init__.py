@@ -1,0 +1,1 @@
+"""Reasoners: what decides the next tool call. One registry, :data:`base.REASONERS`."""

@@ -1,0 +1,83 @@
+"""The reasoner interface: each turn, the episode so far in, one thought and one tool call out.
+
+A reasoner sees only what a real robot's agent would: the instruction, the result of its last
+call (typed failure or rule violation, robot state, detections), the newest images and the
+episode memory. Never a task id, a success predicate or simulator state.
+
+Contract (``tests/test_orchestrator_reasoners.py`` runs it on every implementation):
+
+- :meth:`Reasoner.begin` is called once per episode, before any :meth:`Reasoner.decide`.
+- :meth:`Reasoner.decide` returns a :class:`Decision` whose ``call`` is a :class:`ToolCall` of a
+  tool in ``view.tools``; returning ``call=None`` ends the episode with ``reasoner_error``.
+- A reasoner that cannot go on raises :class:`~services.orchestrator.errors.ReasonerError` with
+  a message saying what it could not do; the episode ends ``reasoner_error`` with that message.
+"""
+
+from __future__ import annotations
+
+import abc
+import dataclasses
+import difflib
+import importlib
+from typing import Any
+
+import numpy as np
+
+from ..errors import OrchestratorError
+from ..tools import ToolCall, ToolResult, ToolSpec
+
+
+@dataclasses.dataclass
+class TurnView:
+    instruction: str
+    step: int  # tool calls made so far
+    max_steps: int
+    tools: tuple[ToolSpec, ...]
+    last_call: ToolCall | None
+    last_result: ToolResult | None
+    memory: dict[str, Any]  # EpisodeMemory.to_json()
+    detections: list[dict[str, Any]]  # the newest Perceive's detections (JSON)
+    images: dict[str, np.ndarray]  # the newest images: camera name -> (H, W, 3) uint8
+    open_loop: bool = False  # results are not observed (open-loop condition): plan without feedback
+
+
+@dataclasses.dataclass(frozen=True)
+class Decision:
+    thought: str
+    call: ToolCall | None
+
+
+class Reasoner(abc.ABC):
+    name: str = "reasoner"
+
+    def begin(self, instruction: str, tools: tuple[ToolSpec, ...]) -> None:  # noqa: B027 - optional hook
+        """A new episode starts (forget the previous one)."""
+
+    @abc.abstractmethod
+    def decide(self, view: TurnView) -> Decision: ...
+
+    def close(self) -> None:  # noqa: B027 - optional hook
+        """Release network clients and the like."""
+
+
+# name -> "module:factory"; a factory takes keyword options (e.g. calls=[...] for scripted) and
+# reads the rest of its settings from the environment.
+REASONERS: dict[str, str] = {
+    "offline": "services.orchestrator.reasoners.offline:OfflineReasoner",
+    "anthropic": "services.orchestrator.reasoners.anthropic_reasoner:AnthropicReasoner.from_env",
+    "openai": "services.orchestrator.reasoners.openai_reasoner:OpenAIReasoner.from_env",
+    "scripted": "services.orchestrator.reasoners.scripted:ScriptedReasoner",
+}
+
+
+def build_reasoner(name: str, **options: Any) -> Reasoner:
+    target = REASONERS.get(name)
+    if target is None:
+        close = difflib.get_close_matches(name, list(REASONERS), n=1)
+        hint = f" Did you mean {close[0]!r}?" if close else ""
+        raise OrchestratorError(f"unknown reasoner {name!r}.{hint} Known: {', '.join(REASONERS)}")
+    module_name, _, attr = target.partition(":")
+    factory: Any = importlib.import_module(module_name)
+    for part in attr.split("."):
+        factory = getattr(factory, part)
+    return factory(**options)

@@ -1,0 +1,125 @@
+"""One folder per episode, written as the episode runs, so a crash loses nothing already observed.
+
+- ``events.jsonl``: append-only, one JSON object per line, flushed per line: ``episode_start``,
+  each ``reasoner_turn`` (thought, call), ``tool_result`` (ok, failure, rule, message, data, image
+  files, timing), ``episode_end``.
+- ``images/step_NNN_<camera>.png``: the images each step returned.
+- ``memory.json``: the episode memory after the newest step (replaced atomically).
+- ``result.json``: the final result; ``video.mp4``: the exterior and wrist views side by side, one
+  frame per step plus the frames of each VLA rollout (MPEG-4 Part 2, plays in desktop players).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+VIDEO_HEIGHT = 240
+VIDEO_FPS = 8.0
+STEP_FRAME_REPEAT = 4  # a step's frame stays on screen this many video frames (0.5 s)
+
+
+def _json_default(value: Any) -> Any:
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    return str(value)
+
+
+class TraceWriter:
+    def __init__(self, root: Path | str, episode_id: str) -> None:
+        self.dir = Path(root) / episode_id
+        (self.dir / "images").mkdir(parents=True, exist_ok=True)
+        self._events = open(self.dir / "events.jsonl", "a", encoding="utf-8")  # noqa: SIM115 - open for the episode
+        self._video = None
+        self._video_size: tuple[int, int] | None = None
+        self._lock = threading.Lock()
+        self.frames_written = 0
+
+    def event(self, kind: str, **fields: Any) -> dict[str, Any]:
+        record = {"t": round(time.time(), 3), "kind": kind, **fields}
+        with self._lock:
+            self._events.write(json.dumps(record, default=_json_default) + "\n")
+            self._events.flush()
+        return record
+
+    def images(self, step: int, images: dict[str, np.ndarray]) -> list[str]:
+        import cv2
+
+        paths = []
+        for name, rgb in images.items():
+            if rgb is None or rgb.ndim != 3:
+                continue
+            rel = f"images/step_{step:03d}_{name}.png"
+            cv2.imwrite(str(self.dir / rel), cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
+            paths.append(rel)
+        return paths
+
+    def video_frame(self, images: dict[str, np.ndarray], repeat: int = STEP_FRAME_REPEAT) -> None:
+        views = [images[n] for n in ("exterior_1", "wrist") if n in images] or [
+            v for v in images.values() if v.ndim == 3
+        ][:2]
+        if not views:
+            return
+        frame = np.concatenate([_resize_to_height(v, VIDEO_HEIGHT) for v in views], axis=1)
+        self._write_frame(frame, repeat)
+
+    def rollout_frames(self, frames: dict[str, np.ndarray], every: int = 4) -> None:
+        """Frames of a VLA rollout, (T, H, W, 3) per camera, every ``every``-th one."""
+        streams = [
+            frames[n] for n in ("exterior_1", "exterior_image_1_left", "wrist", "wrist_image_left") if n in frames
+        ]
+        streams = streams or list(frames.values())
+        if not streams:
+            return
+        for t in range(0, min(len(s) for s in streams), every):
+            self._write_frame(np.concatenate([_resize_to_height(s[t], VIDEO_HEIGHT) for s in streams[:2]], axis=1), 1)
+
+    def _write_frame(self, frame: np.ndarray, repeat: int) -> None:
+        import cv2
+
+        with self._lock:
+            if self._video is None:
+                h, w = frame.shape[:2]
+                self._video_size = (w, h)
+                self._video = cv2.VideoWriter(
+                    str(self.dir / "video.mp4"), cv2.VideoWriter_fourcc(*"mp4v"), VIDEO_FPS, (w, h)
+                )
+            if (frame.shape[1], frame.shape[0]) != self._video_size:
+                frame = cv2.resize(frame, self._video_size)
+            bgr = cv2.cvtColor(np.ascontiguousarray(frame), cv2.COLOR_RGB2BGR)
+            for _ in range(repeat):
+                self._video.write(bgr)
+                self.frames_written += 1
+
+    def memory(self, memory: dict[str, Any]) -> None:
+        self._atomic_json("memory.json", memory)
+
+    def finish(self, result: dict[str, Any]) -> None:
+        self._atomic_json("result.json", result)
+        with self._lock:
+            if self._video is not None:
+                self._video.release()
+                self._video = None
+            self._events.close()
+
+    def _atomic_json(self, name: str, value: dict[str, Any]) -> None:
+        tmp = self.dir / f".{name}.tmp"
+        tmp.write_text(json.dumps(value, indent=2, default=_json_default), encoding="utf-8")
+        os.replace(tmp, self.dir / name)
+
+
+def _resize_to_height(rgb: np.ndarray, height: int) -> np.ndarray:
+    import cv2
+
+    h, w = rgb.shape[:2]
+    if h == height:
+        return rgb
+    return cv2.resize(rgb, (max(1, round(w * height / h)), height))
