@@ -209,7 +209,7 @@ def test_smoke_brings_up_the_stack_and_every_call_answers():
     assert len(calls) == sum(len(s.methods) for s in SERVICES.values())
     # Every call answered in time with its reply or a typed error (examples may be refused by limits).
     assert "timeout" not in calls.values() and "internal" not in calls.values(), calls
-    assert calls[("tamp", "health")] == "ok" and calls[("tamp", "pick")] == "unavailable"
+    assert calls[("tamp", "health")] == "ok" and calls[("tamp", "pick")] == "ok"  # a typed ActionResult
     assert calls[("robot_bridge", "sim_state")] == "ok"
     assert calls[("robot_bridge", "observe")] == "bad_request"  # the example asks for a camera named "example"
 

@@ -24,7 +24,7 @@ _PLACEHOLDER = "pigey.runtime.placeholder:build"
 SERVICE_FACTORIES: dict[str, str] = {
     "robot_bridge": "services.robot_bridge.service:build",
     "perception": "services.perception.service:build",
-    "tamp": _PLACEHOLDER,
+    "tamp": "services.tamp.service:build",
     "vla_server": "services.vla_server.service:build",
     "orchestrator": _PLACEHOLDER,
 }

@@ -14,7 +14,9 @@ Frames and units: robot base frame, metres; box rotations are (3, 3) matrices.
 from __future__ import annotations
 
 import contextlib
+import copy
 import dataclasses
+import functools
 from collections.abc import Iterable, Iterator
 
 import mujoco
@@ -79,35 +81,15 @@ class CollisionChecker:
         self.max_obstacles = max_obstacles
         self.workspace_min = None if workspace_min is None else np.asarray(workspace_min, dtype=float)
         self.workspace_max = None if workspace_max is None else np.asarray(workspace_max, dtype=float)
-        spec = build_robot_mjspec()
-        for geom in spec.geoms:
-            if geom.contype == 0 and geom.conaffinity == 0:
-                continue
-            body = geom.parent.name
-            if body.startswith("g_"):
-                geom.contype, geom.conaffinity = GRIPPER_BIT, ARM_BIT
-            else:
-                geom.contype, geom.conaffinity = ARM_BIT, ARM_BIT
-        t = self.table
-        spec.worldbody.add_geom(
-            name="table",
-            type=mujoco.mjtGeom.mjGEOM_BOX,
-            size=((t.x_range[1] - t.x_range[0]) / 2, (t.y_range[1] - t.y_range[0]) / 2, t.thickness / 2),
-            pos=((t.x_range[0] + t.x_range[1]) / 2, (t.y_range[0] + t.y_range[1]) / 2, t.top_z - t.thickness / 2),
-            contype=ENV_BIT,
-            conaffinity=ARM_BIT | GRIPPER_BIT | HELD_BIT,
-        )
-        for i in range(max_obstacles):
-            body = spec.worldbody.add_body(name=f"obstacle{i}", mocap=True, pos=(0, 0, -10))
-            body.add_geom(name=f"obstacle{i}", type=mujoco.mjtGeom.mjGEOM_BOX, size=(0.01, 0.01, 0.01))
-        spec.body(GRIPPER_BASE).add_geom(name="held", type=mujoco.mjtGeom.mjGEOM_BOX, size=(0.01, 0.01, 0.01))
-        self.model = spec.compile()
+        self.model = copy.deepcopy(_compiled_model(self.table, max_obstacles))
         self.data = mujoco.MjData(self.model)
         m = self.model
         self._table = m.geom("table").id
         self._obstacle_geoms = np.array([m.geom(f"obstacle{i}").id for i in range(max_obstacles)])
         self._obstacle_mocap = np.array([m.body_mocapid[m.body(f"obstacle{i}").id] for i in range(max_obstacles)])
         self._held = m.geom("held").id
+        if hasattr(m, "geom_sameframe"):
+            m.geom_sameframe[self._held] = 0
         self._tcp = m.site(TCP_SITE).id
         # TCP frame in the gripper base body frame (the held box is given in the TCP frame)
         self._tcp_in_base_pos = m.site_pos[self._tcp].copy()
@@ -255,6 +237,50 @@ class CollisionChecker:
         if len(hits):
             return self._names[int(hits[0])] if hits[0] < len(self._names) else "obstacle"
         return self.model.body(int(self.model.geom_bodyid[geom])).name
+
+
+@functools.cache
+def _compiled_model(table: TableModel, max_obstacles: int) -> mujoco.MjModel:
+    """The planning model (robot, table, obstacle pool, held box), compiled once per process (~1 s)."""
+    spec = build_robot_mjspec()
+    for geom in spec.geoms:
+        if geom.contype == 0 and geom.conaffinity == 0:
+            continue
+        body = geom.parent.name
+        if body.startswith("g_"):
+            geom.contype, geom.conaffinity = GRIPPER_BIT, ARM_BIT
+        else:
+            geom.contype, geom.conaffinity = ARM_BIT, ARM_BIT
+    t = table
+    spec.worldbody.add_geom(
+        name="table",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=((t.x_range[1] - t.x_range[0]) / 2, (t.y_range[1] - t.y_range[0]) / 2, t.thickness / 2),
+        pos=((t.x_range[0] + t.x_range[1]) / 2, (t.y_range[0] + t.y_range[1]) / 2, t.top_z - t.thickness / 2),
+        contype=ENV_BIT,
+        conaffinity=ARM_BIT | GRIPPER_BIT | HELD_BIT,
+    )
+    for i in range(max_obstacles):
+        body = spec.worldbody.add_body(name=f"obstacle{i}", mocap=True, pos=(0, 0, -10))
+        body.add_geom(
+            name=f"obstacle{i}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=(0.01, 0.01, 0.01),
+            contype=ENV_BIT,  # compiled with the bits they get when enabled (MuJoCo ORs them per body)
+            conaffinity=ARM_BIT | GRIPPER_BIT | HELD_BIT,
+        )
+    # Off the body frame and turned, so the compiler does not mark it "same frame as the body"
+    # (MuJoCo then ignores geom_pos); attach() moves it.
+    spec.body(GRIPPER_BASE).add_geom(
+        name="held",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=(0.01, 0.01, 0.01),
+        pos=(0, 0, 0.2),
+        quat=(0.9, 0.1, 0.1, 0.1),
+        contype=HELD_BIT,
+        conaffinity=ENV_BIT | ARM_BIT,
+    )
+    return spec.compile()
 
 
 def _set_box_size(model: mujoco.MjModel, geom: int, half: np.ndarray) -> None:

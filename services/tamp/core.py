@@ -45,6 +45,7 @@ WORKSPACE_INSET_M = 0.01  # plan inside the bridge's workspace box by this much
 CLEAR_HEIGHT_M = 0.15  # GoHome / LookAway first rise straight up to this TCP height
 HELD_NEAR_TCP_M = 0.07  # a detection this close to the TCP while holding is the held object
 JOIN_TOLERANCE_RAD = 0.03
+ALL_CAMERAS: list[str] = []  # sentinel: every camera, even while turned away (LookBack verify)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -125,6 +126,7 @@ class TampCore:
         )
         lower = np.maximum(self.kin.lower, np.asarray(limits.joint_lower_rad))
         upper = np.minimum(self.kin.upper, np.asarray(limits.joint_upper_rad))
+        self.kin.lower, self.kin.upper = lower, upper  # IK respects the limits the bridge enforces
         planner = MotionPlanner(checker, lower, upper, self.settings.planner)
         self._limits = limits
         self._tasks = TaskPlanner(self.kin, checker, planner, self.settings.tasks)
@@ -185,7 +187,7 @@ class TampCore:
             self._move_named("capture", run)
             return "back at the capture pose"
 
-        return self._action(body, before_cameras=[WRIST_CAMERA], after_cameras=None)
+        return self._action(body, before_cameras=[WRIST_CAMERA], after_cameras=ALL_CAMERAS)
 
     def cancel(self, request: Empty) -> CancelReply:
         """Concurrent: abort the running action at its next step and stop the arm now."""
@@ -252,7 +254,11 @@ class TampCore:
     # -- pieces --------------------------------------------------------------------------------
 
     def _action(self, body, *, before_cameras: list[str] | None = None, after_cameras: list[str] | None = None):
-        """Run ``body(run) -> message`` and turn its outcome into an ActionResult."""
+        """Run ``body(run) -> message`` and turn its outcome into an ActionResult.
+
+        Images: ``before_cameras`` (None = all), ``after_cameras`` (None = all but only the wrist
+        while turned away, :data:`ALL_CAMERAS` = all, even then).
+        """
         self._cancel.clear()
         self._busy.set()
         t0 = time.perf_counter()
@@ -275,7 +281,9 @@ class TampCore:
                 if "already holds" in exc.message:
                     raise
                 failure, message = FailureCode.LIMIT_VIOLATION, f"robot_bridge refused a motion: {exc.message}"
-            after = self._observe(after_cameras or self._default_cameras(run.state))
+            if after_cameras is None:
+                after_cameras = self._default_cameras(run.state)
+            after = self._observe(None if after_cameras is ALL_CAMERAS else after_cameras)
             return ActionResult(
                 success=failure is None,
                 failure=failure,

@@ -63,6 +63,7 @@ TIP_BY_WIDTH_M = (
     (0.0852, 0.0045),
 )
 TIP_CLEARANCE_M = 0.002  # closed tips stay this far above the table
+CLEARANCE_BAND_ABOVE_M = 0.08  # neighbours up to this far above the TCP crowd the fingers and palm
 FACE_DEPTH_M = 0.005  # points this close to a pad's extreme make up the face it presses on
 ANGLED_TILT_RAD = 0.35
 
@@ -221,6 +222,7 @@ def _evaluate_top_down(
         + 5.0 * min(max(contact_height, 0.0), 0.02)
         - 4.0 * off_centre
         - 2.0 * max(0.0, width - 0.06)
+        - 1.0 * width  # across the narrowest section: the most antipodal
         - 1.0 * abs(z - preferred)
         + 2.0 * min(clearance, 0.04)
         - _reach_penalty(position)
@@ -229,13 +231,14 @@ def _evaluate_top_down(
 
 
 def _clearance(neighbours: np.ndarray, position: np.ndarray, p: np.ndarray, c: np.ndarray, z: float) -> float:
-    """Horizontal distance from other objects' points (above the fingertips) to the gripper's footprint.
+    """Horizontal distance from other objects' points (at finger and palm height) to the gripper's footprint.
 
     Negative when a neighbour's point lies inside the footprint.
     """
     if len(neighbours) == 0:
         return 0.1
-    near = neighbours[neighbours[:, 2] > z - 0.01]
+    # Above the gripper body a neighbour matters only to the planner (pre-grasp, transit).
+    near = neighbours[(neighbours[:, 2] > z - 0.01) & (neighbours[:, 2] < z + CLEARANCE_BAND_ABOVE_M)]
     if len(near) == 0:
         return 0.1
     rel = near[:, :2] - position[:2]
