@@ -24,7 +24,9 @@ name (``exterior_1``, ``exterior_2``, ``wrist``); all at the camera's native res
 * ``pigey/segments``: dict ``str(segment_id) -> label`` naming the segmentation ids
 
 Reply extras: ``pigey/done`` (bool) says the policy considers the instruction finished (the
-rollout then stops early); real openpi servers never send it.
+rollout then stops early); ``pigey/phase`` (str, scripted policy) names what it is doing
+(``approach``, ``descend``, ``close``, ``lift``, ``carry``, ``lower``, ``release``, ``retreat``,
+``push``, ``open``, ``idle``, ``done``). Real openpi servers send neither.
 """
 
 from __future__ import annotations

@@ -103,7 +103,8 @@ class PolicyWebsocketServer:
     # -- one connection ------------------------------------------------------------------------
 
     def _handle(self, connection: ServerConnection) -> None:
-        log.info("connection from %s opened", connection.remote_address)
+        peer = connection.remote_address  # unavailable once the socket is closed
+        log.info("connection from %s opened", peer)
         metadata = self.policy.metadata
         try:
             connection.send(wire.packb(metadata_dict(metadata)))
@@ -114,7 +115,7 @@ class PolicyWebsocketServer:
             try:
                 frame = connection.recv()
             except websockets.ConnectionClosed:
-                log.info("connection from %s closed", connection.remote_address)
+                log.info("connection from %s closed", peer)
                 return
             started = time.monotonic()
             try:
@@ -133,10 +134,10 @@ class PolicyWebsocketServer:
                 result["server_timing"] = timing
                 connection.send(wire.packb(result))
             except websockets.ConnectionClosed:
-                log.info("connection from %s closed", connection.remote_address)
+                log.info("connection from %s closed", peer)
                 return
             except Exception:
-                log.exception("inference failed for %s", connection.remote_address)
+                log.exception("inference failed for %s", peer)
                 try:
                     connection.send(traceback.format_exc())
                     connection.close(

@@ -40,8 +40,10 @@ JOINT_SPEED_FULL_SCALE = np.array([2.62, 2.62, 2.62, 2.62, 5.26, 4.18, 5.26])
 HOME_Q = np.array([0.0, -np.pi / 5, 0.0, -4 * np.pi / 5, 0.0, 3 * np.pi / 5, 0.0])
 ACTION_MAX = 0.9
 TAU_S = 0.15  # time constant of the TCP servo: speed = error / TAU_S, capped
-FAST_M_S, MEDIUM_M_S, SLOW_M_S = 0.3, 0.12, 0.06
+FAST_M_S, CARRY_M_S, MEDIUM_M_S, SLOW_M_S = 0.3, 0.2, 0.12, 0.06
 ANGULAR_RAD_S = 1.2
+ACCEL_M_S2 = 1.0  # TCP speed ramps up as sqrt(2 a d) over the first centimetres of a move
+RAMP_MIN_M_S = 0.04
 NULL_GAIN = 0.5
 DAMPING = 1e-3
 LIMIT_MARGIN_RAD = 0.02
@@ -49,6 +51,7 @@ EMPTY_GRIPPER = 0.96  # gripper position above this after closing: the fingers m
 GRIP_SETTLED = 0.01  # change in gripper position between two queries that counts as settled
 MAX_QUERIES_PER_PHASE = 14
 MAX_GRASP_TRIES = 3
+LIFTED_M = 0.05  # after the lift the object's top must be seen this much higher than before
 TALL_M = 0.12
 WALL_INSET_M = 0.003
 RIM_BELOW_TOP_M = 0.012
@@ -90,6 +93,8 @@ class Phase:
     speed_m_s: float = FAST_M_S
     tolerance_m: float = 0.01
     check_grasp: bool = False  # after this phase: an empty gripper restarts the grasp
+    rotation: np.ndarray | None = None  # a full TCP orientation instead of top-down at ``yaw``
+    holding: bool = False  # the object should be in the gripper: fingers that meet mean it was dropped
 
 
 @dataclasses.dataclass
@@ -98,6 +103,7 @@ class _Progress:
     best_error_m: float = np.inf
     stalled: int = 0
     last_gripper: float | None = None
+    start: np.ndarray | None = None  # TCP position (m) when the phase began
 
 
 class ScriptedPolicy(Policy):
@@ -133,6 +139,8 @@ class ScriptedPolicy(Policy):
         self._progress = _Progress()
         self._tries = 0
         self._done = False
+        self._anchor: Phase | None = None
+        self._grasped_top_z: float | None = None
 
     # -- one query -----------------------------------------------------------------------------
 
@@ -207,11 +215,13 @@ class ScriptedPolicy(Policy):
             grasp = np.array([rim_x - WALL_INSET_M, obj.centre[1], obj.top_z - RIM_BELOW_TOP_M])
             yaw = np.pi / 2
         else:
-            h = obj.top_z
+            h = obj.grasp_top_z if obj.grasp_top_z is not None else obj.top_z
+            xy = obj.grasp_xy if obj.grasp_xy is not None else obj.centre
             z = h - 0.04 if h > TALL_M else max(0.01, min(h * 0.5, h - 0.02))
-            grasp = np.array([obj.centre[0], obj.centre[1], z])
+            grasp = np.array([xy[0], xy[1], z])
             yaw = obj.yaw  # fingers close across the footprint's short axis
         yaw = _nearest_equivalent(yaw, yaw_now)
+        self._grasped_top_z = obj.top_z
         above = grasp + np.array([0.0, 0.0, max(0.10, obj.top_z + 0.06 - grasp[2])])
         lift = grasp.copy()
         lift[2] = max(0.22, grasp[2] + 0.15)
@@ -230,12 +240,14 @@ class ScriptedPolicy(Policy):
         hang = grasp[2]  # the object's bottom hangs this far below the TCP (it stood on the table)
         offset = grasp[:2] - obj.centre  # TCP relative to the object's middle
         xy = target.centre + offset
-        clearance = 0.02 if intent.relation == "in" else 0.015
-        release_z = target.top_z + hang + clearance
+        if intent.relation == "in" and target.hollow:  # lower it into the container, then let go
+            release_z = hang + max(0.025, 0.5 * target.top_z)
+        else:
+            release_z = target.top_z + hang + 0.015
         carry_z = max(grasp_phases[3].position[2], release_z + 0.08)
         return [
-            Phase("carry", "move", np.array([xy[0], xy[1], carry_z]), yaw, 1.0, FAST_M_S, 0.015),
-            Phase("lower", "move", np.array([xy[0], xy[1], release_z]), yaw, 1.0, SLOW_M_S, 0.008),
+            Phase("carry", "move", np.array([xy[0], xy[1], carry_z]), yaw, 1.0, CARRY_M_S, 0.015, holding=True),
+            Phase("lower", "move", np.array([xy[0], xy[1], release_z]), yaw, 1.0, SLOW_M_S, 0.008, holding=True),
             Phase("release", "grip", np.array([xy[0], xy[1], release_z]), yaw, 0.0),
             Phase("retreat", "move", np.array([xy[0], xy[1], release_z + 0.12]), yaw, 0.0, MEDIUM_M_S, 0.02),
         ]
@@ -266,6 +278,9 @@ class ScriptedPolicy(Policy):
             phase = self._phases[self._index]
             progress = self._progress
             progress.queries += 1
+            if phase.holding and gripper > EMPTY_GRIPPER:  # dropped on the way: look again and retry
+                self._retry(obs, q)
+                return
             if phase.kind == "grip":
                 settled = progress.last_gripper is not None and abs(gripper - progress.last_gripper) < GRIP_SETTLED
                 opened = phase.gripper < 0.5 and gripper < 0.05
@@ -278,17 +293,13 @@ class ScriptedPolicy(Policy):
                     progress.best_error_m, progress.stalled = error, 0
                 else:
                     progress.stalled += 1
-                complete = error < phase.tolerance_m or progress.stalled >= 3
+                complete = error < phase.tolerance_m or progress.stalled >= 3 or self._on_next_leg(tcp.position)
             if progress.queries > MAX_QUERIES_PER_PHASE:
                 complete = True
             if not complete:
                 return
-            if phase.check_grasp and gripper > EMPTY_GRIPPER:
-                self._tries += 1
-                if self._tries < MAX_GRASP_TRIES:  # nothing held: look again and retry
-                    self._phases, self._index, self._progress = [], 0, _Progress()
-                    self._plan(obs, q)
-                    return
+            if phase.check_grasp and self._grasp_failed(gripper, obs) and self._retry(obs, q):
+                return
             self._index += 1
             self._progress = _Progress()
             if self._index >= len(self._phases):
@@ -296,36 +307,90 @@ class ScriptedPolicy(Policy):
                 self._index = len(self._phases) - 1
                 return
 
+    def _on_next_leg(self, position: np.ndarray) -> bool:
+        """The TCP has passed this move's target and is on its way to the next move's (a chunk chained them)."""
+        if self._index + 1 >= len(self._phases):
+            return False
+        here, after = self._phases[self._index], self._phases[self._index + 1]
+        if after.kind != "move":
+            return False
+        leg = after.position - here.position
+        length = float(np.linalg.norm(leg))
+        if length < 1e-6:
+            return False
+        t = float(np.dot(position - here.position, leg)) / length**2
+        off = float(np.linalg.norm(here.position + np.clip(t, 0.0, 1.0) * leg - position))
+        return 0.0 < t and off < here.tolerance_m
+
+    def _retry(self, obs: dict[str, Any], q: np.ndarray) -> bool:
+        """Start the grasp again from a fresh look, unless the tries are used up (then go on as planned)."""
+        self._tries += 1
+        if self._tries >= MAX_GRASP_TRIES:
+            return False
+        self._phases, self._index, self._progress = [], 0, _Progress()
+        self._plan(obs, q)
+        return True
+
+    def _grasp_failed(self, gripper: float, obs: dict[str, Any]) -> bool:
+        """After the lift: the fingers met (nothing between them), or the object is seen still down."""
+        if gripper > EMPTY_GRIPPER:
+            return True
+        if self._intent is None or self._intent.obj is None or self._grasped_top_z is None:
+            return False
+        seen = estimate(obs, self._intent.obj)
+        return seen is not None and seen.top_z < self._grasped_top_z + LIFTED_M
+
     # -- the chunk -----------------------------------------------------------------------------
 
     def _chunk(self, q: np.ndarray, gripper: float) -> np.ndarray:
         actions = np.zeros((CHUNK, 8))
-        if not self._phases:
-            actions[:, 7] = 1.0 if gripper >= 0.5 else 0.0
+        if not self._phases:  # nothing to do: keep the TCP where it was when the prompt came
+            if self._anchor is None:
+                tcp = self.kin.fk(q)
+                closed = 1.0 if gripper >= 0.5 else 0.0
+                self._anchor = Phase("hold", "move", tcp.position.copy(), 0.0, closed, rotation=tcp.rotation.copy())
+            q_pred = q.copy()
+            for k in range(CHUNK):
+                actions[k, :7], q_pred, _ = self._servo(q_pred, self._anchor)
+            actions[:, 7] = self._anchor.gripper
             return actions
         index = self._index
         q_pred = q.copy()
+        start = self._progress.start if self._progress.start is not None else self.kin.fk(q).position
+        self._progress.start = start
         for k in range(CHUNK):
             phase = self._phases[index]
             if self._done:
                 actions[k, 7] = phase.gripper
                 continue
-            velocity, q_next, error = self._servo(q_pred, phase)
+            velocity, q_next, error = self._servo(q_pred, phase, start)
             actions[k, :7] = velocity
             actions[k, 7] = phase.gripper
             q_pred = q_next
             # Chain motion phases in the prediction; gripper phases wait for an observed check.
             if phase.kind == "move" and error < phase.tolerance_m * 0.5 and not phase.check_grasp:
                 if index + 1 < len(self._phases) and self._phases[index + 1].kind == "move":
+                    start = phase.position
                     index += 1
         return actions
 
-    def _servo(self, q: np.ndarray, phase: Phase) -> tuple[np.ndarray, np.ndarray, float]:
-        """(action (7,), predicted next joints, position error m) of one control step towards ``phase``."""
+    def _servo(
+        self, q: np.ndarray, phase: Phase, start: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray, float]:
+        """(action (7,), predicted next joints, position error m) of one control step towards ``phase``.
+
+        The speed is capped by the phase's speed, and near ``start`` (where the move began) by an
+        acceleration ramp, so a held object is not jerked out of the fingers.
+        """
         tcp = self.kin.fk(q)
         error_p = phase.position - tcp.position
-        error_r = rotation_vector(top_down(phase.yaw) @ tcp.rotation.T)
-        v = _cap(error_p / TAU_S, phase.speed_m_s)
+        speed = phase.speed_m_s
+        if start is not None:
+            ramp = np.sqrt(2.0 * ACCEL_M_S2 * float(np.linalg.norm(tcp.position - start)))
+            speed = min(speed, max(RAMP_MIN_M_S, ramp))
+        target = phase.rotation if phase.rotation is not None else top_down(phase.yaw)
+        error_r = rotation_vector(target @ tcp.rotation.T)
+        v = _cap(error_p / TAU_S, speed)
         w = _cap(error_r / TAU_S, ANGULAR_RAD_S)
         jac = self.kin.jacobian(q)
         pinv = jac.T @ np.linalg.inv(jac @ jac.T + DAMPING * np.eye(6))

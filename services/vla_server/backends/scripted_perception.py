@@ -17,7 +17,9 @@ import numpy as np
 from ..policy import EXTRA_PREFIX, SEGMENTS_KEY, extra_key
 
 MIN_POINTS = 25
+GRASP_BIN_M = 0.01  # resolution along the long axis when choosing where to grip
 HOLLOW_DEPTH_M = 0.025  # a middle this far below the top: open at the top (cup, bowl, basket)
+RIM_BAND_M = 0.012  # points this close to the top count as the top (a rim, or a lid)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -26,7 +28,8 @@ class ObjectEstimate:
 
     ``centre``: (x, y) of the footprint's middle; ``top_z``: its highest point; ``yaw``: direction
     of the footprint's long axis; ``half_extents``: (long, short) half sizes of the footprint;
-    ``hollow``: open at the top; ``points``: how many pixels saw it.
+    ``hollow``: open at the top; ``points``: how many pixels saw it; ``grasp_xy`` /
+    ``grasp_top_z``: the tallest part along the long axis nearest the middle, and its height.
     """
 
     label: str
@@ -36,6 +39,8 @@ class ObjectEstimate:
     half_extents: tuple[float, float]
     hollow: bool
     points: int
+    grasp_xy: np.ndarray | None = None  # where to grip a solid object: its tallest part nearest the middle
+    grasp_top_z: float | None = None  # the top height there
 
 
 def segment_labels(obs: dict[str, Any]) -> dict[int, str]:
@@ -94,10 +99,21 @@ def estimate(obs: dict[str, Any], segment_id: int, label: str = "") -> ObjectEst
     centre = mean + mid_local @ axes
     half = (high - low) / 2
     top_z = float(np.percentile(points[:, 2], 98))
-    near_middle = np.all(np.abs(local - mid_local) < np.maximum(0.3 * half, 0.006), axis=1)
-    hollow = False
-    if np.count_nonzero(near_middle) >= 5 and top_z > HOLLOW_DEPTH_M + 0.01:
-        hollow = float(np.median(points[near_middle, 2])) < top_z - HOLLOW_DEPTH_M
+    hollow = top_z > HOLLOW_DEPTH_M + 0.01 and _open_at_the_top(points, xy, centre, top_z, float(min(half)))
+    grasp_xy, grasp_top = centre, top_z
+    if not hollow:  # grip where the object is tallest along its long axis, nearest its middle
+        along = local[:, 0] - mid_local[0]
+        bins = np.arange(-half[0], half[0] + 1e-9, GRASP_BIN_M)
+        best = None
+        for b in bins:
+            inside = np.abs(along - b) < GRASP_BIN_M
+            if np.count_nonzero(inside) < 5:
+                continue
+            local_top = float(np.percentile(points[inside, 2], 95))
+            if local_top >= 0.85 * top_z and (best is None or abs(b) < abs(best[0])):
+                best = (b, local_top)
+        if best is not None:
+            grasp_xy, grasp_top = centre + best[0] * axes[0], best[1]
     return ObjectEstimate(
         label=label,
         centre=centre,
@@ -106,7 +122,29 @@ def estimate(obs: dict[str, Any], segment_id: int, label: str = "") -> ObjectEst
         half_extents=(float(half[0]), float(half[1])),
         hollow=hollow,
         points=len(points),
+        grasp_xy=grasp_xy,
+        grasp_top_z=grasp_top,
     )
+
+
+def _open_at_the_top(points: np.ndarray, xy: np.ndarray, centre: np.ndarray, top_z: float, half_short: float) -> bool:
+    """A container: its middle is seen well below its top, or its top is a ring around an unseen middle.
+
+    The second test is for deep containers seen from the side (a cup's floor hides behind its
+    rim): the highest points surround the middle (6 of 8 sectors) and none of them lies in it.
+    A solid object's top covers its middle (or, for a doll's head, lies to one side).
+    """
+    radial = np.linalg.norm(xy - centre, axis=1)
+    inner = max(0.45 * half_short, 0.006)
+    middle = radial < inner
+    if np.count_nonzero(middle) >= 5 and float(np.median(points[middle, 2])) < top_z - HOLLOW_DEPTH_M:
+        return True
+    band = points[:, 2] > top_z - RIM_BAND_M
+    if np.count_nonzero(band & middle) > 2 or np.count_nonzero(band) < 20:
+        return False
+    rel = xy[band & ~middle] - centre
+    sectors = {int(a) for a in ((np.arctan2(rel[:, 1], rel[:, 0]) + np.pi) // (np.pi / 4)) % 8}
+    return len(sectors) >= 6
 
 
 def _wrap_half_pi(angle: float) -> float:

@@ -143,7 +143,10 @@ class TorchPolicy(Policy):
         self.image_size = tuple(int(v) for v in self.config.get("image_size", (224, 224)))
         self.inputs: list[str] | None = self.config.get("inputs")
         self._model = loader(self)
-        probe = self._run(self._zero_observation())
+        try:
+            probe = self._run(self._zero_observation())
+        except (PolicyInputError, PolicyOutputError) as exc:
+            raise PolicyLoadError(f"{self.path.name} does not run on a zero observation: {exc}") from None
         chunk = int(self.config.get("chunk_size", probe.shape[0]))
         action_dim = int(self.config.get("action_dim", probe.shape[1]))
         if probe.shape != (chunk, action_dim):
@@ -193,6 +196,12 @@ class TorchPolicy(Policy):
             raise PolicyLoadError(f"unknown activation {name!r}; use one of {sorted(activations)}")
         act = activations[name]
         chunk, action_dim = int(self.config.get("chunk_size", 15)), int(self.config.get("action_dim", 8))
+        outputs = layers[-1][0].shape[0]
+        if outputs != chunk * action_dim:
+            raise PolicyLoadError(
+                f"{self.path.name}: the last layer gives {outputs} outputs; the config's chunk_size x action_dim "
+                f"is {chunk} x {action_dim} = {chunk * action_dim}"
+            )
         squash = bool(self.config.get("squash", False))
         keys = list(self.inputs)
 

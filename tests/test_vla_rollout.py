@@ -1,0 +1,159 @@
+"""Server-side rollouts in the MuJoCo simulator with the scripted policy: put subgoals succeed, abstract
+instructions are not solved by reasoning, cancellation, frames, refusals; the prompt parser.
+
+Each rollout serves a real robot_bridge core (MuJoCo) and the vla_server core over real transports;
+success is judged by the simulator's predicates (ground truth the policy never sees).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import numpy as np
+import pytest
+from pigey_protocol.messages import robot_bridge as rb
+from pigey_protocol.messages.common import Empty
+from pigey_protocol.messages.vla_server import PolicyMetadata, RolloutRequest
+from pigey_protocol.services import robot_bridge, vla_server
+
+from services.robot_bridge.core import SimulatedBridgeCore
+from services.robot_bridge.sim.mujoco_robot import make_robot
+from services.robot_bridge.sim.scene import Placement, load_scene, place
+from services.vla_server.backends.scripted import ScriptedPolicy
+from services.vla_server.backends.scripted_language import Intent, parse
+from services.vla_server.core import VlaServerCore
+from services.vla_server.policy import Policy
+from services.vla_server.rollout import prepare_action
+
+
+def _placed(id: str, kind: str, x: float, y: float, yaw: float = 0.0, colour: str = "red") -> Placement:
+    return Placement(id=id, kind=kind, label=id, colour=colour, size="medium", x=x, y=y, z=0.0, yaw=yaw)
+
+
+def _bridge(placements: list[Placement]) -> SimulatedBridgeCore:
+    return SimulatedBridgeCore(make_robot(placements), lambda request: None)
+
+
+@pytest.fixture(scope="module")
+def policy() -> ScriptedPolicy:
+    return ScriptedPolicy()
+
+
+def _serve_pair(serve, bridge: SimulatedBridgeCore, policy: Policy):
+    robot = serve(robot_bridge.SPEC, bridge)
+    return serve(vla_server.SPEC, VlaServerCore(policy, robot)), robot
+
+
+@pytest.mark.parametrize("transport", ["zenoh"], indirect=True)
+def test_put_subgoal_succeeds_in_simulation(serve, policy):
+    block = _placed("block", "block", 0.42, -0.15, yaw=0.5)
+    bridge = _bridge([block, _placed("bowl", "bowl", 0.55, 0.2, colour="blue")])
+    client, _ = _serve_pair(serve, bridge, policy)
+    request = RolloutRequest(subgoal="Put the red block in the blue bowl.", max_steps=300)
+    reply = client.call(vla_server.ROLLOUT, request)
+    assert reply.failure is None, reply.detail  # the policy reported done before the budget ran out
+    assert 0 < reply.steps < 300
+    assert bridge.sim_evaluate(rb.EvaluateRequest(predicate="in(block, bowl)")).holds
+    assert not reply.observation.robot.is_grasped
+
+
+@pytest.mark.parametrize("transport", ["jsonl"], indirect=True)
+def test_an_abstract_instruction_is_not_solved_by_reasoning(serve, policy):
+    """No label word in the prompt: the policy cannot know which object is meant, so it holds still."""
+    placements = place(load_scene("kitchen"), seed=0)
+    bridge = _bridge(placements)
+    client, robot = _serve_pair(serve, bridge, policy)
+    before = robot.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=["wrist"])).robot.joint_positions
+    reply = client.call(
+        vla_server.ROLLOUT, RolloutRequest(subgoal="pick up something you would put in ratatouille", max_steps=60)
+    )
+    assert reply.failure == "step_budget_exhausted" and reply.steps == 60
+    assert not reply.observation.robot.is_grasped
+    assert bridge.sim_state(Empty()).grasped_object is None
+    assert np.max(np.abs(reply.observation.robot.joint_positions - before)) < 0.02  # it did not act at all
+    # The same policy, told the object by name, does it: the failure above is understanding, not ability.
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="pick up the eggplant", max_steps=200))
+    assert reply.failure is None and bridge.sim_state(Empty()).grasped_object == "eggplant"
+
+
+@pytest.mark.parametrize("transport", ["zenoh"], indirect=True)
+def test_cancel_ends_a_running_rollout_and_frames_are_recorded(serve, policy):
+    bridge = _bridge([_placed("doll", "doll", 0.45, 0.0, colour="pink")])
+    client, _ = _serve_pair(serve, bridge, policy)
+    result: dict = {}
+    request = RolloutRequest(subgoal="wave hello", max_steps=10_000, record_frames=True, frame_stride=50)
+    worker = threading.Thread(target=lambda: result.update(reply=client.call(vla_server.ROLLOUT, request)))
+    worker.start()
+    time.sleep(1.5)
+    cancel = client.call(vla_server.CANCEL)
+    worker.join(30)
+    assert cancel.was_running
+    reply = result["reply"]
+    assert reply.failure == "cancelled" and 0 < reply.steps < 10_000
+    frames = reply.frames["exterior_1"]
+    assert frames.shape[1:] == (120, 160, 3) and frames.dtype == np.uint8
+    assert len(frames) == (reply.steps + 49) // 50
+    assert set(reply.frames) == {"exterior_1", "wrist"}
+
+
+class _RunAwayPolicy(Policy):
+    """Turns joint 1 at full speed forever (the robot bridge must refuse it at the workspace edge)."""
+
+    @property
+    def metadata(self) -> PolicyMetadata:
+        return PolicyMetadata(backend="runaway", action_dim=8, chunk_size=10, control_hz=15.0, image_size=(224, 224))
+
+    def infer(self, obs):
+        actions = np.zeros((10, 8))
+        actions[:, 0] = 3.0  # clipped to 1.0 by the rollout
+        actions[:, 7] = 0.7  # binarised to 1.0
+        return {"actions": actions}
+
+
+@pytest.mark.parametrize("transport", ["jsonl"], indirect=True)
+def test_a_refused_action_ends_the_rollout_with_limit_violation(serve):
+    bridge = _bridge([])
+    client, _ = _serve_pair(serve, bridge, _RunAwayPolicy())
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="spin", max_steps=300))
+    assert reply.failure == "limit_violation" and "refused" in reply.detail and reply.steps < 300
+    assert reply.observation.robot.gripper_closed
+
+
+def test_prepare_action_binarises_the_gripper_and_clips():
+    out = prepare_action(np.array([2.0, -3.0, 0.5, 0, 0, 0, 0, 0.49]))
+    assert out.tolist() == [1.0, -1.0, 0.5, 0, 0, 0, 0, 0.0]
+    assert prepare_action(np.array([0, 0, 0, 0, 0, 0, 0, 0.5]))[7] == 1.0
+
+
+LABELS = {0: "blue bowl", 1: "doll", 2: "red cube", 3: "plate", 4: "eggplant", 5: "large bowl"}
+
+
+@pytest.mark.parametrize(
+    "prompt, intent",
+    [
+        ("pick up the doll", Intent("pick", obj=1)),
+        ("Please grab the red cube.", Intent("pick", obj=2)),
+        ("put the doll in the blue bowl", Intent("put", obj=1, target=0, relation="in")),
+        ("place the red cube on the plate", Intent("put", obj=2, target=3, relation="on")),
+        ("put the eggplant into the large bowl", Intent("put", obj=4, target=5, relation="in")),
+        ("push the doll to the left", Intent("push", obj=1, direction="left")),
+        ("open the gripper", Intent("open")),
+        ("pick up something you would put in ratatouille", Intent("hold")),
+        ("clean up the table", Intent("hold")),
+        ("the doll, I think, and then the plate", Intent("pick", obj=1)),
+        ("move eggplant plate", Intent("put", obj=4, target=3, relation="on")),
+    ],
+)
+def test_prompt_parser_knows_only_label_words_and_a_few_verbs(prompt, intent):
+    assert parse(prompt, LABELS) == intent
+
+
+def test_vla_bench_reports_the_documented_keys():
+    from pigey.bench.vla import run_vla_bench
+
+    result = run_vla_bench(iterations=10, trials=1)
+    for key in ("infer_median_ms", "echo_median_ms", "overhead_ratio", "rollout_realtime_factor"):
+        assert result[key] > 0, key
+    assert result["overhead_ratio"] == pytest.approx(result["infer_median_ms"] / result["echo_median_ms"], rel=0.02)
+    assert result["scripted_put_success_rate"] in (0.0, 1.0) and result["setup"]["trials"] == 1
