@@ -11,6 +11,7 @@ import importlib
 import importlib.util
 import json
 import logging
+import os
 import signal
 import sys
 import threading
@@ -109,6 +110,58 @@ BENCHMARKS: dict[str, str] = {
 }
 
 
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .runtime.run import RunSpec, exit_code, run_episode, spec_from_task, task_files
+
+    config = load_config(args)
+    setup_logging(config.log_level, config.log_format, service="run")
+    options = {
+        "seed": args.seed,
+        "reasoner": args.reasoner,
+        "condition": args.condition,
+        "max_steps": args.max_steps,
+        "trace_dir": args.trace_dir,
+    }
+    if args.task or args.task_file:
+        if args.instruction:
+            print("pigey run: give an INSTRUCTION or --task/--task-file, not both", file=sys.stderr)
+            return EXIT_USAGE
+        path = Path(args.task_file) if args.task_file else task_files().get(args.task or "")
+        if path is None:
+            known = ", ".join(task_files()) or "none"
+            print(f"pigey run: unknown task {args.task!r}; known: {known}", file=sys.stderr)
+            return EXIT_USAGE
+        spec = spec_from_task(path, **options)
+    elif args.instruction:
+        spec = RunSpec(instruction=args.instruction, scene=args.scene, **options)
+    else:
+        print("pigey run: give an INSTRUCTION, --task ID or --task-file FILE", file=sys.stderr)
+        return EXIT_USAGE
+    result = run_episode(config, spec)
+    if args.json:
+        print(json.dumps({k: v for k, v in result.items() if k not in ("message", "video")}))
+    else:
+        print(f"episode {result['episode_id']}: {result['final_status']} ({result['message']})")
+        print(f"  success: {result['success']}  steps: {result['steps']}  wall: {result['wall_s']:.1f} s")
+        for call in result["tool_calls"]:
+            mark = "ok" if call["ok"] else f"FAILED {call['failure']}"
+            print(f"  - {call['name']}({json.dumps(call['args'])}) {mark}")
+        print(f"  trace: {result['trace_dir']}")
+        print(f"  video: {result['video']}")
+    return exit_code(result)
+
+
+def _cmd_tasks(args: argparse.Namespace) -> int:
+    import yaml
+
+    from .runtime.run import task_files
+
+    for task_id, path in task_files().items():
+        data = yaml.safe_load(path.read_text())
+        print(f"{task_id:6s} {data.get('category', ''):24s} {data.get('instruction', '')}")
+    return EXIT_OK
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     target = BENCHMARKS.get(args.target)
     module_name, _, attr = (target or "").partition(":")
@@ -165,6 +218,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--render", metavar="DIR", help="write DIR/<scene>.png with every camera side by side")
     p.add_argument("--seed", type=int, default=0, help="placement seed [%(default)s]")
     p.set_defaults(func=_cmd_scenes)
+
+    p = sub.add_parser("run", help="run one episode (starts an embedded stack when none is running)")
+    p.add_argument("instruction", nargs="?", help="what the robot should do, in words")
+    p.add_argument("--task", metavar="ID", help="a task of the suite (`pigey tasks` lists them)")
+    p.add_argument("--task-file", metavar="FILE", help="any task file (scene, instruction, success predicate)")
+    p.add_argument("--scene", default="tabletop", help="built-in scene for an INSTRUCTION [%(default)s]")
+    p.add_argument(
+        "--reasoner",
+        default=os.environ.get("PIGEY_REASONER", "offline"),
+        help="offline, anthropic, openai [%(default)s]",
+    )
+    p.add_argument("--condition", default="agentic", choices=["agentic", "direct", "open_loop"])
+    p.add_argument("--seed", type=int, default=0, help="pose randomisation seed [%(default)s]")
+    p.add_argument("--max-steps", type=int, default=40, help="tool-call budget T_max [%(default)s]")
+    p.add_argument(
+        "--trace-dir", default=os.environ.get("PIGEY_TRACE_DIR", "traces"), help="where traces go [%(default)s]"
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    add_runtime_arguments(p)
+    p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("tasks", help="list the tasks of the suite")
+    p.set_defaults(func=_cmd_tasks)
 
     p = sub.add_parser("bench", help="benchmarks; each prints one JSON object on stdout")
     p.add_argument("target", help=f"one of: {', '.join(BENCHMARKS)}")

@@ -21,6 +21,7 @@ from .memory import EpisodeMemory
 from .tools import ToolCall, ToolResult
 
 DEFAULT_ROLLOUT_STEPS = 300
+HELD_NEAR_GRIPPER_M = 0.12  # a detection this close to the tool centre point while grasped is the held object
 EXTERIOR = "exterior_1"
 WRIST = "wrist"
 
@@ -85,9 +86,10 @@ class ToolExecutor:
         state = robot_state_json(reply.observation)
         self._sense(state["is_grasped"])
         labels = ", ".join(d["label"] for d in detections) or "nothing"
+        note = self._identify_held(detections, state["ee_position_m"])
         return ToolResult(
             ok=True,
-            message=f"detected: {labels}",
+            message=f"detected: {labels}{note}",
             data={"robot": state, "detections": detections},
             images=images_of(reply.observation),
         )
@@ -161,6 +163,22 @@ class ToolExecutor:
         return ToolResult(ok=True, message="done")
 
     # -- helpers ------------------------------------------------------------------------------------
+
+    def _identify_held(self, detections: list[dict[str, Any]], ee_position: list[float]) -> str:
+        """While the sensor says grasped, the held object is the detection at the gripper.
+
+        This is how a wrong-object grasp shows: Pick asked for the cup, but the object between the
+        fingers is the mug. Returns a note for the result message ("" when nothing changed).
+        """
+        if not self.memory.is_grasped or not detections:
+            return ""
+        nearest = min(detections, key=lambda d: float(np.linalg.norm(np.subtract(d["centroid_m"], ee_position))))
+        if float(np.linalg.norm(np.subtract(nearest["centroid_m"], ee_position))) > HELD_NEAR_GRIPPER_M:
+            return ""
+        before, self.memory.holding = self.memory.holding, nearest["label"]
+        if before and before != nearest["label"]:
+            return f"; the gripper holds the {nearest['label']}, not the {before}"
+        return f"; holding the {nearest['label']}"
 
     def _sense(self, is_grasped: bool) -> None:
         self.memory.is_grasped = is_grasped

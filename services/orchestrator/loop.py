@@ -212,7 +212,7 @@ class Episode:
             if violation is not None:
                 result = ToolResult(ok=False, rule_violated=violation.rule, message=violation.message)
             else:
-                result = apply_grasp_sensor(call, self.executor.run(call, self.step))
+                result = apply_grasp_sensor(call, self.executor.run(call, self.step + 1))
         self.step += 1
         overhead_ms = (time.monotonic() - t0 - result.elapsed_s) * 1e3
         self.memory.record_action(self.step, call.name, call.args, result.ok, result.failure or result.rule_violated)

@@ -2,8 +2,9 @@
 
 A tiny world of labelled boxes: ``perceive`` reports them; ``pick`` grasps one unless its label is
 listed in ``fail_picks`` (answer ``no_grasp_found``) or ``empty_picks`` (the backend claims success
-but the sensor reads empty); ``drop_above`` moves the held one over its target; everything else
-succeeds. Every call is recorded in ``calls``.
+but the sensor reads empty), and ``wrong_picks`` maps a label to the object actually grasped; a held
+object is reported at the gripper (:data:`GRIPPER_AT`); ``drop_above`` moves the held one over its
+target; everything else succeeds. Every call is recorded in ``calls``.
 """
 
 from __future__ import annotations
@@ -12,26 +13,33 @@ import numpy as np
 from pigey_protocol.messages import perception as perc
 from pigey_protocol.messages import tamp as tp
 from pigey_protocol.messages import vla_server as vla
-from pigey_protocol.messages.common import CameraFrame, FailureCode, Observation
+from pigey_protocol.messages.common import CameraFrame, FailureCode, Observation, Pose
 
 from services.orchestrator.backends import Backends
+
+GRIPPER_AT = (0.4, 0.0, 0.35)  # where the fake robot holds what it grasped
 
 
 def _observation(is_grasped: bool) -> Observation:
     obs = Observation.example()
     frame = CameraFrame.example()
-    robot = obs.robot.__class__(
-        **{**{f: getattr(obs.robot, f) for f in obs.robot.__struct_fields__}, "is_grasped": is_grasped}
-    )
-    return Observation(cameras={"exterior_1": frame, "wrist": frame}, robot=robot)
+    fields = {f: getattr(obs.robot, f) for f in obs.robot.__struct_fields__}
+    fields |= {"is_grasped": is_grasped, "ee_pose": Pose(position=GRIPPER_AT)}
+    return Observation(cameras={"exterior_1": frame, "wrist": frame}, robot=obs.robot.__class__(**fields))
 
 
 class FakeBackends(Backends):
     def __init__(
-        self, objects: dict[str, tuple[float, float, float]] | None = None, *, fail_picks=(), empty_picks=()
+        self,
+        objects: dict[str, tuple[float, float, float]] | None = None,
+        *,
+        fail_picks=(),
+        empty_picks=(),
+        wrong_picks=None,
     ) -> None:
         self.objects = dict(objects or {"cup": (0.45, 0.2, 0.045), "basket": (0.55, -0.3, 0.045)})
         self.fail_picks, self.empty_picks = set(fail_picks), set(empty_picks)
+        self.wrong_picks = dict(wrong_picks or {})
         self.held: str | None = None
         self.calls: list[tuple[str, object]] = []
         self.stopped = 0
@@ -50,7 +58,12 @@ class FakeBackends(Backends):
     def perceive(self) -> perc.PerceiveReply:
         self.calls.append(("perceive", None))
         detections = [
-            perc.Detection(label=label, centroid_m=pos, extents_m=(0.08, 0.08, 0.09), colour="white")
+            perc.Detection(
+                label=label,
+                centroid_m=GRIPPER_AT if label == self.held else pos,
+                extents_m=(0.08, 0.08, 0.09),
+                colour="white",
+            )
             for label, pos in self.objects.items()
         ]
         return perc.PerceiveReply(detections=detections, observation=_observation(self.held is not None))
@@ -61,7 +74,7 @@ class FakeBackends(Backends):
             return self._result(False, FailureCode.NO_GRASP_FOUND, "no antipodal grasp")
         if label in self.empty_picks:
             return self._result(True)  # optimistic backend, empty gripper
-        self.held = label
+        self.held = self.wrong_picks.get(label, label)
         return self._result(True)
 
     def drop_above(self, request) -> tp.ActionResult:

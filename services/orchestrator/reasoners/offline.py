@@ -6,8 +6,9 @@ the Y", "place X into Y", "grab the X") with the paper's verify-retry-escalate r
 1. Perceive first, and after anything that failed or whose outcome is unknown.
 2. Ground X and Y on the newest detections (exact label, else head noun + colour/size words).
 3. Not holding X: Pick it; after two failed Picks of X, VLARollout("pick up the X").
-4. Holding X (sensor-confirmed): DropAbove Y. Holding something else: put it back where it was first
-   seen (never on the destination) and try again.
+4. After a sensor-confirmed Pick, Perceive to see which object is between the fingers. Holding X:
+   DropAbove Y. Holding something else: put it back where it was first seen (never on the
+   destination) and try again.
 5. After a place, Perceive; when X rests in/on Y by geometry, Done (right after that Perceive).
 
 It never sees a task id or a predicate. An instruction it cannot parse, or an object it cannot find
@@ -111,14 +112,9 @@ class OfflineReasoner(Reasoner):
         return self._pick(view, obj)
 
     def _after_grasp(self, view: TurnView) -> Decision:
-        target = resolve(self.goal.target, view.detections) if self.goal.target else None
-        if target is None:
-            return Decision("grasp confirmed by the gripper sensor: verify with a fresh look", ToolCall("Perceive"))
-        held = view.memory.get("currently_holding")
-        obj = resolve(self.goal.obj, view.detections)
-        if obj is not None and held != obj["label"]:
-            return Decision(f"grasped {held}, not the {obj['label']}: look again", ToolCall("Perceive"))
-        return Decision(f"grasp confirmed by the gripper sensor: place it on the {target['label']}", self._drop(target))
+        return Decision(
+            "the gripper sensor confirms a grasp: look to verify which object is held", ToolCall("Perceive")
+        )
 
     def _pick(self, view: TurnView, obj) -> Decision:
         failures = view.memory.get("pick_failures", {}).get(obj["label"], 0)

@@ -1,0 +1,158 @@
+"""``pigey run``: one episode, on the running stack or on an embedded one started for it.
+
+This is the harness side: it reads the task file (instruction, scene, success predicate), resets
+the simulator, runs the episode through the orchestrator's loop (which sees none of the task
+file), and then asks the simulator whether the predicate holds. On a real robot there is no
+predicate to evaluate and ``success`` is null.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import logging
+import os
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from pigey_protocol import ServiceClient
+from pigey_protocol.errors import RpcError
+from pigey_protocol.messages.robot_bridge import EvaluateRequest, ResetRequest
+from pigey_protocol.services import robot_bridge
+from pigey_protocol.testing import free_port, private_namespace
+from pigey_protocol.transport import live_services, open_session
+
+from ..errors import ConfigError, PigeyError
+from .config import RuntimeConfig
+from .up import LocalStack
+
+log = logging.getLogger("pigey.run")
+
+BACKEND_SERVICES = ("robot_bridge", "perception", "tamp", "vla_server")
+TASKS_DIR = Path(__file__).resolve().parents[2] / "tasks"
+
+
+@dataclasses.dataclass
+class RunSpec:
+    instruction: str
+    scene: str | None = None  # a built-in scene name
+    task_yaml: str | None = None  # a task file's text (scene, perturbations, success)
+    success_predicate: str | None = None
+    seed: int = 0
+    reasoner: str = "offline"
+    condition: str = "agentic"
+    max_steps: int = 40
+    trace_dir: str = "traces"
+
+
+def task_files() -> dict[str, Path]:
+    """Task id -> file, for every task file under ``tasks/``."""
+    import yaml
+
+    out = {}
+    for path in sorted(TASKS_DIR.rglob("*.yaml")):
+        with contextlib.suppress(yaml.YAMLError, OSError):
+            data = yaml.safe_load(path.read_text())
+            if isinstance(data, dict) and "id" in data:
+                out[str(data["id"])] = path
+    return out
+
+
+def spec_from_task(path: Path, **overrides: Any) -> RunSpec:
+    from services.robot_bridge.sim.scene import SceneError, load_task
+
+    try:
+        task = load_task(path)
+    except SceneError as exc:
+        raise ConfigError(f"invalid task file: {exc}") from None
+    if not task.instruction:
+        raise ConfigError(f"task file {path} has no instruction")
+    return RunSpec(
+        instruction=task.instruction, task_yaml=path.read_text(), success_predicate=task.success, **overrides
+    )
+
+
+@contextlib.contextmanager
+def backend_stack(config: RuntimeConfig) -> Iterator[RuntimeConfig]:
+    """The running stack's configuration when all backend services are live, else an embedded one's."""
+    session = open_session(config.zenoh, attempts=1) if "zenoh" in config.transports else None
+    try:
+        live = live_services(session, config.namespace, timeout_s=0.5) if session is not None else set()
+    except Exception:  # noqa: BLE001 - no router: nothing is running
+        live = set()
+    finally:
+        if session is not None:
+            session.close()
+    if set(BACKEND_SERVICES) <= live:
+        log.info("using the running stack in namespace %s", config.namespace)
+        yield config
+        return
+    embedded = dataclasses.replace(
+        config, namespace=private_namespace("run"), log_level=os.environ.get("PIGEY_RUN_CHILD_LOG", "warning")
+    )
+    router = f"tcp/127.0.0.1:{free_port()}"
+    log.info("no running stack: starting an embedded one on %s", router)
+    with LocalStack(embedded, BACKEND_SERVICES, router_listen=router) as stack:
+        stack.wait_live(180.0)
+        yield stack.config
+
+
+def run_episode(config: RuntimeConfig, spec: RunSpec) -> dict[str, Any]:
+    """Run one episode; returns DESIGN.md section 4's JSON object (plus ``message`` and ``video``)."""
+    from pigey.runtime.connections import ServiceConnections
+    from services.orchestrator.backends import RemoteBackends
+    from services.orchestrator.loop import Episode, EpisodeConfig
+    from services.orchestrator.reasoners.base import build_reasoner
+
+    with backend_stack(config) as stack_config:
+        connections = ServiceConnections(stack_config)
+        try:
+            robot = connections.client(robot_bridge.SPEC)
+            simulated = robot_bridge.SIM_EVALUATE.name in robot.health()[0].methods
+            if simulated:
+                request = (
+                    ResetRequest(scene=spec.scene, seed=spec.seed)
+                    if spec.task_yaml is None
+                    else ResetRequest(scene_yaml=spec.task_yaml, seed=spec.seed)
+                )
+                robot.call(robot_bridge.RESET, request)
+            episode = Episode(
+                spec.instruction,
+                build_reasoner(spec.reasoner),
+                RemoteBackends.from_connections(connections),
+                spec.trace_dir,
+                EpisodeConfig(condition=spec.condition, max_steps=spec.max_steps),
+            )
+            result = episode.run()
+            success = _evaluate(robot, spec.success_predicate) if simulated and spec.success_predicate else None
+        finally:
+            connections.close()
+    out = result.to_json()
+    video = Path(result.trace_dir) / "video.mp4"
+    return {
+        "episode_id": out["episode_id"],
+        "instruction": out["instruction"],
+        "condition": out["condition"],
+        "reasoner": out["reasoner"],
+        "final_status": out["final_status"],
+        "success": success,
+        "steps": out["steps"],
+        "tool_calls": out["tool_calls"],
+        "wall_s": out["wall_s"],
+        "trace_dir": out["trace_dir"],
+        "message": out["message"],
+        "video": str(video) if video.exists() else None,
+    }
+
+
+def _evaluate(robot: ServiceClient, predicate: str) -> bool:
+    try:
+        return bool(robot.call(robot_bridge.SIM_EVALUATE, EvaluateRequest(predicate=predicate)).holds)
+    except RpcError as exc:
+        raise PigeyError(f"could not evaluate the success predicate {predicate!r}: {exc}") from exc
+
+
+def exit_code(result: dict[str, Any]) -> int:
+    """0: done and the predicate (if any) holds; 1: the task failed."""
+    return 0 if result["final_status"] == "done" and result["success"] in (True, None) else 1
