@@ -1,7 +1,7 @@
 # Two commands on a fresh machine:
 #   make demo   set up, then run the main job
 #   make test   set up, then run the test suite (what CI runs)
-.PHONY: setup demo test test-slow bench lint clean
+.PHONY: setup demo smoke test test-slow bench lint clean
 
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -11,6 +11,9 @@ setup:
 	@bash scripts/setup.sh
 
 demo: setup
+	$(VENV)/bin/pigey run --task PP3
+
+smoke: setup
 	$(VENV)/bin/pigey smoke
 
 test: setup
@@ -20,7 +23,7 @@ test-slow: setup
 	$(PY) -m pytest -m slow $(PYTEST_FLAGS)
 
 bench: setup
-	$(VENV)/bin/pigey bench rpc --json
+	for target in rpc sim perception tamp vla episode; do $(VENV)/bin/pigey bench $$target --json; done
 
 clean:
 	rm -rf $(VENV) .pytest_cache

@@ -107,6 +107,7 @@ BENCHMARKS: dict[str, str] = {
     "perception": "pigey.bench.perception:run_perception_bench",
     "tamp": "pigey.bench.tamp:run_tamp_bench",
     "vla": "pigey.bench.vla:run_vla_bench",
+    "episode": "pigey.bench.episode:run_episode_bench",
 }
 
 

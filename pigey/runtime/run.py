@@ -76,14 +76,17 @@ def spec_from_task(path: Path, **overrides: Any) -> RunSpec:
 @contextlib.contextmanager
 def backend_stack(config: RuntimeConfig) -> Iterator[RuntimeConfig]:
     """The running stack's configuration when all backend services are live, else an embedded one's."""
-    session = open_session(config.zenoh, attempts=1) if "zenoh" in config.transports else None
-    try:
-        live = live_services(session, config.namespace, timeout_s=0.5) if session is not None else set()
-    except Exception:  # noqa: BLE001 - no router: nothing is running
-        live = set()
-    finally:
+    live: set[str] = set()
+    if "zenoh" in config.transports:
+        try:
+            session = open_session(config.zenoh, attempts=1)
+        except Exception:  # noqa: BLE001 - no router: nothing is running
+            session = None
         if session is not None:
-            session.close()
+            try:
+                live = live_services(session, config.namespace, timeout_s=0.5)
+            finally:
+                session.close()
     if set(BACKEND_SERVICES) <= live:
         log.info("using the running stack in namespace %s", config.namespace)
         yield config

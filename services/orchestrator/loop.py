@@ -214,7 +214,6 @@ class Episode:
             else:
                 result = apply_grasp_sensor(call, self.executor.run(call, self.step + 1))
         self.step += 1
-        overhead_ms = (time.monotonic() - t0 - result.elapsed_s) * 1e3
         self.memory.record_action(self.step, call.name, call.args, result.ok, result.failure or result.rule_violated)
         files = self.trace.images(self.step, result.images) if result.images else []
         if result.images:
@@ -222,9 +221,12 @@ class Episode:
             self.trace.video_frame(self.images)
         if call.name == "VLARollout" and self.executor.rollout_frames:
             self.trace.rollout_frames(self.executor.rollout_frames)
+        self.trace.memory(self.memory.to_json())
         self.calls.append(
             {"name": call.name, "args": call.args, "ok": result.ok, "failure": result.failure or result.rule_violated}
         )
+        # the loop's own cost: validation, rules, memory, trace files (the backend's time excluded)
+        overhead_ms = (time.monotonic() - t0 - result.elapsed_s) * 1e3
         self._emit(
             "tool_result",
             step=self.step,
@@ -234,7 +236,6 @@ class Episode:
             elapsed_s=result.elapsed_s,
             overhead_ms=round(overhead_ms, 3),
         )
-        self.trace.memory(self.memory.to_json())
         self.last_call, self.last_result = call, result
         if call.name == "Done" and result.ok:
             raise _Stop("done", "the reasoner called Done after Perceive")

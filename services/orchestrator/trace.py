@@ -23,6 +23,7 @@ import numpy as np
 VIDEO_HEIGHT = 240
 VIDEO_FPS = 8.0
 STEP_FRAME_REPEAT = 4  # a step's frame stays on screen this many video frames (0.5 s)
+PNG_COMPRESSION = 1  # zlib level: fast to write while the episode runs, ~20 % larger than the default
 
 
 def _json_default(value: Any) -> Any:
@@ -58,7 +59,8 @@ class TraceWriter:
             if rgb is None or rgb.ndim != 3:
                 continue
             rel = f"images/step_{step:03d}_{name}.png"
-            cv2.imwrite(str(self.dir / rel), cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR))
+            bgr = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR)
+            cv2.imwrite(str(self.dir / rel), bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
             paths.append(rel)
         return paths
 
