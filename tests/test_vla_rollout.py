@@ -97,6 +97,31 @@ def test_cancel_ends_a_running_rollout_and_frames_are_recorded(serve, policy):
     assert set(reply.frames) == {"exterior_1", "wrist"}
 
 
+@pytest.mark.parametrize("transport", ["jsonl"], indirect=True)
+def test_push_pick_put_what_is_held_and_open_the_gripper(serve, policy):
+    plate = _placed("plate", "plate", 0.6, -0.3, colour="white")
+    bridge = _bridge([_placed("block", "block", 0.5, -0.05, yaw=0.3), _placed("bottle", "bottle", 0.45, 0.25), plate])
+    client, _ = _serve_pair(serve, bridge, policy)
+
+    def where(oid: str) -> np.ndarray:
+        return np.array(next(o.pose.position for o in bridge.sim_state(Empty()).objects if o.object_id == oid))
+
+    before = where("block")
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="push the block to the left", max_steps=200))
+    moved = where("block") - before
+    assert reply.failure is None and moved[1] > 0.08 and abs(moved[0]) < 0.04  # left is +y in the base frame
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="pick up the bottle", max_steps=200))
+    assert reply.failure is None and reply.observation.robot.is_grasped and where("bottle")[2] > 0.1
+    # Already holding it: the policy carries it over instead of letting go to grasp it again.
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="put the bottle on the plate", max_steps=200))
+    assert reply.failure is None and bridge.sim_evaluate(rb.EvaluateRequest(predicate="on(bottle, plate)")).holds
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="pick up the block", max_steps=200))
+    assert reply.failure is None and reply.observation.robot.is_grasped
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="open the gripper", max_steps=100))
+    assert reply.failure is None and reply.steps < 60 and not reply.observation.robot.gripper_closed
+    assert bridge.sim_state(Empty()).grasped_object is None
+
+
 class _RunAwayPolicy(Policy):
     """Turns joint 1 at full speed forever (the robot bridge must refuse it at the workspace edge)."""
 

@@ -53,6 +53,7 @@ MAX_QUERIES_PER_PHASE = 14
 MAX_GRASP_TRIES = 3
 LIFTED_M = 0.05  # after the lift the object's top must be seen this much higher than before
 TALL_M = 0.12
+HELD_ABOVE_TABLE_M = 0.02  # an object whose lowest point is seen this high, at the closed fingers, is held
 WALL_INSET_M = 0.003
 RIM_BELOW_TOP_M = 0.012
 PUSH_DISTANCE_M = 0.15
@@ -150,9 +151,9 @@ class ScriptedPolicy(Policy):
             self.reset()
             self._prompt = prompt
         if not self._phases and not self._done:
-            self._plan(obs, q)
+            self._plan(obs, q, gripper)
         elif self._index == 0 and self._phases and self._intent is not None:
-            self._plan(obs, q)  # still approaching: refine the plan with the newest view
+            self._plan(obs, q, gripper)  # still approaching: refine the plan with the newest view
         self._advance(q, gripper, obs)
         actions = self._chunk(q, gripper)
         return {"actions": actions, DONE_KEY: self._done, "pigey/phase": self._phase_name()}
@@ -176,7 +177,7 @@ class ScriptedPolicy(Policy):
 
     # -- planning ------------------------------------------------------------------------------
 
-    def _plan(self, obs: dict[str, Any], q: np.ndarray) -> None:
+    def _plan(self, obs: dict[str, Any], q: np.ndarray, gripper: float) -> None:
         labels = segment_labels(obs)
         # Keep the intent while a plan runs (labels do not change); without one, read the prompt
         # again: the objects it names may have come into view.
@@ -185,17 +186,29 @@ class ScriptedPolicy(Policy):
         yaw_now = float(np.arctan2(tcp.rotation[1, 0], tcp.rotation[0, 0]))
         phases: list[Phase] | None = None
         if intent.action == "open":
-            phases = [Phase("open", "grip", tcp.position.copy(), yaw_now, 0.0)]
+            phases = [Phase("open", "grip", tcp.position.copy(), yaw_now, 0.0, rotation=tcp.rotation.copy())]
         elif intent.action in ("pick", "put", "push") and intent.obj is not None:
             obj = estimate(obs, intent.obj, labels.get(intent.obj, ""))
-            if obj is not None:
-                if intent.action == "push":
-                    phases = self._push_phases(obj, intent, yaw_now)
+            if obj is not None and intent.action == "push":
+                phases = self._push_phases(obj, intent, yaw_now)
+            elif obj is not None:
+                if self._holds(gripper, obj, tcp.position):  # already in the hand: lift it (and place it)
+                    self._grasped_top_z = None
+                    hang, offset, yaw = tcp.position[2] - obj.bottom_z, tcp.position[:2] - obj.centre, yaw_now
+                    lift = np.array([tcp.position[0], tcp.position[1], max(0.22, tcp.position[2])])
+                    phases = [Phase("lift", "move", lift, yaw, 1.0, MEDIUM_M_S, 0.02, holding=True)]
                 else:
                     phases = self._grasp_phases(obs, intent.obj, obj, yaw_now)
-                    if phases is not None and intent.action == "put":
-                        target = estimate(obs, intent.target, labels.get(intent.target, "")) if intent.target else None
-                        phases = None if target is None else phases + self._place_phases(phases, obj, target, intent)
+                    grasp = phases[1].position
+                    hang, offset, yaw, lift = grasp[2], grasp[:2] - obj.centre, phases[1].yaw, phases[3].position
+                if intent.action == "put":
+                    target = estimate(obs, intent.target, labels.get(intent.target, "")) if intent.target else None
+                    places = (
+                        None
+                        if target is None
+                        else self._place_phases(hang, offset, float(lift[2]), yaw, target, intent)
+                    )
+                    phases = None if places is None else phases + places
         self._intent = intent
         refining = bool(self._phases) and self._index == 0
         if phases is None:  # nothing to act on (not understood, or not visible): hold still
@@ -232,19 +245,23 @@ class ScriptedPolicy(Policy):
             Phase("lift", "move", lift, yaw, 1.0, MEDIUM_M_S, 0.02, check_grasp=True),
         ]
 
+    @staticmethod
+    def _holds(gripper: float, obj: ObjectEstimate, tcp: np.ndarray) -> bool:
+        """The fingers are closed on something, and the object is seen off the table at the TCP."""
+        near = float(np.linalg.norm(obj.centre - tcp[:2])) < max(obj.half_extents) + 0.03
+        return 0.05 < gripper < EMPTY_GRIPPER and obj.bottom_z > HELD_ABOVE_TABLE_M and near
+
     def _place_phases(
-        self, grasp_phases: list[Phase], obj: ObjectEstimate, target: ObjectEstimate, intent: Intent
+        self, hang: float, offset: np.ndarray, lift_z: float, yaw: float, target: ObjectEstimate, intent: Intent
     ) -> list[Phase]:
-        grasp = grasp_phases[1].position
-        yaw = grasp_phases[1].yaw
-        hang = grasp[2]  # the object's bottom hangs this far below the TCP (it stood on the table)
-        offset = grasp[:2] - obj.centre  # TCP relative to the object's middle
+        """Carry, lower, release, retreat. ``hang``: how far the object's bottom is below the TCP (m);
+        ``offset``: the TCP's xy relative to the object's middle (m)."""
         xy = target.centre + offset
         if intent.relation == "in" and target.hollow:  # lower it into the container, then let go
             release_z = hang + max(0.025, 0.5 * target.top_z)
         else:
             release_z = target.top_z + hang + 0.015
-        carry_z = max(grasp_phases[3].position[2], release_z + 0.08)
+        carry_z = max(lift_z, release_z + 0.08)
         return [
             Phase("carry", "move", np.array([xy[0], xy[1], carry_z]), yaw, 1.0, CARRY_M_S, 0.015, holding=True),
             Phase("lower", "move", np.array([xy[0], xy[1], release_z]), yaw, 1.0, SLOW_M_S, 0.008, holding=True),
@@ -279,7 +296,7 @@ class ScriptedPolicy(Policy):
             progress = self._progress
             progress.queries += 1
             if phase.holding and gripper > EMPTY_GRIPPER:  # dropped on the way: look again and retry
-                self._retry(obs, q)
+                self._retry(obs, q, gripper)
                 return
             if phase.kind == "grip":
                 settled = progress.last_gripper is not None and abs(gripper - progress.last_gripper) < GRIP_SETTLED
@@ -298,7 +315,7 @@ class ScriptedPolicy(Policy):
                 complete = True
             if not complete:
                 return
-            if phase.check_grasp and self._grasp_failed(gripper, obs) and self._retry(obs, q):
+            if phase.check_grasp and self._grasp_failed(gripper, obs) and self._retry(obs, q, gripper):
                 return
             self._index += 1
             self._progress = _Progress()
@@ -322,13 +339,13 @@ class ScriptedPolicy(Policy):
         off = float(np.linalg.norm(here.position + np.clip(t, 0.0, 1.0) * leg - position))
         return 0.0 < t and off < here.tolerance_m
 
-    def _retry(self, obs: dict[str, Any], q: np.ndarray) -> bool:
+    def _retry(self, obs: dict[str, Any], q: np.ndarray, gripper: float) -> bool:
         """Start the grasp again from a fresh look, unless the tries are used up (then go on as planned)."""
         self._tries += 1
         if self._tries >= MAX_GRASP_TRIES:
             return False
         self._phases, self._index, self._progress = [], 0, _Progress()
-        self._plan(obs, q)
+        self._plan(obs, q, gripper)
         return True
 
     def _grasp_failed(self, gripper: float, obs: dict[str, Any]) -> bool:

@@ -39,6 +39,7 @@ class ObjectEstimate:
     half_extents: tuple[float, float]
     hollow: bool
     points: int
+    bottom_z: float = 0.0  # its lowest point seen (above the table when held)
     grasp_xy: np.ndarray | None = None  # where to grip a solid object: its tallest part nearest the middle
     grasp_top_z: float | None = None  # the top height there
 
@@ -122,6 +123,7 @@ def estimate(obs: dict[str, Any], segment_id: int, label: str = "") -> ObjectEst
         half_extents=(float(half[0]), float(half[1])),
         hollow=hollow,
         points=len(points),
+        bottom_z=float(np.percentile(points[:, 2], 2)),
         grasp_xy=grasp_xy,
         grasp_top_z=grasp_top,
     )
