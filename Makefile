@@ -1,7 +1,7 @@
 # Two commands on a fresh machine:
 #   make demo   set up, then run the main job
 #   make test   set up, then run the test suite (what CI runs)
-.PHONY: setup demo smoke test test-slow bench lint clean
+.PHONY: setup setup-test demo smoke test test-slow bench lint clean
 
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -16,10 +16,13 @@ demo: setup
 smoke: setup
 	$(VENV)/bin/pigey smoke
 
-test: setup
+setup-test:
+	@bash scripts/setup.sh --test
+
+test: setup-test
 	$(PY) -m pytest -m "not slow" $(PYTEST_FLAGS)
 
-test-slow: setup
+test-slow: setup-test
 	$(PY) -m pytest -m slow $(PYTEST_FLAGS)
 
 bench: setup

@@ -3,11 +3,19 @@
 #   1. Debian packages for headless MuJoCo rendering (EGL / OSMesa via Mesa),
 #   2. the virtual environment .venv/ with the exact versions in requirements.lock,
 #   3. this repository (protocol/ and the services) installed editable, giving .venv/bin/pigey.
+# With --test (what `make test` runs) also what only the tests need: Debian's chromium (the web
+# viewer test) and PyTorch CPU (requirements-torch.lock, the vla_server `torch` backend's test).
 # Re-running is cheap: each step is skipped when already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 DEBIAN_PACKAGES=(libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6)
+TEST_DEBIAN_PACKAGES=(chromium)
+LOCKS=(requirements.lock)
+if [ "${1:-}" = "--test" ]; then
+  DEBIAN_PACKAGES+=("${TEST_DEBIAN_PACKAGES[@]}")
+  LOCKS+=(requirements-torch.lock)
+fi
 PYTHON="${PYTHON:-python3}"
 VENV=.venv
 
@@ -44,12 +52,14 @@ make_venv() {
 install_python_packages() {
   local stamp="$VENV/.pigey-setup"
   local want
-  want="$(cat requirements.lock pyproject.toml protocol/pyproject.toml | sha256sum | cut -d' ' -f1)"
+  want="$(cat "${LOCKS[@]}" pyproject.toml protocol/pyproject.toml | sha256sum | cut -d' ' -f1)"
   if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && [ -x "$VENV/bin/pigey" ]; then
     return
   fi
   log "installing pinned Python packages into $VENV"
-  "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps -r requirements.lock
+  for lock in "${LOCKS[@]}"; do
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps -r "$lock"
+  done
   "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation \
     -e ./protocol -e .
   echo "$want" > "$stamp"
