@@ -64,6 +64,14 @@ def test_openpi_proxy_forwards_to_the_openpi_server_and_strips_pigey_extras():
         sent = fake.observations[-1]
         assert not any(k.startswith("pigey/") for k in sent) and sent["prompt"] == "pick up the doll"
         assert sent["observation/wrist_image_left"].shape == (224, 224, 3)
+        request = InferRequest(
+            images={"exterior_image_1_left": np.zeros((240, 320, 3), np.uint8)},
+            joint_position=Q,
+            gripper_position=np.array([0.0]),
+            prompt="pick up the doll",
+        )
+        assert VlaServerCore(policy).infer(request).actions.shape == (15, 8)
+        assert fake.observations[-1]["observation/exterior_image_1_left"].shape == (224, 224, 3)  # resized
         policy.close()
 
 

@@ -253,3 +253,35 @@ def test_importing_the_service_does_not_import_torch_or_openpi_client():
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=os.getcwd(), timeout=60)
     assert result.returncode == 0, result.stderr
+
+
+def test_pigey_serve_vla_server_answers_over_zenoh_and_the_openpi_websocket(router_endpoint):
+    import signal
+    import time
+
+    from pigey_protocol import ServiceClient
+    from pigey_protocol.testing import client_session, free_port, private_namespace
+    from pigey_protocol.transport import ZenohClientTransport, live_services
+
+    namespace, port = private_namespace(), free_port()
+    env = {**os.environ, "PIGEY_NAMESPACE": namespace, "PIGEY_ZENOH_CONNECT": router_endpoint}
+    command = [sys.executable, "-m", "pigey", "serve", "vla_server", "--ws-port", str(port)]
+    proc = subprocess.Popen(command, env=env, stderr=subprocess.PIPE, text=True)
+    session = client_session(router_endpoint)
+    try:
+        deadline = time.monotonic() + 30
+        while "vla_server" not in live_services(session, namespace, 0.5):
+            assert time.monotonic() < deadline and proc.poll() is None, "vla_server did not come up"
+        client = ServiceClient(vla_server.SPEC, ZenohClientTransport(session, namespace))
+        health, _ = client.health()
+        assert health.backend == "scripted" and "rollout" in health.methods
+        policy = WebsocketClientPolicy("127.0.0.1", port)  # listening before the service is live
+        assert policy.get_server_metadata()["backend"] == "scripted"
+        assert policy.infer(droid_observation())["actions"].shape == (15, 8)
+        policy._ws.close()
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(timeout=15) == 0
+    finally:
+        session.close()
+        proc.kill()
+        proc.communicate()

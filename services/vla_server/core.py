@@ -1,6 +1,7 @@
 """The vla_server RPC core: ``infer``, ``rollout``, ``reset``, ``metadata`` and ``cancel`` over a :class:`Policy`.
 
-The core receives the policy and the robot_bridge client in its constructor (it builds
+``infer`` resizes images (with padding) to the policy's input size, as the rollout does. The
+core receives the policy and the robot_bridge client in its constructor (it builds
 neither). ``cancel`` is concurrent (answered on the transport thread while a rollout runs on the
 worker) and makes the rollout end at its next step with ``failure=cancelled``. Policy failures
 become typed RPC errors: a malformed observation ``bad_request``, an unreachable remote policy
@@ -45,7 +46,7 @@ class VlaServerCore:
     def infer(self, request: InferRequest) -> InferReply:
         started = time.perf_counter()
         with _typed_errors("infer"):
-            result = self.policy.infer(infer_request_to_input(request))
+            result = self.policy.infer(infer_request_to_input(request, self.policy.metadata.image_size))
             actions = check_actions(result, self.policy.metadata)
         return InferReply(actions=actions, server_timing={"infer_ms": (time.perf_counter() - started) * 1e3})
 

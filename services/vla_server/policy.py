@@ -258,10 +258,16 @@ def observation_to_input(
     return obs
 
 
-def infer_request_to_input(request: InferRequest) -> dict[str, Any]:
-    """The observation dict of a zenoh ``infer`` request (image keys get the ``observation/`` prefix)."""
+def infer_request_to_input(request: InferRequest, image_size: tuple[int, int] | None = None) -> dict[str, Any]:
+    """The observation dict of a zenoh ``infer`` request.
+
+    Image keys get the ``observation/`` prefix; with ``image_size`` (height, width) images of
+    another size are resized with padding, as the rollout does.
+    """
     obs: dict[str, Any] = {}
     for key, image in request.images.items():
+        if image_size is not None and image.shape[:2] != tuple(image_size):
+            image = resize_with_pad(image, *image_size)
         obs[key if key.startswith("observation/") else f"observation/{key}"] = image
     obs[JOINT_KEY] = request.joint_position
     obs[GRIPPER_KEY] = request.gripper_position
