@@ -47,6 +47,7 @@ API_ENV = (
     "PIGEY_OPENAI_BASE_URL",
     "PIGEY_OPENAI_MODEL",
     "PIGEY_OPENAI_IMAGES",
+    "PIGEY_OPENAI_TOOLS",
     "PIGEY_REASONER_RETRIES",
     "PIGEY_REASONER_BACKOFF_S",
     "PIGEY_REASONER_TIMEOUT_S",
@@ -200,7 +201,7 @@ def test_openai_episode_sends_tools_system_prompt_newest_images_and_a_result_per
         assert body["tools"][1]["function"]["parameters"] == TOOLS_BY_NAME["Pick"].input_schema
         messages = body["messages"]
         assert messages[0] == {"role": "system", "content": system_prompt(TOOLS)}
-        assert INSTRUCTION in messages[1]["content"][0]["text"]
+        assert INSTRUCTION in messages[1]["content"]  # the first turn has no images: plain text
         for i, message in enumerate(messages):
             for tc in message.get("tool_calls") or []:
                 assert isinstance(tc["function"]["arguments"], str)
@@ -287,21 +288,27 @@ def test_openai_malformed_arguments_are_sent_back_and_the_corrected_call_runs(mo
     assert "not valid JSON" in tool_messages[-1]["content"]
 
 
-def test_openai_accepts_a_tool_call_written_as_json_text(monkeypatch, tmp_path):
-    """Servers without a tool-call parser: the model writes the call in its text."""
+def json_text_policy(history: History, body: dict[str, Any]) -> Reply:
+    """The pick-and-place plan, each call written as JSON in the text (servers without a tool-call parser)."""
+    turns = sum(1 for m in body["messages"] if m["role"] == "assistant")
+    ((name, args),) = pick_and_place()([("earlier", {})] * turns, body).calls
+    return Reply("Next: " + json.dumps({"name": name, "arguments": args}))
 
-    def policy(history: History, body: dict[str, Any]) -> Reply:
-        done = [m for m in body["messages"] if m["role"] == "assistant"]
-        steps = [("Perceive", {}), ("Pick", {"label": "cup"}), ("DropAbove", {"target_label": "basket"})]
-        steps += [("Perceive", {}), ("Done", {})]
-        name, args = steps[min(len(done), len(steps) - 1)]
-        return Reply(f'Next: {{"name": "{name}", "arguments": {json.dumps(args)}}}')
 
-    with openai_reasoner(monkeypatch, FakeOpenAI(policy)) as (reasoner, fake):
+@pytest.mark.parametrize("native_tools", ["1", "0"])
+def test_openai_accepts_a_tool_call_written_as_json_text(native_tools, monkeypatch, tmp_path):
+    monkeypatch.setenv("PIGEY_OPENAI_TOOLS", native_tools)
+    with openai_reasoner(monkeypatch, FakeOpenAI(json_text_policy)) as (reasoner, fake):
         result = run_episode(reasoner, tmp_path)
     assert result.final_status == "done", result.message
     assert [c["name"] for c in result.tool_calls] == PLAN
-    assert "Result of Pick" in str(fake.bodies[2]["messages"][-1])
+    assert "Result of Pick" in str(fake.bodies[2]["messages"][-1])  # results come back as user messages
+    system = fake.bodies[0]["messages"][0]["content"]
+    if native_tools == "0":  # no tools sent; the system prompt asks for JSON in the text
+        assert all("tools" not in body for body in fake.bodies)
+        assert "no native tool calling" in system
+    else:
+        assert all("tools" in body for body in fake.bodies) and "no native tool calling" not in system
 
 
 def test_parse_arguments_accepts_objects_and_empty_and_names_what_is_wrong():

@@ -10,6 +10,9 @@ Settings (``OpenAIReasoner.from_env``; keyword options override the environment)
 - ``PIGEY_OPENAI_MODEL`` (``model=``): the model the server serves; defaults to
   :data:`DEFAULT_MODEL` only on OpenAI's API.
 - ``PIGEY_OPENAI_IMAGES=0`` for text-only models (no images are sent, nor mentioned).
+- ``PIGEY_OPENAI_TOOLS=0`` for servers without native tool calling (e.g. vLLM without
+  ``--enable-auto-tool-choice``): no ``tools`` are sent; the system prompt asks for the call as JSON
+  in the text instead.
 - ``PIGEY_OPENAI_MAX_TOKENS`` (sent as ``max_tokens`` when set), ``PIGEY_REASONER_RETRIES`` /
   ``_BACKOFF_S`` / ``_MAX_BACKOFF_S`` / ``_TIMEOUT_S`` (:class:`.api.RetryPolicy`).
 
@@ -34,7 +37,14 @@ from ..errors import ReasonerError
 from ..tools import ToolSpec
 from .api import ApiReasoner, ModelCall, ModelReply, Prunable, RetryPolicy, env_flag, env_int, not_run_message
 from .base import TurnView
-from .prompt import REMINDER, TurnContent, first_turn_text, pruned_image_text, pruned_memory_text
+from .prompt import (
+    REMINDER,
+    TurnContent,
+    first_turn_text,
+    pruned_image_text,
+    pruned_memory_text,
+    text_tool_protocol,
+)
 
 DEFAULT_MODEL = "gpt-4.1"
 LOCAL_API_KEY = "not-needed"  # local servers ignore the key, but the SDK wants one
@@ -46,9 +56,17 @@ class OpenAIReasoner(ApiReasoner):
     name = "openai"
     provider = "OpenAI-compatible"
 
-    def __init__(self, make_client, *, model: str, max_tokens: int | None = None, **kw) -> None:
+    def __init__(
+        self, make_client, *, model: str, max_tokens: int | None = None, native_tools: bool = True, **kw
+    ) -> None:
         super().__init__(make_client, model=model, **kw)
         self.max_tokens = max_tokens
+        self.native_tools = native_tools
+
+    def begin(self, instruction: str, tools: tuple[ToolSpec, ...]) -> None:
+        super().begin(instruction, tools)
+        if not self.native_tools:
+            self.system += "\n\n" + text_tool_protocol(self.tools)
 
     @classmethod
     def from_env(
@@ -58,6 +76,7 @@ class OpenAIReasoner(ApiReasoner):
         model: str | None = None,
         base_url: str | None = None,
         images: bool | None = None,
+        native_tools: bool | None = None,
         max_tokens: int | None = None,
         env: Mapping[str, str] | None = None,
         **retry: Any,
@@ -95,6 +114,7 @@ class OpenAIReasoner(ApiReasoner):
             max_tokens=max_tokens or (env_int(env, "PIGEY_OPENAI_MAX_TOKENS", 0) or None),
             retry=policy,
             images=env_flag(env, "PIGEY_OPENAI_IMAGES", True) if images is None else images,
+            native_tools=env_flag(env, "PIGEY_OPENAI_TOOLS", True) if native_tools is None else native_tools,
         )
 
     # -- turns ----------------------------------------------------------------------------------------
@@ -108,8 +128,8 @@ class OpenAIReasoner(ApiReasoner):
             and view.last_call is not None
             and view.last_call.id == pending.calls[0].id
         )
-        parts: list[dict[str, Any]] = []
-        if pending is not None and pending.native:
+        native = pending is not None and pending.native
+        if native:
             for i, call in enumerate(pending.calls):
                 if i == 0 and executed:
                     message = {"role": "tool", "tool_call_id": call.id, "content": text}
@@ -117,8 +137,14 @@ class OpenAIReasoner(ApiReasoner):
                 else:
                     message = {"role": "tool", "tool_call_id": call.id, "content": not_run_message(call)}
                 self.messages.append(message)
-        if not (executed and pending is not None and pending.native):
+        parts: list[dict[str, Any]] = []
+        if not (executed and native):  # the turn's text goes in a user message (plain text when no images)
             prefix = first_turn_text(self.instruction) + "\n\n" if not self.messages else ""
+            if not content.images:
+                message = {"role": "user", "content": prefix + text}
+                self._keep_until_newer_memory(Prunable(message, "content", prefix + pruned))
+                self.messages.append(message)
+                return
             parts.append({"type": "text", "text": prefix + text})
             self._keep_until_newer_memory(Prunable(parts[0], "text", prefix + pruned))
         elif content.images:
@@ -134,12 +160,10 @@ class OpenAIReasoner(ApiReasoner):
         kwargs: dict[str, Any] = {}
         if self.max_tokens:
             kwargs["max_tokens"] = self.max_tokens
+        if self.native_tools:
+            kwargs.update(tools=[_function_tool(t) for t in self.tools], tool_choice="auto")
         return self.client.chat.completions.create(
-            model=self.model,
-            messages=[{"role": "system", "content": self.system}, *self.messages],
-            tools=[_function_tool(t) for t in self.tools],
-            tool_choice="auto",
-            **kwargs,
+            model=self.model, messages=[{"role": "system", "content": self.system}, *self.messages], **kwargs
         )
 
     def _parse(self, response: Any) -> ModelReply:

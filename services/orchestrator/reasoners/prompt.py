@@ -153,6 +153,17 @@ def system_prompt(tools: tuple[ToolSpec, ...] | None = None) -> str:
     )
 
 
+def text_tool_protocol(tools: tuple[ToolSpec, ...]) -> str:
+    """For models served without native tool calling: how to write a tool call in the reply's text."""
+    schemas = "\n".join(_dumps({"name": t.name, "arguments": t.input_schema["properties"]}) for t in tools)
+    return (
+        "## Calling a tool\n"
+        "This server has no native tool calling. End every reply with exactly one tool call written as one JSON "
+        'object on its own line: {"name": "<tool>", "arguments": {...}}, for example '
+        '{"name": "Pick", "arguments": {"label": "red cup"}}. The tools and their arguments:\n' + schemas
+    )
+
+
 def first_turn_text(instruction: str) -> str:
     return f"Instruction: {instruction}\n\nStart the episode with your first tool call."
 
