@@ -32,6 +32,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     from .runtime.host import run_service
 
     options = {"ws_port": args.ws_port} if args.ws_port is not None else {}
+    if args.http_port is not None:
+        options["http_port"] = args.http_port
     return run_service(args.service, load_config(args), options=options)
 
 
@@ -47,6 +49,7 @@ def _cmd_up(args: argparse.Namespace) -> int:
         router_listen=args.router_listen,
         start_router=not args.no_router,
         startup_timeout_s=args.startup_timeout,
+        extra_env={"PIGEY_HTTP_PORT": str(args.http_port)} if args.http_port is not None else None,
     )
 
 
@@ -178,6 +181,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+_HTTP_PORT_HELP = "orchestrator: HTTP API and viewer port (default $PIGEY_HTTP_PORT or 8080; 0 = any free port)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pigey", description="Pigey: a closed-loop physical agent orchestrator.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -190,6 +196,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--startup-timeout", type=float, default=120.0, help="seconds to wait for every service [%(default)s]"
     )
+    p.add_argument("--http-port", type=int, metavar="PORT", help=_HTTP_PORT_HELP)
     p.set_defaults(func=_cmd_up)
 
     p = sub.add_parser("serve", help="run one service (for compose or another machine)")
@@ -200,6 +207,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="PORT",
         help="vla_server: openpi websocket port (default $PIGEY_VLA_WS_PORT or 8000; 0 = no websocket)",
     )
+    p.add_argument("--http-port", type=int, metavar="PORT", help=_HTTP_PORT_HELP)
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_serve)
 

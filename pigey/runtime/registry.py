@@ -26,7 +26,7 @@ SERVICE_FACTORIES: dict[str, str] = {
     "perception": "services.perception.service:build",
     "tamp": "services.tamp.service:build",
     "vla_server": "services.vla_server.service:build",
-    "orchestrator": _PLACEHOLDER,
+    "orchestrator": "services.orchestrator.service:build",
 }
 assert SERVICE_FACTORIES.keys() == SERVICES.keys(), "every service in the protocol needs a factory"
 
