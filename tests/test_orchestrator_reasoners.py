@@ -185,6 +185,7 @@ def test_anthropic_episode_sends_tools_system_prompt_newest_images_and_a_result_
     after_pick = [b for b in fake.bodies[2]["messages"][-1]["content"][0]["content"] if b["type"] == "image"]
     assert len(after_pick) == 1
     assert "omitted" in str(fake.bodies[2]["messages"][2])  # the Perceive images were pruned
+    assert reasoner.requests == len(PLAN) and reasoner.usage["input_tokens"] == 100 * len(PLAN)
 
 
 def test_openai_episode_sends_tools_system_prompt_newest_images_and_a_result_per_tool_call(monkeypatch, tmp_path):

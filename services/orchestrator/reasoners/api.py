@@ -197,7 +197,8 @@ class ApiReasoner(Reasoner):
         self.tools: tuple[ToolSpec, ...] = ()
         self.system = system_prompt()
         self.messages: list[dict[str, Any]] = []
-        self.requests = 0  # API requests made this episode (retries not counted)
+        self.requests = 0  # API requests answered this episode (retries not counted)
+        self.usage: dict[str, int] = {}  # token counts the API reported this episode, summed
         self._pending: ModelReply | None = None  # the reply whose tool calls await results
         self._old_memory: list[Prunable] = []
         self._old_images: list[Prunable] = []
@@ -215,6 +216,7 @@ class ApiReasoner(Reasoner):
         self.system = system_prompt(self.tools)
         self.messages = []
         self.requests = 0
+        self.usage = {}
         self._pending = None
         self._old_memory, self._old_images = [], []
 
@@ -227,6 +229,7 @@ class ApiReasoner(Reasoner):
         self._pending = None
         thought = ""
         for attempt in range(REPAIRS_PER_TURN + 1):
+            t0 = time.monotonic()
             response = call_with_retries(
                 lambda attempt=attempt: self._request(repair=attempt > 0),
                 self.retry,
@@ -236,6 +239,10 @@ class ApiReasoner(Reasoner):
                 hint=self._hint,
             )
             self.requests += 1
+            self._count_usage(getattr(response, "usage", None))
+            log.debug(
+                "%s %s: request %d answered in %.2f s", self.provider, self.model, self.requests, time.monotonic() - t0
+            )
             reply = self._parse(response)
             thought = reply.thought.strip()
             self._add_reply(response, reply)
@@ -256,6 +263,11 @@ class ApiReasoner(Reasoner):
                 client.close()
             except Exception:  # noqa: BLE001 - closing is best effort
                 log.debug("closing the %s client failed", self.provider, exc_info=True)
+
+    def _count_usage(self, usage: Any) -> None:
+        for key, value in (getattr(usage, "__dict__", None) or {}).items():
+            if isinstance(value, int) and not isinstance(value, bool) and key.endswith("tokens"):
+                self.usage[key] = self.usage.get(key, 0) + value
 
     # -- pruning ------------------------------------------------------------------------------------
 
