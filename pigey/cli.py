@@ -71,6 +71,29 @@ def _cmd_router(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_health(args: argparse.Namespace) -> int:
+    """Exit 0 when every named service answers health (compose healthchecks run this)."""
+    from pigey_protocol.errors import RpcError
+
+    from .runtime.connections import ServiceConnections
+
+    config = load_config(args)
+    connections = ServiceConnections(config)
+    failed = False
+    try:
+        for name in args.services or list(SERVICES):
+            try:
+                reply, seconds = connections.client(SERVICES[name]).health(timeout_s=args.timeout)
+                print(f"{name:13s} live  {seconds * 1e3:7.1f} ms  {reply.backend}  ready={reply.ready}")
+                failed |= not reply.ready
+            except RpcError as exc:
+                print(f"{name:13s} DOWN  {exc.code.value}: {exc.message}")
+                failed = True
+    finally:
+        connections.close()
+    return EXIT_FAILED if failed else EXIT_OK
+
+
 def _cmd_smoke(args: argparse.Namespace) -> int:
     from .runtime.smoke import run_smoke
 
@@ -247,6 +270,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("health", help="check that services answer health (exit 1 if one does not)")
+    p.add_argument("services", nargs="*", choices=list(SERVICES), help="services to check [all]")
+    p.add_argument("--timeout", type=float, default=3.0, help="seconds per service [%(default)s]")
+    add_runtime_arguments(p)
+    p.set_defaults(func=_cmd_health)
 
     p = sub.add_parser("tasks", help="list the tasks of the suite")
     p.set_defaults(func=_cmd_tasks)

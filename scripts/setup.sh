@@ -4,13 +4,14 @@
 #   2. the virtual environment .venv/ with the exact versions in requirements.lock,
 #   3. this repository (protocol/ and the services) installed editable, giving .venv/bin/pigey.
 # With --test (what `make test` runs) also what only the tests need: Debian's chromium (the web
-# viewer test) and PyTorch CPU (requirements-torch.lock, the vla_server `torch` backend's test).
+# viewer test), docker-compose (validating compose/) and PyTorch CPU (requirements-torch.lock, the
+# vla_server `torch` backend's test).
 # Re-running is cheap: each step is skipped when already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 DEBIAN_PACKAGES=(libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6)
-TEST_DEBIAN_PACKAGES=(chromium)
+TEST_DEBIAN_PACKAGES=(chromium docker-compose)
 LOCKS=(requirements.lock)
 if [ "${1:-}" = "--test" ]; then
   DEBIAN_PACKAGES+=("${TEST_DEBIAN_PACKAGES[@]}")
