@@ -360,6 +360,15 @@ def test_a_persistent_server_error_ends_reasoner_error_quickly(api, monkeypatch,
 
 
 @pytest.mark.parametrize("api", sorted(API_FACTORIES))
+def test_a_request_that_times_out_is_retried(api, monkeypatch, tmp_path):
+    fake = (FakeAnthropic if api == "anthropic" else FakeOpenAI)(stalls=[1.2])
+    with API_FACTORIES[api](monkeypatch, fake, timeout_s=0.5) as (reasoner, _):
+        result = run_episode(reasoner, tmp_path)
+    assert result.final_status == "done", result.message
+    assert len(fake.requests) == len(PLAN) + 1
+
+
+@pytest.mark.parametrize("api", sorted(API_FACTORIES))
 def test_a_rejected_key_is_not_retried_and_says_which_variable_to_check(api, monkeypatch, tmp_path):
     fake = (FakeAnthropic if api == "anthropic" else FakeOpenAI)(errors=[401] * 5)
     with API_FACTORIES[api](monkeypatch, fake) as (reasoner, _):

@@ -4,7 +4,8 @@ answers each with the model reply a policy chooses (or a scripted HTTP error fir
 A policy sees the tool calls the conversation holds so far (``[(name, args), ...]``, oldest first,
 extracted from the request by the API-specific subclass) and the raw request body, and returns the
 next :class:`Reply`. ``errors`` is a queue of HTTP statuses answered, in order, before any policy
-reply (``[429]``: one rate limit, then normal answers).
+reply (``[429]``: one rate limit, then normal answers); ``stalls`` a queue of seconds to wait before
+answering the next requests (to make a client time out).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import dataclasses
 import itertools
 import json
 import threading
+import time
 from collections.abc import Callable, Iterator
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
@@ -52,9 +54,12 @@ def pick_and_place(obj: str = "cup", target: str = "basket") -> Policy:
 class FakeChatServer:
     path = "/"  # the endpoint the subclass serves
 
-    def __init__(self, policy: Policy | None = None, *, errors: list[int] | None = None) -> None:
+    def __init__(
+        self, policy: Policy | None = None, *, errors: list[int] | None = None, stalls: list[float] | None = None
+    ) -> None:
         self.policy = policy or pick_and_place()
         self.errors = list(errors or [])
+        self.stalls = list(stalls or [])
         self.requests: list[dict[str, Any]] = []  # {"path", "headers", "body"}
         self.answered: list[int] = []  # the HTTP status of each answer
         self._ids = itertools.count(1)
@@ -100,6 +105,8 @@ class FakeChatServer:
                 body = json.loads(self.rfile.read(length) or b"{}")
                 headers = {k.lower(): v for k, v in self.headers.items()}
                 fake.requests.append({"path": self.path, "headers": headers, "body": body})
+                if fake.stalls:
+                    time.sleep(fake.stalls.pop(0))
                 status, payload = fake.answer(self.path.split("?")[0], body)
                 fake.answered.append(status)
                 data = json.dumps(payload).encode()

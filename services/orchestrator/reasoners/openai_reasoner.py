@@ -204,8 +204,9 @@ class OpenAIReasoner(ApiReasoner):
         return ModelCall(f"text_{next(_ids)}", obj["name"], args if isinstance(args, dict) else {}, error)
 
     def _add_reply(self, response: Any, reply: ModelReply) -> None:
-        message: dict[str, Any] = {"role": "assistant", "content": reply.thought or ""}
-        if reply.native and reply.calls:
+        calls = reply.native and bool(reply.calls)
+        message: dict[str, Any] = {"role": "assistant", "content": reply.thought or ("" if calls else "(no reply)")}
+        if calls:
             message["tool_calls"] = [
                 {"id": c.id, "type": "function", "function": {"name": c.name, "arguments": _raw_arguments(response, c)}}
                 for c in reply.calls
