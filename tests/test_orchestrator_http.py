@@ -290,6 +290,26 @@ def test_events_stream_the_history_then_live_steps_and_end_after_episode_end(har
     assert h.client.get(f"/v1/episodes/{episode['id']}/events", headers={"Last-Event-ID": last}).status_code == 204
 
 
+def test_an_idle_stream_gets_keepalives_and_a_closed_one_is_unsubscribed(harness, monkeypatch):
+    import services.orchestrator.http_api as http_api
+
+    monkeypatch.setattr(http_api, "SSE_KEEPALIVE_S", 0.1)
+    h = harness(lambda: SlowBackends(0.6))
+    episode = h.post()
+    lines = []
+    with h.client.stream("GET", f"/v1/episodes/{episode['id']}/events") as response:
+        for line in response.iter_lines():
+            lines.append(line)
+            if line == ": keepalive":
+                break
+    assert "event: episode_start" in lines
+    record = h.manager.get(episode["id"])
+    deadline = time.monotonic() + 3
+    while record._subscribers:
+        assert time.monotonic() < deadline, "the closed stream is still subscribed"
+        time.sleep(0.02)
+
+
 def test_trace_files_are_served_without_path_traversal(harness, tmp_path):
     h = harness()
     episode = h.wait(h.post()["id"])
