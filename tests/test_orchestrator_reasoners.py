@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import json
 import logging
+import threading
 import time
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -42,6 +43,7 @@ API_ENV = (
     "ANTHROPIC_CONFIG_DIR",
     "ANTHROPIC_CUSTOM_HEADERS",
     "PIGEY_ANTHROPIC_MODEL",
+    "PIGEY_ANTHROPIC_PROMPT_CACHE",
     "OPENAI_API_KEY",
     "OPENAI_BASE_URL",
     "PIGEY_OPENAI_BASE_URL",
@@ -163,7 +165,9 @@ def test_anthropic_episode_sends_tools_system_prompt_newest_images_and_a_result_
         assert body["model"] == "claude-test-model"
         assert [t["name"] for t in body["tools"]] == [t.name for t in TOOLS]
         assert body["tools"][1]["input_schema"] == TOOLS_BY_NAME["Pick"].input_schema
-        assert body["system"] == system_prompt(TOOLS)
+        assert body["system"] == [
+            {"type": "text", "text": system_prompt(TOOLS), "cache_control": {"type": "ephemeral"}}
+        ]
         assert INSTRUCTION in body["messages"][0]["content"][0]["text"]
         messages = body["messages"]
         assert [m["role"] for m in messages] == ["user", "assistant"] * (len(messages) // 2) + ["user"]
@@ -186,6 +190,13 @@ def test_anthropic_episode_sends_tools_system_prompt_newest_images_and_a_result_
     assert len(after_pick) == 1
     assert "omitted" in str(fake.bodies[2]["messages"][2])  # the Perceive images were pruned
     assert reasoner.requests == len(PLAN) and reasoner.usage["input_tokens"] == 100 * len(PLAN)
+
+
+def test_anthropic_prompt_cache_can_be_turned_off(monkeypatch, tmp_path):
+    monkeypatch.setenv("PIGEY_ANTHROPIC_PROMPT_CACHE", "0")
+    with anthropic_reasoner(monkeypatch) as (reasoner, fake):
+        assert run_episode(reasoner, tmp_path).final_status == "done"
+    assert all(body["system"] == system_prompt(TOOLS) for body in fake.bodies)
 
 
 def test_openai_episode_sends_tools_system_prompt_newest_images_and_a_result_per_tool_call(monkeypatch, tmp_path):
@@ -366,6 +377,18 @@ def test_a_request_that_times_out_is_retried(api, monkeypatch, tmp_path):
         result = run_episode(reasoner, tmp_path)
     assert result.final_status == "done", result.message
     assert len(fake.requests) == len(PLAN) + 1
+
+
+def test_cancel_stops_the_wait_between_retries(monkeypatch, tmp_path):
+    with anthropic_reasoner(monkeypatch, FakeAnthropic(errors=[500] * 50), backoff_s=5.0, max_backoff_s=5.0) as (
+        reasoner,
+        fake,
+    ):
+        threading.Timer(0.3, reasoner.cancel).start()
+        t0 = time.monotonic()
+        result = run_episode(reasoner, tmp_path)
+    assert result.final_status == "reasoner_error" and "cancelled" in result.message
+    assert time.monotonic() - t0 < 3 and len(fake.requests) == 1
 
 
 @pytest.mark.parametrize("api", sorted(API_FACTORIES))

@@ -5,6 +5,8 @@ Settings (``AnthropicReasoner.from_env``; keyword options override the environme
 - ``ANTHROPIC_API_KEY`` (required; ``api_key=``).
 - ``PIGEY_ANTHROPIC_MODEL`` (default :data:`DEFAULT_MODEL`; ``model=``).
 - ``ANTHROPIC_BASE_URL`` is read by the SDK itself (``base_url=`` overrides it).
+- ``PIGEY_ANTHROPIC_PROMPT_CACHE=0`` stops marking the system prompt and tools for prompt caching
+  (for gateways that reject ``cache_control``).
 - ``PIGEY_ANTHROPIC_MAX_TOKENS`` (default 2048), ``PIGEY_REASONER_RETRIES`` / ``_BACKOFF_S`` /
   ``_MAX_BACKOFF_S`` / ``_TIMEOUT_S`` (:class:`.api.RetryPolicy`).
 
@@ -20,7 +22,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from ..errors import ReasonerError
-from .api import ApiReasoner, ModelCall, ModelReply, Prunable, RetryPolicy, env_int, not_run_message
+from .api import ApiReasoner, ModelCall, ModelReply, Prunable, RetryPolicy, env_flag, env_int, not_run_message
 from .base import TurnView
 from .prompt import (
     ONE_TOOL_PER_TURN,
@@ -39,9 +41,18 @@ class AnthropicReasoner(ApiReasoner):
     name = "anthropic"
     provider = "Anthropic"
 
-    def __init__(self, make_client, *, model: str = DEFAULT_MODEL, max_tokens: int = DEFAULT_MAX_TOKENS, **kw) -> None:
+    def __init__(
+        self,
+        make_client,
+        *,
+        model: str = DEFAULT_MODEL,
+        max_tokens: int = DEFAULT_MAX_TOKENS,
+        prompt_cache: bool = True,
+        **kw,
+    ) -> None:
         super().__init__(make_client, model=model, **kw)
         self.max_tokens = max_tokens
+        self.prompt_cache = prompt_cache
 
     @classmethod
     def from_env(
@@ -51,6 +62,7 @@ class AnthropicReasoner(ApiReasoner):
         model: str | None = None,
         base_url: str | None = None,
         max_tokens: int | None = None,
+        prompt_cache: bool | None = None,
         env: Mapping[str, str] | None = None,
         **retry: Any,
     ) -> AnthropicReasoner:
@@ -75,6 +87,7 @@ class AnthropicReasoner(ApiReasoner):
             make_client,
             model=model or env.get("PIGEY_ANTHROPIC_MODEL") or DEFAULT_MODEL,
             max_tokens=max_tokens or env_int(env, "PIGEY_ANTHROPIC_MAX_TOKENS", DEFAULT_MAX_TOKENS),
+            prompt_cache=env_flag(env, "PIGEY_ANTHROPIC_PROMPT_CACHE", True) if prompt_cache is None else prompt_cache,
             retry=policy,
         )
 
@@ -112,10 +125,15 @@ class AnthropicReasoner(ApiReasoner):
         self.messages.append({"role": "user", "content": results})
 
     def _request(self, *, repair: bool) -> Any:
+        # The tools and the system prompt are the same every turn: one cache breakpoint after the system
+        # prompt caches that prefix. (Pruning rewrites older turns, so the messages are not cached.)
+        system: Any = self.system
+        if self.prompt_cache:
+            system = [{"type": "text", "text": self.system, "cache_control": {"type": "ephemeral"}}]
         return self.client.messages.create(
             model=self.model,
             max_tokens=self.max_tokens,
-            system=self.system,
+            system=system,
             tools=[t.to_json() for t in self.tools],
             tool_choice={"type": "any"} if repair else {"type": "auto"},
             messages=self.messages,

@@ -27,6 +27,7 @@ import dataclasses
 import logging
 import os
 import random
+import threading
 import time
 from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
@@ -202,6 +203,7 @@ class ApiReasoner(Reasoner):
         self._pending: ModelReply | None = None  # the reply whose tool calls await results
         self._old_memory: list[Prunable] = []
         self._old_images: list[Prunable] = []
+        self._cancelled = threading.Event()
 
     # -- the Reasoner interface ---------------------------------------------------------------------
 
@@ -217,6 +219,7 @@ class ApiReasoner(Reasoner):
         self.messages = []
         self.requests = 0
         self.usage = {}
+        self._cancelled.clear()
         self._pending = None
         self._old_memory, self._old_images = [], []
 
@@ -237,6 +240,7 @@ class ApiReasoner(Reasoner):
                 api_errors=self._api_errors(),
                 connection_errors=self._connection_errors(),
                 hint=self._hint,
+                sleep=self._backoff,
             )
             self.requests += 1
             self._count_usage(getattr(response, "usage", None))
@@ -255,6 +259,14 @@ class ApiReasoner(Reasoner):
                 self._add_repair(reply)
         why = reply.calls[0].error if reply.calls else "no tool call"
         return Decision(f"{thought} [the model made no usable tool call after a reminder: {why}]".strip(), None)
+
+    def cancel(self) -> None:
+        """Stop waiting between retries (from any thread): the pending decide raises ReasonerError."""
+        self._cancelled.set()
+
+    def _backoff(self, seconds: float) -> None:
+        if self._cancelled.wait(seconds):
+            raise ReasonerError(f"the {self.provider} request was cancelled while waiting to retry")
 
     def close(self) -> None:
         client, self._client = self._client, None
