@@ -100,6 +100,22 @@ def test_pick_then_drop_above_into_a_bowl_with_given_detections(stack):
     assert stack.holds("in(block, bowl)")
 
 
+def test_drop_above_an_open_container_lowers_the_object_inside_before_releasing():
+    s = SimStack([placed("glue", "glue", 0.45, -0.15), placed("basket", "basket", 0.55, 0.18, 0.2, "brown")])
+    try:
+        assert s.tamp.pick(PickRequest(label="glue")).success
+        hang = s.tamp._held.hang_m
+        result = s.tamp.drop_above(DropAboveRequest(target_label="basket"))
+        assert result.success, result.message
+        descent = next(seg for seg in s.tamp.last_plan.segments if seg.name == "descent")
+        release_bottom = s.tamp.kin.fk(descent.path[-1]).position[2] - hang
+        assert release_bottom < 0.05  # well below the 9 cm rim: it is put down, not dropped
+        s.bridge.robot.settle_objects(1.0)
+        assert s.holds("in(glue, basket)")
+    finally:
+        s.close()
+
+
 def test_drop_above_in_absolute_mode_puts_the_object_at_the_point(stack):
     assert stack.tamp.pick(PickRequest(label="block")).success
     result = stack.tamp.drop_above(DropAboveRequest(abs_x=0.4, abs_y=0.15, abs_z=0.0))

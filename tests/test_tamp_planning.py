@@ -30,6 +30,19 @@ def test_top_down_grasps_of_a_box_close_across_its_narrow_side_at_mid_height():
     assert best.approach[2] < -0.99
 
 
+def test_angled_candidates_tilt_the_approach_about_the_closing_axis():
+    det = box_detection("bottle", (0.6, 0.2, 0.08), (0.06, 0.06, 0.16))
+    grasps = synthesize(object_model(det), [])
+    top = [g for g in grasps if g.kind == "top_down"]
+    angled = [g for g in grasps if g.kind == "angled"]
+    assert top and angled and top[0].score > angled[0].score  # straight down is preferred
+    for g in angled:
+        tilt = np.degrees(np.arccos(-g.approach[2]))
+        assert 15 < tilt < 25
+        assert abs(g.rotation[2, 1]) < 1e-9  # the jaws still close horizontally
+    assert top[0].position[2] == pytest.approx(0.16 - 0.04, abs=0.005)  # tall: held 4 cm below the top
+
+
 def test_objects_wider_than_the_jaws_and_not_hollow_have_no_grasp():
     det = box_detection("board", (0.5, 0.0, 0.02), (0.2, 0.2, 0.04))
     assert 0.2 > MAX_WIDTH_M
@@ -55,6 +68,23 @@ def test_a_neighbour_inside_the_fingers_footprint_rules_a_grasp_out():
     crowded = synthesize(target, [neighbour])
     assert any(abs(g.rotation[1, 1]) > 0.95 for g in alone)  # closing along y exists alone
     assert all(abs(g.rotation[1, 1]) < 0.95 for g in crowded)  # not with a wall 2.5 cm beside a finger
+
+
+def test_a_rim_seen_all_around_is_hollow_and_becomes_walls_and_a_floor():
+    ring = object_model(ring_detection("thing", (0.5, 0.1), 0.045, 0.09))
+    solid = object_model(box_detection("thing", (0.5, 0.1, 0.045), (0.09, 0.09, 0.09)))
+    assert ring.looks_hollow() and not solid.looks_hollow()
+    assert len(solid.obstacles()) == 1
+    boxes = ring.obstacles()
+    walls, floor = boxes[:-1], boxes[-1]
+    assert len(walls) == 16 and all(b.name == "thing" for b in boxes)
+    for wall in walls:
+        outer = np.linalg.norm(wall.centre[:2] - (0.5, 0.1)) + wall.half_extents[0]
+        assert outer == pytest.approx(0.045, abs=0.004)
+        assert wall.centre[2] + wall.half_extents[2] == pytest.approx(0.09, abs=0.002)
+    assert floor.centre[2] + floor.half_extents[2] == pytest.approx(ring.floor_z(), abs=1e-6) and ring.floor_z() < 0.01
+    gaps = [np.linalg.norm(a.centre[:2] - b.centre[:2]) for a, b in zip(walls, walls[1:] + walls[:1], strict=True)]
+    assert max(gaps) < 2 * min(w.half_extents[1] for w in walls)  # neighbouring walls overlap: no gap
 
 
 def test_obstacle_boxes_reach_down_to_the_table():

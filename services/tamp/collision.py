@@ -73,7 +73,7 @@ class CollisionChecker:
         self,
         *,
         table: TableModel | None = None,
-        max_obstacles: int = 48,
+        max_obstacles: int = 96,
         workspace_min: tuple[float, float, float] | None = None,
         workspace_max: tuple[float, float, float] | None = None,
     ) -> None:

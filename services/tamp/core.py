@@ -232,21 +232,25 @@ class TampCore:
         detections = self._detections(request.detections)
         held = self._held or _unknown_held()
         tcp = self.kin.fk(run.state.joint_positions).position
-        kept = [d for d in detections if not _is_held(d, held, tcp)]
+        kept = [d for d in detections if d.label == request.target_label or not _is_held(d, held, tcp)]
         scene = SceneModel.from_detections(kept, self.settings.table.top_z)
+        table_z = self.settings.table.top_z
         if request.absolute:
             drop_xy = np.array([request.abs_x, request.abs_y], dtype=float)
-            bottom = max(float(request.abs_z), self.settings.table.top_z)
-            where = f"({request.abs_x:.2f}, {request.abs_y:.2f}, {request.abs_z:.2f})"
+            bottoms = [max(float(request.abs_z), table_z)]
+            clear_z = _surface_under(scene, drop_xy, held, table_z)[0]
+            where = f"at ({request.abs_x:.2f}, {request.abs_y:.2f}, {request.abs_z:.2f})"
         else:
             assert request.target_label is not None
             if request.target_label not in scene.objects:
                 self._require_label(request.target_label, kept)
             target = scene.objects[request.target_label]
-            drop_xy = target.centre[:2] + np.array([request.dx_m, request.dy_m])
-            bottom = _surface_height(scene, drop_xy, held, self.settings.table.top_z)
-            where = f"above {request.target_label!r}"
-        plan = self._plan(lambda: self.tasks.plan_place(scene, held, drop_xy, bottom, run.state.joint_positions))
+            centre = target.rim_centre() if target.looks_hollow() else target.centre[:2]
+            drop_xy = centre + np.array([request.dx_m, request.dy_m])
+            clear_z, bottoms = _surface_under(scene, drop_xy, held, table_z)
+            where = f"over {request.target_label!r}"
+        q = run.state.joint_positions
+        plan = self._plan(lambda: self.tasks.plan_place(scene, held, drop_xy, bottoms, clear_z, q))
         self._execute(plan.segments, run)
         self._held = None
         return f"released {held.label!r} {where}, {DROP_CLEARANCE_M * 100:.1f} cm above the surface"
@@ -405,17 +409,24 @@ def _is_held(detection: Detection, held: HeldObject, tcp: np.ndarray) -> bool:
     return bool(np.linalg.norm(np.asarray(detection.centroid_m) - tcp) < HELD_NEAR_TCP_M)
 
 
-def _surface_height(scene: SceneModel, drop_xy: np.ndarray, held: HeldObject, table_z: float) -> float:
-    """Top of whatever lies under the held object's footprint at ``drop_xy`` (the table if nothing).
+def _surface_under(
+    scene: SceneModel, drop_xy: np.ndarray, held: HeldObject, table_z: float
+) -> tuple[float, list[float]]:
+    """(top to clear, release heights lowest first) for the held object's bottom at ``drop_xy``.
 
     An object counts when its box footprint, grown by the held object's radius, contains the
-    point: the inside of a deep cup is rarely seen, so its rim decides, not its visible points.
+    point (the inside of a deep cup is rarely seen, so its rim decides, not its visible points).
+    Over an open container whose rim surrounds the point, the object may go down inside: the
+    floor and half-way up are tried before the rim; the planner keeps the lowest that is free.
     """
     radius = float(np.hypot(held.half_extents[0], held.half_extents[1])) * 0.7
-    top = table_z
+    top, container = table_z, None
     for obj in scene.objects.values():
         box = obj.obstacle(table_z)
         local = box.rotation.T @ (np.array([drop_xy[0], drop_xy[1], box.centre[2]]) - box.centre)
-        if np.all(np.abs(local[:2]) <= box.half_extents[:2] + radius):
-            top = max(top, obj.top_z)
-    return top
+        if np.all(np.abs(local[:2]) <= box.half_extents[:2] + radius) and obj.top_z > top:
+            top, container = obj.top_z, obj
+    if container is None or not container.looks_hollow():
+        return top, [top]
+    floor = container.floor_z(table_z)
+    return top, [floor, (floor + top) / 2, top]

@@ -29,13 +29,13 @@ import numpy as np
 
 from pigey.kinematics import top_down_rotation
 
-from .model import ObjectModel
+from .model import RIM_BAND_M, ObjectModel, wall_normal, wrap_angle
 
 GraspKind = Literal["top_down", "angled", "rim"]
 
 OPEN_HALF_M = 0.0425  # pad inner faces when fully open (85 mm apart)
 MAX_WIDTH_M = 0.072  # widest object to close on (room for perception error)
-MIN_WIDTH_M = 0.004
+MIN_WIDTH_M = 0.008  # narrower holds (an ear, a thin edge) slip
 PAD_HALF_WIDTH_M = 0.011  # pad half size along the finger-width axis
 PAD_BELOW_M = 0.0045  # pad's lower end below the TCP when open
 PAD_ABOVE_M = 0.03  # pad contact region above the TCP
@@ -95,9 +95,11 @@ def synthesize(target: ObjectModel, others: list[ObjectModel], settings: GraspSe
     settings = settings or GraspSettings()
     neighbours = np.concatenate([o.points for o in others]) if others else np.zeros((0, 3))
     candidates: list[Grasp] = []
-    if target.looks_hollow():
+    hollow = target.looks_hollow()
+    if hollow:
         candidates += _rim_grasps(target, neighbours, settings)
-    top_down = _top_down_grasps(target, neighbours, settings)
+    # Across a hollow object only through its centre: an off-centre band is a chord of a thin wall.
+    top_down = _top_down_grasps(target, neighbours, settings, centre_only=hollow)
     candidates += top_down
     candidates += _angled(sorted(top_down, key=lambda g: -g.score)[:6])
     candidates.sort(key=lambda g: -g.score)
@@ -121,7 +123,9 @@ def _preferred_height(top: float, table_z: float) -> float:
     return table_z + max(MIN_GRASP_Z_M, min(h * 0.5, h - 0.02))
 
 
-def _top_down_grasps(target: ObjectModel, neighbours: np.ndarray, settings: GraspSettings) -> list[Grasp]:
+def _top_down_grasps(
+    target: ObjectModel, neighbours: np.ndarray, settings: GraspSettings, *, centre_only: bool = False
+) -> list[Grasp]:
     pts = target.points
     centre = target.centre
     rel = pts[:, :2] - centre[:2]
@@ -133,13 +137,15 @@ def _top_down_grasps(target: ObjectModel, neighbours: np.ndarray, settings: Gras
         pc = rel @ c[:2]
         span = max(abs(pp.min()), abs(pp.max()))
         offsets = [o for o in (0.0, -0.012, 0.012, -0.025, 0.025, -0.04, 0.04) if abs(o) <= span - 0.005 or o == 0]
+        if centre_only:
+            offsets = [0.0]
         for offset in offsets:
             band = np.abs(pp - offset) < PAD_HALF_WIDTH_M + 0.004
             if band.sum() < 4:
                 continue
             top = float(pts[band, 2].max())
             preferred = _preferred_height(top, settings.table_z)
-            for z in _heights(preferred, top, settings.table_z):
+            for z in _heights(preferred, top, settings.table_z, _palm_clear_height(pts, pp, pc, offset)):
                 grasp = _evaluate_top_down(
                     target, pts, pp, pc, band, offset, z, yaw, preferred, neighbours, settings.table_z
                 )
@@ -155,9 +161,19 @@ def tip_beyond_tcp(width_m: float) -> float:
     return float(np.interp(width_m, widths, tips))
 
 
-def _heights(preferred: float, top: float, table_z: float) -> list[float]:
-    """Grasp heights to try: the preferred one, then higher ones (a knob, a handle, a neck)."""
+def _palm_clear_height(pts: np.ndarray, pp: np.ndarray, pc: np.ndarray, offset: float) -> float:
+    """Lowest TCP height at which the palm clears everything between the fingers (ears, a cap)."""
+    under_palm = (np.abs(pp - offset) < GRIPPER_HALF_X_M) & (np.abs(pc - np.median(pc)) < OPEN_HALF_M)
+    if not under_palm.any():
+        return -np.inf
+    return float(pts[under_palm, 2].max()) - PALM_ABOVE_M + 0.003
+
+
+def _heights(preferred: float, top: float, table_z: float, palm_clear: float) -> list[float]:
+    """Grasp heights to try: the preferred one, the lowest the palm allows, then near the top."""
     heights = [preferred]
+    if palm_clear > preferred + 0.002 and palm_clear < top - 0.01:
+        heights.append(palm_clear)
     for below_top in (0.015, 0.025, 0.04):
         z = top - below_top
         if z > preferred + 0.005 and z >= table_z + MIN_GRASP_Z_M:
@@ -285,10 +301,10 @@ def _angled(top_down: list[Grasp]) -> list[Grasp]:
 def _rim_grasps(target: ObjectModel, neighbours: np.ndarray, settings: GraspSettings) -> list[Grasp]:
     pts = target.points
     top = target.top_z
-    rim = pts[pts[:, 2] > top - 0.012]
+    rim = pts[pts[:, 2] > top - RIM_BAND_M]
     if len(rim) < 6:
         return []
-    centre = target.centre[:2]
+    centre = target.rim_centre()
     rel = rim[:, :2] - centre
     radius = np.linalg.norm(rel, axis=1)
     bearing = np.arctan2(rel[:, 1], rel[:, 0])
@@ -296,13 +312,13 @@ def _rim_grasps(target: ObjectModel, neighbours: np.ndarray, settings: GraspSett
     out = []
     for k in range(YAWS):
         phi = -math.pi + 2 * math.pi * k / YAWS
-        sector = np.abs(_wrap(bearing - phi)) < math.radians(12)
+        sector = np.abs(wrap_angle(bearing - phi)) < math.radians(12)
         if sector.sum() < 2:
             continue
         i = int(np.argmax(np.where(sector, radius, -1.0)))
         rim_point = rim[i, :2]
         local = rim[np.linalg.norm(rim[:, :2] - rim_point, axis=1) < 0.025, :2]
-        normal = _outward_normal(local, rim_point - centre)
+        normal = wall_normal(local, rim_point - centre)
         # Only the outer surface of the wall is seen from outside; the wall's middle is inset.
         grasp_xy = rim_point - RIM_INSET_M * normal
         position = np.array([grasp_xy[0], grasp_xy[1], z])
@@ -315,28 +331,6 @@ def _rim_grasps(target: ObjectModel, neighbours: np.ndarray, settings: GraspSett
         score = 1.1 + 0.1 * toward_robot + 2.0 * min(clearance, 0.04) - _reach_penalty(position)
         out.append(Grasp(position, top_down_rotation(yaw), 0.006, "rim", score))
     return out
-
-
-def _wrap(angle: np.ndarray) -> np.ndarray:
-    return (angle + np.pi) % (2 * np.pi) - np.pi
-
-
-def _outward_normal(local_xy: np.ndarray, radial: np.ndarray) -> np.ndarray:
-    """Unit normal (2,) of the wall through ``local_xy`` points, pointing along ``radial``."""
-    radial = radial / (np.linalg.norm(radial) or 1.0)
-    if len(local_xy) < 3:
-        return radial
-    centred = local_xy - local_xy.mean(axis=0)
-    _, values, vectors = np.linalg.svd(centred, full_matrices=False)
-    if values[0] < 1e-4 or (len(values) > 1 and values[1] > 0.6 * values[0]):
-        return radial  # no clear wall direction (a curved rim seen sparsely)
-    tangent = vectors[0]
-    normal = np.array([-tangent[1], tangent[0]])
-    if np.dot(normal, radial) < 0:
-        normal = -normal
-    # On a round rim the radial direction is the normal; blend towards it to absorb noise.
-    blended = normal + 0.5 * radial
-    return blended / np.linalg.norm(blended)
 
 
 # -- ranking helpers --------------------------------------------------------------------------

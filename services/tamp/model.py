@@ -21,6 +21,10 @@ from .collision import Box
 HOLLOW_WORDS = frozenset({"cup", "mug", "bowl", "basket", "bin", "pot", "jar", "glass", "tray"})
 FLAT_WORDS = frozenset({"plate", "dish", "saucer", "board", "mat", "coaster"})
 BOX_SAMPLE_STEP_M = 0.01
+RIM_BAND_M = 0.012  # points this close below the top make up a container's rim
+WALL_SECTORS = 16
+WALL_THICKNESS_M = 0.02  # modelled walls: the real 5 mm plus room for a flared (bowl) wall
+FLOOR_THICKNESS_M = 0.008
 
 
 @dataclasses.dataclass(frozen=True)
@@ -62,23 +66,99 @@ class ObjectModel:
         return bool(self.words() & FLAT_WORDS)
 
     def looks_hollow(self) -> bool:
-        """Open at the top: points high on the rim and, inside the rim, points well below it."""
+        """Open at the top (a cup, a bowl, a basket): named so, or its top is a rim around nothing.
+
+        Geometrically: the points within 12 mm of the top form a ring — spread all around the
+        centre, none near it — on an object at least 3 cm tall and 6 cm across. A closed top
+        (a box, a tape roll, a cover with a knob) or a top that is one end of the object (a
+        doll's head) is not a ring.
+        """
         if self.named_hollow:
             return True
         if not self.points_measured or len(self.points) < 20:
             return False
         top = self.top_z
-        height = top - self.bottom_z
-        if height < 0.03:
+        if top - self.bottom_z < 0.03:
             return False
-        xy = self.points[:, :2] - self.centre[:2]
+        near_top = self.points[self.points[:, 2] > top - 0.012, :2]
+        if len(near_top) < 12:
+            return False
+        xy = near_top - (near_top.min(axis=0) + near_top.max(axis=0)) / 2  # the rim's own centre
         radius = np.linalg.norm(xy, axis=1)
-        rim = self.points[:, 2] > top - 0.01
-        if rim.sum() < 5:
+        rim = float(np.percentile(radius, 90))
+        if rim < 0.03:
             return False
-        rim_radius = np.median(radius[rim])
-        inside = radius < 0.6 * rim_radius
-        return bool(rim_radius > 0.03 and inside.any() and np.max(self.points[inside, 2]) < top - 0.5 * height)
+        inner = int(np.sum(radius < 0.5 * rim))
+        outer = radius > 0.7 * rim
+        bearings = np.arctan2(xy[outer, 1], xy[outer, 0])
+        sectors = len(np.unique(np.floor((bearings + np.pi) / (np.pi / 4)).astype(int) % 8))
+        return inner <= 0.03 * len(near_top) and sectors >= 6
+
+    def rim_centre(self) -> np.ndarray:
+        """(2,) centre of the points near the top (a container's opening), base frame."""
+        near_top = self.points[self.points[:, 2] > self.top_z - RIM_BAND_M, :2]
+        if len(near_top) == 0:
+            return self.centre[:2].copy()
+        return (near_top.min(axis=0) + near_top.max(axis=0)) / 2
+
+    def obstacles(self, table_z: float = 0.0) -> list[Box]:
+        """Boxes the planner avoids: an open container as its walls and floor, anything else as one box."""
+        if self.looks_hollow():
+            walls = self.open_container(table_z)
+            if walls:
+                return walls
+        return [self.obstacle(table_z)]
+
+    def open_container(self, table_z: float = 0.0) -> list[Box]:
+        """A hollow object as a floor and a ring of wall boxes along its rim (empty if the rim is unseen).
+
+        Around the rim centre, each of WALL_SECTORS bearings gets a wall box at the outermost rim
+        point seen there (or the median rim radius when none is), aligned with the wall's local
+        normal, long enough to overlap its neighbours, from the floor to the top.
+        """
+        top = self.top_z
+        bottom = min(self.bottom_z, table_z) if self.bottom_z < table_z + 0.03 else self.bottom_z
+        rim = self.points[self.points[:, 2] > top - RIM_BAND_M, :2]
+        if len(rim) < 8:
+            return []
+        centre = self.rim_centre()
+        rel = rim - centre
+        radius = np.linalg.norm(rel, axis=1)
+        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        width = 2 * np.pi / WALL_SECTORS
+        radii = []
+        for k in range(WALL_SECTORS):
+            sector = np.abs(wrap_angle(bearing - (-np.pi + k * width))) < width * 0.75
+            radii.append(float(radius[sector].max()) if sector.any() else np.nan)
+        radii = np.array(radii)
+        if np.all(np.isnan(radii)):
+            return []
+        radii[np.isnan(radii)] = np.nanmedian(radii)
+        points = [
+            centre + r * np.array([np.cos(-np.pi + k * width), np.sin(-np.pi + k * width)]) for k, r in enumerate(radii)
+        ]
+        height = top - bottom
+        boxes = []
+        for k, point in enumerate(points):
+            local = rim[np.linalg.norm(rim - point, axis=1) < 0.025]
+            normal = wall_normal(local, point - centre)
+            tangent = np.array([-normal[1], normal[0]])
+            reach = max(
+                abs(np.dot(points[k - 1] - point, tangent)), abs(np.dot(points[(k + 1) % len(points)] - point, tangent))
+            )
+            half = np.array([WALL_THICKNESS_M / 2, reach / 2 + 0.006, height / 2])
+            middle = point - normal * WALL_THICKNESS_M / 2
+            rotation = np.array([[normal[0], tangent[0], 0.0], [normal[1], tangent[1], 0.0], [0.0, 0.0, 1.0]])
+            boxes.append(Box(self.label, np.array([middle[0], middle[1], bottom + height / 2]), half, rotation))
+        inner = max(0.01, float(np.min(radii)) - WALL_THICKNESS_M)
+        floor_half = np.array([inner, inner, FLOOR_THICKNESS_M / 2])
+        boxes.append(Box(self.label, np.array([centre[0], centre[1], bottom + FLOOR_THICKNESS_M / 2]), floor_half))
+        return boxes
+
+    def floor_z(self, table_z: float = 0.0) -> float:
+        """Height of an open container's inner floor (its bottom plus a floor's thickness)."""
+        bottom = min(self.bottom_z, table_z) if self.bottom_z < table_z + 0.03 else self.bottom_z
+        return bottom + FLOOR_THICKNESS_M
 
     def obstacle(self, table_z: float = 0.0) -> Box:
         """The box the planner avoids: the detection's box and points, extended down to the table."""
@@ -99,6 +179,28 @@ class ObjectModel:
         w_lo, w_hi = world.min(axis=0), world.max(axis=0)
         w_lo[2] = min(w_lo[2], table_z)
         return Box(self.label, (w_lo + w_hi) / 2, (w_hi - w_lo) / 2, np.eye(3))
+
+
+def wrap_angle(angle: np.ndarray) -> np.ndarray:
+    return (angle + np.pi) % (2 * np.pi) - np.pi
+
+
+def wall_normal(local_xy: np.ndarray, radial: np.ndarray) -> np.ndarray:
+    """Unit normal (2,) of the wall through ``local_xy`` points, pointing along ``radial``."""
+    radial = radial / (np.linalg.norm(radial) or 1.0)
+    if len(local_xy) < 3:
+        return radial
+    centred = local_xy - local_xy.mean(axis=0)
+    _, values, vectors = np.linalg.svd(centred, full_matrices=False)
+    if values[0] < 1e-4 or (len(values) > 1 and values[1] > 0.6 * values[0]):
+        return radial  # no clear wall direction (a curved rim seen sparsely)
+    tangent = vectors[0]
+    normal = np.array([-tangent[1], tangent[0]])
+    if np.dot(normal, radial) < 0:
+        normal = -normal
+    # On a round rim the radial direction is the normal; blend towards it to absorb noise.
+    blended = normal + 0.5 * radial
+    return blended / np.linalg.norm(blended)
 
 
 def quaternion_matrix(wxyz) -> np.ndarray:
@@ -157,7 +259,7 @@ class SceneModel:
         return cls({d.label: object_model(d) for d in detections}, table_z)
 
     def obstacles(self, *, exclude: tuple[str, ...] = ()) -> list[Box]:
-        return [o.obstacle(self.table_z) for label, o in self.objects.items() if label not in exclude]
+        return [b for label, o in self.objects.items() if label not in exclude for b in o.obstacles(self.table_z)]
 
     def others(self, label: str) -> list[ObjectModel]:
         return [o for name, o in self.objects.items() if name != label]

@@ -42,6 +42,7 @@ DROP_CLEARANCE_M = 0.015  # the held object's bottom is released this far above 
 TRANSIT_MARGINS = Margins(objects=0.015, table=0.01, held=0.01)
 CONTACT_MARGINS = Margins(objects=0.004, table=0.0, held=0.004)
 ESCAPE_MARGINS = Margins(objects=0.0, table=0.0, held=0.0)
+PLACE_YAWS = (0.0, np.pi / 6, -np.pi / 6, np.pi / 3, -np.pi / 3, np.pi / 2, -np.pi / 2, np.pi)
 
 Gripper = Literal["open", "close"] | None
 
@@ -228,26 +229,34 @@ class TaskPlanner:
         scene: SceneModel,
         held: HeldObject,
         drop_xy: np.ndarray,
-        bottom_z: float,
+        bottoms: list[float],
+        clear_z: float,
         q_start: np.ndarray,
     ) -> Plan:
-        """Carry ``held`` so its bottom is released just above ``bottom_z`` at ``drop_xy`` (2,)."""
+        """Carry ``held`` so its centre is over ``drop_xy`` (2,) and release it just above a height in ``bottoms``.
+
+        ``bottoms`` are release heights for the held object's bottom, preferred (lowest) first: a
+        container's floor, its middle, its rim. ``clear_z`` is what the held object must pass over
+        on the way down (the receptacle's top): the straight descent starts above it.
+        """
         t0 = time.perf_counter()
         drop_xy = np.asarray(drop_xy, dtype=float)
-        tcp_z = bottom_z + DROP_CLEARANCE_M + held.hang_m
-        self._check_reachable(np.array([drop_xy[0], drop_xy[1], tcp_z]), "the drop point")
+        highest = max(bottoms) + DROP_CLEARANCE_M + held.hang_m
+        self._check_reachable(np.array([drop_xy[0], drop_xy[1], highest]), "the drop point")
         self.checker.set_obstacles(scene.obstacles())
         self.checker.attach(held.half_extents, held.centre_in_tcp, held.rotation_in_tcp)
+        above_z = max(highest + PREDROP_M, clear_z + DROP_CLEARANCE_M + held.hang_m + 0.04)
         try:
             start_segments, q_from = self._escape_if_needed(q_start)
             current = self.kin.fk(q_from).rotation
             counts = {"ik": 0, "collision": 0, "plan": 0}
-            for yaw in (0.0, np.pi / 6, -np.pi / 6, np.pi / 3, -np.pi / 3, np.pi / 2, -np.pi / 2, np.pi):
+            for bottom_z, yaw in [(b, y) for b in bottoms for y in PLACE_YAWS]:
+                tcp_z = bottom_z + DROP_CLEARANCE_M + held.hang_m
                 c, s_ = np.cos(yaw), np.sin(yaw)
                 rotation = np.array([[c, -s_, 0], [s_, c, 0], [0, 0, 1]]) @ current
                 offset = rotation @ held.centre_in_tcp  # the object's centre lands on drop_xy, not the TCP
                 at = Transform(np.array([drop_xy[0] - offset[0], drop_xy[1] - offset[1], tcp_z]), rotation)
-                above = Transform(at.position + np.array([0, 0, PREDROP_M]), rotation)
+                above = Transform(np.array([at.position[0], at.position[1], above_z]), rotation)
                 q_above = self._ik(above, (q_from, READY_Q))
                 if q_above is None:
                     counts["ik"] += 1
@@ -256,7 +265,8 @@ class TaskPlanner:
                 if descent is None:
                     counts["ik"] += 1
                     continue
-                retreat = self._line(descent[-1], at, Transform(at.position + np.array([0, 0, RETREAT_M]), rotation))
+                up = Transform(np.array([at.position[0], at.position[1], max(above_z, tcp_z + RETREAT_M)]), rotation)
+                retreat = self._line(descent[-1], at, up)
                 with self.checker.margins_set(TRANSIT_MARGINS):
                     above_ok = self.planner.valid(q_above)
                 with self.checker.margins_set(CONTACT_MARGINS):
