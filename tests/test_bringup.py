@@ -49,13 +49,16 @@ def session(router_endpoint):
 def test_serve_answers_health_then_stops_on_sigterm(router_endpoint, session):
     namespace = private_namespace()
     proc = subprocess.Popen(
-        [*PIGEY, "serve", "orchestrator"], env=_env(router_endpoint, namespace), stderr=subprocess.PIPE, text=True
+        [*PIGEY, "serve", "orchestrator", "--http-port", str(free_port())],
+        env=_env(router_endpoint, namespace),
+        stderr=subprocess.PIPE,
+        text=True,
     )
     try:
         _wait_live(session, namespace, {"orchestrator"})
         client = ServiceClient(orchestrator.SPEC, ZenohClientTransport(session, namespace))
         health, _ = client.health()
-        assert health.backend == "placeholder" and health.methods == [] and health.pid == proc.pid
+        assert health.backend and health.ready and health.pid == proc.pid
         proc.send_signal(signal.SIGTERM)
         assert proc.wait(timeout=10) == 0
         assert "orchestrator" not in live_services(session, namespace, 0.5)

@@ -30,7 +30,10 @@ def run_smoke(config: RuntimeConfig, *, router_listen: str | None, as_json: bool
     router = router_listen or f"tcp/127.0.0.1:{free_port()}"
     out = sys.stdout
     started = time.monotonic()
-    with LocalStack(config, STACK_ORDER, router_listen=router) as stack:
+    http_port = str(free_port())  # the orchestrator's HTTP API, away from a running stack's 8080
+    with LocalStack(
+        config, STACK_ORDER, router_listen=router, service_args={"orchestrator": ["--http-port", http_port]}
+    ) as stack:
         took = stack.wait_live(120.0)
         health = stack.health_table()
         assert stack.session is not None

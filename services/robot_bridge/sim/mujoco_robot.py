@@ -321,7 +321,9 @@ class MujocoRobot(Robot):
                 time_s=now,
                 segmentation=self.segmentation(name) if segmentation else None,
             )
-        segments = [Segment(segment_id=i, label=self.labels.get(oid, oid)) for i, oid in enumerate(self.world.object_ids)]
+        segments = [
+            Segment(segment_id=i, label=self.labels.get(oid, oid)) for i, oid in enumerate(self.world.object_ids)
+        ]
         return Observation(cameras=frames, robot=self.state(), segments=segments if segmentation else [])
 
     def camera_info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:
