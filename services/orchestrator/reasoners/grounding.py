@@ -111,3 +111,247 @@ def placed_in_or_on(obj: dict[str, Any], target: dict[str, Any]) -> bool:
     target_bottom = target["centroid_m"][2] - target["extents_m"][2] / 2
     obj_bottom = obj["centroid_m"][2] - obj["extents_m"][2] / 2
     return inside_footprint(obj, target) and obj_bottom >= target_bottom - 0.005
+
+
+# -- selection by a parsed noun phrase (instruction.Selector) ---------------------------------------
+#
+# Everything below reads detections only: kind from the label (knowledge.yaml), colour from the
+# label's colour word or perception's measured colour, size from the extents, containment and
+# adjacency from centroids and extents.
+
+WALL_M = 0.005  # container walls: the inner footprint is the outer one less two walls
+FIT_SLACK_M = 0.005
+HELD_Z_M = 0.15  # a detection this high above the table is in the air (held), not resting anywhere
+
+
+def kind_of(d: dict[str, Any]):
+    from .knowledge import load
+
+    return load().kind_of(d["label"])
+
+
+def kind_name(d: dict[str, Any]) -> str:
+    k = kind_of(d)
+    return k.name if k else head_noun(d["label"])
+
+
+def colour_of(d: dict[str, Any]) -> str | None:
+    """The label's colour word (the detector's name for it), else perception's measured colour."""
+    for w in words(d["label"]):
+        c = "grey" if w == "gray" else w
+        if c in COLOURS:
+            return c
+    return d.get("colour")
+
+
+def volume(d: dict[str, Any]) -> float:
+    ex = d["extents_m"]
+    return float(ex[0] * ex[1] * ex[2])
+
+
+def footprint_area(d: dict[str, Any]) -> float:
+    ex = d["extents_m"]
+    return float(ex[0] * ex[1])
+
+
+def bottom_z(d: dict[str, Any]) -> float:
+    return float(d["centroid_m"][2] - d["extents_m"][2] / 2)
+
+
+def xy_distance(a: dict[str, Any], b: dict[str, Any]) -> float:
+    return math.hypot(a["centroid_m"][0] - b["centroid_m"][0], a["centroid_m"][1] - b["centroid_m"][1])
+
+
+def is_receptacle(d: dict[str, Any]) -> bool:
+    k = kind_of(d)
+    return bool(k and k.receptacle)
+
+
+def is_graspable(d: dict[str, Any]) -> bool:
+    k = kind_of(d)
+    return k.graspable if k else True
+
+
+def is_in(obj: dict[str, Any], container: dict[str, Any]) -> bool:
+    """``obj`` rests in/on ``container``: centre over its footprint, bottom not below its base, and smaller."""
+    if obj["label"] == container["label"]:
+        return False
+    return placed_in_or_on(obj, container) and footprint_area(obj) < footprint_area(container) + 1e-9
+
+
+def contents(container: dict[str, Any], detections: list[dict[str, Any]], ignore=()) -> list[dict[str, Any]]:
+    """Detections resting in/on ``container`` (geometry), except the labels in ``ignore``."""
+    return [d for d in detections if d["label"] not in ignore and is_in(d, container)]
+
+
+def fits(obj: dict[str, Any], container: dict[str, Any]) -> bool:
+    """``obj``'s footprint fits inside ``container``'s inner footprint (longest side in the longest, etc.)."""
+    o = sorted(obj["extents_m"][:2], reverse=True)
+    c = sorted(container["extents_m"][:2], reverse=True)
+    return all(oi <= ci - 2 * WALL_M + FIT_SLACK_M for oi, ci in zip(o, c, strict=True))
+
+
+def odd_one_out(candidates: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """The candidates that differ from the rest: the only one of its kind, else of its colour, else of its size."""
+    if len(candidates) < 3:
+        return []
+    for key in (kind_name, colour_of):
+        groups: dict[Any, list[dict[str, Any]]] = {}
+        for d in candidates:
+            groups.setdefault(key(d), []).append(d)
+        singles = [g[0] for g in groups.values() if len(g) == 1]
+        if len(singles) == 1 and len(groups) >= 2:
+            return singles
+    vols = sorted(candidates, key=volume)
+    if volume(vols[-1]) > 2.5 * volume(vols[-2]):
+        return [vols[-1]]
+    if volume(vols[1]) > 2.5 * volume(vols[0]):
+        return [vols[0]]
+    return []
+
+
+def free_spot(
+    detections: list[dict[str, Any]],
+    obj: dict[str, Any] | None,
+    *,
+    avoid: list[dict[str, Any]] = (),
+    x_range=(0.3, 0.65),
+    y_range=(-0.38, 0.38),
+    step=0.02,
+) -> tuple[float, float]:
+    """A table point far from every detection (and from ``avoid`` more so), reachable, for setting ``obj`` down."""
+    radius = 0.5 * math.hypot(*obj["extents_m"][:2]) if obj else 0.05
+    others = [d for d in detections if obj is None or d["label"] != obj["label"]]
+    best, best_score = (sum(x_range) / 2, sum(y_range) / 2), -math.inf
+    x = x_range[0]
+    while x <= x_range[1] + 1e-9:
+        y = y_range[0]
+        while y <= y_range[1] + 1e-9:
+            clear = min(
+                (
+                    math.hypot(x - d["centroid_m"][0], y - d["centroid_m"][1])
+                    - 0.5 * math.hypot(*d["extents_m"][:2])
+                    - radius
+                    for d in others
+                ),
+                default=1.0,
+            )
+            score = min(clear, 0.12) + 0.2 * min(
+                (math.hypot(x - d["centroid_m"][0], y - d["centroid_m"][1]) for d in avoid), default=0.0
+            )
+            score -= 0.05 * math.hypot(x - 0.45, y)  # prefer the middle of the workspace
+            if clear > 0.01 and score > best_score:
+                best, best_score = (round(x, 3), round(y, 3)), score
+            y += step
+        x += step
+    return best
+
+
+def _matches_kind(sel, d: dict[str, Any]) -> bool:
+    if sel.kinds is None:
+        return True
+    name = kind_name(d)
+    return name in sel.kinds
+
+
+def _matches_size_word(size: str, d: dict[str, Any], group: list[dict[str, Any]]) -> bool:
+    label_words = set(words(d["label"]))
+    aliases = {"small": {"small", "little", "tiny"}, "large": {"large", "big"}, "medium": {"medium"}}[size]
+    if any(s in SIZES for g in group for s in words(g["label"])):
+        return bool(label_words & aliases) or (size == "medium" and not (label_words & SIZES))
+    if len(group) < 2:
+        return True
+    ordered = sorted(group, key=volume)
+    pick = {"small": ordered[0], "large": ordered[-1], "medium": ordered[len(ordered) // 2]}[size]
+    return d["label"] == pick["label"]
+
+
+def select(
+    sel,
+    detections: list[dict[str, Any]],
+    *,
+    subject: dict[str, Any] | None = None,
+    exclude: set[str] = frozenset(),
+    ignore_in_counts: set[str] = frozenset(),
+) -> list[dict[str, Any]]:
+    """The detections the phrase ``sel`` (an instruction.Selector) names, best first.
+
+    ``subject``: the object the clause is about (the moved object: "it fits", "its colour");
+    ``exclude``: labels that cannot be chosen (the destination, the held object...);
+    ``ignore_in_counts``: labels not counted as contents ("the bowl with the most items").
+    """
+    from .knowledge import STRONG
+
+    if sel.pronoun:
+        return [subject] if subject is not None else []
+    cands = [d for d in detections if d["label"] not in exclude and _matches_kind(sel, d)]
+    if sel.generic and sel.kinds is None:
+        cands = [d for d in cands if is_graspable(d)]
+    if sel.colours:
+        cands = [d for d in cands if colour_of(d) in sel.colours]
+    if sel.size:
+        group = list(cands)
+        cands = [d for d in cands if _matches_size_word(sel.size, d, group)]
+    for w in sel.words:  # "left", "right" in a label
+        labelled = [d for d in cands if w in words(d["label"])]
+        if labelled:
+            cands = labelled
+    scores: dict[str, float] = {d["label"]: 1.0 for d in cands}
+    if sel.predicates:
+        kept = []
+        for d in cands:
+            k = kind_of(d)
+            strength = 1.0
+            for p in sel.predicates:
+                strength *= k.has(p) if k else 0.0
+            if k and "toy" in sel.predicates and k.has("hazard") >= STRONG:
+                strength = 0.0
+            if strength >= STRONG ** len(sel.predicates) - 1e-9 and strength > 0:
+                kept.append(d)
+                scores[d["label"]] = strength
+        cands = kept
+    for ex in sel.exclude:
+        named = {d["label"] for d in select(ex, detections, subject=subject)}  # "except the cup": every cup
+        cands = [d for d in cands if d["label"] not in named]
+    for rel in sel.relations:
+        cands = _apply_relation(rel, cands, detections, subject, ignore_in_counts | exclude, scores)
+    if sel.odd_one_out:
+        cands = odd_one_out(cands)
+    if sel.superlative:
+        cands = sorted(cands, key=volume, reverse=sel.superlative == "max")
+    elif not any(r.kind in ("next_to", "far_from", "most_items", "fewest_items") for r in sel.relations):
+        cands = sorted(cands, key=lambda d: -scores.get(d["label"], 1.0))
+    return cands
+
+
+def _apply_relation(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    if rel.kind in ("next_to", "far_from"):
+        refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else ([subject] if subject else [])
+        refs = [r for r in refs if all(r["label"] != c["label"] for c in cands)] or refs
+        if not refs:
+            return []
+        ref = refs[0]
+        ordered = sorted((c for c in cands if c["label"] != ref["label"]), key=lambda c: xy_distance(c, ref))
+        return ordered if rel.kind == "next_to" else ordered[::-1]
+    if rel.kind in ("most_items", "fewest_items"):
+        counted = [d for d in detections if d["label"] not in ignore]
+        ordered = sorted(cands, key=lambda c: len(contents(c, counted)), reverse=rel.kind == "most_items")
+        return ordered
+    if rel.kind == "matches_colour":
+        ref = subject
+        if rel.ref is not None:
+            refs = select(rel.ref, detections, subject=subject)
+            ref = refs[0] if refs else None
+        if ref is None:
+            return []
+        colour = colour_of(ref)
+        return [c for c in cands if c["label"] != ref["label"] and colour_of(c) == colour]
+    if rel.kind == "fits":
+        if subject is None:
+            return cands
+        return [c for c in cands if c["label"] != subject["label"] and is_receptacle(c) and fits(subject, c)]
+    if rel.kind == "empty":
+        return [c for c in cands if not contents(c, detections, ignore)]
+    if rel.kind == "occupied":
+        return [c for c in cands if contents(c, detections, ignore)]
+    return cands

@@ -1,0 +1,605 @@
+"""Instruction understanding for the offline reasoner: words in, a typed goal out.
+
+The grammar is small and paraphrase-tolerant:
+
+- verbs: pick up / grab / take / lift / grasp / fetch / get (hold), put / place / set / drop /
+  move / leave / lay / transfer / stick (place), stack / nest / pile (stack)
+- prepositions: in / into / inside / within (``in``), on / onto / on top of / atop / over (``on``)
+- noun phrases (:class:`Selector`): a named kind ("the doll", "the green bowl"), a category
+  ("a container", "toys"), a generic noun ("object", "item", "something", "everything") with a
+  descriptive clause read by the knowledge rules ("something you would put in ratatouille"),
+  colours with disjunction ("a red or a blue object"), size words, superlatives ("the smallest
+  object"), exclusion ("everything except the cup"), odd-one-out ("the object that doesn't belong"),
+  quantity (existential "a", universal "all"/"every"/plural with "the", counts "exactly 2"),
+  relations ("the bowl next to the cup", "the bowl that contains the most items", "the bowl
+  that matches its color", "the smallest container it still fits in", "an empty plate")
+- structure: "first ... then ..." and several sentences (:class:`Sequence`); "if X, A;
+  otherwise B" and "A. If there is no X, B" (:class:`Conditional`); "restore everything to how it
+  was" (:class:`Restore`); "replay what I demonstrated" (:class:`Imitate`).
+
+:func:`parse` raises :class:`ReasonerError` naming the part it did not understand.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+
+from ..errors import ReasonerError
+from .knowledge import load, singular
+
+PICK = r"(?:pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|retrieve|collect|hand\s+me|give\s+me)"
+PLACE = r"(?:put|place|set|drop|move|leave|lay|transfer|stick|toss|throw|store|deposit|bring|carry|relocate)"
+STACK = r"(?:stack|nest|pile)"
+PREP_IN = {"in", "into", "inside", "within"}
+PREP_ON = {"on", "onto", "atop", "over", "upon"}
+PREP_TO = {"to"}
+COLOURS = {"red", "orange", "yellow", "green", "blue", "purple", "pink", "white", "grey", "black", "brown"}
+COLOUR_SYNONYMS = {"gray": "grey", "violet": "purple", "magenta": "pink", "navy": "blue", "crimson": "red"}
+SIZE_WORDS = {
+    "small": "small",
+    "little": "small",
+    "tiny": "small",
+    "medium": "medium",
+    "large": "large",
+    "big": "large",
+}
+SMALLEST = {"smallest", "tiniest", "littlest", "least big", "shortest", "lightest"}
+BIGGEST = {"biggest", "largest", "tallest", "heaviest", "hugest"}
+GENERIC = {"object", "item", "thing", "something", "anything", "everything", "stuff", "one", "ones"}
+UNIVERSAL_WORDS = {"all", "every", "each", "everything"}
+EXISTENTIAL_WORDS = {"a", "an", "any", "some", "something", "anything", "one"}
+NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
+FILLER = {
+    "the", "of", "that", "which", "is", "are", "table", "scene", "here", "there", "please", "also", "other",
+    "remaining", "rest", "available", "visible", "from", "in", "on", "this", "these", "those", "just", "only",
+    "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now",
+}  # fmt: skip
+PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
+
+
+# -- the goal ---------------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class Relation:
+    kind: str  # next_to | far_from | most_items | fewest_items | matches_colour | fits | empty | occupied
+    ref: Selector | None = None  # the reference object (None with a pronoun: the moved object)
+
+
+@dataclasses.dataclass(frozen=True)
+class Selector:
+    text: str
+    kinds: frozenset[str] | None = None  # allowed kinds (None: any object)
+    colours: frozenset[str] = frozenset()  # any of these
+    size: str | None = None  # a size word the label or the extents must agree with
+    superlative: str | None = None  # "min" | "max" (by size)
+    predicates: tuple[str, ...] = ()  # knowledge predicates (all required)
+    exclude: tuple[Selector, ...] = ()
+    quantity: str | int = "one"  # "one" | "all" | an exact count
+    relations: tuple[Relation, ...] = ()
+    odd_one_out: bool = False
+    pronoun: bool = False  # "it": resolved by the planner to the clause's reference
+    generic: bool = False  # "object", "item", "something": any graspable thing
+    words: tuple[str, ...] = ()  # attribute words to match against labels (e.g. "left")
+
+
+@dataclasses.dataclass(frozen=True)
+class Place:
+    obj: Selector
+    dest: Selector
+    relation: str  # "in" | "on"
+
+    @property
+    def target(self) -> Selector:
+        return self.dest
+
+
+@dataclasses.dataclass(frozen=True)
+class Hold:
+    obj: Selector
+
+
+@dataclasses.dataclass(frozen=True)
+class Stack:
+    obj: Selector
+
+
+@dataclasses.dataclass(frozen=True)
+class Condition:
+    kind: str  # "empty" | "occupied" | "exists" | "absent"
+    subject: Selector
+
+
+@dataclasses.dataclass(frozen=True)
+class Conditional:
+    condition: Condition
+    then: Step
+    otherwise: Step | None
+
+
+@dataclasses.dataclass(frozen=True)
+class Sequence:
+    steps: tuple[Step, ...]
+
+
+@dataclasses.dataclass(frozen=True)
+class Restore:
+    pass
+
+
+@dataclasses.dataclass(frozen=True)
+class Imitate:
+    pass
+
+
+Step = Place | Hold | Stack | Conditional | Sequence | Restore | Imitate
+Goal = Step
+
+
+def _error(instruction: str, part: str, why: str) -> ReasonerError:
+    return ReasonerError(f"the offline reasoner did not understand {part!r} in {instruction!r}: {why}")
+
+
+# -- normalisation ----------------------------------------------------------------------------------
+
+_REPLACEMENTS = (
+    (r"[\u2014\u2013]|\s-\s|--", ", "),
+    (r"\bon\s+top\s+of\b", "onto"),
+    (r"\bin\s+to\b", "into"),
+    (r"\binside\s+of\b", "inside"),
+    (r"\bdoesn't\b|\bdoesnt\b", "does not"),
+    (r"\bdon't\b", "do not"),
+    (r"\bisn't\b", "is not"),
+    (r"\baren't\b", "are not"),
+    (r"\bit's\b", "it is"),
+    (r"\bthere's\b", "there is"),
+    (r"\byou'll\b", "you will"),
+    (r"\bcolour\b", "color"),
+    (r"\bcolours\b", "colors"),
+    (r"\ba\s+couple\s+of\b", "two"),
+    (r"^\s*(?:please|now|ok|okay|robot|hey)\b[,\s]*", ""),
+    (r"\b(?:can|could|would)\s+you\s+(?:please\s+)?", ""),
+    (r"\bi\s+(?:want|need|would\s+like)\s+you\s+to\s+", ""),
+    (r"\bgo\s+ahead\s+and\s+", ""),
+    (r",?\s*please\b", ""),
+    (r"\s+", " "),
+)
+
+
+def normalise(text: str) -> str:
+    text = text.strip().lower().replace("\u2019", "'")
+    for pattern, repl in _REPLACEMENTS:
+        text = re.sub(pattern, repl, text)
+    return text.strip()
+
+
+def sentences(text: str) -> list[str]:
+    return [s.strip(" ,;") for s in re.split(r"(?<!\d)[.!?]+(?!\d)", text) if s.strip(" ,;")]
+
+
+# -- top level --------------------------------------------------------------------------------------
+
+_RESTORE = re.compile(
+    r"\b(?:restore|put (?:everything|all|them|it|things|the objects)(?: \w+)? back|how (?:it|they|things|everything) "
+    r"(?:was|were|looked)|original (?:position|place|arrangement|layout|state|spot)s?|where (?:they|it) (?:was|were) "
+    r"(?:at|in) the (?:start|beginning)|undo the shuffle|reset (?:the|everything) to)"
+)
+_IMITATE = re.compile(
+    r"\b(?:demo|demos|demonstrat\w*|replay|imitate|mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
+    r"do what i (?:did|do|showed)|same moves|what i showed)"
+)
+
+
+def parse(instruction: str) -> Goal:
+    """The goal an instruction asks for. Raises :class:`ReasonerError` naming the part not understood."""
+    text = normalise(instruction)
+    if not text:
+        raise _error(instruction, instruction, "the instruction is empty")
+    if _RESTORE.search(text):
+        return Restore()
+    if _IMITATE.search(text):
+        return Imitate()
+    steps: list[Step] = []
+    last_obj: list[Selector] = []
+    unused: list[str] = []
+    for sentence in sentences(text):
+        step = _sentence(instruction, sentence, steps, last_obj)
+        if step is None:
+            unused.append(sentence)
+            continue
+        if isinstance(step, Conditional) and step.then is None and steps:  # "A. If there is no X, B": A else B
+            step = Conditional(step.condition, steps.pop(), step.otherwise)
+        steps.append(step)
+    if not steps:
+        part = unused[0] if unused else text
+        raise _error(
+            instruction,
+            part,
+            "expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', "
+            "or a restore/replay request",
+        )
+    return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
+
+
+_MODAL = re.compile(r"\b(?:must|should|make sure|ensure|needs? to|has to|have to)\b")
+
+
+def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: list[Selector]) -> Step | None:
+    s = re.sub(r"^(?:first(?:ly)?|then|next|after that|afterwards|finally|lastly|and then|and)\b[,\s]*", "", sentence)
+    m = re.match(
+        r"^if (?P<cond>.+?), (?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not),? (?P<else>.+))?$", s
+    )
+    if m:
+        cond, negated = _condition(instruction, m.group("cond"), last_obj)
+        then = _actions(instruction, m.group("then"), last_obj, cond.subject)
+        otherwise = _actions(instruction, m.group("else"), last_obj, cond.subject) if m.group("else") else None
+        if cond.kind == "absent" and otherwise is None:  # "if there is no X, B": B is the fallback
+            return Conditional(Condition("exists", cond.subject), None, then)  # type: ignore[arg-type]
+        if negated:
+            then, otherwise = otherwise, then
+        return Conditional(cond, then, otherwise)
+    if not re.match(rf"^(?:{PICK}|{PLACE}|{STACK})\b", s):
+        # a clause of context before the action ("a child is coming over, put ...")
+        parts = re.split(r",\s*", s)
+        for i in range(1, len(parts)):
+            rest = ", ".join(parts[i:])
+            if re.match(rf"^(?:{PICK}|{PLACE}|{STACK})\b", rest):
+                s = rest
+                break
+        else:
+            if _MODAL.search(s) and previous:
+                return None  # a constraint restating the goal ("every container must be in the stack")
+            return None
+    return _actions(instruction, s, last_obj, None)
+
+
+def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[Condition, bool]:
+    t = text.strip()
+    m = re.match(r"^there (?:is|are) (?:no|not any|none)\b\s*(?P<x>.*)$", t) or re.match(
+        r"^there (?:is not|are not) (?:an?|any)\b\s*(?P<x>.*)$", t
+    )
+    if m:
+        return Condition("absent", _selector(instruction, m.group("x"), last_obj)), False
+    m = re.match(r"^there (?:is|are) (?P<x>.+)$", t)
+    if m:
+        return Condition("exists", _selector(instruction, m.group("x"), last_obj)), False
+    m = re.match(
+        r"^(?P<x>.+?) (?:is|are|looks|seems) (?P<neg>not )?(?P<state>empty|full|occupied|filled|free|clear)$", t
+    )
+    if m:
+        subject = _selector(instruction, m.group("x"), last_obj)
+        empty = m.group("state") in ("empty", "free", "clear")
+        negated = bool(m.group("neg"))
+        return Condition("empty" if empty else "occupied", subject), negated
+    m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:nothing|no \w+)(?: in it)?$", t)
+    if m:
+        return Condition("empty", _selector(instruction, m.group("x"), last_obj)), False
+    m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:something|anything|an? \w+|items?|objects?)(?: in it)?$", t)
+    if m:
+        return Condition("occupied", _selector(instruction, m.group("x"), last_obj)), False
+    raise _error(instruction, text, "conditions can test 'the X is empty/full', 'there is (no) X'")
+
+
+def _actions(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
+    """One clause, possibly "A, then B" / "A and then B"."""
+    parts = [p.strip(" ,") for p in re.split(r",? (?:and )?then |, and after that |; ", text) if p.strip(" ,")]
+    merged: list[str] = []
+    for p in parts:  # "grab the cup then place it in the basket": one pick-and-place
+        if merged and re.match(rf"^{PICK}\b", merged[-1]) and re.match(rf"^{PLACE}\s+(?:it|them)\b", p):
+            merged[-1] = f"{merged[-1]} and {p}"
+        else:
+            merged.append(p)
+    parts = merged
+    steps = [_action(instruction, p.strip(" ,"), last_obj, context) for p in parts]
+    return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
+
+
+def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
+    m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?:on|onto|in|into)\s+(?P<dest>.+))?(?: up)?$", text)
+    if m:
+        obj = _selector(instruction, m.group("obj"), last_obj)
+        if obj.quantity == "one":
+            obj = dataclasses.replace(obj, quantity="all")
+        last_obj[:] = [obj]
+        return Stack(obj)
+    m = re.match(rf"^(?P<verb>{PICK})\s+(?P<rest>.+)$", text)
+    if m:
+        rest = m.group("rest")
+        m2 = re.match(rf"^(?P<obj>.+?),?\s+(?:and\s+|then\s+|to\s+)+(?P<place>{PLACE}\b.*)$", rest)
+        if m2:
+            obj = _selector(instruction, re.sub(r"\s+up$", "", m2.group("obj")), last_obj)
+            last_obj[:] = [obj]
+            return _place(instruction, m2.group("place"), last_obj, context, default_obj=obj)
+        # "take the cup to the basket" / "grab the doll and drop it in the bowl" without a place verb
+        split = None
+        if m.group("verb") in ("take", "get"):
+            try:
+                split = _split_at_preposition(instruction, rest, last_obj, allow=PREP_IN | PREP_ON | PREP_TO)
+            except ReasonerError:
+                split = None
+        if split is not None:
+            obj, prep, dest = split
+            last_obj[:] = [obj]
+            return Place(obj, dest, _relation(prep, dest))
+        obj = _selector(instruction, re.sub(r"\s+up$", "", rest), last_obj)
+        last_obj[:] = [obj]
+        return Hold(obj)
+    if re.match(rf"^{PLACE}\b", text):
+        return _place(instruction, text, last_obj, context)
+    raise _error(instruction, text, "expected a clause starting with a verb such as pick up, put, place or stack")
+
+
+def _place(
+    instruction: str, text: str, last_obj: list[Selector], context: Selector | None, default_obj: Selector | None = None
+) -> Place:
+    m = re.match(rf"^{PLACE}\s+(?P<rest>.+)$", text)
+    assert m
+    rest = m.group("rest")
+    # "put it in the Y" after a pick: the pronoun is the picked object
+    split = _split_at_preposition(instruction, rest, last_obj, context=context)
+    if split is None:
+        raise _error(instruction, text, "expected 'put <object> in/on <destination>'")
+    obj, prep, dest = split
+    if obj.pronoun:
+        if default_obj is not None:
+            obj = default_obj
+        elif last_obj:
+            obj = last_obj[0]
+        else:
+            raise _error(instruction, text, "'it' refers to nothing named before")
+    if dest.pronoun and context is not None:
+        dest = context
+    elif dest.pronoun:
+        raise _error(instruction, text, "the destination 'it' refers to nothing named before")
+    last_obj[:] = [obj]
+    return Place(obj, dest, _relation(prep, dest))
+
+
+def _relation(prep: str, dest: Selector) -> str:
+    if prep in PREP_IN:
+        return "in"
+    if prep in PREP_ON:
+        return "on"
+    kinds = dest.kinds or frozenset()
+    k = load()
+    return "in" if kinds and all(k.kinds[x].receptacle == "in" for x in kinds) else "on"
+
+
+_PREP_SPLIT = re.compile(r"\b(into|inside|within|onto|atop|upon|in|on|over|to)\b")
+
+
+def _split_at_preposition(
+    instruction: str,
+    rest: str,
+    last_obj: list[Selector],
+    *,
+    allow: set[str] | None = None,
+    context: Selector | None = None,
+) -> tuple[Selector, str, Selector] | None:
+    allow = allow or (PREP_IN | PREP_ON | PREP_TO)
+    first_error: ReasonerError | None = None
+    for m in _PREP_SPLIT.finditer(rest):
+        prep = m.group(1)
+        if prep not in allow:
+            continue
+        obj_text, dest_text = rest[: m.start()].strip(" ,"), rest[m.end() :].strip(" ,")
+        if not obj_text or not dest_text:
+            continue
+        if re.search(r"\b(?:is|are|sits|sit|lies|lie|that|which|was|were)$", obj_text):
+            continue  # "the cup that is on the plate": the preposition belongs to the object
+        try:
+            obj = _selector(instruction, obj_text, last_obj)
+            dest = _selector(instruction, dest_text, last_obj, reference=obj)
+        except ReasonerError as exc:
+            first_error = first_error or exc
+            continue
+        return obj, prep, dest
+    if first_error is not None:
+        raise first_error
+    return None
+
+
+# -- noun phrases -----------------------------------------------------------------------------------
+
+_EXCLUDE = re.compile(
+    r"\b(?:except(?: for)?|but not|but|other than|apart from|besides|excluding|save for)\b\s+(?P<x>.+)$"
+)
+_NEXT_TO = re.compile(
+    r"\s*(?:that is |which is |that's |sitting |standing |placed )?(?:right )?(?:next to|beside|near|nearest to|"
+    r"closest to|close to|adjacent to|by|alongside|nearby)\s+(?P<x>.+)$"
+)
+_FAR = re.compile(r"\s*(?:that is |which is )?(?:farthest|furthest|far|farther|further) (?:away )?from\s+(?P<x>.+)$")
+_MOST = re.compile(
+    r"\s*(?:that |which )?(?:contains|has|holds|with|containing|holding) the (?P<which>most|fewest|least|greatest "
+    r"number of|smallest number of)(?: \w+)*$"
+)
+_FULLEST = re.compile(r"\b(?:fullest|most full|emptiest)\b")
+_MATCH = re.compile(
+    r"\s*(?:that |which )?(?:matches|match|has the same color as|is the same color as|of the same color as|with the "
+    r"same color as|in the same color as|same color as|the color of)\s*(?P<x>.*)$"
+)
+_FITS = re.compile(
+    r"\s*(?:that |which |where |in which )?(?P<who>it|they|\w+) (?:still |can |will |would |could )*"
+    r"(?:fits?|go|goes|fit) ?(?:in|into|inside|within)?(?: it)?$"
+)
+_ODD = re.compile(
+    r"(?:that |which )?(?:does not|do not) (?:belong|fit in|match)(?: with the others| with the rest| in the group)?|"
+    r"odd (?:one )?out|odd (?:\w+ )?out|(?:that |which )?(?:is|looks) different from the (?:others|rest)|"
+    r"the odd one(?: out)?"
+)
+_KNOWLEDGE_CLAUSE = re.compile(
+    r"^(?P<head>.*?\b(?:something|anything|object|objects|item|items|thing|things|one|ones|toys?|stuff|everything))"
+    r"\s+(?P<clause>(?:that|which|you|a|an|they|i|we|someone|people|kids?|children|child|one|to|for|used|useful)\b.*)$"
+)
+_EMPTY = re.compile(r"\s*(?:that is |which is |that are |which are )?(?:empty|free|unoccupied|clear)\b")
+
+
+def _selector(instruction: str, text: str, last_obj: list[Selector], reference: Selector | None = None) -> Selector:
+    original = text.strip(" ,")
+    t = " " + original + " "
+    t = re.sub(r"\b(?:on|from|in) the table\b|\bin the scene\b|\bover there\b|\bhere\b", " ", t)
+    t = re.sub(r"\s+", " ", t).strip()
+    if t in PRONOUNS or t in {"that one", "this one", "the same one", "the same object"}:
+        return Selector(original, pronoun=True)
+    k = load()
+    relations: list[Relation] = []
+    exclude: list[Selector] = []
+    predicates: list[str] = []
+    odd = False
+    m = _EXCLUDE.search(t)
+    if m:
+        for part in re.split(r",\s*(?:and\s+)?|\s+and\s+|\s+or\s+|\s+nor\s+", m.group("x")):
+            if part.strip():
+                exclude.append(_selector(instruction, part, last_obj))
+        t = t[: m.start()].strip()
+    if _ODD.search(t):
+        odd = True
+        t = _ODD.sub(" ", t)
+    for pattern, kind in ((_NEXT_TO, "next_to"), (_FAR, "far_from")):
+        m = pattern.search(t)
+        if m:
+            relations.append(Relation(kind, _selector(instruction, m.group("x"), last_obj)))
+            t = t[: m.start()]
+    m = _MOST.search(t)
+    if m:
+        relations.append(
+            Relation("most_items" if m.group("which").startswith(("most", "greatest")) else "fewest_items")
+        )
+        t = t[: m.start()]
+    m = _FULLEST.search(t)
+    if m:
+        relations.append(Relation("most_items" if "full" in m.group(0) else "fewest_items"))
+        t = _FULLEST.sub(" ", t)
+    m = _MATCH.search(t)
+    if m:
+        ref_text = re.sub(r"\b(?:its|their|his|her) colou?rs?\b|\bit\b|\bthem\b", "", m.group("x")).strip()
+        ref = _selector(instruction, ref_text, last_obj) if ref_text else None
+        relations.append(Relation("matches_colour", ref))
+        t = t[: m.start()]
+    m = _FITS.search(t)
+    if m and m.group("who") not in {"that", "which"} and re.search(r"\bfits?\b", m.group(0)):
+        relations.append(Relation("fits", None))
+        t = t[: m.start()]
+    if _EMPTY.search(t) and not re.search(r"\bempty\b.*\b(?:of|out)\b", t):
+        relations.append(Relation("empty"))
+        t = _EMPTY.sub(" ", t)
+    if re.search(r"\b(?:occupied|full|filled|non-empty)\b", t):
+        relations.append(Relation("occupied"))
+        t = re.sub(r"\b(?:that is |which is )?(?:occupied|full|filled|non-empty)\b", " ", t)
+    t = re.sub(r"\s+", " ", t).strip()
+    m = _KNOWLEDGE_CLAUSE.match(t)
+    if m:
+        clause = m.group("clause")
+        found = k.predicates_for(clause)
+        if not found:
+            raise _error(instruction, clause, "no object knowledge rule matches this description")
+        predicates.extend(found)
+        t = m.group("head")
+    ws = re.findall(r"[a-z]+|\d+", t)
+    quantity: str | int = "one"
+    colours: set[str] = set()
+    size: str | None = None
+    superlative: str | None = None
+    kinds: set[str] | None = None
+    generic = False
+    # quantity
+    i = 0
+    while i < len(ws):
+        w = ws[i]
+        if w in ("exactly", "precisely") and i + 1 < len(ws) and (ws[i + 1].isdigit() or ws[i + 1] in NUMBERS):
+            n = ws[i + 1]
+            quantity = int(n) if n.isdigit() else NUMBERS[n]
+            ws[i : i + 2] = []
+            continue
+        if w in UNIVERSAL_WORDS:
+            quantity = "all"
+        i += 1
+    if quantity == "one" and ws and (ws[0].isdigit() or (ws[0] in NUMBERS and ws[0] != "one")):
+        quantity = int(ws[0]) if ws[0].isdigit() else NUMBERS[ws[0]]
+        ws = ws[1:]
+    leftover: list[str] = []
+    noun_words: list[str] = []
+    for j, w in enumerate(ws):
+        c = COLOUR_SYNONYMS.get(w, w)
+        if c in COLOURS or (w.endswith("ish") and w[:-3] in COLOURS):
+            colours.add(c if c in COLOURS else w[:-3])
+            continue
+        if w in SMALLEST:
+            superlative = "min"
+            continue
+        if w in BIGGEST:
+            superlative = "max"
+            continue
+        if w == "least" and j + 1 < len(ws) and ws[j + 1] in ("big", "large"):
+            superlative = "min"
+            continue
+        if w in SIZE_WORDS and j + 1 < len(ws):
+            size = SIZE_WORDS[w]
+            continue
+        if w in ("all", "every", "each", "exactly", "precisely", "or", "and", "nor", "either", "a", "an", "any",
+                 "some", "the", "both", "of", "color", "colored", "coloured"):  # fmt: skip
+            continue
+        noun_words.append(w)
+    # the head noun: the longest known noun phrase at the end; earlier words must be known too
+    while noun_words:
+        name = k.noun(noun_words)
+        if name is not None and singular(noun_words[-1]) == name and k.category_members(name) not in (None, {name}):
+            name = None  # "a container": the category (cups, bowls, baskets, covers), not only the cover kind
+        if name is not None:
+            n = next(n for n in range(3, 0, -1) if len(noun_words) >= n and k.noun(noun_words[-n:]) == name)
+            kinds = {name}
+            leftover = noun_words[:-n]
+            plural = noun_words[-1] != singular(noun_words[-1])
+            break
+        last = noun_words[-1]
+        members = k.category_members(last) or (
+            k.category_members(" ".join(noun_words[-2:])) if len(noun_words) > 1 else None
+        )
+        if members is not None:
+            kinds = set(members)
+            leftover = noun_words[:-1]
+            plural = last != singular(last)
+            break
+        if singular(last) in GENERIC:
+            generic = True
+            leftover = noun_words[:-1]
+            plural = last != singular(last) or last == "everything"
+            if last == "everything":
+                quantity = "all"
+            break
+        if last in FILLER:
+            noun_words = noun_words[:-1]
+            continue
+        raise _error(instruction, original, f"no known object, category or description in it (unknown word {last!r})")
+    else:
+        if predicates or colours or superlative or relations or odd:
+            generic, plural = True, False
+        else:
+            raise _error(instruction, original, "it names no object")
+    extra = [w for w in leftover if w not in FILLER and w not in PRONOUNS]
+    for w in extra:
+        if w in SIZE_WORDS:
+            size = SIZE_WORDS[w]
+        elif w in ("left", "right", "front", "back", "near", "far"):
+            continue
+        elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:
+            raise _error(instruction, original, f"the word {w!r} is not an attribute the reasoner knows")
+    if plural and quantity == "one" and re.match(r"^(?:the|all|these|those)\b", t):
+        quantity = "all"
+    if generic and not kinds:
+        kinds = None
+    return Selector(
+        text=original,
+        kinds=frozenset(kinds) if kinds else None,
+        colours=frozenset(colours),
+        size=size,
+        superlative=superlative,
+        predicates=tuple(predicates),
+        exclude=tuple(exclude),
+        quantity=quantity,
+        relations=tuple(relations),
+        odd_one_out=odd,
+        generic=generic,
+        words=tuple(w for w in extra if w in ("left", "right", "front", "back")),
+    )

@@ -1,0 +1,149 @@
+# Object knowledge for the offline reasoner: what a person knows about each kind of object.
+#
+# kinds: one entry per category noun perception reports (the simulator's 18-kind library), keyed
+#   by the canonical noun. Fields:
+#   synonyms     other nouns (one or several words) a detector or a user may use for it
+#   categories   broader nouns an instruction may use ("toy", "container", "utensil", ...)
+#   properties   knowledge predicates with a strength in (0, 1]: 1 = a typical member, lower = a
+#                weaker member (tape can mend a mug, glue is what you would use). Absent = 0.
+#   receptacle   things can be put in it (in) or on it (on); cover: an upside-down container that
+#                can hide an object under it; capacity: how many objects it sensibly holds
+#                (a cup takes one toy; 0 = unlimited)
+#   graspable    TAMP can lift it (a plate cannot)
+#   size_class   small | medium | large (typical, before measuring)
+#
+# phrases: rules from words in an instruction to knowledge predicates. A descriptive clause
+#   ("something you would put in ratatouille", "what a child would sleep with") selects the
+#   objects with the predicates of every rule whose words occur in it (all words of a rule's
+#   entry must occur; entries are alternatives). Rules are by keyword, never by task.
+kinds:
+  doll:
+    synonyms: [figurine, figure, toy figure, action figure, puppet]
+    categories: [toy, doll]
+    properties: {toy: 1.0, soft_toy: 0.9, child_safe: 1.0}
+    size_class: small
+  bunny:
+    synonyms: [rabbit, toy bunny, stuffed bunny, plush bunny]
+    categories: [toy, animal, stuffed animal]
+    properties: {toy: 1.0, soft_toy: 1.0, child_safe: 1.0, animal: 1.0}
+    size_class: small
+  elephant:
+    synonyms: [toy elephant, stuffed elephant]
+    categories: [toy, animal, stuffed animal]
+    properties: {toy: 1.0, soft_toy: 0.9, child_safe: 1.0, animal: 1.0}
+    size_class: small
+  block:
+    synonyms: [cube, brick, toy block, building block]
+    categories: [toy]
+    properties: {toy: 0.9, child_safe: 0.9, stackable: 0.5}
+    size_class: small
+  eggplant:
+    synonyms: [aubergine]
+    categories: [vegetable, food, produce]
+    properties: {edible: 1.0, vegetable: 1.0, vegetarian: 1.0, cooking_ingredient: 1.0, ratatouille: 1.0}
+    size_class: medium
+  banana:
+    synonyms: [plantain]
+    categories: [fruit, food, produce]
+    properties: {edible: 1.0, fruit: 1.0, vegetarian: 1.0, snack: 1.0, cooking_ingredient: 0.3}
+    size_class: medium
+  glue:
+    synonyms: [glue stick, adhesive, glue bottle]
+    categories: [office supply, tool, stationery]
+    properties: {adhesive: 1.0, repair: 1.0, office: 0.8, craft: 0.9, hazard: 0.2}
+    size_class: small
+  tape:
+    synonyms: [tape roll, roll, duct tape, sticky tape]
+    categories: [office supply, stationery]
+    properties: {adhesive: 0.6, repair: 0.6, office: 0.8, craft: 0.7, wrap: 1.0}
+    size_class: small
+  mouse:
+    synonyms: [computer mouse]
+    categories: [electronics, computer accessory, device]
+    properties: {computer_input: 1.0, electronic: 1.0, office: 0.6}
+    size_class: small
+  cup:
+    synonyms: [mug, beaker, glass, tumbler]
+    categories: [container, dish, drinkware, kitchenware]
+    properties: {drinkware: 1.0, kitchenware: 1.0, stackable: 1.0}
+    receptacle: in
+    capacity: 1
+    size_class: small
+  plate:
+    synonyms: [platter, saucer, dish plate]
+    categories: [dish, kitchenware, surface]
+    properties: {kitchenware: 1.0, serving: 1.0}
+    receptacle: on
+    graspable: false
+    size_class: large
+  bowl:
+    synonyms: [dish, basin]
+    categories: [container, dish, kitchenware]
+    properties: {kitchenware: 1.0, serving: 0.8, stackable: 1.0}
+    receptacle: in
+    size_class: medium
+  basket:
+    synonyms: [bin, hamper, crate, toy box]
+    categories: [container, storage]
+    properties: {storage: 1.0, stackable: 0.3}
+    receptacle: in
+    size_class: large
+  container:
+    synonyms: [box, tub, cover, lid, bucket]
+    categories: [container, storage]
+    properties: {storage: 1.0, stackable: 1.0}
+    receptacle: in
+    cover: true
+    size_class: medium
+  scissors:
+    synonyms: [shears, pair of scissors]
+    categories: [tool, office supply, sharp object]
+    properties: {sharp: 1.0, hazard: 1.0, cutting: 1.0, office: 0.6, craft: 0.6}
+    size_class: small
+  knife:
+    synonyms: [blade, kitchen knife]
+    categories: [utensil, tool, sharp object, kitchenware]
+    properties: {sharp: 1.0, hazard: 1.0, cutting: 1.0, kitchenware: 0.6}
+    size_class: small
+  bleach:
+    synonyms: [cleaner bottle, cleaner, detergent, bleach bottle, cleaning product]
+    categories: [chemical, cleaning product]
+    properties: {toxic: 1.0, hazard: 1.0, cleaning: 1.0}
+    size_class: medium
+  bottle:
+    synonyms: [flask, jar, water bottle]
+    categories: [container, drinkware]
+    properties: {drinkware: 0.8}
+    size_class: medium
+
+phrases:
+  - words: [[ratatouille], [stew], [soup], [salad], [curry], [stir, fry], [cook], [recipe], [ingredient], [dinner], [vegetable], [veggie]]
+    predicates: [cooking_ingredient]
+  - words: [[eat], [edible], [food], [snack], [hungry], [lunch], [breakfast]]
+    predicates: [edible]
+  - words: [[fruit]]
+    predicates: [fruit]
+  - words: [[vegetarian], [vegan]]
+    predicates: [vegetarian]
+  - words: [[sleep], [bed], [cuddle], [snuggle], [hug], [plush], [stuffed], [soft], [nap], [bedtime]]
+    predicates: [soft_toy]
+  - words: [[play], [toy], [fun], [game]]
+    predicates: [toy]
+  - words: [[fix], [repair], [mend], [broken], [glue], [stick, together], [attach], [adhesive]]
+    predicates: [repair]
+  - words: [[cursor], [computer], [click], [pointer], [screen], [laptop]]
+    predicates: [computer_input]
+  - words: [[cut], [slice], [trim]]
+    predicates: [cutting]
+  - words: [[clean], [disinfect], [wash], [laundry]]
+    predicates: [cleaning]
+  - words: [[dangerous], [unsafe], [hazard], [hazardous], [harmful], [toxic], [poison], [poisonous], [sharp], [childproof], [hurt], [risky]]
+    predicates: [hazard]
+  - words: [[drink], [coffee], [tea], [beverage]]
+    predicates: [drinkware]
+  - words: [[wrap], [seal], [package]]
+    predicates: [wrap]
+  - words: [[animal]]
+    predicates: [animal]
+  - words: [[office], [desk], [stationery]]
+    predicates: [office]

@@ -1,0 +1,337 @@
+"""From a parsed goal and the newest detections to the next subgoal, re-evaluated after every Perceive.
+
+The planner is a pure function of what perception reports (plus what it decided before: which
+object it chose for "a container", how far a sequence has got), so objects that move, labels that
+drift and perturbations are handled by re-planning. It returns one of:
+
+- :class:`Move` ``obj`` to a destination (a label, or a table point ``at`` for clearing, uncovering
+  and restoring),
+- :class:`PickUp` ``obj`` (the goal is to hold it),
+- :class:`Finished` (the goal holds by geometry in this perception).
+
+General strategies (paper, Appendix "Prompt Template"): existential vs universal reading;
+superlative-constrained selection (rank, then filter by the constraint); occlusion search (target
+not detected: move the most likely occluder aside and look again); clear a destination of items
+that do not belong (a one-item receptacle that is taken, hazards where toys go); counting with
+geometry; conditions evaluated on the current scene (the moved object itself ignored); ordered
+steps that advance only once a step is seen to hold.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+from ..errors import ReasonerError
+from . import grounding as g
+from .instruction import Conditional, Hold, Place, Selector, Sequence, Stack
+from .knowledge import STRONG
+
+Det = dict[str, Any]
+
+
+@dataclasses.dataclass(frozen=True)
+class Move:
+    obj: str
+    dest: str | None = None  # a detection label (relative DropAbove)
+    at: tuple[float, float, float] | None = None  # a table point (absolute DropAbove): x, y, bottom z
+    why: str = ""
+
+
+@dataclasses.dataclass(frozen=True)
+class PickUp:
+    obj: str
+    why: str = ""
+
+
+@dataclasses.dataclass(frozen=True)
+class Finished:
+    why: str
+
+
+Action = Move | PickUp | Finished
+
+
+class Planner:
+    def __init__(self, goal) -> None:
+        self.goal = goal
+        self.locks: dict[tuple[int, str], str] = {}  # (step id, role) -> chosen label
+        self.lock_pos: dict[tuple[int, str], list[float]] = {}
+        self.seq_index: dict[int, int] = {}
+        self.moved_aside: set[str] = set()
+        self.aside_plan: dict[str, tuple[tuple[float, float], tuple[float, float]]] = {}
+        self.stack_order: dict[int, list[str]] = {}
+        self.placed: list[tuple[str, str]] = []  # (object, destination) the robot placed
+
+    # -- entry -------------------------------------------------------------------------------------
+
+    def next(self, detections: list[Det], holding: str | None) -> Action:
+        """The next subgoal. ``holding``: the label in the gripper (sensor-confirmed), or None."""
+        dets = [d for d in detections if not (holding and d["label"] == holding)]
+        held = next((d for d in detections if holding and d["label"] == holding), None)
+        return self._step(self.goal, dets, holding, held)
+
+    def note_placed(self, obj: str, dest: str | None) -> None:
+        if dest:
+            self.placed.append((obj, dest))
+
+    # -- steps -------------------------------------------------------------------------------------
+
+    def _step(self, step, dets: list[Det], holding: str | None, held: Det | None) -> Action:
+        if isinstance(step, Sequence):
+            i = self.seq_index.get(id(step), 0)
+            while True:
+                action = self._step(step.steps[i], dets, holding, held)
+                if not isinstance(action, Finished) or i == len(step.steps) - 1:
+                    return action
+                i += 1
+                self.seq_index[id(step)] = i
+        if isinstance(step, Conditional):
+            branch = step.then if self._holds(step, dets, holding, held) else step.otherwise
+            if branch is None:
+                return Finished("the condition does not hold, so there is nothing to do")
+            return self._step(branch, dets, holding, held)
+        if isinstance(step, Place):
+            return self._place(step, dets, holding, held)
+        if isinstance(step, Hold):
+            return self._hold(step, dets, holding, held)
+        if isinstance(step, Stack):
+            return self._stack(step, dets, holding, held)
+        raise ReasonerError(f"the planner cannot carry out {type(step).__name__}")
+
+    def _all(self, dets: list[Det], held: Det | None) -> list[Det]:
+        return dets + ([held] if held else [])
+
+    def _holds(self, step: Conditional, dets, holding, held) -> bool:
+        cond = step.condition
+        movers = set()
+        for branch in (step.then, step.otherwise):
+            if isinstance(branch, (Place, Hold)):
+                movers |= {d["label"] for d in g.select(branch.obj, self._all(dets, held))[:1]}
+        if holding:
+            movers.add(holding)
+        subjects = g.select(cond.subject, dets, exclude=movers, ignore_in_counts=movers)
+        if cond.kind == "exists":
+            return bool(subjects)
+        if cond.kind == "absent":
+            return not subjects
+        if not subjects:
+            raise ReasonerError(f"the condition names {cond.subject.text!r}, which perception does not report")
+        inside = g.contents(subjects[0], dets, ignore=movers)
+        return not inside if cond.kind == "empty" else bool(inside)
+
+    # -- locking a choice --------------------------------------------------------------------------
+
+    def _locked(self, key, candidates: list[Det], everything: list[Det], holding: str | None) -> Det | None:
+        """Keep the object chosen before while it is still a candidate; else the best candidate."""
+        label = self.locks.get(key)
+        if label is not None:
+            for d in candidates:
+                if d["label"] == label:
+                    return d
+            if holding == label:
+                return next((d for d in everything if d["label"] == label), None)
+        if not candidates:
+            return None
+        self.locks[key] = candidates[0]["label"]
+        return candidates[0]
+
+    # -- place -------------------------------------------------------------------------------------
+
+    def _resolve_dest(self, step: Place, dets, holding, held, subject: Det | None, movers: set[str]) -> Det:
+        key = (id(step), "dest")
+        needs_subject = any(r.kind in ("fits", "matches_colour") for r in step.dest.relations)
+        cands = g.select(step.dest, dets, subject=subject, exclude=movers, ignore_in_counts=movers)
+        if step.relation == "in":
+            cands = [c for c in cands if not (g.kind_of(c) and g.kind_of(c).cover)] or cands
+        if needs_subject and subject is None:
+            cands = []
+        dest = self._locked(key, cands, dets, holding)
+        if dest is None:
+            seen = ", ".join(d["label"] for d in dets) or "nothing"
+            raise ReasonerError(f"no detected object is {step.dest.text!r}; perception reports: {seen}")
+        return dest
+
+    def _place(self, step: Place, dets: list[Det], holding, held) -> Action:
+        everything = self._all(dets, held)
+        obj_sel = step.obj
+        dest_needs_subject = any(r.kind in ("fits", "matches_colour") for r in step.dest.relations)
+        pre_dest = None
+        if not dest_needs_subject:
+            movers = {holding} if holding else set()  # the moved object does not count in "an empty plate"
+            if self.locks.get((id(step), "obj")):
+                movers.add(self.locks[(id(step), "obj")])
+            if not obj_sel.generic:
+                movers |= {d["label"] for d in g.select(obj_sel, everything)}
+            pre_dest = self._resolve_dest(step, dets, holding, held, None, movers)
+        exclude = {pre_dest["label"]} if pre_dest else set()
+        objs = g.select(obj_sel, everything, exclude=exclude)
+        if obj_sel.generic and pre_dest is not None:  # "an object": not one that holds things for the destination
+            objs = [o for o in objs if o["label"] != pre_dest["label"]]
+        if obj_sel.quantity == "one":
+            key = (id(step), "obj")
+            if holding and any(o["label"] == holding for o in objs) and self.locks.get(key) != holding:
+                if self.locks.get(key) is None or not any(o["label"] == self.locks[key] for o in objs):
+                    self.locks[key] = holding
+                elif obj_sel.generic or obj_sel.kinds is None or len(objs) > 1:
+                    self.locks[key] = holding  # another object of the description is already in hand
+            obj = self._locked(key, objs, everything, holding)
+            if obj is None:
+                return self._uncover(obj_sel, dets, holding, avoid=[pre_dest] if pre_dest else [])
+            dest = pre_dest or self._resolve_dest(step, dets, holding, held, obj, {obj["label"]})
+            if obj["label"] != holding and g.is_in(obj, dest):
+                return Finished(f"the {obj['label']} rests {step.relation} the {dest['label']}")
+            clear = self._clear(step, dest, dets, {obj["label"]}, holding, [obj])
+            if clear is not None:
+                return clear
+            return Move(obj["label"], dest["label"], why=f"the {obj['label']} goes {step.relation} the {dest['label']}")
+        dest = pre_dest or self._resolve_dest(step, dets, holding, held, objs[0] if objs else None, set())
+        objs = [o for o in objs if o["label"] != dest["label"]]
+        if isinstance(obj_sel.quantity, int):
+            return self._count(step, obj_sel.quantity, objs, dest, dets, holding)
+        # universal: every object of the description, and nothing that does not belong
+        wanted = {o["label"] for o in objs}
+        clear = self._clear(step, dest, dets, wanted, holding, objs)
+        if clear is not None:
+            return clear
+        pending = [o for o in objs if o["label"] == holding or not g.is_in(o, dest)]
+        pending.sort(key=lambda o: (o["label"] != holding, g.xy_distance(o, dest)))
+        if not pending:
+            if not objs:
+                return Finished(f"nothing here is {obj_sel.text!r}")
+            names = ", ".join(o["label"] for o in objs)
+            return Finished(f"every one of {obj_sel.text!r} ({names}) rests {step.relation} the {dest['label']}")
+        o = pending[0]
+        return Move(o["label"], dest["label"], why=f"the {o['label']} is one of {obj_sel.text!r}: {len(pending)} to go")
+
+    def _clear(self, step: Place, dest: Det, dets, wanted: set[str], holding, movers: list[Det]) -> Action | None:
+        """An occupant that does not belong is moved out first: the destination takes only one item, or it
+        holds hazards where toys or food go."""
+        kind = g.kind_of(dest)
+        occupants = [d for d in g.contents(dest, dets, ignore=wanted | ({holding} if holding else set()))]
+        if not occupants:
+            return None
+        childlike = any(
+            (g.kind_of(m) and (g.kind_of(m).has("toy") >= STRONG or g.kind_of(m).has("edible") >= STRONG))
+            for m in movers
+        )
+        todo = []
+        for occ in occupants:
+            k = g.kind_of(occ)
+            hazard = bool(k and k.has("hazard") >= STRONG)
+            if (kind and kind.capacity and len(occupants) + 1 > kind.capacity) or (hazard and childlike):
+                todo.append(occ)
+        if not todo:
+            return None
+        occ = todo[0]
+        if holding and holding != occ["label"]:
+            return None  # finish with what is in hand first (the skill puts a wrong object back)
+        x, y = g.free_spot(self._all(dets, None), occ, avoid=[dest])
+        return Move(
+            occ["label"],
+            at=(x, y, 0.0),
+            why=f"the {dest['label']} holds the {occ['label']}, which does not belong there: set it aside first",
+        )
+
+    def _count(self, step: Place, n: int, objs: list[Det], dest: Det, dets, holding) -> Action:
+        inside = [d for d in g.contents(dest, dets) if d["label"] != holding]
+        if holding and len(inside) < n:
+            return Move(holding, dest["label"], why=f"{len(inside)} of {n} in the {dest['label']}: add the held one")
+        if len(inside) == n and not holding:
+            return Finished(f"exactly {n} objects are in the {dest['label']}")
+        if len(inside) > n or (holding and len(inside) >= n):
+            if holding:
+                x, y = g.free_spot(dets, None, avoid=[dest])
+                return Move(holding, at=(x, y, 0.0), why=f"already {len(inside)} in the {dest['label']}: set it aside")
+            extra = inside[-1]
+            x, y = g.free_spot(dets, extra, avoid=[dest])
+            return Move(extra["label"], at=(x, y, 0.0), why=f"{len(inside)} in the {dest['label']}, {n} wanted")
+        outside = [o for o in objs if not g.is_in(o, dest) and g.is_graspable(o) and not g.is_receptacle(o)]
+        outside = outside or [o for o in objs if not g.is_in(o, dest) and g.is_graspable(o)]
+        fitting = [o for o in outside if g.fits(o, dest)]
+        ranked = sorted(fitting or outside, key=g.footprint_area)
+        if not ranked:
+            raise ReasonerError(f"only {len(inside)} objects can go in the {dest['label']}, {n} wanted")
+        o = ranked[0]
+        return Move(o["label"], dest["label"], why=f"{len(inside)} of {n} in the {dest['label']}: add the {o['label']}")
+
+    # -- hold --------------------------------------------------------------------------------------
+
+    def _hold(self, step: Hold, dets, holding, held) -> Action:
+        everything = self._all(dets, held)
+        objs = g.select(step.obj, everything)
+        key = (id(step), "obj")
+        if holding and any(o["label"] == holding for o in objs):
+            self.locks[key] = holding
+            return Finished(f"holding the {holding}, which is {step.obj.text!r}")
+        obj = self._locked(key, [o for o in objs if o["label"] != holding], everything, holding)
+        if obj is None:
+            return self._uncover(step.obj, dets, holding, avoid=[])
+        return PickUp(obj["label"], why=f"the {obj['label']} is {step.obj.text!r}")
+
+    # -- stack -------------------------------------------------------------------------------------
+
+    def _stack(self, step: Stack, dets, holding, held) -> Action:
+        everything = self._all(dets, held)
+        key = id(step)
+        if key not in self.stack_order:
+            cands = [c for c in g.select(step.obj, everything) if g.is_graspable(c) or c is None]
+            if len(cands) < 2:
+                return Finished(f"fewer than two {step.obj.text!r}: nothing to stack")
+            order = sorted(cands, key=lambda c: (-g.footprint_area(c), -g.volume(c)))
+            self.stack_order[key] = [c["label"] for c in order]
+        order = self.stack_order[key]
+        by_label = {d["label"]: d for d in everything}
+        for below, above in zip(order, order[1:], strict=False):
+            top = by_label.get(above)
+            base = by_label.get(below)
+            if top is None or base is None:
+                if (above, below) in self.placed:
+                    continue  # nested out of sight after the robot placed it
+                missing = above if top is None else below
+                raise ReasonerError(f"the {missing} of the stack is no longer detected")
+            if above != holding and g.is_in(top, base):
+                continue
+            return Move(above, below, why=f"stack the {above} onto the {below}")
+        return Finished(f"every one of {step.obj.text!r} is in one stack: {' <- '.join(order)}")
+
+    # -- occlusion search --------------------------------------------------------------------------
+
+    def _uncover(self, sel: Selector, dets, holding, avoid: list[Det]) -> Action:
+        """The target is not detected: move the most likely occluder aside (a cover first, then the largest)."""
+        if holding:
+            plan = self.aside_plan.get(holding)
+            x, y = plan[1] if plan else g.free_spot(dets, None, avoid=avoid)
+            return Move(holding, at=(x, y, 0.0), why=f"no {sel.text!r} in sight: set the held {holding} aside")
+        by_label = {d["label"]: d for d in dets}
+        for label, (start, spot) in self.aside_plan.items():
+            if label in self.moved_aside:
+                continue
+            d = by_label.get(label)
+            if d is None or math.hypot(d["centroid_m"][0] - start[0], d["centroid_m"][1] - start[1]) > 0.05:
+                self.moved_aside.add(label)
+                continue
+            return Move(label, at=(*spot, 0.0), why=f"no {sel.text!r} in sight yet: keep moving the {label} aside")
+        avoid_labels = {a["label"] for a in avoid}
+        options = [
+            d
+            for d in dets
+            if d["label"] not in self.aside_plan and d["label"] not in avoid_labels and g.is_graspable(d)
+        ]
+        covers = [d for d in options if g.kind_of(d) and g.kind_of(d).cover]
+        rest = sorted((d for d in options if d not in covers), key=lambda d: -g.volume(d))
+        rest = [d for d in rest if g.volume(d) > 2.5e-4]
+        choice = (covers or rest or [None])[0]
+        if choice is None:
+            seen = ", ".join(d["label"] for d in dets) or "nothing"
+            raise ReasonerError(
+                f"no detected object matches {sel.text!r} and nothing left could hide it; perception reports: {seen}"
+            )
+        x, y = g.free_spot(dets, choice, avoid=avoid + [choice])
+        self.aside_plan[choice["label"]] = (tuple(choice["centroid_m"][:2]), (x, y))
+        return Move(
+            choice["label"],
+            at=(x, y, 0.0),
+            why=f"no {sel.text!r} in sight: it may be under the {choice['label']}; lift that aside and look again",
+        )

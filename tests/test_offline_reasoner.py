@@ -1,0 +1,550 @@
+"""The offline reasoner: instruction parsing (many paraphrases per capability), grounding on
+hand-made detections, and planner decisions on a small scripted world (no simulator)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fakes.fake_backends import GRIPPER_AT, FakeBackends, _observation
+from pigey_protocol.messages import perception as perc
+from pigey_protocol.messages import tamp as tp
+
+from services.orchestrator.errors import ReasonerError
+from services.orchestrator.loop import Episode, EpisodeConfig
+from services.orchestrator.reasoners import grounding as g
+from services.orchestrator.reasoners.instruction import (
+    Conditional,
+    Hold,
+    Imitate,
+    Place,
+    Restore,
+    Sequence,
+    Stack,
+    parse,
+)
+from services.orchestrator.reasoners.knowledge import load
+from services.orchestrator.reasoners.offline import OfflineReasoner, image_covered
+from services.orchestrator.reasoners.planner import Finished, Move, PickUp, Planner
+
+# -- parsing ----------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Pick up the doll and put it in the bowl.",
+        "grab the doll and place it into the bowl",
+        "Take the doll, then drop it inside the bowl!",
+        "please set the doll in the bowl",
+        "Could you put the doll into the bowl?",
+        "lift the doll and put it inside of the bowl",
+    ],
+)
+def test_named_pick_and_place_paraphrases(text):
+    goal = parse(text)
+    assert isinstance(goal, Place) and goal.relation == "in"
+    assert goal.obj.kinds == {"doll"} and goal.dest.kinds == {"bowl"}
+
+
+@pytest.mark.parametrize(
+    "text, relation",
+    [
+        ("put the mug on top of the plate", "on"),
+        ("place the cup onto the plate", "on"),
+        ("set the cup on the plate", "on"),
+    ],
+)
+def test_on_and_synonyms(text, relation):
+    goal = parse(text)
+    assert goal.relation == relation and goal.obj.kinds == {"cup"} and goal.dest.kinds == {"plate"}
+
+
+@pytest.mark.parametrize(
+    "text, predicate",
+    [
+        ("Pick up something you would put in ratatouille and put it on the plate.", "cooking_ingredient"),
+        ("grab an item you'd cook a stew with and set it on the plate", "cooking_ingredient"),
+        ("Pick up something a child would sleep with and put it on the plate.", "soft_toy"),
+        ("take the thing a kid would cuddle at bedtime and put it on the plate", "soft_toy"),
+        ("Pick up something you could fix a broken mug with and put it on the plate.", "repair"),
+        ("grab something to repair a cracked vase with and place it on the plate", "repair"),
+        ("Pick up something that controls the cursor on a screen and put it on the plate.", "computer_input"),
+        ("take the object you would use to click on things on a computer and put it on the plate", "computer_input"),
+        ("put something you could eat on the plate", "edible"),
+    ],
+)
+def test_world_knowledge_phrases_map_to_predicates(text, predicate):
+    goal = parse(text)
+    assert predicate in goal.obj.predicates and goal.obj.generic and goal.obj.quantity == "one"
+
+
+def test_attributes_superlatives_disjunction_and_odd_one_out():
+    assert parse("Pick up the smallest object on the table and put it on the plate.").obj.superlative == "min"
+    assert parse("grab the largest item and set it on the plate").obj.superlative == "max"
+    assert parse("move the tiniest thing onto the plate").obj.superlative == "min"
+    sel = parse("Pick up a red or a blue object and put it on the plate.").obj
+    assert sel.colours == {"red", "blue"} and sel.quantity == "one"
+    assert parse("put a green or yellow doll on the plate").obj.colours == {"green", "yellow"}
+    assert parse("Pick up the object that doesn't belong with the others and put it on the plate.").obj.odd_one_out
+    assert parse("take the odd one out and put it on the plate").obj.odd_one_out
+    assert parse("put the small blue bowl in the basket").obj.size == "small"
+
+
+def test_quantities_and_exclusion():
+    assert parse("Put exactly 2 objects in the cup.").obj.quantity == 2
+    assert parse("place exactly two items into the cup").obj.quantity == 2
+    sel = parse("put everything except the cup in the basket").obj
+    assert sel.quantity == "all" and sel.exclude[0].kinds == {"cup"}
+    sel = parse("move all the objects apart from the doll and the mouse into the basket").obj
+    assert sel.quantity == "all" and {tuple(e.kinds) for e in sel.exclude} == {("doll",), ("mouse",)}
+    assert parse("Pick up a container.").obj.kinds >= {"cup", "bowl", "basket"}
+    assert parse("put all the toys in the basket").obj.quantity == "all"
+    goal = parse("A child is coming over \u2014 put the items they would want to play with in the basket.")
+    assert goal.obj.quantity == "all" and goal.obj.predicates == ("toy",) and goal.dest.kinds == {"basket"}
+
+
+def test_relations_in_destinations():
+    rel = parse("Put the doll in the bowl next to the cup.").dest.relations[0]
+    assert rel.kind == "next_to" and rel.ref.kinds == {"cup"}
+    assert parse("put the doll into the bowl beside the mug").dest.relations[0].kind == "next_to"
+    assert parse("Put the doll in the bowl that contains the most items.").dest.relations[0].kind == "most_items"
+    assert parse("place the doll in the bowl with the most objects").dest.relations[0].kind == "most_items"
+    d = parse("Put the doll in the smallest container it still fits in.").dest
+    assert d.superlative == "min" and d.relations[0].kind == "fits"
+    assert parse("Put the doll in the bowl that matches its color.").dest.relations[0].kind == "matches_colour"
+    assert parse("put the doll in the bowl of the same colour as the doll").dest.relations[0].kind == "matches_colour"
+    assert parse("Put the doll on an empty plate.").dest.relations[0].kind == "empty"
+
+
+def test_conditions_orders_stacks_restore_and_imitation():
+    goal = parse("If the cup is empty, put the doll in it; otherwise put it in the basket.")
+    assert isinstance(goal, Conditional) and goal.condition.kind == "empty"
+    assert goal.then.dest.kinds == {"cup"} and goal.then.obj.kinds == {"doll"}
+    assert goal.otherwise.obj.kinds == {"doll"} and goal.otherwise.dest.kinds == {"basket"}
+    goal = parse("if the cup isn't empty, put the doll in the basket, otherwise put it in the cup")
+    assert goal.condition.kind == "empty" and goal.then.dest.kinds == {"cup"}
+    goal = parse("Put the doll on an empty plate. If there is no empty plate, put it in an empty bowl.")
+    assert isinstance(goal, Conditional) and goal.condition.kind == "exists"
+    assert goal.then.dest.kinds == {"plate"} and goal.otherwise.dest.kinds == {"bowl"}
+    goal = parse("First pick up the cup and put it on the plate. Then pick up the cup and put it in the basket.")
+    assert isinstance(goal, Sequence) and [s.dest.kinds for s in goal.steps] == [{"plate"}, {"basket"}]
+    goal = parse("put the cup on the plate, then put it in the basket")
+    assert isinstance(goal, Sequence) and goal.steps[1].obj.kinds == {"cup"}
+    assert isinstance(parse("Stack all the containers. Every container must be in the stack."), Stack)
+    assert isinstance(parse("nest the bowls"), Stack)
+    assert isinstance(parse("Pick up the doll."), Hold) and isinstance(parse("grab the tape"), Hold)
+    assert isinstance(parse("When you see the scene again, restore everything to how it was at the start."), Restore)
+    assert isinstance(parse("after the shuffle put everything back where it was at the start"), Restore)
+    assert isinstance(parse("Watch my demo, then replay exactly what I demonstrated."), Imitate)
+    assert isinstance(parse("I'll show you some moves; copy what I did once my hands are gone"), Imitate)
+
+
+@pytest.mark.parametrize(
+    "text, part",
+    [
+        ("dance for me", "dance for me"),
+        ("put the doll in the flurble", "the flurble"),
+        ("pick up something you would wear to a wedding", "you would wear to a wedding"),
+    ],
+)
+def test_unparseable_instructions_name_the_part_not_understood(text, part):
+    with pytest.raises(ReasonerError, match=f"did not understand '{part}'"):
+        parse(text)
+
+
+# -- knowledge and grounding ------------------------------------------------------------------------
+
+
+def det(label, x, y, z=0.03, ex=(0.06, 0.06, 0.06), colour=None):
+    return {"label": label, "centroid_m": [x, y, z], "extents_m": list(ex), "colour": colour, "visible_fraction": 1.0}
+
+
+WK = [
+    det("doll", 0.33, -0.34, ex=(0.155, 0.052, 0.052), colour="pink"),
+    det("eggplant", 0.33, 0.32, ex=(0.15, 0.07, 0.064), colour="purple"),
+    det("glue", 0.45, -0.15, ex=(0.03, 0.03, 0.072), colour="purple"),
+    det("cup", 0.43, 0.17, z=0.045, ex=(0.08, 0.08, 0.09), colour="white"),
+    det("mouse", 0.32, 0.0, z=0.02, ex=(0.11, 0.062, 0.038), colour="black"),
+    det("plate", 0.66, 0.0, z=0.006, ex=(0.22, 0.22, 0.012), colour="white"),
+]
+
+
+def test_knowledge_file_covers_the_library_and_synonyms():
+    k = load()
+    assert len(k.kinds) == 18
+    for label, kind in [("toy figure", "doll"), ("small blue bowl", "bowl"), ("cleaner bottle", "bleach"),
+                        ("computer mouse", "mouse"), ("tape roll", "tape"), ("glue stick", "glue"), ("mug", "cup"),
+                        ("aubergine", "eggplant"), ("bowl 2", "bowl"), ("left cup", "cup")]:  # fmt: skip
+        assert k.kind_of(label).name == kind, label
+    assert k.kinds["knife"].has("hazard") >= 0.5 and k.kinds["doll"].has("toy") >= 0.5
+    assert not k.kinds["plate"].graspable and k.kinds["container"].cover
+
+
+@pytest.mark.parametrize(
+    "text, label",
+    [
+        ("something you would put in ratatouille", "eggplant"),
+        ("something a child would sleep with", "doll"),
+        ("something you could fix a broken mug with", "glue"),
+        ("something that controls the cursor on a screen", "mouse"),
+    ],
+)
+def test_world_knowledge_grounds_on_detections(text, label):
+    sel = parse(f"put {text} on the plate").obj
+    assert g.select(sel, WK, exclude={"plate"})[0]["label"] == label
+
+
+def test_size_colour_odd_one_out_and_exclusion_on_detections():
+    scene = [
+        det("large bowl", 0.42, 0.34, z=0.035, ex=(0.26, 0.26, 0.07), colour="green"),
+        det("bowl", 0.42, -0.34, z=0.028, ex=(0.2, 0.2, 0.055), colour="blue"),
+        det("tape", 0.33, -0.08, z=0.013, ex=(0.068, 0.068, 0.026), colour="grey"),
+        det("mouse", 0.33, 0.1, z=0.02, ex=(0.11, 0.062, 0.038), colour="black"),
+        det("doll", 0.66, -0.3, ex=(0.155, 0.052, 0.052), colour="pink"),
+        det("plate", 0.64, 0.0, z=0.006, ex=(0.22, 0.22, 0.012), colour="white"),
+    ]
+    smallest = parse("Pick up the smallest object on the table and put it on the plate.").obj
+    biggest = parse("Pick up the biggest object on the table and put it on the plate.").obj
+    assert g.select(smallest, scene, exclude={"plate"})[0]["label"] == "tape"
+    assert g.select(biggest, scene, exclude={"plate"})[0]["label"] == "large bowl"
+    dolls = [det("red doll", 0.3, -0.2, colour="red"), det("blue doll", 0.3, 0.0, colour="blue"),
+             det("yellow doll", 0.3, 0.2, colour="yellow"), det("mouse", 0.4, 0.1, colour="black")]  # fmt: skip
+    odd = parse("pick up the object that doesn't belong with the others and put it on the plate").obj
+    assert [d["label"] for d in g.select(odd, dolls)] == ["mouse"]
+    red_or_blue = parse("Pick up a red or a blue object and put it on the plate.").obj
+    assert {d["label"] for d in g.select(red_or_blue, dolls)} == {"red doll", "blue doll"}
+    # a measured colour counts when the label has no colour word
+    assert g.select(parse("grab the black object").obj, dolls)[0]["label"] == "mouse"
+    everything = parse("put everything except the mouse in the basket").obj
+    assert "mouse" not in {d["label"] for d in g.select(everything, dolls)}
+
+
+def test_containment_counts_adjacency_fits_and_colour_match():
+    big = det("green bowl", 0.6, -0.22, z=0.035, ex=(0.26, 0.26, 0.07), colour="green")
+    other = det("blue bowl", 0.6, 0.2, z=0.035, ex=(0.26, 0.26, 0.07), colour="blue")
+    items = [det("red block", 0.57, -0.25, z=0.03, ex=(0.04, 0.04, 0.04)),
+             det("yellow block", 0.57, -0.19, z=0.03, ex=(0.04, 0.04, 0.04)),
+             det("white block", 0.6, 0.2, z=0.03, ex=(0.04, 0.04, 0.04))]  # fmt: skip
+    doll = det("doll", 0.33, 0.0, ex=(0.155, 0.052, 0.052), colour="green")
+    scene = [big, other, *items, doll]
+    assert len(g.contents(big, scene)) == 2 and len(g.contents(other, scene)) == 1
+    most = parse("Put the doll in the bowl that contains the most items.").dest
+    assert g.select(most, scene, subject=doll)[0]["label"] == "green bowl"
+    cup = det("cup", 0.63, 0.32, z=0.045, ex=(0.08, 0.08, 0.09))
+    near = det("near bowl", 0.62, 0.08, z=0.028, ex=(0.2, 0.2, 0.055), colour="red")
+    far = det("far bowl", 0.55, -0.3, z=0.028, ex=(0.2, 0.2, 0.055), colour="green")
+    scene2 = [cup, near, far, doll]
+    assert g.select(parse("Put the doll in the bowl next to the cup.").dest, scene2)[0]["label"] == "near bowl"
+    match = parse("Put the doll in the bowl that matches its color.").dest
+    assert [d["label"] for d in g.select(match, scene2, subject=doll)] == ["far bowl"]
+    basket = det("basket", 0.53, -0.33, z=0.045, ex=(0.24, 0.17, 0.09), colour="brown")
+    large = det("large bowl", 0.59, 0.29, z=0.036, ex=(0.26, 0.26, 0.072), colour="blue")
+    fits = parse("Put the doll in the smallest container it still fits in.").dest
+    chosen = g.select(fits, [cup, near, large, basket, doll], subject=doll, exclude={"doll"})
+    assert chosen[0]["label"] == "near bowl" and "cup" not in {d["label"] for d in chosen}
+    assert not g.fits(doll, cup) and g.fits(det("glue", 0, 0, ex=(0.03, 0.03, 0.07)), cup)
+
+
+def test_free_spot_keeps_clear_of_everything():
+    x, y = g.free_spot(WK, WK[0], avoid=[WK[-1]])
+    assert all(np.hypot(x - d["centroid_m"][0], y - d["centroid_m"][1]) > 0.08 for d in WK[1:])
+
+
+def test_image_covered_tells_a_blocked_view_from_the_scene():
+    rng = np.random.default_rng(0)
+    scene = rng.integers(0, 255, (24, 32, 3), dtype=np.uint8)
+    assert image_covered(np.full((24, 32, 3), 200, np.uint8), scene)
+    assert not image_covered(scene, scene)
+
+
+# -- planner on detections --------------------------------------------------------------------------
+
+
+def test_planner_clears_an_occupied_one_item_destination_first():
+    cup = det("cup", 0.56, 0.16, z=0.05, ex=(0.092, 0.092, 0.1))
+    block = det("red block", 0.56, 0.16, z=0.04, ex=(0.04, 0.04, 0.04), colour="red")
+    doll = det("doll", 0.34, -0.2, ex=(0.06, 0.05, 0.09))
+    planner = Planner(parse("Put the doll in the cup."))
+    action = planner.next([cup, block, doll], None)
+    assert isinstance(action, Move) and action.obj == "red block" and action.at is not None
+    block["centroid_m"] = [action.at[0], action.at[1], 0.02]
+    action = planner.next([cup, block, doll], None)
+    assert action == Move("doll", "cup", why=action.why)
+
+
+def test_planner_conditions_count_and_order():
+    cup = det("cup", 0.43, 0.26, z=0.05, ex=(0.092, 0.092, 0.1))
+    block = det("red block", 0.43, 0.26, z=0.03, ex=(0.04, 0.04, 0.04))
+    basket = det("basket", 0.63, -0.06, z=0.045, ex=(0.24, 0.17, 0.09))
+    doll = det("doll", 0.34, -0.2, ex=(0.06, 0.05, 0.09))
+    goal = parse("If the cup is empty, put the doll in it; otherwise put it in the basket.")
+    assert Planner(goal).next([cup, block, basket, doll], None).dest == "basket"
+    assert Planner(goal).next([cup, basket, doll], None).dest == "cup"
+    planner = Planner(parse("Put exactly 2 objects in the cup."))
+    small = [det("glue", 0.3, 0.3, ex=(0.03, 0.03, 0.07)), det("tape", 0.3, -0.3, ex=(0.068, 0.068, 0.026)),
+             det("mouse", 0.3, 0.0, ex=(0.11, 0.062, 0.038))]  # fmt: skip
+    empty_cup = det("cup", 0.6, 0.0, z=0.05, ex=(0.092, 0.092, 0.1))
+    assert planner.next([empty_cup, *small], None).obj == "glue"
+    small[0]["centroid_m"] = [0.6, 0.0, 0.04]
+    assert planner.next([empty_cup, *small], None).obj == "tape"
+    small[1]["centroid_m"] = [0.6, 0.0, 0.02]
+    assert isinstance(planner.next([empty_cup, *small], None), Finished)
+    seq = Planner(
+        parse("First pick up the cup and put it on the plate. Then pick up the cup and put it in the basket.")
+    )
+    cup2 = det("cup", 0.36, 0.0, z=0.045, ex=(0.08, 0.08, 0.09))
+    plate = det("plate", 0.56, -0.3, z=0.006, ex=(0.22, 0.22, 0.012))
+    basket2 = det("basket", 0.56, 0.27, z=0.045, ex=(0.17, 0.24, 0.09))
+    assert seq.next([cup2, plate, basket2], None).dest == "plate"
+    cup2["centroid_m"] = [0.56, -0.3, 0.057]
+    assert seq.next([cup2, plate, basket2], None).dest == "basket"
+    cup2["centroid_m"] = [0.56, 0.27, 0.05]
+    assert isinstance(seq.next([cup2, plate, basket2], None), Finished)
+
+
+def test_planner_stacks_largest_first_and_uncovers_a_hidden_target():
+    bowls = [det("red bowl", 0.58, -0.25, z=0.036, ex=(0.26, 0.26, 0.072)),
+             det("green bowl", 0.42, 0.05, z=0.028, ex=(0.2, 0.2, 0.055)),
+             det("blue bowl", 0.58, 0.27, z=0.02, ex=(0.15, 0.15, 0.041))]  # fmt: skip
+    stack = Planner(parse("Stack all the containers. Every container must be in the stack."))
+    assert stack.next(bowls, None) == Move("green bowl", "red bowl", why="stack the green bowl onto the red bowl")
+    bowls[1]["centroid_m"] = [0.58, -0.25, 0.04]
+    assert stack.next(bowls, None).obj == "blue bowl" and stack.next(bowls, None).dest == "green bowl"
+    bowls[2]["centroid_m"] = [0.58, -0.25, 0.05]
+    assert isinstance(stack.next(bowls, None), Finished)
+    cover = det("container", 0.47, -0.17, z=0.06, ex=(0.15, 0.15, 0.12), colour="grey")
+    basket = det("basket", 0.56, 0.25, z=0.045, ex=(0.17, 0.24, 0.09))
+    planner = Planner(parse("Pick up the doll and put it in the basket."))
+    action = planner.next([cover, basket], None)
+    assert action.obj == "container" and action.at is not None and "under the container" in action.why
+    assert planner.next([cover, basket], "container").at == action.at  # carrying it: same spot
+    with pytest.raises(ReasonerError, match="no detected object matches 'the doll'"):
+        Planner(parse("Pick up the doll and put it in the basket.")).next([basket], None)
+
+
+def test_planner_universal_toys_clear_hazards_from_the_basket():
+    basket = det("basket", 0.6, 0.02, z=0.045, ex=(0.24, 0.17, 0.09))
+    scissors = det("scissors", 0.6, 0.02, z=0.01, ex=(0.16, 0.06, 0.012))
+    doll = det("doll", 0.33, -0.3, ex=(0.155, 0.052, 0.052))
+    bunny = det("bunny", 0.33, 0.26, z=0.05, ex=(0.054, 0.054, 0.1))
+    knife = det("knife", 0.37, 0.0, z=0.01, ex=(0.2, 0.03, 0.02))
+    planner = Planner(parse("A child is coming over - put the items they would want to play with in the basket."))
+    scene = [basket, scissors, doll, bunny, knife]
+    first = planner.next(scene, None)
+    assert first.obj == "scissors" and first.at is not None
+    scissors["centroid_m"] = [first.at[0], first.at[1], 0.006]
+    moved = []
+    for _ in range(3):
+        action = planner.next(scene, None)
+        if isinstance(action, Finished):
+            break
+        moved.append(action.obj)
+        next(d for d in scene if d["label"] == action.obj)["centroid_m"] = [0.6, 0.02, 0.05]
+    assert sorted(moved) == ["bunny", "doll"]  # never the knife
+
+
+def test_planner_existential_pick_falls_back_to_another_candidate():
+    scene = [det("red cup", 0.44, 0.0, z=0.045, ex=(0.08, 0.08, 0.09)),
+             det("green bowl", 0.54, 0.28, z=0.028, ex=(0.2, 0.2, 0.055))]  # fmt: skip
+    planner = Planner(parse("Pick up a container."))
+    first = planner.next(scene, None)
+    assert isinstance(first, PickUp)
+    rest = [d for d in scene if d["label"] != first.obj]
+    assert planner.next(rest, None).obj == rest[0]["label"]
+    assert isinstance(planner.next(rest, rest[0]["label"]), Finished)
+
+
+# -- whole episodes on a scripted world -------------------------------------------------------------
+
+
+class World(FakeBackends):
+    """FakeBackends with extents and colours, covers that hide objects, drops that land in/on targets,
+    a shuffle while looking away, and a scripted demonstration shown one move per Perceive."""
+
+    def __init__(self, objects, *, hidden=None, shuffle=None, demo=None, covered_polls=2, **kw):
+        super().__init__({k: v[0] for k, v in objects.items()}, **kw)
+        self.ext = {k: v[1] for k, v in objects.items()}
+        self.col = {k: (v[2] if len(v) > 2 else None) for k, v in objects.items()}
+        self.hidden = dict(hidden or {})  # object -> cover
+        self.cover_at = {c: self.objects[c] for c in self.hidden.values()}
+        self.shuffle, self.demo = shuffle, list(demo or [])
+        self.demo_start = dict(self.objects)
+        self.demo_stage, self.covered_polls, self.away = 0, covered_polls, False
+
+    def _visible(self, label):
+        cover = self.hidden.get(label)
+        return cover is None or self.objects[cover] != self.cover_at[cover]
+
+    def perceive(self):
+        self.calls.append(("perceive", None))
+        if self.demo is not None and self.demo_stage <= len(self.demo) + 1 and self.demo:
+            if self.demo_stage < len(self.demo):
+                obj, to = self.demo[self.demo_stage]
+                self.objects[obj] = to
+            elif self.demo_stage == len(self.demo):
+                self.objects = dict(self.demo_start)
+            self.demo_stage += 1
+        detections = [
+            perc.Detection(
+                label=label,
+                centroid_m=GRIPPER_AT if label == self.held else pos,
+                extents_m=self.ext[label],
+                colour=self.col[label],
+            )
+            for label, pos in self.objects.items()
+            if self._visible(label)
+        ]
+        return perc.PerceiveReply(detections=detections, observation=_observation(self.held is not None))
+
+    def drop_above(self, request):
+        self.calls.append(("drop_above", request.target_label))
+        held = self.held
+        if held is None:
+            return self._result(False)
+        if request.target_label is not None:
+            x, y, z = self.objects[request.target_label]
+            bottom = z - self.ext[request.target_label][2] / 2 + 0.005
+            self.objects[held] = (x, y, round(bottom + self.ext[held][2] / 2, 4))
+        else:
+            self.objects[held] = (request.abs_x, request.abs_y, round(request.abs_z + self.ext[held][2] / 2, 4))
+        self.held = None
+        return self._result(True)
+
+    def look_away(self, wait_s):
+        self.calls.append(("look_away", wait_s))
+        if self.shuffle:
+            self.objects.update(self.shuffle)
+            self.shuffle = None
+        return self._result(True)
+
+    def look_back(self, verify_only, wait_s):
+        self.calls.append(("look_back", verify_only))
+        if not verify_only:
+            return self._result(True)
+        self.covered_polls -= 1
+        image = np.full((24, 32, 3), 210, np.uint8) if self.covered_polls >= 0 else self.scene_image
+        return tp.ActionResult(
+            success=True, is_grasped=False, gripper_width_m=0.085, elapsed_s=0.01, images_after={"exterior_1": image}
+        )
+
+    scene_image = np.random.default_rng(1).integers(0, 255, (24, 32, 3), dtype=np.uint8)
+
+
+def run(instruction, world, tmp_path, **config):
+    return Episode(instruction, OfflineReasoner(), world, tmp_path, EpisodeConfig(**config)).run()
+
+
+def calls(result):
+    return [(c["name"], c["args"].get("label") or c["args"].get("target_label")) for c in result.tool_calls]
+
+
+def test_episode_world_knowledge_picks_the_right_object(tmp_path):
+    world = World({d["label"]: (tuple(d["centroid_m"]), tuple(d["extents_m"]), d["colour"]) for d in WK})
+    result = run("Pick up something you could fix a broken mug with and put it on the plate.", world, tmp_path)
+    assert result.final_status == "done" and ("Pick", "glue") in calls(result)
+    assert world.objects["glue"][:2] == world.objects["plate"][:2]
+
+
+def test_episode_uncovers_the_hidden_doll_then_places_it(tmp_path):
+    world = World(
+        {
+            "container": ((0.47, -0.17, 0.06), (0.15, 0.15, 0.12), "grey"),
+            "doll": ((0.47, -0.17, 0.026), (0.155, 0.052, 0.052), "pink"),
+            "basket": ((0.56, 0.25, 0.045), (0.17, 0.24, 0.09), "brown"),
+        },
+        hidden={"doll": "container"},
+    )
+    result = run("Pick up the doll and put it in the basket.", world, tmp_path)
+    assert result.final_status == "done"
+    names = calls(result)
+    assert names[:4] == [("Perceive", None), ("Pick", "container"), ("Perceive", None), ("DropAbove", None)]
+    assert ("Pick", "doll") in names and world.objects["doll"][:2] == world.objects["basket"][:2]
+    assert world.objects["container"][:2] != world.objects["basket"][:2]
+
+
+def test_episode_conditional_with_a_perturbed_plate_reevaluates(tmp_path):
+    world = World(
+        {
+            "doll": ((0.32, 0.0, 0.026), (0.155, 0.052, 0.052), "pink"),
+            "plate": ((0.62, 0.0, 0.006), (0.22, 0.22, 0.012), "white"),
+            "green bowl": ((0.46, 0.33, 0.028), (0.2, 0.2, 0.055), "green"),
+            "blue bowl": ((0.46, -0.33, 0.028), (0.2, 0.2, 0.055), "blue"),
+            "white block": ((0.46, -0.33, 0.02), (0.04, 0.04, 0.04), "white"),
+            "red block": ((0.7, 0.28, 0.025), (0.05, 0.05, 0.05), "red"),
+        }
+    )
+    original = world.drop_above
+
+    def drop_with_block_falling_onto_the_plate(request):
+        if request.target_label == "plate" and world.objects["red block"][0] == 0.7:
+            world.objects["red block"] = (0.62, 0.0, 0.037)
+        return original(request)
+
+    world.drop_above = drop_with_block_falling_onto_the_plate
+    result = run(
+        "Put the doll on an empty plate. If there is no empty plate, put it in an empty bowl.", world, tmp_path
+    )
+    assert result.final_status == "done"
+    assert [c[1] for c in calls(result) if c[0] == "DropAbove"] == ["plate", "green bowl"]
+
+
+def test_episode_restores_after_a_shuffle(tmp_path):
+    start = {
+        "red cup": ((0.4, 0.23, 0.045), (0.08, 0.08, 0.09), "red"),
+        "blue block": ((0.4, -0.23, 0.025), (0.05, 0.05, 0.05), "blue"),
+        "mouse": ((0.6, 0.0, 0.019), (0.11, 0.062, 0.038), "black"),
+    }
+    shuffle = {"red cup": (0.6, 0.0, 0.045), "mouse": (0.4, -0.23, 0.019), "blue block": (0.5, 0.3, 0.025)}
+    world = World(start, shuffle=shuffle, covered_polls=2)
+    result = run(
+        "You'll soon be blind while I shuffle the scene. Then restore everything to how it was.", world, tmp_path
+    )
+    assert result.final_status == "done", result.message
+    names = [c["name"] for c in result.tool_calls]
+    assert names[:6] == ["Perceive", "LookAway", "LookBack", "LookBack", "LookBack", "LookBack"]
+    assert result.tool_calls[5]["args"] == {"verify_only": False}
+    for label, (pos, _, _) in start.items():
+        assert np.allclose(world.objects[label][:2], pos[:2], atol=0.01), label
+
+
+def test_episode_replays_a_demonstration_in_order(tmp_path):
+    objects = {
+        "cup": ((0.35, -0.28, 0.045), (0.08, 0.08, 0.09), "white"),
+        "plate": ((0.61, -0.26, 0.006), (0.22, 0.22, 0.012), "white"),
+        "yellow block": ((0.35, 0.22, 0.025), (0.05, 0.05, 0.05), "yellow"),
+        "green bowl": ((0.61, 0.24, 0.028), (0.2, 0.2, 0.055), "green"),
+    }
+    demo = [("cup", (0.61, -0.26, 0.057)), ("yellow block", (0.61, 0.24, 0.03))]
+    world = World(objects, demo=demo)
+    result = run(
+        "I'll demo it one move at a time. After my hands leave, replay exactly what I demonstrated.", world, tmp_path
+    )
+    assert result.final_status == "done", result.message
+    drops = [c[1] for c in calls(result) if c[0] == "DropAbove"]
+    picks = [c[1] for c in calls(result) if c[0] == "Pick"]
+    assert picks == ["cup", "yellow block"] and drops == ["plate", "green bowl"]
+
+
+def test_episode_open_loop_plans_a_universal_goal_from_one_perception(tmp_path):
+    world = World(
+        {
+            "doll": ((0.33, -0.3, 0.026), (0.155, 0.052, 0.052), "pink"),
+            "bunny": ((0.33, 0.26, 0.05), (0.054, 0.054, 0.1), "white"),
+            "basket": ((0.6, 0.02, 0.045), (0.24, 0.17, 0.09), "brown"),
+        }
+    )
+    result = run("put all the toys in the basket", world, tmp_path, condition="open_loop")
+    assert [c["name"] for c in result.tool_calls] == [
+        "Perceive",
+        "Pick",
+        "DropAbove",
+        "Pick",
+        "DropAbove",
+        "Perceive",
+        "Done",
+    ]
+
+
+def test_episode_unparseable_instruction_is_a_reasoner_error(tmp_path):
+    result = run("juggle the doll", World({"doll": ((0.3, 0, 0.03), (0.1, 0.05, 0.05))}), tmp_path)
+    assert result.final_status == "reasoner_error" and "did not understand" in result.message and result.steps == 0
