@@ -28,6 +28,7 @@ def _env(router: str, namespace: str, **extra: str) -> dict[str, str]:
         "PIGEY_NAMESPACE": namespace,
         "PIGEY_ZENOH_CONNECT": router,
         "PIGEY_LOG_FORMAT": "json",
+        "PIGEY_HTTP_PORT": "0",  # the orchestrator's HTTP API on any free port, not a running stack's 8080
         **extra,
     }
 

@@ -57,6 +57,7 @@ class EpisodeResult:
     tool_calls: list[dict[str, Any]]
     wall_s: float
     trace_dir: str
+    reasoner_usage: dict[str, Any] = dataclasses.field(default_factory=dict)  # API requests and tokens, if any
 
     def to_json(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -105,6 +106,9 @@ class Episode:
 
     def cancel(self) -> None:
         self.cancelled.set()
+        cancel_reasoner = getattr(self.reasoner, "cancel", None)
+        if callable(cancel_reasoner):
+            cancel_reasoner()  # an API reasoner stops waiting between retries
         self.backends.stop()
 
     # -- running ------------------------------------------------------------------------------------
@@ -147,6 +151,10 @@ class Episode:
             tool_calls=self.calls,
             wall_s=round(time.monotonic() - started, 3),
             trace_dir=str(self.trace.dir),
+            reasoner_usage={
+                "requests": getattr(self.reasoner, "requests", 0),
+                **dict(getattr(self.reasoner, "usage", {}) or {}),
+            },
         )
         self._emit(
             "episode_end", **{k: v for k, v in self.result.to_json().items() if k not in ("tool_calls", "episode_id")}
