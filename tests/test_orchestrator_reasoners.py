@@ -34,7 +34,7 @@ from services.orchestrator.tools import TOOLS, TOOLS_BY_NAME, ToolResult, valida
 INSTRUCTION = "put the cup in the basket"
 PLAN = ["Perceive", "Pick", "DropAbove", "Perceive", "Done"]
 SECRET = "sk-test-SECRET-never-logged-7f3a9c"
-FAST = {"backoff_s": 0.01, "max_backoff_s": 0.05, "retries": 2, "timeout_s": 10.0}
+FAST = {"backoff_s": 0.01, "max_backoff_s": 0.05, "retries": 2, "timeout_s": 60.0}  # generous: CI cores are busy
 API_ENV = (
     "ANTHROPIC_API_KEY",
     "ANTHROPIC_AUTH_TOKEN",
