@@ -48,7 +48,7 @@ def _serve_pair(serve, bridge: SimulatedBridgeCore, policy: Policy):
 @pytest.mark.parametrize("transport", ["zenoh"], indirect=True)
 def test_put_subgoal_succeeds_in_simulation(serve, policy):
     block = _placed("block", "block", 0.42, -0.15, yaw=0.5)
-    bridge = _bridge([block, _placed("bowl", "bowl", 0.55, 0.2, colour="blue")])
+    bridge = _bridge([_placed("bowl", "bowl", 0.55, 0.2, colour="blue"), block])  # the target is segment 0
     client, _ = _serve_pair(serve, bridge, policy)
     request = RolloutRequest(subgoal="Put the red block in the blue bowl.", max_steps=300)
     reply = client.call(vla_server.ROLLOUT, request)

@@ -83,6 +83,8 @@ def _scene(seed: int, pairs: list[tuple[str, str]]) -> tuple[dict, str, str]:
              "pose": {"x": float(pt[0]), "y": float(pt[1]), "yaw_deg": float(rng.uniform(-90, 90))}},
         ],
     }  # fmt: skip
+    if rng.random() < 0.5:  # segment ids follow the object order: let the target be segment 0 half the time
+        scene["objects"].reverse()
     relation = TARGETS[target]
     return scene, f"put the {colour_o} {obj} {relation} the {colour_t} {target}", f"{relation}(x, y)"
 

@@ -50,6 +50,7 @@ LIMIT_MARGIN_RAD = 0.02
 EMPTY_GRIPPER = 0.96  # gripper position above this after closing: the fingers met (nothing held)
 GRIP_SETTLED = 0.01  # change in gripper position between two queries that counts as settled
 MAX_QUERIES_PER_PHASE = 14
+STALL_MIN_M = 0.0005  # progress below this per query counts as none
 MAX_GRASP_TRIES = 3
 LIFTED_M = 0.05  # after the lift the object's top must be seen this much higher than before
 TALL_M = 0.12
@@ -57,6 +58,7 @@ HELD_ABOVE_TABLE_M = 0.02  # an object whose lowest point is seen this high, at 
 WALL_INSET_M = 0.003
 RIM_BELOW_TOP_M = 0.012
 PUSH_DISTANCE_M = 0.15
+ELONGATED = 1.15  # a footprint this much longer than wide has a long axis worth aligning with
 
 _DOWN = np.array([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])
 
@@ -105,6 +107,7 @@ class _Progress:
     stalled: int = 0
     last_gripper: float | None = None
     start: np.ndarray | None = None  # TCP position (m) when the phase began
+    expected_step_m: float = 0.0  # how much closer the first step of the last chunk should have come
 
 
 class ScriptedPolicy(Policy):
@@ -202,11 +205,15 @@ class ScriptedPolicy(Policy):
                     grasp = phases[1].position
                     hang, offset, yaw, lift = grasp[2], grasp[:2] - obj.centre, phases[1].yaw, phases[3].position
                 if intent.action == "put":
-                    target = estimate(obs, intent.target, labels.get(intent.target, "")) if intent.target else None
+                    target = (
+                        estimate(obs, intent.target, labels.get(intent.target, ""))
+                        if intent.target is not None
+                        else None
+                    )
                     places = (
                         None
                         if target is None
-                        else self._place_phases(hang, offset, float(lift[2]), yaw, target, intent)
+                        else self._place_phases(hang, offset, float(lift[2]), yaw, obj.yaw, target, intent)
                     )
                     phases = None if places is None else phases + places
         self._intent = intent
@@ -252,10 +259,25 @@ class ScriptedPolicy(Policy):
         return 0.05 < gripper < EMPTY_GRIPPER and obj.bottom_z > HELD_ABOVE_TABLE_M and near
 
     def _place_phases(
-        self, hang: float, offset: np.ndarray, lift_z: float, yaw: float, target: ObjectEstimate, intent: Intent
+        self,
+        hang: float,
+        offset: np.ndarray,
+        lift_z: float,
+        yaw: float,
+        object_yaw: float,
+        target: ObjectEstimate,
+        intent: Intent,
     ) -> list[Phase]:
         """Carry, lower, release, retreat. ``hang``: how far the object's bottom is below the TCP (m);
-        ``offset``: the TCP's xy relative to the object's middle (m)."""
+        ``offset``: the TCP's xy relative to the object's middle (m); ``object_yaw``: its long axis.
+
+        Into an elongated container the object is turned so that its long axis follows the container's.
+        """
+        if intent.relation == "in" and target.hollow and target.half_extents[0] > ELONGATED * target.half_extents[1]:
+            turn = float((target.yaw - object_yaw + np.pi / 2) % np.pi - np.pi / 2)
+            c, s = np.cos(turn), np.sin(turn)
+            offset = np.array([[c, -s], [s, c]]) @ offset
+            yaw += turn
         xy = target.centre + offset
         if intent.relation == "in" and target.hollow:  # lower it into the container, then let go
             release_z = hang + max(0.025, 0.5 * target.top_z)
@@ -306,7 +328,9 @@ class ScriptedPolicy(Policy):
             else:
                 tcp = self.kin.fk(q)
                 error = float(np.linalg.norm(phase.position - tcp.position))
-                if error < progress.best_error_m - 0.001:
+                # Blocked (by contact, or at a limit): closing in less than half of what one commanded
+                # step should have achieved, three queries running (whatever the query interval).
+                if error < progress.best_error_m - max(STALL_MIN_M, 0.5 * progress.expected_step_m):
                     progress.best_error_m, progress.stalled = error, 0
                 else:
                     progress.stalled += 1
@@ -375,12 +399,15 @@ class ScriptedPolicy(Policy):
         q_pred = q.copy()
         start = self._progress.start if self._progress.start is not None else self.kin.fk(q).position
         self._progress.start = start
+        errors: list[float] = []
         for k in range(CHUNK):
             phase = self._phases[index]
             if self._done:
                 actions[k, 7] = phase.gripper
                 continue
             velocity, q_next, error = self._servo(q_pred, phase, start)
+            if index == self._index:
+                errors.append(error)
             actions[k, :7] = velocity
             actions[k, 7] = phase.gripper
             q_pred = q_next
@@ -389,6 +416,7 @@ class ScriptedPolicy(Policy):
                 if index + 1 < len(self._phases) and self._phases[index + 1].kind == "move":
                     start = phase.position
                     index += 1
+        self._progress.expected_step_m = max(0.0, errors[0] - errors[1]) if len(errors) >= 2 else 0.0
         return actions
 
     def _servo(

@@ -18,6 +18,7 @@ from ..policy import EXTRA_PREFIX, SEGMENTS_KEY, extra_key
 
 MIN_POINTS = 25
 GRASP_BIN_M = 0.01  # resolution along the long axis when choosing where to grip
+GRASP_HEIGHT_FRACTION = 0.75  # grip parts at least this fraction of the top height (not a thin blade)
 HOLLOW_DEPTH_M = 0.025  # a middle this far below the top: open at the top (cup, bowl, basket)
 RIM_BAND_M = 0.012  # points this close to the top count as the top (a rim, or a lid)
 
@@ -111,7 +112,7 @@ def estimate(obs: dict[str, Any], segment_id: int, label: str = "") -> ObjectEst
             if np.count_nonzero(inside) < 5:
                 continue
             local_top = float(np.percentile(points[inside, 2], 95))
-            if local_top >= 0.85 * top_z and (best is None or abs(b) < abs(best[0])):
+            if local_top >= GRASP_HEIGHT_FRACTION * top_z and (best is None or abs(b) < abs(best[0])):
                 best = (b, local_top)
         if best is not None:
             grasp_xy, grasp_top = centre + best[0] * axes[0], best[1]
