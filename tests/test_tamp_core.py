@@ -8,6 +8,9 @@ halted motion or a timeout, or pass hand-made detections.
 
 from __future__ import annotations
 
+import threading
+import time
+
 import msgspec
 import numpy as np
 import pytest
@@ -235,6 +238,8 @@ class _Wrapped(InProcessClient):
         if method is robot_bridge.EXECUTE_TRAJECTORY:
             if self.mode == "timeout":
                 raise RpcTimeout("robot_bridge.execute_trajectory: no reply within 120.0 s")
+            if self.mode == "slow":
+                time.sleep(0.3)
             if self.mode == "halt":
                 state = self.core.robot.state()
                 return rb.MotionReply(completed=False, stopped_reason="contact", elapsed_s=0.1, state=state)
@@ -246,6 +251,20 @@ def test_halted_motion_is_a_collision_and_a_silent_bridge_a_timeout(stack, mode,
     core = TampCore(_Wrapped(stack.bridge, mode), stack.tamp.perception, settings=TampSettings(images=False))
     result = core.pick(PickRequest(label="block"))
     assert not result.success and result.failure == code, result.message
+
+
+def test_cancel_aborts_a_running_pick(stack):
+    core = TampCore(_Wrapped(stack.bridge, "slow"), stack.tamp.perception, settings=TampSettings(images=False))
+    box: dict = {}
+    worker = threading.Thread(target=lambda: box.setdefault("r", core.pick(PickRequest(label="block"))))
+    worker.start()
+    deadline = time.monotonic() + 10
+    while not core._busy.is_set() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    time.sleep(0.1)
+    assert core.cancel(Empty()).was_running
+    worker.join(timeout=30)
+    assert box["r"].failure == FailureCode.CANCELLED and not box["r"].success
 
 
 def test_results_encode_as_protocol_messages(stack):

@@ -1,8 +1,9 @@
 """``pigey bench tamp``: TAMP planning time and simulated pick-and-place success.
 
-* ``plan_median_ms`` / ``plan_p90_ms``: grasp synthesis + IK + collision-free planning of one
-  Pick (execution excluded), over ``plan_picks`` (50) picks cycling through every graspable kind
-  of the object library, each among two distractors, from the home pose.
+* ``plan_median_ms`` / ``plan_p90_ms``: wall time of grasp synthesis + IK + collision-free
+  planning of one Pick (execution excluded), over ``plan_picks`` (50) picks cycling through every
+  graspable kind of the object library, each among two distractors, from the home pose;
+  ``plan_cpu_median_ms`` the same in this thread's CPU time (what it costs without contention).
 * ``pick_place_success_rate`` over ``pick_place_trials`` (100) seeded trials: a random graspable
   object and a receptacle it fits (cup, bowl, basket: ``in``; plate: ``on``),
   sometimes a distractor; Pick then DropAbove(receptacle) through the real TAMP, perception and
@@ -30,6 +31,7 @@ from services.robot_bridge.sim.scene import Placement
 from services.tamp.core import TampCore, TampSettings
 from services.tamp.local import InProcessClient
 from services.tamp.model import SceneModel
+from services.tamp.plans import PlanFailure
 
 GRASPABLE = tuple(sorted(k for k, v in OBJECT_KINDS.items() if v.graspable))
 # Receptacle kind -> (relation, usable opening in metres: inner width for "in", top size for "on")
@@ -134,7 +136,7 @@ def _no_reset(request):
     raise RuntimeError("bench stacks are built per trial; they do not reset")
 
 
-def run_trial(seed: int, stack_cache: dict | None = None) -> TrialResult:
+def run_trial(seed: int) -> TrialResult:
     """Pick the object and DropAbove the receptacle; judge with the simulator's predicate."""
     setup = trial_setup(seed)
     stack = SimStack(setup.placements)
@@ -154,10 +156,13 @@ def run_trial(seed: int, stack_cache: dict | None = None) -> TrialResult:
         stack.close()
 
 
-def plan_timing(picks: int = 50, seed: int = 1000) -> list[float]:
-    """Milliseconds to plan each of ``picks`` picks (grasp + IK + plan), cycling through the library."""
+def plan_timing(picks: int = 50, seed: int = 1000) -> tuple[list[float], list[float]]:
+    """(wall, CPU) milliseconds to plan each of ``picks`` picks (grasp + IK + plan), cycling through the library.
+
+    CPU time is this thread's: on a shared machine it shows the cost without the waiting.
+    """
     rng = np.random.default_rng(seed)
-    times = []
+    times, cpu = [], []
     for i in range(picks):
         kind = GRASPABLE[i % len(GRASPABLE)]
         placements = [_placement("object", kind, None, rng.uniform(0.38, 0.62), rng.uniform(-0.2, 0.2), 0.0, "red")]
@@ -174,15 +179,16 @@ def plan_timing(picks: int = 50, seed: int = 1000) -> list[float]:
             detections = stack.perception.perceive(_perceive_request()).detections
             scene = SceneModel.from_detections(detections)
             q = stack.bridge.robot.state().joint_positions
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.thread_time()
             try:
                 stack.tamp.tasks.plan_pick(scene, "object", q)
-            except Exception:  # noqa: BLE001 - a failed plan still took planning time
+            except PlanFailure:  # a failed plan still took planning time
                 pass
             times.append((time.perf_counter() - t0) * 1e3)
+            cpu.append((time.thread_time() - c0) * 1e3)
         finally:
             stack.close()
-    return times
+    return times, cpu
 
 
 def _perceive_request():
@@ -193,7 +199,7 @@ def _perceive_request():
 
 def run_tamp_bench(plan_picks: int = 50, pick_place_trials: int = 100, seed: int = 0) -> dict:
     t0 = time.perf_counter()
-    times = plan_timing(plan_picks)
+    times, cpu = plan_timing(plan_picks)
     results = [run_trial(seed + i) for i in range(pick_place_trials)]
     successes = sum(r.success for r in results)
     failures: dict[str, int] = {}
@@ -209,6 +215,7 @@ def run_tamp_bench(plan_picks: int = 50, pick_place_trials: int = 100, seed: int
     return {
         "plan_median_ms": round(float(np.median(times)), 1),
         "plan_p90_ms": round(float(np.percentile(times, 90)), 1),
+        "plan_cpu_median_ms": round(float(np.median(cpu)), 1),
         "plan_picks": len(times),
         "pick_place_trials": len(results),
         "pick_place_success_rate": round(successes / max(1, len(results)), 3),

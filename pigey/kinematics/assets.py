@@ -12,11 +12,16 @@ does (for collision models, not for physics of the simulated world).
 from __future__ import annotations
 
 import functools
+import os
 from pathlib import Path
 
 import numpy as np
 
 from .errors import KinematicsError
+
+# MuJoCo (used here to read the gripper file) picks its GL backend when first imported; keep the
+# simulator's headless default so a process that imports kinematics first can still render.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 GRIPPER_PREFIX = "g_"
 FLANGE_SITE = "flange"

@@ -17,14 +17,20 @@ import contextlib
 import copy
 import dataclasses
 import functools
+import os
 from collections.abc import Iterable, Iterator
 
-import mujoco
 import numpy as np
 
-from pigey.kinematics import build_robot_mjspec
+# Same default as the simulator: MuJoCo picks its GL backend when first imported, and a process
+# that imports it here first (tests, the benchmark) may render later.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
-from .errors import TampError
+import mujoco  # noqa: E402
+
+from pigey.kinematics import build_robot_mjspec  # noqa: E402
+
+from .errors import TampError  # noqa: E402
 
 # contype / conaffinity bits: a contact exists when (type1 & aff2) or (type2 & aff1)
 ARM_BIT, ENV_BIT, HELD_BIT, GRIPPER_BIT = 1, 2, 4, 8

@@ -103,7 +103,7 @@ def synthesize(target: ObjectModel, others: list[ObjectModel], settings: GraspSe
     candidates += top_down
     candidates += _angled(sorted(top_down, key=lambda g: -g.score)[:6])
     candidates.sort(key=lambda g: -g.score)
-    return _distinct(candidates)[: settings.max_candidates]
+    return _distinct(candidates, settings.max_candidates)
 
 
 # -- top-down ---------------------------------------------------------------------------------
@@ -163,7 +163,7 @@ def tip_beyond_tcp(width_m: float) -> float:
 
 def _palm_clear_height(pts: np.ndarray, pp: np.ndarray, pc: np.ndarray, offset: float) -> float:
     """Lowest TCP height at which the palm clears everything between the fingers (ears, a cap)."""
-    under_palm = (np.abs(pp - offset) < GRIPPER_HALF_X_M) & (np.abs(pc - np.median(pc)) < OPEN_HALF_M)
+    under_palm = (np.abs(pp - offset) < GRIPPER_HALF_X_M) & (np.abs(pc - (pc.min() + pc.max()) / 2) < OPEN_HALF_M)
     if not under_palm.any():
         return -np.inf
     return float(pts[under_palm, 2].max()) - PALM_ABOVE_M + 0.003
@@ -336,10 +336,12 @@ def _rim_grasps(target: ObjectModel, neighbours: np.ndarray, settings: GraspSett
 # -- ranking helpers --------------------------------------------------------------------------
 
 
-def _distinct(grasps: list[Grasp]) -> list[Grasp]:
-    """Drop near-duplicates (within 5 mm and 10 degrees of a better one)."""
+def _distinct(grasps: list[Grasp], limit: int) -> list[Grasp]:
+    """The best ``limit`` grasps without near-duplicates (within 5 mm and 10 degrees of a better one)."""
     kept: list[Grasp] = []
     for g in grasps:
+        if len(kept) >= limit:
+            break
         duplicate = False
         for other in kept:
             if np.linalg.norm(g.position - other.position) < 0.005 and g.kind == other.kind:

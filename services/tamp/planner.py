@@ -86,16 +86,17 @@ class MotionPlanner:
     def plan(self, q_start: np.ndarray, q_goal: np.ndarray, *, time_limit_s: float | None = None) -> np.ndarray:
         q_start, q_goal = np.asarray(q_start, dtype=float), np.asarray(q_goal, dtype=float)
         if not self.valid(q_start):
-            raise PlanningFailed("start_invalid", f"the start configuration collides: {self._why(q_start)}")
+            raise PlanningFailed("start_invalid", f"the start configuration collides: {self.why(q_start)}")
         if not self.valid(q_goal):
-            raise PlanningFailed("goal_invalid", f"the goal configuration collides: {self._why(q_goal)}")
+            raise PlanningFailed("goal_invalid", f"the goal configuration collides: {self.why(q_goal)}")
         if self.segment_valid(q_start, q_goal):
             return np.array([q_start, q_goal])
         path = self._search(q_start, q_goal, time_limit_s or self.settings.time_limit_s)
         path[0], path[-1] = q_start, q_goal
         return path
 
-    def _why(self, q: np.ndarray) -> str:
+    def why(self, q: np.ndarray) -> str:
+        """What makes ``q`` invalid, in words (for failure messages)."""
         q = np.clip(q, self.lower - 1.0, self.upper + 1.0)
         if np.any(q < self.lower) or np.any(q > self.upper):
             return "outside the joint limits"

@@ -365,7 +365,7 @@ class TaskPlanner:
             if not self.planner.valid(q_start):
                 raise PlanFailure(
                     FailureCode.COLLISION,
-                    f"the arm starts in collision ({self.planner._why(q_start)}); move it clear (GoHome) first",
+                    f"the arm starts in collision ({self.planner.why(q_start)}); move it clear (GoHome) first",
                 )
             pose = self.kin.fk(q_start)
             for rise in (0.03, 0.06, 0.1):
