@@ -373,7 +373,7 @@ class World(FakeBackends):
 
     def _visible(self, label):
         cover = self.hidden.get(label)
-        return cover is None or self.objects[cover] != self.cover_at[cover]
+        return cover is None or self.held == cover or self.objects[cover] != self.cover_at[cover]
 
     def perceive(self):
         self.calls.append(("perceive", None))

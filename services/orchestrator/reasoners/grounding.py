@@ -355,3 +355,22 @@ def _apply_relation(rel, cands, detections, subject, ignore, scores) -> list[dic
     if rel.kind == "occupied":
         return [c for c in cands if contents(c, detections, ignore)]
     return cands
+
+
+def rests_on(obj: dict[str, Any], surface: dict[str, Any]) -> bool:
+    """``obj`` rests on ``surface``: its bottom at the surface's top, its centre over the surface (or, when the
+    surface is the smaller of the two, within 3 cm of its centre, as LIBERO's On)."""
+    if obj["label"] == surface["label"]:
+        return False
+    top = surface["centroid_m"][2] + surface["extents_m"][2] / 2
+    over = inside_footprint(obj, surface, margin_m=0.0) or (
+        footprint_area(surface) < footprint_area(obj) and xy_distance(obj, surface) < 0.03
+    )
+    return over and top - 0.03 <= bottom_z(obj) <= top + 0.03
+
+
+def placed(obj: dict[str, Any], dest: dict[str, Any], relation: str) -> bool:
+    """The goal relation holds: ``in`` a container, or ``on`` a surface (in counts as on for a dish)."""
+    if relation == "in":
+        return is_in(obj, dest)
+    return rests_on(obj, dest) or is_in(obj, dest)

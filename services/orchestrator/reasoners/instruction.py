@@ -89,6 +89,7 @@ class Place:
     obj: Selector
     dest: Selector
     relation: str  # "in" | "on"
+    keep_out: tuple[Selector, ...] = ()  # "... but keep the sharp things out of it": cleared from the destination
 
     @property
     def target(self) -> Selector:
@@ -281,8 +282,21 @@ def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[C
     raise _error(instruction, text, "conditions can test 'the X is empty/full', 'there is (no) X'")
 
 
+_KEEP_OUT = re.compile(
+    r",?\s*(?:but |and |while )?(?:keep|leave|keeping|leaving|make sure) (?P<x>.+?) (?:stays? |are |is )?"
+    r"(?:out of|away from|outside(?: of)?|not in) (?:it|them|there|the \w+)$"
+)
+
+
 def _actions(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
     """One clause, possibly "A, then B" / "A and then B"."""
+    m = _KEEP_OUT.search(text)
+    if m and m.start() > 0:
+        keep_out = _selector(instruction, m.group("x"), last_obj)
+        step = _actions(instruction, text[: m.start()], last_obj, context)
+        if isinstance(step, Place):
+            return dataclasses.replace(step, keep_out=(*step.keep_out, keep_out))
+        return step
     parts = [p.strip(" ,") for p in re.split(r",? (?:and )?then |, and after that |; ", text) if p.strip(" ,")]
     merged: list[str] = []
     for p in parts:  # "grab the cup then place it in the basket": one pick-and-place
@@ -583,6 +597,8 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             size = SIZE_WORDS[w]
         elif w in ("left", "right", "front", "back", "near", "far"):
             continue
+        elif k.predicates_for(w):  # "dangerous things", "edible items", "soft toys"
+            predicates.extend(p for p in k.predicates_for(w) if p not in predicates)
         elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:
             raise _error(instruction, original, f"the word {w!r} is not an attribute the reasoner knows")
     if plural and quantity == "one" and re.match(r"^(?:the|all|these|those)\b", t):

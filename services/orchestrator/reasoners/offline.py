@@ -42,6 +42,7 @@ from .planner import Finished, Move, PickUp, Planner
 __all__ = ["OfflineReasoner", "parse"]
 
 PICK_FAILURES_BEFORE_VLA = 2
+VLA_TRIES = 2  # VLA escalations for one object before the plan goes on without it
 EXTERIOR = "exterior_1"
 RESTORE_TOLERANCE_M = 0.02  # an object this far from its recorded position is moved back
 RESTORE_TRIES = 3  # moves of one object back before accepting where it landed
@@ -91,6 +92,7 @@ class OfflineReasoner(Reasoner):
         self.demo_dropped = False
         self.virtual: list[dict[str, Any]] | None = None
         self.planned = 0
+        self.vla_tries: dict[str, int] = {}
 
     def begin(self, instruction, tools) -> None:
         self._reset()
@@ -116,6 +118,11 @@ class OfflineReasoner(Reasoner):
             return Decision(
                 "the gripper sensor confirms a grasp: look to verify which object is held", ToolCall("Perceive")
             )
+        if last.name == "VLARollout" and not (result.data.get("robot") or {}).get("is_grasped"):
+            return Decision(
+                "the rollout ended with nothing in hand: clear the arm out of the view before looking",
+                ToolCall("GoHome"),
+            )
         if last.name != "Perceive":
             return Decision(f"{last.name} done: perceive to verify the outcome", ToolCall("Perceive"))
         if self.first is None:
@@ -126,7 +133,12 @@ class OfflineReasoner(Reasoner):
         if isinstance(self.goal, Imitate):
             return self._imitate(view)
         assert self.planner is not None
-        action = self.planner.next(view.detections, self._holding(view))
+        for _ in range(4):
+            action = self.planner.next(view.detections, self._holding(view))
+            label = getattr(action, "obj", None)
+            if self._holding(view) or label is None or self.vla_tries.get(label, 0) < VLA_TRIES:
+                break
+            self.planner.unmovable.add(label)  # neither TAMP nor the VLA can lift it: plan without it
         return self._act(view, action)
 
     # -- the skill: pick, verify, place, verify --------------------------------------------------
@@ -167,6 +179,7 @@ class OfflineReasoner(Reasoner):
     def _pick(self, view: TurnView, label: str, why: str) -> Decision:
         failures = view.memory.get("pick_failures", {}).get(label, 0)
         if failures >= PICK_FAILURES_BEFORE_VLA:
+            self.vla_tries[label] = self.vla_tries.get(label, 0) + 1
             return Decision(
                 f"Pick of the {label} failed {failures} times: escalate to the VLA",
                 ToolCall("VLARollout", {"subgoal": f"pick up the {label}"}),

@@ -63,14 +63,28 @@ class Planner:
         self.aside_plan: dict[str, tuple[tuple[float, float], tuple[float, float]]] = {}
         self.stack_order: dict[int, list[str]] = {}
         self.placed: list[tuple[str, str]] = []  # (object, destination) the robot placed
+        self.commit: dict[str, Move] = {}  # the move each object was picked up for
+        self.unmovable: set[str] = set()  # objects no backend could lift: planned around
 
     # -- entry -------------------------------------------------------------------------------------
 
     def next(self, detections: list[Det], holding: str | None) -> Action:
         """The next subgoal. ``holding``: the label in the gripper (sensor-confirmed), or None."""
+        detections = [d for d in detections if d["label"] not in self.unmovable or d["label"] == holding]
         dets = [d for d in detections if not (holding and d["label"] == holding)]
         held = next((d for d in detections if holding and d["label"] == holding), None)
-        return self._step(self.goal, dets, holding, held)
+        action = self._step(self.goal, dets, holding, held)
+        if holding is None:
+            self.commit.clear()
+        elif getattr(action, "obj", None) != holding and holding in self.commit:
+            # the object in hand was picked for a move (set a cover aside, clear a destination): finish it
+            # rather than putting it back where it was (that would hide the target again)
+            committed = self.commit[holding]
+            if committed.dest is None or any(d["label"] == committed.dest for d in dets):
+                return committed
+        if isinstance(action, Move):
+            self.commit[action.obj] = action
+        return action
 
     def note_placed(self, obj: str, dest: str | None) -> None:
         if dest:
@@ -180,7 +194,7 @@ class Planner:
             if obj is None:
                 return self._uncover(obj_sel, dets, holding, avoid=[pre_dest] if pre_dest else [])
             dest = pre_dest or self._resolve_dest(step, dets, holding, held, obj, {obj["label"]})
-            if obj["label"] != holding and g.is_in(obj, dest):
+            if obj["label"] != holding and g.placed(obj, dest, step.relation):
                 return Finished(f"the {obj['label']} rests {step.relation} the {dest['label']}")
             clear = self._clear(step, dest, dets, {obj["label"]}, holding, [obj])
             if clear is not None:
@@ -195,7 +209,7 @@ class Planner:
         clear = self._clear(step, dest, dets, wanted, holding, objs)
         if clear is not None:
             return clear
-        pending = [o for o in objs if o["label"] == holding or not g.is_in(o, dest)]
+        pending = [o for o in objs if o["label"] == holding or not g.placed(o, dest, step.relation)]
         pending.sort(key=lambda o: (o["label"] != holding, g.xy_distance(o, dest)))
         if not pending:
             if not objs:
@@ -217,10 +231,12 @@ class Planner:
             for m in movers
         )
         todo = []
+        banned = {d["label"] for sel in step.keep_out for d in g.select(sel, occupants)}
         for occ in occupants:
             k = g.kind_of(occ)
             hazard = bool(k and k.has("hazard") >= STRONG)
-            if (kind and kind.capacity and len(occupants) + 1 > kind.capacity) or (hazard and childlike):
+            full = bool(kind and kind.capacity and len(occupants) + 1 > kind.capacity)
+            if full or (hazard and childlike) or occ["label"] in banned:
                 todo.append(occ)
         if not todo:
             return None
@@ -291,7 +307,7 @@ class Planner:
                     continue  # nested out of sight after the robot placed it
                 missing = above if top is None else below
                 raise ReasonerError(f"the {missing} of the stack is no longer detected")
-            if above != holding and g.is_in(top, base):
+            if above != holding and g.placed(top, base, "on"):
                 continue
             return Move(above, below, why=f"stack the {above} onto the {below}")
         return Finished(f"every one of {step.obj.text!r} is in one stack: {' <- '.join(order)}")
