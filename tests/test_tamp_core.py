@@ -129,6 +129,17 @@ def test_drop_above_in_absolute_mode_puts_the_object_at_the_point(stack):
     assert stack.holds("on(block, table)")
 
 
+def test_pick_from_the_look_away_pose_and_drop_beside_a_target_with_an_offset(stack):
+    assert stack.tamp.look_away(LookAwayRequest()).success
+    picked = stack.tamp.pick(PickRequest(label="block"))  # turns back to see the table first
+    assert picked.success, picked.message
+    dropped = stack.tamp.drop_above(DropAboveRequest(target_label="bowl", dy_m=-0.15))
+    assert dropped.success and "offset by (+0.00, -0.15) m" in dropped.message
+    stack.bridge.robot.settle_objects(1.0)
+    x, y, _, _ = stack.bridge.robot.object_pose("block")
+    assert np.hypot(x - 0.55, y - 0.05) < 0.03 and stack.holds("on(block, table)")
+
+
 def test_release_opens_the_gripper_and_forgets_the_held_object(stack):
     assert stack.tamp.pick(PickRequest(label="block")).success
     released = stack.tamp.release(Empty())

@@ -11,7 +11,9 @@ width after the action, elapsed wall time, images before and after, the executed
 and a typed :class:`FailureCode` when it failed. Pick reports ``grasp_empty`` when the fingers
 closed on nothing even though every motion succeeded; DropAbove refuses with ``not_holding``
 without moving when the gripper sensor says empty. Pick while already holding is refused with
-a ``refused`` RPC error (drop or release first).
+a ``refused`` RPC error (drop or release first). Pick and DropAbove called while turned away
+(the TCP outside the workspace, e.g. at ``look_away``) first return to the capture pose, from
+where the table can be seen and planned over.
 """
 
 from __future__ import annotations
@@ -41,6 +43,7 @@ from .timing import time_parameterize
 
 WRIST_CAMERA = "wrist"
 LOOK_AWAY = "look_away"
+CAPTURE = "capture"
 WORKSPACE_INSET_M = 0.01  # plan inside the bridge's workspace box by this much
 CLEAR_HEIGHT_M = 0.15  # GoHome / LookAway first rise straight up to this TCP height
 HELD_NEAR_TCP_M = 0.07  # a detection this close to the TCP while holding is the held object
@@ -184,7 +187,7 @@ class TampCore:
                 self._hold(request.wait_s, run)
             if request.verify_only:
                 return f"waited {request.wait_s:.1f} s; exterior view attached, still turned away"
-            self._move_named("capture", run)
+            self._move_named(CAPTURE, run)
             return "back at the capture pose"
 
         return self._action(body, before_cameras=[WRIST_CAMERA], after_cameras=ALL_CAMERAS)
@@ -205,10 +208,9 @@ class TampCore:
     def _pick(self, request: PickRequest, run: _Run) -> str:
         if run.state.is_grasped:
             raise Refused("the gripper already holds an object; DropAbove or Release it before the next Pick")
+        self._face_the_table(run)
         detections = self._detections(request.detections)
         self._require_label(request.label, detections)
-        if not self._tcp_in_workspace(run.state):
-            self._move_named("home", run)
         scene = SceneModel.from_detections(detections, self.settings.table.top_z)
         plan = self._plan(lambda: self.tasks.plan_pick(scene, request.label, run.state.joint_positions))
         self._execute(plan.segments, run)
@@ -229,6 +231,7 @@ class TampCore:
     def _drop_above(self, request: DropAboveRequest, run: _Run) -> str:
         if not run.state.is_grasped:
             raise _Failed(FailureCode.NOT_HOLDING, "the gripper sensor says nothing is held; Pick something first")
+        self._face_the_table(run)
         detections = self._detections(request.detections)
         held = self._held or _unknown_held()
         tcp = self.kin.fk(run.state.joint_positions).position
@@ -248,7 +251,8 @@ class TampCore:
             centre = target.rim_centre() if target.looks_hollow() else target.centre[:2]
             drop_xy = centre + np.array([request.dx_m, request.dy_m])
             clear_z, bottoms = _surface_under(scene, drop_xy, held, table_z)
-            where = f"over {request.target_label!r}"
+            offset = f" offset by ({request.dx_m:+.2f}, {request.dy_m:+.2f}) m" if request.dx_m or request.dy_m else ""
+            where = f"over {request.target_label!r}{offset}"
         q = run.state.joint_positions
         plan = self._plan(lambda: self.tasks.plan_place(scene, held, drop_xy, bottoms, clear_z, q))
         self._execute(plan.segments, run)
@@ -380,6 +384,11 @@ class TampCore:
         run.state = reply.state
         if not reply.completed:
             self._check_cancel()
+
+    def _face_the_table(self, run: _Run) -> None:
+        """Turned away (or anywhere outside the workspace): go to the capture pose, which sees the table."""
+        if not self._tcp_in_workspace(run.state):
+            self._move_named(CAPTURE, run)
 
     def _rise_clear(self, run: _Run) -> None:
         """Low over the table (after a grasp or a place), first rise straight up before a named move."""
