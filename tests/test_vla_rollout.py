@@ -168,6 +168,8 @@ LABELS = {0: "blue bowl", 1: "doll", 2: "red cube", 3: "plate", 4: "eggplant", 5
         ("clean up the table", Intent("hold")),
         ("the doll, I think, and then the plate", Intent("pick", obj=1)),
         ("move eggplant plate", Intent("put", obj=4, target=3, relation="on")),
+        ("a child is coming over, put the toys on the plate", Intent("hold")),  # "toys" names no label
+        ("the doll goes into the large bowl", Intent("put", obj=1, target=5, relation="in")),
     ],
 )
 def test_prompt_parser_knows_only_label_words_and_a_few_verbs(prompt, intent):

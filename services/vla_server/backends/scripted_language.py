@@ -13,8 +13,9 @@ Understood (after lower-casing and dropping punctuation and politeness):
   -> put X in/on Y
 * ``push / slide / shove the X to the left / right / forward / back``   -> push X that way
 * ``open / release the gripper``, ``let go``   -> open the gripper
-* anything else: the labels its words name, in order: two or more -> put the first on the
-  second (if a put-like verb appears) or pick the first; one -> pick it; none -> hold still.
+* anything else: the labels its words name. Those after "in"/"on" are destinations, the others
+  things to move: a thing and a destination -> put it there; two things and a put-like first
+  word -> put the first on the second; a thing -> pick it; nothing to move -> hold still.
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ _PUSH = re.compile(
     r"^(?:push|slide|shove|nudge|move)\s+(?P<x>.+?)\s+(?:to(?:wards)?\s+)?(?:the\s+)?"
     r"(?P<dir>left|right|forward|forwards|back|backward|backwards|away|closer)\b.*$"
 )
+_DESTINATIONS = {"in": "in", "into": "in", "inside": "in", "on": "on", "onto": "on"}
 _PUT_VERBS = {"put", "place", "move", "drop", "set", "stack", "transfer", "lay"}
 _DIRECTIONS: dict[str, Direction] = {
     "left": "left",
@@ -97,16 +99,27 @@ def match_label(phrase: str, labels: dict[int, str]) -> int | None:
     return chosen
 
 
-def mentioned(text: str, labels: dict[int, str]) -> list[int]:
-    """Segments whose label nouns occur in ``text``, in the order they occur."""
+def mentioned(text: str, labels: dict[int, str]) -> list[tuple[int, str | None]]:
+    """(segment, preposition) for each label noun in ``text``, in order of appearance.
+
+    ``preposition`` is ``in`` / ``on`` when one of the three words before the noun says so
+    ("... on the blue plate": a destination), else None.
+    """
     tokens = [_stem(w) for w in words(text)]
-    found: list[tuple[int, int]] = []
+    found: dict[int, tuple[int, int, str | None]] = {}  # position -> (-score, segment, preposition)
     for segment_id, label in labels.items():
-        noun = _stem(words(label)[-1]) if words(label) else ""
-        positions = [i for i, t in enumerate(tokens) if t == noun]
-        if positions:
-            found.append((positions[0], segment_id))
-    return [segment_id for _, segment_id in sorted(found)]
+        label_words = [_stem(w) for w in words(label)]
+        positions = [i for i, t in enumerate(tokens) if label_words and t == label_words[-1]]
+        if not positions:
+            continue
+        at = positions[0]
+        before = tokens[max(0, at - 3) : at]
+        preposition = next((_DESTINATIONS[t] for t in reversed(before) if t in _DESTINATIONS), None)
+        # Labels sharing a noun ("blue bowl", "large bowl") compete: the one whose words precede it wins.
+        candidate = (-sum(1 for w in label_words[:-1] if w in before), segment_id, preposition)
+        if at not in found or candidate < found[at]:
+            found[at] = candidate
+    return [(segment_id, preposition) for _, (_, segment_id, preposition) in sorted(found.items())]
 
 
 def parse(prompt: str, labels: dict[int, str]) -> Intent:
@@ -131,11 +144,16 @@ def parse(prompt: str, labels: dict[int, str]) -> Intent:
         obj = match_label(m["x"], labels)
         if obj is not None:
             return Intent("pick", obj=obj)
-    # Best guess from recognised words.
+    # Best guess from recognised words: things named after "in"/"on" are destinations, the others
+    # things to move. A destination alone gives nothing to move: hold still.
     named = mentioned(text, labels)
+    movers = [segment for segment, preposition in named if preposition is None]
+    destinations = [(segment, preposition) for segment, preposition in named if preposition is not None]
     first_word = text.split(" ", 1)[0] if text else ""
-    if len(named) >= 2 and first_word in _PUT_VERBS:
-        return Intent("put", obj=named[0], target=named[1], relation="on")
-    if named:
-        return Intent("pick", obj=named[0])
+    if movers and destinations and destinations[0][0] != movers[0]:
+        return Intent("put", obj=movers[0], target=destinations[0][0], relation=destinations[0][1])  # type: ignore[arg-type]
+    if len(movers) >= 2 and first_word in _PUT_VERBS:
+        return Intent("put", obj=movers[0], target=movers[1], relation="on")
+    if movers:
+        return Intent("pick", obj=movers[0])
     return Intent("hold")
