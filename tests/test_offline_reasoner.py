@@ -548,3 +548,34 @@ def test_episode_open_loop_plans_a_universal_goal_from_one_perception(tmp_path):
 def test_episode_unparseable_instruction_is_a_reasoner_error(tmp_path):
     result = run("juggle the doll", World({"doll": ((0.3, 0, 0.03), (0.1, 0.05, 0.05))}), tmp_path)
     assert result.final_status == "reasoner_error" and "did not understand" in result.message and result.steps == 0
+
+
+def test_keep_out_clause_and_knowledge_adjectives():
+    goal = parse("Put every toy in the basket, but keep dangerous things out of it.")
+    assert goal.obj.quantity == "all" and goal.keep_out[0].predicates == ("hazard",)
+    assert parse("put the sharp objects in the bowl").obj.kinds == {"scissors", "knife"}
+    assert "edible" in parse("put the edible items on the plate").obj.predicates
+
+
+def test_episode_plans_around_an_occupant_no_backend_can_lift(tmp_path):
+    world = World(
+        {
+            "basket": ((0.6, 0.02, 0.045), (0.24, 0.17, 0.09), "brown"),
+            "scissors": ((0.6, 0.02, 0.01), (0.08, 0.047, 0.02), "orange"),
+            "doll": ((0.33, -0.3, 0.026), (0.155, 0.052, 0.052), "pink"),
+        },
+        fail_picks={"scissors"},
+    )
+    result = run("put the toys in the basket and keep the sharp things out of it", world, tmp_path)
+    assert result.final_status == "done", result.message
+    names = calls(result)
+    assert names.count(("VLARollout", None)) == 2 and ("GoHome", None) in names
+    assert world.objects["doll"][:2] == world.objects["basket"][:2]
+
+
+def test_episode_gives_up_clearly_when_the_only_target_cannot_be_lifted(tmp_path):
+    world = World({"doll": ((0.4, 0.0, 0.026), (0.155, 0.052, 0.052), "pink"),
+                   "cup": ((0.6, 0.2, 0.045), (0.08, 0.08, 0.09), "white")}, fail_picks={"doll"})  # fmt: skip
+    result = run("pick up the doll", world, tmp_path)
+    assert result.final_status == "reasoner_error" and "could lift it" in result.message
+    assert ("Pick", "cup") not in calls(result)

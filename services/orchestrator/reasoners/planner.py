@@ -70,6 +70,7 @@ class Planner:
 
     def next(self, detections: list[Det], holding: str | None) -> Action:
         """The next subgoal. ``holding``: the label in the gripper (sensor-confirmed), or None."""
+        self._unmovable_dets = [d for d in detections if d["label"] in self.unmovable and d["label"] != holding]
         detections = [d for d in detections if d["label"] not in self.unmovable or d["label"] == holding]
         dets = [d for d in detections if not (holding and d["label"] == holding)]
         held = next((d for d in detections if holding and d["label"] == holding), None)
@@ -316,6 +317,11 @@ class Planner:
 
     def _uncover(self, sel: Selector, dets, holding, avoid: list[Det]) -> Action:
         """The target is not detected: move the most likely occluder aside (a cover first, then the largest)."""
+        stuck = g.select(sel, getattr(self, "_unmovable_dets", []))
+        if stuck:
+            raise ReasonerError(
+                f"the {stuck[0]['label']} is {sel.text!r} but neither TAMP nor the VLA could lift it; giving up"
+            )
         if holding:
             plan = self.aside_plan.get(holding)
             x, y = plan[1] if plan else g.free_spot(dets, None, avoid=avoid)
