@@ -97,10 +97,22 @@ class LocalStack:
                 f"namespace {self.config.namespace!r} already has live {', '.join(sorted(already))}; "
                 "stop that stack or use --namespace"
             )
-        env = {**os.environ, **self.config.child_env(), **self.extra_env}
         for name in self.services:
-            cmd = [sys.executable, "-m", "pigey", "serve", name, *self.service_args.get(name, [])]
-            self.children[name] = Child(name, subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL))
+            self._spawn(name)
+
+    def _spawn(self, name: str) -> None:
+        env = {**os.environ, **self.config.child_env(), **self.extra_env}
+        cmd = [sys.executable, "-m", "pigey", "serve", name, *self.service_args.get(name, [])]
+        self.children[name] = Child(name, subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL))
+
+    def restart(self, name: str, timeout_s: float = 60.0) -> None:
+        """Start ``name`` again after it died (or stop and start it), and wait until it is live."""
+        old = self.children.get(name)
+        if old is not None and old.process.poll() is None:
+            old.process.terminate()
+            old.process.wait(timeout=10)
+        self._spawn(name)
+        self.wait_live(timeout_s)
 
     def wait_live(self, timeout_s: float = 60.0) -> float:
         """Block until every service is live; returns the seconds it took. Raises if one dies."""

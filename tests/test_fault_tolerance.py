@@ -1,0 +1,96 @@
+"""A service that dies mid-episode: the episode ends with a typed status within the RPC timeout, the
+arm is told to stop, the trace keeps everything observed, and after the service is restarted the next
+episode works without restarting anything else. Each backend service is killed in turn."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import signal
+import time
+from pathlib import Path
+
+import pytest
+from pigey_protocol.messages.robot_bridge import ResetRequest
+from pigey_protocol.services import robot_bridge
+from pigey_protocol.testing import free_port, private_namespace
+
+from pigey.runtime.config import load_config
+from pigey.runtime.connections import ServiceConnections
+from pigey.runtime.run import BACKEND_SERVICES, task_files
+from pigey.runtime.up import LocalStack
+from services.orchestrator.backends import RemoteBackends
+from services.orchestrator.loop import Episode, EpisodeConfig
+from services.orchestrator.reasoners.offline import OfflineReasoner
+
+INSTRUCTION = "Pick up the cup and put it in the basket."
+KILL_WITHIN_S = 30.0  # the episode must end this soon after the kill (RPC calls fail fast on a dead service)
+
+
+@pytest.fixture(scope="module")
+def stack():
+    config = dataclasses.replace(load_config(None), namespace=private_namespace("fault"), log_level="error")
+    with LocalStack(config, BACKEND_SERVICES, router_listen=f"tcp/127.0.0.1:{free_port()}") as local:
+        local.wait_live(180.0)
+        yield local
+
+
+def episode(
+    stack: LocalStack, tmp_path: Path, listener=None, condition: str = "agentic"
+) -> tuple[Episode, ServiceConnections]:
+    connections = ServiceConnections(stack.config)
+    robot = connections.client(robot_bridge.SPEC)
+    robot.call(robot_bridge.RESET, ResetRequest(scene_yaml=task_files()["PP3"].read_text(), seed=1))
+    run = Episode(
+        INSTRUCTION,
+        OfflineReasoner(),
+        RemoteBackends.from_connections(connections),
+        tmp_path,
+        EpisodeConfig(condition=condition),
+    )
+    run.listener = listener
+    return run, connections
+
+
+@pytest.mark.parametrize(
+    ("service", "kill_after", "condition"),
+    [
+        ("tamp", ("tool_result", 1), "agentic"),  # killed after the first Perceive: the Pick finds it gone
+        ("perception", ("tool_result", 2), "agentic"),  # killed after the Pick: the verifying Perceive fails
+        ("robot_bridge", ("tool_result", 1), "agentic"),  # TAMP's Pick cannot reach the robot
+        ("vla_server", ("episode_start", None), "direct"),  # the direct condition's rollout finds it gone
+    ],
+)
+def test_a_killed_service_ends_the_episode_typed_and_a_restart_recovers(
+    stack, tmp_path, service, kill_after, condition
+):
+    killed_at: list[float] = []
+
+    def listener(event):
+        kind, step = kill_after
+        if event["kind"] == kind and (step is None or event.get("step") == step) and not killed_at:
+            os.kill(stack.children[service].process.pid, signal.SIGKILL)
+            stack.children[service].process.wait()
+            killed_at.append(time.monotonic())
+
+    run, connections = episode(stack, tmp_path, listener, condition)
+    try:
+        result = run.run()
+    finally:
+        connections.close()
+    assert killed_at, "the kill never happened"
+    assert result.final_status == "error", (result.final_status, result.message)
+    assert service in result.message or "unavailable" in result.message or "timeout" in result.message
+    assert time.monotonic() - killed_at[0] < KILL_WITHIN_S
+    trace = Path(result.trace_dir)
+    events = [json.loads(line) for line in (trace / "events.jsonl").read_text().splitlines()]
+    assert events[-1]["kind"] == "episode_end" and events[-1]["final_status"] == "error"
+    assert json.loads((trace / "result.json").read_text())["final_status"] == "error"
+
+    stack.restart(service)
+    again, connections = episode(stack, tmp_path)
+    try:
+        assert again.run().final_status == "done"
+    finally:
+        connections.close()
