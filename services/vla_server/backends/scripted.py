@@ -49,7 +49,7 @@ DAMPING = 1e-3
 LIMIT_MARGIN_RAD = 0.02
 EMPTY_GRIPPER = 0.96  # gripper position above this after closing: the fingers met (nothing held)
 GRIP_SETTLED = 0.01  # change in gripper position between two queries that counts as settled
-MAX_QUERIES_PER_PHASE = 14
+MAX_QUERIES_PER_PHASE = 60  # a last resort; blocked moves end by the stall test
 STALL_MIN_M = 0.0005  # progress below this per query counts as none
 MAX_GRASP_TRIES = 3
 LIFTED_M = 0.05  # after the lift the object's top must be seen this much higher than before
@@ -317,9 +317,8 @@ class ScriptedPolicy(Policy):
             phase = self._phases[self._index]
             progress = self._progress
             progress.queries += 1
-            if phase.holding and gripper > EMPTY_GRIPPER:  # dropped on the way: look again and retry
-                self._retry(obs, q, gripper)
-                return
+            if phase.holding and gripper > EMPTY_GRIPPER and self._retry(obs, q, gripper):
+                return  # dropped on the way: look again and retry
             if phase.kind == "grip":
                 settled = progress.last_gripper is not None and abs(gripper - progress.last_gripper) < GRIP_SETTLED
                 opened = phase.gripper < 0.5 and gripper < 0.05
