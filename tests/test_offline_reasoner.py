@@ -579,3 +579,19 @@ def test_episode_gives_up_clearly_when_the_only_target_cannot_be_lifted(tmp_path
     result = run("pick up the doll", world, tmp_path)
     assert result.final_status == "reasoner_error" and "could lift it" in result.message
     assert ("Pick", "cup") not in calls(result)
+
+
+@pytest.mark.parametrize(
+    "text, kind",
+    [
+        ("Nest the bowls inside each other.", Stack),
+        ("stack the cups on top of each other", Stack),
+        ("pile all the containers up", Stack),
+        ("Put the mug on the plate first, and then put it in the basket.", Sequence),
+        ("Soon I will mix things up while you cannot see. Afterwards put every object back where it was at the start.",
+         Restore),
+        ("Watch me move things one at a time, then do what I did.", Imitate),
+    ],
+)  # fmt: skip
+def test_more_paraphrases_of_structure(text, kind):
+    assert isinstance(parse(text), kind)

@@ -298,6 +298,7 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
             return dataclasses.replace(step, keep_out=(*step.keep_out, keep_out))
         return step
     parts = [p.strip(" ,") for p in re.split(r",? (?:and )?then |, and after that |; ", text) if p.strip(" ,")]
+    parts = [re.sub(r",?\s+(?:first|at first|to begin with|next|last|afterwards|after that)$", "", p) for p in parts]
     merged: list[str] = []
     for p in parts:  # "grab the cup then place it in the basket": one pick-and-place
         if merged and re.match(rf"^{PICK}\b", merged[-1]) and re.match(rf"^{PLACE}\s+(?:it|them)\b", p):
@@ -310,6 +311,12 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
 
 
 def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
+    text = re.sub(
+        r"\s+(?:inside|into|in|on top of|onto|on|atop)\s+(?:each other|one another)$|\s+(?:together|up|into (?:a|one) "
+        r"(?:single )?(?:stack|pile|tower))$",
+        "",
+        text,
+    )
     m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?:on|onto|in|into)\s+(?P<dest>.+))?(?: up)?$", text)
     if m:
         obj = _selector(instruction, m.group("obj"), last_obj)
