@@ -189,6 +189,39 @@ def _cmd_tasks(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_eval(args: argparse.Namespace) -> int:
+    from .eval import EvalOptions, run_eval
+    from .eval.report import CONDITION_TITLES, column_order
+
+    config = load_config(args)
+    setup_logging(config.log_level, config.log_format, service="eval")
+    options = EvalOptions(
+        tasks=args.tasks,
+        task_files=args.task_file or (),
+        conditions=[c.strip() for c in args.conditions.split(",") if c.strip()],
+        trials=args.trials,
+        out=Path(args.out),
+        reasoner=args.reasoner,
+        workers=args.workers,
+        max_steps=args.max_steps,
+        max_episodes=args.max_episodes,
+        progress=not args.no_progress,
+    )
+    results = run_eval(config, options)
+    if args.json:
+        print(json.dumps(results))
+    else:
+        for cond in column_order(list(results["conditions"])):
+            row = results["conditions"][cond]
+            rate = "-" if row["success_rate"] is None else f"{100 * row['success_rate']:.1f} %"
+            print(
+                f"{CONDITION_TITLES.get(cond, cond):24s} {row['successes']:3d}/{row['episodes']:<3d} episodes "
+                f"({rate}), {row['tasks_solved']}/{len(row['tasks'])} tasks solved in every trial"
+            )
+        print(f"results: {Path(args.out) / 'results.md'}  {Path(args.out) / 'results.json'}")
+    return EXIT_OK if results["complete"] else EXIT_FAILED
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     target = BENCHMARKS.get(args.target)
     module_name, _, attr = (target or "").partition(":")
@@ -279,6 +312,35 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("tasks", help="list the tasks of the suite")
     p.set_defaults(func=_cmd_tasks)
+
+    p = sub.add_parser(
+        "eval", help="run the task suite: tasks x conditions x trials; writes results.json and results.md"
+    )
+    p.add_argument("--tasks", metavar="IDS", help="comma list of task ids, id prefixes (ER) or categories [all]")
+    p.add_argument(
+        "--task-file", action="append", metavar="FILE", help="an external task file, repeatable (run like the suite)"
+    )
+    p.add_argument(
+        "--conditions",
+        default="agentic,direct,open_loop",
+        help="comma list of agentic, direct, open_loop [%(default)s]",
+    )
+    p.add_argument("--trials", type=int, default=1, help="trials per task and condition; seed = trial [%(default)s]")
+    p.add_argument(
+        "--out", default="runs/eval", metavar="DIR", help="runs.jsonl, results.json, results.md, traces/ [%(default)s]"
+    )
+    p.add_argument(
+        "--reasoner",
+        default=os.environ.get("PIGEY_REASONER", "offline"),
+        help="offline, anthropic, openai [%(default)s]",
+    )
+    p.add_argument("--workers", type=int, default=1, help="parallel simulated stacks, one namespace each [%(default)s]")
+    p.add_argument("--max-steps", type=int, default=40, help="tool-call budget T_max [%(default)s]")
+    p.add_argument("--max-episodes", type=int, metavar="N", help="run at most N new episodes, then stop (resumable)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    p.add_argument("--json", action="store_true", help="print the results object as JSON")
+    add_runtime_arguments(p)
+    p.set_defaults(func=_cmd_eval)
 
     p = sub.add_parser("bench", help="benchmarks; each prints one JSON object on stdout")
     p.add_argument("target", help=f"one of: {', '.join(BENCHMARKS)}")
