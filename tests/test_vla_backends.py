@@ -47,6 +47,59 @@ def assert_policy_contract(policy: Policy) -> None:
     policy.reset()
 
 
+def _tiny_torchscript(path) -> None:
+    torch = pytest.importorskip("torch")
+
+    class Tiny(torch.nn.Module):
+        def forward(self, inputs: dict[str, torch.Tensor]) -> torch.Tensor:
+            return torch.tanh(inputs["observation/joint_position"]).mean() * torch.ones(12, 8)
+
+    torch.jit.script(Tiny()).save(str(path))
+
+
+@pytest.fixture(params=["scripted", "openpi", "torch"])
+def backend(request, tmp_path):
+    """Each backend behind the Policy interface (openpi against the fake server, torch with a tiny file)."""
+    if request.param == "scripted":
+        from services.vla_server.backends.scripted import ScriptedPolicy
+
+        yield ScriptedPolicy()
+    elif request.param == "openpi":
+        with FakeOpenpiServer() as fake:
+            policy = OpenpiPolicy(fake.url)
+            yield policy
+            policy.close()
+    else:
+        from services.vla_server.backends.torch_file import TorchPolicy
+
+        _tiny_torchscript(tmp_path / "tiny.pt")
+        yield TorchPolicy(tmp_path / "tiny.pt")
+
+
+def test_every_backend_meets_the_policy_contract(backend):
+    meta = backend.metadata
+    assert meta.action_dim == 8 and meta.chunk_size >= 1 and meta.control_hz == 15.0 and meta.image_size == (224, 224)
+    assert meta.extra["action_space"] == "joint_velocity"
+    for prompt in ("pick up the doll", "pick up something you would put in ratatouille", "?"):
+        actions = check_actions(backend.infer(observation(prompt)), meta)  # never an error for a prompt
+        assert actions.shape == (meta.chunk_size, 8) and np.all(np.isfinite(actions))
+    backend.reset()
+    reply = VlaServerCore(backend).infer(
+        InferRequest(
+            images={"exterior_image_1_left": np.zeros((240, 320, 3), np.uint8)},
+            joint_position=Q,
+            gripper_position=np.array([0.0]),
+            prompt="open the gripper",
+        )
+    )
+    assert reply.actions.shape == (meta.chunk_size, 8)
+    with PolicyWebsocketServer(backend, "127.0.0.1", 0) as server:
+        client = WebsocketClientPolicy("127.0.0.1", server.port)
+        assert client.get_server_metadata()["chunk_size"] == meta.chunk_size
+        assert client.infer(observation())["actions"].shape == (meta.chunk_size, 8)
+        client._ws.close()
+
+
 # --- openpi -------------------------------------------------------------------------------------
 
 
