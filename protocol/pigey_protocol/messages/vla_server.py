@@ -47,8 +47,8 @@ class RolloutReply(Message):
     steps: int
     failure: FailureCode | None = None  # e.g. step_budget_exhausted, cancelled; None: the policy said done
     detail: str = ""  # a deterministic annotation of how the rollout ended (for the reasoner)
-    elapsed_s: NonNegative
-    observation: Observation  # after the rollout
+    elapsed_s: NonNegative  # wall-clock seconds (simulated time is steps / control_hz)
+    observation: Observation  # after the rollout (depth, no segmentation channel)
     frames: dict[str, Array((None, None, None, 3), "uint8")] = {}  # camera -> (T, H, W, 3)
 
 
