@@ -124,6 +124,20 @@ def test_collision_model_sees_obstacles_the_table_and_the_held_object(checker):
     checker.detach()
 
 
+def test_closed_fingers_clear_what_open_fingers_would_hit(checker):
+    kin = ArmKinematics()
+    q = kin.solve_ik(Transform(np.array([0.5, 0.0, 0.15]), top_down_rotation(0.0)), READY_Q).q
+    post = Box("post", np.array([0.5, 0.06, 0.15]), np.array([0.01, 0.01, 0.01]))  # beside a finger (closing along y)
+    checker.set_obstacles([post])
+    checker.set_finger_gap(None)
+    assert not checker.is_valid(q)
+    checker.set_finger_gap(0.02)
+    assert checker.is_valid(q)
+    checker.detach()  # opens the fingers again
+    assert not checker.is_valid(q)
+    checker.set_obstacles([])
+
+
 def test_collision_model_refuses_tcp_outside_the_workspace(checker):
     kin = ArmKinematics()
     checker.set_obstacles([])

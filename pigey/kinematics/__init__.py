@@ -16,7 +16,9 @@ API::
     J = kin.jacobian(q)                        # (6, 7), base frame: [linear m/s; angular rad/s] per rad/s
     qdot = kin.twist_to_joint_velocity(q, twist)   # (7,) from a (6,) TCP twist, damped least squares
     result = kin.solve_ik(target, q_init)      # IkResult(q, success, position_error_m, rotation_error_rad, iterations)
-    kin.lower, kin.upper                       # (7,) joint limits, radians
+    kin.lower, kin.upper                       # (7,) joint limits, radians (from fr3.xml)
+    kin.within_limits(q, margin_rad=0.0)       # bool
+    kin.frame_pose(q, "link7")                 # Transform of an arm body frame (link1..link7, flange)
 
     target = Transform.from_quaternion((0.5, 0.0, 0.2), (0.0, 1.0, 0.0, 0.0))   # TCP pointing down
     target = Transform.from_pose(robot_state.ee_pose)                           # from a protocol Pose

@@ -6,7 +6,8 @@ holds the arm and gripper, a table box, a pool of obstacle boxes on mocap bodies
 the object being carried. A check sets the arm joints, runs kinematics and the collision
 pipeline (~30 µs) and reports whether any contact closer than the configured margins exists
 between: arm and arm (non-adjacent links), arm and gripper, robot and environment, carried
-object and arm or environment. The gripper is modelled open (the conservative shape).
+object and arm or environment. The fingers are open, or closed to the held object's width
+while carrying (the linkage's joint positions by gap are simulated once on the gripper model).
 
 Frames and units: robot base frame, metres; box rotations are (3, 3) matrices.
 """
@@ -35,6 +36,7 @@ from .errors import TampError  # noqa: E402
 # contype / conaffinity bits: a contact exists when (type1 & aff2) or (type2 & aff1)
 ARM_BIT, ENV_BIT, HELD_BIT, GRIPPER_BIT = 1, 2, 4, 8
 TCP_SITE = "g_pinch"
+PAD_OFFSET_M = 0.0132  # pad-body separation minus this is the gap between the pad surfaces
 GRIPPER_BASE = "g_base"
 ARM_LINKS = tuple(f"link{i}" for i in range(8))
 
@@ -103,6 +105,9 @@ class CollisionChecker:
         mujoco.mju_quat2Mat(rot, m.site_quat[self._tcp])
         self._tcp_in_base_rot = rot.reshape(3, 3)
         self._arm_qpos = np.array([m.joint(f"joint{i}").qposadr[0] for i in range(1, 8)])
+        self._finger_gaps, finger_names, self._finger_rows = _finger_table()
+        self._finger_qpos = np.array([m.joint(f"g_{name}").qposadr[0] for name in finger_names])
+        self.set_finger_gap(None)
         self._names: list[str] = []
         self._active = np.zeros(max_obstacles, dtype=bool)
         self._disable(self._held)
@@ -181,8 +186,21 @@ class CollisionChecker:
             for i in hidden:
                 self._enable_obstacle(self._obstacle_geoms[i])
 
-    def attach(self, half_extents: np.ndarray, centre_in_tcp: np.ndarray, rotation_in_tcp: np.ndarray) -> None:
-        """Carry a box with the gripper; its pose is given in the TCP frame."""
+    def set_finger_gap(self, gap_m: float | None) -> None:
+        """Pose the fingers closed to a pad gap of ``gap_m`` metres (None: fully open)."""
+        gaps, rows = self._finger_gaps, self._finger_rows
+        gap = gaps[-1] if gap_m is None else float(np.clip(gap_m, gaps[0], gaps[-1]))
+        self.data.qpos[self._finger_qpos] = [np.interp(gap, gaps, rows[:, j]) for j in range(rows.shape[1])]
+
+    def attach(
+        self,
+        half_extents: np.ndarray,
+        centre_in_tcp: np.ndarray,
+        rotation_in_tcp: np.ndarray,
+        finger_gap_m: float | None = None,
+    ) -> None:
+        """Carry a box with the gripper; its pose is given in the TCP frame, the fingers closed on it."""
+        self.set_finger_gap(finger_gap_m)
         m = self.model
         pos = self._tcp_in_base_pos + self._tcp_in_base_rot @ np.asarray(centre_in_tcp, dtype=float)
         rot = self._tcp_in_base_rot @ np.asarray(rotation_in_tcp, dtype=float)
@@ -195,7 +213,9 @@ class CollisionChecker:
         m.geom_conaffinity[self._held] = ENV_BIT | ARM_BIT
 
     def detach(self) -> None:
+        """Carry nothing; the fingers open."""
         self._disable(self._held)
+        self.set_finger_gap(None)
 
     @property
     def holding(self) -> bool:
@@ -287,6 +307,31 @@ def _compiled_model(table: TableModel, max_obstacles: int) -> mujoco.MjModel:
         conaffinity=ENV_BIT | ARM_BIT,
     )
     return spec.compile()
+
+
+@functools.cache
+def _finger_table() -> tuple[np.ndarray, list[str], np.ndarray]:
+    """(gaps (K,) ascending m, finger joint names, joint positions (K, J)) of the 2F-85 closing on nothing.
+
+    Simulated once on the gripper's own model (the linkage has no closed form here): the
+    actuator is stepped from open to closed and the pad gap recorded with the joints.
+    """
+    from pigey.kinematics import gripper_xml
+
+    model = mujoco.MjModel.from_xml_path(str(gripper_xml()))
+    data = mujoco.MjData(model)
+    left, right, base = model.body("left_pad").id, model.body("right_pad").id, model.body("base").id
+    names = [model.joint(i).name for i in range(model.njnt)]
+    gaps, rows = [], []
+    for ctrl in np.linspace(0.0, float(model.actuator_ctrlrange[0, 1]), 9):
+        data.ctrl[0] = ctrl
+        for _ in range(400):
+            mujoco.mj_step(model, data)
+        axis = data.xmat[base].reshape(3, 3)[:, 1]
+        gaps.append(abs(float(np.dot(data.xpos[left] - data.xpos[right], axis))) - PAD_OFFSET_M)
+        rows.append(data.qpos[[model.joint(n).qposadr[0] for n in names]].copy())
+    order = np.argsort(gaps)
+    return np.array(gaps)[order], names, np.array(rows)[order]
 
 
 def _set_box_size(model: mujoco.MjModel, geom: int, half: np.ndarray) -> None:

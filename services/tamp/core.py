@@ -220,7 +220,8 @@ class TampCore:
                 f"the fingers closed on nothing (gap {run.state.gripper_aperture_m * 1000:.1f} mm); "
                 f"{request.label!r} may have moved or slipped: Perceive and retry",
             )
-        self._held = plan.held
+        assert plan.held is not None
+        self._held = dataclasses.replace(plan.held, width_m=run.state.gripper_aperture_m)
         grasp = plan.grasp
         assert grasp is not None
         return (

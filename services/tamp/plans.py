@@ -74,6 +74,7 @@ class HeldObject:
     centre_in_tcp: np.ndarray  # (3,)
     rotation_in_tcp: np.ndarray  # (3, 3)
     hang_m: float  # how far the object's bottom is below the TCP (along -z of the base) when upright
+    width_m: float | None = None  # the pad gap closed on it (None: unknown, fingers modelled open)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -244,7 +245,7 @@ class TaskPlanner:
         highest = max(bottoms) + DROP_CLEARANCE_M + held.hang_m
         self._check_reachable(np.array([drop_xy[0], drop_xy[1], highest]), "the drop point")
         self.checker.set_obstacles(scene.obstacles())
-        self.checker.attach(held.half_extents, held.centre_in_tcp, held.rotation_in_tcp)
+        self.checker.attach(held.half_extents, held.centre_in_tcp, held.rotation_in_tcp, held.width_m)
         above_z = max(highest + PREDROP_M, clear_z + DROP_CLEARANCE_M + held.hang_m + 0.04)
         try:
             start_segments, q_from = self._escape_if_needed(q_start)
@@ -275,7 +276,7 @@ class TaskPlanner:
                     self.checker.detach()
                     with self.checker.margins_set(CONTACT_MARGINS):
                         retreat_ok = self.planner.path_valid(retreat)
-                    self.checker.attach(held.half_extents, held.centre_in_tcp, held.rotation_in_tcp)
+                    self.checker.attach(held.half_extents, held.centre_in_tcp, held.rotation_in_tcp, held.width_m)
                 else:
                     retreat_ok = True  # staying at the release pose is acceptable
                 if not (above_ok and descent_ok and retreat_ok):
