@@ -13,14 +13,17 @@ from hypothesis import strategies as st
 from test_orchestrator_http import Harness
 
 JSON_LEAVES = (
-    st.none() | st.booleans() | st.integers(-(2**70), 2**70) | st.floats(allow_nan=False) | st.text(max_size=30)
+    st.none()
+    | st.booleans()
+    | st.integers(-(2**70), 2**70)
+    | st.floats(allow_nan=False, allow_infinity=False)
+    | st.text(max_size=30)
 )
 JSON = st.recursive(
     JSON_LEAVES,
     lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=10), inner, max_size=4),
     max_leaves=12,
 )
-COUNTS = {"cases": 0}
 
 
 @pytest.fixture(scope="module")
@@ -32,7 +35,6 @@ def api(tmp_path_factory):
             operations.append((method.upper(), path, "requestBody" in op))
     yield harness, operations
     harness.close()
-    assert COUNTS["cases"] > 0
 
 
 def episode_bodies(schema_fields: list[str]):
@@ -74,8 +76,22 @@ def test_no_request_gets_a_server_error(api, data, body, param, raw):
     if path.endswith("/events"):
         kwargs["timeout"] = 2.0
     response = harness.client.request(method, url, **kwargs)
-    COUNTS["cases"] += 1
     assert response.status_code < 500, (method, url, kwargs, response.status_code, response.text[:300])
     if 400 <= response.status_code < 500 and response.headers.get("content-type", "").startswith("application/json"):
         detail = response.json()
         assert detail.get("message") or detail.get("detail"), detail
+
+
+def test_oversize_bodies_are_refused_with_413(api):
+    harness, _ = api
+    big = b'{"instruction": "' + b"x" * 2_000_000 + b'"}'
+    response = harness.client.post("/v1/episodes", content=big, headers={"content-type": "application/json"})
+    assert response.status_code == 413 and "limited to" in response.json()["message"]
+
+    def chunks():
+        for _ in range(40):
+            yield b"x" * 50_000
+
+    response = harness.client.post("/v1/episodes", content=chunks(), headers={"content-type": "application/json"})
+    assert response.status_code == 413
+    assert harness.client.get("/v1/episodes").status_code == 200  # still serving

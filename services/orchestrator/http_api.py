@@ -261,6 +261,56 @@ def _no_services() -> dict[str, dict[str, Any]]:
     return {}
 
 
+MAX_BODY_BYTES = 1_000_000  # an episode request is a few hundred bytes; a larger body is refused with 413
+
+
+class BodyLimit:
+    """ASGI middleware: refuse request bodies over ``limit`` bytes with 413, declared or streamed."""
+
+    def __init__(self, app, limit: int = MAX_BODY_BYTES) -> None:
+        self.app, self.limit = app, limit
+
+    async def __call__(self, scope, receive, send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        declared = dict(scope.get("headers") or []).get(b"content-length")
+        if declared is not None and declared.isdigit() and int(declared) > self.limit:
+            await self._refuse(send)
+            return
+        # read the whole (small) body first, so an oversize stream is refused before the app sees it
+        messages, seen = [], 0
+        while True:
+            message = await receive()
+            messages.append(message)
+            if message["type"] != "http.request":
+                break
+            seen += len(message.get("body", b""))
+            if seen > self.limit:
+                await self._refuse(send)
+                return
+            if not message.get("more_body", False):
+                break
+
+        async def replay():
+            return messages.pop(0) if messages else await receive()
+
+        await self.app(scope, replay, send)
+
+    async def _refuse(self, send) -> None:
+        body = json.dumps(
+            {"detail": "request body too large", "message": f"request bodies are limited to {self.limit} bytes"}
+        ).encode()
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 413,
+                "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())],
+            }
+        )
+        await send({"type": "http.response.body", "body": body})
+
+
 def create_app(
     manager: EpisodeManager,
     *,
@@ -275,6 +325,7 @@ def create_app(
     )
     app.state.manager = manager
     app.state.api_token = api_token.encode() if api_token else None
+    app.add_middleware(BodyLimit, limit=MAX_BODY_BYTES)
     api = APIRouter(prefix="/v1", dependencies=[Depends(require_token)])
 
     @app.exception_handler(RequestValidationError)
