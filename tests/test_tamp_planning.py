@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import msgspec
 import numpy as np
 import pytest
 from tamp_scenes import box_detection, ring_detection
@@ -74,6 +75,10 @@ def test_a_rim_seen_all_around_is_hollow_and_becomes_walls_and_a_floor():
     ring = object_model(ring_detection("thing", (0.5, 0.1), 0.045, 0.09))
     solid = object_model(box_detection("thing", (0.5, 0.1, 0.045), (0.09, 0.09, 0.09)))
     assert ring.looks_hollow() and not solid.looks_hollow()
+    jar = object_model(box_detection("jar", (0.5, 0.1, 0.08), (0.06, 0.06, 0.16)))
+    assert not jar.looks_hollow()  # a bottle a detector calls "jar": its points say closed
+    unseen = box_detection("mug", (0.5, 0.1, 0.045), (0.09, 0.09, 0.09))
+    assert object_model(msgspec.structs.replace(unseen, points_m=None)).looks_hollow()  # no points: the name
     assert len(solid.obstacles()) == 1
     boxes = ring.obstacles()
     walls, floor = boxes[:-1], boxes[-1]

@@ -66,17 +66,17 @@ class ObjectModel:
         return bool(self.words() & FLAT_WORDS)
 
     def looks_hollow(self) -> bool:
-        """Open at the top (a cup, a bowl, a basket): named so, or its top is a rim around nothing.
+        """Open at the top (a cup, a bowl, a basket): its top is a rim around nothing.
 
-        Geometrically: the points within 12 mm of the top form a ring — spread all around the
+        The points decide when there are any (names drift: a detector may call a bottle a "jar");
+        only a detection without points is judged by its name. Geometrically: the points within
+        12 mm of the top form a ring — spread all around the
         centre, none near it — on an object at least 3 cm tall and 6 cm across. A closed top
         (a box, a tape roll, a cover with a knob) or a top that is one end of the object (a
         doll's head) is not a ring.
         """
-        if self.named_hollow:
-            return True
         if not self.points_measured or len(self.points) < 20:
-            return False
+            return self.named_hollow  # no geometry to judge by: the name is all there is
         top = self.top_z
         if top - self.bottom_z < 0.03:
             return False
