@@ -595,3 +595,10 @@ def test_episode_gives_up_clearly_when_the_only_target_cannot_be_lifted(tmp_path
 )  # fmt: skip
 def test_more_paraphrases_of_structure(text, kind):
     assert isinstance(parse(text), kind)
+
+
+def test_an_object_perched_on_the_rim_is_not_in_the_cup():
+    cup = det("large cup", 0.53, 0.17, z=0.052, ex=(0.093, 0.09, 0.103))
+    perched = det("doll", 0.526, 0.155, z=0.116, ex=(0.106, 0.047, 0.039))
+    inside = det("doll", 0.526, 0.155, z=0.058, ex=(0.046, 0.045, 0.115))
+    assert not g.placed(perched, cup, "in") and g.placed(inside, cup, "in")

@@ -121,6 +121,7 @@ def placed_in_or_on(obj: dict[str, Any], target: dict[str, Any]) -> bool:
 
 WALL_M = 0.005  # container walls: the inner footprint is the outer one less two walls
 FIT_SLACK_M = 0.005
+RIM_MARGIN_M = 0.01  # an object "in" a container has its bottom at least this far below the rim
 HELD_Z_M = 0.15  # a detection this high above the table is in the air (held), not resting anywhere
 
 
@@ -371,6 +372,7 @@ def rests_on(obj: dict[str, Any], surface: dict[str, Any]) -> bool:
 
 def placed(obj: dict[str, Any], dest: dict[str, Any], relation: str) -> bool:
     """The goal relation holds: ``in`` a container, or ``on`` a surface (in counts as on for a dish)."""
-    if relation == "in":
-        return is_in(obj, dest)
+    if relation == "in":  # and down inside: an object perched on the rim is not in
+        rim = dest["centroid_m"][2] + dest["extents_m"][2] / 2
+        return is_in(obj, dest) and bottom_z(obj) <= rim - RIM_MARGIN_M
     return rests_on(obj, dest) or is_in(obj, dest)
