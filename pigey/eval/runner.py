@@ -250,6 +250,7 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
         except Exception as exc:  # noqa: BLE001 - the score stands without the event log
             log.warning("could not read the simulator's events: %s", exc)
     holds = result.get("success")
+    parts = _failed_parts(robot, task.success) if holds is False else []
     success = is_success(result["final_status"], holds)
     tool_results = read_tool_results(result.get("trace_dir"))
     mode = None
@@ -274,6 +275,7 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
         "task_file": str(task.path),
         "final_status": result["final_status"],
         "predicate_holds": holds,
+        "predicate_failed_parts": parts,
         "success": success,
         "failure_mode": mode,
         "message": result.get("message"),
@@ -290,6 +292,25 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
         "trace_dir": result.get("trace_dir"),
         "finished_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
+
+
+def _failed_parts(robot: Any, success: str) -> list[str]:
+    """The top-level conjuncts of a false predicate that are false (harness-side diagnosis: which
+    part of the goal was missed, e.g. a non-target object displaced)."""
+    from pigey_protocol.messages.robot_bridge import EvaluateRequest
+    from pigey_protocol.services import robot_bridge
+
+    from services.robot_bridge.sim.predicates import And, parse
+
+    pred = parse(success)
+    failed = []
+    for part in pred.items if isinstance(pred, And) else (pred,):
+        try:
+            if not robot.call(robot_bridge.SIM_EVALUATE, EvaluateRequest(predicate=str(part))).holds:
+                failed.append(str(part))
+        except Exception as exc:  # noqa: BLE001 - a diagnosis only
+            log.warning("could not evaluate %s: %s", part, exc)
+    return failed
 
 
 class _Budget:
