@@ -100,6 +100,10 @@ def inside_footprint(obj: dict[str, Any], container: dict[str, Any], margin_m: f
     """``obj``'s centroid lies over ``container``'s footprint (its box, plus a margin)."""
     cx, cy, _ = container["centroid_m"]
     ex, ey, _ = container["extents_m"]
+    if "orientation_wxyz" not in container:
+        # extents are along the box's own axes and the yaw is not given: use the disc that fits inside the
+        # box whatever its yaw (never calls a point outside a rotated basket inside it)
+        return math.hypot(obj["centroid_m"][0] - cx, obj["centroid_m"][1] - cy) <= min(ex, ey) / 2 + margin_m
     yaw = yaw_of(container)
     dx, dy = obj["centroid_m"][0] - cx, obj["centroid_m"][1] - cy
     lx, ly = math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy
