@@ -54,6 +54,20 @@ def summarise(
         "conditions": {},
         "failure_modes": {m: {} for m in FAILURE_MODES},
         "perturbations": {},
+        "failures": [
+            {
+                "task": r["task"],
+                "condition": r["condition"],
+                "trial": r["trial"],
+                "final_status": r["final_status"],
+                "failure_mode": r.get("failure_mode"),
+                "failed_parts": r.get("predicate_failed_parts", []),
+                "message": r.get("message"),
+                "trace_dir": r.get("trace_dir"),
+            }
+            for r in sorted(records, key=lambda r: (r["condition"], r["trial"]))
+            if not r["success"]
+        ],
     }
     for cond in conditions:
         task_rows: dict[str, Any] = {}
@@ -171,6 +185,21 @@ def markdown(results: Mapping[str, Any], tasks: Sequence[EvalTask]) -> str:
         for task_id, row in results["perturbations"].items():
             cells = [f"{row[c]['fired']}/{row[c]['trials']}" if c in row else "–" for c in conds]
             lines.append(f"| {task_id} | {', '.join(row['declared'])} | " + " | ".join(cells) + " |")
+        lines.append("")
+    if results.get("failures"):
+        lines += [
+            "## Failed episodes",
+            "",
+            "| ID | Condition | Trial | Final status | First-failure mode | False parts of the predicate |",
+            "|---|---|---:|---|---|---|",
+        ]
+        order = {t.id: i for i, t in enumerate(tasks)}
+        for f in sorted(results["failures"], key=lambda f: (order.get(f["task"], 0), f["condition"], f["trial"])):
+            parts = "; ".join(f"`{p}`" for p in f["failed_parts"]) or "–"
+            lines.append(
+                f"| {f['task']} | {f['condition']} | {f['trial']} | {f['final_status']} | {f['failure_mode']} | "
+                f"{parts.replace('|', '/')} |"
+            )
         lines.append("")
     return "\n".join(lines)
 
