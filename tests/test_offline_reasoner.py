@@ -602,3 +602,12 @@ def test_an_object_perched_on_the_rim_is_not_in_the_cup():
     perched = det("doll", 0.526, 0.155, z=0.116, ex=(0.106, 0.047, 0.039))
     inside = det("doll", 0.526, 0.155, z=0.058, ex=(0.046, 0.045, 0.115))
     assert not g.placed(perched, cup, "in") and g.placed(inside, cup, "in")
+
+
+def test_planner_drops_beside_what_is_already_in_the_destination():
+    basket = det("basket", 0.6, 0.02, z=0.045, ex=(0.24, 0.17, 0.09))
+    bunny = det("bunny", 0.6, 0.02, z=0.05, ex=(0.054, 0.054, 0.1))
+    doll = det("doll", 0.33, -0.3, ex=(0.155, 0.052, 0.052))
+    move = Planner(parse("put the toys in the basket")).next([basket, bunny, doll], None)
+    assert move.obj == "doll" and 0.03 < np.hypot(*move.offset) <= 0.04
+    assert Planner(parse("put the doll in the basket")).next([basket, doll], None).offset == (0.0, 0.0)

@@ -164,9 +164,13 @@ class OfflineReasoner(Reasoner):
             if self.planner is not None:
                 self.planner.note_placed(action.obj, action.dest)
             if action.dest is not None:
-                return Decision(
-                    f"holding the {holding}: {action.why}", ToolCall("DropAbove", {"target_label": action.dest})
-                )
+                args: dict[str, Any] = {"target_label": action.dest}
+                if action.offset != (0.0, 0.0):
+                    args |= {"dx_m": action.offset[0], "dy_m": action.offset[1]}
+                    why = f"{action.why}, beside what is already in it"
+                else:
+                    why = action.why
+                return Decision(f"holding the {holding}: {why}", ToolCall("DropAbove", args))
             x, y, z = action.at
             return Decision(
                 f"holding the {holding}: {action.why}",

@@ -37,6 +37,7 @@ class Move:
     dest: str | None = None  # a detection label (relative DropAbove)
     at: tuple[float, float, float] | None = None  # a table point (absolute DropAbove): x, y, bottom z
     why: str = ""
+    offset: tuple[float, float] = (0.0, 0.0)  # from the destination's centre: beside what is already in it
 
 
 @dataclasses.dataclass(frozen=True)
@@ -200,7 +201,12 @@ class Planner:
             clear = self._clear(step, dest, dets, {obj["label"]}, holding, [obj])
             if clear is not None:
                 return clear
-            return Move(obj["label"], dest["label"], why=f"the {obj['label']} goes {step.relation} the {dest['label']}")
+            return Move(
+                obj["label"],
+                dest["label"],
+                why=f"the {obj['label']} goes {step.relation} the {dest['label']}",
+                offset=_beside_contents(dest, dets, obj, {obj["label"]}),
+            )
         dest = pre_dest or self._resolve_dest(step, dets, holding, held, objs[0] if objs else None, set())
         objs = [o for o in objs if o["label"] != dest["label"]]
         if isinstance(obj_sel.quantity, int):
@@ -218,7 +224,12 @@ class Planner:
             names = ", ".join(o["label"] for o in objs)
             return Finished(f"every one of {obj_sel.text!r} ({names}) rests {step.relation} the {dest['label']}")
         o = pending[0]
-        return Move(o["label"], dest["label"], why=f"the {o['label']} is one of {obj_sel.text!r}: {len(pending)} to go")
+        return Move(
+            o["label"],
+            dest["label"],
+            why=f"the {o['label']} is one of {obj_sel.text!r}: {len(pending)} to go",
+            offset=_beside_contents(dest, dets, o, {o["label"]}),
+        )
 
     def _clear(self, step: Place, dest: Det, dets, wanted: set[str], holding, movers: list[Det]) -> Action | None:
         """An occupant that does not belong is moved out first: the destination takes only one item, or it
@@ -357,3 +368,27 @@ class Planner:
             at=(x, y, 0.0),
             why=f"no {sel.text!r} in sight: it may be under the {choice['label']}; lift that aside and look again",
         )
+
+
+MAX_OFFSET_M = 0.04
+
+
+def _beside_contents(dest: Det, dets: list[Det], obj: Det, ignore: set[str]) -> tuple[float, float]:
+    """Where in ``dest`` to drop ``obj`` so it does not land on what is already there: the point of the disc
+    inside the destination farthest from its contents (its centre when it is empty)."""
+    inside = g.contents(dest, dets, ignore=ignore)
+    if not inside:
+        return (0.0, 0.0)
+    reach = min(MAX_OFFSET_M, max(0.0, min(dest["extents_m"][:2]) / 2 - min(obj["extents_m"][:2]) / 2 - 0.01))
+    if reach <= 0.005:
+        return (0.0, 0.0)
+    cx, cy = dest["centroid_m"][0], dest["centroid_m"][1]
+    best, best_d = (0.0, 0.0), -1.0
+    for i in range(16):
+        for r in (reach, reach / 2):
+            a = 2 * math.pi * i / 16
+            x, y = cx + r * math.cos(a), cy + r * math.sin(a)
+            d = min(math.hypot(x - o["centroid_m"][0], y - o["centroid_m"][1]) for o in inside)
+            if d > best_d + 1e-6:
+                best, best_d = (round(x - cx, 3), round(y - cy, 3)), d
+    return best
