@@ -162,6 +162,8 @@ LABELS = {0: "blue bowl", 1: "doll", 2: "red cube", 3: "plate", 4: "eggplant", 5
         ("put the doll in the blue bowl", Intent("put", obj=1, target=0, relation="in")),
         ("place the red cube on the plate", Intent("put", obj=2, target=3, relation="on")),
         ("put the eggplant into the large bowl", Intent("put", obj=4, target=5, relation="in")),
+        ("Pick up the doll and put it in the blue bowl.", Intent("put", obj=1, target=0, relation="in")),
+        ("grab the red cube then place it on the plate", Intent("put", obj=2, target=3, relation="on")),
         ("push the doll to the left", Intent("push", obj=1, direction="left")),
         ("open the gripper", Intent("open")),
         ("pick up something you would put in ratatouille", Intent("hold")),

@@ -8,9 +8,11 @@ does not load MuJoCo). A factory takes a :class:`ServiceContext` and returns a c
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import importlib
-from collections.abc import Callable
-from typing import Any
+import os
+from collections.abc import Callable, Mapping
+from typing import Any, TypeVar
 
 from pigey_protocol.services import SERVICES
 
@@ -42,9 +44,37 @@ class ServiceContext:
 
 
 def factory_for(service: str) -> Callable[[ServiceContext], Any]:
-    try:
-        target = SERVICE_FACTORIES[service]
-    except KeyError:
-        raise ConfigError(f"unknown service {service!r}; known: {', '.join(SERVICE_FACTORIES)}") from None
+    return load_target(choose(SERVICE_FACTORIES, service, "service"))
+
+
+T = TypeVar("T")
+
+
+def choose(options: Mapping[str, T], name: str, what: str, error: type[Exception] = ConfigError) -> T:
+    """``options[name]``, or ``error`` saying what exists (with a did-you-mean) — every registry's lookup."""
+    if name in options:
+        return options[name]
+    close = difflib.get_close_matches(name, list(options), n=1)
+    hint = f" Did you mean {close[0]!r}?" if close else ""
+    raise error(f"unknown {what} {name!r}.{hint} Known: {', '.join(options)}")
+
+
+def load_target(target: str) -> Any:
+    """The object a ``"package.module:attribute.sub"`` string names, imported on demand."""
     module_name, _, attr = target.partition(":")
-    return getattr(importlib.import_module(module_name), attr)
+    value: Any = importlib.import_module(module_name)
+    for part in attr.split("."):
+        value = getattr(value, part)
+    return value
+
+
+def build_backend(
+    context: ServiceContext,
+    backends: Mapping[str, Callable[[ServiceContext], T]],
+    env_var: str,
+    default: str,
+    what: str,
+) -> T:
+    """A service's backend: ``context.options["backend"]``, else ``$env_var``, else ``default``."""
+    name = context.options.get("backend") or os.environ.get(env_var, default)
+    return choose(backends, name, what)(context)

@@ -16,8 +16,6 @@ from __future__ import annotations
 
 import abc
 import dataclasses
-import difflib
-import importlib
 from collections.abc import Sequence
 
 import numpy as np
@@ -67,13 +65,6 @@ DETECTORS: dict[str, str] = {
 
 
 def build_detector(name: str) -> Detector:
-    target = DETECTORS.get(name)
-    if target is None:
-        close = difflib.get_close_matches(name, list(DETECTORS), n=1)
-        hint = f" Did you mean {close[0]!r}?" if close else ""
-        raise PerceptionError(f"unknown detector {name!r}.{hint} Known: {', '.join(DETECTORS)}")
-    module_name, _, attr = target.partition(":")
-    factory: object = importlib.import_module(module_name)
-    for part in attr.split("."):
-        factory = getattr(factory, part)
-    return factory()  # type: ignore[operator]
+    from pigey.runtime.registry import choose, load_target
+
+    return load_target(choose(DETECTORS, name, "detector", PerceptionError))()

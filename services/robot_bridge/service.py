@@ -14,8 +14,7 @@ import yaml
 from pigey_protocol.errors import BadRequest
 from pigey_protocol.messages.robot_bridge import ResetRequest
 
-from pigey.errors import ConfigError
-from pigey.runtime.registry import ServiceContext
+from pigey.runtime.registry import ServiceContext, build_backend
 
 from .core import RobotBridgeCore, SimulatedBridgeCore
 
@@ -66,9 +65,4 @@ BACKENDS: dict[str, Callable[[ServiceContext], RobotBridgeCore]] = {
 
 
 def build(context: ServiceContext) -> RobotBridgeCore:
-    backend = context.options.get("backend") or os.environ.get("PIGEY_ROBOT_BACKEND", "mujoco")
-    try:
-        factory = BACKENDS[backend]
-    except KeyError:
-        raise ConfigError(f"unknown robot backend {backend!r}; use one of {', '.join(BACKENDS)}") from None
-    return factory(context)
+    return build_backend(context, BACKENDS, "PIGEY_ROBOT_BACKEND", "mujoco", "robot backend")

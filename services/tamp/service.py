@@ -16,7 +16,7 @@ from collections.abc import Callable
 from pigey_protocol.services import perception, robot_bridge
 
 from pigey.errors import ConfigError
-from pigey.runtime.registry import ServiceContext
+from pigey.runtime.registry import ServiceContext, build_backend
 
 from .collision import TableModel
 from .core import TampCore, TampSettings
@@ -45,9 +45,4 @@ BACKENDS: dict[str, Callable[[ServiceContext], TampCore]] = {
 
 
 def build(context: ServiceContext) -> TampCore:
-    backend = context.options.get("backend") or os.environ.get("PIGEY_TAMP_BACKEND", "ompl")
-    try:
-        factory = BACKENDS[backend]
-    except KeyError:
-        raise ConfigError(f"unknown TAMP backend {backend!r}; use one of {', '.join(BACKENDS)}") from None
-    return factory(context)
+    return build_backend(context, BACKENDS, "PIGEY_TAMP_BACKEND", "ompl", "TAMP backend")

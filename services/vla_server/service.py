@@ -17,7 +17,6 @@ The websocket server runs on its own threads beside the zenoh transports and sto
 
 from __future__ import annotations
 
-import difflib
 import errno
 import logging
 import os
@@ -26,7 +25,7 @@ from collections.abc import Callable
 from pigey_protocol.services import robot_bridge
 
 from pigey.errors import ConfigError
-from pigey.runtime.registry import ServiceContext
+from pigey.runtime.registry import ServiceContext, build_backend
 
 from .core import VlaServerCore
 from .policy import LockedPolicy, Policy
@@ -75,13 +74,7 @@ BACKENDS: dict[str, Callable[[ServiceContext], Policy]] = {
 
 def build_policy(context: ServiceContext) -> Policy:
     """The policy named by ``context.options["backend"]`` or ``PIGEY_VLA_BACKEND`` (default ``scripted``)."""
-    name = context.options.get("backend") or os.environ.get("PIGEY_VLA_BACKEND", "scripted")
-    factory = BACKENDS.get(name)
-    if factory is None:
-        close = difflib.get_close_matches(name, list(BACKENDS), n=1)
-        hint = f" Did you mean {close[0]!r}?" if close else ""
-        raise ConfigError(f"unknown vla backend {name!r}.{hint} Use one of: {', '.join(BACKENDS)}")
-    return factory(context)
+    return build_backend(context, BACKENDS, "PIGEY_VLA_BACKEND", "scripted", "vla backend")
 
 
 def _ws_port(context: ServiceContext) -> tuple[int, bool]:
@@ -114,7 +107,7 @@ def build(context: ServiceContext) -> VlaServerCore:
     core = ServedVlaCore(policy, lambda: context.connections.client(robot_bridge.SPEC))
     port, explicit = _ws_port(context)
     if port:
-        host = os.environ.get("PIGEY_VLA_WS_HOST", "0.0.0.0")
+        host = os.environ.get("PIGEY_VLA_WS_HOST", "127.0.0.1")  # loopback unless configured (compose: 0.0.0.0)
         try:
             core.websocket = PolicyWebsocketServer(
                 policy, host, port, api_key=os.environ.get("PIGEY_VLA_API_KEY")

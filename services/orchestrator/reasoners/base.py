@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import abc
 import dataclasses
-import difflib
-import importlib
 from typing import Any
 
 import numpy as np
@@ -71,13 +69,6 @@ REASONERS: dict[str, str] = {
 
 
 def build_reasoner(name: str, **options: Any) -> Reasoner:
-    target = REASONERS.get(name)
-    if target is None:
-        close = difflib.get_close_matches(name, list(REASONERS), n=1)
-        hint = f" Did you mean {close[0]!r}?" if close else ""
-        raise OrchestratorError(f"unknown reasoner {name!r}.{hint} Known: {', '.join(REASONERS)}")
-    module_name, _, attr = target.partition(":")
-    factory: Any = importlib.import_module(module_name)
-    for part in attr.split("."):
-        factory = getattr(factory, part)
-    return factory(**options)
+    from pigey.runtime.registry import choose, load_target
+
+    return load_target(choose(REASONERS, name, "reasoner", OrchestratorError))(**options)

@@ -10,7 +10,7 @@ Understood (after lower-casing and dropping punctuation and politeness):
 
 * ``pick up / pick / grab / grasp / take / lift / get the X``   -> pick X
 * ``put / place / move / drop / set / stack / transfer the X in / into / inside / on / onto the Y``
-  -> put X in/on Y
+  and ``pick up the X and put it in / on the Y`` -> put X in/on Y
 * ``push / slide / shove the X to the left / right / forward / back``   -> push X that way
 * ``open / release the gripper``, ``let go``   -> open the gripper
 * anything else: the labels its words name. Those after "in"/"on" are destinations, the others
@@ -35,6 +35,11 @@ _PUT = re.compile(
     r"(?P<rel>into|inside of|inside|in|onto|on top of|on|over|to)\s+(?P<y>.+)$"
 )
 _PICK = re.compile(r"^(?:pick up|pick|grab|grasp|take|lift up|lift|get|hold)\s+(?:up\s+)?(?P<x>.+)$")
+_PICK_AND_PUT = re.compile(
+    r"^(?:pick up|pick|grab|grasp|take|lift up|lift|get)\s+(?P<x>.+?)\s+(?:and\s+|then\s+)+"
+    r"(?:put|place|move|drop|set|stack|transfer|lay)\s+(?:it\s+|them\s+)?"
+    r"(?P<rel>into|inside of|inside|in|onto|on top of|on|over|to)\s+(?P<y>.+)$"
+)
 _PUSH = re.compile(
     r"^(?:push|slide|shove|nudge|move)\s+(?P<x>.+?)\s+(?:to(?:wards)?\s+)?(?:the\s+)?"
     r"(?P<dir>left|right|forward|forwards|back|backward|backwards|away|closer)\b.*$"
@@ -133,7 +138,7 @@ def parse(prompt: str, labels: dict[int, str]) -> Intent:
         obj = match_label(m["x"], labels)
         if obj is not None:
             return Intent("push", obj=obj, direction=_DIRECTIONS[m["dir"]])
-    m = _PUT.match(text)
+    m = _PUT.match(text) or _PICK_AND_PUT.match(text)
     if m:
         obj, target = match_label(m["x"], labels), match_label(m["y"], labels)
         if obj is not None and target is not None and obj != target:
