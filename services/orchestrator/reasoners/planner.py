@@ -217,7 +217,8 @@ class Planner:
         if clear is not None:
             return clear
         pending = [o for o in objs if o["label"] == holding or not g.placed(o, dest, step.relation)]
-        pending.sort(key=lambda o: (o["label"] != holding, g.xy_distance(o, dest)))
+        # the one in hand first, then the largest (small things fit in around big ones, not the other way)
+        pending.sort(key=lambda o: (o["label"] != holding, -round(g.footprint_area(o), 3), g.xy_distance(o, dest)))
         if not pending:
             if not objs:
                 return Finished(f"nothing here is {obj_sel.text!r}")
