@@ -611,3 +611,16 @@ def test_planner_drops_beside_what_is_already_in_the_destination():
     move = Planner(parse("put the toys in the basket")).next([basket, bunny, doll], None)
     assert move.obj == "doll" and 0.03 < np.hypot(*move.offset) <= 0.04
     assert Planner(parse("put the doll in the basket")).next([basket, doll], None).offset == (0.0, 0.0)
+
+
+def test_open_loop_plan_ends_after_lifting_a_cover_it_cannot_see_under(tmp_path):
+    world = World(
+        {
+            "container": ((0.47, -0.17, 0.06), (0.15, 0.15, 0.12), "grey"),
+            "doll": ((0.47, -0.17, 0.026), (0.155, 0.052, 0.052), "pink"),
+            "basket": ((0.56, 0.25, 0.045), (0.17, 0.24, 0.09), "brown"),
+        },
+        hidden={"doll": "container"},
+    )
+    result = run("Pick up the doll and put it in the basket.", world, tmp_path, condition="open_loop")
+    assert [c["name"] for c in result.tool_calls] == ["Perceive", "Pick", "DropAbove", "Perceive", "Done"]

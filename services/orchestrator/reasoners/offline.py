@@ -387,7 +387,13 @@ class OfflineReasoner(Reasoner):
         if self.planned > OPEN_LOOP_MAX_ACTIONS:
             return Decision("plan too long: stop planning", ToolCall("Done"))
         holding = view.memory.get("currently_holding")
-        action = self.planner.next(self.virtual, holding)
+        try:
+            action = self.planner.next(self.virtual, holding)
+        except ReasonerError as exc:
+            if self.planned == 1:
+                raise
+            # e.g. the target was hidden under what the plan lifts aside: seeing it needs a perception
+            return Decision(f"plan ends here, the rest needs observation: {exc}", ToolCall("Done"))
         if isinstance(action, Finished):
             return Decision(f"plan complete: {action.why}", ToolCall("Done"))
         if isinstance(action, PickUp):
