@@ -96,7 +96,8 @@ def backend_stack(config: RuntimeConfig) -> Iterator[RuntimeConfig]:
     )
     router = f"tcp/127.0.0.1:{free_port()}"
     log.info("no running stack: starting an embedded one on %s", router)
-    with LocalStack(embedded, BACKEND_SERVICES, router_listen=router) as stack:
+    no_websocket = {"vla_server": ["--ws-port", "0"]}  # the episode reaches the VLA over zenoh only
+    with LocalStack(embedded, BACKEND_SERVICES, router_listen=router, service_args=no_websocket) as stack:
         stack.wait_live(180.0)
         yield stack.config
 
