@@ -8,6 +8,7 @@ import pytest
 from fakes.fake_backends import GRIPPER_AT, FakeBackends, _observation
 from pigey_protocol.messages import perception as perc
 from pigey_protocol.messages import tamp as tp
+from pigey_protocol.messages.common import FailureCode
 
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.loop import Episode, EpisodeConfig
@@ -624,3 +625,22 @@ def test_open_loop_plan_ends_after_lifting_a_cover_it_cannot_see_under(tmp_path)
     )
     result = run("Pick up the doll and put it in the basket.", world, tmp_path, condition="open_loop")
     assert [c["name"] for c in result.tool_calls] == ["Perceive", "Pick", "DropAbove", "Perceive", "Done"]
+
+
+def test_two_failed_drops_over_a_target_hand_the_place_to_the_vla(tmp_path):
+    world = World({"doll": ((0.33, -0.2, 0.026), (0.155, 0.052, 0.052), "pink"),
+                   "green bowl": ((0.7, 0.3, 0.028), (0.2, 0.2, 0.055), "green")})  # fmt: skip
+    original, fails = world.drop_above, [2]
+
+    def drop_failing_twice(request):
+        if fails[0] > 0:
+            fails[0] -= 1
+            world.calls.append(("drop_above", request.target_label))
+            return tp.ActionResult(success=False, failure=FailureCode.IK_FAILED, is_grasped=True, gripper_width_m=0.04,
+                                   elapsed_s=0.01)  # fmt: skip
+        return original(request)
+
+    world.drop_above = drop_failing_twice
+    result = run("Put the doll in the green bowl.", world, tmp_path, max_steps=14)
+    rollouts = [c["args"]["subgoal"] for c in result.tool_calls if c["name"] == "VLARollout"]
+    assert rollouts == ["put the doll in the green bowl"]

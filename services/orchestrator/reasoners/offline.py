@@ -42,6 +42,7 @@ from .planner import Finished, Move, PickUp, Planner
 __all__ = ["OfflineReasoner", "parse"]
 
 PICK_FAILURES_BEFORE_VLA = 2
+PLACE_FAILURES_BEFORE_VLA = 2  # failed DropAbove over one target before a VLARollout places it
 VLA_TRIES = 2  # VLA escalations for one object before the plan goes on without it
 EXTERIOR = "exterior_1"
 RESTORE_TOLERANCE_M = 0.02  # an object this far from its recorded position is moved back
@@ -93,6 +94,7 @@ class OfflineReasoner(Reasoner):
         self.virtual: list[dict[str, Any]] | None = None
         self.planned = 0
         self.vla_tries: dict[str, int] = {}
+        self.place_vla_at: dict[str, int] = {}
 
     def begin(self, instruction, tools) -> None:
         self._reset()
@@ -164,6 +166,28 @@ class OfflineReasoner(Reasoner):
             if self.planner is not None:
                 self.planner.note_placed(action.obj, action.dest)
             if action.dest is not None:
+                failed = [
+                    a
+                    for a in view.memory.get("actions_taken", [])
+                    if a["tool"] == "DropAbove" and not a["ok"] and a["args"].get("target_label") == action.dest
+                ]
+                if (
+                    len(failed) >= PLACE_FAILURES_BEFORE_VLA
+                    and len(failed) % PLACE_FAILURES_BEFORE_VLA == 0
+                    and self.place_vla_at.get(action.dest) != len(failed)
+                ):
+                    self.place_vla_at[action.dest] = len(failed)  # then TAMP again (bidirectional fallback)
+                    rel = (
+                        "in"
+                        if g.is_receptacle(
+                            next((d for d in view.detections if d["label"] == action.dest), {"label": action.dest})
+                        )
+                        else "on"
+                    )
+                    return Decision(
+                        f"DropAbove over the {action.dest} failed {len(failed)} times: hand the place to the VLA",
+                        ToolCall("VLARollout", {"subgoal": f"put the {holding} {rel} the {action.dest}"}),
+                    )
                 args: dict[str, Any] = {"target_label": action.dest}
                 if action.offset != (0.0, 0.0):
                     args |= {"dx_m": action.offset[0], "dy_m": action.offset[1]}
