@@ -45,6 +45,7 @@ def detection_json(d) -> dict[str, Any]:
         "label": d.label,
         "centroid_m": [round(float(v), 4) for v in d.centroid_m],
         "extents_m": [round(float(v), 4) for v in d.extents_m],
+        "orientation_wxyz": [round(float(v), 4) for v in d.orientation_wxyz],
         "colour": d.colour,
         "visible_fraction": round(float(d.visible_fraction), 3),
     }

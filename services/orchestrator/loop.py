@@ -179,16 +179,11 @@ class Episode:
 
     @property
     def last_detections(self) -> list[dict[str, Any]]:
+        """The newest Perceive's detections, as the reasoner sees them (JSON, base frame, metres)."""
         return [
-            {
-                "label": s.label,
-                "centroid_m": s.centroid_m,
-                "extents_m": s.extents_m,
-                "colour": s.colour,
-                "visible_fraction": s.visible_fraction,
-            }
+            self.memory.objects_seen[label].to_json()
             for label in self.memory.latest_labels
-            if (s := self.memory.objects_seen.get(label)) is not None
+            if label in self.memory.objects_seen
         ]
 
     def decide(self, open_loop: bool = False) -> ToolCall:

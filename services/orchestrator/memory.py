@@ -24,6 +24,7 @@ class SeenObject:
     colour: str | None
     visible_fraction: float
     last_seen_step: int
+    orientation_wxyz: list[float] = dataclasses.field(default_factory=lambda: [1.0, 0.0, 0.0, 0.0])  # box yaw about z
 
     def to_json(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -73,6 +74,7 @@ class EpisodeMemory:
                 d.get("colour"),
                 float(d.get("visible_fraction", 1.0)),
                 step,
+                [float(v) for v in d.get("orientation_wxyz", (1.0, 0.0, 0.0, 0.0))],
             )
         self._robot_touched.clear()
 

@@ -149,7 +149,7 @@ class SimulatedBridgeCore(RobotBridgeCore):
         name, count = self._scene_loader(request)
         self.guard = SafetyGuard(self.robot.limits(), self.robot.tcp_position)
         return rb.ResetReply(
-            scene=name, seed=request.seed, object_count=count, observation=self.robot.observe(None, True)
+            scene=name, seed=request.seed, object_count=count, observation=self.robot.capture(None, True)
         )
 
     def sim_segmentation(self, request: rb.SegmentationRequest) -> rb.SegmentationReply:

@@ -306,8 +306,15 @@ class MujocoRobot(Robot):
             release_gl_context()
 
     def observe(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
+        """An agent's observation: the episode's observation-driven events (a demonstration's next
+        move) happen first, then the cameras are read."""
         names = self._check_cameras(cameras)
         self.episode.on_observe(self)
+        return self.capture(names, depth, segmentation)
+
+    def capture(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
+        """The cameras and robot state now, without advancing the episode (e.g. the reset's own frame)."""
+        names = self._check_cameras(cameras)
         mujoco.mj_forward(self.world.model, self.world.data)
         frames = {}
         now = float(self.world.data.time)
