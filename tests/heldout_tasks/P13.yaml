@@ -1,0 +1,10 @@
+id: P13
+instruction: "Soon I will mix things up while you cannot see. Afterwards put every object back where it was at the start."
+scene:
+  name: p13
+  objects:
+    - {id: banana, kind: banana, region: {x: [0.36, 0.44], y: [0.18, 0.28]}}
+    - {id: tape, kind: tape, colour: red, region: {x: [0.36, 0.44], y: [-0.28, -0.18]}}
+success: and(unmoved(*, tol=0.05), ever(not(unmoved(*, tol=0.05))))
+perturbations:
+  - {kind: shuffle_while_blind, objects: all}
