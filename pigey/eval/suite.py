@@ -39,14 +39,9 @@ class EvalTask:
 
     @staticmethod
     def load(path: Path) -> EvalTask:
-        from services.robot_bridge.sim.scene import SceneError, load_task
+        from pigey.runtime.run import read_task_file
 
-        try:
-            task = load_task(path)
-        except SceneError as exc:
-            raise ConfigError(f"invalid task file: {exc}") from None
-        if not task.instruction:
-            raise ConfigError(f"task file {path} has no instruction")
+        task = read_task_file(path)
         if not task.success:
             raise ConfigError(f"task file {path} has no success predicate; pigey eval scores every task by one")
         text = path.read_bytes()
