@@ -59,7 +59,8 @@ def task_files() -> dict[str, Path]:
     return out
 
 
-def spec_from_task(path: Path, **overrides: Any) -> RunSpec:
+def read_task_file(path: Path) -> Any:
+    """The validated task file (a ``TaskSpec``): raises ConfigError saying what is wrong with it."""
     from services.robot_bridge.sim.scene import SceneError, load_task
 
     try:
@@ -68,6 +69,11 @@ def spec_from_task(path: Path, **overrides: Any) -> RunSpec:
         raise ConfigError(f"invalid task file: {exc}") from None
     if not task.instruction:
         raise ConfigError(f"task file {path} has no instruction")
+    return task
+
+
+def spec_from_task(path: Path, **overrides: Any) -> RunSpec:
+    task = read_task_file(path)
     return RunSpec(
         instruction=task.instruction, task_yaml=path.read_text(), success_predicate=task.success, **overrides
     )
