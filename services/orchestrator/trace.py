@@ -26,7 +26,8 @@ STEP_FRAME_REPEAT = 4  # a step's frame stays on screen this many video frames (
 PNG_COMPRESSION = 1  # zlib level: fast to write while the episode runs, ~20 % larger than the default
 
 
-def _json_default(value: Any) -> Any:
+def json_default(value: Any) -> Any:
+    """``json.dumps`` fallback for numpy values (and anything else, as its string)."""
     if isinstance(value, np.generic):
         return value.item()
     if isinstance(value, np.ndarray):
@@ -47,7 +48,7 @@ class TraceWriter:
     def event(self, kind: str, **fields: Any) -> dict[str, Any]:
         record = {"t": round(time.time(), 3), "kind": kind, **fields}
         with self._lock:
-            self._events.write(json.dumps(record, default=_json_default) + "\n")
+            self._events.write(json.dumps(record, default=json_default) + "\n")
             self._events.flush()
         return record
 
@@ -114,7 +115,7 @@ class TraceWriter:
 
     def _atomic_json(self, name: str, value: dict[str, Any]) -> None:
         tmp = self.dir / f".{name}.tmp"
-        tmp.write_text(json.dumps(value, indent=2, default=_json_default), encoding="utf-8")
+        tmp.write_text(json.dumps(value, indent=2, default=json_default), encoding="utf-8")
         os.replace(tmp, self.dir / name)
 
 

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..tools import ToolSpec
+from ..trace import json_default
 from .base import TurnView
 
 MAX_IMAGE_SIDE = 1024  # px; larger images are scaled down before they are sent
@@ -221,15 +222,7 @@ def encode_image(camera: str, rgb: np.ndarray) -> EncodedImage:
 
 
 def _dumps(value: Any) -> str:
-    return json.dumps(value, default=_json_default, separators=(",", ":"))
-
-
-def _json_default(value: Any) -> Any:
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    return str(value)
+    return json.dumps(value, default=json_default, separators=(",", ":"))
 
 
 def turn_images(view: TurnView) -> dict[str, np.ndarray]:
