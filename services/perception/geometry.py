@@ -14,6 +14,7 @@ import dataclasses
 import math
 
 import numpy as np
+from pigey_protocol.frames import quaternion_matrix
 from pigey_protocol.messages.common import CameraFrame, Pose
 
 TABLE_SNAP_M = 0.03  # a lowest visible point this close to the table plane: the object rests on it
@@ -21,19 +22,6 @@ EXTENT_PERCENTILE = 0.5  # trim this percentile at each end of every box axis (f
 VOXEL_M = 0.006  # points summary: one point per voxel
 MAX_SUMMARY_POINTS = 600
 OCCLUDER_MARGIN_M = 0.01  # a pixel this much nearer than the object's box occludes it
-
-
-def quaternion_matrix(wxyz: tuple[float, float, float, float]) -> np.ndarray:
-    w, x, y, z = wxyz
-    n = math.sqrt(w * w + x * x + y * y + z * z) or 1.0
-    w, x, y, z = w / n, x / n, y / n, z / n
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 def pose_matrix(pose: Pose) -> tuple[np.ndarray, np.ndarray]:

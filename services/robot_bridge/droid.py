@@ -45,6 +45,7 @@ import numpy as np
 import zerorpc
 import zmq
 from pigey_protocol.errors import Internal, Unavailable
+from pigey_protocol.frames import quaternion_matrix as quat_wxyz_to_matrix
 from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState
 
 from .robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
@@ -141,18 +142,6 @@ def euler_xyz_to_quat_wxyz(euler: np.ndarray) -> np.ndarray:
         ]
     )
     return -quat if quat[0] < 0 else quat
-
-
-def quat_wxyz_to_matrix(quat: np.ndarray) -> np.ndarray:
-    """Rotation matrix (3x3) of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in quat)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 # -- cameras ---------------------------------------------------------------------------------

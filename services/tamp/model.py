@@ -13,6 +13,7 @@ import dataclasses
 import re
 
 import numpy as np
+from pigey_protocol.frames import quaternion_matrix
 from pigey_protocol.messages.perception import Detection
 
 from .collision import Box
@@ -201,19 +202,6 @@ def wall_normal(local_xy: np.ndarray, radial: np.ndarray) -> np.ndarray:
     # On a round rim the radial direction is the normal; blend towards it to absorb noise.
     blended = normal + 0.5 * radial
     return blended / np.linalg.norm(blended)
-
-
-def quaternion_matrix(wxyz) -> np.ndarray:
-    w, x, y, z = (float(v) for v in wxyz)
-    n = np.sqrt(w * w + x * x + y * y + z * z) or 1.0
-    w, x, y, z = w / n, x / n, y / n, z / n
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 def _box_surface_points(centre: np.ndarray, half: np.ndarray, rotation: np.ndarray) -> np.ndarray:
