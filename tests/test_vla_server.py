@@ -85,7 +85,8 @@ def test_openpi_client_gets_metadata_then_a_chunk_of_8_wide_actions(scripted):
         assert set(first["server_timing"]) == {"infer_ms"}
         second = client.infer(droid_observation())
         assert set(second["server_timing"]) == {"infer_ms", "prev_total_ms"}
-        assert second["server_timing"]["prev_total_ms"] >= second["server_timing"]["infer_ms"]
+        # prev_total_ms is the previous request's whole handling time, so it covers that request's infer
+        assert second["server_timing"]["prev_total_ms"] >= first["server_timing"]["infer_ms"]
         client._ws.close()
 
 
