@@ -25,6 +25,7 @@ from pigey_protocol.messages.robot_bridge import ObjectState, SimStateReply
 
 from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
 from .episode import SimEpisode
+from .geom_bounds import geom_world_aabb
 from .objects import object_kind
 from .predicates import GRIPPER_ID, TABLE_ID
 from .scene import Perturbation, Placement
@@ -456,17 +457,11 @@ class MujocoRobot(Robot):
         return float(x), float(y), float(z), math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))
 
     def object_aabb(self, oid: str) -> tuple[np.ndarray, np.ndarray]:
-        """World-aligned bounding box (min, max) of an object's geoms, metres."""
+        """World-aligned bounding box (min, max) of an object's geoms, metres (tight for primitives)."""
         m, d, body = self.world.model, self.world.data, self.world.object_bodies[oid]
         first, count = m.body_geomadr[body], m.body_geomnum[body]
-        lows, highs = [], []
-        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
-        for g in range(first, first + count):
-            centre, half = m.geom_aabb[g, :3], m.geom_aabb[g, 3:]
-            corners = (centre + signs * half) @ d.geom_xmat[g].reshape(3, 3).T + d.geom_xpos[g]
-            lows.append(corners.min(axis=0))
-            highs.append(corners.max(axis=0))
-        return np.min(lows, axis=0), np.max(highs, axis=0)
+        bounds = [geom_world_aabb(m, d, g) for g in range(first, first + count)]
+        return np.min([lo for lo, _ in bounds], axis=0), np.max([hi for _, hi in bounds], axis=0)
 
     def geom_owner(self, geom: int) -> str | None:
         """Who a geom belongs to, in predicate terms: an object id, "table", "gripper" or None."""
