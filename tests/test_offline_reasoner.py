@@ -3,6 +3,8 @@ hand-made detections, and planner decisions on a small scripted world (no simula
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from fakes.fake_backends import GRIPPER_AT, FakeBackends, _observation
@@ -115,6 +117,33 @@ def test_relations_in_destinations():
     assert parse("Put the doll in the bowl that matches its color.").dest.relations[0].kind == "matches_colour"
     assert parse("put the doll in the bowl of the same colour as the doll").dest.relations[0].kind == "matches_colour"
     assert parse("Put the doll on an empty plate.").dest.relations[0].kind == "empty"
+
+
+@pytest.mark.parametrize(
+    "text,role,side,relation",
+    [
+        ("Put the doll in the bowl on the left.", "dest", ("left",), None),
+        ("place the doll into the leftmost bowl", "dest", ("left",), None),
+        ("Put the doll in the bowl that is on the right hand side of the table.", "dest", ("right",), None),
+        ("put the doll on the left plate", "dest", ("left",), None),
+        ("Put the banana in the middle bowl.", "dest", ("middle",), None),
+        ("put the banana in the bowl in the middle", "dest", ("middle",), None),
+        ("Put the doll in the front bowl.", "dest", ("front",), None),
+        ("Put the doll in the bowl at the back.", "dest", ("back",), None),
+        ("Put the doll on the left in the basket.", "obj", ("left",), None),
+        ("Grab the block to the left of the cup and drop it in the bowl.", "obj", (), "left_of"),
+        ("Put the block that is to the right of the mug into the bowl.", "obj", (), "right_of"),
+        ("Put the doll in the bowl in front of the plate.", "dest", (), "in_front_of"),
+        ("Put the doll in the bowl behind the cup.", "dest", (), "behind"),
+    ],
+)
+def test_sides_from_the_robots_point_of_view(text, role, side, relation):
+    goal = parse(text)
+    sel = getattr(goal, role)
+    assert sel.words == side
+    assert [r.kind for r in sel.relations] == ([relation] if relation else [])
+    other = goal.dest if role == "obj" else goal.obj
+    assert not other.words and not other.relations  # the side phrase never leaks into the other noun phrase
 
 
 def test_conditions_orders_stacks_restore_and_imitation():
@@ -244,6 +273,84 @@ def test_containment_counts_adjacency_fits_and_colour_match():
     chosen = g.select(fits, [cup, near, large, basket, doll], subject=doll, exclude={"doll"})
     assert chosen[0]["label"] == "near bowl" and "cup" not in {d["label"] for d in chosen}
     assert not g.fits(doll, cup) and g.fits(det("glue", 0, 0, ex=(0.03, 0.03, 0.07)), cup)
+
+
+def test_round_receptacles_use_the_inscribed_ellipse_not_the_fitted_boxs_corners():
+    # a box fitted to a bowl has an arbitrary yaw (here 60 degrees); a doll knocked against the bowl's
+    # side lies over a corner of that box but outside the bowl itself (a seen failure: Done too early)
+    q60 = [math.cos(math.pi / 6), 0.0, 0.0, math.sin(math.pi / 6)]
+    bowl = {**det("green bowl", 0.476, 0.324, z=0.03, ex=(0.174, 0.17, 0.059)), "orientation_wxyz": q60}
+    basket = {**det("basket", 0.476, 0.324, z=0.045, ex=(0.174, 0.17, 0.09)), "orientation_wxyz": q60}
+    beside = det("doll", 0.503, 0.212, z=0.026, ex=(0.14, 0.044, 0.051))
+    assert not g.inside_footprint(beside, bowl) and not g.placed(beside, bowl, "in")
+    assert g.inside_footprint(beside, basket)  # a box-shaped receptacle keeps its corners
+    centred = det("doll", 0.49, 0.30, z=0.026, ex=(0.14, 0.044, 0.051))
+    assert g.placed(centred, bowl, "in")
+    assert g.is_round(bowl) and g.is_round(det("plate", 0, 0)) and not g.is_round(basket)
+
+
+def test_sides_ground_on_centroids_in_the_base_frame():
+    # +y is the robot's left, +x away from it; labels carry no side words here
+    bowls = [det("green bowl", 0.5, 0.25, colour="green"), det("blue bowl", 0.5, -0.25, colour="blue"),
+             det("red bowl", 0.55, 0.0, colour="red")]  # fmt: skip
+    cup = det("cup", 0.45, 0.0)
+    scene = [*bowls, cup]
+    first = lambda text, role="dest": g.select(getattr(parse(text), role), scene)[0]["label"]  # noqa: E731
+    assert first("Put the doll in the bowl on the left.") == "green bowl"
+    assert first("Put the doll in the rightmost bowl.") == "blue bowl"
+    assert first("Put the doll in the middle bowl.") == "red bowl"
+    assert first("Put the doll in the bowl behind the cup.") == "red bowl"
+    assert first("Put the doll in the bowl to the left of the cup.") == "green bowl"
+    assert g.select(parse("Put the doll in the bowl in front of the cup.").dest, scene) == []  # none is
+    blocks = [det("red block", 0.40, 0.20), det("blue block", 0.42, 0.12), det("green block", 0.40, -0.18)]
+    plural = parse("Put the blocks on the left in the bowl.").obj
+    assert {d["label"] for d in g.select(plural, blocks)} == {"red block", "blue block"}
+    # perception's own side labels ("left yellow block") win over geometry
+    labelled = [det("left yellow block", 0.4, -0.1), det("right yellow block", 0.4, 0.1)]
+    assert g.select(parse("Pick up the left yellow block.").obj, labelled)[0]["label"] == "left yellow block"
+    # "to the left of": within a 45-degree cone, nearest first; a diagonal neighbour is not "behind"
+    near, far, diagonal = det("a block", 0.45, 0.10), det("b block", 0.45, 0.30), det("c block", 0.60, 0.20)
+    left_of = parse("Pick up the block to the left of the cup.").obj
+    assert [d["label"] for d in g.select(left_of, [near, far, diagonal, cup])] == ["a block", "c block", "b block"]
+    assert g.towards("left", diagonal, cup) and not g.towards("back", diagonal, cup)
+
+
+def test_planner_moves_the_object_to_the_bowl_on_the_named_side():
+    bowls = [det("green bowl", 0.5, 0.25, z=0.03, ex=(0.18, 0.18, 0.06), colour="green"),
+             det("blue bowl", 0.5, -0.25, z=0.03, ex=(0.18, 0.18, 0.06), colour="blue")]  # fmt: skip
+    doll = det("doll", 0.33, 0.0, ex=(0.155, 0.052, 0.052))
+    for text, bowl in (
+        ("Put the doll in the bowl on the right.", "blue bowl"),
+        ("put the doll in the left bowl", "green bowl"),
+    ):
+        action = Planner(parse(text)).next([*bowls, doll], None)
+        assert isinstance(action, Move) and (action.obj, action.dest) == ("doll", bowl)
+
+
+@pytest.mark.parametrize(
+    "text,relation,check",
+    [
+        ("Put the cup to the left of the plate.", "left_of", lambda x, y: y > 0.11 + 0.04),
+        ("set the cup down in front of the plate", "in_front_of", lambda x, y: x < 0.55 - 0.11 - 0.04),
+        ("Place the cup next to the plate.", "beside", lambda x, y: math.hypot(x - 0.55, y) < 0.11 + 0.04 + 0.10),
+    ],
+)
+def test_planner_places_beside_a_reference_on_a_clear_table_spot(text, relation, check):
+    plate = det("plate", 0.55, 0.0, z=0.006, ex=(0.22, 0.22, 0.012))
+    cup = det("cup", 0.36, -0.25, z=0.045, ex=(0.08, 0.08, 0.09))
+    banana = det("banana", 0.60, 0.24, z=0.02, ex=(0.18, 0.06, 0.04))  # sits where "left of" would go first
+    goal = parse(text)
+    assert goal.relation == relation
+    planner = Planner(goal)
+    action = planner.next([plate, cup, banana], None)
+    assert isinstance(action, Move) and action.obj == "cup" and action.dest is None and action.at is not None
+    x, y, _ = action.at
+    assert check(x, y)
+    assert math.hypot(x - 0.60, y - 0.24) > 0.09 + 0.04  # clear of the banana
+    cup["centroid_m"] = [x, y, 0.045]
+    assert isinstance(planner.next([plate, cup, banana], None), Finished)
+    cup["centroid_m"] = [0.55, 0.0, 0.057]  # on the plate is not beside it
+    assert not g.rests_beside(cup, plate, None)
 
 
 def test_free_spot_keeps_clear_of_everything():

@@ -403,3 +403,33 @@ def test_snapshot_validation():
     assert state.touching("table", "doll")
     assert body("doll", 0.4, 0.0) == body("doll", 0.4, 0.0)
     assert body("doll", 0.4, 0.0) != body("doll", 0.41, 0.0)
+
+
+# --- sides (robot's point of view: +y is the robot's left, smaller x is in front) ------------------
+
+
+@pytest.mark.parametrize(
+    "x,y,true_for",
+    [
+        (0.50, 0.20, "left_of"),  # beyond the plate's edge (0.11) along +y
+        (0.50, -0.20, "right_of"),
+        (0.32, 0.00, "in_front_of"),
+        (0.68, 0.05, "behind"),
+        (0.62, 0.17, "left_of"),  # diagonal, still inside the 45-degree cone
+    ],
+)
+def test_sides_of_a_reference(x, y, true_for):
+    state = world(PLATE, body("cup", x, y))
+    for name in ("left_of", "right_of", "in_front_of", "behind"):
+        assert holds(f"{name}(cup, plate)", state) == (name == true_for), name
+
+
+def test_sides_need_the_object_beyond_the_reference_and_not_held():
+    on_plate_edge = world(PLATE, body("cup", 0.5, 0.08, z=PLATE_TOP))  # over the plate, not beside it
+    assert not holds("left_of(cup, plate)", on_plate_edge)
+    far_across = world(PLATE, body("cup", 0.8, 0.15))  # more behind than to the left
+    assert not holds("left_of(cup, plate)", far_across) and holds("behind(cup, plate)", far_across)
+    held = world(PLATE, body("cup", 0.5, 0.2, z=0.1), grasped="cup")
+    assert not holds("left_of(cup, plate)", held)
+    with pytest.raises(PredicateError, match="itself"):
+        parse("left_of(cup, cup)")

@@ -97,7 +97,8 @@ def yaw_of(d: dict[str, Any]) -> float:
 
 
 def inside_footprint(obj: dict[str, Any], container: dict[str, Any], margin_m: float = 0.01) -> bool:
-    """``obj``'s centroid lies over ``container``'s footprint (its box, plus a margin)."""
+    """``obj``'s centroid lies over ``container``'s footprint (plus a margin): its oriented box, or the
+    ellipse inscribed in that box when the container's kind is round (knowledge.yaml ``footprint``)."""
     cx, cy, _ = container["centroid_m"]
     ex, ey, _ = container["extents_m"]
     if "orientation_wxyz" not in container:
@@ -107,7 +108,16 @@ def inside_footprint(obj: dict[str, Any], container: dict[str, Any], margin_m: f
     yaw = yaw_of(container)
     dx, dy = obj["centroid_m"][0] - cx, obj["centroid_m"][1] - cy
     lx, ly = math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy
-    return abs(lx) <= ex / 2 + margin_m and abs(ly) <= ey / 2 + margin_m
+    ax, ay = ex / 2 + margin_m, ey / 2 + margin_m
+    if is_round(container):
+        return (lx / ax) ** 2 + (ly / ay) ** 2 <= 1.0
+    return abs(lx) <= ax and abs(ly) <= ay
+
+
+def is_round(d: dict[str, Any]) -> bool:
+    """Object knowledge says this kind's outline seen from above is round (a bowl, a plate, a cup)."""
+    k = kind_of(d)
+    return bool(k and k.footprint == "round")
 
 
 def placed_in_or_on(obj: dict[str, Any], target: dict[str, Any]) -> bool:
@@ -297,10 +307,9 @@ def select(
     if sel.size:
         group = list(cands)
         cands = [d for d in cands if _matches_size_word(sel.size, d, group)]
-    for w in sel.words:  # "left", "right" in a label
-        labelled = [d for d in cands if w in words(d["label"])]
-        if labelled:
-            cands = labelled
+    for side in sel.words:  # "left", "right", ...: a label word (perception's "left bowl"), else geometry
+        labelled = [d for d in cands if side in words(d["label"])]
+        cands = labelled or by_side(side, cands, plural=sel.quantity != "one")
     scores: dict[str, float] = {d["label"]: 1.0 for d in cands}
     if sel.predicates:
         kept = []
@@ -324,12 +333,67 @@ def select(
         cands = odd_one_out(cands)
     if sel.superlative:
         cands = sorted(cands, key=volume, reverse=sel.superlative == "max")
-    elif not any(r.kind in ("next_to", "far_from", "most_items", "fewest_items") for r in sel.relations):
+    elif not sel.words and not any(r.kind in ORDERING_RELATIONS for r in sel.relations):
         cands = sorted(cands, key=lambda d: -scores.get(d["label"], 1.0))
     return cands
 
 
+# -- sides, from the robot's point of view (base frame: x forward, +y to the robot's left) -----------
+
+SIDE_AXES = {"left": (0.0, 1.0), "right": (0.0, -1.0), "front": (-1.0, 0.0), "back": (1.0, 0.0)}
+SIDE_RELATIONS = {"left_of": "left", "right_of": "right", "in_front_of": "front", "behind": "back"}
+ORDERING_RELATIONS = {"next_to", "far_from", "most_items", "fewest_items", *SIDE_RELATIONS}
+SIDE_MIN_M = 0.02  # "to the left of": at least this far along the side's axis
+SIDE_CONE = 1.0  # ... and no farther across it than this many times along it (a 45-degree half-cone)
+
+
+def along(side: str, d: dict[str, Any]) -> float:
+    """How far ``d`` lies towards ``side`` (metres along its axis in the base frame)."""
+    ax, ay = SIDE_AXES[side]
+    return ax * d["centroid_m"][0] + ay * d["centroid_m"][1]
+
+
+def by_side(side: str, cands: list[dict[str, Any]], *, plural: bool = False) -> list[dict[str, Any]]:
+    """The candidates ordered from the one farthest towards ``side`` ("left": largest y). Plural ("the
+    blocks on the left"): only those on that side of the group's midpoint. ``middle``: the one nearest the
+    group's centre first."""
+    if len(cands) < 2:
+        return list(cands)
+    if side == "middle":
+        cx = sum(d["centroid_m"][0] for d in cands) / len(cands)
+        cy = sum(d["centroid_m"][1] for d in cands) / len(cands)
+        return sorted(cands, key=lambda d: math.hypot(d["centroid_m"][0] - cx, d["centroid_m"][1] - cy))
+    ordered = sorted(cands, key=lambda d: -along(side, d))
+    if not plural:
+        return ordered
+    mid = (along(side, ordered[0]) + along(side, ordered[-1])) / 2
+    return [d for d in ordered if along(side, d) > mid]
+
+
+def towards(side: str, obj: dict[str, Any], ref: dict[str, Any]) -> bool:
+    """``obj`` lies to ``side`` of ``ref``: at least :data:`SIDE_MIN_M` along the side's axis and within
+    a 45-degree cone around it (a cup diagonally in front and to the left is not "behind")."""
+    ax, ay = SIDE_AXES[side]
+    dx, dy = obj["centroid_m"][0] - ref["centroid_m"][0], obj["centroid_m"][1] - ref["centroid_m"][1]
+    a = ax * dx + ay * dy
+    return a >= SIDE_MIN_M and abs(-ay * dx + ax * dy) <= SIDE_CONE * a
+
+
 def _apply_relation(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    if rel.kind in SIDE_RELATIONS:
+        side = SIDE_RELATIONS[rel.kind]
+        refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else ([subject] if subject else [])
+        refs = [r for r in refs if all(r["label"] != c["label"] for c in cands)] or refs
+        if not refs:
+            return []
+        ref = refs[0]
+        others = [c for c in cands if c["label"] != ref["label"]]
+        inside = [c for c in others if towards(side, c, ref)]
+        # none in the cone: whatever lies on that side at all, the most clearly sideways first
+        chosen = inside or sorted(
+            (c for c in others if along(side, c) > along(side, ref)), key=lambda c: -along(side, c)
+        )
+        return sorted(chosen, key=lambda c: xy_distance(c, ref)) if inside else chosen
     if rel.kind in ("next_to", "far_from"):
         refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else ([subject] if subject else [])
         refs = [r for r in refs if all(r["label"] != c["label"] for c in cands)] or refs
@@ -375,8 +439,71 @@ def rests_on(obj: dict[str, Any], surface: dict[str, Any]) -> bool:
 
 
 def placed(obj: dict[str, Any], dest: dict[str, Any], relation: str) -> bool:
-    """The goal relation holds: ``in`` a container, or ``on`` a surface (in counts as on for a dish)."""
+    """The goal relation holds: ``in`` a container, ``on`` a surface (in counts as on for a dish), or beside
+    ``dest`` on the table (``beside`` and the side relations: :func:`rests_beside`)."""
+    if relation in PLACE_SIDES:
+        return rests_beside(obj, dest, PLACE_SIDES[relation])
     if relation == "in":  # and down inside: an object perched on the rim is not in
         rim = dest["centroid_m"][2] + dest["extents_m"][2] / 2
         return is_in(obj, dest) and bottom_z(obj) <= rim - RIM_MARGIN_M
     return rests_on(obj, dest) or is_in(obj, dest)
+
+
+# -- placing beside a reference ("put the cup to the left of the plate") ----------------------------
+
+PLACE_SIDES = {"beside": None, **SIDE_RELATIONS}  # Place.relation -> side (None: any side)
+BESIDE_GAP_M = 0.03  # the gap left between the two footprints when placing
+BESIDE_MAX_GAP_M = 0.10  # farther apart than this (footprint to footprint) is no longer beside
+
+
+def xy_radius(d: dict[str, Any]) -> float:
+    """Half the longer side of the footprint: the object's reach from its centre whatever its yaw (metres)."""
+    return max(d["extents_m"][0], d["extents_m"][1]) / 2
+
+
+def rests_beside(obj: dict[str, Any], ref: dict[str, Any], side: str | None) -> bool:
+    """``obj`` rests on the table next to ``ref`` (not on or in it, within :data:`BESIDE_MAX_GAP_M` of its
+    footprint), on ``side`` of it when one is named."""
+    if obj["label"] == ref["label"] or bottom_z(obj) > HELD_Z_M or is_in(obj, ref) or rests_on(obj, ref):
+        return False
+    gap = xy_distance(obj, ref) - xy_radius(obj) - xy_radius(ref)
+    return gap <= BESIDE_MAX_GAP_M and (side is None or towards(side, obj, ref))
+
+
+def point_beside(
+    obj: dict[str, Any],
+    ref: dict[str, Any],
+    side: str | None,
+    detections: list[dict[str, Any]],
+    *,
+    x_range=(0.3, 0.68),
+    y_range=(-0.38, 0.38),
+) -> tuple[float, float] | None:
+    """A reachable table point for ``obj``'s centre on ``side`` of ``ref`` (any side for None), clear of
+    the other detections, as close to ``ref`` as that allows; None when there is none."""
+    r_obj = xy_radius(obj)
+    base = xy_radius(ref) + r_obj + BESIDE_GAP_M
+    others = [d for d in detections if d["label"] not in (obj["label"], ref["label"])]
+    sides = [side] if side else list(SIDE_AXES)
+    cx, cy = ref["centroid_m"][0], ref["centroid_m"][1]
+    best, best_score = None, -math.inf
+    for s in sides:
+        ax, ay = SIDE_AXES[s]
+        for extra in (0.0, 0.02, 0.04, 0.06):
+            dist = base + extra
+            for lateral in (0.0, 0.03, -0.03, 0.06, -0.06, 0.09, -0.09, 0.12, -0.12):
+                if abs(lateral) > 0.8 * dist:  # well inside the side's 45-degree cone
+                    continue
+                x, y = cx + ax * dist - ay * lateral, cy + ay * dist + ax * lateral
+                if not (x_range[0] <= x <= x_range[1] and y_range[0] <= y <= y_range[1]):
+                    continue
+                if math.hypot(dist, lateral) - xy_radius(ref) - r_obj > BESIDE_MAX_GAP_M - 0.02:
+                    continue  # it would land too far off to count as beside
+                clear = min((math.hypot(x - d["centroid_m"][0], y - d["centroid_m"][1]) - xy_radius(d) - r_obj
+                             for d in others), default=1.0)  # fmt: skip
+                if clear <= 0.01:
+                    continue
+                score = min(clear, 0.06) - 0.5 * extra - 0.3 * abs(lateral)
+                if score > best_score:
+                    best, best_score = (round(x, 3), round(y, 3)), score
+    return best

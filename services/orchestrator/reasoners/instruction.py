@@ -12,7 +12,9 @@ The grammar is small and paraphrase-tolerant:
   object"), exclusion ("everything except the cup"), odd-one-out ("the object that doesn't belong"),
   quantity (existential "a", universal "all"/"every"/plural with "the", counts "exactly 2"),
   relations ("the bowl next to the cup", "the bowl that contains the most items", "the bowl
-  that matches its color", "the smallest container it still fits in", "an empty plate")
+  that matches its color", "the smallest container it still fits in", "an empty plate"), sides
+  from the robot's point of view ("the bowl on the left", "the rightmost cup", "the block to the
+  left of the cup", "the bowl in front of the plate", "the cup behind the basket", "the middle one")
 - structure: "first ... then ..." and several sentences (:class:`Sequence`); "if X, A;
   otherwise B" and "A. If there is no X, B" (:class:`Conditional`); "restore everything to how it
   was" (:class:`Restore`); "replay what I demonstrated" (:class:`Imitate`).
@@ -53,7 +55,7 @@ NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
 FILLER = {
     "the", "of", "that", "which", "is", "are", "table", "scene", "here", "there", "please", "also", "other",
     "remaining", "rest", "available", "visible", "from", "in", "on", "this", "these", "those", "just", "only",
-    "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now",
+    "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now", "down",
 }  # fmt: skip
 PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
 
@@ -63,7 +65,9 @@ PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
 
 @dataclasses.dataclass(frozen=True)
 class Relation:
-    kind: str  # next_to | far_from | most_items | fewest_items | matches_colour | fits | empty | occupied
+    # next_to | far_from | left_of | right_of | in_front_of | behind | most_items | fewest_items |
+    # matches_colour | fits | empty | occupied
+    kind: str
     ref: Selector | None = None  # the reference object (None with a pronoun: the moved object)
 
 
@@ -81,14 +85,18 @@ class Selector:
     odd_one_out: bool = False
     pronoun: bool = False  # "it": resolved by the planner to the clause's reference
     generic: bool = False  # "object", "item", "something": any graspable thing
-    words: tuple[str, ...] = ()  # attribute words to match against labels (e.g. "left")
+    # side words: "left", "right", "front", "back", "middle" (a label word such as perception's "left
+    # bowl", else the geometry from the robot's point of view: left = +y, front = towards the robot)
+    words: tuple[str, ...] = ()
 
 
 @dataclasses.dataclass(frozen=True)
 class Place:
     obj: Selector
     dest: Selector
-    relation: str  # "in" | "on"
+    # "in" | "on" | beside a reference on the table: "beside" (any side), "left_of", "right_of",
+    # "in_front_of", "behind" (the robot's point of view)
+    relation: str
     keep_out: tuple[Selector, ...] = ()  # "... but keep the sharp things out of it": cleared from the destination
 
     @property
@@ -144,6 +152,10 @@ def _error(instruction: str, part: str, why: str) -> ReasonerError:
 
 # -- normalisation ----------------------------------------------------------------------------------
 
+# a side phrase ends the noun phrase ("the bowl on the left", "the cup on the left, then ..."), unlike
+# "on the left plate", where "left" describes the plate that follows
+_SIDE_END = r"(?=\s*(?:$|[,.;!?]|(?:of the table|and|then|in|into|inside|on|onto|next|near|beside|please)\b))"
+
 _REPLACEMENTS = (
     (r"[\u2014\u2013]|\s-\s|--", ", "),
     (r"\bon\s+top\s+of\b", "onto"),
@@ -156,8 +168,23 @@ _REPLACEMENTS = (
     (r"\bit's\b", "it is"),
     (r"\bthere's\b", "there is"),
     (r"\byou'll\b", "you will"),
+    (r"\b(put|place|set|lay|drop)\s+(it|them)\s+down\b", r"\1 \2"),
+    (r"\b(put|place|set|lay)\s+down\b", r"\1"),
     (r"\bcolour\b", "color"),
-    (r"\bcolours\b", "colors"),
+    # spatial sides (the robot's point of view): relations to a reference become one token, and
+    # "on the left" an adjective, so their prepositions never split a clause into object and destination
+    (r"\b(?:to|on|at)\s+(?:the|its|your)\s+(left|right)(?:[\s-]hand)?(?:\s+side)?\s+of\s+the\s+table\b", r"\1most"),
+    (r"\b(?:to|on|at)\s+(?:the|its|your)\s+(left|right)(?:[\s-]hand)?(?:\s+side)?\s+of\b", r"\1_of"),
+    (r"\b(left|right)\s+of\b(?!\s+the\s+table\b)", r"\1_of"),
+    (r"\b(?:in|at)\s+(?:the\s+)?front\s+of\b(?!\s+the\s+table\b)", "in_front_of"),
+    (r"\b(?:in|at)\s+(?:the\s+)?back\s+of\b(?!\s+the\s+table\b)|\bbehind\b(?!\s+the\s+table\b)", "behind_of"),
+    (
+        rf"\b(?:on|at|to|toward|towards)\s+(?:the|your)\s+(?:far\s+)?(left|right)(?:[\s-]hand)?(?:\s+side)?{_SIDE_END}",
+        r"\1most",
+    ),
+    (rf"\b(?:in|at)\s+the\s+(front|back)(?:\s+of\s+the\s+table)?{_SIDE_END}", r"\1most"),
+    (rf"\b(?:in|at)\s+the\s+(?:middle|center|centre)(?:\s+of\s+the\s+table)?{_SIDE_END}", "middlemost"),
+    (r"\b(left|right)most\s+of\s+the\s+table\b", r"\1most"),
     (r"\ba\s+couple\s+of\b", "two"),
     (r"^\s*(?:please|now|ok|okay|robot|hey)\b[,\s]*", ""),
     (r"\b(?:can|could|would)\s+you\s+(?:please\s+)?", ""),
@@ -358,9 +385,15 @@ def _place(
     assert m
     rest = m.group("rest")
     # "put it in the Y" after a pick: the pronoun is the picked object
-    split = _split_at_preposition(instruction, rest, last_obj, context=context)
+    try:
+        split = _split_at_preposition(instruction, rest, last_obj, context=context)
+    except ReasonerError:
+        split = _split_at_side(instruction, rest, last_obj)
+        if split is None:
+            raise
+    split = split or _split_at_side(instruction, rest, last_obj)
     if split is None:
-        raise _error(instruction, text, "expected 'put <object> in/on <destination>'")
+        raise _error(instruction, text, "expected 'put <object> in/on/next to <destination>'")
     obj, prep, dest = split
     if obj.pronoun:
         if default_obj is not None:
@@ -377,7 +410,31 @@ def _place(
     return Place(obj, dest, _relation(prep, dest))
 
 
+_SIDE_PLACE = re.compile(
+    r"^(?P<obj>.+?)\s+(?:so that it is |so it is |so that it's |so it's )?(?:right |just |directly )?"
+    r"(?P<rel>next to|beside|near|by|alongside|close to|left_of|right_of|in_front_of|behind_of)\s+(?P<dest>.+)$"
+)
+PLACE_SIDES = {
+    "next to": "beside", "beside": "beside", "near": "beside", "by": "beside", "alongside": "beside",
+    "close to": "beside", "left_of": "left_of", "right_of": "right_of", "in_front_of": "in_front_of",
+    "behind_of": "behind",
+}  # fmt: skip
+
+
+def _split_at_side(instruction: str, rest: str, last_obj: list[Selector]) -> tuple[Selector, str, Selector] | None:
+    """ "the cup next to the plate", "the banana to the left of the bowl": a place on the table beside a
+    reference object (Place.relation "beside", "left_of", "right_of", "in_front_of" or "behind")."""
+    m = _SIDE_PLACE.match(rest)
+    if m is None:
+        return None
+    obj = _selector(instruction, m.group("obj"), last_obj)
+    ref = _selector(instruction, m.group("dest"), last_obj, reference=obj)
+    return obj, PLACE_SIDES[m.group("rel")], ref
+
+
 def _relation(prep: str, dest: Selector) -> str:
+    if prep in PLACE_SIDES.values():
+        return prep
     if prep in PREP_IN:
         return "in"
     if prep in PREP_ON:
@@ -430,6 +487,16 @@ _NEXT_TO = re.compile(
     r"\s*(?:that is |which is |that's |sitting |standing |placed )?(?:right )?(?:next to|beside|near|nearest to|"
     r"closest to|close to|adjacent to|by|alongside|nearby)\s+(?P<x>.+)$"
 )
+_SIDE_OF = re.compile(
+    r"\s*(?:that is |which is |that's |that are |which are |sitting |standing |placed |lying )?"
+    r"(?:just |directly |immediately |right )?(?P<side>left_of|right_of|in_front_of|behind_of)\s+(?P<x>.+)$"
+)
+SIDE_RELATIONS = {"left_of": "left_of", "right_of": "right_of", "in_front_of": "in_front_of", "behind_of": "behind"}
+SIDE_WORDS = {
+    "left": "left", "leftmost": "left", "right": "right", "rightmost": "right", "front": "front",
+    "frontmost": "front", "back": "back", "backmost": "back", "rear": "back", "middle": "middle",
+    "middlemost": "middle", "central": "middle", "center": "middle", "centre": "middle",
+}  # fmt: skip
 _FAR = re.compile(r"\s*(?:that is |which is )?(?:farthest|furthest|far|farther|further) (?:away )?from\s+(?P<x>.+)$")
 _MOST = re.compile(
     r"\s*(?:that |which )?(?:contains|has|holds|with|containing|holding) the (?P<which>most|fewest|least|greatest "
@@ -477,6 +544,10 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     if _ODD.search(t):
         odd = True
         t = _ODD.sub(" ", t)
+    m = _SIDE_OF.search(t)
+    if m:
+        relations.append(Relation(SIDE_RELATIONS[m.group("side")], _selector(instruction, m.group("x"), last_obj)))
+        t = t[: m.start()]
     for pattern, kind in ((_NEXT_TO, "next_to"), (_FAR, "far_from")):
         m = pattern.search(t)
         if m:
@@ -518,6 +589,8 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         predicates.extend(found)
         t = m.group("head")
     ws = re.findall(r"[a-z]+|\d+", t)
+    sides = [SIDE_WORDS[w] for w in ws if w in SIDE_WORDS]
+    ws = [w for w in ws if w not in SIDE_WORDS]
     quantity: str | int = "one"
     colours: set[str] = set()
     size: str | None = None
@@ -594,7 +667,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             continue
         raise _error(instruction, original, f"no known object, category or description in it (unknown word {last!r})")
     else:
-        if predicates or colours or superlative or relations or odd:
+        if predicates or colours or superlative or relations or odd or sides:
             generic, plural = True, False
         else:
             raise _error(instruction, original, "it names no object")
@@ -602,7 +675,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     for w in extra:
         if w in SIZE_WORDS:
             size = SIZE_WORDS[w]
-        elif w in ("left", "right", "front", "back", "near", "far"):
+        elif w in ("near", "far"):
             continue
         elif k.predicates_for(w):  # "dangerous things", "edible items", "soft toys"
             predicates.extend(p for p in k.predicates_for(w) if p not in predicates)
@@ -624,5 +697,5 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         relations=tuple(relations),
         odd_one_out=odd,
         generic=generic,
-        words=tuple(w for w in extra if w in ("left", "right", "front", "back")),
+        words=tuple(dict.fromkeys(sides)),
     )

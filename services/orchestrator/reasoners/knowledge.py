@@ -19,6 +19,7 @@ import yaml
 
 KNOWLEDGE_FILE = Path(__file__).with_name("knowledge.yaml")
 STRONG = 0.5  # a property at least this strong makes an object a member
+FOOTPRINTS = ("box", "round")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -32,6 +33,7 @@ class Kind:
     capacity: int
     graspable: bool
     size_class: str
+    footprint: str = "box"  # "round" (seen from above: a disc or ellipse) or "box"
 
     def has(self, predicate: str) -> float:
         return self.properties.get(predicate, 0.0)
@@ -123,7 +125,10 @@ def load(path: str | None = None) -> Knowledge:
             capacity=int(entry.get("capacity", 0)),
             graspable=bool(entry.get("graspable", True)),
             size_class=entry.get("size_class", "medium"),
+            footprint=entry.get("footprint", "box"),
         )
+        if kind.footprint not in FOOTPRINTS:
+            raise ValueError(f"knowledge kind {name!r}: footprint {kind.footprint!r}; known: {', '.join(FOOTPRINTS)}")
         kinds[name] = kind
         for phrase in (name, *kind.synonyms):
             nouns.setdefault(_words(phrase), name)

@@ -11,6 +11,9 @@
 #                (a cup takes one toy; 0 = unlimited)
 #   graspable    TAMP can lift it (a plate cannot)
 #   size_class   small | medium | large (typical, before measuring)
+#   footprint    round | box (default): its outline seen from above. Perception fits a box to
+#                every object, and a box fitted to a disc has an arbitrary yaw whose corners lie
+#                outside the disc; containment in a round receptacle uses the inscribed ellipse.
 #
 # phrases: rules from words in an instruction to knowledge predicates. A descriptive clause
 #   ("something you would put in ratatouille", "what a child would sleep with") selects the
@@ -69,6 +72,7 @@ kinds:
     receptacle: in
     capacity: 1
     size_class: small
+    footprint: round
   plate:
     synonyms: [platter, saucer, dish plate]
     categories: [dish, kitchenware, surface]
@@ -76,12 +80,14 @@ kinds:
     receptacle: on
     graspable: false
     size_class: large
+    footprint: round
   bowl:
     synonyms: [dish, basin]
     categories: [container, dish, kitchenware]
     properties: {kitchenware: 1.0, serving: 0.8, stackable: 1.0}
     receptacle: in
     size_class: medium
+    footprint: round
   basket:
     synonyms: [bin, hamper, crate, toy box]
     categories: [container, storage]

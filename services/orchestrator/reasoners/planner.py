@@ -198,6 +198,8 @@ class Planner:
             dest = pre_dest or self._resolve_dest(step, dets, holding, held, obj, {obj["label"]})
             if obj["label"] != holding and g.placed(obj, dest, step.relation):
                 return Finished(f"the {obj['label']} rests {step.relation} the {dest['label']}")
+            if step.relation in g.PLACE_SIDES:
+                return self._move_beside(step, obj, dest, dets, f"the {obj['label']} goes {_said(step)}")
             clear = self._clear(step, dest, dets, {obj["label"]}, holding, [obj])
             if clear is not None:
                 return clear
@@ -213,7 +215,7 @@ class Planner:
             return self._count(step, obj_sel.quantity, objs, dest, dets, holding)
         # universal: every object of the description, and nothing that does not belong
         wanted = {o["label"] for o in objs}
-        clear = self._clear(step, dest, dets, wanted, holding, objs)
+        clear = None if step.relation in g.PLACE_SIDES else self._clear(step, dest, dets, wanted, holding, objs)
         if clear is not None:
             return clear
         pending = [o for o in objs if o["label"] == holding or not g.placed(o, dest, step.relation)]
@@ -225,12 +227,25 @@ class Planner:
             names = ", ".join(o["label"] for o in objs)
             return Finished(f"every one of {obj_sel.text!r} ({names}) rests {step.relation} the {dest['label']}")
         o = pending[0]
+        if step.relation in g.PLACE_SIDES:
+            return self._move_beside(
+                step, o, dest, dets, f"the {o['label']} is one of {obj_sel.text!r}: {len(pending)} to go"
+            )
         return Move(
             o["label"],
             dest["label"],
             why=f"the {o['label']} is one of {obj_sel.text!r}: {len(pending)} to go",
             offset=_beside_contents(dest, dets, o, {o["label"]}),
         )
+
+    def _move_beside(self, step: Place, obj: Det, ref: Det, dets: list[Det], why: str) -> Move:
+        """To a clear table point on the named side of ``ref`` (absolute DropAbove: the table, not the ref)."""
+        point = g.point_beside(obj, ref, g.PLACE_SIDES[step.relation], [d for d in dets if d["label"] != obj["label"]])
+        if point is None:
+            raise ReasonerError(
+                f"there is no clear, reachable spot {_said(step)} for the {obj['label']}; clear some space there"
+            )
+        return Move(obj["label"], at=(point[0], point[1], 0.0), why=f"{why} at ({point[0]:.2f}, {point[1]:.2f})")
 
     def _clear(self, step: Place, dest: Det, dets, wanted: set[str], holding, movers: list[Det]) -> Action | None:
         """An occupant that does not belong is moved out first: the destination takes only one item, or it
@@ -372,6 +387,13 @@ class Planner:
 
 
 MAX_OFFSET_M = 0.04
+SIDE_WORDS = {"beside": "next to", "left_of": "to the left of", "right_of": "to the right of",
+              "in_front_of": "in front of", "behind": "behind"}  # fmt: skip
+
+
+def _said(step: Place) -> str:
+    """The placement in words: "to the left of the plate"."""
+    return f"{SIDE_WORDS.get(step.relation, step.relation)} {step.dest.text}"
 
 
 def _beside_contents(dest: Det, dets: list[Det], obj: Det, ignore: set[str]) -> tuple[float, float]:

@@ -66,6 +66,11 @@ xy* is its ``position`` xy (the centre of its footprint); its *centre z* is the 
   a's ``aabb_max`` z <= c's ``aabb_max`` z and a's ``aabb_min`` z >= c's ``aabb_min`` z minus
   :data:`IN_FLOOR_SLACK_M` (lifting the cover makes it false). The cover itself can be ``in`` a
   basket like any object.
+- Sides, from the robot's point of view in its base frame (x forward, +y to the robot's left):
+  ``left_of(a, b)``, ``right_of(a, b)``, ``in_front_of(a, b)`` (nearer the robot: smaller x) and
+  ``behind(a, b)``. a is not grasped, a's centre xy lies beyond b's xy aabb along the side's axis
+  (so a beside b, not on it), and no farther across that axis than along it from b's centre (a
+  45-degree half-cone). Combine with ``near(a, b, tol)`` for "right next to".
 """
 
 from __future__ import annotations
@@ -272,6 +277,25 @@ def is_in(state: WorldSnapshot, a: str, c: str) -> bool:
     )
 
 
+_SIDE_AXES = {"left_of": (1, 1.0), "right_of": (1, -1.0), "in_front_of": (0, -1.0), "behind": (0, 1.0)}
+
+
+def _side(name: str) -> Callable[[WorldSnapshot, str, str], bool]:
+    axis, sign = _SIDE_AXES[name]
+
+    def holds(state: WorldSnapshot, a: str, b: str) -> bool:
+        body, ref = state.bodies.get(a), state.bodies.get(b)
+        if body is None or ref is None or a == b or state.grasped == a:
+            return False
+        offset = (body.position[:2] - ref.position[:2]) * sign
+        along, across = float(offset[axis]), abs(float(offset[1 - axis]))
+        half = float(ref.aabb_max[axis] - ref.aabb_min[axis]) / 2
+        return along > half and across <= along
+
+    holds.__doc__ = f"``{name}(a, b)`` on one snapshot (see the module docstring)."
+    return holds
+
+
 def is_under(state: WorldSnapshot, a: str, c: str) -> bool:
     """``under(a, c)``: a is covered by the cover c (an upside-down ``container``)."""
     body, cover = state.bodies.get(a), state.bodies.get(c)
@@ -388,7 +412,12 @@ class Relation(Predicate):
         return f"{self.name}({self.a}, {self.b})"
 
 
-_RELATIONS: dict[str, Callable[[WorldSnapshot, str, str], bool]] = {"on": is_on, "in": is_in, "under": is_under}
+_RELATIONS: dict[str, Callable[[WorldSnapshot, str, str], bool]] = {
+    "on": is_on,
+    "in": is_in,
+    "under": is_under,
+    **{name: _side(name) for name in _SIDE_AXES},
+}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -602,7 +631,7 @@ _TOKEN = re.compile(
     r"|(?P<name>[A-Za-z0-9_]*[A-Za-z_][A-Za-z0-9_]*)|(?P<cmp>==|!=|<=|>=|<|>)|(?P<punct>[()\[\],=*]))"
 )
 
-_RELATION_NAMES = ("on", "in", "under")
+_RELATION_NAMES = ("on", "in", "under", *_SIDE_AXES)
 _VARIADIC = {"and": And, "or": Or, "sequence": SequenceOf}
 _UNARY = ("not", "initially", "ever", "always")
 PREDICATE_NAMES = (
