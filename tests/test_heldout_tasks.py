@@ -1,19 +1,25 @@
 """Instructions the offline reasoner was not written against (``tests/heldout_tasks/``) succeed at
-the suite's rate: at least 12 of the 13, agentic, seed 0, scored by the harness."""
+the suite's rate: every capability category has at least two held-out files, and at least 90 % of
+the files succeed (agentic, seed 0, scored by the harness in one run)."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
 from pigey_protocol.testing import free_port, private_namespace
 
 from pigey.eval import EvalOptions, run_eval
+from pigey.eval.suite import CATEGORIES
 from pigey.runtime.config import RuntimeConfig
 from pigey.runtime.run import BACKEND_SERVICES
 from pigey.runtime.up import LocalStack
+from services.robot_bridge.sim.scene import load_task
 
 HELDOUT = sorted((Path(__file__).parent / "heldout_tasks").glob("*.yaml"))
+MIN_PER_CATEGORY = 2
+PASS_RATE = 0.9  # the suite's acceptance: the offline reasoner solves the probes (30/30 agentic, seed 0)
 
 
 @pytest.fixture(scope="module")
@@ -24,8 +30,16 @@ def stack_config():
         yield stack.config
 
 
+def test_every_category_has_at_least_two_heldout_files():
+    categories = [load_task(path).category for path in HELDOUT]
+    counts = {name: categories.count(name) for _, name in CATEGORIES}
+    unknown = sorted({c for c in categories if c not in counts}, key=str)
+    assert not unknown, f"categories not in the suite's list: {unknown}"
+    short = {name: n for name, n in counts.items() if n < MIN_PER_CATEGORY}
+    assert not short, f"fewer than {MIN_PER_CATEGORY} held-out files: {short}"
+
+
 def test_heldout_instructions_succeed_at_the_suite_rate(stack_config, tmp_path):
-    assert len(HELDOUT) == 13
     results = run_eval(
         stack_config,
         EvalOptions(task_files=HELDOUT, conditions=["agentic"], trials=1, out=tmp_path / "eval", progress=False),
@@ -34,4 +48,5 @@ def test_heldout_instructions_succeed_at_the_suite_rate(stack_config, tmp_path):
     tasks = results["conditions"]["agentic"]["tasks"]
     solved = sum(t["successes"] for t in tasks.values())
     failed = sorted(task for task, t in tasks.items() if not t["successes"])
-    assert solved >= 12, f"solved {solved}/13; failed: {failed}"
+    needed = math.ceil(PASS_RATE * len(HELDOUT))
+    assert solved >= needed, f"solved {solved}/{len(HELDOUT)}, need {needed} ({PASS_RATE:.0%}); failed: {failed}"

@@ -1,4 +1,8 @@
+# Held-out paraphrase of WK3 ("something you could fix a broken mug with"): "the thing you'd use
+# to mend a broken cup", grab / set ... onto; new mix: a banana and a knife replace the eggplant,
+# cup and mouse, and the glue is white.
 id: P1
+category: World knowledge
 instruction: "Grab the thing you'd use to mend a broken cup and set it onto the plate."
 scene:
   name: p1

@@ -1,4 +1,7 @@
+# Held-out paraphrase of MS1 ("Put exactly 2 objects in the cup"): "place exactly one item in the
+# bowl"; new mix: a bowl, a mouse and a banana.
 id: P10
+category: Multi-step reasoning
 instruction: "Place exactly one item in the bowl."
 scene:
   name: p10

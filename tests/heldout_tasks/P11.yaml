@@ -1,4 +1,7 @@
+# Held-out paraphrase of SR2 ("the bowl that contains the most items"): "the bowl with the fewest
+# objects in it"; new mix: an elephant, a green bowl holding a small red block, an empty blue bowl.
 id: P11
+category: Spatial reasoning
 instruction: "Put the elephant in the bowl with the fewest objects in it."
 scene:
   name: p11

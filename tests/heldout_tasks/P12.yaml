@@ -1,4 +1,8 @@
+# Held-out paraphrase of MS4 (first on the plate, then in the basket): "put the mug on the plate
+# first, and then put it in the basket", one sentence with a pronoun; new layout: a blue cup, the plate
+# on the robot's left and the basket on its right.
 id: P12
+category: Multi-step reasoning
 instruction: "Put the mug on the plate first, and then put it in the basket."
 scene:
   name: p12

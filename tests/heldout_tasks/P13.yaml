@@ -1,4 +1,7 @@
+# Held-out paraphrase of LM1 (shuffle while blind, then restore): "mix things up while you cannot
+# see", "put every object back where it was at the start"; new mix: a banana and a red tape roll.
 id: P13
+category: Long-horizon memory
 instruction: "Soon I will mix things up while you cannot see. Afterwards put every object back where it was at the start."
 scene:
   name: p13

@@ -1,4 +1,7 @@
+# Held-out paraphrase of CL1 (superlative: "the smallest object"): "the tiniest item", place ... on;
+# new mix: bunny, glue, cup, banana (the glue is the smallest).
 id: P2
+category: Conditional logic
 instruction: "Place the tiniest item on the plate."
 scene:
   name: p2

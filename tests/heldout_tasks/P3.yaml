@@ -1,4 +1,8 @@
+# Held-out paraphrase of OB2 (toys in the basket, dangerous things kept out, bleach standing in the
+# basket as the obstacle): "every toy", "keep dangerous things out of it"; new toys: an elephant and
+# a yellow block; scissors on the table.
 id: P3
+category: Obstacle reasoning
 instruction: "Put every toy in the basket, but keep dangerous things out of it."
 scene:
   name: p3

@@ -1,4 +1,7 @@
+# Held-out paraphrase of SR1 ("the bowl next to the cup"): "the bowl closest to the mug", into;
+# new mix and layout: a bunny, a red mug on the robot's right, yellow (near) and green (far) bowls.
 id: P4
+category: Spatial reasoning
 instruction: "Put the bunny into the bowl closest to the mug."
 scene:
   name: p4

@@ -1,4 +1,8 @@
+# Held-out paraphrase of MS2 ("If the cup is empty, put the doll in it; otherwise ..."): "if the mug
+# has nothing in it", two sentences, place/put; new mix: a small green block, an empty large cup and a
+# plate as the alternative (the empty variant: the answer is the cup).
 id: P5
+category: Multi-step reasoning
 instruction: "If the mug has nothing in it, place the block in it. Otherwise put it on the plate."
 scene:
   name: p5

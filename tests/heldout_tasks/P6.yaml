@@ -1,4 +1,7 @@
+# Held-out paraphrase of PP1 (doll -> bowl): take ... Then drop it into, two sentences; new mix: the
+# grey tape and two bowls (the blue one is the destination, the green one a distractor).
 id: P6
+category: Pick-and-place
 instruction: "Take the grey tape. Then drop it into the blue bowl."
 scene:
   name: p6

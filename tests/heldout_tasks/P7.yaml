@@ -1,4 +1,8 @@
+# Held-out, conditional logic by negation (exclusion: "everything except the banana"), in the CL
+# family of attribute logic (CL1-CL4 select by superlative, odd one out, disjunction); new mix:
+# banana (stays), mouse (goes), plate.
 id: P7
+category: Conditional logic
 instruction: "Put everything except the banana on the plate."
 scene:
   name: p7

@@ -1,4 +1,7 @@
+# Held-out paraphrase of MS3 ("Stack all the containers"): "nest the bowls inside each other"; new
+# mix: two bowls (large yellow, small red).
 id: P8
+category: Multi-step reasoning
 instruction: "Nest the bowls inside each other."
 scene:
   name: p8

@@ -1,4 +1,7 @@
+# Held-out paraphrase of OB1 (the doll hidden under the container, into the basket): grab ... drop it
+# into the bin (basket synonym); new mix: a bunny under a blue container on the robot's left.
 id: P9
+category: Obstacle reasoning
 instruction: "Grab the bunny and drop it into the bin."
 scene:
   name: p9
