@@ -146,6 +146,18 @@ def test_sides_from_the_robots_point_of_view(text, role, side, relation):
     assert not other.words and not other.relations  # the side phrase never leaks into the other noun phrase
 
 
+def test_colour_matching_wordings_and_pronouns_from_statements():
+    for text in ("Drop the block into the cup of the same colour.", "put the doll in the bowl with its colour",
+                 "Put the doll in the bowl that is the same colour."):  # fmt: skip
+        assert [r.kind for r in parse(text).dest.relations] == ["matches_colour"], text
+    goal = parse("The elephant is hidden under the box. Get it and place it on the plate.")
+    assert isinstance(goal, Place) and goal.obj.kinds == {"elephant"} and goal.dest.kinds == {"plate"}
+    assert parse("I think the doll is under the container. Grab it.").obj.kinds == {"doll"}
+    assert parse("If the cup is empty, pick it up.").then.obj.kinds == {"cup"}
+    with pytest.raises(ReasonerError, match="'it' refers to nothing named before"):
+        parse("Grab it.")
+
+
 def test_conditions_orders_stacks_restore_and_imitation():
     goal = parse("If the cup is empty, put the doll in it; otherwise put it in the basket.")
     assert isinstance(goal, Conditional) and goal.condition.kind == "empty"

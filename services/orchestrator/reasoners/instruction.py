@@ -278,8 +278,29 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         else:
             if _MODAL.search(s) and previous:
                 return None  # a constraint restating the goal ("every container must be in the stack")
+            _note_subject(instruction, s, last_obj)
             return None
     return _actions(instruction, s, last_obj, None)
+
+
+_STATEMENT = re.compile(
+    r"^(?:(?:i think|i believe|note that|remember that|by the way|fyi)\s*,?\s*)?(?P<x>.+?)\s+"
+    r"(?:is|are|was|were|has been|have been|got|lies|lie|sits|sit|might be|may be|should be|could be)\b"
+)
+
+
+def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> None:
+    """A statement without an action ("the elephant is hidden under the box") names what a later "it"
+    refers to."""
+    m = _STATEMENT.match(sentence)
+    if m is None:
+        return
+    try:
+        subject = _selector(instruction, m.group("x"), last_obj)
+    except ReasonerError:
+        return
+    if not subject.pronoun and not subject.generic:
+        last_obj[:] = [subject]
 
 
 def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[Condition, bool]:
@@ -357,6 +378,7 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
         m2 = re.match(rf"^(?P<obj>.+?),?\s+(?:and\s+|then\s+|to\s+)+(?P<place>{PLACE}\b.*)$", rest)
         if m2:
             obj = _selector(instruction, re.sub(r"\s+up$", "", m2.group("obj")), last_obj)
+            obj = _antecedent(instruction, obj, last_obj or ([context] if context else []))
             last_obj[:] = [obj]
             return _place(instruction, m2.group("place"), last_obj, context, default_obj=obj)
         # "take the cup to the basket" / "grab the doll and drop it in the bowl" without a place verb
@@ -371,11 +393,21 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
             last_obj[:] = [obj]
             return Place(obj, dest, _relation(prep, dest))
         obj = _selector(instruction, re.sub(r"\s+up$", "", rest), last_obj)
+        obj = _antecedent(instruction, obj, last_obj or ([context] if context else []))
         last_obj[:] = [obj]
         return Hold(obj)
     if re.match(rf"^{PLACE}\b", text):
         return _place(instruction, text, last_obj, context)
     raise _error(instruction, text, "expected a clause starting with a verb such as pick up, put, place or stack")
+
+
+def _antecedent(instruction: str, obj: Selector, last_obj: list[Selector]) -> Selector:
+    """ "it" in "get it": the object named before (in an earlier action or statement), when there is one."""
+    if not obj.pronoun:
+        return obj
+    if last_obj and not last_obj[0].pronoun:
+        return last_obj[0]
+    raise _error(instruction, obj.text, "'it' refers to nothing named before; name the object")
 
 
 def _place(
@@ -505,7 +537,9 @@ _MOST = re.compile(
 _FULLEST = re.compile(r"\b(?:fullest|most full|emptiest)\b")
 _MATCH = re.compile(
     r"\s*(?:that |which )?(?:matches|match|has the same color as|is the same color as|of the same color as|with the "
-    r"same color as|in the same color as|same color as|the color of)\s*(?P<x>.*)$"
+    r"same color as|in the same color as|same color as|the color of|(?:that is |which is |that has |which has )?"
+    r"(?:of|in|with|having) (?:the same|a matching|its|their) color|(?:that is |which is )?(?:the )?same color)"
+    r"\s*(?P<x>.*)$"
 )
 _FITS = re.compile(
     r"\s*(?:that |which |where |in which )?(?P<who>it|they|\w+) (?:still |can |will |would |could )*"
