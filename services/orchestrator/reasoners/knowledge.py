@@ -4,7 +4,9 @@ that map words of an instruction onto knowledge predicates.
 A perception label ("small blue bowl", "toy figure", "cleaner bottle") names a kind by its
 longest known noun phrase at its end; the kind's entry says what a person knows about it. The
 phrase rules turn a descriptive clause ("something you would put in ratatouille") into predicates
-("cooking_ingredient") by keywords, so new wordings with the same keywords work too.
+("cooking_ingredient") by keywords, so new wordings with the same keywords work too. For a clause
+no rule covers, :meth:`Knowledge.predicates_by_meaning` is the optional embedding fallback: it
+compares the clause with each predicate's description (``predicates:``), never with object labels.
 """
 
 from __future__ import annotations
@@ -13,13 +15,25 @@ import dataclasses
 import functools
 import re
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+import numpy as np
 import yaml
+
+if TYPE_CHECKING:
+    from .embedding import Embedder
 
 KNOWLEDGE_FILE = Path(__file__).with_name("knowledge.yaml")
 STRONG = 0.5  # a property at least this strong makes an object a member
 FOOTPRINTS = ("box", "round")
+# The embedding fallback answers only when the clause is this close (cosine) to the best
+# predicate's description and this much closer to it than to the best description of a predicate
+# with other members. Measured with minilm on the clauses of tests/test_knowledge_embeddings.py:
+# the 18 held-out paraphrases score 0.47-0.73 on their predicate, margins 0.057-0.36; the 13
+# off-topic ones ("the capital of France", "xyzzy plugh") at most 0.426 (margin 0.012), and at
+# most 0.417 among those whose margin passes.
+MEANING_THRESHOLD = 0.45
+MEANING_MARGIN = 0.05
 
 
 @dataclasses.dataclass(frozen=True)
@@ -51,6 +65,11 @@ class Knowledge:
     rules: tuple[PhraseRule, ...]
     nouns: dict[tuple[str, ...], str]  # noun phrase (words, singular) -> kind name
     categories: dict[str, set[str]]  # category noun -> kind names
+    descriptions: dict[str, str] = dataclasses.field(default_factory=dict)  # predicate -> plain words
+    # embedder -> (predicate names, their description vectors (n, dim)); filled on first use
+    _meaning_vectors: dict[Any, tuple[tuple[str, ...], np.ndarray]] = dataclasses.field(
+        default_factory=dict, compare=False, repr=False
+    )
 
     def kind_of(self, label: str) -> Kind | None:
         """The kind a label names: its longest known noun phrase at the end (``small blue bowl`` -> bowl)."""
@@ -87,6 +106,53 @@ class Knowledge:
             if any(all(w in ws for w in alt) for alt in rule.words):
                 found.extend(p for p in rule.predicates if p not in found)
         return tuple(found)
+
+    def members(self, predicate: str) -> frozenset[str]:
+        """The kinds that have ``predicate`` at least :data:`STRONG`ly."""
+        return frozenset(name for name, kind in self.kinds.items() if kind.has(predicate) >= STRONG)
+
+    def predicates_by_meaning(self, clause: str, embedder: Embedder | None = None) -> tuple[str, ...]:
+        """The one predicate a descriptive clause means, by sentence embedding; ``()`` when unsure.
+
+        The fallback for a clause :meth:`predicates_for` finds nothing in ("something to stick the
+        pieces of a shattered mug back" -> ``("repair",)``). The clause is compared with each
+        predicate's *description*, so it picks object knowledge and the knowledge strengths rank
+        the objects (glue before tape before a cup that merely resembles "mug"). The answer is the
+        best predicate when its similarity is at least :data:`MEANING_THRESHOLD` and beats by
+        :data:`MEANING_MARGIN` the best predicate that would select other objects (a near-synonym
+        with the same members, adhesive for repair, is no rival). ``()`` when the embedder knows
+        no meanings (``PIGEY_EMBEDDINGS=none``, or ``auto`` without sentence-transformers).
+
+        ``embedder`` defaults to the process's (:func:`.embedding.embedder`).
+        """
+        if not re.search(r"[a-z]", clause.lower()) or not self.descriptions:
+            return ()
+        if embedder is None:
+            from .embedding import embedder as process_embedder
+
+            embedder = process_embedder()
+        names, table = self._description_vectors(embedder)
+        if table.shape[1] == 0:
+            return ()
+        text = " ".join(clause.split())
+        if not re.match(r"(?:something|anything)\b", text.lower()):
+            text = f"something {text}"  # the descriptions are noun phrases too ("something to ...")
+        sims = table @ embedder.embed([text])[0]  # (n,) cosines
+        order = np.argsort(-sims, kind="stable")
+        best = names[order[0]]
+        best_members = self.members(best)
+        rival = next((float(sims[i]) for i in order[1:] if self.members(names[i]) != best_members), -1.0)
+        if sims[order[0]] >= MEANING_THRESHOLD and sims[order[0]] - rival >= MEANING_MARGIN:
+            return (best,)
+        return ()
+
+    def _description_vectors(self, embedder: Embedder) -> tuple[tuple[str, ...], np.ndarray]:
+        cached = self._meaning_vectors.get(embedder)
+        if cached is None:
+            names = tuple(self.descriptions)
+            cached = (names, embedder.embed([self.descriptions[n] for n in names]))  # (n, dim)
+            self._meaning_vectors[embedder] = cached
+        return cached
 
 
 def singular(word: str) -> str:
@@ -141,4 +207,23 @@ def load(path: str | None = None) -> Knowledge:
         PhraseRule(tuple(tuple(singular(w) for w in alt) for alt in r["words"]), tuple(r["predicates"]))
         for r in data["phrases"]
     )
-    return Knowledge(kinds, rules, nouns, categories)
+    return Knowledge(kinds, rules, nouns, categories, _descriptions(data.get("predicates"), kinds, path))
+
+
+def _descriptions(section: Any, kinds: dict[str, Kind], path: str | None) -> dict[str, str]:
+    """The ``predicates:`` section, checked: a non-empty description for each predicate a kind uses."""
+    where = path or KNOWLEDGE_FILE.name
+    if not isinstance(section, dict):
+        raise ValueError(f"{where}: needs a `predicates:` mapping (predicate: description of it in plain words)")
+    used: dict[str, str] = {}  # predicate -> first kind that has it
+    for name, kind in kinds.items():
+        for predicate in kind.properties:
+            used.setdefault(predicate, name)
+    missing = [p for p in used if not (isinstance(section.get(p), str) and section[p].strip())]
+    if missing:
+        listed = ", ".join(f"{p} (used by {used[p]})" for p in missing)
+        raise ValueError(f"{where}: `predicates:` has no description for {listed}; add `<predicate>: <plain words>`")
+    unused = [p for p in section if p not in used]
+    if unused:
+        raise ValueError(f"{where}: `predicates:` describes {', '.join(map(str, unused))}, which no kind has (a typo?)")
+    return {p: " ".join(section[p].split()) for p in used}

@@ -19,6 +19,15 @@
 #   ("something you would put in ratatouille", "what a child would sleep with") selects the
 #   objects with the predicates of every rule whose words occur in it (all words of a rule's
 #   entry must occur; entries are alternatives). Rules are by keyword, never by task.
+#
+# predicates: a short description, in plain words, of every predicate a kind's properties use
+#   (loading fails when one is missing). The optional embedding fallback
+#   (Knowledge.predicates_by_meaning, reasoners/embedding.py) compares a clause no phrase rule
+#   covers with these descriptions, never with object labels: the clause picks a predicate, and
+#   the predicate's strengths pick the object (glue 1.0 before tape 0.6 for "repair"). Write each
+#   one as a person would ask for such a thing ("something to ..."), and do not let two
+#   predicates with different members read alike (an ambiguous clause then finds nothing);
+#   tests/test_knowledge_embeddings.py measures them.
 kinds:
   doll:
     synonyms: [figurine, figure, toy figure, action figure, puppet]
@@ -153,3 +162,33 @@ phrases:
     predicates: [animal]
   - words: [[office], [desk], [stationery]]
     predicates: [office]
+
+predicates:
+  toy: a toy that children play with for fun
+  soft_toy: a soft cuddly plush toy a child hugs in bed at bedtime
+  child_safe: a harmless, gentle object that is safe to handle
+  animal: a figure of an animal
+  stackable: something that can be stacked on top of another
+  edible: food that you can eat
+  vegetable: a vegetable
+  vegetarian: meat-free food for vegetarians
+  cooking_ingredient: an ingredient you cook with to make a meal or dish
+  ratatouille: a vegetable for ratatouille, the French stew
+  fruit: a piece of fruit
+  snack: a snack to nibble on between meals
+  adhesive: something sticky that bonds surfaces together
+  repair: something to fix, mend or glue the pieces of broken things back together
+  office: an office supply found on a desk at work
+  craft: a supply for arts and crafts projects
+  hazard: something dangerous that could hurt, cut or poison a person
+  wrap: something to wrap, seal or package a parcel
+  computer_input: a device for moving the cursor and clicking on a computer
+  electronic: an electronic gadget that runs on electricity
+  drinkware: a cup, mug or glass you pour a drink into and drink from
+  kitchenware: kitchenware, the dishes and utensils of a kitchen
+  serving: a plate or platter to serve food on at the table
+  storage: a container, box or bin to store, keep or put away things in
+  sharp: something with a sharp blade or point
+  cutting: a tool you cut, chop or slice things with
+  toxic: a toxic chemical that is poisonous if swallowed
+  cleaning: a product for cleaning, washing or disinfecting
