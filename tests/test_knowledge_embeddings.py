@@ -265,3 +265,29 @@ def test_description_of_an_unknown_predicate_fails_the_load(tmp_path):
     path = _write_knowledge(tmp_path, lambda d: d["predicates"].update(repiar="a typo"))
     with pytest.raises(ValueError, match="describes repiar, which no kind has"):
         load(path)
+
+
+# -- through the parser: the fallback is what the instruction grammar falls back on ---------------
+
+
+def test_the_parser_falls_back_on_meaning_and_grounds_by_knowledge(minilm, monkeypatch):
+    from services.orchestrator.reasoners import grounding as g
+    from services.orchestrator.reasoners.instruction import parse
+
+    monkeypatch.setenv("PIGEY_EMBEDDINGS", "minilm")
+    goal = parse("Pick up something that could injure a toddler and put it in the basket.")
+    assert goal.obj.predicates == ("hazard",) and goal.dest.kinds == {"basket"}
+    scene = [
+        {"label": label, "centroid_m": [0.4, y, 0.03], "extents_m": [0.06, 0.06, 0.06], "colour": None}
+        for label, y in (("doll", -0.2), ("knife", 0.0), ("banana", 0.2))
+    ]
+    assert [d["label"] for d in g.select(goal.obj, scene)] == ["knife"]
+
+
+def test_without_embeddings_an_uncovered_clause_is_a_clear_reasoner_error(monkeypatch):
+    from services.orchestrator.errors import ReasonerError
+    from services.orchestrator.reasoners.instruction import parse
+
+    monkeypatch.setenv("PIGEY_EMBEDDINGS", "none")
+    with pytest.raises(ReasonerError, match="that could injure a toddler"):
+        parse("Pick up something that could injure a toddler and put it in the basket.")

@@ -158,6 +158,15 @@ def test_colour_matching_wordings_and_pronouns_from_statements():
         parse("Grab it.")
 
 
+def test_purpose_clauses_and_what_clauses_select_by_knowledge():
+    goal = parse("Grab something to stick the broken mug back together with.")  # "to stick": no second action
+    assert isinstance(goal, Hold) and goal.obj.predicates == ("repair",)
+    assert parse("pick up what a child would sleep with").obj.predicates == ("soft_toy",)
+    goal = parse("Pick up whatever you would cook a stew with and put it on the plate.")
+    assert goal.obj.predicates == ("cooking_ingredient",) and goal.dest.kinds == {"plate"}
+    assert parse("pick up the cup and stick it in the basket").dest.kinds == {"basket"}  # "stick" still places
+
+
 def test_conditions_orders_stacks_restore_and_imitation():
     goal = parse("If the cup is empty, put the doll in it; otherwise put it in the basket.")
     assert isinstance(goal, Conditional) and goal.condition.kind == "empty"

@@ -377,10 +377,17 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
         rest = m.group("rest")
         m2 = re.match(rf"^(?P<obj>.+?),?\s+(?:and\s+|then\s+|to\s+)+(?P<place>{PLACE}\b.*)$", rest)
         if m2:
-            obj = _selector(instruction, re.sub(r"\s+up$", "", m2.group("obj")), last_obj)
-            obj = _antecedent(instruction, obj, last_obj or ([context] if context else []))
-            last_obj[:] = [obj]
-            return _place(instruction, m2.group("place"), last_obj, context, default_obj=obj)
+            saved = list(last_obj)
+            try:
+                obj = _selector(instruction, re.sub(r"\s+up$", "", m2.group("obj")), last_obj)
+                obj = _antecedent(instruction, obj, last_obj or ([context] if context else []))
+                last_obj[:] = [obj]
+                return _place(instruction, m2.group("place"), last_obj, context, default_obj=obj)
+            except ReasonerError:
+                # "something to stick the pieces back together": a purpose clause, not a second action
+                last_obj[:] = saved
+                if not re.match(r"^to\s", rest[m2.end("obj") :].strip(" ,")):
+                    raise
         # "take the cup to the basket" / "grab the doll and drop it in the bowl" without a place verb
         split = None
         if m.group("verb") in ("take", "get"):
@@ -564,6 +571,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     t = re.sub(r"\s+", " ", t).strip()
     if t in PRONOUNS or t in {"that one", "this one", "the same one", "the same object"}:
         return Selector(original, pronoun=True)
+    t = re.sub(r"^(?:what|whatever)\b", "something", t)  # "pick up what a child would sleep with"
     k = load()
     relations: list[Relation] = []
     exclude: list[Selector] = []
@@ -617,7 +625,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     m = _KNOWLEDGE_CLAUSE.match(t)
     if m:
         clause = m.group("clause")
-        found = k.predicates_for(clause)
+        found = k.predicates_for(clause) or k.predicates_by_meaning(clause)  # keyword rules, then meaning
         if not found:
             raise _error(instruction, clause, "no object knowledge rule matches this description")
         predicates.extend(found)
