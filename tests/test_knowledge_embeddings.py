@@ -291,3 +291,20 @@ def test_without_embeddings_an_uncovered_clause_is_a_clear_reasoner_error(monkey
     monkeypatch.setenv("PIGEY_EMBEDDINGS", "none")
     with pytest.raises(ReasonerError, match="that could injure a toddler"):
         parse("Pick up something that could injure a toddler and put it in the basket.")
+
+
+def test_the_fallback_is_asked_only_when_the_keyword_rules_leave_the_instruction_unparsed(monkeypatch):
+    from services.orchestrator.reasoners import knowledge
+    from services.orchestrator.reasoners.instruction import parse
+
+    asked: list[str] = []
+    monkeypatch.setattr(
+        knowledge.Knowledge, "predicates_by_meaning", lambda self, clause, embedder=None: asked.append(clause) or ()
+    )
+    # a trial split at "to" reads "the items they would want" as a clause: the rules reject it, the
+    # parse goes on at "in", and no guess by meaning is ever made
+    goal = parse("A child is coming over \u2014 put the items they would want to play with in the basket.")
+    assert goal.obj.predicates == ("toy",) and asked == []
+    with pytest.raises(Exception, match="no object knowledge rule"):
+        parse("Pick up something you would wear to a wedding.")
+    assert asked == ["you would wear to a wedding"]

@@ -24,6 +24,7 @@ The grammar is small and paraphrase-tolerant:
 
 from __future__ import annotations
 
+import contextvars
 import dataclasses
 import re
 
@@ -146,6 +147,9 @@ Step = Place | Hold | Stack | Conditional | Sequence | Restore | Imitate
 Goal = Step
 
 
+_NO_RULE = "no object knowledge rule matches this description"
+
+
 def _error(instruction: str, part: str, why: str) -> ReasonerError:
     return ReasonerError(f"the offline reasoner did not understand {part!r} in {instruction!r}: {why}")
 
@@ -219,8 +223,31 @@ _IMITATE = re.compile(
 )
 
 
+_BY_MEANING = contextvars.ContextVar("by_meaning", default=False)
+
+
 def parse(instruction: str) -> Goal:
-    """The goal an instruction asks for. Raises :class:`ReasonerError` naming the part not understood."""
+    """The goal an instruction asks for. Raises :class:`ReasonerError` naming the part not understood.
+
+    Descriptive clauses are read by the keyword rules of object knowledge; only when the whole
+    instruction fails that way is it parsed again with the embedding fallback for clauses no rule
+    covers (so a trial reading, such as splitting at the wrong "to", never succeeds by a guess).
+    """
+    try:
+        return _parse(instruction)
+    except ReasonerError as first:
+        if _NO_RULE not in str(first):
+            raise
+        token = _BY_MEANING.set(True)
+        try:
+            return _parse(instruction)
+        except ReasonerError:
+            raise first from None
+        finally:
+            _BY_MEANING.reset(token)
+
+
+def _parse(instruction: str) -> Goal:
     text = normalise(instruction)
     if not text:
         raise _error(instruction, instruction, "the instruction is empty")
@@ -625,9 +652,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     m = _KNOWLEDGE_CLAUSE.match(t)
     if m:
         clause = m.group("clause")
-        found = k.predicates_for(clause) or k.predicates_by_meaning(clause)  # keyword rules, then meaning
+        found = k.predicates_for(clause) or (k.predicates_by_meaning(clause) if _BY_MEANING.get() else ())
         if not found:
-            raise _error(instruction, clause, "no object knowledge rule matches this description")
+            raise _error(instruction, clause, _NO_RULE)
         predicates.extend(found)
         t = m.group("head")
     ws = re.findall(r"[a-z]+|\d+", t)
