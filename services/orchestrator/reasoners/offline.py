@@ -19,6 +19,8 @@
    the moves in order.
 5. Open loop: every step is planned from the first perception, with the effects of the plan's own
    actions imagined (nothing is observed).
+6. Labels that drift between perceives ("bowl", then "basin") are mapped back to the name the
+   object was first seen under (:mod:`.identity`), so a choice made early keeps its object.
 
 It never sees a task id, a success predicate or simulator state: only detections, the robot
 state, the images and the episode memory.
@@ -36,6 +38,7 @@ from ..errors import ReasonerError
 from ..tools import ToolCall
 from . import grounding as g
 from .base import Decision, Reasoner, TurnView
+from .identity import Identities
 from .instruction import Imitate, Restore, parse
 from .planner import Finished, Move, PickUp, Planner
 
@@ -95,6 +98,7 @@ class OfflineReasoner(Reasoner):
         self.planned = 0
         self.vla_tries: dict[str, int] = {}
         self.place_vla_at: dict[str, int] = {}
+        self.identities = Identities()
 
     def begin(self, instruction, tools) -> None:
         self._reset()
@@ -105,7 +109,12 @@ class OfflineReasoner(Reasoner):
     # -- the turn --------------------------------------------------------------------------------
 
     def decide(self, view: TurnView) -> Decision:
+        """Plans on stable object names (labels may drift between perceives: :mod:`.identity`); the
+        call goes out with the labels perception reports now."""
         assert self.goal is not None, "begin() first"
+        return self.identities.decision(self._decide(self.identities.view(view)))
+
+    def _decide(self, view: TurnView) -> Decision:
         if view.open_loop:
             return self._plan_step(view)
         last, result = view.last_call, view.last_result
