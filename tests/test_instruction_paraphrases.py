@@ -200,8 +200,7 @@ PICK_AND_PLACE = [
     case("Grab the banana and put it on the plate.", P("banana", "plate", "on")),
     case("Take the mouse and place it in the basket", P("mouse", "basket", "in")),
     case("Could you please put the bunny in the basket?", P("bunny", "basket", "in")),
-    bug(
-        "politeness 'I'd like you to' is not stripped (only 'I would like you to'): no action found",
+    case(
         "I'd like you to place the knife in the box.",
         P("knife", "container", "in"),
     ),
@@ -216,14 +215,12 @@ PICK_AND_PLACE = [
     case("Take the knife to the plate.", P("knife", "plate", "on")),
     case("Put the dolls in the basket.", P(sel("doll", quantity="all"), "basket", "in")),
     case("Put a block in the bowl.", P("block", "bowl", "in")),
-    bug(
-        "the politeness word 'kindly' before the verb: no action found",
+    case(
         "Kindly move the bottle onto the plate.",
         P("bottle", "plate", "on"),
     ),
     case("Hey robot, can you grab the rabbit and drop it in the hamper?", P("bunny", "basket", "in")),
-    bug(
-        "'would you mind <verb>ing' is not understood: no action found",
+    case(
         "Would you mind putting the cup on the plate?",
         P("cup", "plate", "on"),
     ),
@@ -234,13 +231,11 @@ PICK_AND_PLACE = [
     case("Set the figurine inside the bowl.", P("doll", "bowl", "in")),
     case("Put the glue stick in the mug", P("glue", "cup", "in")),
     case("Toss the banana into the basket!", P("banana", "basket", "in")),
-    bug(
-        "'I need X in Y' (the wanted state) is not read as putting X in Y: no action found",
+    case(
         "I need the doll in the bowl.",
         P("doll", "bowl", "in"),
     ),
-    bug(
-        "'X goes on Y' is not read as putting X on Y: no action found",
+    case(
         "The banana goes on the plate.",
         P("banana", "plate", "on"),
     ),
@@ -262,13 +257,11 @@ PICK_AND_PLACE = [
         P("doll", "basket", "in"),
     ),
     case("Go ahead and lay the tape on the plate.", P("tape", "plate", "on")),
-    bug(
-        "'over to' splits at 'over' (read as 'on'): relation 'on' with dest 'to the basket' instead of 'in' the basket",
+    case(
         "Carry the computer mouse over to the basket.",
         P("mouse", "basket", "in"),
     ),
-    bug(
-        "a trailing 'for me' becomes part of the destination: unknown word 'me'",
+    case(
         "Can you stick the banana in the bowl for me?",
         P("banana", "bowl", "in"),
     ),
@@ -439,8 +432,7 @@ QUANTITIES = [
     case("Put every toy in the basket.", P(sel(TOYS, quantity="all"), "basket", "in")),
     case("Put the doll in a container.", P("doll", sel(kinds_ge=CONTAINERS), "in")),
     case("Grab any one of the cups.", H("cup")),
-    bug(
-        "'both' is ignored: quantity 'one' instead of all/2",
+    case(
         "Put both bowls in the basket.",
         P(sel("bowl", quantity=("all", 2)), "basket", "in"),
     ),
@@ -459,8 +451,7 @@ CONDITIONS = [
         "If the bowl is empty, put the banana in it, otherwise put the banana on the plate.",
         C("empty", "bowl", P("banana", "bowl", "in"), P("banana", "plate", "on")),
     ),
-    bug(
-        "'in case' is not read as 'if': the condition is skipped as context and '; otherwise ...' fails as a clause",
+    case(
         "In case the cup has something in it, put the doll in the basket; otherwise put the doll in the cup.",
         C("occupied", "cup", P("doll", "basket", "in"), P("doll", "cup", "in")),
     ),
@@ -486,13 +477,11 @@ CONDITIONS = [
         "If the basket is full, put the block in the bowl; if not, put it in the basket.",
         C("occupied", "basket", P("block", "bowl", "in"), P("block", "basket", "in")),
     ),
-    bug(
-        "the inverted conditional 'should X be empty' is not a condition: skipped, 'into it' refers to nothing",
+    case(
         "Should the cup be empty, drop the block into it.",
         C("empty", "cup", P("block", "cup", "in")),
     ),
-    bug(
-        "'when X is clear' is not a condition: skipped, 'on it' refers to nothing",
+    case(
         "When the plate is clear, put the banana on it.",
         C("empty", "plate", P("banana", "plate", "on")),
     ),
@@ -599,8 +588,7 @@ RELATIONS = [
         "Put the doll in the bowl that is the same colour as the doll.",
         P("doll", sel("bowl", relations=[("matches_colour", "doll")]), "in"),
     ),
-    bug(
-        "the possessive \"the bunny's colour\" is not understood: unknown word 's'",
+    case(
         "Put the bunny in the bowl that matches the bunny's colour.",
         P("bunny", sel("bowl", relations=[("matches_colour", "bunny")]), "in"),
     ),
@@ -707,13 +695,11 @@ STACKING = [
     case("Stack the bowls.", S(sel("bowl", quantity="all"))),
     case("Pile the cups on top of each other.", S(sel("cup", quantity="all"))),
     case("Stack the blocks into a tower.", S(sel("block", quantity="all"))),
-    bug(
-        "'put Xs on top of each other' is not a stack (only stack/nest/pile verbs): no destination",
+    case(
         "Put the cups on top of each other.",
         S(sel("cup", quantity="all")),
     ),
-    bug(
-        "'make a tower out of Xs' is not a stack: no action found",
+    case(
         "Make a tower out of the blocks.",
         S(sel("block", quantity="all")),
     ),
@@ -730,19 +716,16 @@ STACKING = [
 
 RESTORE = [
     case("Put everything back where it was after I shuffle.", R),
-    bug(
-        "restore wording 'return ... to its starting position' is not recognised: no action found",
+    case(
         "Once I've moved things around, return every object to its starting position.",
         R,
     ),
-    bug(
-        "restore wording 'set everything back the way it was' is not recognised ('put ... back' and 'how it was' only)",
+    case(
         "After I mess up the table, set everything back the way it was.",
         R,
     ),
     case("Remember this layout; later, put things back exactly as they are now.", R),
-    bug(
-        "restore wording 'undo whatever I change' is not recognised (only 'undo the shuffle')",
+    case(
         "Undo whatever I change while you're not looking.",
         R,
     ),
@@ -750,20 +733,17 @@ RESTORE = [
 ]
 
 IMITATE = [
-    bug("imitation wording 'watch me, then do the same' is not recognised", "Watch me, then do the same.", I),
-    bug(
-        "imitation wording 'I'll show you ...; then you do it' is not recognised",
+    case("Watch me, then do the same.", I),
+    case(
         "I'll show you once; then you do it.",
         I,
     ),
     case("Do what I do.", I),
-    bug(
-        "imitation wording 'repeat the same steps' is not recognised (only 'repeat what/my/the moves')",
+    case(
         "Observe my hands and repeat the same steps afterwards.",
         I,
     ),
-    bug(
-        "imitation wording 'follow my example' / 'the same way' is not recognised",
+    case(
         "Follow my example: watch what I move and then move things the same way.",
         I,
     ),

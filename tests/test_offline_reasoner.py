@@ -193,7 +193,7 @@ def test_conditions_orders_stacks_restore_and_imitation():
 @pytest.mark.parametrize(
     "text, part",
     [
-        ("dance for me", "dance for me"),
+        ("dance for me", "dance"),
         ("put the doll in the flurble", "the flurble"),
         ("pick up something you would wear to a wedding", "you would wear to a wedding"),
     ],

@@ -172,6 +172,34 @@ _REPLACEMENTS = (
     (r"\bit's\b", "it is"),
     (r"\bthere's\b", "there is"),
     (r"\byou'll\b", "you will"),
+    (r"\bi'd\b", "i would"),
+    (r"\bi'll\b", "i will"),
+    (r"\b(?:you've|you have)\b", "you have"),
+    (r"(\w)'s\b", r"\1"),  # possessive: "the bunny's colour" -> "the bunny colour"
+    # gerunds after "before/after/by/start by/mind": the verb's plain form
+    (r"\b(put|set|get|cut)ting\b", r"\1"),
+    (r"\b(grab|drop|stop)bing\b|\b(drop|stop)ping\b", lambda m: m.group(1) or m.group(2)),
+    (r"\b(plac|mov|tak|stor|leav|plac)ing\b", r"\1e"),
+    (r"\b(pick|stack|nest|pile|lift|fetch|carry|carri|transfer|hold|bring)ing\b", r"\1"),
+    (r"^\s*(?:start|begin) (?:by|with) ", "first "),
+    (r"^\s*(?:kindly|do me a favou?r and)\s+", ""),
+    (r"\b(?:would|do) you mind\s+", ""),
+    (r"\s+for me\b", ""),
+    (r"\bover\s+(to|into|onto)\b", r"\1"),
+    (r"\bpick\s+out\b", "pick up"),
+    (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b", r"\1 \2"),
+    (r"^\s*(?:in case|when|whenever|provided that|as long as)\s+", "if "),
+    (r"^\s*should\s+(.+?)\s+be\s+(empty|full|occupied|clear|free)\b", r"if \1 is \2"),
+    # statements of where a thing should end up: "the banana goes on the plate", "i need the doll in the bowl"
+    (r"^\s*i\s+(?:need|want|would like)\s+(?!you\b)(.+?)\s+(in|into|inside|on|onto)\s+", r"put \1 \2 "),
+    (
+        r"^\s*(?!if\b)(.+?)\s+(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
+        r"put \1 \2 ",
+    ),
+    # building a stack: "put the cups on top of each other", "make a tower out of the blocks"
+    (r"^\s*(?:put|place|set)\s+(.+?)\s+(?:onto|on|in|into|inside)\s+(?:each other|one another)\b", r"stack \1"),
+    (r"^\s*(?:make|build|form)\s+(?:a |one )?(?:tower|stack|pile)\s+(?:out\s+)?(?:of|with|from)\s+", "stack "),
+    (r"\b(?:both|the two)\s+(?=[a-z]+s\b)", "all the "),
     (r"\b(put|place|set|lay|drop)\s+(it|them)\s+down\b", r"\1 \2"),
     (r"\b(put|place|set|lay)\s+down\b", r"\1"),
     (r"\bcolour\b", "color"),
@@ -215,11 +243,14 @@ def sentences(text: str) -> list[str]:
 _RESTORE = re.compile(
     r"\b(?:restore|put (?:everything|all|them|it|things|the objects)(?: \w+)? back|how (?:it|they|things|everything) "
     r"(?:was|were|looked)|original (?:position|place|arrangement|layout|state|spot)s?|where (?:they|it) (?:was|were) "
-    r"(?:at|in) the (?:start|beginning)|undo the shuffle|reset (?:the|everything) to)"
+    r"(?:at|in) the (?:start|beginning)|undo the shuffle|reset (?:the|everything) to|"
+    r"(?:starting|initial|start|first) (?:position|place|spot|location|arrangement|layout)s?|the way (?:it|they|things|"
+    r"everything) (?:was|were)|back (?:the way|as) (?:it|they) (?:was|were)|undo (?:whatever|what|the|my|any|all)\b)"
 )
 _IMITATE = re.compile(
     r"\b(?:demo|demos|demonstrat\w*|replay|imitate|mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
-    r"do what i (?:did|do|showed)|same moves|what i showed)"
+    r"do what i (?:did|do|showed)|same moves|what i showed|watch me|do the same|(?:i will|let me) show you|"
+    r"follow my (?:example|lead)|repeat the same|same steps|copy me)"
 )
 
 
