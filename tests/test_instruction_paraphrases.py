@@ -393,8 +393,7 @@ EXCLUSION = [
         "Put everything on the table in the basket except the mouse.",
         P(sel("*", quantity="all", exclude=["mouse"]), "basket", "in"),
     ),
-    bug(
-        "a leading exclusion clause is dropped as context: the banana is not excluded",
+    case(
         "Excluding the banana, put all the food in the bowl.",
         P(sel({"banana", "eggplant"}, quantity="all", exclude=["banana"]), "bowl", "in"),
     ),
@@ -414,8 +413,7 @@ ODD_ONE_OUT = [
         H(sel("*", odd=True)),
     ),
     case("Move the thing that is different from the others onto the plate.", P(sel("*", odd=True), "plate", "on")),
-    bug(
-        "a question naming the object is not an antecedent: 'it' refers to nothing",
+    case(
         "Which one doesn't belong? Put it on the plate.",
         P(sel("*", odd=True), "plate", "on"),
     ),
@@ -455,14 +453,11 @@ CONDITIONS = [
         "In case the cup has something in it, put the doll in the basket; otherwise put the doll in the cup.",
         C("occupied", "cup", P("doll", "basket", "in"), P("doll", "cup", "in")),
     ),
-    bug(
-        "'unless' is not understood: parsed as Place(doll in the *bowl* with relation empty) - the wrong destination, "
-        "no condition",
+    case(
         "Put the doll in the basket unless the bowl is empty.",
         C("occupied", "bowl", P("doll", "basket", "in")),
     ),
-    bug(
-        "a leading 'unless' clause is not a condition: it is skipped and 'on it' refers to nothing",
+    case(
         "Unless the plate is occupied, set the cup on it.",
         C("empty", "plate", P("cup", "plate", "on")),
     ),
@@ -485,8 +480,7 @@ CONDITIONS = [
         "When the plate is clear, put the banana on it.",
         C("empty", "plate", P("banana", "plate", "on")),
     ),
-    bug(
-        "a trailing 'if' condition is not understood; '; otherwise ...' fails as a clause",
+    case(
         "Put the elephant in the bowl if the bowl is empty; otherwise put it in the basket.",
         C("empty", "bowl", P("elephant", "bowl", "in"), P("elephant", "basket", "in")),
     ),
@@ -501,14 +495,11 @@ CONDITIONS = [
             P(sel("block", colours={"blue"}), "cup", "in"),
         ),
     ),
-    bug(
-        "'unless ..., in which case ...' is not understood: 'unless' becomes an unknown word of the destination",
+    case(
         "Put the doll in the cup unless the cup is full, in which case put it in the basket.",
         C("occupied", "cup", P("doll", "basket", "in"), P("doll", "cup", "in")),
     ),
-    bug(
-        "a sentence 'Otherwise, put ...' (with a comma) becomes an unconditional step: Sequence[If(empty bowl) "
-        "mouse->bowl; mouse->plate]",
+    case(
         "If the bowl has nothing in it, put the mouse in the bowl. Otherwise, put the mouse on the plate.",
         C("empty", "bowl", P("mouse", "bowl", "in"), P("mouse", "plate", "on")),
     ),
@@ -530,13 +521,11 @@ ORDER = [
         Q(P("block", "bowl", "in"), P("bowl", "basket", "in")),
     ),
     case("Grab the tape, then drop it in the basket.", P("tape", "basket", "in")),
-    bug(
-        "'A after you B' (reversed order) is not understood: 'after' becomes an unknown word of the destination",
+    case(
         "Put the doll in the basket after you put the cup on the plate.",
         Q(P("cup", "plate", "on"), P("doll", "basket", "in")),
     ),
-    bug(
-        "a leading 'before you ...' clause is dropped as context: only cup->plate, the doll is never moved",
+    case(
         "Before you move the doll into the basket, set the cup on the plate.",
         Q(P("cup", "plate", "on"), P("doll", "basket", "in")),
     ),
@@ -659,23 +648,19 @@ SIDES = [
 ]
 
 OCCLUSION = [
-    bug(
-        "a statement and an action joined by ';' in one sentence: no action found",
+    case(
         "The doll is under the box; fetch it.",
         H("doll"),
     ),
-    bug(
-        "'get it out' leaves 'out' unknown ('there's a X hidden ...' is also not noted as the antecedent)",
+    case(
         "There's a bunny hidden under the container. Get it out and put it in the basket.",
         P("bunny", "basket", "in"),
     ),
-    bug(
-        "'I hid X under ...' is not noted as the antecedent of 'it'",
+    case(
         "I hid the elephant under the box. Retrieve it.",
         H("elephant"),
     ),
-    bug(
-        "a statement before ' - ' is dropped as context without noting its subject: 'it' refers to nothing",
+    case(
         "The block is covered by the container - pick it up and put it on the plate.",
         P("block", "plate", "on"),
     ),
@@ -781,11 +766,7 @@ REJECTED = [
     ("Fold the towel.", "fold the towel"),
     ("Pick up something you could write a letter with.", "write a letter"),
     ("Turn on the lights.", "turn on the lights"),
-    (
-        "Put the doll in the bowl. Then dance.",
-        "dance",
-        "a sentence without a known action is silently dropped: parses as Place(doll in bowl)",
-    ),
+    ("Put the doll in the bowl. Then dance.", "dance"),
     ("Put the zebra on the plate.", "zebra"),
 ]
 

@@ -191,9 +191,14 @@ _REPLACEMENTS = (
     (r"^\s*(?:in case|when|whenever|provided that|as long as)\s+", "if "),
     (r"^\s*should\s+(.+?)\s+be\s+(empty|full|occupied|clear|free)\b", r"if \1 is \2"),
     # statements of where a thing should end up: "the banana goes on the plate", "i need the doll in the bowl"
-    (r"^\s*i\s+(?:need|want|would like)\s+(?!you\b)(.+?)\s+(in|into|inside|on|onto)\s+", r"put \1 \2 "),
     (
-        r"^\s*(?!if\b)(.+?)\s+(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
+        r"^\s*i\s+(?:need|want|would like)\s+((?:the|a|an|this|these|those|all|every)\s+[a-z ]+?)\s+"
+        r"(in|into|inside|on|onto)\s+",
+        r"put \1 \2 ",
+    ),
+    (
+        r"^\s*((?:the|a|an|this|these|those|every|all|each)\s+(?:(?!\b(?:that|which|who)\b)[a-z ])+?)\s+"
+        r"(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
         r"put \1 \2 ",
     ),
     # building a stack: "put the cups on top of each other", "make a tower out of the blocks"
@@ -290,8 +295,18 @@ def _parse(instruction: str) -> Goal:
     last_obj: list[Selector] = []
     unused: list[str] = []
     for sentence in sentences(text):
+        m = re.match(r"^(?:otherwise|else|if not)\b,?\s*(?P<rest>.+)$", sentence)
+        if m and steps and isinstance(steps[-1], Conditional) and steps[-1].otherwise is None:
+            cond = steps[-1]  # "If X, A. Otherwise, B."
+            otherwise = _actions(instruction, m.group("rest"), last_obj, cond.condition.subject)
+            steps[-1] = Conditional(cond.condition, cond.then, otherwise)
+            continue
         step = _sentence(instruction, sentence, steps, last_obj)
         if step is None:
+            if steps and _SEQUENCING.match(sentence):  # "... Then dance.": an order it cannot follow
+                raise _error(
+                    instruction, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'"
+                )
             unused.append(sentence)
             continue
         if isinstance(step, Conditional) and step.then is None and steps:  # "A. If there is no X, B": A else B
@@ -311,8 +326,70 @@ def _parse(instruction: str) -> Goal:
 _MODAL = re.compile(r"\b(?:must|should|make sure|ensure|needs? to|has to|have to)\b")
 
 
+_SEQUENCING = re.compile(r"^(?:first(?:ly)?|then|next|after that|afterwards|finally|lastly|and then|and)\b[,\s]*")
+_VERB = rf"(?:{PICK}|{PLACE}|{STACK})\b"
+_LEADING_EXCLUSION = re.compile(
+    r"^(?:excluding|except(?: for)?|apart from|other than|besides|save for|but not) (?P<x>[^,]+), (?P<rest>.+)$"
+)
+
+
+def _negate(cond: Condition) -> Condition:
+    opposite = {"empty": "occupied", "occupied": "empty", "exists": "absent", "absent": "exists"}
+    return Condition(opposite[cond.kind], cond.subject)
+
+
+def _in_order(first: Step, second: Step) -> Sequence:
+    steps: list[Step] = []
+    for step in (first, second):
+        steps.extend(step.steps if isinstance(step, Sequence) else (step,))
+    return Sequence(tuple(steps))
+
+
 def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: list[Selector]) -> Step | None:
-    s = re.sub(r"^(?:first(?:ly)?|then|next|after that|afterwards|finally|lastly|and then|and)\b[,\s]*", "", sentence)
+    s = _SEQUENCING.sub("", sentence)
+    # "unless C, A" / "A unless C[, in which case B]": A when C does not hold
+    m = re.match(r"^unless (?P<cond>.+?), (?P<then>.+)$", s) or re.match(
+        r"^(?P<then>.+?),? unless (?P<cond>.+?)(?:,? in which case,? (?P<else>.+))?$", s
+    )
+    if m:
+        cond, negated = _condition(instruction, m.group("cond"), last_obj)
+        then = _actions(instruction, m.group("then"), last_obj, cond.subject)
+        other = m.groupdict().get("else")
+        otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
+        return Conditional(cond if negated else _negate(cond), then, otherwise)
+    # "A if C[; otherwise B]": the condition after the action
+    m = re.match(rf"^(?P<then>{_VERB}.+?),? if (?P<cond>.+?)(?:(?:,|;)? (?:otherwise|else|if not),? (?P<else>.+))?$", s)
+    if m:
+        cond, negated = _condition(instruction, m.group("cond"), last_obj)
+        then = _actions(instruction, m.group("then"), last_obj, cond.subject)
+        otherwise = _actions(instruction, m.group("else"), last_obj, cond.subject) if m.group("else") else None
+        return Conditional(_negate(cond) if negated else cond, then, otherwise)
+    # order by "before"/"after": "before you A, B" (B first), "A after you B" (B first)
+    m = re.match(r"^before (?:you |that )?(?P<later>.+?), (?P<sooner>.+)$", s) or re.match(
+        rf"^(?P<sooner>{_VERB}.+?),? before (?:you |that )?(?P<later>{_VERB}.+)$", s
+    )
+    if m is None:
+        m = re.match(r"^after (?:you have |you |having )(?P<sooner>.+?), (?P<later>.+)$", s) or re.match(
+            rf"^(?P<later>{_VERB}.+?),? after (?:you have |you |having )(?P<sooner>{_VERB}.+)$", s
+        )
+    if m:
+        sooner = _actions(instruction, m.group("sooner"), last_obj, None)
+        later = _actions(instruction, m.group("later"), last_obj, None)
+        return _in_order(sooner, later)
+    m = _LEADING_EXCLUSION.match(s)
+    if m and re.match(rf"^{_VERB}", m.group("rest")):
+        step = _actions(instruction, m.group("rest"), last_obj, None)
+        if isinstance(step, (Place, Hold, Stack)):
+            excluded = tuple(
+                _selector(instruction, x, last_obj) for x in re.split(r"\s+(?:and|or|nor)\s+|,\s*", m.group("x"))
+            )
+            return dataclasses.replace(step, obj=dataclasses.replace(step.obj, exclude=(*step.obj.exclude, *excluded)))
+        return step
+    # "the doll is under the box; fetch it": a statement, then the action
+    m = re.match(rf"^(?P<said>[^;]+); (?P<rest>{_VERB}.+)$", s)
+    if m:
+        _note_subject(instruction, m.group("said"), last_obj)
+        s = m.group("rest")
     m = re.match(
         r"^if (?P<cond>.+?), (?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not),? (?P<else>.+))?$", s
     )
@@ -331,6 +408,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         for i in range(1, len(parts)):
             rest = ", ".join(parts[i:])
             if re.match(rf"^(?:{PICK}|{PLACE}|{STACK})\b", rest):
+                _note_subject(instruction, ", ".join(parts[:i]), last_obj)  # "the block is covered, pick it up"
                 s = rest
                 break
         else:
@@ -347,10 +425,30 @@ _STATEMENT = re.compile(
 )
 
 
+_HID = re.compile(
+    r"^(?:i|we|someone|somebody) (?:have |has )?(?:hid|hidden|put|placed|left|dropped|covered|moved|stashed|tucked) "
+    r"(?P<x>.+?) (?:under|in|inside|behind|beneath|below|on)\b"
+)
+_THERE_IS = re.compile(
+    r"^there (?:is|are) (?P<x>.+?) (?:hidden |covered |lying |sitting |tucked )?(?:under|beneath|below|inside|behind)\b"
+)
+_QUESTION = re.compile(r"^(?:which|what) (?P<x>\w+) (?P<rest>.+)$")
+
+
 def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> None:
-    """A statement without an action ("the elephant is hidden under the box") names what a later "it"
-    refers to."""
-    m = _STATEMENT.match(sentence)
+    """A statement without an action ("the elephant is hidden under the box", "I hid the doll under the
+    box", "which one does not belong?") names what a later "it" refers to."""
+    m = _HID.match(sentence) or _THERE_IS.match(sentence)
+    q = _QUESTION.match(sentence)
+    if m is None and q is not None:
+        try:
+            subject = _selector(instruction, f"the {q.group('x')} that {q.group('rest')}", last_obj)
+        except ReasonerError:
+            return
+        if subject.odd_one_out or subject.relations or subject.predicates or subject.kinds:
+            last_obj[:] = [subject]
+        return
+    m = m or _STATEMENT.match(sentence)
     if m is None:
         return
     try:
