@@ -246,13 +246,11 @@ PICK_AND_PLACE = [
         P(sel({"knife", "scissors"}, quantity="all"), "container", "in"),
     ),
     case("Pick up the bunny, please.", H("bunny")),
-    bug(
-        "'from the bowl' makes the bowl the head noun: obj kinds {bowl} instead of the doll",
+    case(
         "Grab the doll from the bowl and put it on the plate.",
         P("doll", "plate", "on"),
     ),
-    bug(
-        "the verb 'remove' is unknown: no action found",
+    case(
         "Remove the doll from the bowl and put it in the basket.",
         P("doll", "basket", "in"),
     ),
@@ -288,8 +286,7 @@ WORLD_KNOWLEDGE = [
         "Pick up an item for cutting vegetables.",
         H(sel({"knife", "scissors"})),
     ),
-    bug(
-        "'a piece of fruit': the word 'piece' is not known",
+    case(
         "Fetch a piece of fruit and put it in the bowl.",
         P("banana", "bowl", "in"),
     ),
@@ -400,15 +397,12 @@ EXCLUSION = [
 ]
 
 ODD_ONE_OUT = [
-    bug(
-        "odd-one-out wording 'does not go with the others' is read as a knowledge clause (no rule matches); 'pick "
-        "out' also leaves 'out' unknown",
+    case(
         "Pick out the item that doesn't go with the others and put it in the bowl.",
         P(sel("*", odd=True), "bowl", "in"),
     ),
     case("Put the odd one out in the basket.", P(sel("*", odd=True), "basket", "in")),
-    bug(
-        "'whichever' is not read like 'whatever': unknown word",
+    case(
         "Grab whichever object doesn't match the rest.",
         H(sel("*", odd=True)),
     ),
@@ -514,9 +508,7 @@ ORDER = [
         "Put the cup on the plate. After that, put the doll in the cup.",
         Q(P("cup", "plate", "on"), P("doll", "cup", "in")),
     ),
-    bug(
-        "'and afterwards' does not split the clause: Place(obj 'the block in the bowl and afterwards move the bowl' = "
-        "bowl, in basket); the block is never moved",
+    case(
         "Place the block in the bowl and afterwards move the bowl into the basket.",
         Q(P("block", "bowl", "in"), P("bowl", "basket", "in")),
     ),
@@ -534,14 +526,11 @@ ORDER = [
         "Start by putting the knife in the box, and then put the scissors in the box too.",
         Q(P("knife", "container", "in"), P("scissors", "container", "in")),
     ),
-    bug(
-        "'pick up X, put it in Y' (comma, no 'and') is not split: 'put' becomes an unknown word of the object",
+    case(
         "Pick up the banana, put it in the bowl, then put the bowl on the plate.",
         Q(P("banana", "bowl", "in"), P("bowl", "plate", "on")),
     ),
-    bug(
-        "', and finally' does not split the clause: one Place(glue in cup) whose object text swallows the first step; "
-        "the mouse is never moved",
+    case(
         "Put the mouse on the plate, and finally put the glue in the cup.",
         Q(P("mouse", "plate", "on"), P("glue", "cup", "in")),
     ),
@@ -556,8 +545,7 @@ ORDER = [
 ]
 
 RELATIONS = [
-    bug(
-        "'nearest' (without 'to') is not a relation: the destination's head noun becomes the cup",
+    case(
         "Put the banana in the bowl nearest the cup.",
         P("banana", sel("bowl", relations=[("next_to", "cup")]), "in"),
     ),
@@ -596,13 +584,11 @@ RELATIONS = [
         "Put the banana in the bowl with the fewest things in it.",
         P("banana", sel("bowl", relations=[("fewest_items", None)]), "in"),
     ),
-    bug(
-        "'that has nothing on it' is not an 'empty' relation: unknown word 'it'",
+    case(
         "Put the doll on the plate that has nothing on it.",
         P("doll", sel("plate", relations=[("empty", None)]), "on"),
     ),
-    bug(
-        "'that (already) has something in it' is not an 'occupied' relation: unknown word 'it'",
+    case(
         "Put the mouse in a bowl that already has something in it.",
         P("mouse", sel("bowl", relations=[("occupied", None)]), "in"),
     ),
@@ -664,13 +650,11 @@ OCCLUSION = [
         "The block is covered by the container - pick it up and put it on the plate.",
         P("block", "plate", "on"),
     ),
-    bug(
-        "the participle phrase 'hidden under the container' is not understood: unknown word 'hidden'",
+    case(
         "Pick up the block hidden under the container.",
         H("block"),
     ),
-    bug(
-        "the verb 'find' is unknown: no action found",
+    case(
         "The mouse might be under the box. Find it and put it on the plate.",
         P("mouse", "plate", "on"),
     ),

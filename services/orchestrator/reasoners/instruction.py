@@ -31,7 +31,10 @@ import re
 from ..errors import ReasonerError
 from .knowledge import load, singular
 
-PICK = r"(?:pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|retrieve|collect|hand\s+me|give\s+me)"
+PICK = (
+    r"(?:pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|retrieve|collect|hand\s+me|give\s+me|remove|"
+    r"find|locate)"
+)
 PLACE = r"(?:put|place|set|drop|move|leave|lay|transfer|stick|toss|throw|store|deposit|bring|carry|relocate)"
 STACK = r"(?:stack|nest|pile)"
 PREP_IN = {"in", "into", "inside", "within"}
@@ -501,7 +504,11 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         if isinstance(step, Place):
             return dataclasses.replace(step, keep_out=(*step.keep_out, keep_out))
         return step
-    parts = [p.strip(" ,") for p in re.split(r",? (?:and )?then |, and after that |; ", text) if p.strip(" ,")]
+    splits = (
+        rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly)\b,? |; |"
+        rf", (?={PICK}\b|{PLACE}\b)"
+    )
+    parts = [p.strip(" ,") for p in re.split(splits, text) if p.strip(" ,")]
     parts = [re.sub(r",?\s+(?:first|at first|to begin with|next|last|afterwards|after that)$", "", p) for p in parts]
     merged: list[str] = []
     for p in parts:  # "grab the cup then place it in the basket": one pick-and-place
@@ -680,7 +687,7 @@ _EXCLUDE = re.compile(
 )
 _NEXT_TO = re.compile(
     r"\s*(?:that is |which is |that's |sitting |standing |placed )?(?:right )?(?:next to|beside|near|nearest to|"
-    r"closest to|close to|adjacent to|by|alongside|nearby)\s+(?P<x>.+)$"
+    r"closest to|close to|adjacent to|by|alongside|nearby|nearest|closest)\s+(?P<x>.+)$"
 )
 _SIDE_OF = re.compile(
     r"\s*(?:that is |which is |that's |that are |which are |sitting |standing |placed |lying )?"
@@ -711,13 +718,21 @@ _FITS = re.compile(
 _ODD = re.compile(
     r"(?:that |which )?(?:does not|do not) (?:belong|fit in|match)(?: with the others| with the rest| in the group)?|"
     r"odd (?:one )?out|odd (?:\w+ )?out|(?:that |which )?(?:is|looks) different from the (?:others|rest)|"
-    r"the odd one(?: out)?"
+    r"the odd one(?: out)?|(?:that |which )?(?:does not|do not) (?:go|fit|belong) (?:in )?with the (?:others|rest)|"
+    r"(?:that |which )?(?:does not|do not) match (?:the others|the rest)"
 )
 _KNOWLEDGE_CLAUSE = re.compile(
     r"^(?P<head>.*?\b(?:something|anything|object|objects|item|items|thing|things|one|ones|toys?|stuff|everything))"
     r"\s+(?P<clause>(?:that|which|you|a|an|they|i|we|someone|people|kids?|children|child|one|to|for|used|useful)\b.*)$"
 )
-_EMPTY = re.compile(r"\s*(?:that is |which is |that are |which are )?(?:empty|free|unoccupied|clear)\b")
+_EMPTY = re.compile(
+    r"\s*(?:that is |which is |that are |which are )?(?:empty|free|unoccupied|clear)\b|"
+    r"\s*(?:that |which )?(?:has|have|contains|holds) nothing(?: (?:in|on|inside) (?:it|them))?"
+)
+_OCCUPIED = re.compile(
+    r"\s*(?:that |which )?(?:already )?(?:has|have|contains|holds) (?:something|anything|stuff|items?|objects?|"
+    r"things?)(?: (?:in|on|inside) (?:it|them))?$"
+)
 
 
 def _selector(instruction: str, text: str, last_obj: list[Selector], reference: Selector | None = None) -> Selector:
@@ -727,7 +742,21 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     t = re.sub(r"\s+", " ", t).strip()
     if t in PRONOUNS or t in {"that one", "this one", "the same one", "the same object"}:
         return Selector(original, pronoun=True)
-    t = re.sub(r"^(?:what|whatever)\b", "something", t)  # "pick up what a child would sleep with"
+    t = re.sub(r"^(?:what|whatever|whichever)\b", "something", t)  # "pick up what a child would sleep with"
+    # locators that only say where the object is now: "the doll from the bowl", "the block hidden under the box"
+    t = re.sub(
+        r"\s+(?:that is |which is )?(?:hidden |covered |tucked |lying |sitting )?"
+        r"(?:under|beneath|below|underneath)\s+.+$",
+        "",
+        t,
+    )
+    t = re.sub(
+        r"(?<!apart)(?<!away)(?<!different)(?<!far)(?<!farthest)(?<!furthest)(?<!other)"
+        r"\s+(?:from|out of|off)\s+(?:the|a|an|that|this)\s+[a-z ]+$",
+        "",
+        t,
+    )
+    t = re.sub(r"\b(?:a\s+)?(?:piece|pair|bit|kind|sort|type)\s+of\s+", "", t)
     k = load()
     relations: list[Relation] = []
     exclude: list[Selector] = []
@@ -774,6 +803,10 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     if _EMPTY.search(t) and not re.search(r"\bempty\b.*\b(?:of|out)\b", t):
         relations.append(Relation("empty"))
         t = _EMPTY.sub(" ", t)
+    m = _OCCUPIED.search(t)
+    if m:
+        relations.append(Relation("occupied"))
+        t = t[: m.start()]
     if re.search(r"\b(?:occupied|full|filled|non-empty)\b", t):
         relations.append(Relation("occupied"))
         t = re.sub(r"\b(?:that is |which is )?(?:occupied|full|filled|non-empty)\b", " ", t)
