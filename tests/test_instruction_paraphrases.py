@@ -411,8 +411,7 @@ ODD_ONE_OUT = [
         "Which one doesn't belong? Put it on the plate.",
         P(sel("*", odd=True), "plate", "on"),
     ),
-    bug(
-        "the verb 'find' is unknown: no action found",
+    case(
         "Find the object that is the odd one out and drop it in the basket.",
         P(sel("*", odd=True), "basket", "in"),
     ),
@@ -455,9 +454,7 @@ CONDITIONS = [
         "Unless the plate is occupied, set the cup on it.",
         C("empty", "plate", P("cup", "plate", "on")),
     ),
-    bug(
-        "after 'if there is X', an object 'it' does not refer to X (only a destination 'it' uses the condition's "
-        "subject)",
+    case(
         "If there is a knife on the table, put it in the box.",
         C("exists", "knife", P("knife", "container", "in")),
     ),
@@ -479,8 +476,7 @@ CONDITIONS = [
         C("empty", "bowl", P("elephant", "bowl", "in"), P("elephant", "basket", "in")),
     ),
     case("If the mug isn't empty, put the block on the plate.", C("occupied", "cup", P("block", "plate", "on"))),
-    bug(
-        "after 'if there is X', an object 'it' does not refer to X",
+    case(
         "If there is a red block, put it in the cup; otherwise put the blue block in the cup.",
         C(
             "exists",
@@ -521,8 +517,7 @@ ORDER = [
         "Before you move the doll into the basket, set the cup on the plate.",
         Q(P("cup", "plate", "on"), P("doll", "basket", "in")),
     ),
-    bug(
-        "'start by <verb>ing' is not understood: no action found",
+    case(
         "Start by putting the knife in the box, and then put the scissors in the box too.",
         Q(P("knife", "container", "in"), P("scissors", "container", "in")),
     ),
@@ -672,9 +667,7 @@ STACKING = [
         "Make a tower out of the blocks.",
         S(sel("block", quantity="all")),
     ),
-    bug(
-        "the destination of 'stack X on Y' is dropped: Stack(red block, quantity all) instead of Place(red block on "
-        "blue block)",
+    case(
         "Stack the red block on the blue block.",
         P(sel("block", colours={"red"}), sel("block", colours={"blue"}), "on"),
     ),

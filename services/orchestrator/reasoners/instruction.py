@@ -188,6 +188,7 @@ _REPLACEMENTS = (
     (r"^\s*(?:kindly|do me a favou?r and)\s+", ""),
     (r"\b(?:would|do) you mind\s+", ""),
     (r"\s+for me\b", ""),
+    (r"\s+(?:too|as well|also)(?=\s*(?:$|[,.;!?]))", ""),
     (r"\bover\s+(to|into|onto)\b", r"\1"),
     (r"\bpick\s+out\b", "pick up"),
     (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b", r"\1 \2"),
@@ -528,9 +529,16 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
         "",
         text,
     )
-    m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?:on|onto|in|into)\s+(?P<dest>.+))?(?: up)?$", text)
+    m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?P<prep>on|onto|in|into)\s+(?P<dest>.+))?(?: up)?$", text)
     if m:
         obj = _selector(instruction, m.group("obj"), last_obj)
+        plural = re.search(r"s$", m.group("obj").strip()) is not None
+        if m.group("dest") and obj.quantity == "one" and not plural and not obj.generic:
+            dest = _selector(
+                instruction, m.group("dest"), last_obj, reference=obj
+            )  # "stack the red block on the blue one"
+            last_obj[:] = [obj]
+            return Place(obj, dest, "in" if m.group("prep") in PREP_IN else "on")
         if obj.quantity == "one":
             obj = dataclasses.replace(obj, quantity="all")
         last_obj[:] = [obj]
@@ -602,6 +610,8 @@ def _place(
             obj = default_obj
         elif last_obj:
             obj = last_obj[0]
+        elif context is not None:  # "if there is a knife, put it in the box"
+            obj = context
         else:
             raise _error(instruction, text, "'it' refers to nothing named before")
     if dest.pronoun and context is not None:
@@ -718,7 +728,8 @@ _FITS = re.compile(
 _ODD = re.compile(
     r"(?:that |which )?(?:does not|do not) (?:belong|fit in|match)(?: with the others| with the rest| in the group)?|"
     r"odd (?:one )?out|odd (?:\w+ )?out|(?:that |which )?(?:is|looks) different from the (?:others|rest)|"
-    r"the odd one(?: out)?|(?:that |which )?(?:does not|do not) (?:go|fit|belong) (?:in )?with the (?:others|rest)|"
+    r"(?:that is |which is )?the odd one(?: out)?|"
+    r"(?:that |which )?(?:does not|do not) (?:go|fit|belong) (?:in )?with the (?:others|rest)|"
     r"(?:that |which )?(?:does not|do not) match (?:the others|the rest)"
 )
 _KNOWLEDGE_CLAUSE = re.compile(
