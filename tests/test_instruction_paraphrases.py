@@ -8,7 +8,8 @@ predicates alike), and a conditional with the complementary test ("is empty" / "
 "exists" / "absent") and swapped branches counts as the same. Parse-only and fast: no model loads
 (``PIGEY_EMBEDDINGS=none``).
 
-Cases the parser gets wrong are marked ``xfail(strict=True)`` with what it does wrong.
+Cases the parser gets wrong are marked ``xfail(strict=True)`` with what it does wrong (``bug(...)``);
+the first run had 61, all fixed since.
 """
 
 from __future__ import annotations
@@ -239,9 +240,7 @@ PICK_AND_PLACE = [
         "The banana goes on the plate.",
         P("banana", "plate", "on"),
     ),
-    bug(
-        "a conjunction of noun phrases keeps only the last one: obj is the scissors alone, quantity one (the knife is "
-        "silently dropped)",
+    case(
         "Put the knife and the scissors in the box.",
         P(sel({"knife", "scissors"}, quantity="all"), "container", "in"),
     ),
@@ -268,8 +267,7 @@ PICK_AND_PLACE = [
 
 WORLD_KNOWLEDGE = [
     case("Hand me something you'd use to cut paper.", H(sel(predicates=("cutting",)))),
-    bug(
-        "'wrapping' does not match the 'wrap' rule (no -ing stemming): no knowledge rule matches",
+    case(
         "Put a thing for wrapping a parcel in the basket.",
         P(sel("tape"), "basket", "in"),
     ),
@@ -280,9 +278,7 @@ WORLD_KNOWLEDGE = [
         P(sel({"scissors", "knife", "bleach"}, quantity="all"), "container", "in"),
     ),
     case("Move something you would clean the floor with into the basket.", P("bleach", "basket", "in")),
-    bug(
-        "'cutting' does not match the 'cut' rule while 'vegetables' matches cooking_ingredient: selects the eggplant "
-        "instead of a knife",
+    case(
         "Pick up an item for cutting vegetables.",
         H(sel({"knife", "scissors"})),
     ),
@@ -292,15 +288,12 @@ WORLD_KNOWLEDGE = [
     ),
     case("Put all the food on the plate.", P(sel({"eggplant", "banana"}, quantity="all"), "plate", "on")),
     case("Take the thing you'd move the cursor with and put it on the plate.", P("mouse", "plate", "on")),
-    bug(
-        "an adjective after 'something' is not read as knowledge ('sticky' unknown; no rule for it either)",
+    case(
         "Put something sticky on the plate.",
         P(sel({"glue", "tape"}), "plate", "on"),
     ),
     case("Put the animals in the basket.", P(sel({"bunny", "elephant"}, quantity="all"), "basket", "in")),
-    bug(
-        "an adjective after 'something' is not read ('poisonous' unknown word); and the 'poisonous' rule maps to "
-        "hazard, which also selects scissors and knife",
+    case(
         "Give me something poisonous.",
         H("bleach"),
     ),
@@ -359,8 +352,7 @@ SUPERLATIVES = [
 ]
 
 EXCLUSION = [
-    bug(
-        "'all' alone as the noun phrase names no object (\"all but the cup\" is an error)",
+    case(
         "Put all but the cup in the basket.",
         P(sel("*", quantity="all", exclude=["cup"]), "basket", "in"),
     ),
@@ -375,8 +367,7 @@ EXCLUSION = [
         "Put all the objects other than the bowl and the plate in the basket.",
         P(sel("*", quantity="all", exclude=["bowl", "plate"]), "basket", "in"),
     ),
-    bug(
-        "the 'sharp' rule maps to hazard, so 'the sharp things' also excludes the bleach",
+    case(
         "Place everything but the sharp things in the box.",
         P(sel("*", quantity="all", exclude=[sel({"scissors", "knife"}, quantity="all")]), "container", "in"),
     ),
@@ -384,9 +375,7 @@ EXCLUSION = [
         "Move all of the blocks except the red one into the bowl.",
         P(sel("block", quantity="all", exclude=[sel(colours={"red"})]), "bowl", "in"),
     ),
-    bug(
-        "splits at 'on the table': relation 'on', dest 'the table in the basket except the mouse' carries the "
-        "exclusion instead of the object",
+    case(
         "Put everything on the table in the basket except the mouse.",
         P(sel("*", quantity="all", exclude=["mouse"]), "basket", "in"),
     ),

@@ -188,6 +188,7 @@ _REPLACEMENTS = (
     (r"^\s*(?:kindly|do me a favou?r and)\s+", ""),
     (r"\b(?:would|do) you mind\s+", ""),
     (r"\s+for me\b", ""),
+    (r"\s+(?:that (?:is|are) |which (?:is|are) )?(?:on|from) the table(?=\s+(?:in|into|inside|onto|on|to)\b)", ""),
     (r"\s+(?:too|as well|also)(?=\s*(?:$|[,.;!?]))", ""),
     (r"\bover\s+(to|into|onto)\b", r"\1"),
     (r"\bpick\s+out\b", "pick up"),
@@ -579,6 +580,20 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
     raise _error(instruction, text, "expected a clause starting with a verb such as pick up, put, place or stack")
 
 
+def _conjoined(instruction: str, text: str, last_obj: list[Selector]) -> list[Selector]:
+    """ "the knife and the scissors": the named objects, when each part names a kind; else []."""
+    parts = [p for p in re.split(r",\s*(?:and\s+)?|\s+and\s+", text) if p.strip()]
+    if len(parts) < 2:
+        return []
+    try:
+        named = [_selector(instruction, p, last_obj) for p in parts]
+    except ReasonerError:
+        return []
+    if any(n.pronoun or n.generic or not n.kinds or n.exclude or n.relations for n in named):
+        return []
+    return named
+
+
 def _antecedent(instruction: str, obj: Selector, last_obj: list[Selector]) -> Selector:
     """ "it" in "get it": the object named before (in an earlier action or statement), when there is one."""
     if not obj.pronoun:
@@ -590,7 +605,7 @@ def _antecedent(instruction: str, obj: Selector, last_obj: list[Selector]) -> Se
 
 def _place(
     instruction: str, text: str, last_obj: list[Selector], context: Selector | None, default_obj: Selector | None = None
-) -> Place:
+) -> Place | Sequence:
     m = re.match(rf"^{PLACE}\s+(?P<rest>.+)$", text)
     assert m
     rest = m.group("rest")
@@ -605,6 +620,16 @@ def _place(
     if split is None:
         raise _error(instruction, text, "expected 'put <object> in/on/next to <destination>'")
     obj, prep, dest = split
+    if dest.exclude and not obj.exclude and obj.quantity == "all":  # "put everything in the basket except the mouse"
+        obj, dest = dataclasses.replace(obj, exclude=dest.exclude), dataclasses.replace(dest, exclude=())
+    named = _conjoined(instruction, obj.text, last_obj)
+    if named:  # "put the knife and the scissors in the box"
+        if all(n.colours == frozenset() and n.size is None and not n.superlative and not n.words for n in named):
+            both = Selector(obj.text, kinds=frozenset().union(*(n.kinds for n in named)), quantity="all")
+            last_obj[:] = [both]
+            return Place(both, dest, _relation(prep, dest))
+        last_obj[:] = [named[-1]]  # "the red block and the blue cup": one placement each, in the order named
+        return Sequence(tuple(Place(o, dest, _relation(prep, dest)) for o in named))
     if obj.pronoun:
         if default_obj is not None:
             obj = default_obj
@@ -828,6 +853,8 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         found = k.predicates_for(clause) or (k.predicates_by_meaning(clause) if _BY_MEANING.get() else ())
         if not found:
             raise _error(instruction, clause, _NO_RULE)
+        if len(found) > 1 and not frozenset.intersection(*(k.members(p) for p in found)):
+            found = found[:1]  # no kind is all of them: "for cutting vegetables" asks for a cutting tool
         predicates.extend(found)
         t = m.group("head")
     ws = re.findall(r"[a-z]+|\d+", t)
@@ -907,9 +934,13 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         if last in FILLER:
             noun_words = noun_words[:-1]
             continue
+        if k.predicates_for(last) and len(noun_words) > 1:  # "something sticky", "anything poisonous"
+            predicates.extend(p for p in k.predicates_for(last) if p not in predicates)
+            noun_words = noun_words[:-1]
+            continue
         raise _error(instruction, original, f"no known object, category or description in it (unknown word {last!r})")
     else:
-        if predicates or colours or superlative or relations or odd or sides:
+        if predicates or colours or superlative or relations or odd or sides or quantity == "all" or exclude:
             generic, plural = True, False
         else:
             raise _error(instruction, original, "it names no object")

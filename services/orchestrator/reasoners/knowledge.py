@@ -99,13 +99,24 @@ class Knowledge:
         return self.categories.get(singular(word))
 
     def predicates_for(self, text: str) -> tuple[str, ...]:
-        """Knowledge predicates a descriptive clause asks for, by the phrase rules."""
-        ws = {singular(w) for w in re.findall(r"[a-z]+", text.lower())} | set(re.findall(r"[a-z]+", text.lower()))
-        found: list[str] = []
+        """Knowledge predicates a descriptive clause asks for, by the phrase rules, in the order their
+        words occur ("for cutting vegetables": cutting, then cooking_ingredient). Words match in their
+        plain, singular and -ing-less forms (cutting -> cut, wrapping -> wrap)."""
+        raw = re.findall(r"[a-z]+", text.lower())
+        position: dict[str, int] = {}
+        for i, w in enumerate(raw):
+            for form in (w, singular(w), *_stems(w)):
+                position.setdefault(form, i)
+        found: list[tuple[int, str]] = []
         for rule in self.rules:
-            if any(all(w in ws for w in alt) for alt in rule.words):
-                found.extend(p for p in rule.predicates if p not in found)
-        return tuple(found)
+            hits = [max(position[w] for w in alt) for alt in rule.words if all(w in position for w in alt)]
+            if hits:
+                found.extend((min(hits), p) for p in rule.predicates)
+        ordered: list[str] = []
+        for _, p in sorted(found, key=lambda item: item[0]):
+            if p not in ordered:
+                ordered.append(p)
+        return tuple(ordered)
 
     def members(self, predicate: str) -> frozenset[str]:
         """The kinds that have ``predicate`` at least :data:`STRONG`ly."""
@@ -153,6 +164,18 @@ class Knowledge:
             cached = (names, embedder.embed([self.descriptions[n] for n in names]))  # (n, dim)
             self._meaning_vectors[embedder] = cached
         return cached
+
+
+def _stems(word: str) -> tuple[str, ...]:
+    """-ing and -ed forms back to the verb: cutting -> cut, wrapping -> wrap, glued -> glue."""
+    for suffix in ("ing", "ed"):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            base = word[: -len(suffix)]
+            forms = [base, base + "e"]
+            if len(base) > 2 and base[-1] == base[-2]:
+                forms.append(base[:-1])
+            return tuple(forms)
+    return ()
 
 
 def singular(word: str) -> str:
