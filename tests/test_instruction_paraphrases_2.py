@@ -1,0 +1,788 @@
+"""A second, blind paraphrase battery for the offline reasoner's instruction parser.
+
+The first battery (``tests/test_instruction_paraphrases.py``) was written blind, but the parser was
+then fixed until every one of its cases passed, so it no longer measures how the parser does on
+wordings it has never seen. This file does: new instructions in the voices of different users
+(terse, chatty, non-native, multi-clause, British and American spelling, the knowledge file's
+synonyms), each with the goal a careful reader finds in it, written before the parser was run on
+any of them. It reuses the first file's expectation helpers and meaning-based checker.
+
+First run (parser at 47d3b21, ``PIGEY_EMBEDDINGS=none``): 116 of the 200 paraphrases passed (58 %)
+and 12 of the 13 refusals (one instruction was silently half-understood instead). A second look at
+each failure found one expectation genuinely wrong ("the container" names either the kind or the
+category; now ``kinds_ge``); the other 84 failures are the parser's and are marked ``bug(...)``
+(xfail, strict) with what it does wrong, so a fix shows up as an XPASS.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+
+import pytest
+
+# tests/ is on sys.path (rootdir conftest, no package), as for ``fakes``; import the helpers only,
+# never the first file's test functions (pytest would collect them a second time here).
+from test_instruction_paraphrases import CASES as FIRST_CASES
+from test_instruction_paraphrases import CONTAINERS, TOYS, C, H, I, P, Q, R, S, bug, case, check_step, reject, sel
+from test_instruction_paraphrases import REJECTED as FIRST_REJECTED
+
+from services.orchestrator.errors import ReasonerError
+from services.orchestrator.reasoners.instruction import parse
+
+
+@pytest.fixture(autouse=True)
+def _no_embeddings(monkeypatch):
+    monkeypatch.setenv("PIGEY_EMBEDDINGS", "none")
+
+
+SHARP = {"knife", "scissors"}
+HAZARDS = {"knife", "scissors", "bleach"}
+SOFT = {"doll", "bunny", "elephant"}
+FOOD = {"banana", "eggplant"}
+ADHESIVES = {"glue", "tape"}
+DRINKWARE = {"cup", "bottle"}
+ANIMALS = {"bunny", "elephant"}
+
+# -- the battery ------------------------------------------------------------------------------------
+
+PICK_AND_PLACE = [
+    bug(
+        "a verbless request ('X in the Y please') is refused as no action",
+        "doll in the bowl please",
+        P("doll", "bowl", "in"),
+    ),
+    bug(
+        "text-speak politeness ('pls', 'thx') is not stripped: refused as no action",
+        "pls put the banana on the plate thx",
+        P("banana", "plate", "on"),
+    ),
+    bug(
+        "'could you' with 'kindly': 'kindly' is left before the verb and the clause is refused",
+        "Could you kindly place the rabbit into the bin?",
+        P("bunny", "basket", "in"),
+    ),
+    case("Put the beaker on the saucer.", P("cup", "plate", "on")),
+    bug("the verb 'shift' is unknown", "Shift the tumbler onto the platter.", P("cup", "plate", "on")),
+    bug("the verb 'pop' ('pop it in') is unknown", "Pop the shears in the tub.", P("scissors", "container", "in")),
+    bug("the verb 'chuck' is unknown", "Chuck the cube in the basin.", P("block", "bowl", "in")),
+    case("Place the detergent into the crate.", P("bleach", "basket", "in")),
+    case("Please could you put the flask on the plate.", P("bottle", "plate", "on")),
+    case("Put the action figure into the hamper.", P("doll", "basket", "in")),
+    case("I want the stuffed elephant in the basket.", P("elephant", "basket", "in")),
+    case("Pick the duct tape up and put it in the bucket.", P("tape", "container", "in")),
+    case("Take the adhesive and leave it on the plate.", P("glue", "plate", "on")),
+    case("Grab the blade.", H("knife")),
+    case("Lift up the cleaner bottle.", H("bleach")),
+    bug("'can I have X' is not read as a request to hand X over", "Can I have the jar?", H("bottle")),
+    case("Pick up the plantain and place it in the bowl.", P("banana", "bowl", "in")),
+    case("Put the eggplant down on the plate.", P("eggplant", "plate", "on")),
+    bug(
+        "non-native 'please to put' is refused ('to' is left before the verb)",
+        "Please to put the doll inside of bowl.",
+        P("doll", "bowl", "in"),
+    ),
+    bug(
+        "a leading 'you' before the verb is refused (and 'put in box' without 'it')",
+        "You take knife and put in box.",
+        P("knife", "container", "in"),
+    ),
+    bug(
+        "a fronted topic ('the mouse, put it ...') is not an antecedent for 'it'",
+        "Robot, the mouse, put it in the basket please.",
+        P("mouse", "basket", "in"),
+    ),
+    case("Drop the puppet into the crate.", P("doll", "basket", "in")),
+    case("Grab hold of the computer mouse.", H("mouse")),
+    case("Move the mug off the plate and into the bowl.", P("cup", "bowl", "in")),
+    case("Set the bottle down inside the basket.", P("bottle", "basket", "in")),
+    bug(
+        "'would you be able to' is not stripped as politeness",
+        "Hey, would you be able to put the bunny on the plate for me?",
+        P("bunny", "plate", "on"),
+    ),
+    case("The mouse should go in the tub.", P("mouse", "container", "in")),
+    case("Deposit the brick in the cup.", P("block", "cup", "in")),
+    case("Bring the tape over to the plate.", P("tape", "plate", "on")),
+    case(
+        "Put the plush bunny and the toy elephant in the hamper.",
+        P(sel(ANIMALS, quantity="all"), "basket", "in"),
+    ),
+    bug(
+        "a greeting sentence ('Hi!') is refused as no action instead of skipped",
+        "Hi! Um, could you maybe grab the bunny for me? Thanks so much!",
+        H("bunny"),
+    ),
+    bug(
+        "a leading 'you' before the verb is refused",
+        "Please you take the banana and put on plate.",
+        P("banana", "plate", "on"),
+    ),
+    case("Put doll into basket, please.", P("doll", "basket", "in")),
+]
+
+WORLD_KNOWLEDGE = [
+    bug(
+        "'something for that' does not take its purpose from the statement before it ('I need to cut ...')",
+        "I need to cut some string, hand me something for that.",
+        H(sel(SHARP)),
+    ),
+    bug(
+        "a fronted noun phrase ('Something to drink out of, put it ...') is not an antecedent for 'it'",
+        "Something to drink out of, put it on the plate.",
+        P(sel(DRINKWARE), "plate", "on"),
+    ),
+    case("Put something you could use to disinfect the counter into the bin.", P("bleach", "basket", "in")),
+    case("Pick up the thing a child would cuddle at bedtime.", H(sel(SOFT))),
+    bug(
+        "an unknown adjective ('healthy') refuses the phrase instead of reading 'to eat'",
+        "Put something healthy to eat in the bowl.",
+        P(sel(FOOD), "bowl", "in"),
+    ),
+    case("Grab the fruit.", H("banana")),
+    bug(
+        "'veggie', a knowledge-rule word, is refused as an unknown noun",
+        "Put a veggie on the plate.",
+        P("eggplant", "plate", "on"),
+    ),
+    case("Toss every stuffed animal into the hamper.", P(sel(ANIMALS, quantity="all"), "basket", "in")),
+    case("Put something you'd make a stew with in the bowl.", P("eggplant", "bowl", "in")),
+    bug(
+        "the rule 'stick ... together' is not matched with words in between",
+        "Could you hand me something to stick two pieces of paper together?",
+        H(sel(ADHESIVES)),
+    ),
+    bug(
+        "no knowledge rule covers 'runs on electricity' (the electronic predicate has no phrase words)",
+        "Get the thing that runs on electricity.",
+        H("mouse"),
+    ),
+    case(
+        "Put all the hazardous stuff in the container.",
+        P(sel(HAZARDS, quantity="all"), sel(kinds_ge={"container"}), "in"),
+    ),  # corrected: "the container" names the kind or the category
+    case("Put the chemical in the bin.", P("bleach", "basket", "in")),
+    case("Grab something you'd wrap a present with.", H("tape")),
+    case("Put the thing I'd click with on the plate.", P("mouse", "plate", "on")),
+    case("Move something vegan to the plate.", P(sel(FOOD), "plate", "on")),
+    case("Grab something pointy.", H(sel(SHARP))),
+    case("Put a toy animal on the plate.", P(sel(ANIMALS), "plate", "on")),
+    case("Fetch something to clean with and put it in the bucket.", P("bleach", "container", "in")),
+    case("Give me something I could fix a broken toy with.", H(sel(ADHESIVES))),
+    case(
+        "If there's anything sharp on the table, put it in the box.",
+        C("exists", sel(SHARP), P(sel(SHARP), "container", "in")),
+    ),
+    bug(
+        "'the food' (a mass noun) is read as one item, not all the food",
+        "Put the food in the bowl but keep the knife out of it.",
+        P(sel(FOOD, quantity="all"), "bowl", "in", keep_out=["knife"]),
+    ),
+    bug(
+        "'make sure nothing X ends up in there' is not read as keep-out: refused (unknown word 'up')",
+        "Put all the toys in the basket, and make sure nothing dangerous ends up in there.",
+        P(sel(TOYS, quantity="all"), "basket", "in", keep_out=[sel(HAZARDS, quantity=("one", "all"))]),
+    ),
+]
+
+ATTRIBUTES = [
+    case("Put the crimson cup on the plate.", P(sel("cup", colours={"red"}), "plate", "on")),
+    case("Grab the violet aubergine.", H(sel("eggplant", colours={"purple"}))),
+    case("Place the grey mouse in the basket.", P(sel("mouse", colours={"grey"}), "basket", "in")),
+    bug(
+        "the size words 'wee' and 'huge' are silently dropped",
+        "Drop the wee yellow block in the huge bowl.",
+        P(sel("block", colours={"yellow"}, size="small"), sel("bowl", size="large"), "in"),
+    ),
+    case("Set the black bottle onto the platter.", P(sel("bottle", colours={"black"}), "plate", "on")),
+    case(
+        "Put the white mug in the navy bowl.",
+        P(sel("cup", colours={"white"}), sel("bowl", colours={"blue"}), "in"),
+    ),
+    case(
+        "Take the orange or the yellow block and put it in the cup.",
+        P(sel("block", colours={"orange", "yellow"}), "cup", "in"),
+    ),
+    case(
+        "Put the pink bunny on the large plate.",
+        P(sel("bunny", colours={"pink"}), sel("plate", size="large"), "on"),
+    ),
+    case(
+        "Pick up the small bowl and put it in the large basket.",
+        P(sel("bowl", size="small"), sel("basket", size="large"), "in"),
+    ),
+    case("Grab the red thing.", H(sel("*", colours={"red"}))),
+    case("Put the big doll in the basket.", P(sel("doll", size="large"), "basket", "in")),
+    case("Put a blue object on the plate.", P(sel("*", colours={"blue"}), "plate", "on")),
+    bug(
+        "a self-correction ('the brown block, sorry, the white block') becomes a brown-or-white block",
+        "Put the brown block, sorry, the white block in the cup.",
+        P(sel("block", colours={"white"}), "cup", "in"),
+    ),
+]
+
+SUPERLATIVES = [
+    bug(
+        "a fronted 'Of all the blocks,' is dropped: 'the biggest one' is the biggest of any object",
+        "Of all the blocks, pick the biggest one.",
+        H(sel("block", superlative="max")),
+    ),
+    case("Put the shortest bottle in the basket.", P(sel("bottle", superlative="min"), "basket", "in")),
+    bug(
+        "'the largest of the toys' gets quantity 'all' (from the plural) instead of one",
+        "Move the largest of the toys into the hamper.",
+        P(sel(TOYS, superlative="max"), "basket", "in"),
+    ),
+    bug(
+        "a 'which is the X?' question is not an antecedent for 'it'",
+        "Which is the biggest bowl? Put the banana in it.",
+        P("banana", sel("bowl", superlative="max"), "in"),
+    ),
+    case("Put the doll into whichever bowl is largest.", P("doll", sel("bowl", superlative="max"), "in")),
+    case(
+        "Put the smallest block on top of the biggest block.",
+        P(sel("block", superlative="min"), sel("block", superlative="max"), "on"),
+    ),
+    case("Give me the littlest animal.", H(sel(ANIMALS, superlative="min"))),
+    case("Place the block in the smallest cup.", P("block", sel("cup", superlative="min"), "in")),
+    case("Grab the smallest item and drop it in the mug.", P(sel("*", superlative="min"), "cup", "in")),
+]
+
+EXCLUSION = [
+    case(
+        "Put everything except for the knife and the bleach in the basket.",
+        P(sel("*", quantity="all", exclude=["knife", "bleach"]), "basket", "in"),
+    ),
+    case(
+        "Put all the toys into the basket apart from the elephant.",
+        P(sel(TOYS, quantity="all", exclude=["elephant"]), "basket", "in"),
+    ),
+    bug(
+        "'X goes on Y' is refused when X has an exclusion",
+        "Everything but the mouse goes on the plate.",
+        P(sel("*", quantity="all", exclude=["mouse"]), "plate", "on"),
+    ),
+    case(
+        "Move all items, save for the cup, into the bin.",
+        P(sel("*", quantity="all", exclude=["cup"]), "basket", "in"),
+    ),
+    case(
+        "Put every block besides the green one in the bowl.",
+        P(sel("block", quantity="all", exclude=[sel(colours={"green"})]), "bowl", "in"),
+    ),
+    bug(
+        "a leading 'Not the X:' exclusion is refused",
+        "Not the banana: put all the other food on the plate.",
+        P(sel(FOOD, quantity="all", exclude=["banana"]), "plate", "on"),
+    ),
+    bug(
+        "a trailing ', leaving out X' is parsed as a second action and refused",
+        "Put all the objects in the basket, leaving out the scissors.",
+        P(sel("*", quantity="all", exclude=["scissors"]), "basket", "in"),
+    ),
+    bug(
+        "the verb 'clear ... into' is unknown",
+        "Clear everything off the table into the basket except the plate.",
+        P(sel("*", quantity="all", exclude=["plate"]), "basket", "in"),
+    ),
+    case(
+        "Put all the toys but the doll and the bunny in the basket.",
+        P(sel(TOYS, quantity="all", exclude=["doll", "bunny"]), "basket", "in"),
+    ),
+    bug(
+        "negation dropped: 'everything that isn't sharp' selects the sharp things",
+        "Put everything that isn't sharp in the bowl.",
+        P(sel("*", quantity="all", exclude=[sel(SHARP, quantity=("one", "all"))]), "bowl", "in"),
+    ),
+    bug(
+        "object-first word order ('X put into box') is refused",
+        "Every things except knife put into box.",
+        P(sel("*", quantity="all", exclude=["knife"]), "container", "in"),
+    ),
+]
+
+ODD_ONE_OUT = [
+    bug(
+        "the odd-one-out statement is not an antecedent for 'that one'",
+        "One of these things is not like the others, put that one in the basket.",
+        P(sel("*", odd=True), "basket", "in"),
+    ),
+    bug(
+        "'misfit' is not an odd-one-out word",
+        "Grab the misfit and set it down in the bowl.",
+        P(sel("*", odd=True), "bowl", "in"),
+    ),
+    bug(
+        "an 'out of place' question is not an odd-one-out antecedent for 'it'",
+        "Which object is out of place here? Move it into the bowl.",
+        P(sel("*", odd=True), "bowl", "in"),
+    ),
+    bug(
+        "'... and hand it to me' is read as part of the noun phrase",
+        "Find the item that doesn't fit with the rest and hand it to me.",
+        H(sel("*", odd=True)),
+    ),
+    bug(
+        "'the one that's not like the others' is read as a knowledge clause, not odd-one-out",
+        "Put the one that's not like the others in the cup.",
+        P(sel("*", odd=True), "cup", "in"),
+    ),
+    bug(
+        "'there's an odd one out ...' is not an antecedent for 'it'",
+        "There's an odd one out among these objects; drop it in the basket.",
+        P(sel("*", odd=True), "basket", "in"),
+    ),
+    bug(
+        "'unlike the rest' is not an odd-one-out wording",
+        "Pick out whichever thing is unlike the rest.",
+        H(sel("*", odd=True)),
+    ),
+]
+
+QUANTITIES = [
+    case("Put 3 cubes into the hamper.", P(sel("block", quantity=3), "basket", "in")),
+    bug(
+        "'a pair of blocks' is read as one block",
+        "Put a pair of blocks in the bowl.",
+        P(sel("block", quantity=2), "bowl", "in"),
+    ),
+    case("Place one cup on the plate.", P(sel("cup", quantity=("one", 1)), "plate", "on")),
+    case("Put all of the bananas in the bowl.", P(sel("banana", quantity="all"), "bowl", "in")),
+    case("Put five things in the basket.", P(sel("*", quantity=5), "basket", "in")),
+    case("Grab two toys and drop them in the hamper.", P(sel(TOYS, quantity=2), "basket", "in")),
+    case("Put every single cup in the basket.", P(sel("cup", quantity="all"), "basket", "in")),
+    bug(
+        "'any' before a count refuses the count",
+        "Put any two objects on the plate.",
+        P(sel("*", quantity=2), "plate", "on"),
+    ),
+    case("Put the three mugs onto the saucer.", P(sel("cup", quantity=("all", 3)), "plate", "on")),
+    case("Put all four blocks in the basket.", P(sel("block", quantity=("all", 4)), "basket", "in")),
+    case("Place one of the dolls in the bowl.", P("doll", "bowl", "in")),
+    case("Put a single toy on the plate.", P(sel(TOYS, quantity=("one", 1)), "plate", "on")),
+    bug(
+        "'put in basket' without 'it' is refused",
+        "Take all toy and put in basket.",
+        P(sel(TOYS, quantity="all"), "basket", "in"),
+    ),
+]
+
+CONDITIONS = [
+    bug(
+        "a condition with no comma before its action is not split from it",
+        "If the basket's empty put the bunny in it, else put the bunny on the plate.",
+        C("empty", "basket", P("bunny", "basket", "in"), P("bunny", "plate", "on")),
+    ),
+    bug(
+        "'Only if' is not read as 'if': 'it' then refers to nothing",
+        "Only if the bowl is empty, put the banana into it.",
+        C("empty", "bowl", P("banana", "bowl", "in")),
+    ),
+    bug(
+        "a verbless 'otherwise on the plate' is refused",
+        "Put the block in the cup if it's empty, otherwise on the plate.",
+        C("empty", "cup", P("block", "cup", "in"), P("block", "plate", "on")),
+    ),
+    bug(
+        "'if you see X' is not an existence test",
+        "If you see a knife, put it in the box.",
+        C("exists", "knife", P("knife", "container", "in")),
+    ),
+    case("If there isn't any banana, pick up the eggplant.", C("absent", "banana", H("eggplant"))),
+    case(
+        "In case there's no cup on the table, put the doll in the bowl.",
+        C("absent", "cup", P("doll", "bowl", "in")),
+    ),
+    bug(
+        "'has something on it' is not an occupied test",
+        "If the plate has something on it, put the banana in the bowl instead.",
+        C("occupied", "plate", P("banana", "bowl", "in")),
+    ),
+    bug(
+        "a yes/no question followed by 'If so,' is not a condition",
+        "Is the mug empty? If so, put the block in it.",
+        C("empty", "cup", P("block", "cup", "in")),
+    ),
+    bug(
+        "'; if it doesn't, B' is not read as the else branch",
+        "If the bowl contains anything, put the doll on the plate; if it doesn't, put the doll in the bowl.",
+        C("occupied", "bowl", P("doll", "plate", "on"), P("doll", "bowl", "in")),
+    ),
+    case(
+        "When the basket is empty, put all the toys in it.",
+        C("empty", "basket", P(sel(TOYS, quantity="all"), "basket", "in")),
+    ),
+    case(
+        "If there are scissors on the table, put them in the box.",
+        C(
+            "exists",
+            sel("scissors", quantity=("one", "all")),
+            P(sel("scissors", quantity=("one", "all")), "container", "in"),
+        ),
+    ),
+    bug(
+        "a trailing ', but only if ...' is refused",
+        "Put the elephant in the basket, but only if the basket is empty.",
+        C("empty", "basket", P("elephant", "basket", "in")),
+    ),
+    bug(
+        "'has got something in it' is not an occupied test",
+        "If the cup's already got something in it, then leave the block on the plate.",
+        C("occupied", "cup", P("block", "plate", "on")),
+    ),
+    bug(
+        "a leading 'you' and a bare 'inside' (destination implicit) are refused",
+        "If bowl is empty, you put banana inside.",
+        C("empty", "bowl", P("banana", "bowl", "in")),
+    ),
+    bug(
+        "'Provided ...' is not a condition word ('failing that' neither)",
+        "Provided the plate is free, set the mug on it; failing that, put the mug in the basket.",
+        C("empty", "plate", P("cup", "plate", "on"), P("cup", "basket", "in")),
+    ),
+]
+
+ORDER = [
+    bug(
+        "a verbless second clause ('and then the eggplant in the bowl') is refused",
+        "Put the banana on the plate and then the eggplant in the bowl.",
+        Q(P("banana", "plate", "on"), P("eggplant", "bowl", "in")),
+    ),
+    bug(
+        "'secondly' is not a sequencing word",
+        "Firstly, move the cup to the basket; secondly, put the doll on the plate.",
+        Q(P("cup", "basket", "in"), P("doll", "plate", "on")),
+    ),
+    bug(
+        "'put X in too' (destination implicit: the box) is refused",
+        "Put the knife in the box. Once that's done, put the scissors in too.",
+        Q(P("knife", "container", "in"), P("scissors", "container", "in")),
+    ),
+    bug(
+        "'Before anything else,' is read as 'before <clause>' and refused",
+        "Before anything else, put the mug on the plate, then put the bunny in the mug.",
+        Q(P("cup", "plate", "on"), P("bunny", "cup", "in")),
+    ),
+    bug(
+        "'do the same with the glue' turns the whole instruction into a demonstration replay (Imitate)",
+        "Pick up the tape and drop it in the bowl, then do the same with the glue.",
+        Q(P("tape", "bowl", "in"), P("glue", "bowl", "in")),
+    ),
+    bug(
+        "a leading 'After <gerund> ...,' clause is silently dropped: only the second step is kept",
+        "After putting the block in the cup, move the cup onto the plate.",
+        Q(P("block", "cup", "in"), P("cup", "plate", "on")),
+    ),
+    case(
+        "Put the doll in the bowl, then put the bunny in the bowl, then put the elephant in the bowl.",
+        Q(P("doll", "bowl", "in"), P("bunny", "bowl", "in"), P("elephant", "bowl", "in")),
+    ),
+    bug(
+        "order words inside clauses ('last', '; first') do not reorder the steps: refused",
+        "Move the bowl into the basket last; first put the banana in the bowl.",
+        Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
+    ),
+    bug(
+        "'A in B and C on D' is not split: the destination is 'the cup and the tape on the plate' (a plate, 'in')",
+        "Put the glue in the cup and the tape on the plate.",
+        Q(P("glue", "cup", "in"), P("tape", "plate", "on")),
+    ),
+    bug(
+        "a chatty preamble ('Okay so, what I need is:') is refused",
+        "Okay so, what I need is: the banana goes in the bowl, and the eggplant goes on the plate.",
+        Q(P("banana", "bowl", "in"), P("eggplant", "plate", "on")),
+    ),
+    bug(
+        "a trailing ', cheers' is read as part of the destination ('pop' is unknown too)",
+        "Right, first things first: pop the mug on the plate. Then put the doll in the mug, cheers.",
+        Q(P("cup", "plate", "on"), P("doll", "cup", "in")),
+    ),
+    case(
+        "Put the bleach in the bin. Lastly, place the knife in the box.",
+        Q(P("bleach", "basket", "in"), P("knife", "container", "in")),
+    ),
+]
+
+RELATIONS = [
+    case(
+        "Put the banana in the bowl that's closest to the plate.",
+        P("banana", sel("bowl", relations=[("next_to", "plate")]), "in"),
+    ),
+    case(
+        "Put the doll into the bowl furthest away from the mug.",
+        P("doll", sel("bowl", relations=[("far_from", "cup")]), "in"),
+    ),
+    case(
+        "Put the block in the bowl beside the basket.",
+        P("block", sel("bowl", relations=[("next_to", "basket")]), "in"),
+    ),
+    case(
+        "Drop the tape into the cup that is the same color as the tape.",
+        P("tape", sel("cup", relations=[("matches_colour", "tape")]), "in"),
+    ),
+    bug(
+        "'whose colour matches X' is not a matches-colour relation",
+        "Put the elephant in the bowl whose colour matches the elephant.",
+        P("elephant", sel("bowl", relations=[("matches_colour", "elephant")]), "in"),
+    ),
+    case(
+        "Put the mouse in whichever bowl has the most things in it.",
+        P("mouse", sel("bowl", relations=[("most_items", None)]), "in"),
+    ),
+    bug(
+        "'least full' is read as 'occupied' instead of fewest items",
+        "Put the cube in the least full bowl.",
+        P("block", sel("bowl", relations=[("fewest_items", None)]), "in"),
+    ),
+    case("Set the banana on a clear plate.", P("banana", sel("plate", relations=[("empty", None)]), "on")),
+    bug(
+        "'that isn't empty' is refused (the negation is unknown) instead of read as occupied",
+        "Put the block in a bowl that isn't empty.",
+        P("block", sel("bowl", relations=[("occupied", None)]), "in"),
+    ),
+    bug(
+        "'it'll fit inside' is not a fits relation",
+        "Drop the glue into the smallest box it'll fit inside.",
+        P("glue", sel("container", superlative="min", relations=[("fits", None)]), "in"),
+    ),
+    bug(
+        "'it can go in' is not a fits relation",
+        "Put the eggplant in the tiniest container it can go in.",
+        P("eggplant", sel(kinds_ge=CONTAINERS, superlative="min", relations=[("fits", None)]), "in"),
+    ),
+    case(
+        "Take the mug nearest to the bowl and drop it in the basket.",
+        P(sel("cup", relations=[("next_to", "bowl")]), "basket", "in"),
+    ),
+    case(
+        "Put the block next to the cup into the bowl.",
+        P(sel("block", relations=[("next_to", "cup")]), "bowl", "in"),
+    ),
+    case(
+        "Put the doll in the bowl that has the least stuff in it.",
+        P("doll", sel("bowl", relations=[("fewest_items", None)]), "in"),
+    ),
+]
+
+SIDES = [
+    case("Put the banana in the left-hand bowl.", P("banana", sel("bowl", words=("left",)), "in")),
+    case("Pick up the cup on your right.", H(sel("cup", words=("right",)))),
+    case("Drop the block in the middle cup.", P("block", sel("cup", words=("middle",)), "in")),
+    case("Put the doll in the bowl at the back.", P("doll", sel("bowl", words=("back",)), "in")),
+    case("Grab the block in the centre.", H(sel("block", words=("middle",)))),
+    case("Put the frontmost cup on the plate.", P(sel("cup", words=("front",)), "plate", "on")),
+    case("Set the bottle to the left-hand side of the plate.", P("bottle", "plate", "left_of")),
+    case("Put the mug on the right of the bowl.", P("cup", "bowl", "right_of")),
+    case("Leave the scissors behind the basket.", P("scissors", "basket", "behind")),
+    case("Put the elephant just in front of the bowl.", P("elephant", "bowl", "in_front_of")),
+    case("Place the mug alongside the plate.", P("cup", "plate", "beside")),
+    case("Set the doll down by the bowl.", P("doll", "bowl", "beside")),
+    case("Put the bunny close to the mug.", P("bunny", "cup", "beside")),
+    case(
+        "Grab the block that's in front of the basket.",
+        H(sel("block", relations=[("in_front_of", "basket")])),
+    ),
+    case(
+        "Put the block to the right of the cup in the bowl.",
+        P(sel("block", relations=[("right_of", "cup")]), "bowl", "in"),
+    ),
+    case("Put the leftmost bowl into the basket.", P(sel("bowl", words=("left",)), "basket", "in")),
+    case("Move the cup on the far right onto the plate.", P(sel("cup", words=("right",)), "plate", "on")),
+    case("Put the knife on the left side of the bowl.", P("knife", "bowl", "left_of")),
+    case("Place the glue to the right of the basket.", P("glue", "basket", "right_of")),
+    case("Put the tape next to the bottle.", P("tape", "bottle", "beside")),
+]
+
+OCCLUSION = [
+    bug(
+        "'I've put X under the lid' is not an antecedent for 'it'",
+        "I've put the tape under the lid. Could you get it out and put it on the plate?",
+        P("tape", "plate", "on"),
+    ),
+    bug(
+        "'X's hidden beneath Y' is not an antecedent for 'it'", "The doll's hidden beneath the tub; grab it.", H("doll")
+    ),
+    bug(
+        "a fronted 'Underneath Y there's X' is not an antecedent for 'it'",
+        "Underneath the container there's a mouse. Put it in the basket.",
+        P("mouse", "basket", "in"),
+    ),
+    bug(
+        "an inverted 'under the box is X' is not an antecedent for 'it'",
+        "Somewhere under the box is the block, bring it to the plate.",
+        P("block", "plate", "on"),
+    ),
+    bug(
+        "'..., but X is under the cover' is not an antecedent for 'it'",
+        "You can't see it, but the banana is under the cover. Put it in the bowl.",
+        P("banana", "bowl", "in"),
+    ),
+    bug("the verb 'uncover' is unknown", "Uncover the bunny and put it on the plate.", P("bunny", "plate", "on")),
+    bug("the locator 'out from under the box' is refused", "Get the elephant out from under the box.", H("elephant")),
+    bug(
+        "'X is hiding under Y, please ...' is refused (not split at the comma)",
+        "The cube is hiding under the box, please put it in the cup.",
+        P("block", "cup", "in"),
+    ),
+]
+
+STACKING = [
+    case("Stack up all the cups.", S(sel("cup", quantity="all"))),
+    case("Build a tower with the blocks.", S(sel("block", quantity="all"))),
+    bug(
+        "'put the Xs one inside the other' is refused, not read as a stack",
+        "Put the bowls one inside the other.",
+        S(sel("bowl", quantity="all")),
+    ),
+    case("Stack the three blocks.", S(sel("block", quantity=("all", 3)))),
+    case("Pile the bricks up.", S(sel("block", quantity="all"))),
+    case(
+        "Place the green cup on top of the yellow cup.",
+        P(sel("cup", colours={"green"}), sel("cup", colours={"yellow"}), "on"),
+    ),
+    case("Stack all the boxes up.", S(sel("container", quantity="all"))),
+    case("Nest the mugs.", S(sel("cup", quantity="all"))),
+    bug(
+        "'the red one' after 'the blue block' selects any red object, not a red block",
+        "Can you stack the blue block onto the red one?",
+        P(sel("block", colours={"blue"}), sel("block", colours={"red"}), "on"),
+    ),
+]
+
+RESTORE = [
+    case("Memorise the table as it is. I'll jumble things up, and then you put everything back.", R),
+    bug(
+        "'take note of ...' is parsed as a pick-up; the restore is not recognised",
+        "Take note of where everything is now; after I've moved things, return them to their places.",
+        R,
+    ),
+    case("When I'm done shuffling the objects, put them all back in their original positions.", R),
+    case("I'm about to scramble the scene, restore it afterwards.", R),
+    bug(
+        "'put every object back where it started' is not a restore wording",
+        "Tidy up after me: put every object back where it started.",
+        R,
+    ),
+    bug(
+        "'reset the table to how it looks right now' is not a restore wording",
+        "Once I've messed with it, reset the table to how it looks right now.",
+        R,
+    ),
+    case("Put things back as they were before I moved them.", R),
+]
+
+IMITATE = [
+    bug("'watch what I do and then copy it' is not an imitation wording", "Watch what I do and then copy it.", I),
+    case("Pay attention to my demonstration and reproduce it afterwards.", I),
+    case("Mimic my actions.", I),
+    case("Let me show you how it's done, then you repeat it.", I),
+    case("I'll demonstrate a few moves; do them again after me.", I),
+    bug(
+        "'See how I move the objects? Do exactly that.' is not an imitation wording",
+        "See how I move the objects? Do exactly that.",
+        I,
+    ),
+]
+
+CASES = (
+    PICK_AND_PLACE + WORLD_KNOWLEDGE + ATTRIBUTES + SUPERLATIVES + EXCLUSION + ODD_ONE_OUT + QUANTITIES
+    + CONDITIONS + ORDER + RELATIONS + SIDES + OCCLUSION + STACKING + RESTORE + IMITATE
+)  # fmt: skip
+
+
+@pytest.mark.parametrize("text, expected", CASES)
+def test_paraphrase(text, expected):
+    try:
+        goal = parse(text)
+    except ReasonerError as exc:
+        pytest.fail(f"{text!r}: {exc}")
+    bad = check_step(goal, expected)
+    assert not bad, f"{text!r} parsed as {goal!r}:\n  " + "\n  ".join(bad)
+
+
+# -- instructions the robot must refuse, naming what it did not understand ------------------------
+
+REJECTED = [
+    ("Dance for me.", "dance"),
+    ("Stick the banana in the fridge.", "fridge"),
+    ("Could you grab me the spatula?", "spatula"),
+    ("Wash the cup.", "wash"),
+    ("Put the doll in the bowl and then sweep the floor.", "sweep"),
+    ("Peel the banana.", "peel"),
+    (
+        "Stack the plates in the dishwasher.",
+        "dishwasher",
+        "'in the dishwasher' is silently dropped: a stack of the plates",
+    ),
+    ("Put the grapes in the bowl.", "grape"),
+    ("Put the teddy bear on the plate.", "teddy"),
+    ("Hand me something you'd brush your teeth with.", "brush"),
+    ("Put the cup on the shelf.", "shelf"),
+    ("Make me a sandwich.", "sandwich"),
+    ("Put the doll in the bowl, then flip the plate over.", "flip"),
+]
+
+
+@pytest.mark.parametrize("text, part", [reject(*r) for r in REJECTED])
+def test_rejected_with_the_part_not_understood(text, part):
+    with pytest.raises(ReasonerError) as info:
+        parse(text)
+    message = str(info.value)
+    assert repr(text) in message
+    named = message.split(f" in {text!r}")[0]  # "... did not understand '<part>'" before the instruction
+    assert part in named.lower(), message
+
+
+# -- the battery is new -----------------------------------------------------------------------------
+
+
+def _norm(text: str) -> str:
+    return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
+
+
+def _seen() -> set[str]:
+    import pathlib
+
+    import yaml
+
+    root = pathlib.Path(__file__).resolve().parents[1]
+    probes = {
+        str(yaml.safe_load(p.read_text()).get("instruction", ""))
+        for p in [*root.glob("tasks/*/*.yaml"), *root.glob("tests/heldout_tasks/*.yaml")]
+    }
+    first = {c.values[0] for c in FIRST_CASES} | {r[0] for r in FIRST_REJECTED}
+    return {_norm(t) for t in probes | first if t}
+
+
+def _ours() -> list[str]:
+    return [c.values[0] for c in CASES] + [r[0] for r in REJECTED]
+
+
+def test_battery_size():
+    assert len(CASES) >= 120 and len(REJECTED) >= 10
+    assert len({_norm(t) for t in _ours()}) == len(_ours())  # no duplicates
+
+
+def _words_apart(a: list[str], b: list[str]) -> int:
+    """The word-level edit distance between two instructions."""
+    row = list(range(len(b) + 1))
+    for i, x in enumerate(a, 1):
+        prev, row[0] = row[0], i
+        for j, y in enumerate(b, 1):
+            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (x != y))
+    return row[-1]
+
+
+def test_no_case_repeats_a_probe_or_a_first_battery_instruction():
+    """None identical, and none near-identical (after normalising case and punctuation: at most one
+    word changed, added or dropped, or 92 % of the characters alike), to a probe, a held-out task
+    or the first battery."""
+    seen = _seen()
+    close = [
+        (t, s)
+        for t in map(_norm, _ours())
+        for s in seen
+        if _words_apart(t.split(), s.split()) <= 1
+        or difflib.SequenceMatcher(None, t, s, autojunk=False).ratio() >= 0.92
+    ]
+    assert not close, close
