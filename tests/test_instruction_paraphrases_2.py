@@ -52,20 +52,18 @@ PICK_AND_PLACE = [
         "doll in the bowl please",
         P("doll", "bowl", "in"),
     ),
-    bug(
-        "text-speak politeness ('pls', 'thx') is not stripped: refused as no action",
+    case(
         "pls put the banana on the plate thx",
         P("banana", "plate", "on"),
     ),
-    bug(
-        "'could you' with 'kindly': 'kindly' is left before the verb and the clause is refused",
+    case(
         "Could you kindly place the rabbit into the bin?",
         P("bunny", "basket", "in"),
     ),
     case("Put the beaker on the saucer.", P("cup", "plate", "on")),
-    bug("the verb 'shift' is unknown", "Shift the tumbler onto the platter.", P("cup", "plate", "on")),
-    bug("the verb 'pop' ('pop it in') is unknown", "Pop the shears in the tub.", P("scissors", "container", "in")),
-    bug("the verb 'chuck' is unknown", "Chuck the cube in the basin.", P("block", "bowl", "in")),
+    case("Shift the tumbler onto the platter.", P("cup", "plate", "on")),
+    case("Pop the shears in the tub.", P("scissors", "container", "in")),
+    case("Chuck the cube in the basin.", P("block", "bowl", "in")),
     case("Place the detergent into the crate.", P("bleach", "basket", "in")),
     case("Please could you put the flask on the plate.", P("bottle", "plate", "on")),
     case("Put the action figure into the hamper.", P("doll", "basket", "in")),
@@ -74,16 +72,14 @@ PICK_AND_PLACE = [
     case("Take the adhesive and leave it on the plate.", P("glue", "plate", "on")),
     case("Grab the blade.", H("knife")),
     case("Lift up the cleaner bottle.", H("bleach")),
-    bug("'can I have X' is not read as a request to hand X over", "Can I have the jar?", H("bottle")),
+    case("Can I have the jar?", H("bottle")),
     case("Pick up the plantain and place it in the bowl.", P("banana", "bowl", "in")),
     case("Put the eggplant down on the plate.", P("eggplant", "plate", "on")),
-    bug(
-        "non-native 'please to put' is refused ('to' is left before the verb)",
+    case(
         "Please to put the doll inside of bowl.",
         P("doll", "bowl", "in"),
     ),
-    bug(
-        "a leading 'you' before the verb is refused (and 'put in box' without 'it')",
+    case(
         "You take knife and put in box.",
         P("knife", "container", "in"),
     ),
@@ -96,8 +92,7 @@ PICK_AND_PLACE = [
     case("Grab hold of the computer mouse.", H("mouse")),
     case("Move the mug off the plate and into the bowl.", P("cup", "bowl", "in")),
     case("Set the bottle down inside the basket.", P("bottle", "basket", "in")),
-    bug(
-        "'would you be able to' is not stripped as politeness",
+    case(
         "Hey, would you be able to put the bunny on the plate for me?",
         P("bunny", "plate", "on"),
     ),
@@ -108,13 +103,11 @@ PICK_AND_PLACE = [
         "Put the plush bunny and the toy elephant in the hamper.",
         P(sel(ANIMALS, quantity="all"), "basket", "in"),
     ),
-    bug(
-        "a greeting sentence ('Hi!') is refused as no action instead of skipped",
+    case(
         "Hi! Um, could you maybe grab the bunny for me? Thanks so much!",
         H("bunny"),
     ),
-    bug(
-        "a leading 'you' before the verb is refused",
+    case(
         "Please you take the banana and put on plate.",
         P("banana", "plate", "on"),
     ),
@@ -189,8 +182,7 @@ ATTRIBUTES = [
     case("Put the crimson cup on the plate.", P(sel("cup", colours={"red"}), "plate", "on")),
     case("Grab the violet aubergine.", H(sel("eggplant", colours={"purple"}))),
     case("Place the grey mouse in the basket.", P(sel("mouse", colours={"grey"}), "basket", "in")),
-    bug(
-        "the size words 'wee' and 'huge' are silently dropped",
+    case(
         "Drop the wee yellow block in the huge bowl.",
         P(sel("block", colours={"yellow"}, size="small"), sel("bowl", size="large"), "in"),
     ),
@@ -214,8 +206,7 @@ ATTRIBUTES = [
     case("Grab the red thing.", H(sel("*", colours={"red"}))),
     case("Put the big doll in the basket.", P(sel("doll", size="large"), "basket", "in")),
     case("Put a blue object on the plate.", P(sel("*", colours={"blue"}), "plate", "on")),
-    bug(
-        "a self-correction ('the brown block, sorry, the white block') becomes a brown-or-white block",
+    case(
         "Put the brown block, sorry, the white block in the cup.",
         P(sel("block", colours={"white"}), "cup", "in"),
     ),
@@ -257,8 +248,7 @@ EXCLUSION = [
         "Put all the toys into the basket apart from the elephant.",
         P(sel(TOYS, quantity="all", exclude=["elephant"]), "basket", "in"),
     ),
-    bug(
-        "'X goes on Y' is refused when X has an exclusion",
+    case(
         "Everything but the mouse goes on the plate.",
         P(sel("*", quantity="all", exclude=["mouse"]), "plate", "on"),
     ),
@@ -280,8 +270,7 @@ EXCLUSION = [
         "Put all the objects in the basket, leaving out the scissors.",
         P(sel("*", quantity="all", exclude=["scissors"]), "basket", "in"),
     ),
-    bug(
-        "the verb 'clear ... into' is unknown",
+    case(
         "Clear everything off the table into the basket except the plate.",
         P(sel("*", quantity="all", exclude=["plate"]), "basket", "in"),
     ),
@@ -341,8 +330,7 @@ ODD_ONE_OUT = [
 
 QUANTITIES = [
     case("Put 3 cubes into the hamper.", P(sel("block", quantity=3), "basket", "in")),
-    bug(
-        "'a pair of blocks' is read as one block",
+    case(
         "Put a pair of blocks in the bowl.",
         P(sel("block", quantity=2), "bowl", "in"),
     ),
@@ -351,8 +339,7 @@ QUANTITIES = [
     case("Put five things in the basket.", P(sel("*", quantity=5), "basket", "in")),
     case("Grab two toys and drop them in the hamper.", P(sel(TOYS, quantity=2), "basket", "in")),
     case("Put every single cup in the basket.", P(sel("cup", quantity="all"), "basket", "in")),
-    bug(
-        "'any' before a count refuses the count",
+    case(
         "Put any two objects on the plate.",
         P(sel("*", quantity=2), "plate", "on"),
     ),
@@ -360,8 +347,7 @@ QUANTITIES = [
     case("Put all four blocks in the basket.", P(sel("block", quantity=("all", 4)), "basket", "in")),
     case("Place one of the dolls in the bowl.", P("doll", "bowl", "in")),
     case("Put a single toy on the plate.", P(sel(TOYS, quantity=("one", 1)), "plate", "on")),
-    bug(
-        "'put in basket' without 'it' is refused",
+    case(
         "Take all toy and put in basket.",
         P(sel(TOYS, quantity="all"), "basket", "in"),
     ),
@@ -373,8 +359,7 @@ CONDITIONS = [
         "If the basket's empty put the bunny in it, else put the bunny on the plate.",
         C("empty", "basket", P("bunny", "basket", "in"), P("bunny", "plate", "on")),
     ),
-    bug(
-        "'Only if' is not read as 'if': 'it' then refers to nothing",
+    case(
         "Only if the bowl is empty, put the banana into it.",
         C("empty", "bowl", P("banana", "bowl", "in")),
     ),
@@ -383,8 +368,7 @@ CONDITIONS = [
         "Put the block in the cup if it's empty, otherwise on the plate.",
         C("empty", "cup", P("block", "cup", "in"), P("block", "plate", "on")),
     ),
-    bug(
-        "'if you see X' is not an existence test",
+    case(
         "If you see a knife, put it in the box.",
         C("exists", "knife", P("knife", "container", "in")),
     ),
@@ -403,8 +387,7 @@ CONDITIONS = [
         "Is the mug empty? If so, put the block in it.",
         C("empty", "cup", P("block", "cup", "in")),
     ),
-    bug(
-        "'; if it doesn't, B' is not read as the else branch",
+    case(
         "If the bowl contains anything, put the doll on the plate; if it doesn't, put the doll in the bowl.",
         C("occupied", "bowl", P("doll", "plate", "on"), P("doll", "bowl", "in")),
     ),
@@ -420,8 +403,7 @@ CONDITIONS = [
             P(sel("scissors", quantity=("one", "all")), "container", "in"),
         ),
     ),
-    bug(
-        "a trailing ', but only if ...' is refused",
+    case(
         "Put the elephant in the basket, but only if the basket is empty.",
         C("empty", "basket", P("elephant", "basket", "in")),
     ),
@@ -435,8 +417,7 @@ CONDITIONS = [
         "If bowl is empty, you put banana inside.",
         C("empty", "bowl", P("banana", "bowl", "in")),
     ),
-    bug(
-        "'Provided ...' is not a condition word ('failing that' neither)",
+    case(
         "Provided the plate is free, set the mug on it; failing that, put the mug in the basket.",
         C("empty", "plate", P("cup", "plate", "on"), P("cup", "basket", "in")),
     ),
@@ -448,8 +429,7 @@ ORDER = [
         "Put the banana on the plate and then the eggplant in the bowl.",
         Q(P("banana", "plate", "on"), P("eggplant", "bowl", "in")),
     ),
-    bug(
-        "'secondly' is not a sequencing word",
+    case(
         "Firstly, move the cup to the basket; secondly, put the doll on the plate.",
         Q(P("cup", "basket", "in"), P("doll", "plate", "on")),
     ),
@@ -458,8 +438,7 @@ ORDER = [
         "Put the knife in the box. Once that's done, put the scissors in too.",
         Q(P("knife", "container", "in"), P("scissors", "container", "in")),
     ),
-    bug(
-        "'Before anything else,' is read as 'before <clause>' and refused",
+    case(
         "Before anything else, put the mug on the plate, then put the bunny in the mug.",
         Q(P("cup", "plate", "on"), P("bunny", "cup", "in")),
     ),
@@ -468,8 +447,7 @@ ORDER = [
         "Pick up the tape and drop it in the bowl, then do the same with the glue.",
         Q(P("tape", "bowl", "in"), P("glue", "bowl", "in")),
     ),
-    bug(
-        "a leading 'After <gerund> ...,' clause is silently dropped: only the second step is kept",
+    case(
         "After putting the block in the cup, move the cup onto the plate.",
         Q(P("block", "cup", "in"), P("cup", "plate", "on")),
     ),
@@ -492,8 +470,7 @@ ORDER = [
         "Okay so, what I need is: the banana goes in the bowl, and the eggplant goes on the plate.",
         Q(P("banana", "bowl", "in"), P("eggplant", "plate", "on")),
     ),
-    bug(
-        "a trailing ', cheers' is read as part of the destination ('pop' is unknown too)",
+    case(
         "Right, first things first: pop the mug on the plate. Then put the doll in the mug, cheers.",
         Q(P("cup", "plate", "on"), P("doll", "cup", "in")),
     ),
@@ -540,8 +517,7 @@ RELATIONS = [
         "Put the block in a bowl that isn't empty.",
         P("block", sel("bowl", relations=[("occupied", None)]), "in"),
     ),
-    bug(
-        "'it'll fit inside' is not a fits relation",
+    case(
         "Drop the glue into the smallest box it'll fit inside.",
         P("glue", sel("container", superlative="min", relations=[("fits", None)]), "in"),
     ),
@@ -594,14 +570,11 @@ SIDES = [
 ]
 
 OCCLUSION = [
-    bug(
-        "'I've put X under the lid' is not an antecedent for 'it'",
+    case(
         "I've put the tape under the lid. Could you get it out and put it on the plate?",
         P("tape", "plate", "on"),
     ),
-    bug(
-        "'X's hidden beneath Y' is not an antecedent for 'it'", "The doll's hidden beneath the tub; grab it.", H("doll")
-    ),
+    case("The doll's hidden beneath the tub; grab it.", H("doll")),
     bug(
         "a fronted 'Underneath Y there's X' is not an antecedent for 'it'",
         "Underneath the container there's a mouse. Put it in the basket.",
@@ -617,10 +590,9 @@ OCCLUSION = [
         "You can't see it, but the banana is under the cover. Put it in the bowl.",
         P("banana", "bowl", "in"),
     ),
-    bug("the verb 'uncover' is unknown", "Uncover the bunny and put it on the plate.", P("bunny", "plate", "on")),
+    case("Uncover the bunny and put it on the plate.", P("bunny", "plate", "on")),
     bug("the locator 'out from under the box' is refused", "Get the elephant out from under the box.", H("elephant")),
-    bug(
-        "'X is hiding under Y, please ...' is refused (not split at the comma)",
+    case(
         "The cube is hiding under the box, please put it in the cup.",
         P("block", "cup", "in"),
     ),
@@ -629,8 +601,7 @@ OCCLUSION = [
 STACKING = [
     case("Stack up all the cups.", S(sel("cup", quantity="all"))),
     case("Build a tower with the blocks.", S(sel("block", quantity="all"))),
-    bug(
-        "'put the Xs one inside the other' is refused, not read as a stack",
+    case(
         "Put the bowls one inside the other.",
         S(sel("bowl", quantity="all")),
     ),
@@ -651,20 +622,17 @@ STACKING = [
 
 RESTORE = [
     case("Memorise the table as it is. I'll jumble things up, and then you put everything back.", R),
-    bug(
-        "'take note of ...' is parsed as a pick-up; the restore is not recognised",
+    case(
         "Take note of where everything is now; after I've moved things, return them to their places.",
         R,
     ),
     case("When I'm done shuffling the objects, put them all back in their original positions.", R),
     case("I'm about to scramble the scene, restore it afterwards.", R),
-    bug(
-        "'put every object back where it started' is not a restore wording",
+    case(
         "Tidy up after me: put every object back where it started.",
         R,
     ),
-    bug(
-        "'reset the table to how it looks right now' is not a restore wording",
+    case(
         "Once I've messed with it, reset the table to how it looks right now.",
         R,
     ),
@@ -672,13 +640,12 @@ RESTORE = [
 ]
 
 IMITATE = [
-    bug("'watch what I do and then copy it' is not an imitation wording", "Watch what I do and then copy it.", I),
+    case("Watch what I do and then copy it.", I),
     case("Pay attention to my demonstration and reproduce it afterwards.", I),
     case("Mimic my actions.", I),
     case("Let me show you how it's done, then you repeat it.", I),
     case("I'll demonstrate a few moves; do them again after me.", I),
-    bug(
-        "'See how I move the objects? Do exactly that.' is not an imitation wording",
+    case(
         "See how I move the objects? Do exactly that.",
         I,
     ),

@@ -33,9 +33,12 @@ from .knowledge import load, singular
 
 PICK = (
     r"(?:pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|retrieve|collect|hand\s+me|give\s+me|remove|"
-    r"find|locate)"
+    r"find|locate|uncover)"
 )
-PLACE = r"(?:put|place|set|drop|move|leave|lay|transfer|stick|toss|throw|store|deposit|bring|carry|relocate)"
+PLACE = (
+    r"(?:put|place|set|drop|move|leave|lay|transfer|stick|toss|throw|store|deposit|bring|carry|relocate|shift|pop|"
+    r"chuck|clear)"
+)
 STACK = r"(?:stack|nest|pile)"
 PREP_IN = {"in", "into", "inside", "within"}
 PREP_ON = {"on", "onto", "atop", "over", "upon"}
@@ -49,6 +52,11 @@ SIZE_WORDS = {
     "medium": "medium",
     "large": "large",
     "big": "large",
+    "wee": "small",
+    "mini": "small",
+    "huge": "large",
+    "giant": "large",
+    "massive": "large",
 }
 SMALLEST = {"smallest", "tiniest", "littlest", "least big", "shortest", "lightest"}
 BIGGEST = {"biggest", "largest", "tallest", "heaviest", "hugest"}
@@ -176,6 +184,12 @@ _REPLACEMENTS = (
     (r"\bthere's\b", "there is"),
     (r"\byou'll\b", "you will"),
     (r"\bi'd\b", "i would"),
+    (r"\b(i|we|they)'ve\b", r"\1 have"),
+    (r"\bit'll\b", "it will"),
+    (
+        r"\b(\w+)'s\s+(?=(?:hidden|hiding|under|beneath|underneath|covered|in|on|inside|empty|full|already|got)\b)",
+        r"\1 is ",
+    ),
     (r"\bi'll\b", "i will"),
     (r"\b(?:you've|you have)\b", "you have"),
     (r"(\w)'s\b", r"\1"),  # possessive: "the bunny's colour" -> "the bunny colour"
@@ -185,9 +199,40 @@ _REPLACEMENTS = (
     (r"\b(plac|mov|tak|stor|leav|plac)ing\b", r"\1e"),
     (r"\b(pick|stack|nest|pile|lift|fetch|carry|carri|transfer|hold|bring)ing\b", r"\1"),
     (r"^\s*(?:start|begin) (?:by|with) ", "first "),
-    (r"^\s*(?:kindly|do me a favou?r and)\s+", ""),
+    (r"^\s*(?:do me a favou?r and)\s+", ""),
     (r"\b(?:would|do) you mind\s+", ""),
     (r"\s+for me\b", ""),
+    (r"\bpls\b|\bplz\b", "please"),
+    (r"[,\s]*\b(?:thx|thanks(?: so much| a lot)?|thank you(?: so much)?|cheers|ta)\b[.!]*\s*$", ""),
+    (r"^\s*(?:(?:hi|hello|hey|um+|uh+|okay so|ok so|right|alright|so)\b[,!.:\s]*)+", ""),
+    (r"^\s*(?:what i need is|here is what i need|first things first)\s*:\s*", ""),
+    (r"\bbefore anything else\b,?", "first"),
+    (r"\b(?:would|could|will|can) you be able to\s+", ""),
+    (r"\bkindly\s+|\bmaybe\s+", ""),
+    (r"\bplease\s+to\s+", ""),
+    (r"^\s*can i (?:have|get)\b", "give me"),
+    (r"(^|,\s*|;\s*)(?:please\s+)?you\s+(?=(?:take|put|grab|pick|place|move|set|drop|get|bring|stack)\b)", r"\1"),
+    (r"(^|\band\s+|,\s*|then\s+)(put|place|drop|set)\s+(in|into|inside|on|onto)\b", r"\1\2 it \3"),
+    (r"(^|\band\s+|,\s*|then\s+)(put|place|drop|set)\s+((?:the\s+)?[a-z]+)\s+inside\s*$", r"\1\2 \3 inside it"),
+    (r"\ba pair of\b", "two"),
+    (r"\bany\s+(?=(?:two|three|four|five|\d+)\b)", ""),
+    (r"\b(?:has|have)?\s*(?:already\s+)?got\b", "has"),
+    (r"^\s*if you see\b", "if there is"),
+    (r"^\s*(?:only if|provided)\b", "if"),
+    (r",?\s*but only if\b", " if"),
+    (r"\bfailing that\b", "otherwise"),
+    (r"\b(the [a-z ]+?),? (?:sorry|i mean|or rather|rather|actually),? (?=the )", ""),
+    (r"^\s*not (the [a-z ]+?)\s*[:,]\s*(.+)$", r"\2 except \1"),
+    (r",?\s+(?:leaving out|but leave out|but not|without)\s+(the [a-z ]+?)\s*$", r" except \1"),
+    (
+        r",?\s*and make sure nothing ([a-z ]+?) (?:ends up|goes|gets|is|lands) in (?:there|it|them)\s*$",
+        r", but keep anything \1 out of it",
+    ),
+    (r"\s+and (?:hand|give) (?:it|them) (?:to me|over)\s*$", ""),
+    (
+        r"^\s*of (?:all )?(?:the )?([a-z]+s),\s*(pick|grab|take|get)(?: up)? the (\w+est)(?: one)?\b",
+        r"\2 the \3 of the \1",
+    ),
     (r"\s+(?:that (?:is|are) |which (?:is|are) )?(?:on|from) the table(?=\s+(?:in|into|inside|onto|on|to)\b)", ""),
     (r"\s+(?:too|as well|also)(?=\s*(?:$|[,.;!?]))", ""),
     (r"\bover\s+(to|into|onto)\b", r"\1"),
@@ -202,12 +247,16 @@ _REPLACEMENTS = (
         r"put \1 \2 ",
     ),
     (
-        r"^\s*((?:the|a|an|this|these|those|every|all|each)\s+(?:(?!\b(?:that|which|who)\b)[a-z ])+?)\s+"
+        r"^\s*((?:the|a|an|this|these|those|every|all|each|everything)\b(?:(?!\b(?:that|which|who)\b)[a-z ])*?)\s+"
         r"(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
         r"put \1 \2 ",
     ),
     # building a stack: "put the cups on top of each other", "make a tower out of the blocks"
-    (r"^\s*(?:put|place|set)\s+(.+?)\s+(?:onto|on|in|into|inside)\s+(?:each other|one another)\b", r"stack \1"),
+    (
+        r"^\s*(?:put|place|set)\s+(.+?)\s+(?:(?:onto|on|in|into|inside)\s+(?:each other|one another)|"
+        r"one (?:inside|in|into|on top of|onto|on) the other)\b",
+        r"stack \1",
+    ),
     (r"^\s*(?:make|build|form)\s+(?:a |one )?(?:tower|stack|pile)\s+(?:out\s+)?(?:of|with|from)\s+", "stack "),
     (r"\b(?:both|the two)\s+(?=[a-z]+s\b)", "all the "),
     (r"\b(put|place|set|lay|drop)\s+(it|them)\s+down\b", r"\1 \2"),
@@ -232,7 +281,7 @@ _REPLACEMENTS = (
     (r"\b(?:can|could|would)\s+you\s+(?:please\s+)?", ""),
     (r"\bi\s+(?:want|need|would\s+like)\s+you\s+to\s+", ""),
     (r"\bgo\s+ahead\s+and\s+", ""),
-    (r",?\s*please\b", ""),
+    (r"\bplease\b,?\s*", ""),
     (r"\s+", " "),
 )
 
@@ -255,11 +304,14 @@ _RESTORE = re.compile(
     r"(?:was|were|looked)|original (?:position|place|arrangement|layout|state|spot)s?|where (?:they|it) (?:was|were) "
     r"(?:at|in) the (?:start|beginning)|undo the shuffle|reset (?:the|everything) to|"
     r"(?:starting|initial|start|first) (?:position|place|spot|location|arrangement|layout)s?|the way (?:it|they|things|"
-    r"everything) (?:was|were)|back (?:the way|as) (?:it|they) (?:was|were)|undo (?:whatever|what|the|my|any|all)\b)"
+    r"everything) (?:was|were)|back (?:the way|as) (?:it|they) (?:was|were)|undo (?:whatever|what|the|my|any|all)\b|"
+    r"where (?:it|they|each one|everything) (?:started|began)|how it (?:looks|is) (?:right )?now|take note of where)"
 )
 _IMITATE = re.compile(
     r"\b(?:demo|demos|demonstrat\w*|replay|imitate|mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
-    r"do what i (?:did|do|showed)|same moves|what i showed|watch me|do the same|(?:i will|let me) show you|"
+    r"do what i (?:did|do|showed)|same moves|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
+    r"(?:i will|let me) show you|"
+    r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
     r"follow my (?:example|lead)|repeat the same|same steps|copy me)"
 )
 
@@ -331,7 +383,9 @@ def _parse(instruction: str) -> Goal:
 _MODAL = re.compile(r"\b(?:must|should|make sure|ensure|needs? to|has to|have to)\b")
 
 
-_SEQUENCING = re.compile(r"^(?:first(?:ly)?|then|next|after that|afterwards|finally|lastly|and then|and)\b[,\s]*")
+_SEQUENCING = re.compile(
+    r"^(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|then|next|after that|afterwards|finally|lastly|and then|and)\b[,\s]*"
+)
 _VERB = rf"(?:{PICK}|{PLACE}|{STACK})\b"
 _LEADING_EXCLUSION = re.compile(
     r"^(?:excluding|except(?: for)?|apart from|other than|besides|save for|but not) (?P<x>[^,]+), (?P<rest>.+)$"
@@ -374,7 +428,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         rf"^(?P<sooner>{_VERB}.+?),? before (?:you |that )?(?P<later>{_VERB}.+)$", s
     )
     if m is None:
-        m = re.match(r"^after (?:you have |you |having )(?P<sooner>.+?), (?P<later>.+)$", s) or re.match(
+        m = re.match(rf"^after (?:you have |you |having )?(?P<sooner>{_VERB}.+?), (?P<later>.+)$", s) or re.match(
             rf"^(?P<later>{_VERB}.+?),? after (?:you have |you |having )(?P<sooner>{_VERB}.+)$", s
         )
     if m:
@@ -396,7 +450,9 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         _note_subject(instruction, m.group("said"), last_obj)
         s = m.group("rest")
     m = re.match(
-        r"^if (?P<cond>.+?), (?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not),? (?P<else>.+))?$", s
+        rf"^if (?P<cond>.+?)(?:,| (?={_VERB})) (?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not|"
+        rf"if (?:it|they) (?:does not|do not|is not|are not)),? (?P<else>.+))?$",
+        s,
     )
     if m:
         cond, negated = _condition(instruction, m.group("cond"), last_obj)
@@ -507,7 +563,8 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
             return dataclasses.replace(step, keep_out=(*step.keep_out, keep_out))
         return step
     splits = (
-        rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly)\b,? |; |"
+        rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
+        rf"thirdly)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
         rf", (?={PICK}\b|{PLACE}\b)"
     )
     parts = [p.strip(" ,") for p in re.split(splits, text) if p.strip(" ,")]
