@@ -171,8 +171,7 @@ WORLD_KNOWLEDGE = [
         "Put the food in the bowl but keep the knife out of it.",
         P(sel(FOOD, quantity="all"), "bowl", "in", keep_out=["knife"]),
     ),
-    bug(
-        "'make sure nothing X ends up in there' is not read as keep-out: refused (unknown word 'up')",
+    case(
         "Put all the toys in the basket, and make sure nothing dangerous ends up in there.",
         P(sel(TOYS, quantity="all"), "basket", "in", keep_out=[sel(HAZARDS, quantity=("one", "all"))]),
     ),
@@ -260,17 +259,16 @@ EXCLUSION = [
         "Put every block besides the green one in the bowl.",
         P(sel("block", quantity="all", exclude=[sel(colours={"green"})]), "bowl", "in"),
     ),
-    bug(
-        "a leading 'Not the X:' exclusion is refused",
+    case(
         "Not the banana: put all the other food on the plate.",
         P(sel(FOOD, quantity="all", exclude=["banana"]), "plate", "on"),
     ),
-    bug(
-        "a trailing ', leaving out X' is parsed as a second action and refused",
+    case(
         "Put all the objects in the basket, leaving out the scissors.",
         P(sel("*", quantity="all", exclude=["scissors"]), "basket", "in"),
     ),
-    case(
+    bug(
+        "the verb 'clear ... into' is unknown ('clear' also means empty: 'if the plate is clear')",
         "Clear everything off the table into the basket except the plate.",
         P(sel("*", quantity="all", exclude=["plate"]), "basket", "in"),
     ),
@@ -306,8 +304,7 @@ ODD_ONE_OUT = [
         "Which object is out of place here? Move it into the bowl.",
         P(sel("*", odd=True), "bowl", "in"),
     ),
-    bug(
-        "'... and hand it to me' is read as part of the noun phrase",
+    case(
         "Find the item that doesn't fit with the rest and hand it to me.",
         H(sel("*", odd=True)),
     ),
@@ -354,8 +351,7 @@ QUANTITIES = [
 ]
 
 CONDITIONS = [
-    bug(
-        "a condition with no comma before its action is not split from it",
+    case(
         "If the basket's empty put the bunny in it, else put the bunny on the plate.",
         C("empty", "basket", P("bunny", "basket", "in"), P("bunny", "plate", "on")),
     ),
@@ -377,8 +373,7 @@ CONDITIONS = [
         "In case there's no cup on the table, put the doll in the bowl.",
         C("absent", "cup", P("doll", "bowl", "in")),
     ),
-    bug(
-        "'has something on it' is not an occupied test",
+    case(
         "If the plate has something on it, put the banana in the bowl instead.",
         C("occupied", "plate", P("banana", "bowl", "in")),
     ),
@@ -407,13 +402,11 @@ CONDITIONS = [
         "Put the elephant in the basket, but only if the basket is empty.",
         C("empty", "basket", P("elephant", "basket", "in")),
     ),
-    bug(
-        "'has got something in it' is not an occupied test",
+    case(
         "If the cup's already got something in it, then leave the block on the plate.",
         C("occupied", "cup", P("block", "plate", "on")),
     ),
-    bug(
-        "a leading 'you' and a bare 'inside' (destination implicit) are refused",
+    case(
         "If bowl is empty, you put banana inside.",
         C("empty", "bowl", P("banana", "bowl", "in")),
     ),
@@ -424,8 +417,7 @@ CONDITIONS = [
 ]
 
 ORDER = [
-    bug(
-        "a verbless second clause ('and then the eggplant in the bowl') is refused",
+    case(
         "Put the banana on the plate and then the eggplant in the bowl.",
         Q(P("banana", "plate", "on"), P("eggplant", "bowl", "in")),
     ),
@@ -460,13 +452,11 @@ ORDER = [
         "Move the bowl into the basket last; first put the banana in the bowl.",
         Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
     ),
-    bug(
-        "'A in B and C on D' is not split: the destination is 'the cup and the tape on the plate' (a plate, 'in')",
+    case(
         "Put the glue in the cup and the tape on the plate.",
         Q(P("glue", "cup", "in"), P("tape", "plate", "on")),
     ),
-    bug(
-        "a chatty preamble ('Okay so, what I need is:') is refused",
+    case(
         "Okay so, what I need is: the banana goes in the bowl, and the eggplant goes on the plate.",
         Q(P("banana", "bowl", "in"), P("eggplant", "plate", "on")),
     ),

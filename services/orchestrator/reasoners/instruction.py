@@ -37,7 +37,7 @@ PICK = (
 )
 PLACE = (
     r"(?:put|place|set|drop|move|leave|lay|transfer|stick|toss|throw|store|deposit|bring|carry|relocate|shift|pop|"
-    r"chuck|clear)"
+    r"chuck)"
 )
 STACK = r"(?:stack|nest|pile)"
 PREP_IN = {"in", "into", "inside", "within"}
@@ -186,10 +186,8 @@ _REPLACEMENTS = (
     (r"\bi'd\b", "i would"),
     (r"\b(i|we|they)'ve\b", r"\1 have"),
     (r"\bit'll\b", "it will"),
-    (
-        r"\b(\w+)'s\s+(?=(?:hidden|hiding|under|beneath|underneath|covered|in|on|inside|empty|full|already|got)\b)",
-        r"\1 is ",
-    ),
+    (r"\b(\w+)'s\s+(?:already\s+)?got\b", r"\1 has"),
+    (r"\b(\w+)'s\s+(?=(?:hidden|hiding|under|beneath|underneath|covered|in|on|inside|empty|full)\b)", r"\1 is "),
     (r"\bi'll\b", "i will"),
     (r"\b(?:you've|you have)\b", "you have"),
     (r"(\w)'s\b", r"\1"),  # possessive: "the bunny's colour" -> "the bunny colour"
@@ -223,7 +221,8 @@ _REPLACEMENTS = (
     (r"\bfailing that\b", "otherwise"),
     (r"\b(the [a-z ]+?),? (?:sorry|i mean|or rather|rather|actually),? (?=the )", ""),
     (r"^\s*not (the [a-z ]+?)\s*[:,]\s*(.+)$", r"\2 except \1"),
-    (r",?\s+(?:leaving out|but leave out|but not|without)\s+(the [a-z ]+?)\s*$", r" except \1"),
+    (r",?\s+(?:leav(?:ing|e) out|but leave out|but not|without)\s+(the [a-z ]+?)\s*$", r" except \1"),
+    (r"\s+instead\s*$", ""),
     (
         r",?\s*and make sure nothing ([a-z ]+?) (?:ends up|goes|gets|is|lands) in (?:there|it|them)\s*$",
         r", but keep anything \1 out of it",
@@ -287,10 +286,18 @@ _REPLACEMENTS = (
 
 
 def normalise(text: str) -> str:
+    """One spelling for the many ways of saying a thing, sentence by sentence (so ``^`` and ``$`` in the
+    replacements mean the start and end of a sentence)."""
     text = text.strip().lower().replace("\u2019", "'")
-    for pattern, repl in _REPLACEMENTS:
-        text = re.sub(pattern, repl, text)
-    return text.strip()
+    out = []
+    for piece in re.split(r"((?<!\d)[.!?]+(?!\d))", text):
+        if re.fullmatch(r"[.!?]+", piece):
+            out.append(piece)
+            continue
+        for pattern, repl in _REPLACEMENTS:
+            piece = re.sub(pattern, repl, piece)
+        out.append(" " + piece.strip())
+    return "".join(out).strip()
 
 
 def sentences(text: str) -> list[str]:
@@ -450,7 +457,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         _note_subject(instruction, m.group("said"), last_obj)
         s = m.group("rest")
     m = re.match(
-        rf"^if (?P<cond>.+?)(?:,| (?={_VERB})) (?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not|"
+        rf"^if (?P<cond>.+?)(?:, | (?={_VERB}))(?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not|"
         rf"if (?:it|they) (?:does not|do not|is not|are not)),? (?P<else>.+))?$",
         s,
     )
@@ -538,10 +545,14 @@ def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[C
         empty = m.group("state") in ("empty", "free", "clear")
         negated = bool(m.group("neg"))
         return Condition("empty" if empty else "occupied", subject), negated
-    m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:nothing|no \w+)(?: in it)?$", t)
+    m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:nothing|no \w+)(?: (?:in|on|inside) it)?$", t)
     if m:
         return Condition("empty", _selector(instruction, m.group("x"), last_obj)), False
-    m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:something|anything|an? \w+|items?|objects?)(?: in it)?$", t)
+    m = re.match(
+        r"^(?P<x>.+?) (?:already )?(?:has|contains|holds) (?:something|anything|an? \w+|items?|objects?|stuff)"
+        r"(?: (?:in|on|inside) it)?$",
+        t,
+    )
     if m:
         return Condition("occupied", _selector(instruction, m.group("x"), last_obj)), False
     raise _error(instruction, text, "conditions can test 'the X is empty/full', 'there is (no) X'")
@@ -562,13 +573,22 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         if isinstance(step, Place):
             return dataclasses.replace(step, keep_out=(*step.keep_out, keep_out))
         return step
+    text = _split_second_placements(text)
     splits = (
+        r" \x00 |"
         rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
         rf"thirdly)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
         rf", (?={PICK}\b|{PLACE}\b)"
     )
     parts = [p.strip(" ,") for p in re.split(splits, text) if p.strip(" ,")]
     parts = [re.sub(r",?\s+(?:first|at first|to begin with|next|last|afterwards|after that)$", "", p) for p in parts]
+    # a clause without its verb takes a place verb: "put the glue in the cup and the tape on the plate"
+    parts = [
+        re.sub(r"^((?:the|a|an) [a-z ]+?) (?:goes |go )?(in|into|inside|on|onto) ", r"put \1 \2 ", p)
+        if i and not re.match(rf"^{_VERB}", p)
+        else p
+        for i, p in enumerate(parts)
+    ]
     merged: list[str] = []
     for p in parts:  # "grab the cup then place it in the basket": one pick-and-place
         if merged and re.match(rf"^{PICK}\b", merged[-1]) and re.match(rf"^{PLACE}\s+(?:it|them)\b", p):
@@ -578,6 +598,21 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
     parts = merged
     steps = [_action(instruction, p.strip(" ,"), last_obj, context) for p in parts]
     return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
+
+
+_SECOND_PLACEMENT = re.compile(r",? and (?=(?:the|a|an) [a-z ]+? (?:goes |go )?(?:in|into|inside|on|onto) )")
+
+
+def _split_second_placements(text: str) -> str:
+    """Marks "and" before a second placement sharing the verb ("put the glue in the cup and the tape on the
+    plate"), but only once the clause before it has its own destination (not "the knife and the scissors")."""
+    out, start = [], 0
+    for m in _SECOND_PLACEMENT.finditer(text):
+        if re.search(r"\b(?:in|into|inside|on|onto)\b", text[start : m.start()]):
+            out.append(text[start : m.start()])
+            out.append(" \x00 ")
+            start = m.end()
+    return "".join(out) + text[start:]
 
 
 def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
