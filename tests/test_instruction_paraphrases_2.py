@@ -145,8 +145,7 @@ WORLD_KNOWLEDGE = [
         "Could you hand me something to stick two pieces of paper together?",
         H(sel(ADHESIVES)),
     ),
-    bug(
-        "no knowledge rule covers 'runs on electricity' (the electronic predicate has no phrase words)",
+    case(
         "Get the thing that runs on electricity.",
         H("mouse"),
     ),
@@ -276,8 +275,7 @@ EXCLUSION = [
         "Put all the toys but the doll and the bunny in the basket.",
         P(sel(TOYS, quantity="all", exclude=["doll", "bunny"]), "basket", "in"),
     ),
-    bug(
-        "negation dropped: 'everything that isn't sharp' selects the sharp things",
+    case(
         "Put everything that isn't sharp in the bowl.",
         P(sel("*", quantity="all", exclude=[sel(SHARP, quantity=("one", "all"))]), "bowl", "in"),
     ),
@@ -294,13 +292,11 @@ ODD_ONE_OUT = [
         "One of these things is not like the others, put that one in the basket.",
         P(sel("*", odd=True), "basket", "in"),
     ),
-    bug(
-        "'misfit' is not an odd-one-out word",
+    case(
         "Grab the misfit and set it down in the bowl.",
         P(sel("*", odd=True), "bowl", "in"),
     ),
-    bug(
-        "an 'out of place' question is not an odd-one-out antecedent for 'it'",
+    case(
         "Which object is out of place here? Move it into the bowl.",
         P(sel("*", odd=True), "bowl", "in"),
     ),
@@ -318,8 +314,7 @@ ODD_ONE_OUT = [
         "There's an odd one out among these objects; drop it in the basket.",
         P(sel("*", odd=True), "basket", "in"),
     ),
-    bug(
-        "'unlike the rest' is not an odd-one-out wording",
+    case(
         "Pick out whichever thing is unlike the rest.",
         H(sel("*", odd=True)),
     ),
@@ -487,8 +482,7 @@ RELATIONS = [
         "Drop the tape into the cup that is the same color as the tape.",
         P("tape", sel("cup", relations=[("matches_colour", "tape")]), "in"),
     ),
-    bug(
-        "'whose colour matches X' is not a matches-colour relation",
+    case(
         "Put the elephant in the bowl whose colour matches the elephant.",
         P("elephant", sel("bowl", relations=[("matches_colour", "elephant")]), "in"),
     ),
@@ -496,8 +490,7 @@ RELATIONS = [
         "Put the mouse in whichever bowl has the most things in it.",
         P("mouse", sel("bowl", relations=[("most_items", None)]), "in"),
     ),
-    bug(
-        "'least full' is read as 'occupied' instead of fewest items",
+    case(
         "Put the cube in the least full bowl.",
         P("block", sel("bowl", relations=[("fewest_items", None)]), "in"),
     ),
@@ -581,7 +574,7 @@ OCCLUSION = [
         P("banana", "bowl", "in"),
     ),
     case("Uncover the bunny and put it on the plate.", P("bunny", "plate", "on")),
-    bug("the locator 'out from under the box' is refused", "Get the elephant out from under the box.", H("elephant")),
+    case("Get the elephant out from under the box.", H("elephant")),
     case(
         "The cube is hiding under the box, please put it in the cup.",
         P("block", "cup", "in"),

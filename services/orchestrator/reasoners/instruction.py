@@ -831,23 +831,26 @@ _MOST = re.compile(
     r"\s*(?:that |which )?(?:contains|has|holds|with|containing|holding) the (?P<which>most|fewest|least|greatest "
     r"number of|smallest number of)(?: \w+)*$"
 )
-_FULLEST = re.compile(r"\b(?:fullest|most full|emptiest)\b")
+_FULLEST = re.compile(r"\b(?:fullest|most full|emptiest|least full)\b")
 _MATCH = re.compile(
     r"\s*(?:that |which )?(?:matches|match|has the same color as|is the same color as|of the same color as|with the "
-    r"same color as|in the same color as|same color as|the color of|(?:that is |which is |that has |which has )?"
+    r"same color as|in the same color as|same color as|the color of|whose color (?:matches|is the same as)|"
+    r"(?:that is |which is |that has |which has )?"
     r"(?:of|in|with|having) (?:the same|a matching|its|their) color|(?:that is |which is )?(?:the )?same color)"
     r"\s*(?P<x>.*)$"
 )
 _FITS = re.compile(
     r"\s*(?:that |which |where |in which )?(?P<who>it|they|\w+) (?:still |can |will |would |could )*"
-    r"(?:fits?|go|goes|fit) ?(?:in|into|inside|within)?(?: it)?$"
+    r"(?:fits?|go|goes|fit|be put) ?(?:in|into|inside|within)?(?: it)?$"
 )
 _ODD = re.compile(
     r"(?:that |which )?(?:does not|do not) (?:belong|fit in|match)(?: with the others| with the rest| in the group)?|"
     r"odd (?:one )?out|odd (?:\w+ )?out|(?:that |which )?(?:is|looks) different from the (?:others|rest)|"
     r"(?:that is |which is )?the odd one(?: out)?|"
     r"(?:that |which )?(?:does not|do not) (?:go|fit|belong) (?:in )?with the (?:others|rest)|"
-    r"(?:that |which )?(?:does not|do not) match (?:the others|the rest)"
+    r"(?:that |which )?(?:does not|do not) match (?:the others|the rest)|"
+    r"(?:that is |which is |that are |)?(?:not like|unlike) the (?:others|rest)|(?:that is |which is )?out of place|"
+    r"\bmisfit\b"
 )
 _KNOWLEDGE_CLAUSE = re.compile(
     r"^(?P<head>.*?\b(?:something|anything|object|objects|item|items|thing|things|one|ones|toys?|stuff|everything))"
@@ -874,7 +877,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     # locators that only say where the object is now: "the doll from the bowl", "the block hidden under the box"
     t = re.sub(
         r"\s+(?:that is |which is )?(?:hidden |covered |tucked |lying |sitting )?"
-        r"(?:under|beneath|below|underneath)\s+.+$",
+        r"(?:out\s+)?(?:from\s+)?(?:under|beneath|below|underneath)\s+.+$",
         "",
         t,
     )
@@ -916,7 +919,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t = t[: m.start()]
     m = _FULLEST.search(t)
     if m:
-        relations.append(Relation("most_items" if "full" in m.group(0) else "fewest_items"))
+        relations.append(Relation("most_items" if m.group(0) in ("fullest", "most full") else "fewest_items"))
         t = _FULLEST.sub(" ", t)
     m = _MATCH.search(t)
     if m:
@@ -931,6 +934,14 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     if _EMPTY.search(t) and not re.search(r"\bempty\b.*\b(?:of|out)\b", t):
         relations.append(Relation("empty"))
         t = _EMPTY.sub(" ", t)
+    m = re.search(r"\s*(?:that|which) (?:is|are) not (?:empty|free|clear)$", t)
+    if m:
+        relations.append(Relation("occupied"))
+        t = t[: m.start()]
+    m = re.search(r"\s*(?:that|which) (?:is|are) not (?P<x>[a-z ]+)$", t)
+    if m and k.predicates_for(m.group("x")):  # "everything that isn't sharp": the sharp things excluded
+        exclude.append(Selector(m.group(0).strip(), predicates=k.predicates_for(m.group("x")), generic=True))
+        t = t[: m.start()]
     m = _OCCUPIED.search(t)
     if m:
         relations.append(Relation("occupied"))

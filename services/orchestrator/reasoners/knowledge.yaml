@@ -148,6 +148,8 @@ phrases:
     predicates: [repair]
   - words: [[cursor], [computer], [click], [pointer], [screen], [laptop]]
     predicates: [computer_input]
+  - words: [[electricity], [electric], [electronic], [battery], [batteries], [plug], [gadget]]
+    predicates: [electronic]
   - words: [[cut], [slice], [trim]]
     predicates: [cutting]
   - words: [[clean], [disinfect], [wash], [laundry]]
