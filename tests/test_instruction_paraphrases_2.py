@@ -47,8 +47,7 @@ ANIMALS = {"bunny", "elephant"}
 # -- the battery ------------------------------------------------------------------------------------
 
 PICK_AND_PLACE = [
-    bug(
-        "a verbless request ('X in the Y please') is refused as no action",
+    case(
         "doll in the bowl please",
         P("doll", "bowl", "in"),
     ),
@@ -83,8 +82,7 @@ PICK_AND_PLACE = [
         "You take knife and put in box.",
         P("knife", "container", "in"),
     ),
-    bug(
-        "a fronted topic ('the mouse, put it ...') is not an antecedent for 'it'",
+    case(
         "Robot, the mouse, put it in the basket please.",
         P("mouse", "basket", "in"),
     ),
@@ -120,8 +118,7 @@ WORLD_KNOWLEDGE = [
         "I need to cut some string, hand me something for that.",
         H(sel(SHARP)),
     ),
-    bug(
-        "a fronted noun phrase ('Something to drink out of, put it ...') is not an antecedent for 'it'",
+    case(
         "Something to drink out of, put it on the plate.",
         P(sel(DRINKWARE), "plate", "on"),
     ),
@@ -133,15 +130,13 @@ WORLD_KNOWLEDGE = [
         P(sel(FOOD), "bowl", "in"),
     ),
     case("Grab the fruit.", H("banana")),
-    bug(
-        "'veggie', a knowledge-rule word, is refused as an unknown noun",
+    case(
         "Put a veggie on the plate.",
         P("eggplant", "plate", "on"),
     ),
     case("Toss every stuffed animal into the hamper.", P(sel(ANIMALS, quantity="all"), "basket", "in")),
     case("Put something you'd make a stew with in the bowl.", P("eggplant", "bowl", "in")),
-    bug(
-        "the rule 'stick ... together' is not matched with words in between",
+    case(
         "Could you hand me something to stick two pieces of paper together?",
         H(sel(ADHESIVES)),
     ),
@@ -165,8 +160,7 @@ WORLD_KNOWLEDGE = [
         "If there's anything sharp on the table, put it in the box.",
         C("exists", sel(SHARP), P(sel(SHARP), "container", "in")),
     ),
-    bug(
-        "'the food' (a mass noun) is read as one item, not all the food",
+    case(
         "Put the food in the bowl but keep the knife out of it.",
         P(sel(FOOD, quantity="all"), "bowl", "in", keep_out=["knife"]),
     ),
@@ -211,14 +205,12 @@ ATTRIBUTES = [
 ]
 
 SUPERLATIVES = [
-    bug(
-        "a fronted 'Of all the blocks,' is dropped: 'the biggest one' is the biggest of any object",
+    case(
         "Of all the blocks, pick the biggest one.",
         H(sel("block", superlative="max")),
     ),
     case("Put the shortest bottle in the basket.", P(sel("bottle", superlative="min"), "basket", "in")),
-    bug(
-        "'the largest of the toys' gets quantity 'all' (from the plural) instead of one",
+    case(
         "Move the largest of the toys into the hamper.",
         P(sel(TOYS, superlative="max"), "basket", "in"),
     ),
@@ -287,8 +279,7 @@ EXCLUSION = [
 ]
 
 ODD_ONE_OUT = [
-    bug(
-        "the odd-one-out statement is not an antecedent for 'that one'",
+    case(
         "One of these things is not like the others, put that one in the basket.",
         P(sel("*", odd=True), "basket", "in"),
     ),
@@ -304,13 +295,11 @@ ODD_ONE_OUT = [
         "Find the item that doesn't fit with the rest and hand it to me.",
         H(sel("*", odd=True)),
     ),
-    bug(
-        "'the one that's not like the others' is read as a knowledge clause, not odd-one-out",
+    case(
         "Put the one that's not like the others in the cup.",
         P(sel("*", odd=True), "cup", "in"),
     ),
-    bug(
-        "'there's an odd one out ...' is not an antecedent for 'it'",
+    case(
         "There's an odd one out among these objects; drop it in the basket.",
         P(sel("*", odd=True), "basket", "in"),
     ),
@@ -429,8 +418,7 @@ ORDER = [
         "Before anything else, put the mug on the plate, then put the bunny in the mug.",
         Q(P("cup", "plate", "on"), P("bunny", "cup", "in")),
     ),
-    bug(
-        "'do the same with the glue' turns the whole instruction into a demonstration replay (Imitate)",
+    case(
         "Pick up the tape and drop it in the bowl, then do the same with the glue.",
         Q(P("tape", "bowl", "in"), P("glue", "bowl", "in")),
     ),
@@ -558,18 +546,15 @@ OCCLUSION = [
         P("tape", "plate", "on"),
     ),
     case("The doll's hidden beneath the tub; grab it.", H("doll")),
-    bug(
-        "a fronted 'Underneath Y there's X' is not an antecedent for 'it'",
+    case(
         "Underneath the container there's a mouse. Put it in the basket.",
         P("mouse", "basket", "in"),
     ),
-    bug(
-        "an inverted 'under the box is X' is not an antecedent for 'it'",
+    case(
         "Somewhere under the box is the block, bring it to the plate.",
         P("block", "plate", "on"),
     ),
-    bug(
-        "'..., but X is under the cover' is not an antecedent for 'it'",
+    case(
         "You can't see it, but the banana is under the cover. Put it in the bowl.",
         P("banana", "bowl", "in"),
     ),
@@ -596,8 +581,7 @@ STACKING = [
     ),
     case("Stack all the boxes up.", S(sel("container", quantity="all"))),
     case("Nest the mugs.", S(sel("cup", quantity="all"))),
-    bug(
-        "'the red one' after 'the blue block' selects any red object, not a red block",
+    case(
         "Can you stack the blue block onto the red one?",
         P(sel("block", colours={"blue"}), sel("block", colours={"red"}), "on"),
     ),
@@ -659,11 +643,7 @@ REJECTED = [
     ("Wash the cup.", "wash"),
     ("Put the doll in the bowl and then sweep the floor.", "sweep"),
     ("Peel the banana.", "peel"),
-    (
-        "Stack the plates in the dishwasher.",
-        "dishwasher",
-        "'in the dishwasher' is silently dropped: a stack of the plates",
-    ),
+    ("Stack the plates in the dishwasher.", "dishwasher"),
     ("Put the grapes in the bowl.", "grape"),
     ("Put the teddy bear on the plate.", "teddy"),
     ("Hand me something you'd brush your teeth with.", "brush"),

@@ -70,6 +70,7 @@ FILLER = {
     "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now", "down",
 }  # fmt: skip
 PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
+MASS_NOUNS = ("food", "stuff", "produce", "cutlery", "stationery", "kitchenware", "laundry")
 
 
 # -- the goal ---------------------------------------------------------------------------------------
@@ -181,6 +182,7 @@ _REPLACEMENTS = (
     (r"\bisn't\b", "is not"),
     (r"\baren't\b", "are not"),
     (r"\bit's\b", "it is"),
+    (r"\b(that|which|what|who)'s\b", r"\1 is"),
     (r"\bthere's\b", "there is"),
     (r"\byou'll\b", "you will"),
     (r"\bi'd\b", "i would"),
@@ -464,7 +466,10 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
     if m:
         cond, negated = _condition(instruction, m.group("cond"), last_obj)
         then = _actions(instruction, m.group("then"), last_obj, cond.subject)
-        otherwise = _actions(instruction, m.group("else"), last_obj, cond.subject) if m.group("else") else None
+        other = m.group("else")
+        if other and re.match(r"^(?:in|into|inside|on|onto)\b", other):
+            other = f"put it {other}"  # "..., otherwise on the plate": the same object
+        otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
         if cond.kind == "absent" and otherwise is None:  # "if there is no X, B": B is the fallback
             return Conditional(Condition("exists", cond.subject), None, then)  # type: ignore[arg-type]
         if negated:
@@ -482,6 +487,11 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         else:
             if _MODAL.search(s) and previous:
                 return None  # a constraint restating the goal ("every container must be in the stack")
+            if re.match(r"^[a-z ]+? (?:in|into|inside|on|onto) [a-z ]+$", s) and not _STATEMENT.match(s):
+                try:  # "doll in the bowl please": a placement without its verb
+                    return _actions(instruction, f"put {s}", last_obj, None)
+                except ReasonerError:
+                    pass
             _note_subject(instruction, s, last_obj)
             return None
     return _actions(instruction, s, last_obj, None)
@@ -503,28 +513,56 @@ _THERE_IS = re.compile(
 _QUESTION = re.compile(r"^(?:which|what) (?P<x>\w+) (?P<rest>.+)$")
 
 
+_INVERTED = re.compile(
+    r"^(?:somewhere )?(?:underneath|under|beneath|below) (?:the|a) [a-z]+,? (?:there is|there are|is|are|lies|sits) "
+    r"(?P<x>.+)$"
+)
+_ODD_STATEMENT = re.compile(
+    r"^(?:one of (?:these|the) (?:things|objects|items)|there is an?|something here|one (?:thing|object|item)) ?"
+    r"(?P<odd>is not like the others|does not belong|is the odd one out|odd one out|is different)\b"
+)
+
+
 def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> None:
-    """A statement without an action ("the elephant is hidden under the box", "I hid the doll under the
-    box", "which one does not belong?") names what a later "it" refers to."""
-    m = _HID.match(sentence) or _THERE_IS.match(sentence)
-    q = _QUESTION.match(sentence)
-    if m is None and q is not None:
-        try:
-            subject = _selector(instruction, f"the {q.group('x')} that {q.group('rest')}", last_obj)
-        except ReasonerError:
-            return
-        if subject.odd_one_out or subject.relations or subject.predicates or subject.kinds:
+    """A statement or question without an action names what a later "it" refers to: "the elephant is
+    hidden under the box", "I hid the doll under the box", "under the box is the block", "which is the
+    biggest bowl?", "one of these is not like the others", or a fronted noun phrase ("the mouse, put it
+    ..."). The last clause that names something wins."""
+    clauses = [c for c in re.split(r",? but |, |; ", sentence) if c.strip()]
+    for clause in reversed(clauses):
+        subject = _subject_of(instruction, clause.strip(), last_obj)
+        if subject is not None:
             last_obj[:] = [subject]
-        return
-    m = m or _STATEMENT.match(sentence)
-    if m is None:
-        return
-    try:
-        subject = _selector(instruction, m.group("x"), last_obj)
-    except ReasonerError:
-        return
-    if not subject.pronoun and not subject.generic:
-        last_obj[:] = [subject]
+            return
+
+
+def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Selector | None:
+    texts: list[str] = []
+    if _ODD_STATEMENT.match(clause):
+        texts.append("the object that does not belong")
+    for pattern in (_HID, _THERE_IS, _INVERTED):
+        m = pattern.match(clause)
+        if m:
+            texts.append(m.group("x"))
+    m = re.match(r"^(?:which|what) (?:is|are) (?P<x>the .+)$", clause)
+    if m:
+        texts.append(m.group("x"))
+    q = _QUESTION.match(clause)
+    if q and q.group("x") not in ("is", "are"):
+        texts.append(f"the {q.group('x')} that {q.group('rest')}")
+    m = _STATEMENT.match(clause)
+    if m:
+        texts.append(m.group("x"))
+    texts.append(clause)  # a noun phrase alone
+    for text in texts:
+        try:
+            subject = _selector(instruction, text, last_obj)
+        except ReasonerError:
+            continue
+        useful = subject.odd_one_out or subject.predicates or subject.relations or subject.superlative
+        if not subject.pronoun and (not subject.generic or useful):
+            return subject
+    return None
 
 
 def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[Condition, bool]:
@@ -596,7 +634,15 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         else:
             merged.append(p)
     parts = merged
-    steps = [_action(instruction, p.strip(" ,"), last_obj, context) for p in parts]
+    steps: list[Step] = []
+    for p in parts:
+        m = re.match(r"^do the same (?:with|for|to) (?P<x>.+)$", p.strip(" ,"))
+        if m and steps and isinstance(steps[-1], (Place, Hold)):  # "..., then do the same with the glue"
+            obj = _selector(instruction, m.group("x"), last_obj)
+            last_obj[:] = [obj]
+            steps.append(dataclasses.replace(steps[-1], obj=obj))
+            continue
+        steps.append(_action(instruction, p.strip(" ,"), last_obj, context))
     return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
 
 
@@ -617,9 +663,10 @@ def _split_second_placements(text: str) -> str:
 
 def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
     text = re.sub(
-        r"\s+(?:inside|into|in|on top of|onto|on|atop)\s+(?:each other|one another)$|\s+(?:together|up|into (?:a|one) "
+        rf"^({STACK}\b.*?)\s+(?:inside|into|in|on top of|onto|on|atop)\s+(?:each other|one another)$|"
+        rf"^({STACK}\b.*?)\s+(?:together|up|into (?:a|one) "
         r"(?:single )?(?:stack|pile|tower))$",
-        "",
+        lambda m: m.group(1) or m.group(2),
         text,
     )
     m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?P<prep>on|onto|in|into)\s+(?P<dest>.+))?(?: up)?$", text)
@@ -632,6 +679,8 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
             )  # "stack the red block on the blue one"
             last_obj[:] = [obj]
             return Place(obj, dest, "in" if m.group("prep") in PREP_IN else "on")
+        if m.group("dest"):
+            _selector(instruction, m.group("dest"), last_obj)  # "stack the plates in the dishwasher": say so
         if obj.quantity == "one":
             obj = dataclasses.replace(obj, quantity="all")
         last_obj[:] = [obj]
@@ -1037,7 +1086,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         if last in FILLER:
             noun_words = noun_words[:-1]
             continue
-        if k.predicates_for(last) and len(noun_words) > 1:  # "something sticky", "anything poisonous"
+        if k.predicates_for(last):  # "something sticky", "anything poisonous", "a veggie"
             predicates.extend(p for p in k.predicates_for(last) if p not in predicates)
             noun_words = noun_words[:-1]
             continue
@@ -1059,6 +1108,12 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             raise _error(instruction, original, f"the word {w!r} is not an attribute the reasoner knows")
     if plural and quantity == "one" and re.match(r"^(?:the|all|these|those)\b", t):
         quantity = "all"
+    if quantity == "one" and re.match(r"^(?:the|all)\b", t) and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t):
+        quantity = "all"  # "the food": all of it
+    if superlative and quantity == "all" and not re.match(r"^(?:all|every|each)\b", t):
+        quantity = "one"  # "the largest of the toys": one of them
+    if generic and reference is not None and reference.kinds and re.search(r"\bones?$", t):
+        kinds, generic = set(reference.kinds), False  # "the blue block onto the red one": a red block
     if generic and not kinds:
         kinds = None
     return Selector(
