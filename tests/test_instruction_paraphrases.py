@@ -707,14 +707,29 @@ CASES = (
 )  # fmt: skip
 
 
-@pytest.mark.parametrize("text, expected", CASES)
-def test_paraphrase(text, expected):
+def assert_parses_as(text: str, expected: dict) -> None:
+    """``text`` parses into the goal ``expected`` describes (compared by meaning)."""
     try:
         goal = parse(text)
     except ReasonerError as exc:
         pytest.fail(f"{text!r}: {exc}")
     bad = check_step(goal, expected)
     assert not bad, f"{text!r} parsed as {goal!r}:\n  " + "\n  ".join(bad)
+
+
+def assert_rejected_naming(text: str, part: str) -> None:
+    """Parsing ``text`` fails with a ReasonerError that names ``part`` as what it did not understand."""
+    with pytest.raises(ReasonerError) as info:
+        parse(text)
+    message = str(info.value)
+    assert repr(text) in message
+    named = message.split(f" in {text!r}")[0]  # "... did not understand '<part>'" before the instruction
+    assert part in named.lower(), message
+
+
+@pytest.mark.parametrize("text, expected", CASES)
+def test_paraphrase(text, expected):
+    assert_parses_as(text, expected)
 
 
 # -- instructions the robot must refuse, naming what it did not understand ------------------------
@@ -744,12 +759,7 @@ def reject(text: str, part: str, reason: str | None = None) -> Any:
 
 @pytest.mark.parametrize("text, part", [reject(*r) for r in REJECTED])
 def test_rejected_with_the_part_not_understood(text, part):
-    with pytest.raises(ReasonerError) as info:
-        parse(text)
-    message = str(info.value)
-    assert repr(text) in message
-    named = message.split(f" in {text!r}")[0]  # "... did not understand '<part>'" before the instruction
-    assert part in named.lower(), message
+    assert_rejected_naming(text, part)
 
 
 def test_battery_size():

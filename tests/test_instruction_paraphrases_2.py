@@ -24,11 +24,24 @@ import pytest
 # tests/ is on sys.path (rootdir conftest, no package), as for ``fakes``; import the helpers only,
 # never the first file's test functions (pytest would collect them a second time here).
 from test_instruction_paraphrases import CASES as FIRST_CASES
-from test_instruction_paraphrases import CONTAINERS, TOYS, C, H, I, P, Q, R, S, bug, case, check_step, reject, sel
+from test_instruction_paraphrases import (
+    CONTAINERS,
+    TOYS,
+    C,
+    H,
+    I,
+    P,
+    Q,
+    R,
+    S,
+    assert_parses_as,
+    assert_rejected_naming,
+    bug,
+    case,
+    reject,
+    sel,
+)
 from test_instruction_paraphrases import REJECTED as FIRST_REJECTED
-
-from services.orchestrator.errors import ReasonerError
-from services.orchestrator.reasoners.instruction import parse
 
 
 @pytest.fixture(autouse=True)
@@ -626,12 +639,7 @@ CASES = (
 
 @pytest.mark.parametrize("text, expected", CASES)
 def test_paraphrase(text, expected):
-    try:
-        goal = parse(text)
-    except ReasonerError as exc:
-        pytest.fail(f"{text!r}: {exc}")
-    bad = check_step(goal, expected)
-    assert not bad, f"{text!r} parsed as {goal!r}:\n  " + "\n  ".join(bad)
+    assert_parses_as(text, expected)
 
 
 # -- instructions the robot must refuse, naming what it did not understand ------------------------
@@ -655,12 +663,7 @@ REJECTED = [
 
 @pytest.mark.parametrize("text, part", [reject(*r) for r in REJECTED])
 def test_rejected_with_the_part_not_understood(text, part):
-    with pytest.raises(ReasonerError) as info:
-        parse(text)
-    message = str(info.value)
-    assert repr(text) in message
-    named = message.split(f" in {text!r}")[0]  # "... did not understand '<part>'" before the instruction
-    assert part in named.lower(), message
+    assert_rejected_naming(text, part)
 
 
 # -- the battery is new -----------------------------------------------------------------------------

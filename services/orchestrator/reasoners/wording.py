@@ -1,0 +1,149 @@
+"""Wording variants to one spelling, before the instruction grammar reads a sentence.
+
+Politeness ("could you kindly", "pls ... thx"), contractions and possessives, gerunds after "before"
+or "start by", statements of a wanted state ("the banana goes on the plate"), side phrases from the
+robot's point of view (relations become one token, so their prepositions never split a clause), and
+conditions worded as "in case", "should X be", "provided". Applied sentence by sentence, so ``^`` and
+``$`` in :data:`REPLACEMENTS` are the start and end of a sentence.
+"""
+
+from __future__ import annotations
+
+import re
+
+# a side phrase ends the noun phrase ("the bowl on the left", "the cup on the left, then ..."), unlike
+# "on the left plate", where "left" describes the plate that follows
+_SIDE_END = r"(?=\s*(?:$|[,.;!?]|(?:of the table|and|then|in|into|inside|on|onto|next|near|beside|please)\b))"
+
+REPLACEMENTS = (
+    (r"[\u2014\u2013]|\s-\s|--", ", "),
+    (r"\bon\s+top\s+of\b", "onto"),
+    (r"\bin\s+to\b", "into"),
+    (r"\binside\s+of\b", "inside"),
+    (r"\bdoesn't\b|\bdoesnt\b", "does not"),
+    (r"\bdon't\b", "do not"),
+    (r"\bisn't\b", "is not"),
+    (r"\baren't\b", "are not"),
+    (r"\bit's\b", "it is"),
+    (r"\b(that|which|what|who)'s\b", r"\1 is"),
+    (r"\bthere's\b", "there is"),
+    (r"\byou'll\b", "you will"),
+    (r"\bi'd\b", "i would"),
+    (r"\b(i|we|they)'ve\b", r"\1 have"),
+    (r"\bit'll\b", "it will"),
+    (r"\b(\w+)'s\s+(?:already\s+)?got\b", r"\1 has"),
+    (r"\b(\w+)'s\s+(?=(?:hidden|hiding|under|beneath|underneath|covered|in|on|inside|empty|full)\b)", r"\1 is "),
+    (r"\bi'll\b", "i will"),
+    (r"\b(?:you've|you have)\b", "you have"),
+    (r"(\w)'s\b", r"\1"),  # possessive: "the bunny's colour" -> "the bunny colour"
+    # gerunds after "before/after/by/start by/mind": the verb's plain form
+    (r"\b(put|set|get|cut)ting\b", r"\1"),
+    (r"\b(grab|drop|stop)bing\b|\b(drop|stop)ping\b", lambda m: m.group(1) or m.group(2)),
+    (r"\b(plac|mov|tak|stor|leav)ing\b", r"\1e"),
+    (r"\b(pick|stack|nest|pile|lift|fetch|carry|transfer|hold|bring)ing\b", r"\1"),
+    (r"^\s*(?:start|begin) (?:by|with) ", "first "),
+    (r"^\s*(?:do me a favou?r and)\s+", ""),
+    (r"\b(?:would|do) you mind\s+", ""),
+    (r"\s+for me\b", ""),
+    (r"\bpls\b|\bplz\b", "please"),
+    (r"[,\s]*\b(?:thx|thanks(?: so much| a lot)?|thank you(?: so much)?|cheers|ta)\b[.!]*\s*$", ""),
+    (r"^\s*(?:(?:hi|hello|hey|um+|uh+|okay so|ok so|right|alright|so)\b[,!.:\s]*)+", ""),
+    (r"^\s*(?:what i need is|here is what i need|first things first)\s*:\s*", ""),
+    (r"\bbefore anything else\b,?", "first"),
+    (r"\b(?:would|could|will|can) you be able to\s+", ""),
+    (r"\bkindly\s+|\bmaybe\s+", ""),
+    (r"\bplease\s+to\s+", ""),
+    (r"^\s*can i (?:have|get)\b", "give me"),
+    (r"(^|,\s*|;\s*)(?:please\s+)?you\s+(?=(?:take|put|grab|pick|place|move|set|drop|get|bring|stack)\b)", r"\1"),
+    (r"(^|\band\s+|,\s*|then\s+)(put|place|drop|set)\s+(in|into|inside|on|onto)\b", r"\1\2 it \3"),
+    (r"(^|\band\s+|,\s*|then\s+)(put|place|drop|set)\s+((?:the\s+)?[a-z]+)\s+inside\s*$", r"\1\2 \3 inside it"),
+    (r"\ba pair of\b", "two"),
+    (r"\bany\s+(?=(?:two|three|four|five|\d+)\b)", ""),
+    (r"\b(?:has|have)?\s*(?:already\s+)?got\b", "has"),
+    (r"^\s*if you see\b", "if there is"),
+    (r"^\s*(?:only if|provided)\b", "if"),
+    (r",?\s*but only if\b", " if"),
+    (r"\bfailing that\b", "otherwise"),
+    (r"\b(the [a-z ]+?),? (?:sorry|i mean|or rather|rather|actually),? (?=the )", ""),
+    (r"^\s*not (the [a-z ]+?)\s*[:,]\s*(.+)$", r"\2 except \1"),
+    (r",?\s+(?:leav(?:ing|e) out|but leave out|but not|without)\s+(the [a-z ]+?)\s*$", r" except \1"),
+    (r"\s+instead\s*$", ""),
+    (
+        r",?\s*and make sure nothing ([a-z ]+?) (?:ends up|goes|gets|is|lands) in (?:there|it|them)\s*$",
+        r", but keep anything \1 out of it",
+    ),
+    (r"\s+and (?:hand|give) (?:it|them) (?:to me|over)\s*$", ""),
+    (
+        r"^\s*of (?:all )?(?:the )?([a-z]+s),\s*(pick|grab|take|get)(?: up)? the (\w+est)(?: one)?\b",
+        r"\2 the \3 of the \1",
+    ),
+    (r"\s+(?:that (?:is|are) |which (?:is|are) )?(?:on|from) the table(?=\s+(?:in|into|inside|onto|on|to)\b)", ""),
+    (r"\s+(?:too|as well|also)(?=\s*(?:$|[,.;!?]))", ""),
+    (r"\bover\s+(to|into|onto)\b", r"\1"),
+    (r"\bpick\s+out\b", "pick up"),
+    (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b", r"\1 \2"),
+    (r"^\s*(?:in case|when|whenever|provided that|as long as)\s+", "if "),
+    (r"^\s*should\s+(.+?)\s+be\s+(empty|full|occupied|clear|free)\b", r"if \1 is \2"),
+    # statements of where a thing should end up: "the banana goes on the plate", "i need the doll in the bowl"
+    (
+        r"^\s*i\s+(?:need|want|would like)\s+((?:the|a|an|this|these|those|all|every)\s+[a-z ]+?)\s+"
+        r"(in|into|inside|on|onto)\s+",
+        r"put \1 \2 ",
+    ),
+    (
+        r"^\s*((?:the|a|an|this|these|those|every|all|each|everything)\b(?:(?!\b(?:that|which|who)\b)[a-z ])*?)\s+"
+        r"(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
+        r"put \1 \2 ",
+    ),
+    # building a stack: "put the cups on top of each other", "make a tower out of the blocks"
+    (
+        r"^\s*(?:put|place|set)\s+(.+?)\s+(?:(?:onto|on|in|into|inside)\s+(?:each other|one another)|"
+        r"one (?:inside|in|into|on top of|onto|on) the other)\b",
+        r"stack \1",
+    ),
+    (r"^\s*(?:make|build|form)\s+(?:a |one )?(?:tower|stack|pile)\s+(?:out\s+)?(?:of|with|from)\s+", "stack "),
+    (r"\b(?:both|the two)\s+(?=[a-z]+s\b)", "all the "),
+    (r"\b(put|place|set|lay|drop)\s+(it|them)\s+down\b", r"\1 \2"),
+    (r"\b(put|place|set|lay)\s+down\b", r"\1"),
+    (r"\bcolour\b", "color"),
+    # spatial sides (the robot's point of view): relations to a reference become one token, and
+    # "on the left" an adjective, so their prepositions never split a clause into object and destination
+    (r"\b(?:to|on|at)\s+(?:the|its|your)\s+(left|right)(?:[\s-]hand)?(?:\s+side)?\s+of\s+the\s+table\b", r"\1most"),
+    (r"\b(?:to|on|at)\s+(?:the|its|your)\s+(left|right)(?:[\s-]hand)?(?:\s+side)?\s+of\b", r"\1_of"),
+    (r"\b(left|right)\s+of\b(?!\s+the\s+table\b)", r"\1_of"),
+    (r"\b(?:in|at)\s+(?:the\s+)?front\s+of\b(?!\s+the\s+table\b)", "in_front_of"),
+    (r"\b(?:in|at)\s+(?:the\s+)?back\s+of\b(?!\s+the\s+table\b)|\bbehind\b(?!\s+the\s+table\b)", "behind_of"),
+    (
+        rf"\b(?:on|at|to|toward|towards)\s+(?:the|your)\s+(?:far\s+)?(left|right)(?:[\s-]hand)?(?:\s+side)?{_SIDE_END}",
+        r"\1most",
+    ),
+    (rf"\b(?:in|at)\s+the\s+(front|back)(?:\s+of\s+the\s+table)?{_SIDE_END}", r"\1most"),
+    (rf"\b(?:in|at)\s+the\s+(?:middle|center|centre)(?:\s+of\s+the\s+table)?{_SIDE_END}", "middlemost"),
+    (r"\b(left|right)most\s+of\s+the\s+table\b", r"\1most"),
+    (r"\ba\s+couple\s+of\b", "two"),
+    (r"^\s*(?:please|now|ok|okay|robot|hey)\b[,\s]*", ""),
+    (r"\b(?:can|could|would)\s+you\s+(?:please\s+)?", ""),
+    (r"\bi\s+(?:want|need|would\s+like)\s+you\s+to\s+", ""),
+    (r"\bgo\s+ahead\s+and\s+", ""),
+    (r"\bplease\b,?\s*", ""),
+    (r"\s+", " "),
+)
+
+
+def normalise(text: str) -> str:
+    """One spelling for the many ways of saying a thing, sentence by sentence (so ``^`` and ``$`` in the
+    replacements mean the start and end of a sentence)."""
+    text = text.strip().lower().replace("\u2019", "'")
+    out = []
+    for piece in re.split(r"((?<!\d)[.!?]+(?!\d))", text):
+        if re.fullmatch(r"[.!?]+", piece):
+            out.append(piece)
+            continue
+        for pattern, repl in REPLACEMENTS:
+            piece = re.sub(pattern, repl, piece)
+        out.append(" " + piece.strip())
+    return "".join(out).strip()
+
+
+def sentences(text: str) -> list[str]:
+    return [s.strip(" ,;") for s in re.split(r"(?<!\d)[.!?]+(?!\d)", text) if s.strip(" ,;")]
