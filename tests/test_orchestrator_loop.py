@@ -228,7 +228,7 @@ def test_the_offline_reasoner_understands_paraphrases(instruction):
 
 
 def test_an_instruction_the_offline_reasoner_cannot_parse_ends_with_a_clear_error(tmp_path):
-    with pytest.raises(ReasonerError, match="did not understand 'dance for me'"):
+    with pytest.raises(ReasonerError, match="did not understand 'dance' in 'dance for me'"):
         parse("dance for me")
     result = Episode("dance for me", OfflineReasoner(), FakeBackends(), tmp_path).run()
     assert result.final_status == "reasoner_error" and "did not understand" in result.message and result.steps == 0
