@@ -8,7 +8,7 @@ import json
 from pathlib import Path
 
 import pytest
-from pigey_protocol.testing import free_port, private_namespace
+from local_stacks import backend_stack
 
 from pigey.eval import EvalOptions, run_eval
 from pigey.eval.scoring import (
@@ -22,18 +22,14 @@ from pigey.eval.scoring import (
     protected_ids,
 )
 from pigey.eval.suite import CATEGORIES
-from pigey.runtime.config import RuntimeConfig
-from pigey.runtime.run import BACKEND_SERVICES, task_files
-from pigey.runtime.up import LocalStack
+from pigey.runtime.run import task_files
 
 ONE_PER_CATEGORY = "PP3,WK1,CL1,MS4,SR1,OB3,ER1,LM2"
 
 
 @pytest.fixture(scope="module")
 def stack_config():
-    config = RuntimeConfig(namespace=private_namespace("evaltest"), log_level="warning")
-    with LocalStack(config, BACKEND_SERVICES, router_listen=f"tcp/127.0.0.1:{free_port()}") as stack:
-        stack.wait_live(180.0)
+    with backend_stack("evaltest") as stack:
         yield stack.config
 
 

@@ -4,7 +4,6 @@ episode works without restarting anything else. Each backend service is killed i
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import os
 import signal
@@ -12,13 +11,12 @@ import time
 from pathlib import Path
 
 import pytest
+from local_stacks import backend_stack
 from pigey_protocol.messages.robot_bridge import ResetRequest
 from pigey_protocol.services import robot_bridge
-from pigey_protocol.testing import free_port, private_namespace
 
-from pigey.runtime.config import load_config
 from pigey.runtime.connections import ServiceConnections
-from pigey.runtime.run import BACKEND_SERVICES, task_files
+from pigey.runtime.run import task_files
 from pigey.runtime.up import LocalStack
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode, EpisodeConfig
@@ -30,9 +28,7 @@ KILL_WITHIN_S = 30.0  # the episode must end this soon after the kill (RPC calls
 
 @pytest.fixture(scope="module")
 def stack():
-    config = dataclasses.replace(load_config(None), namespace=private_namespace("fault"), log_level="error")
-    with LocalStack(config, BACKEND_SERVICES, router_listen=f"tcp/127.0.0.1:{free_port()}") as local:
-        local.wait_live(180.0)
+    with backend_stack("fault", log_level="error") as local:
         yield local
 
 

@@ -8,13 +8,10 @@ import math
 from pathlib import Path
 
 import pytest
-from pigey_protocol.testing import free_port, private_namespace
+from local_stacks import backend_stack
 
 from pigey.eval import EvalOptions, run_eval
 from pigey.eval.suite import CATEGORIES
-from pigey.runtime.config import RuntimeConfig
-from pigey.runtime.run import BACKEND_SERVICES
-from pigey.runtime.up import LocalStack
 from services.robot_bridge.sim.scene import load_task
 
 HELDOUT = sorted((Path(__file__).parent / "heldout_tasks").glob("*.yaml"))
@@ -24,9 +21,7 @@ PASS_RATE = 0.9  # the suite's acceptance: the offline reasoner solves the probe
 
 @pytest.fixture(scope="module")
 def stack_config():
-    config = RuntimeConfig(namespace=private_namespace("heldout"), log_level="warning")
-    with LocalStack(config, BACKEND_SERVICES, router_listen=f"tcp/127.0.0.1:{free_port()}") as stack:
-        stack.wait_live(180.0)
+    with backend_stack("heldout") as stack:
         yield stack.config
 
 

@@ -9,21 +9,18 @@ behind a router), with their real cores: the MuJoCo robot bridge, perception, TA
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import random
 
 import msgpack
 import pytest
+from local_stacks import backend_stack
 from pigey_protocol.codec import MSGPACK
 from pigey_protocol.errors import ErrorReply
 from pigey_protocol.services import SERVICES
-from pigey_protocol.testing import free_port, private_namespace
 from pigey_protocol.transport import ZenohClientTransport
 
-from pigey.runtime.config import load_config
 from pigey.runtime.run import BACKEND_SERVICES
-from pigey.runtime.up import LocalStack
 
 MUTATIONS_PER_METHOD = 12
 ODD_VALUES = ["a string", -7, 3.5, True, None, [1, "x"], {"k": [None]}, b"\x00\xff", -(2**63)]
@@ -32,9 +29,7 @@ NUMERIC_EDGES = [math.nan, math.inf, -math.inf, 1e308, -1e308, 2**63 - 1]
 
 @pytest.fixture(scope="module")
 def stack():
-    config = dataclasses.replace(load_config(None), namespace=private_namespace("fuzz"), log_level="error")
-    with LocalStack(config, BACKEND_SERVICES, router_listen=f"tcp/127.0.0.1:{free_port()}") as local:
-        local.wait_live(180.0)
+    with backend_stack("fuzz", log_level="error") as local:
         yield local
 
 
