@@ -472,14 +472,12 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         if isinstance(step, Place):
             return dataclasses.replace(step, keep_out=(*step.keep_out, keep_out))
         return step
-    text = _split_second_placements(text)
     splits = (
-        r" \x00 |"
         rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
         rf"thirdly)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
         rf", (?={PICK}\b|{PLACE}\b)"
     )
-    parts = [p.strip(" ,") for p in re.split(splits, text) if p.strip(" ,")]
+    parts = [q.strip(" ,") for p in re.split(splits, text) for q in _split_second_placements(p) if q.strip(" ,")]
     parts = [re.sub(r",?\s+(?:first|at first|to begin with|next|last|afterwards|after that)$", "", p) for p in parts]
     # a clause without its verb takes a place verb: "put the glue in the cup and the tape on the plate"
     parts = [
@@ -510,16 +508,15 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
 _SECOND_PLACEMENT = re.compile(r",? and (?=(?:the|a|an) [a-z ]+? (?:goes |go )?(?:in|into|inside|on|onto) )")
 
 
-def _split_second_placements(text: str) -> str:
-    """Marks "and" before a second placement sharing the verb ("put the glue in the cup and the tape on the
-    plate"), but only once the clause before it has its own destination (not "the knife and the scissors")."""
+def _split_second_placements(text: str) -> list[str]:
+    """Splits at "and" before a second placement sharing the verb ("put the glue in the cup and the tape on
+    the plate"), but only once the clause before it has its own destination (not "the knife and the scissors")."""
     out, start = [], 0
     for m in _SECOND_PLACEMENT.finditer(text):
         if re.search(r"\b(?:in|into|inside|on|onto)\b", text[start : m.start()]):
             out.append(text[start : m.start()])
-            out.append(" \x00 ")
             start = m.end()
-    return "".join(out) + text[start:]
+    return [*out, text[start:]]
 
 
 def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
@@ -554,7 +551,7 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
             saved = list(last_obj)
             try:
                 obj = _selector(instruction, re.sub(r"\s+up$", "", m2.group("obj")), last_obj)
-                obj = _antecedent(instruction, obj, last_obj or ([context] if context else []))
+                obj = _antecedent(instruction, obj, [*last_obj[:1], *([context] if context else [])])
                 last_obj[:] = [obj]
                 return _place(instruction, m2.group("place"), last_obj, context, default_obj=obj)
             except ReasonerError:
@@ -574,7 +571,7 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
             last_obj[:] = [obj]
             return Place(obj, dest, _relation(prep, dest))
         obj = _selector(instruction, re.sub(r"\s+up$", "", rest), last_obj)
-        obj = _antecedent(instruction, obj, last_obj or ([context] if context else []))
+        obj = _antecedent(instruction, obj, [*last_obj[:1], *([context] if context else [])])
         last_obj[:] = [obj]
         return Hold(obj)
     if re.match(rf"^{PLACE}\b", text):
@@ -596,12 +593,14 @@ def _conjoined(instruction: str, text: str, last_obj: list[Selector]) -> list[Se
     return named
 
 
-def _antecedent(instruction: str, obj: Selector, last_obj: list[Selector]) -> Selector:
-    """ "it" in "get it": the object named before (in an earlier action or statement), when there is one."""
+def _antecedent(instruction: str, obj: Selector, named: list[Selector]) -> Selector:
+    """ "it" in "get it": the first of ``named`` (the object named before, in an earlier action or statement,
+    else the condition's subject), when there is one."""
     if not obj.pronoun:
         return obj
-    if last_obj and not last_obj[0].pronoun:
-        return last_obj[0]
+    for candidate in named:
+        if not candidate.pronoun:
+            return candidate
     raise _error(instruction, obj.text, "'it' refers to nothing named before; name the object")
 
 
@@ -615,8 +614,8 @@ def _place(
     try:
         split = _split_at_preposition(instruction, rest, last_obj, context=context)
     except ReasonerError:
-        split = _split_at_side(instruction, rest, last_obj)
-        if split is None:
+        split = None
+        if not _SIDE_PLACE.match(rest):
             raise
     split = split or _split_at_side(instruction, rest, last_obj)
     if split is None:
@@ -632,15 +631,9 @@ def _place(
             return Place(both, dest, _relation(prep, dest))
         last_obj[:] = [named[-1]]  # "the red block and the blue cup": one placement each, in the order named
         return Sequence(tuple(Place(o, dest, _relation(prep, dest)) for o in named))
-    if obj.pronoun:
-        if default_obj is not None:
-            obj = default_obj
-        elif last_obj:
-            obj = last_obj[0]
-        elif context is not None:  # "if there is a knife, put it in the box"
-            obj = context
-        else:
-            raise _error(instruction, text, "'it' refers to nothing named before")
+    # "grab the cup and put it ...": the picked object; else the one named before; else the condition's
+    # subject ("if there is a knife, put it in the box")
+    obj = _antecedent(instruction, obj, [c for c in (default_obj, *last_obj[:1], context) if c is not None])
     if dest.pronoun and context is not None:
         dest = context
     elif dest.pronoun:

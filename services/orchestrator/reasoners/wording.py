@@ -38,7 +38,8 @@ REPLACEMENTS = (
     (r"(\w)'s\b", r"\1"),  # possessive: "the bunny's colour" -> "the bunny colour"
     # gerunds after "before/after/by/start by/mind": the verb's plain form
     (r"\b(put|set|get|cut)ting\b", r"\1"),
-    (r"\b(grab|drop|stop)bing\b|\b(drop|stop)ping\b", lambda m: m.group(1) or m.group(2)),
+    (r"\bgrabbing\b", "grab"),
+    (r"\b(drop|stop)ping\b", r"\1"),
     (r"\b(plac|mov|tak|stor|leav)ing\b", r"\1e"),
     (r"\b(pick|stack|nest|pile|lift|fetch|carry|transfer|hold|bring)ing\b", r"\1"),
     (r"^\s*(?:start|begin) (?:by|with) ", "first "),
