@@ -723,7 +723,7 @@ _SIDE_OF = re.compile(
     r"\s*(?:that is |which is |that's |that are |which are |sitting |standing |placed |lying )?"
     r"(?:just |directly |immediately |right )?(?P<side>left_of|right_of|in_front_of|behind_of)\s+(?P<x>.+)$"
 )
-SIDE_RELATIONS = {"left_of": "left_of", "right_of": "right_of", "in_front_of": "in_front_of", "behind_of": "behind"}
+SIDE_TOKENS = {"left_of": "left_of", "right_of": "right_of", "in_front_of": "in_front_of", "behind_of": "behind"}
 SIDE_WORDS = {
     "left": "left", "leftmost": "left", "right": "right", "rightmost": "right", "front": "front",
     "frontmost": "front", "back": "back", "backmost": "back", "rear": "back", "middle": "middle",
@@ -807,7 +807,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t = _ODD.sub(" ", t)
     m = _SIDE_OF.search(t)
     if m:
-        relations.append(Relation(SIDE_RELATIONS[m.group("side")], _selector(instruction, m.group("x"), last_obj)))
+        relations.append(Relation(SIDE_TOKENS[m.group("side")], _selector(instruction, m.group("x"), last_obj)))
         t = t[: m.start()]
     for pattern, kind in ((_NEXT_TO, "next_to"), (_FAR, "far_from")):
         m = pattern.search(t)
@@ -940,8 +940,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         if last in FILLER:
             noun_words = noun_words[:-1]
             continue
-        if k.predicates_for(last):  # "something sticky", "anything poisonous", "a veggie"
-            predicates.extend(p for p in k.predicates_for(last) if p not in predicates)
+        described = k.predicates_for(last)
+        if described:  # "something sticky", "anything poisonous", "a veggie"
+            predicates.extend(p for p in described if p not in predicates)
             noun_words = noun_words[:-1]
             continue
         raise _error(instruction, original, f"no known object, category or description in it (unknown word {last!r})")
