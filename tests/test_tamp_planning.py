@@ -188,3 +188,34 @@ def test_scene_model_keeps_every_detection_by_label():
     assert set(scene.objects) == {"a", "b"}
     assert [o.label for o in scene.others("a")] == ["b"]
     assert len(scene.obstacles(exclude=("a",))) == 1
+
+
+def test_a_path_that_fails_the_dense_re_check_is_never_returned(checker):
+    """OMPL samples segments at other points than ours: the planner retries rather than fail or
+    return a path that grazes the wall (this once failed 4 runs in 100)."""
+    kin = ArmKinematics()
+    rejected: list[np.ndarray] = []
+
+    class Suspicious(MotionPlanner):
+        def path_valid(self, path: np.ndarray) -> bool:
+            if len(rejected) < 3:  # the first search's simplified and raw path, then the second's simplified one
+                rejected.append(path)
+                return False
+            return super().path_valid(path)
+
+    planner = Suspicious(checker, kin.lower, kin.upper, PlannerSettings(time_limit_s=5.0))
+    left = kin.solve_ik(Transform(np.array([0.5, 0.3, 0.1]), top_down_rotation(0.0)), READY_Q).q
+    right = kin.solve_ik(Transform(np.array([0.5, -0.3, 0.1]), top_down_rotation(0.0)), READY_Q).q
+    checker.set_obstacles([Box("wall", np.array([0.5, 0.0, 0.15]), np.array([0.15, 0.02, 0.15]))])
+    try:
+        path = planner.plan(left, right)
+        assert len(rejected) == 3 and MotionPlanner.path_valid(planner, path)
+        assert not any(r is path for r in rejected)
+        always = Suspicious(checker, kin.lower, kin.upper, PlannerSettings(time_limit_s=0.5))
+        rejected.clear()
+        always.path_valid = lambda path: False  # type: ignore[method-assign]
+        with pytest.raises(PlanningFailed, match="failed the dense re-check") as info:
+            always.plan(left, right)
+        assert info.value.reason == "no_path"
+    finally:
+        checker.set_obstacles([])

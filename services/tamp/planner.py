@@ -10,6 +10,7 @@ straight segment is tried first (most moves above a table need no search). A fai
 from __future__ import annotations
 
 import dataclasses
+import time
 
 import numpy as np
 from ompl import base as ob
@@ -123,13 +124,28 @@ class MotionPlanner:
         planner = og.RRTConnect(info)
         planner.setRange(self.settings.range_rad)
         setup.setPlanner(planner)
-        solved = setup.solve(time_limit_s)
-        if not solved or not setup.haveExactSolutionPath():
-            raise PlanningFailed("no_path", f"RRTConnect found no collision-free path in {time_limit_s:.1f} s")
-        setup.simplifySolution(self.settings.simplify_time_s)
-        path = setup.getSolutionPath()
-        out = np.array([[path.getState(k)[i] for i in range(7)] for k in range(path.getStateCount())])
-        if not self.path_valid(out):  # simplification is checked at OMPL's resolution; recheck ours
-            raw = out
-            raise PlanningFailed("no_path", f"the simplified path ({len(raw)} states) failed a dense re-check")
-        return out
+        # OMPL checks segments at points other than ours, so a path it accepts can still graze an
+        # obstacle between its samples: only a path that passes our dense check is returned, the
+        # simplified one first, then the raw one, then a fresh search while the budget lasts.
+        deadline = time.monotonic() + time_limit_s
+        rejected, remaining = 0, time_limit_s
+        while remaining > 0:
+            setup.clear()
+            if not setup.solve(remaining) or not setup.haveExactSolutionPath():
+                break
+            raw = self._states(setup.getSolutionPath())
+            setup.simplifySolution(self.settings.simplify_time_s)
+            for candidate in (self._states(setup.getSolutionPath()), raw):
+                if self.path_valid(candidate):
+                    return candidate
+            rejected += 1
+            remaining = deadline - time.monotonic()
+        raise PlanningFailed(
+            "no_path",
+            f"RRTConnect found no collision-free path in {time_limit_s:.1f} s"
+            + (f"; the {rejected} it found failed the dense re-check" if rejected else ""),
+        )
+
+    @staticmethod
+    def _states(path) -> np.ndarray:
+        return np.array([[path.getState(k)[i] for i in range(7)] for k in range(path.getStateCount())])
