@@ -227,8 +227,7 @@ SUPERLATIVES = [
         "Move the largest of the toys into the hamper.",
         P(sel(TOYS, superlative="max"), "basket", "in"),
     ),
-    bug(
-        "a 'which is the X?' question is not an antecedent for 'it'",
+    case(
         "Which is the biggest bowl? Put the banana in it.",
         P("banana", sel("bowl", superlative="max"), "in"),
     ),
@@ -356,8 +355,7 @@ CONDITIONS = [
         "Only if the bowl is empty, put the banana into it.",
         C("empty", "bowl", P("banana", "bowl", "in")),
     ),
-    bug(
-        "a verbless 'otherwise on the plate' is refused",
+    case(
         "Put the block in the cup if it's empty, otherwise on the plate.",
         C("empty", "cup", P("block", "cup", "in"), P("block", "plate", "on")),
     ),
@@ -374,8 +372,7 @@ CONDITIONS = [
         "If the plate has something on it, put the banana in the bowl instead.",
         C("occupied", "plate", P("banana", "bowl", "in")),
     ),
-    bug(
-        "a yes/no question followed by 'If so,' is not a condition",
+    case(
         "Is the mug empty? If so, put the block in it.",
         C("empty", "cup", P("block", "cup", "in")),
     ),
@@ -422,8 +419,7 @@ ORDER = [
         "Firstly, move the cup to the basket; secondly, put the doll on the plate.",
         Q(P("cup", "basket", "in"), P("doll", "plate", "on")),
     ),
-    bug(
-        "'put X in too' (destination implicit: the box) is refused",
+    case(
         "Put the knife in the box. Once that's done, put the scissors in too.",
         Q(P("knife", "container", "in"), P("scissors", "container", "in")),
     ),
@@ -443,8 +439,7 @@ ORDER = [
         "Put the doll in the bowl, then put the bunny in the bowl, then put the elephant in the bowl.",
         Q(P("doll", "bowl", "in"), P("bunny", "bowl", "in"), P("elephant", "bowl", "in")),
     ),
-    bug(
-        "order words inside clauses ('last', '; first') do not reorder the steps: refused",
+    case(
         "Move the bowl into the basket last; first put the banana in the bowl.",
         Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
     ),
@@ -496,8 +491,7 @@ RELATIONS = [
         P("block", sel("bowl", relations=[("fewest_items", None)]), "in"),
     ),
     case("Set the banana on a clear plate.", P("banana", sel("plate", relations=[("empty", None)]), "on")),
-    bug(
-        "'that isn't empty' is refused (the negation is unknown) instead of read as occupied",
+    case(
         "Put the block in a bowl that isn't empty.",
         P("block", sel("bowl", relations=[("occupied", None)]), "in"),
     ),
@@ -505,8 +499,7 @@ RELATIONS = [
         "Drop the glue into the smallest box it'll fit inside.",
         P("glue", sel("container", superlative="min", relations=[("fits", None)]), "in"),
     ),
-    bug(
-        "'it can go in' is not a fits relation",
+    case(
         "Put the eggplant in the tiniest container it can go in.",
         P("eggplant", sel(kinds_ge=CONTAINERS, superlative="min", relations=[("fits", None)]), "in"),
     ),

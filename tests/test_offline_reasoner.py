@@ -190,6 +190,63 @@ def test_conditions_orders_stacks_restore_and_imitation():
     assert isinstance(parse("I'll show you some moves; copy what I did once my hands are gone"), Imitate)
 
 
+def _placements(goal) -> list[tuple[set, set, str]]:
+    steps = goal.steps if isinstance(goal, Sequence) else (goal,)
+    return [(set(s.obj.kinds), set(s.dest.kinds), s.relation) for s in steps]
+
+
+def test_order_words_inside_a_sentence_reorder_its_steps():
+    banana_then_bowl = [({"banana"}, {"bowl"}, "in"), ({"bowl"}, {"basket"}, "in")]
+    assert (
+        _placements(parse("Move the bowl into the basket last; first put the banana in the bowl.")) == banana_then_bowl
+    )
+    assert _placements(parse("Put the bowl in the basket, but first put the banana in it.")) == banana_then_bowl
+    assert _placements(parse("Put the bowl in the basket, and put the banana in the bowl first.")) == banana_then_bowl
+    assert _placements(parse("Put the banana in the bowl first, then put the bowl in the basket.")) == banana_then_bowl
+    three = parse("Put the cup on the plate, then the doll in the bowl, but before that put the block in the basket.")
+    assert [p[0] for p in _placements(three)] == [{"cup"}, {"block"}, {"doll"}]  # before the step just said
+
+
+def test_an_implicit_destination_is_the_one_placed_in_before():
+    both = [({"knife"}, {"container"}, "in"), ({"scissors"}, {"container"}, "in")]
+    assert _placements(parse("Put the knife in the box. Once that's done, put the scissors in too.")) == both
+    assert _placements(parse("Put the knife in the box, then put the scissors there as well.")) == both
+    assert _placements(parse("Put the knife in the box and the scissors too.")) == both
+    with pytest.raises(ReasonerError, match="no placement before it says where"):
+        parse("Put the doll in.")
+
+
+def test_a_yes_no_question_is_the_condition_of_if_so_and_if_not():
+    goal = parse("Is the mug empty? If so, put the block in it.")
+    assert isinstance(goal, Conditional) and goal.condition.kind == "empty"
+    assert goal.condition.subject.kinds == {"cup"} and goal.then.dest.kinds == {"cup"} and goal.otherwise is None
+    goal = parse("Is there a knife? If so, put it in the box. If not, put the scissors in the box.")
+    assert goal.condition.kind == "exists" and goal.then.obj.kinds == {"knife"}
+    assert goal.otherwise.obj.kinds == {"scissors"}
+    goal = parse("Is the bowl empty? If not, put the doll on the plate.")
+    assert goal.condition.kind == "empty" and goal.then is None and goal.otherwise.dest.kinds == {"plate"}
+
+
+def test_a_condition_after_its_action_tests_the_actions_destination():
+    goal = parse("Put the block in the cup if it's empty, otherwise on the plate.")
+    assert goal.condition.kind == "empty" and goal.condition.subject.kinds == {"cup"}
+    assert goal.otherwise.obj.kinds == {"block"} and goal.otherwise.dest.kinds == {"plate"}
+    goal = parse("Put the doll in the bowl unless it is full.")
+    assert goal.condition.kind == "empty" and goal.condition.subject.kinds == {"bowl"}
+
+
+def test_a_noun_phrase_is_read_whole_not_from_its_last_known_word():
+    # the longest known ending of "the shiny cup" is "cup"; the words before it must still be understood
+    # (a clause that failed to split, "the doll in the cup and put the cup", once parsed as a cup)
+    with pytest.raises(ReasonerError, match="the word 'shiny' is not an attribute"):
+        parse("Pick up the shiny cup.")
+    with pytest.raises(ReasonerError, match="the word 'flurble' is not an attribute"):
+        parse("Put the flurble doll cup on the plate.")
+    assert parse("Put the three mugs onto the saucer.").obj.quantity == "all"
+    assert parse("Stack up all the cups.").obj.kinds == {"cup"}
+    assert parse("Grab hold of the computer mouse.").obj.kinds == {"mouse"}
+
+
 @pytest.mark.parametrize(
     "text, part",
     [

@@ -33,7 +33,7 @@ from .knowledge import load, singular
 from .wording import normalise, sentences
 
 PICK = (
-    r"(?:pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|retrieve|collect|hand\s+me|give\s+me|remove|"
+    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|retrieve|collect|hand\s+me|give\s+me|remove|"
     r"find|locate|uncover)"
 )
 PLACE = (
@@ -69,6 +69,7 @@ FILLER = {
     "the", "of", "that", "which", "is", "are", "table", "scene", "here", "there", "please", "also", "other",
     "remaining", "rest", "available", "visible", "from", "in", "on", "this", "these", "those", "just", "only",
     "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now", "down",
+    "me", "up",
 }  # fmt: skip
 PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
 MASS_NOUNS = ("food", "stuff", "produce", "cutlery", "stationery", "kitchenware", "laundry")
@@ -187,6 +188,8 @@ _IMITATE = re.compile(
 
 
 _BY_MEANING = contextvars.ContextVar("by_meaning", default=False)
+# the latest placement parsed, for "put the scissors in too" (where: the same destination)
+_LAST_PLACE: contextvars.ContextVar[tuple[str, Selector] | None] = contextvars.ContextVar("last_place", default=None)
 
 
 def parse(instruction: str) -> Goal:
@@ -211,6 +214,14 @@ def parse(instruction: str) -> Goal:
 
 
 def _parse(instruction: str) -> Goal:
+    token = _LAST_PLACE.set(None)
+    try:
+        return _parse_sentences(instruction)
+    finally:
+        _LAST_PLACE.reset(token)
+
+
+def _parse_sentences(instruction: str) -> Goal:
     text = normalise(instruction)
     if not text:
         raise _error(instruction, instruction, "the instruction is empty")
@@ -221,7 +232,29 @@ def _parse(instruction: str) -> Goal:
     steps: list[Step] = []
     last_obj: list[Selector] = []
     unused: list[str] = []
+    asked: Condition | None = None  # "Is the mug empty? If so, ...": the question is the condition
     for sentence in sentences(text):
+        question = _yes_no_question(instruction, sentence, last_obj)
+        if question is not None:
+            asked = question
+            last_obj[:] = [question.subject]
+            continue
+        m = re.match(
+            r"^(?:if so|if yes|if it is|if they are|if there is|if there are|if it does)\b,?\s*(?P<rest>.+)$", sentence
+        )
+        if m and asked is not None:
+            steps.append(Conditional(asked, _actions(instruction, m.group("rest"), last_obj, asked.subject), None))
+            asked = None
+            continue
+        m = re.match(
+            r"^(?:if not|if no|if it is not|if they are not|if there is not|if there are not)\b,?\s*(?P<rest>.+)$",
+            sentence,
+        )
+        if m and asked is not None:
+            otherwise = _actions(instruction, m.group("rest"), last_obj, asked.subject)
+            steps.append(Conditional(asked, None, otherwise))  # type: ignore[arg-type]
+            asked = None
+            continue
         m = re.match(r"^(?:otherwise|else|if not)\b,?\s*(?P<rest>.+)$", sentence)
         if m and steps and isinstance(steps[-1], Conditional) and steps[-1].otherwise is None:
             cond = steps[-1]  # "If X, A. Otherwise, B."
@@ -262,6 +295,42 @@ _LEADING_EXCLUSION = re.compile(
 )
 
 
+def _yes_no_question(instruction: str, sentence: str, last_obj: list[Selector]) -> Condition | None:
+    """ "is the mug empty", "are there any knives": a condition asked, when it reads as one."""
+    m = re.match(r"^(?:is|are) (?P<there>there )?(?P<x>.+)$", sentence)
+    if m is None:
+        return None
+    statement = f"there is {m.group('x')}" if m.group("there") else None
+    if statement is None:
+        parts = re.match(
+            r"^(?P<subject>.+?) (?P<state>(?:not )?(?:empty|full|occupied|filled|free|clear))$", m.group("x")
+        )
+        if parts is None:
+            return None
+        statement = f"{parts.group('subject')} is {parts.group('state')}"
+    try:
+        cond, negated = _condition(instruction, statement, last_obj)
+    except ReasonerError:
+        return None
+    return _negate(cond) if negated else cond
+
+
+def _subject_from(cond: Condition, then: Step) -> Condition:
+    """ "put the block in the cup if it is empty": a condition said after its action tests the action's
+    destination (the object, for "if it is there")."""
+    if not cond.subject.pronoun or not isinstance(then, Place):
+        return cond
+    subject = then.dest if cond.kind in ("empty", "occupied") else then.obj
+    return Condition(cond.kind, subject)
+
+
+def _verbless_otherwise(other: str | None) -> str | None:
+    """ "..., otherwise on the plate": the same object goes there."""
+    if other and re.match(r"^(?:in|into|inside|on|onto|on top of|next to|beside)\b", other):
+        return f"put it {other}"
+    return other
+
+
 def _negate(cond: Condition) -> Condition:
     opposite = {"empty": "occupied", "occupied": "empty", "exists": "absent", "absent": "exists"}
     return Condition(opposite[cond.kind], cond.subject)
@@ -283,6 +352,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
     if m:
         cond, negated = _condition(instruction, m.group("cond"), last_obj)
         then = _actions(instruction, m.group("then"), last_obj, cond.subject)
+        cond = _subject_from(cond, then)
         other = m.groupdict().get("else")
         otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
         return Conditional(cond if negated else _negate(cond), then, otherwise)
@@ -291,11 +361,13 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
     if m:
         cond, negated = _condition(instruction, m.group("cond"), last_obj)
         then = _actions(instruction, m.group("then"), last_obj, cond.subject)
-        otherwise = _actions(instruction, m.group("else"), last_obj, cond.subject) if m.group("else") else None
+        cond = _subject_from(cond, then)
+        other = _verbless_otherwise(m.group("else"))
+        otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
         return Conditional(_negate(cond) if negated else cond, then, otherwise)
     # order by "before"/"after": "before you A, B" (B first), "A after you B" (B first)
     m = re.match(r"^before (?:you |that )?(?P<later>.+?), (?P<sooner>.+)$", s) or re.match(
-        rf"^(?P<sooner>{_VERB}.+?),? before (?:you |that )?(?P<later>{_VERB}.+)$", s
+        rf"^(?P<sooner>{_VERB}.+?)(?<!\bbut),? before (?:you |that )?(?P<later>{_VERB}.+)$", s
     )
     if m is None:
         m = re.match(rf"^after (?:you have |you |having )?(?P<sooner>{_VERB}.+?), (?P<later>.+)$", s) or re.match(
@@ -327,9 +399,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
     if m:
         cond, negated = _condition(instruction, m.group("cond"), last_obj)
         then = _actions(instruction, m.group("then"), last_obj, cond.subject)
-        other = m.group("else")
-        if other and re.match(r"^(?:in|into|inside|on|onto)\b", other):
-            other = f"put it {other}"  # "..., otherwise on the plate": the same object
+        other = _verbless_otherwise(m.group("else"))
         otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
         if cond.kind == "absent" and otherwise is None:  # "if there is no X, B": B is the fallback
             return Conditional(Condition("exists", cond.subject), None, then)  # type: ignore[arg-type]
@@ -475,23 +545,30 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
     splits = (
         rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
         rf"thirdly)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
-        rf", (?={PICK}\b|{PLACE}\b)"
+        rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b)|,? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
     )
     parts = [q.strip(" ,") for p in re.split(splits, text) for q in _split_second_placements(p) if q.strip(" ,")]
-    parts = [re.sub(r",?\s+(?:first|at first|to begin with|next|last|afterwards|after that)$", "", p) for p in parts]
+    marked = [_order_marker(p) for p in parts]
+    parts = [p for p, _ in marked]
     # a clause without its verb takes a place verb: "put the glue in the cup and the tape on the plate"
     parts = [
-        re.sub(r"^((?:the|a|an) [a-z ]+?) (?:goes |go )?(in|into|inside|on|onto) ", r"put \1 \2 ", p)
+        re.sub(
+            r"^((?:the|a|an) [a-z ]+?) (?:too|as well)$",
+            r"put \1 there too",  # "put the knife in the box and the scissors too"
+            re.sub(r"^((?:the|a|an) [a-z ]+?) (?:goes |go )?(in|into|inside|on|onto) ", r"put \1 \2 ", p),
+        )
         if i and not re.match(rf"^{_VERB}", p)
         else p
         for i, p in enumerate(parts)
     ]
     merged: list[str] = []
-    for p in parts:  # "grab the cup then place it in the basket": one pick-and-place
+    markers: list[str] = []
+    for p, (_, marker) in zip(parts, marked, strict=True):  # "grab the cup then place it in the basket": one step
         if merged and re.match(rf"^{PICK}\b", merged[-1]) and re.match(rf"^{PLACE}\s+(?:it|them)\b", p):
             merged[-1] = f"{merged[-1]} and {p}"
         else:
             merged.append(p)
+            markers.append(marker)
     parts = merged
     steps: list[Step] = []
     for p in parts:
@@ -502,10 +579,47 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
             steps.append(dataclasses.replace(steps[-1], obj=obj))
             continue
         steps.append(_action(instruction, p.strip(" ,"), last_obj, context))
+    steps = _reordered(steps, markers)  # parsed in the order said (for "it"), done in the order asked
     return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
 
 
-_SECOND_PLACEMENT = re.compile(r",? and (?=(?:the|a|an) [a-z ]+? (?:goes |go )?(?:in|into|inside|on|onto) )")
+_BEFORE_PREVIOUS = re.compile(
+    r"^(?:first(?:ly)?|first of all|before (?:that|this|you do that|doing that)|to (?:begin|start)(?: with)?),?\s+"
+)
+_AT_START = re.compile(r",?\s+(?:first|at first|to begin with|to start with|before anything else)$")
+_AT_END = re.compile(r",?\s+(?:last|at the end|last of all)$")
+_NEUTRAL = re.compile(r",?\s+(?:next|afterwards|after that)$")
+
+
+def _order_marker(part: str) -> tuple[str, str]:
+    """A clause without its order word, and where the word puts it: "before_previous" ("..., but first B"),
+    "start" ("B first"), "end" ("A last") or "" (in the order said)."""
+    for pattern, marker in ((_BEFORE_PREVIOUS, "before_previous"), (_AT_START, "start"), (_AT_END, "end")):
+        m = pattern.search(part)
+        if m:
+            return part[: m.start()] + part[m.end() :], marker
+    return _NEUTRAL.sub("", part), ""
+
+
+def _reordered(steps: list[Step], markers: list[str]) -> list[Step]:
+    """ "Move the bowl into the basket last; first put the banana in the bowl": banana, then bowl."""
+    order: list[int] = []
+    at_end: list[int] = []
+    for i, marker in enumerate(markers):
+        if marker == "before_previous" and order:
+            order.insert(len(order) - 1, i)
+        elif marker == "start" and i > 0:
+            order.insert(0, i)
+        elif marker == "end":
+            at_end.append(i)
+        else:
+            order.append(i)
+    return [steps[i] for i in (*order, *at_end)]
+
+
+_SECOND_PLACEMENT = re.compile(
+    r",? and (?=(?:the|a|an) [a-z ]+? (?:(?:goes |go )?(?:in|into|inside|on|onto) |(?:too|as well)$))"
+)
 
 
 def _split_second_placements(text: str) -> list[str]:
@@ -615,14 +729,21 @@ def _place(
         split = _split_at_preposition(instruction, rest, last_obj, context=context)
     except ReasonerError:
         split = None
-        if not _SIDE_PLACE.match(rest):
+        if not _SIDE_PLACE.match(rest) and not _IMPLICIT_DEST.match(rest):
             raise
-    split = split or _split_at_side(instruction, rest, last_obj)
+    split = split or _split_at_side(instruction, rest, last_obj) or _same_destination(instruction, rest, last_obj)
     if split is None:
         raise _error(instruction, text, "expected 'put <object> in/on/next to <destination>'")
     obj, prep, dest = split
     if dest.exclude and not obj.exclude and obj.quantity == "all":  # "put everything in the basket except the mouse"
         obj, dest = dataclasses.replace(obj, exclude=dest.exclude), dataclasses.replace(dest, exclude=())
+    also = _conjoined(instruction, dest.text, last_obj) if prep not in PLACE_SIDES.values() else []
+    if also and not obj.pronoun:  # "put the knife in the box and the scissors (too)": both go in the box
+        dest, more = also[0], also[1:]
+        relation = _relation(prep, dest)
+        _LAST_PLACE.set((prep, dest))
+        last_obj[:] = [more[-1]]
+        return Sequence(tuple(Place(o, dest, relation) for o in (obj, *more)))
     named = _conjoined(instruction, obj.text, last_obj)
     if named:  # "put the knife and the scissors in the box"
         if all(n.colours == frozenset() and n.size is None and not n.superlative and not n.words for n in named):
@@ -634,12 +755,31 @@ def _place(
     # "grab the cup and put it ...": the picked object; else the one named before; else the condition's
     # subject ("if there is a knife, put it in the box")
     obj = _antecedent(instruction, obj, [c for c in (default_obj, *last_obj[:1], context) if c is not None])
-    if dest.pronoun and context is not None:
-        dest = context
-    elif dest.pronoun:
-        raise _error(instruction, text, "the destination 'it' refers to nothing named before")
+    if dest.pronoun:  # "put the banana in it": the condition's subject, else the object named before
+        candidates = [c for c in (context, *last_obj[:1]) if c is not None and not c.pronoun and c != obj]
+        if not candidates:
+            raise _error(instruction, text, "the destination 'it' refers to nothing named before")
+        dest = candidates[0]
     last_obj[:] = [obj]
+    _LAST_PLACE.set((prep, dest))
     return Place(obj, dest, _relation(prep, dest))
+
+
+_IMPLICIT_DEST = re.compile(
+    r"^(?P<obj>.+?) (?:(?P<prep>in|into|inside|on|onto|on top)(?: there| it)?|there)(?:,? (?:too|as well|also))?$"
+)
+
+
+def _same_destination(instruction: str, rest: str, last_obj: list[Selector]) -> tuple[Selector, str, Selector] | None:
+    """ "put the scissors in too", "the tape there as well": where the placement before it went."""
+    m = _IMPLICIT_DEST.match(rest)
+    if m is None:
+        return None
+    before = _LAST_PLACE.get()
+    if before is None:
+        raise _error(instruction, rest, "it names no destination, and no placement before it says where")
+    prep = {"on top": "on"}.get(m.group("prep") or "", m.group("prep") or before[0])
+    return _selector(instruction, m.group("obj"), last_obj), prep, before[1]
 
 
 _SIDE_PLACE = re.compile(
@@ -831,16 +971,17 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         relations.append(Relation("matches_colour", ref))
         t = t[: m.start()]
     m = _FITS.search(t)
-    if m and m.group("who") not in {"that", "which"} and re.search(r"\bfits?\b", m.group(0)):
+    capacity = re.search(r"\bfits?\b|\b(?:can|could|will|would) (?:still )?(?:go|be put)\b", m.group(0)) if m else None
+    if m and m.group("who") not in {"that", "which"} and capacity:
         relations.append(Relation("fits", None))
         t = t[: m.start()]
-    if _EMPTY.search(t) and not re.search(r"\bempty\b.*\b(?:of|out)\b", t):
-        relations.append(Relation("empty"))
-        t = _EMPTY.sub(" ", t)
     m = re.search(r"\s*(?:that|which) (?:is|are) not (?:empty|free|clear)$", t)
     if m:
         relations.append(Relation("occupied"))
         t = t[: m.start()]
+    if _EMPTY.search(t) and not re.search(r"\bempty\b.*\b(?:of|out)\b", t):
+        relations.append(Relation("empty"))
+        t = _EMPTY.sub(" ", t)
     m = re.search(r"\s*(?:that|which) (?:is|are) not (?P<x>[a-z ]+)$", t)
     if m and k.predicates_for(m.group("x")):  # "everything that isn't sharp": the sharp things excluded
         exclude.append(Selector(m.group(0).strip(), predicates=k.predicates_for(m.group("x")), generic=True))
@@ -883,6 +1024,10 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             continue
         if w in UNIVERSAL_WORDS:
             quantity = "all"
+        if i and ws[i - 1] in ("the", "all", "these", "those") and (w.isdigit() or w in NUMBERS) and w != "one":
+            quantity = "all"  # "the three mugs", "all four blocks": each of them
+            del ws[i]
+            continue
         i += 1
     if quantity == "one" and ws and (ws[0].isdigit() or (ws[0] in NUMBERS and ws[0] != "one")):
         quantity = int(ws[0]) if ws[0].isdigit() else NUMBERS[ws[0]]
@@ -912,11 +1057,10 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         noun_words.append(w)
     # the head noun: the longest known noun phrase at the end; earlier words must be known too
     while noun_words:
-        name = k.noun(noun_words)
+        name, n = k.noun_span(noun_words) or (None, 0)
         if name is not None and singular(noun_words[-1]) == name and k.category_members(name) not in (None, {name}):
             name = None  # "a container": the category (cups, bowls, baskets, covers), not only the cover kind
         if name is not None:
-            n = next(n for n in range(3, 0, -1) if len(noun_words) >= n and k.noun(noun_words[-n:]) == name)
             kinds = {name}
             leftover = noun_words[:-n]
             plural = noun_words[-1] != singular(noun_words[-1])

@@ -88,11 +88,16 @@ class Knowledge:
 
     def noun(self, phrase_words: list[str]) -> str | None:
         """The kind a noun phrase names (its longest known ending), or None."""
+        span = self.noun_span(phrase_words)
+        return span[0] if span else None
+
+    def noun_span(self, phrase_words: list[str]) -> tuple[str, int] | None:
+        """The kind a noun phrase's longest known ending names, and how many words that ending is."""
         ws = [singular(w) for w in phrase_words]
         for n in range(min(3, len(ws)), 0, -1):
             name = self.nouns.get(tuple(ws[-n:]))
             if name is not None:
-                return name
+                return name, n
         return None
 
     def category_members(self, word: str) -> set[str] | None:

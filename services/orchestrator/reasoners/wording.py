@@ -18,6 +18,7 @@ _SIDE_END = r"(?=\s*(?:$|[,.;!?]|(?:of the table|and|then|in|into|inside|on|onto
 REPLACEMENTS = (
     (r"[\u2014\u2013]|\s-\s|--", ", "),
     (r"\bon\s+top\s+of\b", "onto"),
+    (r"\b(left|right)[- ]hand(?:ed)?\b", r"\1"),
     (r"\bin\s+to\b", "into"),
     (r"\binside\s+of\b", "inside"),
     (r"\bdoesn't\b|\bdoesnt\b", "does not"),
