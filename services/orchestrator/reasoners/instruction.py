@@ -545,7 +545,8 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
     splits = (
         rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
         rf"thirdly)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
-        rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b)|,? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
+        rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b)|"
+        r",? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
     )
     parts = [q.strip(" ,") for p in re.split(splits, text) for q in _split_second_placements(p) if q.strip(" ,")]
     marked = [_order_marker(p) for p in parts]
