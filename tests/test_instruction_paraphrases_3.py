@@ -15,6 +15,10 @@ First run (parser at 5d7da13, a clean export of that commit, ``PIGEY_EMBEDDINGS=
 200 paraphrases passed (80 %) and 16 of the 16 refusals. A second look at each of the 40 failures
 found no expectation wrong; all 40 are the parser's and are marked ``bug(...)`` (xfail, strict)
 with what it does wrong, so a fix shows up as an XPASS.
+
+While this file was being written, 7f80e7d (an unrelated parser commit, fixing the second
+battery's failures) fixed five of the 40 (their marks are removed) and broke one case that had
+passed ("Lift the medium-sized cup.", now marked): at cd6cd09, 164 of the 200 pass.
 """
 
 from __future__ import annotations
@@ -130,7 +134,7 @@ WORLD_KNOWLEDGE = [
         "Move the things a kid could get hurt by into the bin.",
         P(sel(HAZARDS, quantity="all"), "basket", "in"),
     ),
-    bug("'grab me <something>' reads 'me' as an attribute", "Grab me something I could seal a box with.", H("tape")),
+    case("Grab me something I could seal a box with.", H("tape")),
     case("All the produce goes in the bowl.", P(sel(FOOD, quantity="all"), "bowl", "in")),
     case("Hand me something to mend a cracked vase.", H(sel(ADHESIVES))),
     case("Put a vegetarian food item in the bowl.", P(sel(FOOD), "bowl", "in")),
@@ -194,7 +198,11 @@ ATTRIBUTES = [
         "Put the green thing in the blue bowl.",
         P(sel("*", colours={"green"}), sel("bowl", colours={"blue"}), "in"),
     ),
-    case("Lift the medium-sized cup.", H(sel("cup", size="medium"))),
+    bug(
+        "since 7f80e7d, the unknown word 'sized' refuses 'medium-sized'",
+        "Lift the medium-sized cup.",
+        H(sel("cup", size="medium")),
+    ),
     case("Set the orange toy on the plate.", P(sel(TOYS, colours={"orange"}), "plate", "on")),
     case(
         "Please put the tiny red cup inside the large blue bowl.",
@@ -263,8 +271,7 @@ EXCLUSION = [
         "Put all of the cups except the green one on the plate.",
         P(sel("cup", quantity="all", exclude=[sel(colours={"green"})]), "plate", "on"),
     ),
-    bug(
-        "'every item on the table but X into Y' takes 'on the table ...' as the destination",
+    case(
         "Put every item on the table but the bleach into the crate.",
         P(sel("*", quantity="all", exclude=["bleach"]), "basket", "in"),
     ),
@@ -435,8 +442,7 @@ ORDER = [
         "Put the eggplant on the plate. When that's done, put the banana in the bowl.",
         Q(P("eggplant", "plate", "on"), P("banana", "bowl", "in")),
     ),
-    bug(
-        "'it' in a third clause does not resolve to the cup picked up in the first",
+    case(
         "Pick up the cup, set it on the plate, and then drop the doll into it.",
         Q(P("cup", "plate", "on"), P("doll", "cup", "in")),
     ),
@@ -479,8 +485,7 @@ RELATIONS = [
     ),
     case("Grab the cup nearest the plate.", H(sel("cup", relations=[("next_to", "plate")]))),
     case("Set the bunny on an empty plate.", P("bunny", sel("plate", relations=[("empty", None)]), "on")),
-    bug(
-        "'one of the bowls that isn't empty' is refused (the negation after 'one of the')",
+    case(
         "Put the glue into one of the bowls that isn't empty.",
         P("glue", sel("bowl", relations=[("occupied", None)]), "in"),
     ),
@@ -493,8 +498,7 @@ RELATIONS = [
         "Take the block closest to the bowl and put it in the cup.",
         P(sel("block", relations=[("next_to", "bowl")]), "cup", "in"),
     ),
-    bug(
-        "a 'which X has the most ...?' question is not an antecedent for 'that one'",
+    case(
         "Which bowl has the most stuff? Put the doll in that one.",
         P("doll", sel("bowl", relations=[("most_items", None)]), "in"),
     ),
