@@ -446,6 +446,16 @@ def test_image_covered_tells_a_blocked_view_from_the_scene():
 # -- planner on detections --------------------------------------------------------------------------
 
 
+class _AnyWhy(str):
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, str)
+
+    __hash__ = str.__hash__
+
+
+ANY_WHY = _AnyWhy()
+
+
 def test_planner_clears_an_occupied_one_item_destination_first():
     cup = det("cup", 0.56, 0.16, z=0.05, ex=(0.092, 0.092, 0.1))
     block = det("red block", 0.56, 0.16, z=0.04, ex=(0.04, 0.04, 0.04), colour="red")
@@ -456,6 +466,26 @@ def test_planner_clears_an_occupied_one_item_destination_first():
     block["centroid_m"] = [action.at[0], action.at[1], 0.02]
     action = planner.next([cup, block, doll], None)
     assert action == Move("doll", "cup", why=action.why)
+
+
+def test_an_object_named_by_where_it_is_stays_chosen_once_it_is_moved():
+    bowl = det("bowl", 0.6, -0.22, z=0.035, ex=(0.2, 0.2, 0.07))
+    inside = det("pink doll", 0.6, -0.22, z=0.04, ex=(0.12, 0.05, 0.05))
+    outside = det("blue doll", 0.35, 0.1, ex=(0.12, 0.05, 0.05))
+    plate = det("plate", 0.62, 0.25, z=0.006, ex=(0.22, 0.22, 0.012))
+    goal = parse("Put the doll in the bowl on the plate.")
+    assert goal.obj.kinds == {"doll"} and goal.dest.kinds == {"plate"}
+    assert [r.kind for r in goal.obj.relations] == ["located_in"]
+    planner = Planner(goal)
+    assert planner.next([bowl, inside, outside, plate], None) == Move("pink doll", "plate", why=ANY_WHY)
+    assert planner.next([bowl, outside, plate], "pink doll").obj == "pink doll"  # in hand: no longer in the bowl
+    inside["centroid_m"] = [0.62, 0.25, 0.04]
+    assert isinstance(planner.next([bowl, inside, outside, plate], None), Finished)
+    everything = parse("Put everything on the plate in the basket.")
+    assert everything.obj.quantity == "all" and [r.kind for r in everything.obj.relations] == ["located_on"]
+    pick = Planner(parse("Pick up the doll in the bowl."))
+    assert pick.next([bowl, outside, det("doll", 0.6, -0.22, z=0.04, ex=(0.12, 0.05, 0.05))], None).obj == "doll"
+    assert isinstance(pick.next([bowl, outside, det("doll", 0.5, 0, z=0.3)], "doll"), Finished)
 
 
 def test_planner_conditions_count_and_order():

@@ -419,6 +419,10 @@ def _apply_relation(rel, cands, detections, subject, ignore, scores) -> list[dic
         if subject is None:
             return cands
         return [c for c in cands if c["label"] != subject["label"] and is_receptacle(c) and fits(subject, c)]
+    if rel.kind in ("located_in", "located_on"):  # "the doll in the bowl": in (or on) any of the references
+        refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else []
+        held = is_in if rel.kind == "located_in" else (lambda c, r: rests_on(c, r) or is_in(c, r))
+        return [c for c in cands if any(c["label"] != r["label"] and held(c, r) for r in refs)]
     if rel.kind == "empty":
         return [c for c in cands if not contents(c, detections, ignore)]
     if rel.kind == "occupied":

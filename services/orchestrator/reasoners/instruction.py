@@ -81,7 +81,8 @@ MASS_NOUNS = ("food", "stuff", "produce", "cutlery", "stationery", "kitchenware"
 @dataclasses.dataclass(frozen=True)
 class Relation:
     # next_to | far_from | left_of | right_of | in_front_of | behind | most_items | fewest_items |
-    # matches_colour | fits | empty | occupied
+    # matches_colour | fits | empty | occupied | located_in | located_on (where the object is when chosen:
+    # "the doll in the bowl", "everything on the plate")
     kind: str
     ref: Selector | None = None  # the reference object (None with a pronoun: the moved object)
 
@@ -830,6 +831,7 @@ def _split_at_preposition(
 ) -> tuple[Selector, str, Selector] | None:
     allow = allow or (PREP_IN | PREP_ON | PREP_TO)
     first_error: ReasonerError | None = None
+    found: list[tuple[Selector, str, Selector]] = []
     for m in _PREP_SPLIT.finditer(rest):
         prep = m.group(1)
         if prep not in allow:
@@ -845,7 +847,13 @@ def _split_at_preposition(
         except ReasonerError as exc:
             first_error = first_error or exc
             continue
-        return obj, prep, dest
+        found.append((obj, prep, dest))
+        if not any(r.kind.startswith("located_") for r in dest.relations):
+            break
+    if found:
+        # "put everything on the plate in the basket": the last phrase is where it goes, the one before it
+        # says where the object is now (the first reading, "on the plate in the basket", is rarely meant)
+        return found[-1]
     if first_error is not None:
         raise first_error
     return None
@@ -910,6 +918,30 @@ _OCCUPIED = re.compile(
 )
 
 
+_LOCATED = re.compile(
+    r"^(?P<head>.+?)\s+(?:that is |which is |that are |which are |sitting |lying |resting |standing |currently |"
+    r"already )*(?P<prep>in|inside|within|on|onto|atop)\s+(?P<where>(?:the|a|an|that|this|each|every) [a-z ]+)$"
+)
+
+
+def _located(instruction: str, text: str, last_obj: list[Selector]) -> Selector | None:
+    """ "the doll in the bowl", "everything on the plate", "the block that is in the cup": the object
+    described by where it is now (a ``located_in``/``located_on`` relation), when both phrases are plain
+    noun phrases; else None (the caller reads the text as one phrase)."""
+    m = _LOCATED.match(text)
+    if m is None:
+        return None
+    try:
+        head = _selector(instruction, m.group("head"), last_obj)
+        where = _selector(instruction, m.group("where"), last_obj)
+    except ReasonerError:
+        return None
+    if head.pronoun or where.pronoun or where.quantity != "one" or where.generic:
+        return None
+    kind = "located_in" if m.group("prep") in PREP_IN else "located_on"
+    return dataclasses.replace(head, text=text, relations=(*head.relations, Relation(kind, where)))
+
+
 def _selector(instruction: str, text: str, last_obj: list[Selector], reference: Selector | None = None) -> Selector:
     original = text.strip(" ,")
     t = " " + original + " "
@@ -932,6 +964,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t,
     )
     t = re.sub(r"\b(?:a\s+)?(?:piece|pair|bit|kind|sort|type)\s+of\s+", "", t)
+    located = _located(instruction, t, last_obj)
+    if located is not None:
+        return located
     k = load()
     relations: list[Relation] = []
     exclude: list[Selector] = []

@@ -139,15 +139,20 @@ class Planner:
 
     # -- locking a choice --------------------------------------------------------------------------
 
-    def _locked(self, key, candidates: list[Det], everything: list[Det], holding: str | None) -> Det | None:
-        """Keep the object chosen before while it is still a candidate; else the best candidate."""
+    def _locked(
+        self, key, candidates: list[Det], everything: list[Det], holding: str | None, *, where_it_was: bool = False
+    ) -> Det | None:
+        """Keep the object chosen before while it is still a candidate; else the best candidate.
+        ``where_it_was``: the phrase says where the object was when chosen ("the doll in the bowl"), so the
+        choice stands while the object is seen anywhere (moving it is the point)."""
         label = self.locks.get(key)
         if label is not None:
             for d in candidates:
                 if d["label"] == label:
                     return d
-            if holding == label:
-                return next((d for d in everything if d["label"] == label), None)
+            seen = next((d for d in everything if d["label"] == label), None)
+            if holding == label or (where_it_was and seen is not None):
+                return seen
         if not candidates:
             return None
         self.locks[key] = candidates[0]["label"]
@@ -192,7 +197,7 @@ class Planner:
                     self.locks[key] = holding
                 elif obj_sel.generic or obj_sel.kinds is None or len(objs) > 1:
                     self.locks[key] = holding  # another object of the description is already in hand
-            obj = self._locked(key, objs, everything, holding)
+            obj = self._locked(key, objs, everything, holding, where_it_was=_located(obj_sel))
             if obj is None:
                 return self._uncover(obj_sel, dets, holding, avoid=[pre_dest] if pre_dest else [])
             dest = pre_dest or self._resolve_dest(step, dets, holding, held, obj, {obj["label"]})
@@ -306,10 +311,12 @@ class Planner:
         everything = self._all(dets, held)
         objs = g.select(step.obj, everything)
         key = (id(step), "obj")
-        if holding and any(o["label"] == holding for o in objs):
+        chosen_before = _located(step.obj) and self.locks.get(key) == holding
+        if holding and (chosen_before or any(o["label"] == holding for o in objs)):
             self.locks[key] = holding
             return Finished(f"holding the {holding}, which is {step.obj.text!r}")
-        obj = self._locked(key, [o for o in objs if o["label"] != holding], everything, holding)
+        others = [o for o in objs if o["label"] != holding]
+        obj = self._locked(key, others, everything, holding, where_it_was=_located(step.obj))
         if obj is None:
             return self._uncover(step.obj, dets, holding, avoid=[])
         return PickUp(obj["label"], why=f"the {obj['label']} is {step.obj.text!r}")
@@ -415,3 +422,8 @@ def _beside_contents(dest: Det, dets: list[Det], obj: Det, ignore: set[str]) -> 
             if d > best_d + 1e-6:
                 best, best_d = (round(x - cx, 3), round(y - cy, 3)), d
     return best
+
+
+def _located(sel: Selector) -> bool:
+    """The phrase says where the object is now ("the doll in the bowl"): true only until it is moved."""
+    return any(r.kind in ("located_in", "located_on") for r in sel.relations)
