@@ -78,8 +78,7 @@ PICK_AND_PLACE = [
     case("Pick the kitchen knife up and lay it in the tub.", P("knife", "container", "in")),
     case("Would you put the sticky tape in the basin, please?", P("tape", "bowl", "in")),
     case("Take the puppet out of the basket and set it on the plate.", P("doll", "plate", "on")),
-    bug(
-        "a polite 'I'd appreciate it if you moved X into Y' is refused (the 'if' is not a condition)",
+    case(
         "I'd appreciate it if you moved the aubergine into the bowl.",
         P("eggplant", "bowl", "in"),
     ),
@@ -174,8 +173,7 @@ WORLD_KNOWLEDGE = [
 ]
 
 ATTRIBUTES = [
-    bug(
-        "an unknown colour word ('scarlet') is silently dropped instead of read as red (or refused)",
+    case(
         "Put the scarlet block on the plate.",
         P(sel("block", colours={"red"}), "plate", "on"),
     ),
@@ -198,8 +196,7 @@ ATTRIBUTES = [
         "Put the green thing in the blue bowl.",
         P(sel("*", colours={"green"}), sel("bowl", colours={"blue"}), "in"),
     ),
-    bug(
-        "since 7f80e7d, the unknown word 'sized' refuses 'medium-sized'",
+    case(
         "Lift the medium-sized cup.",
         H(sel("cup", size="medium")),
     ),
@@ -262,8 +259,7 @@ EXCLUSION = [
         "Put all the food except the eggplant on the plate.",
         P(sel(FOOD, quantity="all", exclude=["eggplant"]), "plate", "on"),
     ),
-    bug(
-        "'leave X where it is and put all the other Ys ...' is refused instead of excluding X",
+    case(
         "Leave the doll where it is and put all the other toys in the basket.",
         P(sel(TOYS, quantity="all", exclude=["doll"]), "basket", "in"),
     ),
@@ -314,14 +310,12 @@ QUANTITIES = [
     case("Drop one toy into the cup.", P(sel(TOYS, quantity=("one", 1)), "cup", "in")),
     case("Put every doll on the plate.", P(sel("doll", quantity="all"), "plate", "on")),
     case("Put 2 items in the bowl.", P(sel("*", quantity=2), "bowl", "in")),
-    bug(
-        "'both of the mugs' is read as one mug",
+    case(
         "Grab both of the mugs and put them in the basket.",
         P(sel("cup", quantity=("all", 2)), "basket", "in"),
     ),
     case("Put four toys on the plate.", P(sel(TOYS, quantity=4), "plate", "on")),
-    bug(
-        "'only two objects' refuses the number after 'only' (and the trailing ', no more')",
+    case(
         "Place only two objects in the basket, no more.",
         P(sel("*", quantity=2), "basket", "in"),
     ),
@@ -352,8 +346,7 @@ CONDITIONS = [
         "Should the bowl be occupied, move the banana to the plate.",
         C("occupied", "bowl", P("banana", "plate", "on")),
     ),
-    bug(
-        "'If ... then ...' without a comma keeps 'then' in the condition and refuses it",
+    case(
         "If the bowl is empty then place the doll inside it, else put the doll on the plate.",
         C("empty", "bowl", P("doll", "bowl", "in"), P("doll", "plate", "on")),
     ),
@@ -380,8 +373,7 @@ CONDITIONS = [
         "Check whether the bowl is empty. If it is, put the mouse in it.",
         C("empty", "bowl", P("mouse", "bowl", "in")),
     ),
-    bug(
-        "'if you can see X' is not an existence test (only 'if you see X')",
+    case(
         "If you can see a blue cup, put the block in it; otherwise put the block in the red cup.",
         C(
             "exists",
@@ -397,8 +389,7 @@ ORDER = [
         "Put the mug in the basket, then the banana on the plate.",
         Q(P("cup", "basket", "in"), P("banana", "plate", "on")),
     ),
-    bug(
-        "'X goes in Y' statements joined by 'first ..., then ...' are refused",
+    case(
         "First the doll goes in the bowl, then the bunny goes on the plate.",
         Q(P("doll", "bowl", "in"), P("bunny", "plate", "on")),
     ),
@@ -410,8 +401,7 @@ ORDER = [
         "Place the tape on the plate, and after that move the glue into the basket.",
         Q(P("tape", "plate", "on"), P("glue", "basket", "in")),
     ),
-    bug(
-        "a leading 'Once you've put X in Y,' clause is silently dropped: one step instead of two",
+    case(
         "Once you've put the banana in the bowl, put the bowl in the basket.",
         Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
     ),
@@ -424,8 +414,7 @@ ORDER = [
         "Put the scissors in the box, the knife in the box, and then the bleach in the bin.",
         Q(P("scissors", "container", "in"), P("knife", "container", "in"), P("bleach", "basket", "in")),
     ),
-    bug(
-        "'Step one:' / 'Step two:' labels are refused",
+    case(
         "Step one: put the mug on the plate. Step two: put the block in the mug.",
         Q(P("cup", "plate", "on"), P("block", "cup", "in")),
     ),
@@ -437,8 +426,7 @@ ORDER = [
         "Take the mouse to the plate, then take the glue to the bowl.",
         Q(P("mouse", "plate", "on"), P("glue", "bowl", "in")),
     ),
-    bug(
-        "'When that's done,' is read as a condition and refused",
+    case(
         "Put the eggplant on the plate. When that's done, put the banana in the bowl.",
         Q(P("eggplant", "plate", "on"), P("banana", "bowl", "in")),
     ),

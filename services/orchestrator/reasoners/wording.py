@@ -15,10 +15,17 @@ import re
 # "on the left plate", where "left" describes the plate that follows
 _SIDE_END = r"(?=\s*(?:$|[,.;!?]|(?:of the table|and|then|in|into|inside|on|onto|next|near|beside|please)\b))"
 
+# past forms after "if you" or "once you have": the verb's plain form
+PAST = {
+    "moved": "move", "placed": "place", "dropped": "drop", "grabbed": "grab", "picked": "pick", "stacked": "stack",
+    "took": "take", "taken": "take", "brought": "bring", "transferred": "transfer",
+}  # fmt: skip
+
 REPLACEMENTS = (
     (r"[\u2014\u2013]|\s-\s|--", ", "),
     (r"\bon\s+top\s+of\b", "onto"),
     (r"\b(left|right)[- ]hand(?:ed)?\b", r"\1"),
+    (r"\b(small|medium|mid|large|big|regular|normal|full)[- ]sized?\b", r"\1"),
     (r"\bin\s+to\b", "into"),
     (r"\binside\s+of\b", "inside"),
     (r"\bdoesn't\b|\bdoesnt\b", "does not"),
@@ -53,6 +60,26 @@ REPLACEMENTS = (
     (r"^\s*(?:what i need is|here is what i need|first things first)\s*:\s*", ""),
     (r"\bbefore anything else\b,?", "first"),
     (r"\b(?:would|could|will|can) you be able to\s+", ""),
+    (
+        r"^\s*(?:i|we) (?:would|will) (?:really )?(?:appreciate it|love it|be grateful|like it) if you "
+        r"(?:could |would )?",
+        "",
+    ),
+    (r"^\s*(?:it would be (?:great|nice|lovely|helpful)) if you (?:could |would )?", ""),
+    (r"^(" + "|".join(PAST) + r")\b", lambda m: PAST[m.group(1)]),  # "... if you moved X"
+    # step labels and "when that's done": the order of the steps
+    (r"^\s*step (?:one|1)\s*[:,.-]?\s*", "first "),
+    (r"^\s*step (?:two|three|four|five|[2-9])\s*[:,.-]?\s*", "then "),
+    (
+        r"^\s*(?:when|once|after|as soon as) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete)d?\b,?\s*",
+        "then ",
+    ),
+    (
+        r"^\s*(?:when|once|after) you (?:are|have|have been) (?:done|finished)(?: with (?:that|it|this))?\b,?\s*",
+        "then ",
+    ),
+    (r"^\s*(?:once|as soon as|when) (?=(?:you have|you|having) (?:put|set|" + "|".join(PAST) + r")\b)", "after "),
+    (r"\b(after (?:you have|having|you)) (" + "|".join(PAST) + r")\b", lambda m: f"{m.group(1)} {PAST[m.group(2)]}"),
     (r"\bkindly\s+|\bmaybe\s+", ""),
     (r"\bplease\s+to\s+", ""),
     (r"^\s*can i (?:have|get)\b", "give me"),
@@ -62,7 +89,8 @@ REPLACEMENTS = (
     (r"\ba pair of\b", "two"),
     (r"\bany\s+(?=(?:two|three|four|five|\d+)\b)", ""),
     (r"\b(?:has|have)?\s*(?:already\s+)?got\b", "has"),
-    (r"^\s*if you see\b", "if there is"),
+    (r"^\s*if you (?:can )?(?:see|spot|find|notice)\b", "if there is"),
+    (r"^(\s*if\b[^,]*?)\s+then\s+", r"\1, "),  # "if the bowl is empty then place ..."
     (r"^\s*(?:only if|provided)\b", "if"),
     (r",?\s*but only if\b", " if"),
     (r"\bfailing that\b", "otherwise"),
@@ -93,9 +121,10 @@ REPLACEMENTS = (
         r"put \1 \2 ",
     ),
     (
-        r"^\s*((?:the|a|an|this|these|those|every|all|each|everything)\b(?:(?!\b(?:that|which|who)\b)[a-z ])*?)\s+"
+        r"(^\s*(?:first\s+)?|,\s*(?:and\s+)?then\s+|;\s*(?:then\s+)?)((?:the|a|an|this|these|those|every|all|each|"
+        r"everything)\b(?:(?!\b(?:that|which|who|then)\b)[a-z ])*?)\s+"
         r"(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
-        r"put \1 \2 ",
+        r"\1put \2 \3 ",
     ),
     # building a stack: "put the cups on top of each other", "make a tower out of the blocks"
     (
@@ -104,7 +133,15 @@ REPLACEMENTS = (
         r"stack \1",
     ),
     (r"^\s*(?:make|build|form)\s+(?:a |one )?(?:tower|stack|pile)\s+(?:out\s+)?(?:of|with|from)\s+", "stack "),
+    (r"\bboth of (?:the|these|those)\s+", "all the "),
     (r"\b(?:both|the two)\s+(?=[a-z]+s\b)", "all the "),
+    (r"\bonly (two|three|four|five|six|[2-9])\b", r"exactly \1"),
+    (r",?\s*(?:and )?(?:no more|not more|no fewer|no less)(?: than that)?\s*$", ""),
+    (
+        r"^\s*(?:leave|keep) (the [a-z ]+?) (?:where (?:it is|they are)|alone|in place|untouched|as it is),? and (.+)$",
+        r"\2 except \1",
+    ),
+    (r"\bbring (.+?) (?:to me|over here|here|over)\s*$", r"give me \1"),
     (r"\b(put|place|set|lay|drop)\s+(it|them)\s+down\b", r"\1 \2"),
     (r"\b(put|place|set|lay)\s+down\b", r"\1"),
     (r"\bcolour\b", "color"),
