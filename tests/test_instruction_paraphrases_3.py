@@ -90,8 +90,7 @@ PICK_AND_PLACE = [
     case("Please, the scissors into the box.", P("scissors", "container", "in")),
     case("Can you place the building block inside the mug?", P("block", "cup", "in")),
     case("Now put the stuffed bunny in the toy box.", P("bunny", "basket", "in")),
-    bug(
-        "a fronted object taken up by 'that' ('the X, put that in Y') is refused",
+    case(
         "The eggplant, put that in the bucket.",
         P("eggplant", "container", "in"),
     ),
@@ -123,8 +122,7 @@ WORLD_KNOWLEDGE = [
         "I'm peckish, put some fruit on the plate.",
         P(sel("banana", quantity=("one", "all")), "plate", "on"),
     ),
-    bug(
-        "an unknown object of the purpose ('paper') refuses the phrase instead of reading 'for trimming'",
+    case(
         "Give me a tool for trimming paper.",
         H(sel(SHARP)),
     ),
@@ -144,8 +142,7 @@ WORLD_KNOWLEDGE = [
     case("Put all the electronics in the basket.", P(sel("mouse", quantity="all"), "basket", "in")),
     case("Drop the utensil into the basin.", P("knife", "bowl", "in")),
     case("I'm starving, give me something edible.", H(sel(FOOD))),
-    bug(
-        "an unknown adjective ('cuddly') refuses the phrase instead of reading 'soft toy'",
+    case(
         "Put a soft cuddly toy on the plate.",
         P(sel(SOFT), "plate", "on"),
     ),
@@ -154,8 +151,7 @@ WORLD_KNOWLEDGE = [
         "Which of these would a toddler play with? Put it in the hamper.",
         P(sel(TOYS), "basket", "in"),
     ),
-    bug(
-        "a mass category noun ('the drinkware') is read as one object, not all of it",
+    case(
         "Move the drinkware onto the plate.",
         P(sel(DRINKWARE, quantity="all"), "plate", "on"),
     ),
@@ -246,8 +242,7 @@ EXCLUSION = [
         "Put all the blocks apart from the yellow one into the cup.",
         P(sel("block", quantity="all", exclude=[sel(colours={"yellow"})]), "cup", "in"),
     ),
-    bug(
-        "a fronted 'With the exception of X,' is silently dropped: nothing is excluded",
+    case(
         "With the exception of the mug, put everything on the plate.",
         P(sel("*", quantity="all", exclude=["cup"]), "plate", "on"),
     ),
@@ -274,30 +269,25 @@ EXCLUSION = [
 ]
 
 ODD_ONE_OUT = [
-    bug(
-        "'stands out from the rest' is not odd-one-out",
+    case(
         "Put the object that stands out from the rest in the basket.",
         P(sel("*", odd=True), "basket", "in"),
     ),
     case("Hand me whatever doesn't belong here.", H(sel("*", odd=True))),
-    bug(
-        "'one of these items doesn't fit the group' is not an odd-one-out antecedent for 'it'",
+    case(
         "One of these items doesn't fit the group. Place it on the plate.",
         P(sel("*", odd=True), "plate", "on"),
     ),
-    bug(
-        "'the odd item' is refused ('odd' is not an attribute)",
+    case(
         "Take the odd item and drop it into the bowl.",
         P(sel("*", odd=True), "bowl", "in"),
     ),
     case("Which thing is the odd one? Put it in the cup.", P(sel("*", odd=True), "cup", "in")),
-    bug(
-        "'the outlier' is not odd-one-out",
+    case(
         "Find the outlier and put it on the plate.",
         P(sel("*", odd=True), "plate", "on"),
     ),
-    bug(
-        "'unlike the other objects' is not odd-one-out (only 'the others'/'the rest')",
+    case(
         "Grab the item that is unlike the other objects.",
         H(sel("*", odd=True)),
     ),
@@ -462,8 +452,7 @@ RELATIONS = [
         "Put the tape into the tiniest bowl it will fit in.",
         P("tape", sel("bowl", superlative="min", relations=[("fits", None)]), "in"),
     ),
-    bug(
-        "'that can hold it' is not a fits relation",
+    case(
         "Put the elephant into the smallest container that can hold it.",
         P("elephant", sel(kinds_ge=CONTAINERS, superlative="min", relations=[("fits", None)]), "in"),
     ),
@@ -477,8 +466,7 @@ RELATIONS = [
         "Put the glue into one of the bowls that isn't empty.",
         P("glue", sel("bowl", relations=[("occupied", None)]), "in"),
     ),
-    bug(
-        "'least occupied' is read as occupied instead of fewest items",
+    case(
         "Drop the mouse into the least occupied basket.",
         P("mouse", sel("basket", relations=[("fewest_items", None)]), "in"),
     ),
@@ -524,8 +512,7 @@ SIDES = [
 OCCLUSION = [
     case("The bunny is under the lid. Get it for me.", H("bunny")),
     case("There's a block hidden beneath the bucket; put it in the bowl.", P("block", "bowl", "in")),
-    bug(
-        "'I covered X with the box' is not an antecedent for 'it'",
+    case(
         "I covered the mouse with the box. Take it out and put it on the plate.",
         P("mouse", "plate", "on"),
     ),
@@ -556,8 +543,7 @@ STACKING = [
     case("Stack the two cups.", S(sel("cup", quantity=("all", 2)))),
     case("Pile up the boxes.", S(sel("container", quantity="all"))),
     case("Please stack the mugs into a single tower.", S(sel("cup", quantity="all"))),
-    bug(
-        "'stack the small X inside the large X' becomes a stack of all the (large) cups",
+    case(
         "Stack the small cup inside the large cup.",
         P(sel("cup", size="small"), sel("cup", size="large"), "in"),
     ),
@@ -569,8 +555,7 @@ RESTORE = [
     case("Restore the scene once I've shuffled it.", R),
     case("Remember where each object is, then undo my changes.", R),
     case("Later I'll mix the objects up. Please return each one to where it started.", R),
-    bug(
-        "'make the table look like it does now' is not a restore request",
+    case(
         "After the shuffle, make the table look like it does now.",
         R,
     ),
@@ -583,8 +568,7 @@ IMITATE = [
     case("Repeat what I show you.", I),
     case("Watch my demonstration, then replicate it.", I),
     case("Imitate me.", I),
-    bug(
-        "'look at how I ... then do it the same way' is not an imitation request",
+    case(
         "Look at how I rearrange things and then do it the same way.",
         I,
     ),

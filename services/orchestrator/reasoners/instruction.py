@@ -77,7 +77,10 @@ FILLER = {
     "me", "up",
 }  # fmt: skip
 PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
-MASS_NOUNS = ("food", "stuff", "produce", "cutlery", "stationery", "kitchenware", "laundry")
+MASS_NOUNS = (
+    "food", "stuff", "produce", "cutlery", "stationery", "kitchenware", "laundry", "drinkware", "tableware", "dishware",
+    "crockery", "glassware", "silverware",
+)  # fmt: skip
 
 
 # -- the goal ---------------------------------------------------------------------------------------
@@ -182,14 +185,17 @@ _RESTORE = re.compile(
     r"(?:at|in) the (?:start|beginning)|undo the shuffle|reset (?:the|everything) to|"
     r"(?:starting|initial|start|first) (?:position|place|spot|location|arrangement|layout)s?|the way (?:it|they|things|"
     r"everything) (?:was|were)|back (?:the way|as) (?:it|they) (?:was|were)|undo (?:whatever|what|the|my|any|all)\b|"
-    r"where (?:it|they|each one|everything) (?:started|began)|how it (?:looks|is) (?:right )?now|take note of where)"
+    r"where (?:it|they|each one|everything) (?:started|began)|how it (?:looks|is) (?:right )?now|take note of where|"
+    r"look(?:s)? (?:like|the way|as) (?:it|they) (?:does|do|is|are|looks?) (?:right )?now)"
 )
 _IMITATE = re.compile(
     r"\b(?:demo|demos|demonstrat\w*|replay|imitate|mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
     r"do what i (?:did|do|showed)|same moves|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
     r"(?:i will|let me) show you|"
     r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
-    r"follow my (?:example|lead)|repeat the same|same steps|copy me)"
+    r"follow my (?:example|lead)|repeat the same|same steps|copy me|do it the same way|"
+    r"the same way (?:as )?i (?:do|did)|"
+    r"(?:look at|see|watch) how i (?:rearrange|arrange|move|place|put|do))"
 )
 
 
@@ -297,7 +303,8 @@ _SEQUENCING = re.compile(
 )
 _VERB = rf"(?:{PICK}|{PLACE}|{STACK})\b"
 _LEADING_EXCLUSION = re.compile(
-    r"^(?:excluding|except(?: for)?|apart from|other than|besides|save for|but not) (?P<x>[^,]+), (?P<rest>.+)$"
+    r"^(?:excluding|except(?: for)?|apart from|other than|besides|save for|but not|with the exception of) "
+    r"(?P<x>[^,]+), (?P<rest>.+)$"
 )
 
 
@@ -442,7 +449,7 @@ _STATEMENT = re.compile(
 
 _HID = re.compile(
     r"^(?:i|we|someone|somebody) (?:have |has )?(?:hid|hidden|put|placed|left|dropped|covered|moved|stashed|tucked) "
-    r"(?P<x>.+?) (?:under|in|inside|behind|beneath|below|on)\b"
+    r"(?P<x>.+?) (?:under|in|inside|behind|beneath|below|on|with)\b"
 )
 _THERE_IS = re.compile(
     r"^there (?:is|are) (?P<x>.+?) (?:hidden |covered |lying |sitting |tucked )?(?:under|beneath|below|inside|behind)\b"
@@ -456,7 +463,8 @@ _INVERTED = re.compile(
 )
 _ODD_STATEMENT = re.compile(
     r"^(?:one of (?:these|the) (?:things|objects|items)|there is an?|something here|one (?:thing|object|item)) ?"
-    r"(?P<odd>is not like the others|does not belong|is the odd one out|odd one out|is different)\b"
+    r"(?P<odd>is not like the others|does not belong|is the odd one out|odd one out|is different|does not fit"
+    r"(?: in)?(?: (?:with )?the (?:group|others|rest))?|stands out)\b"
 )
 
 
@@ -648,7 +656,7 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
         lambda m: m.group(1) or m.group(2),
         text,
     )
-    m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?P<prep>on|onto|in|into)\s+(?P<dest>.+))?(?: up)?$", text)
+    m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?P<prep>on|onto|in|into|inside)\s+(?P<dest>.+))?(?: up)?$", text)
     if m:
         obj = _selector(instruction, m.group("obj"), last_obj)
         plural = re.search(r"s$", m.group("obj").strip()) is not None
@@ -844,7 +852,7 @@ def _split_at_preposition(
         obj_text, dest_text = rest[: m.start()].strip(" ,"), rest[m.end() :].strip(" ,")
         if not obj_text or not dest_text:
             continue
-        if re.search(r"\b(?:is|are|sits|sit|lies|lie|that|which|was|were)$", obj_text):
+        if re.search(r"\b(?:is|are|sits|sit|lies|lie|was|were)$|\s(?:that|which)$", obj_text):
             continue  # "the cup that is on the plate": the preposition belongs to the object
         try:
             obj = _selector(instruction, obj_text, last_obj)
@@ -867,7 +875,8 @@ def _split_at_preposition(
 # -- noun phrases -----------------------------------------------------------------------------------
 
 _EXCLUDE = re.compile(
-    r"\b(?:except(?: for)?|but not|but|other than|apart from|besides|excluding|save for)\b\s+(?P<x>.+)$"
+    r"\b(?:except(?: for)?|but not|but|other than|apart from|besides|excluding|save for|with the exception of)\b\s+"
+    r"(?P<x>.+)$"
 )
 _NEXT_TO = re.compile(
     r"\s*(?:that is |which is |that's |sitting |standing |placed )?(?:right )?(?:next to|beside|near|nearest to|"
@@ -888,13 +897,17 @@ _MOST = re.compile(
     r"\s*(?:that |which )?(?:contains|has|holds|with|containing|holding) the (?P<which>most|fewest|least|greatest "
     r"number of|smallest number of)(?: \w+)*$"
 )
-_FULLEST = re.compile(r"\b(?:fullest|most full|emptiest|least full)\b")
+_FULLEST = re.compile(r"\b(?:fullest|most full|most occupied|emptiest|least full|least occupied)\b")
 _MATCH = re.compile(
     r"\s*(?:that |which )?(?:matches|match|has the same color as|is the same color as|of the same color as|with the "
     r"same color as|in the same color as|same color as|the color of|whose color (?:matches|is the same as)|"
     r"(?:that is |which is |that has |which has )?"
     r"(?:of|in|with|having) (?:the same|a matching|its|their) color|(?:that is |which is )?(?:the )?same color)"
     r"\s*(?P<x>.*)$"
+)
+_HOLDS_IT = re.compile(
+    r"\s*(?:that|which) (?:can|could|will|would) (?:still )?(?:hold|take|contain|fit) (?:it|them)$|"
+    r"\s*(?:that is |which is )?(?:big|large|wide|deep) enough (?:for (?:it|them)|to (?:hold|take) (?:it|them))$"
 )
 _FITS = re.compile(
     r"\s*(?:that |which |where |in which )?(?P<who>it|they|\w+) (?:still |can |will |would |could )*"
@@ -907,10 +920,14 @@ _ODD = re.compile(
     r"(?:that |which )?(?:does not|do not) (?:go|fit|belong) (?:in )?with the (?:others|rest)|"
     r"(?:that |which )?(?:does not|do not) match (?:the others|the rest)|"
     r"(?:that is |which is |that are |)?(?:not like|unlike) the (?:others|rest)|(?:that is |which is )?out of place|"
-    r"\bmisfit\b"
+    r"\bmisfit\b|\boutlier\b|(?:that |which )?(?:stands|stand) out(?: from the (?:others|rest|group))?|"
+    r"(?:that is |which is )?unlike the other (?:ones|objects|items|things)|"
+    r"^(?:the )?odd (?=(?:object|item|thing|one)\b)|"
+    r"(?:that |which )?(?:does not|do not) (?:fit|belong (?:in|to)) the (?:group|set|rest)"
 )
 _KNOWLEDGE_CLAUSE = re.compile(
-    r"^(?P<head>.*?\b(?:something|anything|object|objects|item|items|thing|things|one|ones|toys?|stuff|everything))"
+    r"^(?P<head>.*?\b(?:something|anything|object|objects|item|items|thing|things|one|ones|toys?|stuff|everything|"
+    r"tools?|devices?|utensils?|implements?))"
     r"\s+(?P<clause>(?:that|which|you|a|an|they|i|we|someone|people|kids?|children|child|one|to|for|used|useful)\b.*)$"
 )
 _EMPTY = re.compile(
@@ -1003,13 +1020,17 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t = t[: m.start()]
     m = _FULLEST.search(t)
     if m:
-        relations.append(Relation("most_items" if m.group(0) in ("fullest", "most full") else "fewest_items"))
+        relations.append(Relation("most_items" if m.group(0).startswith(("fullest", "most")) else "fewest_items"))
         t = _FULLEST.sub(" ", t)
     m = _MATCH.search(t)
     if m:
         ref_text = re.sub(r"\b(?:its|their|his|her) colou?rs?\b|\bit\b|\bthem\b", "", m.group("x")).strip()
         ref = _selector(instruction, ref_text, last_obj) if ref_text else None
         relations.append(Relation("matches_colour", ref))
+        t = t[: m.start()]
+    m = _HOLDS_IT.search(t)
+    if m:  # "the smallest container that can hold it": one it fits in
+        relations.append(Relation("fits", None))
         t = t[: m.start()]
     m = _FITS.search(t)
     capacity = re.search(r"\bfits?\b|\b(?:can|could|will|would) (?:still )?(?:go|be put)\b", m.group(0)) if m else None
