@@ -42,7 +42,6 @@ from test_instruction_paraphrases import (
     S,
     assert_parses_as,
     assert_rejected_naming,
-    bug,
     case,
     reject,
     sel,
@@ -146,8 +145,7 @@ WORLD_KNOWLEDGE = [
         "Put a soft cuddly toy on the plate.",
         P(sel(SOFT), "plate", "on"),
     ),
-    bug(
-        "a 'which of these would ...?' question is not an antecedent for 'it'",
+    case(
         "Which of these would a toddler play with? Put it in the hamper.",
         P(sel(TOYS), "basket", "in"),
     ),
@@ -320,8 +318,7 @@ CONDITIONS = [
         "If the plate is empty, put the mug on it; if not, put the mug in the basket.",
         C("empty", "plate", P("cup", "plate", "on"), P("cup", "basket", "in")),
     ),
-    bug(
-        "a trailing 'if there's nothing in it' is not an emptiness test of the bowl",
+    case(
         "Put the banana in the bowl if there's nothing in it.",
         C("empty", "bowl", P("banana", "bowl", "in")),
     ),
@@ -345,8 +342,7 @@ CONDITIONS = [
         "If the basket is not empty, put the elephant in the bowl.",
         C("occupied", "basket", P("elephant", "bowl", "in")),
     ),
-    bug(
-        "a second sentence 'If it isn't, ...' is not the else branch",
+    case(
         "If the mug is empty, drop the cube in it. If it isn't, put the cube on the plate.",
         C("empty", "cup", P("block", "cup", "in"), P("block", "plate", "on")),
     ),
@@ -358,8 +354,7 @@ CONDITIONS = [
         "If there is no banana, put the eggplant on the plate.",
         C("absent", "banana", P("eggplant", "plate", "on")),
     ),
-    bug(
-        "'Check whether X is empty. If it is, ...' is not a condition",
+    case(
         "Check whether the bowl is empty. If it is, put the mouse in it.",
         C("empty", "bowl", P("mouse", "bowl", "in")),
     ),
@@ -399,8 +394,7 @@ ORDER = [
         "Before putting the doll on the plate, move the cup into the basket.",
         Q(P("cup", "basket", "in"), P("doll", "plate", "on")),
     ),
-    bug(
-        "a list of verbless placements ('A in B, C in B, and then D in E') merges the first two into one destination",
+    case(
         "Put the scissors in the box, the knife in the box, and then the bleach in the bin.",
         Q(P("scissors", "container", "in"), P("knife", "container", "in"), P("bleach", "basket", "in")),
     ),
@@ -439,8 +433,7 @@ RELATIONS = [
         "Move the cube to the bowl containing the fewest objects.",
         P("block", sel("bowl", relations=[("fewest_items", None)]), "in"),
     ),
-    bug(
-        "'Find the X ... and put Y in it' does not give 'it' the found bowl",
+    case(
         "Find the bowl the same colour as the bunny and put the bunny in it.",
         P("bunny", sel("bowl", relations=[("matches_colour", "bunny")]), "in"),
     ),
@@ -516,13 +509,11 @@ OCCLUSION = [
         "I covered the mouse with the box. Take it out and put it on the plate.",
         P("mouse", "plate", "on"),
     ),
-    bug(
-        "an explicit uncovering step ('lift the box') becomes a Hold of the cover before the placement",
+    case(
         "Lift the box, take the doll from under it, and put the doll in the basket.",
         P("doll", "basket", "in"),
     ),
-    bug(
-        "'bring it to me' is refused ('me' read as a destination)",
+    case(
         "Something's under the container: it's the elephant. Bring it to me.",
         H("elephant"),
     ),

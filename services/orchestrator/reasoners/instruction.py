@@ -267,7 +267,11 @@ def _parse_sentences(instruction: str) -> Goal:
             steps.append(Conditional(asked, None, otherwise))  # type: ignore[arg-type]
             asked = None
             continue
-        m = re.match(r"^(?:otherwise|else|if not)\b,?\s*(?P<rest>.+)$", sentence)
+        m = re.match(
+            r"^(?:otherwise|else|if not|if (?:it|they|that) (?:is|are|does|do) not|if (?:it|they) (?:is|are) not "
+            r"(?:empty|full|occupied|there))\b,?\s*(?P<rest>.+)$",
+            sentence,
+        )
         if m and steps and isinstance(steps[-1], Conditional) and steps[-1].otherwise is None:
             cond = steps[-1]  # "If X, A. Otherwise, B."
             otherwise = _actions(instruction, m.group("rest"), last_obj, cond.condition.subject)
@@ -310,6 +314,15 @@ _LEADING_EXCLUSION = re.compile(
 
 def _yes_no_question(instruction: str, sentence: str, last_obj: list[Selector]) -> Condition | None:
     """ "is the mug empty", "are there any knives": a condition asked, when it reads as one."""
+    m = re.match(
+        r"^(?:check|see|find out|look|tell me|verify) (?:whether|if) (?P<statement>.+?)(?: or not)?$", sentence
+    )
+    if m is not None:  # "check whether the bowl is empty": the same question, as a statement
+        try:
+            cond, negated = _condition(instruction, m.group("statement"), last_obj)
+        except ReasonerError:
+            return None
+        return _negate(cond) if negated else cond
     m = re.match(r"^(?:is|are) (?P<there>there )?(?P<x>.+)$", sentence)
     if m is None:
         return None
@@ -473,7 +486,7 @@ def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> 
     hidden under the box", "I hid the doll under the box", "under the box is the block", "which is the
     biggest bowl?", "one of these is not like the others", or a fronted noun phrase ("the mouse, put it
     ..."). The last clause that names something wins."""
-    clauses = [c for c in re.split(r",? but |, |; ", sentence) if c.strip()]
+    clauses = [c for c in re.split(r",? but |, |; |: ", sentence) if c.strip()]
     for clause in reversed(clauses):
         subject = _subject_of(instruction, clause.strip(), last_obj)
         if subject is not None:
@@ -489,11 +502,18 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
         m = pattern.match(clause)
         if m:
             texts.append(m.group("x"))
-    m = re.match(r"^(?:which|what) (?:is|are) (?P<x>the .+)$", clause)
-    if m:
+    m = re.match(r"^(?:which|what) (?:is|are) (?P<x>the .+)$", clause) or re.match(
+        r"^(?:it|that|this) (?:is|was|must be) (?P<x>(?:the|a|an) .+)$", clause
+    )
+    if m:  # "which is the biggest bowl", "(something is under the box:) it is the elephant"
         texts.append(m.group("x"))
+    m = re.match(
+        r"^(?:which|what) (?:one )?of (?:these|those|them|the \w+)(?: things| objects| items)? (?P<rest>.+)$", clause
+    )
+    if m:  # "which of these would a toddler play with": something that would ...
+        texts.append(f"something that {m.group('rest')}")
     q = _QUESTION.match(clause)
-    if q and q.group("x") not in ("is", "are"):
+    if q and q.group("x") not in ("is", "are", "of"):
         texts.append(f"the {q.group('x')} that {q.group('rest')}")
     m = _STATEMENT.match(clause)
     if m:
@@ -517,6 +537,9 @@ def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[C
     )
     if m:
         return Condition("absent", _selector(instruction, m.group("x"), last_obj)), False
+    m = re.match(r"^there (?:is|are) nothing (?:in|on|inside) (?P<x>.+)$", t)
+    if m:  # "if there is nothing in it"
+        return Condition("empty", _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(r"^there (?:is|are) (?P<x>.+)$", t)
     if m:
         return Condition("exists", _selector(instruction, m.group("x"), last_obj)), False
@@ -586,16 +609,42 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
             markers.append(marker)
     parts = merged
     steps: list[Step] = []
-    for p in parts:
+    kept: list[str] = []
+    for i, p in enumerate(parts):
         m = re.match(r"^do the same (?:with|for|to) (?P<x>.+)$", p.strip(" ,"))
         if m and steps and isinstance(steps[-1], (Place, Hold)):  # "..., then do the same with the glue"
             obj = _selector(instruction, m.group("x"), last_obj)
             last_obj[:] = [obj]
             steps.append(dataclasses.replace(steps[-1], obj=obj))
+            kept.append(markers[i])
+            continue
+        m = re.match(r"^(?:find|locate|look for|spot|identify)\s+(?P<x>.+)$", p.strip(" ,"))
+        if m and i < len(parts) - 1:  # "find the bowl the same colour as the bunny and put the bunny in it"
+            last_obj[:] = [_selector(instruction, m.group("x"), last_obj)]
             continue
         steps.append(_action(instruction, p.strip(" ,"), last_obj, context))
-    steps = _reordered(steps, markers)  # parsed in the order said (for "it"), done in the order asked
+        kept.append(markers[i])
+    steps, kept = _means_dropped(steps, kept)
+    steps = _reordered(steps, kept)  # parsed in the order said (for "it"), done in the order asked
     return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
+
+
+def _means_dropped(steps: list[Step], markers: list[str]) -> tuple[list[Step], list[str]]:
+    """Holds that are only the means of a later step: lifting a cover before more steps ("lift the box, take
+    the doll from under it, ...": the planner uncovers what it needs), or taking the object the next step
+    places ("take the doll ... and put the doll in the basket")."""
+    k = load()
+    out: list[tuple[Step, str]] = []
+    for i, (step, marker) in enumerate(zip(steps, markers, strict=True)):
+        later = steps[i + 1] if i + 1 < len(steps) else None
+        if isinstance(step, Hold) and later is not None:
+            kinds = step.obj.kinds or frozenset()
+            if kinds and all(k.kinds[x].cover for x in kinds):
+                continue
+            if isinstance(later, Place) and (later.obj.kinds, later.obj.colours) == (kinds, step.obj.colours):
+                continue
+        out.append((step, marker))
+    return [s for s, _ in out], [m for _, m in out]
 
 
 _BEFORE_PREVIOUS = re.compile(
@@ -633,7 +682,7 @@ def _reordered(steps: list[Step], markers: list[str]) -> list[Step]:
 
 
 _SECOND_PLACEMENT = re.compile(
-    r",? and (?=(?:the|a|an) [a-z ]+? (?:(?:goes |go )?(?:in|into|inside|on|onto) |(?:too|as well)$))"
+    r"(?:,? and |, )(?=(?:the|a|an) [a-z ]+? (?:(?:goes |go )?(?:in|into|inside|on|onto) |(?:too|as well)$))"
 )
 
 
@@ -903,7 +952,7 @@ _MATCH = re.compile(
     r"same color as|in the same color as|same color as|the color of|whose color (?:matches|is the same as)|"
     r"(?:that is |which is |that has |which has )?"
     r"(?:of|in|with|having) (?:the same|a matching|its|their) color|(?:that is |which is )?(?:the )?same color)"
-    r"\s*(?P<x>.*)$"
+    r"\s*(?:as\s+)?(?P<x>.*)$"
 )
 _HOLDS_IT = re.compile(
     r"\s*(?:that|which) (?:can|could|will|would) (?:still )?(?:hold|take|contain|fit) (?:it|them)$|"
@@ -1165,6 +1214,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             continue
         elif k.predicates_for(w):  # "dangerous things", "edible items", "soft toys"
             predicates.extend(p for p in k.predicates_for(w) if p not in predicates)
+        elif k.noun([w]) not in (None, *(kinds or ())) and kinds and not re.search(r"\b(?:and|or|nor)\b", t):
+            # "the scissors in the box, the knife": two objects in one phrase, not a knife
+            raise _error(instruction, original, f"it names two objects ({w!r} and {sorted(kinds)[0]!r})")
         elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:
             raise _error(instruction, original, f"the word {w!r} is not an attribute the reasoner knows")
     if plural and quantity == "one" and re.match(r"^(?:the|all|these|those)\b", t):
