@@ -18,7 +18,11 @@ with what it does wrong, so a fix shows up as an XPASS.
 
 While this file was being written, 7f80e7d (an unrelated parser commit, fixing the second
 battery's failures) fixed five of the 40 (their marks are removed) and broke one case that had
-passed ("Lift the medium-sized cup.", now marked): at cd6cd09, 164 of the 200 pass.
+passed ("Lift the medium-sized cup."): at cd6cd09, 164 of the 200 pass.
+
+The parser was then fixed against the other failures (e350dcc to 8a875f7, the goals of the 30 probes and
+the held-out task files unchanged), so every case here passes and this file, too, no longer measures
+unseen wordings: the first-run 80 % is the figure to quote (the second battery's first run was 58 %).
 """
 
 from __future__ import annotations
