@@ -12,6 +12,9 @@ and 12 of the 13 refusals (one instruction was silently half-understood instead)
 each failure found one expectation genuinely wrong ("the container" names either the kind or the
 category; now ``kinds_ge``); the other 84 failures are the parser's and are marked ``bug(...)``
 (xfail, strict) with what it does wrong, so a fix shows up as an XPASS.
+
+By the end of that session 189 passed; the next session fixed the last 11 (7f80e7d and after), so
+every case here passes now and only the first-run 58 % measures unseen wordings.
 """
 
 from __future__ import annotations
@@ -36,7 +39,6 @@ from test_instruction_paraphrases import (
     S,
     assert_parses_as,
     assert_rejected_naming,
-    bug,
     case,
     reject,
     sel,
@@ -126,8 +128,7 @@ PICK_AND_PLACE = [
 ]
 
 WORLD_KNOWLEDGE = [
-    bug(
-        "'something for that' does not take its purpose from the statement before it ('I need to cut ...')",
+    case(
         "I need to cut some string, hand me something for that.",
         H(sel(SHARP)),
     ),
@@ -137,8 +138,7 @@ WORLD_KNOWLEDGE = [
     ),
     case("Put something you could use to disinfect the counter into the bin.", P("bleach", "basket", "in")),
     case("Pick up the thing a child would cuddle at bedtime.", H(sel(SOFT))),
-    bug(
-        "an unknown adjective ('healthy') refuses the phrase instead of reading 'to eat'",
+    case(
         "Put something healthy to eat in the bowl.",
         P(sel(FOOD), "bowl", "in"),
     ),
@@ -270,8 +270,7 @@ EXCLUSION = [
         "Put all the objects in the basket, leaving out the scissors.",
         P(sel("*", quantity="all", exclude=["scissors"]), "basket", "in"),
     ),
-    bug(
-        "the verb 'clear ... into' is unknown ('clear' also means empty: 'if the plate is clear')",
+    case(
         "Clear everything off the table into the basket except the plate.",
         P(sel("*", quantity="all", exclude=["plate"]), "basket", "in"),
     ),
@@ -283,8 +282,7 @@ EXCLUSION = [
         "Put everything that isn't sharp in the bowl.",
         P(sel("*", quantity="all", exclude=[sel(SHARP, quantity=("one", "all"))]), "bowl", "in"),
     ),
-    bug(
-        "object-first word order ('X put into box') is refused",
+    case(
         "Every things except knife put into box.",
         P(sel("*", quantity="all", exclude=["knife"]), "container", "in"),
     ),

@@ -247,6 +247,18 @@ def test_a_noun_phrase_is_read_whole_not_from_its_last_known_word():
     assert parse("Grab hold of the computer mouse.").obj.kinds == {"mouse"}
 
 
+def test_a_purpose_said_before_and_adjectives_said_after_the_noun():
+    assert parse("I want to fix my broken mug. Give me something for that.").obj.predicates == ("repair",)
+    assert parse("We need to cut some tape, so hand me a tool for that.").obj.predicates == ("cutting",)
+    with pytest.raises(ReasonerError, match="did not understand 'for that'"):
+        parse("Hand me something for that.")  # no purpose said: not a guess
+    big = parse("Grab the cup which is big.").obj
+    assert big.kinds == {"cup"} and big.size == "large"
+    assert parse("Pick up the one that is red.").obj.colours == {"red"}
+    cleared = parse("Clear the plate into the bowl.")
+    assert cleared.obj.quantity == "all" and [r.kind for r in cleared.obj.relations] == ["located_on"]
+
+
 @pytest.mark.parametrize(
     "text, part",
     [

@@ -200,8 +200,19 @@ _IMITATE = re.compile(
 
 
 _BY_MEANING = contextvars.ContextVar("by_meaning", default=False)
-# the latest placement parsed, for "put the scissors in too" (where: the same destination)
-_LAST_PLACE: contextvars.ContextVar[tuple[str, Selector] | None] = contextvars.ContextVar("last_place", default=None)
+
+
+@dataclasses.dataclass
+class _Discourse:
+    """What the instruction said so far that a later clause leaves out: the latest placement ("put the
+    scissors in too": the same destination) and a purpose stated ("I need to cut some string, hand me
+    something for that")."""
+
+    last_place: tuple[str, Selector] | None = None
+    purpose: str | None = None
+
+
+_DISCOURSE: contextvars.ContextVar[_Discourse] = contextvars.ContextVar("discourse")
 
 
 def parse(instruction: str) -> Goal:
@@ -226,11 +237,11 @@ def parse(instruction: str) -> Goal:
 
 
 def _parse(instruction: str) -> Goal:
-    token = _LAST_PLACE.set(None)
+    token = _DISCOURSE.set(_Discourse())
     try:
         return _parse_sentences(instruction)
     finally:
-        _LAST_PLACE.reset(token)
+        _DISCOURSE.reset(token)
 
 
 def _parse_sentences(instruction: str) -> Goal:
@@ -371,6 +382,10 @@ def _in_order(first: Step, second: Step) -> Sequence:
 
 def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: list[Selector]) -> Step | None:
     s = _SEQUENCING.sub("", sentence)
+    m = re.match(rf"^(?P<context>.+?), (?P<rest>{_VERB}.+)$", s)
+    if m and _PURPOSE.match(m.group("context")):  # the purpose first, for "something for that" in the action
+        _DISCOURSE.get().purpose = _PURPOSE.match(m.group("context")).group("purpose")
+    s = _with_purpose(s)
     # "unless C, A" / "A unless C[, in which case B]": A when C does not hold
     m = re.match(r"^unless (?P<cond>.+?), (?P<then>.+)$", s) or re.match(
         r"^(?P<then>.+?),? unless (?P<cond>.+?)(?:,? in which case,? (?P<else>.+))?$", s
@@ -481,12 +496,34 @@ _ODD_STATEMENT = re.compile(
 )
 
 
+_PURPOSE = re.compile(
+    r"^(?:i|we) (?:really )?(?:need|want|have|would like|would love|am going|are going|plan|am trying|are trying) "
+    r"to (?P<purpose>.+)$"
+)
+_FOR_THAT = re.compile(
+    r"\b(?P<head>something|anything|a tool|an object|a thing|one|what i need) "
+    r"(?:for (?:that|it|this|the job)|to do (?:that|it|this) with|i can do (?:that|it) with)\b"
+)
+
+
+def _with_purpose(text: str) -> str:
+    """ "hand me something for that" after "I need to cut some string": something to cut some string."""
+    purpose = _DISCOURSE.get().purpose
+    if purpose is None:
+        return text
+    return _FOR_THAT.sub(lambda m: f"{m.group('head')} to {purpose}", text)
+
+
 def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> None:
     """A statement or question without an action names what a later "it" refers to: "the elephant is
     hidden under the box", "I hid the doll under the box", "under the box is the block", "which is the
     biggest bowl?", "one of these is not like the others", or a fronted noun phrase ("the mouse, put it
     ..."). The last clause that names something wins."""
     clauses = [c for c in re.split(r",? but |, |; |: ", sentence) if c.strip()]
+    for clause in clauses:
+        m = _PURPOSE.match(clause.strip())
+        if m:
+            _DISCOURSE.get().purpose = m.group("purpose")
     for clause in reversed(clauses):
         subject = _subject_of(instruction, clause.strip(), last_obj)
         if subject is not None:
@@ -805,7 +842,7 @@ def _place(
     if also and not obj.pronoun:  # "put the knife in the box and the scissors (too)": both go in the box
         dest, more = also[0], also[1:]
         relation = _relation(prep, dest)
-        _LAST_PLACE.set((prep, dest))
+        _DISCOURSE.get().last_place = (prep, dest)
         last_obj[:] = [more[-1]]
         return Sequence(tuple(Place(o, dest, relation) for o in (obj, *more)))
     named = _conjoined(instruction, obj.text, last_obj)
@@ -825,7 +862,7 @@ def _place(
             raise _error(instruction, text, "the destination 'it' refers to nothing named before")
         dest = candidates[0]
     last_obj[:] = [obj]
-    _LAST_PLACE.set((prep, dest))
+    _DISCOURSE.get().last_place = (prep, dest)
     return Place(obj, dest, _relation(prep, dest))
 
 
@@ -839,7 +876,7 @@ def _same_destination(instruction: str, rest: str, last_obj: list[Selector]) -> 
     m = _IMPLICIT_DEST.match(rest)
     if m is None:
         return None
-    before = _LAST_PLACE.get()
+    before = _DISCOURSE.get().last_place
     if before is None:
         raise _error(instruction, rest, "it names no destination, and no placement before it says where")
     prep = {"on top": "on"}.get(m.group("prep") or "", m.group("prep") or before[0])
@@ -977,7 +1014,9 @@ _ODD = re.compile(
 _KNOWLEDGE_CLAUSE = re.compile(
     r"^(?P<head>.*?\b(?:something|anything|object|objects|item|items|thing|things|one|ones|toys?|stuff|everything|"
     r"tools?|devices?|utensils?|implements?))"
-    r"\s+(?P<clause>(?:that|which|you|a|an|they|i|we|someone|people|kids?|children|child|one|to|for|used|useful)\b.*)$"
+    # one describing word may come first: "something healthy to eat" (read with the clause by the rules)
+    r"\s+(?P<clause>(?:[a-z]+ )?(?:that|which|you|a|an|they|i|we|someone|people|kids?|children|child|one|to|for|used|"
+    r"useful)\b.*)$"
 )
 _EMPTY = re.compile(
     r"\s*(?:that is |which is |that are |which are )?(?:empty|free|unoccupied|clear)\b|"
@@ -987,6 +1026,19 @@ _OCCUPIED = re.compile(
     r"\s*(?:that |which )?(?:already )?(?:has|have|contains|holds) (?:something|anything|stuff|items?|objects?|"
     r"things?)(?: (?:in|on|inside) (?:it|them))?$"
 )
+
+
+def _adjectives_first(text: str) -> str:
+    """ "the cup which is big", "the one that is red": the plain adjectives before the noun ("the big cup")."""
+    m = re.match(
+        r"^(?P<det>(?:the|a|an|any|all the|every) )?(?P<np>.+?) (?:that|which) (?:is|are) (?P<adj>[a-z ]+)$", text
+    )
+    if m is None:
+        return text
+    plain = set(COLOURS) | set(COLOUR_SYNONYMS) | set(SIZE_WORDS) | {"and", "or"}
+    if not all(w in plain for w in m.group("adj").split()):
+        return text
+    return f"{m.group('det') or ''}{m.group('adj')} {m.group('np')}"
 
 
 _LOCATED = re.compile(
@@ -1035,6 +1087,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t,
     )
     t = re.sub(r"\b(?:a\s+)?(?:piece|pair|bit|kind|sort|type)\s+of\s+", "", t)
+    t = _adjectives_first(t)
     located = _located(instruction, t, last_obj)
     if located is not None:
         return located

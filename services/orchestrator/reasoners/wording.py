@@ -126,6 +126,19 @@ REPLACEMENTS = (
         r"(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
         r"\1put \2 \3 ",
     ),
+    (r",\s*(?:and )?so,?\s+(?!that\b)", ", "),  # "I need to cut some tape, so hand me ..."
+    # "clear everything off the table into the basket", "clear the plate into the bowl": move what is there
+    (
+        r"^\s*clear (everything|all(?: the [a-z]+)?|the [a-z]+?) (?:off|from) (the [a-z]+) (?=(?:into|in|onto|on)\b)",
+        r"put \1 on \2 ",
+    ),
+    (r"^\s*clear (?:off )?(the [a-z]+) (?=(?:into|in|onto|on)\b)", r"put everything on \1 "),
+    # the object first: "every things except knife put into box"
+    (
+        r"^\s*((?:every|all|each|everything|the)\b(?:(?!\b(?:is|are|was|were|be|been|that|which)\b)[a-z ])*?) "
+        r"(?:put|place|move|set|drop)\s+(into|in|onto|on|inside)\s+",
+        r"put \1 \2 ",
+    ),
     # building a stack: "put the cups on top of each other", "make a tower out of the blocks"
     (
         r"^\s*(?:put|place|set)\s+(.+?)\s+(?:(?:onto|on|in|into|inside)\s+(?:each other|one another)|"
