@@ -90,9 +90,8 @@ def ON(ref: str) -> list:  # noqa: N802
 # -- the battery ------------------------------------------------------------------------------------
 
 PICK_AND_PLACE = [
-    bug("a verbless 'X onto Y, quick' refused", "banana onto plate, quick", P("banana", "plate", "on")),
-    bug(
-        "a verbless 'X in Y' after 'Quick one:' refused",
+    case("banana onto plate, quick", P("banana", "plate", "on")),
+    case(
         "Quick one: elephant in the hamper.",
         P("elephant", "basket", "in"),
     ),
@@ -101,8 +100,7 @@ PICK_AND_PLACE = [
         "Can you put my bunny in the toy box? Pretty please?",
         P("bunny", "basket", "in"),
     ),
-    bug(
-        "'would you mind popping' refused",
+    case(
         "Would you mind popping the glass onto the platter?",
         P("cup", "plate", "on"),
     ),
@@ -118,14 +116,12 @@ PICK_AND_PLACE = [
         P("cup", "bowl", "in"),
     ),
     case("Grab the scissors, I mean the knife, and put it in the box.", P("knife", "container", "in")),
-    bug(
-        "a trailing 'before we start' read as part of the destination",
+    case(
         "We're about to run a grasping trial and the knife is a safety risk, so please put the knife in the "
         "tub before we start.",
         P("knife", "container", "in"),
     ),
-    bug(
-        "a trailing 'so it's ready' read as part of the destination",
+    case(
         "I'm setting the table for lunch. Could you put the banana on the plate so it's ready?",
         P("banana", "plate", "on"),
     ),
@@ -134,16 +130,16 @@ PICK_AND_PLACE = [
     case("Please could you pop the computer mouse in the bin?", P("mouse", "basket", "in")),
     case("put the aubergine in the basin pls", P("eggplant", "bowl", "in")),
     case("Move the toy figure onto the platter.", P("doll", "plate", "on")),
-    bug("'Could the X go in Y?' refused", "Could the rabbit go in the bucket, please?", P("bunny", "container", "in")),
+    case("Could the rabbit go in the bucket, please?", P("bunny", "container", "in")),
     bug(
         "a trailing reason ('I want to take a picture of it') refused",
         "Put the stuffed elephant on the plate; I want to take a picture of it.",
         P("elephant", "plate", "on"),
     ),
-    bug("'for a moment' read as part of the object", "Hold the banana for a moment.", H("banana")),
+    case("Hold the banana for a moment.", H("banana")),
     case("Can I have the glue stick, please?", H("glue")),
-    bug("'pass me X' refused", "Pass me the shears.", H("scissors")),
-    bug("'bring me X' refused as a placement without a destination", "Bring me the duct tape.", H("tape")),
+    case("Pass me the shears.", H("scissors")),
+    case("Bring me the duct tape.", H("tape")),
     bug(
         "'I need the X. Could you hand it over?' refused", "I need the detergent. Could you hand it over?", H("bleach")
     ),
@@ -151,16 +147,14 @@ PICK_AND_PLACE = [
     case("Set the water bottle on the dish plate.", P("bottle", "plate", "on")),
     case("Drop the building block in the tumbler.", P("block", "cup", "in")),
     case("Move the puppet to the basin.", P("doll", "bowl", "in")),
-    bug(
-        "a trailing 'carefully' read as part of the destination",
+    case(
         "Place the cleaning product into the bucket, carefully.",
         P("bleach", "container", "in"),
     ),
     case("Right, the plantain goes on the saucer.", P("banana", "plate", "on")),
     case("Put the mug and the glue stick in the crate.", P(sel({"cup", "glue"}, quantity="all"), "basket", "in")),
     bug("'gently lower X into Y' refused", "Gently lower the eggplant into the bowl.", P("eggplant", "bowl", "in")),
-    bug(
-        "'would you be so kind as to' refused",
+    case(
         "Would you be so kind as to put the brick on the platter?",
         P("block", "plate", "on"),
     ),
@@ -175,13 +169,11 @@ WORLD_KNOWLEDGE = [
         P(sel(TOYS), "plate", "on"),
     ),
     case("I spilled juice on the bench. Hand me something to clean it up with.", H("bleach")),
-    bug(
-        "'so pass me something for that' after a purpose refused",
+    case(
         "I need to seal up a package, so pass me something for that.",
         H("tape"),
     ),
-    bug(
-        "a trailing 'so the dog can't get at it' read as part of the destination",
+    case(
         "Could you put the poisonous stuff in the bin so the dog can't get at it?",
         P(sel("bleach", quantity=("one", "all")), "basket", "in"),
     ),
@@ -198,7 +190,7 @@ WORLD_KNOWLEDGE = [
     case(
         "Put a thing you'd use at your desk on the plate.", P(sel(kinds_ge={"glue", "tape", "scissors"}), "plate", "on")
     ),
-    bug("'hand over X' refused", "Hand over something that runs on batteries.", H("mouse")),
+    case("Hand over something that runs on batteries.", H("mouse")),
     bug(
         "a verbless 'something for ..., into the Y' refused",
         "Something for a stir fry, into the bowl please.",
@@ -208,8 +200,7 @@ WORLD_KNOWLEDGE = [
     case("Put the soft toys in the hamper.", P(sel(SOFT, quantity="all"), "basket", "in")),
     case("Put every animal on the saucer.", P(sel(ANIMALS, quantity="all"), "plate", "on")),
     case("Could you get the edible things into the bowl?", P(sel(FOOD, quantity="all"), "bowl", "in")),
-    bug(
-        "'Pass me something for the job' after a purpose refused",
+    case(
         "I want to fix my daughter's broken doll. Pass me something for the job.",
         H(sel(ADHESIVES)),
     ),
@@ -283,8 +274,7 @@ SUPERLATIVES = [
         "Put the biggest of the animals in the smallest bowl.",
         P(sel(ANIMALS, superlative="max"), sel("bowl", superlative="min"), "in"),
     ),
-    bug(
-        "'Out of all the Xs, the largest one goes in Y' refused",
+    case(
         "Out of all the bowls, the largest one goes in the basket.",
         P(sel("bowl", superlative="max"), "basket", "in"),
     ),
@@ -299,8 +289,7 @@ EXCLUSION = [
         "All the toys go in the toy box — apart from the elephant.",
         P(sel(TOYS, quantity="all", exclude=["elephant"]), "basket", "in"),
     ),
-    bug(
-        "'bar' as 'except' refused",
+    case(
         "Could you move all the items, bar the scissors, onto the platter?",
         P(sel("*", quantity="all", exclude=["scissors"]), "plate", "on"),
     ),
@@ -321,8 +310,7 @@ EXCLUSION = [
         "Put every toy but the dolls on the plate.",
         P(sel(TOYS, quantity="all", exclude=[sel("doll", quantity=("one", "all"))]), "plate", "on"),
     ),
-    bug(
-        "a trailing 'the bowl stays put' refused",
+    case(
         "Put all the objects in the hamper, except the bowl — the bowl stays put.",
         P(sel("*", quantity="all", exclude=["bowl"]), "basket", "in"),
     ),
@@ -341,8 +329,7 @@ EXCLUSION = [
 ]
 
 ODD_ONE_OUT = [
-    bug(
-        "'One of these doesn't belong — hand it to me' refused",
+    case(
         "One of these doesn't belong — could you hand it to me?",
         H(sel("*", odd=True)),
     ),
@@ -371,9 +358,7 @@ QUANTITIES = [
         "Just 1 block in the cup, please.",
         P(sel("block", quantity=("one", 1)), "cup", "in"),
     ),
-    bug(
-        "'Both Xs go in Y' refused", "Both bananas go in the bowl.", P(sel("banana", quantity=("all", 2)), "bowl", "in")
-    ),
+    case("Both bananas go in the bowl.", P(sel("banana", quantity=("all", 2)), "bowl", "in")),
     case("Put every one of the cups in the crate.", P(sel("cup", quantity="all"), "basket", "in")),
     case("Put a couple of toys on the plate.", P(sel(TOYS, quantity=2), "plate", "on")),
     case("Put all 3 bowls in the basket.", P(sel("bowl", quantity=("all", 3)), "basket", "in")),
@@ -390,20 +375,16 @@ CONDITIONS = [
         "Is the bowl empty? If yes, put the banana in it; if no, put the banana on the plate.",
         C("empty", "bowl", P("banana", "bowl", "in"), P("banana", "plate", "on")),
     ),
-    bug(
-        "'leave it and put ... instead' refused",
+    case(
         "If the cup's got anything in it, leave it and put the doll in the basket instead.",
         C("occupied", "cup", P("doll", "basket", "in")),
     ),
-    bug(
-        "'Only put ... if ...' refused",
+    case(
         "Only put the block in the mug if the mug is empty.",
         C("empty", "cup", P("block", "cup", "in")),
     ),
     case("If you spot a banana, put it on the plate.", C("exists", "banana", P("banana", "plate", "on"))),
-    bug(
-        "'just' before the verb refused", "If there's no plate, just hand me the doll.", C("absent", "plate", H("doll"))
-    ),
+    case("If there's no plate, just hand me the doll.", C("absent", "plate", H("doll"))),
     bug(
         "'unless there's already something in X' refused",
         "Put the bunny in the bowl, unless there's already something in the bowl.",
@@ -413,8 +394,7 @@ CONDITIONS = [
         "If the basket is empty, put the mug in it. If it's not, put the mug on the plate.",
         C("empty", "basket", P("cup", "basket", "in"), P("cup", "plate", "on")),
     ),
-    bug(
-        "'In the event that ...' dropped: an unconditional placement",
+    case(
         "In the event that the plate is occupied, put the banana in the bowl.",
         C("occupied", "plate", P("banana", "bowl", "in")),
     ),
@@ -426,8 +406,7 @@ CONDITIONS = [
         "If there are no cups on the table, put the block in the bowl.",
         C("absent", sel("cup", quantity=("one", "all")), P("block", "bowl", "in")),
     ),
-    bug(
-        "'Should X turn out to be full' refused",
+    case(
         "Should the basket turn out to be full, put the elephant on the plate instead.",
         C("occupied", "basket", P("elephant", "plate", "on")),
     ),
@@ -444,13 +423,11 @@ CONDITIONS = [
             P("block", sel("cup", colours={"blue"}), "in"),
         ),
     ),
-    bug(
-        "'..., or in Y if there is' refused",
+    case(
         "Put the glue on the plate if there's nothing on it, or in the basket if there is.",
         C("empty", "plate", P("glue", "plate", "on"), P("glue", "basket", "in")),
     ),
-    bug(
-        "'Assuming X is empty' not read as a condition",
+    case(
         "Assuming the cup is empty, put the bunny in it.",
         C("empty", "cup", P("bunny", "cup", "in")),
     ),
@@ -462,13 +439,11 @@ ORDER = [
         "Banana in the bowl first, then the bowl in the basket.",
         Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
     ),
-    bug(
-        "'and, once that's done, ...' refused",
+    case(
         "Put the doll on the plate and, once that's done, put the bunny on the plate too.",
         Q(P("doll", "plate", "on"), P("bunny", "plate", "on")),
     ),
-    bug(
-        "numbered verbless steps refused",
+    case(
         "1) mug on plate 2) block in mug",
         Q(P("cup", "plate", "on"), P("block", "cup", "in")),
     ),
@@ -500,8 +475,7 @@ ORDER = [
         "Move the bowl to the basket, but only after you've put the banana in it.",
         Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
     ),
-    bug(
-        "'once it's there' refused",
+    case(
         "Put the cup in the crate, and once it's there, put the bunny in the crate as well.",
         Q(P("cup", "basket", "in"), P("bunny", "basket", "in")),
     ),
@@ -604,13 +578,12 @@ SIDES = [
     case("Pop the glue behind the basket.", P("glue", "basket", "behind")),
     case("Could you place the cube just in front of the plate?", P("block", "plate", "in_front_of")),
     case("Put the tape to the right of the bottle.", P("tape", "bottle", "right_of")),
-    bug(
-        "'so that it sits beside Y' refused",
+    case(
         "Move the doll so that it sits beside the basket.",
         P("doll", "basket", "beside"),
     ),
     case("Leave the mouse next to the mug.", P("mouse", "cup", "beside")),
-    bug("'furthest to the right' refused", "Grab the bowl furthest to the right.", H(sel("bowl", words=("right",)))),
+    case("Grab the bowl furthest to the right.", H(sel("bowl", words=("right",)))),
     case("Put the left-hand cup on the plate.", P(sel("cup", words=("left",)), "plate", "on")),
     case("Drop the banana into the bowl at the back of the table.", P("banana", sel("bowl", words=("back",)), "in")),
     case("Take the front block and put it in the basket.", P(sel("block", words=("front",)), "basket", "in")),
@@ -675,13 +648,11 @@ STACKING = [
         P(sel("block", colours={"green"}), sel("block", colours={"red"}), "on"),
     ),
     case("Pile all the tubs up.", S(sel("container", quantity="all"))),
-    bug(
-        "a trailing 'biggest at the bottom' refused",
+    case(
         "Stack the bowls, biggest at the bottom.",
         S(sel("bowl", quantity="all")),
     ),
-    bug(
-        "'make one tall stack out of X' refused",
+    case(
         "Make one tall stack out of every block.",
         S(sel("block", quantity="all")),
     ),
@@ -742,7 +713,7 @@ def test_paraphrase(text, expected):
 REJECTED = [
     ("Could you vacuum the table?", "vacuum"),
     ("Pass me the stapler.", "stapler"),
-    ("Could you set the lemon on the saucer?", "lemon", "'the lemon' read as a yellow object"),
+    ("Could you set the lemon on the saucer?", "lemon"),
     ("Microwave the eggplant for 2 minutes.", "microwave"),
     ("Drop my car keys into the basket.", "key"),
     ("Hand me the screwdriver, quickly.", "screwdriver"),

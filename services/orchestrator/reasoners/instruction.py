@@ -47,9 +47,9 @@ PREP_TO = {"to"}
 COLOURS = {"red", "orange", "yellow", "green", "blue", "purple", "pink", "white", "grey", "black", "brown"}
 COLOUR_SYNONYMS = {
     "gray": "grey", "violet": "purple", "magenta": "pink", "navy": "blue", "crimson": "red", "scarlet": "red",
-    "ruby": "red", "maroon": "red", "azure": "blue", "cyan": "blue", "lime": "green", "olive": "green",
-    "golden": "yellow", "gold": "yellow", "lemon": "yellow", "lilac": "purple", "lavender": "purple",
-    "ivory": "white", "charcoal": "black", "tan": "brown", "beige": "brown", "chocolate": "brown", "silver": "grey",
+    "ruby": "red", "maroon": "red", "azure": "blue", "cyan": "blue",
+    "golden": "yellow", "gold": "yellow", "lilac": "purple", "lavender": "purple", "ivory": "white",
+    "charcoal": "black", "tan": "brown", "beige": "brown", "silver": "grey",
 }  # fmt: skip
 SIZE_WORDS = {
     "small": "small",

@@ -47,7 +47,8 @@ REPLACEMENTS = (
     # gerunds after "before/after/by/start by/mind": the verb's plain form
     (r"\b(put|set|get|cut)ting\b", r"\1"),
     (r"\bgrabbing\b", "grab"),
-    (r"\b(drop|stop)ping\b", r"\1"),
+    (r"\b(drop|stop|pop|chuck)ping\b", r"\1"),
+    (r"\b(pass|lower|hand|toss|throw|shift|stick)ing\b", r"\1"),
     (r"\b(plac|mov|tak|stor|leav)ing\b", r"\1e"),
     (r"\b(pick|stack|nest|pile|lift|fetch|carry|transfer|hold|bring)ing\b", r"\1"),
     (r"^\s*(?:start|begin) (?:by|with) ", "first "),
@@ -67,6 +68,15 @@ REPLACEMENTS = (
     ),
     (r"^\s*(?:it would be (?:great|nice|lovely|helpful)) if you (?:could |would )?", ""),
     (r"^(" + "|".join(PAST) + r")\b", lambda m: PAST[m.group(1)]),  # "... if you moved X"
+    (
+        r",?\s*and,?\s*(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|in place)d?\b,?\s*",
+        ", then ",
+    ),
+    (
+        r",\s*(?:and )?(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|in place)d?\b,?\s*",
+        ", then ",
+    ),
+    (r"(?:^|\s)\d\)\s*", ". "),  # "1) mug on plate 2) block in mug": numbered steps
     # step labels and "when that's done": the order of the steps
     (r"^\s*step (?:one|1)\s*[:,.-]?\s*", "first "),
     (r"^\s*step (?:two|three|four|five|[2-9])\s*[:,.-]?\s*", "then "),
@@ -80,6 +90,31 @@ REPLACEMENTS = (
     ),
     (r"^\s*(?:once|as soon as|when) (?=(?:you have|you|having) (?:put|set|" + "|".join(PAST) + r")\b)", "after "),
     (r"\b(after (?:you have|having|you)) (" + "|".join(PAST) + r")\b", lambda m: f"{m.group(1)} {PAST[m.group(2)]}"),
+    (r"\b(?:would|will|could) you be so kind as to\s+", ""),
+    (r"^\s*(?:quick one|quick question|one more thing|also|next up|ok then|right then)\s*[:,]\s*", ""),
+    (r"(^|,\s*|;\s*|\band\s+)(?:just|only|simply|gently|carefully|slowly|quickly|perhaps)\s+(?=[a-z])", r"\1"),
+    (
+        r"^\s*(?:could|can|would|will|might) (the [a-z ]+?) (?:go|be put|be placed|be moved) (in|into|inside|on|onto)\s+",
+        r"put \1 \2 ",
+    ),
+    # trailing manner, timing and reasons: not part of the destination
+    (
+        r"\bso (?:that )?(?:it|they) (?:sits?|rests?|ends? up|stands?|lies?|is|are) (next to|beside|near|by|alongside)\b",
+        r"\1",
+    ),
+    (
+        r",?\s+(?:so (?:that )?(?:it|they|we|i|you|he|she|the \w+) (?!(?:is|are|sits?|rests?|ends? up|stands?|lies?) (?:next|beside|near|in|on|to|at|by|inside|onto|behind|alongside)\b)[a-z' ]+|before (?:we|i|you) (?:start|begin|go|leave|eat|arrive)\b[a-z ]*|for a (?:moment|second|bit|while|minute)|carefully|gently|slowly|quickly|quick|asap|at once|immediately|if you can|if possible|when you can|when you get a chance)\s*$",
+        "",
+    ),
+    (r",\s*(?:i am|we are|i'm) (?:starving|hungry|tired|bored|busy|late|in a hurry|in a rush)\s*$", ""),
+    (r"(except (the [a-z ]+?))\s*,\s*\2 (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r"\1"),
+    (r",\s*(the [a-z ]+?) (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r" except \1"),
+    # corrections: "in the basket, no, sorry, in the bowl", "the blue block, no wait, the orange block"
+    (
+        r"\b(?:in|into|on|onto|inside) the [a-z ]+?,? (?:no|sorry|wait|i mean|actually|or rather)(?:,? (?:no|sorry|wait|i mean|actually))*,? (?=(?:in|into|on|onto|inside) the )",
+        "",
+    ),
+    (r"\bthe [a-z ]+?,? no(?:,? (?:sorry|wait|i mean|actually))+,? (?=the )", ""),
     (r"\bkindly\s+|\bmaybe\s+", ""),
     (r"\bplease\s+to\s+", ""),
     (r"^\s*can i (?:have|get)\b", "give me"),
@@ -103,6 +138,9 @@ REPLACEMENTS = (
         r", but keep anything \1 out of it",
     ),
     (r"\s+and (?:hand|give) (?:it|them) (?:to me|over)\s*$", ""),
+    (r"\b(?:hand|pass|give|bring) (it|them|the [a-z ]+?) (?:to me|over to me|over(?=\s*$))", r"give me \1"),
+    (r"\b(?:hand|pass) over\b|\bpass me\b|\bbring me\b", "give me"),
+    (r"\bdig (it|them|the [a-z]+) out\b", r"take \1"),
     (
         r"^\s*of (?:all )?(?:the )?([a-z]+s),\s*(pick|grab|take|get)(?: up)? the (\w+est)(?: one)?\b",
         r"\2 the \3 of the \1",
@@ -112,8 +150,16 @@ REPLACEMENTS = (
     (r"\bover\s+(to|into|onto)\b", r"\1"),
     (r"\bpick\s+out\b", "pick up"),
     (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b", r"\1 \2"),
+    (r"^\s*(?:in the event that|in case|if ever|supposing|suppose|assuming|assume|given that)\s+", "if "),
     (r"^\s*(?:in case|when|whenever|provided that|as long as)\s+", "if "),
-    (r"^\s*should\s+(.+?)\s+be\s+(empty|full|occupied|clear|free)\b", r"if \1 is \2"),
+    (
+        r"^\s*should\s+(.+?)\s+(?:be|turn out to be|prove to be|end up)\s+(empty|full|occupied|clear|free)\b",
+        r"if \1 is \2",
+    ),
+    (
+        r",?\s+or (in|into|on|onto) (the [a-z ]+?) if (?:there is|there are|it is|it does|they are|not)(?: something| anything)?\s*$",
+        r", otherwise \1 \2",
+    ),
     # statements of where a thing should end up: "the banana goes on the plate", "i need the doll in the bowl"
     (
         r"^\s*i\s+(?:need|want|would like)\s+((?:the|a|an|this|these|those|all|every)\s+[a-z ]+?)\s+"
@@ -121,8 +167,8 @@ REPLACEMENTS = (
         r"put \1 \2 ",
     ),
     (
-        r"(^\s*(?:first\s+)?|,\s*(?:and\s+)?then\s+|;\s*(?:then\s+)?)((?:the|a|an|this|these|those|every|all|each|"
-        r"everything)\b(?:(?!\b(?:that|which|who|then)\b)[a-z ])*?)\s+"
+        r"(^\s*(?:first\s+)?|,\s*(?:and\s+)?(?:then|second(?:ly)?|third(?:ly)?|next|finally|lastly)\s+|;\s*(?:then\s+)?)"
+        r"((?:the|a|an|this|these|those|every|all|each|both|everything)\b(?:(?!\b(?:that|which|who|then)\b)[a-z ])*?)\s+"
         r"(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
         r"\1put \2 \3 ",
     ),
@@ -139,13 +185,29 @@ REPLACEMENTS = (
         r"(?:put|place|move|set|drop)\s+(into|in|onto|on|inside)\s+",
         r"put \1 \2 ",
     ),
+    (r"^\s*(?:then )?do (the [a-z ]+?),? (?:in )?(?:the )?same (?:[a-z]+)\s*$", r"then do the same with \1"),
+    (
+        r"^\s*(?:out of|of) (?:all )?(?:the )?([a-z]+s),\s*the (\w+est)(?: one)? (?:goes|should go|belongs) (in|into|on|onto)\s+",
+        r"put the \2 of the \1 \3 ",
+    ),
+    (
+        r",?\s*(?:with )?(?:the )?(?:biggest|largest|widest) (?:one )?(?:at the bottom|on the bottom|first|underneath)\s*$",
+        "",
+    ),
+    (r"\bleave (?:it|them)(?: (?:there|alone|be|where (?:it is|they are)))? and ", ""),
+    (r"\b(that|which)\s+is\s+got\b", r"\1 has"),
+    (r"\b(?:furthest|farthest|most|far) to the (left|right)\b", r"\1most"),
+    (r",\s*bar (the|a|an) ", r", except \1 "),
     # building a stack: "put the cups on top of each other", "make a tower out of the blocks"
     (
         r"^\s*(?:put|place|set)\s+(.+?)\s+(?:(?:onto|on|in|into|inside)\s+(?:each other|one another)|"
         r"one (?:inside|in|into|on top of|onto|on) the other)\b",
         r"stack \1",
     ),
-    (r"^\s*(?:make|build|form)\s+(?:a |one )?(?:tower|stack|pile)\s+(?:out\s+)?(?:of|with|from)\s+", "stack "),
+    (
+        r"^\s*(?:make|build|form)\s+(?:a |one )?(?:single |tall |big |high |neat )?(?:tower|stack|pile)\s+(?:out\s+)?(?:of|with|from)\s+",
+        "stack ",
+    ),
     (r"\bboth of (?:the|these|those)\s+", "all the "),
     (r"\b(?:both|the two)\s+(?=[a-z]+s\b)", "all the "),
     (r"\bonly (two|three|four|five|six|[2-9])\b", r"exactly \1"),
