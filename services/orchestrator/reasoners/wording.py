@@ -69,11 +69,13 @@ REPLACEMENTS = (
     (r"^\s*(?:it would be (?:great|nice|lovely|helpful)) if you (?:could |would )?", ""),
     (r"^(" + "|".join(PAST) + r")\b", lambda m: PAST[m.group(1)]),  # "... if you moved X"
     (
-        r",?\s*and,?\s*(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|in place)d?\b,?\s*",
+        r",?\s*and,?\s*(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|"
+        r"in place)d?\b,?\s*",
         ", then ",
     ),
     (
-        r",\s*(?:and )?(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|in place)d?\b,?\s*",
+        r",\s*(?:and )?(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|"
+        r"in place)d?\b,?\s*",
         ", then ",
     ),
     (r"(?:^|\s)\d\)\s*", ". "),  # "1) mug on plate 2) block in mug": numbered steps
@@ -94,16 +96,22 @@ REPLACEMENTS = (
     (r"^\s*(?:quick one|quick question|one more thing|also|next up|ok then|right then)\s*[:,]\s*", ""),
     (r"(^|,\s*|;\s*|\band\s+)(?:just|only|simply|gently|carefully|slowly|quickly|perhaps)\s+(?=[a-z])", r"\1"),
     (
-        r"^\s*(?:could|can|would|will|might) (the [a-z ]+?) (?:go|be put|be placed|be moved) (in|into|inside|on|onto)\s+",
+        r"^\s*(?:could|can|would|will|might) (the [a-z ]+?) (?:go|be put|be placed|be moved) (in|into|inside|on|"
+        r"onto)\s+",
         r"put \1 \2 ",
     ),
     # trailing manner, timing and reasons: not part of the destination
     (
-        r"\bso (?:that )?(?:it|they) (?:sits?|rests?|ends? up|stands?|lies?|is|are) (next to|beside|near|by|alongside)\b",
+        r"\bso (?:that )?(?:it|they) (?:sits?|rests?|ends? up|stands?|lies?|is|are) (next to|beside|near|by|"
+        r"alongside)\b",
         r"\1",
     ),
     (
-        r",?\s+(?:so (?:that )?(?:it|they|we|i|you|he|she|the \w+) (?!(?:is|are|sits?|rests?|ends? up|stands?|lies?) (?:next|beside|near|in|on|to|at|by|inside|onto|behind|alongside)\b)[a-z' ]+|before (?:we|i|you) (?:start|begin|go|leave|eat|arrive)\b[a-z ]*|for a (?:moment|second|bit|while|minute)|carefully|gently|slowly|quickly|quick|asap|at once|immediately|if you can|if possible|when you can|when you get a chance)\s*$",
+        r",?\s+(?:so (?:that )?(?:it|they|we|i|you|he|she|the \w+) (?!(?:is|are|sits?|rests?|ends? up|stands?|"
+        r"lies?) (?:next|beside|near|in|on|to|at|by|inside|onto|behind|alongside)\b)[a-z' ]+|before (?:we|i|"
+        r"you) (?:start|begin|go|leave|eat|arrive)\b[a-z ]*|for a (?:moment|second|bit|while|minute)|carefully|"
+        r"gently|slowly|quickly|quick|asap|at once|immediately|if you can|if possible|when you can|"
+        r"when you get a chance)\s*$",
         "",
     ),
     (r",\s*(?:i am|we are|i'm) (?:starving|hungry|tired|bored|busy|late|in a hurry|in a rush)\s*$", ""),
@@ -111,7 +119,8 @@ REPLACEMENTS = (
     (r",\s*(the [a-z ]+?) (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r" except \1"),
     # corrections: "in the basket, no, sorry, in the bowl", "the blue block, no wait, the orange block"
     (
-        r"\b(?:in|into|on|onto|inside) the [a-z ]+?,? (?:no|sorry|wait|i mean|actually|or rather)(?:,? (?:no|sorry|wait|i mean|actually))*,? (?=(?:in|into|on|onto|inside) the )",
+        r"\b(?:in|into|on|onto|inside) the [a-z ]+?,? (?:no|sorry|wait|i mean|actually|or rather)(?:,? (?:no|"
+        r"sorry|wait|i mean|actually))*,? (?=(?:in|into|on|onto|inside) the )",
         "",
     ),
     (r"\bthe [a-z ]+?,? no(?:,? (?:sorry|wait|i mean|actually))+,? (?=the )", ""),
@@ -157,7 +166,8 @@ REPLACEMENTS = (
         r"if \1 is \2",
     ),
     (
-        r",?\s+or (in|into|on|onto) (the [a-z ]+?) if (?:there is|there are|it is|it does|they are|not)(?: something| anything)?\s*$",
+        r",?\s+or (in|into|on|onto) (the [a-z ]+?) if (?:there is|there are|it is|it does|they are|"
+        r"not)(?: something| anything)?\s*$",
         r", otherwise \1 \2",
     ),
     # statements of where a thing should end up: "the banana goes on the plate", "i need the doll in the bowl"
@@ -167,8 +177,10 @@ REPLACEMENTS = (
         r"put \1 \2 ",
     ),
     (
-        r"(^\s*(?:first\s+)?|,\s*(?:and\s+)?(?:then|second(?:ly)?|third(?:ly)?|next|finally|lastly)\s+|;\s*(?:then\s+)?)"
-        r"((?:the|a|an|this|these|those|every|all|each|both|everything)\b(?:(?!\b(?:that|which|who|then)\b)[a-z ])*?)\s+"
+        r"(^\s*(?:first\s+)?|,\s*(?:and\s+)?(?:then|second(?:ly)?|third(?:ly)?|next|finally|lastly)\s+|"
+        r";\s*(?:then\s+)?)"
+        r"((?:the|a|an|this|these|those|every|all|each|both|everything)\b(?:(?!\b(?:that|which|who|"
+        r"then)\b)[a-z ])*?)\s+"
         r"(?:goes|go|belongs|belong|should go|needs to go|has to go)\s+(in|into|inside|on|onto)\s+",
         r"\1put \2 \3 ",
     ),
@@ -187,11 +199,13 @@ REPLACEMENTS = (
     ),
     (r"^\s*(?:then )?do (the [a-z ]+?),? (?:in )?(?:the )?same (?:[a-z]+)\s*$", r"then do the same with \1"),
     (
-        r"^\s*(?:out of|of) (?:all )?(?:the )?([a-z]+s),\s*the (\w+est)(?: one)? (?:goes|should go|belongs) (in|into|on|onto)\s+",
+        r"^\s*(?:out of|of) (?:all )?(?:the )?([a-z]+s),\s*the (\w+est)(?: one)? (?:goes|should go|belongs) (in|"
+        r"into|on|onto)\s+",
         r"put the \2 of the \1 \3 ",
     ),
     (
-        r",?\s*(?:with )?(?:the )?(?:biggest|largest|widest) (?:one )?(?:at the bottom|on the bottom|first|underneath)\s*$",
+        r",?\s*(?:with )?(?:the )?(?:biggest|largest|widest) (?:one )?(?:at the bottom|on the bottom|first|"
+        r"underneath)\s*$",
         "",
     ),
     (r"\bleave (?:it|them)(?: (?:there|alone|be|where (?:it is|they are)))? and ", ""),
@@ -205,7 +219,8 @@ REPLACEMENTS = (
         r"stack \1",
     ),
     (
-        r"^\s*(?:make|build|form)\s+(?:a |one )?(?:single |tall |big |high |neat )?(?:tower|stack|pile)\s+(?:out\s+)?(?:of|with|from)\s+",
+        r"^\s*(?:make|build|form)\s+(?:a |one )?(?:single |tall |big |high |neat )?(?:tower|stack|"
+        r"pile)\s+(?:out\s+)?(?:of|with|from)\s+",
         "stack ",
     ),
     (r"\bboth of (?:the|these|those)\s+", "all the "),
