@@ -95,8 +95,7 @@ PICK_AND_PLACE = [
         "Quick one: elephant in the hamper.",
         P("elephant", "basket", "in"),
     ),
-    bug(
-        "'my' before the noun refused as an unknown attribute",
+    case(
         "Can you put my bunny in the toy box? Pretty please?",
         P("bunny", "basket", "in"),
     ),
@@ -140,9 +139,7 @@ PICK_AND_PLACE = [
     case("Can I have the glue stick, please?", H("glue")),
     case("Pass me the shears.", H("scissors")),
     case("Bring me the duct tape.", H("tape")),
-    bug(
-        "'I need the X. Could you hand it over?' refused", "I need the detergent. Could you hand it over?", H("bleach")
-    ),
+    case("I need the detergent. Could you hand it over?", H("bleach")),
     case("Put the beaker into the hamper.", P("cup", "basket", "in")),
     case("Set the water bottle on the dish plate.", P("bottle", "plate", "on")),
     case("Drop the building block in the tumbler.", P("block", "cup", "in")),
@@ -153,7 +150,7 @@ PICK_AND_PLACE = [
     ),
     case("Right, the plantain goes on the saucer.", P("banana", "plate", "on")),
     case("Put the mug and the glue stick in the crate.", P(sel({"cup", "glue"}, quantity="all"), "basket", "in")),
-    bug("'gently lower X into Y' refused", "Gently lower the eggplant into the bowl.", P("eggplant", "bowl", "in")),
+    case("Gently lower the eggplant into the bowl.", P("eggplant", "bowl", "in")),
     case(
         "Would you be so kind as to put the brick on the platter?",
         P("block", "plate", "on"),
@@ -163,8 +160,7 @@ PICK_AND_PLACE = [
 
 WORLD_KNOWLEDGE = [
     case("Something to slice an apple with — put it in the box.", P(sel(SHARP), "container", "in")),
-    bug(
-        "'something she can play with' not read as a toy",
+    case(
         "My kid is coming round later; could you put something she can play with on the plate?",
         P(sel(TOYS), "plate", "on"),
     ),
@@ -256,13 +252,11 @@ ATTRIBUTES = [
 
 SUPERLATIVES = [
     case("Hand me the biggest block, please.", H(sel("block", superlative="max"))),
-    bug(
-        "the superlative of 'Which toy is the smallest?' dropped: any toy",
+    case(
         "Which toy is the smallest? Put it on the saucer.",
         P(sel(TOYS, superlative="min"), "plate", "on"),
     ),
-    bug(
-        "'teeniest' not known as a superlative",
+    case(
         "Find the teeniest mug and drop it into the hamper.",
         P(sel("cup", superlative="min"), "basket", "in"),
     ),
@@ -301,8 +295,7 @@ EXCLUSION = [
         "Every block except the blue one should go in the basket.",
         P(sel("block", quantity="all", exclude=[sel(colours={"blue"})]), "basket", "in"),
     ),
-    bug(
-        "'leave X alone and put everything else ...' refused",
+    case(
         "Leave the knife alone and put everything else in the basket.",
         P(sel("*", quantity="all", exclude=["knife"]), "basket", "in"),
     ),
@@ -336,14 +329,12 @@ ODD_ONE_OUT = [
     bug("'spot X' refused", "Spot the odd one and put it in the basket.", P(sel("*", odd=True), "basket", "in")),
     case("Put whichever object is different from the rest into the bowl.", P(sel("*", odd=True), "bowl", "in")),
     case("Which one is the odd man out? Drop it on the plate.", P(sel("*", odd=True), "plate", "on")),
-    bug(
-        "'it' after 'There's one item that doesn't match the others.' unresolved",
+    case(
         "There's one item that doesn't match the others. Could you move it into the cup?",
         P(sel("*", odd=True), "cup", "in"),
     ),
     case("Grab the one that doesn't fit in.", H(sel("*", odd=True))),
-    bug(
-        "'the intruder among these objects' not read as the odd one out",
+    case(
         "Find the intruder among these objects and put it in the hamper.",
         P(sel("*", odd=True), "basket", "in"),
     ),
@@ -385,8 +376,7 @@ CONDITIONS = [
     ),
     case("If you spot a banana, put it on the plate.", C("exists", "banana", P("banana", "plate", "on"))),
     case("If there's no plate, just hand me the doll.", C("absent", "plate", H("doll"))),
-    bug(
-        "'unless there's already something in X' refused",
+    case(
         "Put the bunny in the bowl, unless there's already something in the bowl.",
         C("empty", "bowl", P("bunny", "bowl", "in")),
     ),
@@ -498,8 +488,7 @@ RELATIONS = [
         "Drop the banana in the bowl that's furthest away from the cup.",
         P("banana", sel("bowl", relations=[("far_from", "cup")]), "in"),
     ),
-    bug(
-        "'Which bowl is the most crowded?' dropped: any bowl",
+    case(
         "Which bowl is the most crowded? Put the cube in it.",
         P("block", sel("bowl", relations=[("most_items", None)]), "in"),
     ),
@@ -523,13 +512,11 @@ RELATIONS = [
         "Put the glue into the tiniest container that's big enough for it.",
         P("glue", sel(kinds_ge=CONTAINERS, superlative="min", relations=[("fits", None)]), "in"),
     ),
-    bug(
-        "'a plate with nothing on it' refused",
+    case(
         "Put the mouse on a plate with nothing on it.",
         P("mouse", sel("plate", relations=[("empty", None)]), "on"),
     ),
-    bug(
-        "'that's got something in it already' refused",
+    case(
         "Drop the doll into one of the bowls that's got something in it already.",
         P("doll", sel("bowl", relations=[("occupied", None)]), "in"),
     ),
@@ -618,8 +605,7 @@ OCCLUSION = [
     ),
     case("There's a cube under the lid. Take it out and set it on the plate.", P("block", "plate", "on")),
     case("The mouse is hiding under the bucket; please put it in the basket.", P("mouse", "basket", "in")),
-    bug(
-        "'it' after 'My elephant is under the box!!' unresolved",
+    case(
         "My elephant is under the box!! Can you get it out?",
         H("elephant"),
     ),
@@ -664,25 +650,21 @@ STACKING = [
 
 RESTORE = [
     case("Snapshot the table. I'm going to move stuff around; afterwards, put it all back.", R),
-    bug(
-        "'When I'm finished messing with things' read as a condition",
+    case(
         "When I'm finished messing with things, please make everything like it was before.",
         R,
     ),
-    bug(
-        "'return everything to where it is right now' refused",
+    case(
         "Could you return everything to where it is right now once I've rearranged it?",
         R,
     ),
-    bug(
-        "'jumble the objects up ... undo it' refused",
+    case(
         "I'm going to jumble the objects up. Afterwards, please undo it.",
         R,
     ),
-    bug("'reset the table to this layout' refused", "Reset the table to this layout after I've moved things.", R),
+    case("Reset the table to this layout after I've moved things.", R),
     case("Remember how everything looks. Later I'll swap things around, and I'd like you to put them back.", R),
-    bug(
-        "'put each thing back where you first saw it' refused",
+    case(
         "After my shuffle, put each thing back where you first saw it.",
         R,
     ),
@@ -693,7 +675,7 @@ IMITATE = [
     case("I'll move a couple of things — you then do the same moves.", I),
     case("Can you repeat my moves after I'm done?", I),
     case("Watch me first, then replay what I did.", I),
-    bug("'copy exactly what my hands do' refused", "Copy exactly what my hands do.", I),
+    case("Copy exactly what my hands do.", I),
     case("Monkey see, monkey do: watch me and then do it yourself.", I),
 ]
 

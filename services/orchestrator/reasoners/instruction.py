@@ -33,12 +33,13 @@ from .knowledge import load, singular
 from .wording import normalise, sentences
 
 PICK = (
-    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|retrieve|collect|hand\s+me|give\s+me|remove|"
+    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|"
+    r"retrieve|collect|hand\s+me|give\s+me|remove|"
     r"find|locate|uncover)"
 )
 PLACE = (
     r"(?:put|place|set|drop|move|leave|lay|transfer|stick|toss|throw|store|deposit|bring|carry|relocate|shift|pop|"
-    r"chuck)"
+    r"chuck|lower)"
 )
 STACK = r"(?:stack|nest|pile)"
 PREP_IN = {"in", "into", "inside", "within"}
@@ -64,7 +65,7 @@ SIZE_WORDS = {
     "giant": "large",
     "massive": "large",
 }
-SMALLEST = {"smallest", "tiniest", "littlest", "least big", "shortest", "lightest"}
+SMALLEST = {"smallest", "tiniest", "teeniest", "weeniest", "littlest", "least big", "shortest", "lightest"}
 BIGGEST = {"biggest", "largest", "tallest", "heaviest", "hugest"}
 GENERIC = {"object", "item", "thing", "something", "anything", "everything", "stuff", "one", "ones"}
 UNIVERSAL_WORDS = {"all", "every", "each", "everything"}
@@ -74,7 +75,7 @@ FILLER = {
     "the", "of", "that", "which", "is", "are", "table", "scene", "here", "there", "please", "also", "other",
     "remaining", "rest", "available", "visible", "from", "in", "on", "this", "these", "those", "just", "only",
     "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now", "down",
-    "me", "up",
+    "me", "up", "my", "your", "our", "their", "his", "her", "else", "own", "little", "favourite", "favorite",
 }  # fmt: skip
 PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
 MASS_NOUNS = (
@@ -186,7 +187,13 @@ _RESTORE = re.compile(
     r"(?:starting|initial|start|first) (?:position|place|spot|location|arrangement|layout)s?|the way (?:it|they|things|"
     r"everything) (?:was|were)|back (?:the way|as) (?:it|they) (?:was|were)|undo (?:whatever|what|the|my|any|all)\b|"
     r"where (?:it|they|each one|everything) (?:started|began)|how it (?:looks|is) (?:right )?now|take note of where|"
-    r"look(?:s)? (?:like|the way|as) (?:it|they) (?:does|do|is|are|looks?) (?:right )?now)"
+    r"look(?:s)? (?:like|the way|as) (?:it|they) (?:does|do|is|are|looks?) (?:right )?now|"
+    r"(?:like|how|as) (?:it|they|everything|things) (?:was|were|looked) (?:before|at first|earlier)|"
+    r"(?:to|back to) where (?:it|they|everything) (?:is|are) (?:right )?now|undo (?:it|that|this|the mess|"
+    r"my changes)\b|"
+    r"\b(?:reset|return|restore) (?:the table|everything|the scene|things) to this\b|where you first saw (?:it|"
+    r"them|each)|"
+    r"back where (?:it was|they were|you found)\b)"
 )
 _IMITATE = re.compile(
     r"\b(?:demo|demos|demonstrat\w*|replay|imitate|mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
@@ -195,7 +202,7 @@ _IMITATE = re.compile(
     r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
     r"follow my (?:example|lead)|repeat the same|same steps|copy me|do it the same way|"
     r"the same way (?:as )?i (?:do|did)|"
-    r"(?:look at|see|watch) how i (?:rearrange|arrange|move|place|put|do))"
+    r"(?:look at|see|watch) how i (?:rearrange|arrange|move|place|put|do)|what my hands do|copy (?:exactly )?what i do)"
 )
 
 
@@ -533,7 +540,9 @@ def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> 
 
 def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Selector | None:
     texts: list[str] = []
-    if _ODD_STATEMENT.match(clause):
+    if _ODD_STATEMENT.match(clause) or (
+        re.match(r"^(?:there is|there are|one|something)\b", clause) and _ODD.search(clause)
+    ):
         texts.append("the object that does not belong")
     for pattern in (_HID, _THERE_IS, _INVERTED):
         m = pattern.match(clause)
@@ -549,11 +558,19 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
     )
     if m:  # "which of these would a toddler play with": something that would ...
         texts.append(f"something that {m.group('rest')}")
+    q = re.match(r"^(?:which|what) (?P<x>\w+) (?:is|are) (?:the )?(?P<adj>[a-z ]+)$", clause)
+    if q:  # "which toy is the smallest": the smallest toy
+        texts.append(f"the {q.group('adj')} {q.group('x')}")
     q = _QUESTION.match(clause)
     if q and q.group("x") not in ("is", "are", "of"):
         texts.append(f"the {q.group('x')} that {q.group('rest')}")
     m = _STATEMENT.match(clause)
     if m:
+        texts.append(m.group("x"))
+    m = re.match(
+        r"^(?:i|we) (?:need|want|would like|am looking for|are looking for) (?P<x>(?:the|a|an|some|my|our) .+)$", clause
+    )
+    if m:  # "I need the detergent. Could you hand it over?"
         texts.append(m.group("x"))
     texts.append(clause)  # a noun phrase alone
     for text in texts:
@@ -574,6 +591,13 @@ def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[C
     )
     if m:
         return Condition("absent", _selector(instruction, m.group("x"), last_obj)), False
+    m = re.match(
+        r"^there (?:is|are) (?:already )?(?:something|anything|stuff|items?|objects?|things?) (?:already )?"
+        r"(?:in|on|inside) (?P<x>.+)$",
+        t,
+    )
+    if m:  # "unless there is already something in the bowl"
+        return Condition("occupied", _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(r"^there (?:is|are) nothing (?:in|on|inside) (?P<x>.+)$", t)
     if m:  # "if there is nothing in it"
         return Condition("empty", _selector(instruction, m.group("x"), last_obj)), False
@@ -983,7 +1007,9 @@ _MOST = re.compile(
     r"\s*(?:that |which )?(?:contains|has|holds|with|containing|holding) the (?P<which>most|fewest|least|greatest "
     r"number of|smallest number of)(?: \w+)*$"
 )
-_FULLEST = re.compile(r"\b(?:fullest|most full|most occupied|emptiest|least full|least occupied)\b")
+_FULLEST = re.compile(
+    r"\b(?:fullest|most full|most occupied|most crowded|busiest|emptiest|least full|least occupied|least crowded)\b"
+)
 _MATCH = re.compile(
     r"\s*(?:that |which )?(?:matches|match|has the same color as|is the same color as|of the same color as|with the "
     r"same color as|in the same color as|same color as|the color of|whose color (?:matches|is the same as)|"
@@ -1006,7 +1032,8 @@ _ODD = re.compile(
     r"(?:that |which )?(?:does not|do not) (?:go|fit|belong) (?:in )?with the (?:others|rest)|"
     r"(?:that |which )?(?:does not|do not) match (?:the others|the rest)|"
     r"(?:that is |which is |that are |)?(?:not like|unlike) the (?:others|rest)|(?:that is |which is )?out of place|"
-    r"\bmisfit\b|\boutlier\b|(?:that |which )?(?:stands|stand) out(?: from the (?:others|rest|group))?|"
+    r"\bmisfit\b|\boutlier\b|\bintruder(?: among (?:these|the|them)(?: objects| things| items)?)?|(?:that |"
+    r"which )?(?:stands|stand) out(?: from the (?:others|rest|group))?|"
     r"(?:that is |which is )?unlike the other (?:ones|objects|items|things)|"
     r"^(?:the )?odd (?=(?:object|item|thing|one)\b)|"
     r"(?:that |which )?(?:does not|do not) (?:fit|belong (?:in|to)) the (?:group|set|rest)"
@@ -1015,16 +1042,17 @@ _KNOWLEDGE_CLAUSE = re.compile(
     r"^(?P<head>.*?\b(?:something|anything|object|objects|item|items|thing|things|one|ones|toys?|stuff|everything|"
     r"tools?|devices?|utensils?|implements?))"
     # one describing word may come first: "something healthy to eat" (read with the clause by the rules)
-    r"\s+(?P<clause>(?:[a-z]+ )?(?:that|which|you|a|an|they|i|we|someone|people|kids?|children|child|one|to|for|used|"
-    r"useful)\b.*)$"
+    r"\s+(?P<clause>(?:[a-z]+ )?(?:that|which|you|a|an|they|i|we|he|she|my|your|our|their|someone|people|kids?|"
+    r"children|child|toddlers?|babies|baby|one|to|for|used|useful)\b.*)$"
 )
 _EMPTY = re.compile(
     r"\s*(?:that is |which is |that are |which are )?(?:empty|free|unoccupied|clear)\b|"
+    r"\s*with nothing (?:on|in|inside) (?:it|them)|"
     r"\s*(?:that |which )?(?:has|have|contains|holds) nothing(?: (?:in|on|inside) (?:it|them))?"
 )
 _OCCUPIED = re.compile(
     r"\s*(?:that |which )?(?:already )?(?:has|have|contains|holds) (?:something|anything|stuff|items?|objects?|"
-    r"things?)(?: (?:in|on|inside) (?:it|them))?$"
+    r"things?)(?: (?:in|on|inside) (?:it|them))?(?: already)?$"
 )
 
 
@@ -1122,7 +1150,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t = t[: m.start()]
     m = _FULLEST.search(t)
     if m:
-        relations.append(Relation("most_items" if m.group(0).startswith(("fullest", "most")) else "fewest_items"))
+        relations.append(
+            Relation("most_items" if m.group(0).startswith(("fullest", "most", "busiest")) else "fewest_items")
+        )
         t = _FULLEST.sub(" ", t)
     m = _MATCH.search(t)
     if m:

@@ -154,7 +154,7 @@ phrases:
     predicates: [cutting]
   - words: [[clean], [disinfect], [wash], [laundry]]
     predicates: [cleaning]
-  - words: [[dangerous], [unsafe], [hazard], [hazardous], [harmful], [childproof], [hurt], [risky]]
+  - words: [[dangerous], [unsafe], [hazard], [hazardous], [harmful], [childproof], [hurt], [risky], [should, not, touch], [must, not, touch]]
     predicates: [hazard]
   - words: [[toxic], [poison], [poisonous], [chemical]]
     predicates: [toxic]
