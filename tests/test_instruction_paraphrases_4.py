@@ -104,13 +104,11 @@ PICK_AND_PLACE = [
         P("cup", "plate", "on"),
     ),
     case("Maybe put the glue in the bowl?", P("glue", "bowl", "in")),
-    bug(
-        "a hedged 'Perhaps you could ...' refused",
+    case(
         "Perhaps you could set the flask down in the crate.",
         P("bottle", "basket", "in"),
     ),
-    bug(
-        "a correction ('— no, sorry, in the bowl') refused as two destinations",
+    case(
         "Put the cup in the basket — no, sorry, in the bowl.",
         P("cup", "bowl", "in"),
     ),
@@ -174,7 +172,7 @@ WORLD_KNOWLEDGE = [
         P(sel("bleach", quantity=("one", "all")), "basket", "in"),
     ),
     case("Put whatever is sharp in the box.", P(sel(SHARP, quantity=("one", "all")), "container", "in")),
-    bug("a trailing 'I'm starving' read as part of the object", "Grab me a snack, I'm starving.", H("banana")),
+    case("Grab me a snack, I'm starving.", H("banana")),
     case("Which of these is a fruit? Put it in the bowl.", P("banana", "bowl", "in")),
     case("Put something vegetarian on the platter.", P(sel(FOOD), "plate", "on")),
     case("Find me something to stick a torn poster back together.", H(sel(ADHESIVES))),
@@ -187,8 +185,7 @@ WORLD_KNOWLEDGE = [
         "Put a thing you'd use at your desk on the plate.", P(sel(kinds_ge={"glue", "tape", "scissors"}), "plate", "on")
     ),
     case("Hand over something that runs on batteries.", H("mouse")),
-    bug(
-        "a verbless 'something for ..., into the Y' refused",
+    case(
         "Something for a stir fry, into the bowl please.",
         P("eggplant", "bowl", "in"),
     ),
@@ -201,8 +198,7 @@ WORLD_KNOWLEDGE = [
         H(sel(ADHESIVES)),
     ),
     case("Put the cleaning chemical in the crate.", P("bleach", "basket", "in")),
-    bug(
-        "'something a kid shouldn't touch' not read as dangerous",
+    case(
         "Put something a kid shouldn't touch into the box.",
         P(sel(HAZARDS), "container", "in"),
     ),
@@ -228,8 +224,7 @@ ATTRIBUTES = [
         P(sel("cup", colours={"yellow"}, size="large"), sel("plate", size="small"), "on"),
     ),
     case("Can you pick up the brown bottle?", H(sel("bottle", colours={"brown"}))),
-    bug(
-        "a correction ('— no wait, the orange block —') refused",
+    case(
         "Put the blue block — no wait, the orange block — in the mug.",
         P(sel("block", colours={"orange"}), "cup", "in"),
     ),
@@ -451,8 +446,7 @@ ORDER = [
         "Start with the knife: put it in the box. Then do the scissors, same box.",
         Q(P("knife", "container", "in"), P("scissors", "container", "in")),
     ),
-    bug(
-        "'second ..., third ...' steps refused",
+    case(
         "First the mouse goes in the basket, second the glue goes on the plate, third the tape goes in the bowl.",
         Q(P("mouse", "basket", "in"), P("glue", "plate", "on"), P("tape", "bowl", "in")),
     ),
@@ -622,8 +616,7 @@ OCCLUSION = [
 ]
 
 STACKING = [
-    bug(
-        "'one on top of the other' refused",
+    case(
         "Can you stack the mugs one on top of the other?",
         S(sel("cup", quantity="all")),
     ),

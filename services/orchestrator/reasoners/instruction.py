@@ -642,7 +642,7 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         return step
     splits = (
         rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
-        rf"thirdly)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
+        rf"thirdly|second|third|fourth)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
         rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b)|"
         r",? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
     )
@@ -760,7 +760,8 @@ def _split_second_placements(text: str) -> list[str]:
 
 def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
     text = re.sub(
-        rf"^({STACK}\b.*?)\s+(?:inside|into|in|on top of|onto|on|atop)\s+(?:each other|one another)$|"
+        rf"^({STACK}\b.*?)\s+(?:(?:inside|into|in|on top of|onto|on|atop)\s+(?:each other|one another)|"
+        r"one (?:inside|into|in|onto|on|atop) the other)$|"
         rf"^({STACK}\b.*?)\s+(?:together|up|into (?:a|one) "
         r"(?:single )?(?:stack|pile|tower))$",
         lambda m: m.group(1) or m.group(2),

@@ -134,8 +134,10 @@ kinds:
 phrases:
   - words: [[ratatouille], [stew], [soup], [salad], [curry], [stir, fry], [cook], [recipe], [ingredient], [dinner], [vegetable], [veggie]]
     predicates: [cooking_ingredient]
-  - words: [[eat], [edible], [food], [snack], [hungry], [lunch], [breakfast]]
+  - words: [[eat], [edible], [food], [hungry], [lunch], [breakfast]]
     predicates: [edible]
+  - words: [[snack], [nibble], [munch]]
+    predicates: [snack]
   - words: [[fruit]]
     predicates: [fruit]
   - words: [[vegetarian], [vegan]]

@@ -94,7 +94,7 @@ REPLACEMENTS = (
     (r"\b(after (?:you have|having|you)) (" + "|".join(PAST) + r")\b", lambda m: f"{m.group(1)} {PAST[m.group(2)]}"),
     (r"\b(?:would|will|could) you be so kind as to\s+", ""),
     (r"^\s*(?:quick one|quick question|one more thing|also|next up|ok then|right then)\s*[:,]\s*", ""),
-    (r"(^|,\s*|;\s*|\band\s+)(?:just|only|simply|gently|carefully|slowly|quickly|perhaps)\s+(?=[a-z])", r"\1"),
+    (r"(^|,\s*|;\s*|\band\s+)(?:just|only|simply|gently|carefully|slowly|quickly|perhaps)\s+(?=[a-z0-9])", r"\1"),
     (
         r"^\s*(?:could|can|would|will|might) (the [a-z ]+?) (?:go|be put|be placed|be moved) (in|into|inside|on|"
         r"onto)\s+",
@@ -119,11 +119,16 @@ REPLACEMENTS = (
     (r",\s*(the [a-z ]+?) (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r" except \1"),
     # corrections: "in the basket, no, sorry, in the bowl", "the blue block, no wait, the orange block"
     (
-        r"\b(?:in|into|on|onto|inside) the [a-z ]+?,? (?:no|sorry|wait|i mean|actually|or rather)(?:,? (?:no|"
-        r"sorry|wait|i mean|actually))*,? (?=(?:in|into|on|onto|inside) the )",
+        r"\b(?:in|into|on|onto|inside) the [a-z ]+?\s*,?\s*(?:no|sorry|wait|i mean|actually|or rather)(?:\s*,?\s*(?:no|"
+        r"sorry|wait|i mean|actually))*\s*,?\s*(?=(?:in|into|on|onto|inside) the )",
         "",
     ),
-    (r"\bthe [a-z ]+?,? no(?:,? (?:sorry|wait|i mean|actually))+,? (?=the )", ""),
+    (r"\bthe [a-z ]+?\s*,?\s*no(?:\s*,?\s*(?:sorry|wait|i mean|actually))+\s*,?\s*(?=the )", ""),
+    (r"^\s*you (?:could|can|might|should|would)\s+", ""),  # "perhaps you could set ..."
+    (r"\b(should|would|could|must|need|did|was|were|has|have)n't\b", r"\1 not"),
+    (r"\bcan't\b|\bcannot\b", "can not"),
+    (r"\bwon't\b", "will not"),
+    (r"^((?:the|a|an|some|something|anything)\b[a-z ]*?)\s*,\s*(into|in|onto|on)\s+", r"put \1 \2 "),
     (r"\bkindly\s+|\bmaybe\s+", ""),
     (r"\bplease\s+to\s+", ""),
     (r"^\s*can i (?:have|get)\b", "give me"),
