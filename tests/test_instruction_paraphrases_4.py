@@ -128,8 +128,7 @@ PICK_AND_PLACE = [
     case("put the aubergine in the basin pls", P("eggplant", "bowl", "in")),
     case("Move the toy figure onto the platter.", P("doll", "plate", "on")),
     case("Could the rabbit go in the bucket, please?", P("bunny", "container", "in")),
-    bug(
-        "a trailing reason ('I want to take a picture of it') refused",
+    case(
         "Put the stuffed elephant on the plate; I want to take a picture of it.",
         P("elephant", "plate", "on"),
     ),
@@ -321,7 +320,7 @@ ODD_ONE_OUT = [
         "One of these doesn't belong — could you hand it to me?",
         H(sel("*", odd=True)),
     ),
-    bug("'spot X' refused", "Spot the odd one and put it in the basket.", P(sel("*", odd=True), "basket", "in")),
+    case("Spot the odd one and put it in the basket.", P(sel("*", odd=True), "basket", "in")),
     case("Put whichever object is different from the rest into the bowl.", P(sel("*", odd=True), "bowl", "in")),
     case("Which one is the odd man out? Drop it on the plate.", P(sel("*", odd=True), "plate", "on")),
     case(
@@ -339,8 +338,7 @@ QUANTITIES = [
     case("Can you put 2 dolls in the bowl for me?", P(sel("doll", quantity=2), "bowl", "in")),
     case("Put 4 blocks on the plate.", P(sel("block", quantity=4), "plate", "on")),
     case("Could you put three things in the hamper for me?", P(sel("*", quantity=3), "basket", "in")),
-    bug(
-        "a verbless 'Just 1 X in the Y' refused",
+    case(
         "Just 1 block in the cup, please.",
         P(sel("block", quantity=("one", 1)), "cup", "in"),
     ),
@@ -419,8 +417,7 @@ CONDITIONS = [
 ]
 
 ORDER = [
-    bug(
-        "verbless steps ('X in Y first, then ...') refused",
+    case(
         "Banana in the bowl first, then the bowl in the basket.",
         Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
     ),
@@ -436,8 +433,7 @@ ORDER = [
         "Could you put the glue in the cup and after that the tape in the bowl?",
         Q(P("glue", "cup", "in"), P("tape", "bowl", "in")),
     ),
-    bug(
-        "'— but before that, ...' refused",
+    case(
         "Put the elephant in the basket — but before that, move the cup onto the plate.",
         Q(P("cup", "plate", "on"), P("elephant", "basket", "in")),
     ),

@@ -33,7 +33,7 @@ from .knowledge import load, singular
 from .wording import normalise, sentences
 
 PICK = (
-    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|"
+    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|spot|identify|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|"
     r"retrieve|collect|hand\s+me|give\s+me|remove|"
     r"find|locate|uncover)"
 )
@@ -466,8 +466,8 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         else:
             if _MODAL.search(s) and previous:
                 return None  # a constraint restating the goal ("every container must be in the stack")
-            if re.match(r"^[a-z ]+? (?:in|into|inside|on|onto) [a-z ]+$", s) and not _STATEMENT.match(s):
-                try:  # "doll in the bowl please": a placement without its verb
+            if re.match(r"^[a-z0-9 ]+? (?:in|into|inside|on|onto) [a-z]", s) and not _STATEMENT.match(s):
+                try:  # "doll in the bowl please", "banana in the bowl first, then ...": placements without a verb
                     return _actions(instruction, f"put {s}", last_obj, None)
                 except ReasonerError:
                     pass
@@ -647,6 +647,8 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         r",? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
     )
     parts = [q.strip(" ,") for p in re.split(splits, text) for q in _split_second_placements(p) if q.strip(" ,")]
+    parts = _order_words_joined(parts)
+    parts = [p for p in parts if not (len(parts) > 1 and _ASIDE.match(p) and not re.match(rf"^{_VERB}", p))]
     marked = [_order_marker(p) for p in parts]
     parts = [p for p, _ in marked]
     # a clause without its verb takes a place verb: "put the glue in the cup and the tape on the plate"
@@ -706,6 +708,22 @@ def _means_dropped(steps: list[Step], markers: list[str]) -> tuple[list[Step], l
                 continue
         out.append((step, marker))
     return [s for s, _ in out], [m for _, m in out]
+
+
+_ASIDE = re.compile(r"^(?:i|we|it|this|that|they|he|she) (?:want|need|would like|like|am|are|is|was|will|have|had)\b")
+
+
+def _order_words_joined(parts: list[str]) -> list[str]:
+    """ "but before that, move the cup": an order phrase split off at its comma goes with the clause after it."""
+    out: list[str] = []
+    for p in parts:
+        if out and re.fullmatch(
+            r"(?:but )?(?:first(?:ly)?|first of all|before (?:that|this)|to (?:begin|start)(?: with)?)", out[-1]
+        ):
+            out[-1] = f"{out[-1]}, {p}"
+        else:
+            out.append(p)
+    return out
 
 
 _BEFORE_PREVIOUS = re.compile(
