@@ -247,11 +247,11 @@ PICK_AND_PLACE = [
     case("Pick up the bunny, please.", H("bunny")),
     case(
         "Grab the doll from the bowl and put it on the plate.",
-        P("doll", "plate", "on"),
+        P(sel("doll", relations=[("located_on", "bowl")]), "plate", "on"),  # from: in or on it
     ),
     case(
         "Remove the doll from the bowl and put it in the basket.",
-        P("doll", "basket", "in"),
+        P(sel("doll", relations=[("located_on", "bowl")]), "basket", "in"),
     ),
     case("Go ahead and lay the tape on the plate.", P("tape", "plate", "on")),
     case(

@@ -103,7 +103,10 @@ PICK_AND_PLACE = [
     ),
     case("Drop the puppet into the crate.", P("doll", "basket", "in")),
     case("Grab hold of the computer mouse.", H("mouse")),
-    case("Move the mug off the plate and into the bowl.", P("cup", "bowl", "in")),
+    case(
+        "Move the mug off the plate and into the bowl.",
+        P(sel("cup", relations=[("located_on", "plate")]), "bowl", "in"),
+    ),
     case("Set the bottle down inside the basket.", P("bottle", "basket", "in")),
     case(
         "Hey, would you be able to put the bunny on the plate for me?",

@@ -80,7 +80,10 @@ PICK_AND_PLACE = [
     case("Stick the toy block on the plate.", P("block", "plate", "on")),
     case("Pick the kitchen knife up and lay it in the tub.", P("knife", "container", "in")),
     case("Would you put the sticky tape in the basin, please?", P("tape", "bowl", "in")),
-    case("Take the puppet out of the basket and set it on the plate.", P("doll", "plate", "on")),
+    case(
+        "Take the puppet out of the basket and set it on the plate.",
+        P(sel("doll", relations=[("located_in", "basket")]), "plate", "on"),
+    ),
     case(
         "I'd appreciate it if you moved the aubergine into the bowl.",
         P("eggplant", "bowl", "in"),
@@ -115,7 +118,10 @@ PICK_AND_PLACE = [
         "Place the mug and the bottle in the basket.",
         P(sel({"cup", "bottle"}, quantity="all"), "basket", "in"),
     ),
-    case("Take the glue stick off the plate and put it into the bowl.", P("glue", "bowl", "in")),
+    case(
+        "Take the glue stick off the plate and put it into the bowl.",
+        P(sel("glue", relations=[("located_on", "plate")]), "bowl", "in"),
+    ),
 ]
 
 WORLD_KNOWLEDGE = [

@@ -529,8 +529,7 @@ LOCATION = [
         "Could you move everything that's on the plate into the bowl?",
         P(sel("*", quantity="all", relations=ON("plate")), "bowl", "in"),
     ),
-    bug(
-        "'everything out of the bowl' read as everything on the table",
+    case(
         "Take everything out of the bowl and put it in the basket.",
         P(sel("*", quantity="all", relations=IN("bowl")), "basket", "in"),
     ),
@@ -539,8 +538,7 @@ LOCATION = [
         "The mug in the basket should go on the plate.",
         P(sel("cup", relations=IN("basket")), "plate", "on"),
     ),
-    bug(
-        "'the toys in the hamper' read as where they are and 'in the bowl' as the destination",
+    case(
         "Put all the toys in the hamper except the one in the bowl.",
         P(sel(TOYS, quantity="all", exclude=[sel(relations=IN("bowl"))]), "basket", "in"),
     ),

@@ -495,6 +495,11 @@ def test_an_object_named_by_where_it_is_stays_chosen_once_it_is_moved():
     assert isinstance(planner.next([bowl, inside, outside, plate], None), Finished)
     everything = parse("Put everything on the plate in the basket.")
     assert everything.obj.quantity == "all" and [r.kind for r in everything.obj.relations] == ["located_on"]
+    rim = det("green doll", 0.6, -0.1, z=0.05, ex=(0.12, 0.05, 0.05))  # on the rim: perception sees it outside
+    assert [d["label"] for d in g.select(goal.obj, [bowl, rim, outside, plate])][:1] == ["green doll"]  # the nearest
+    assert g.select(parse("Put everything in the bowl on the plate.").obj, [bowl, rim, outside, plate]) == []
+    out_of = parse("Take everything out of the bowl and put it in the basket.")
+    assert out_of.obj.quantity == "all" and [r.kind for r in out_of.obj.relations] == ["located_in"]
     pick = Planner(parse("Pick up the doll in the bowl."))
     assert pick.next([bowl, outside, det("doll", 0.6, -0.22, z=0.04, ex=(0.12, 0.05, 0.05))], None).obj == "doll"
     assert isinstance(pick.next([bowl, outside, det("doll", 0.5, 0, z=0.3)], "doll"), Finished)

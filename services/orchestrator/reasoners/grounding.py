@@ -327,8 +327,14 @@ def select(
     for ex in sel.exclude:
         named = {d["label"] for d in select(ex, detections, subject=subject)}  # "except the cup": every cup
         cands = [d for d in cands if d["label"] not in named]
+    before_relations = cands
     for rel in sel.relations:
         cands = _apply_relation(rel, cands, detections, subject, ignore_in_counts | exclude, scores)
+    if not cands and sel.quantity == "one" and before_relations and _only_locators(sel):
+        # "the doll in the bowl" when perception sees no doll inside (resting on the rim, say): the doll
+        # nearest the bowl, not none (a universal "everything on the plate" stays empty)
+        refs = [r for rel in sel.relations for r in select(rel.ref, detections, subject=subject)[:1]]
+        cands = sorted(before_relations, key=lambda c: min(xy_distance(c, r) for r in refs)) if refs else []
     if sel.odd_one_out:
         cands = odd_one_out(cands)
     if sel.superlative:
@@ -336,6 +342,10 @@ def select(
     elif not sel.words and not any(r.kind in ORDERING_RELATIONS for r in sel.relations):
         cands = sorted(cands, key=lambda d: -scores.get(d["label"], 1.0))
     return cands
+
+
+def _only_locators(sel) -> bool:
+    return bool(sel.relations) and all(r.kind in ("located_in", "located_on") for r in sel.relations)
 
 
 # -- sides, from the robot's point of view (base frame: x forward, +y to the robot's left) -----------

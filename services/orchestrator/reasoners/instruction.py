@@ -981,6 +981,9 @@ def _split_at_preposition(
         obj_text, dest_text = rest[: m.start()].strip(" ,"), rest[m.end() :].strip(" ,")
         if not obj_text or not dest_text:
             continue
+        excluded = _EXCLUDE.search(obj_text)
+        if excluded and _PREP_SPLIT.search(re.sub(r"\b(?:on|from|in) the table\b", "", obj_text[: excluded.start()])):
+            continue  # "all the toys in the hamper except the one | in the bowl": inside the exclusion
         if re.search(r"\b(?:is|are|sits|sit|lies|lie|was|were)$|\s(?:that|which)$", obj_text):
             continue  # "the cup that is on the plate": the preposition belongs to the object
         try:
@@ -1090,7 +1093,8 @@ def _adjectives_first(text: str) -> str:
 
 _LOCATED = re.compile(
     r"^(?P<head>.+?)\s+(?:that is |which is |that are |which are |sitting |lying |resting |standing |currently |"
-    r"already )*(?P<prep>in|inside|within|on|onto|atop)\s+(?P<where>(?:the|a|an|that|this|each|every) [a-z ]+)$"
+    r"already )*(?P<prep>in|inside|within|on|onto|atop|out of|from|off)\s+(?P<where>(?:the|a|an|that|this|each|every) "
+    r"[a-z ]+)$"
 )
 
 
@@ -1099,7 +1103,7 @@ def _located(instruction: str, text: str, last_obj: list[Selector]) -> Selector 
     described by where it is now (a ``located_in``/``located_on`` relation), when both phrases are plain
     noun phrases; else None (the caller reads the text as one phrase)."""
     m = _LOCATED.match(text)
-    if m is None:
+    if m is None or _EXCLUDE.search(m.group("head")):  # "all the toys except the one in the bowl": the exclusion's
         return None
     try:
         head = _selector(instruction, m.group("head"), last_obj)
@@ -1108,7 +1112,7 @@ def _located(instruction: str, text: str, last_obj: list[Selector]) -> Selector 
         return None
     if head.pronoun or where.pronoun or where.quantity != "one" or where.generic:
         return None
-    kind = "located_in" if m.group("prep") in PREP_IN else "located_on"
+    kind = "located_in" if m.group("prep") in (*PREP_IN, "out of") else "located_on"  # from/off: in or on
     return dataclasses.replace(head, text=text, relations=(*head.relations, Relation(kind, where)))
 
 
@@ -1127,17 +1131,17 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         "",
         t,
     )
+    t = re.sub(r"\b(?:a\s+)?(?:piece|pair|bit|kind|sort|type)\s+of\s+", "", t)
+    t = _adjectives_first(t)
+    located = _located(instruction, t, last_obj)
+    if located is not None:
+        return located
     t = re.sub(
         r"(?<!apart)(?<!away)(?<!different)(?<!far)(?<!farthest)(?<!furthest)(?<!other)"
         r"\s+(?:from|out of|off)\s+(?:the|a|an|that|this)\s+[a-z ]+$",
         "",
         t,
     )
-    t = re.sub(r"\b(?:a\s+)?(?:piece|pair|bit|kind|sort|type)\s+of\s+", "", t)
-    t = _adjectives_first(t)
-    located = _located(instruction, t, last_obj)
-    if located is not None:
-        return located
     k = load()
     relations: list[Relation] = []
     exclude: list[Selector] = []
