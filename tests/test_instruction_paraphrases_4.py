@@ -28,6 +28,11 @@ container off the tape and hand me the tape" holding a container) and 1 refusal 
 ("the lemon" read as a yellow object). So 125 of the 200 pass now.
 
 The live working tree was the same as 38c7b90 when this was recorded: the same 125 pass there.
+
+The "lemon" refusal was a regression of the same session (e350dcc had made "lemon" a colour word).
+The parser was then fixed against every failure here (98acdf5 to the commit that removed the last
+mark; the goals of the 30 probes and the held-out task files unchanged), so this file no longer
+measures unseen wordings either: quote its first-run 62 %.
 """
 
 from __future__ import annotations
@@ -49,7 +54,6 @@ from test_instruction_paraphrases import (
     S,
     assert_parses_as,
     assert_rejected_naming,
-    bug,
     case,
     reject,
     sel,
@@ -175,8 +179,7 @@ WORLD_KNOWLEDGE = [
     case("Which of these is a fruit? Put it in the bowl.", P("banana", "bowl", "in")),
     case("Put something vegetarian on the platter.", P(sel(FOOD), "plate", "on")),
     case("Find me something to stick a torn poster back together.", H(sel(ADHESIVES))),
-    bug(
-        "'all of them' (the dangerous things named before) refused",
+    case(
         "The toddler keeps grabbing dangerous things, so move all of them into the box, please.",
         P(sel(HAZARDS, quantity="all"), "container", "in"),
     ),
@@ -354,8 +357,7 @@ QUANTITIES = [
 ]
 
 CONDITIONS = [
-    bug(
-        "'If yes, ...; if no, ...' refused",
+    case(
         "Is the bowl empty? If yes, put the banana in it; if no, put the banana on the plate.",
         C("empty", "bowl", P("banana", "bowl", "in"), P("banana", "plate", "on")),
     ),
@@ -437,8 +439,7 @@ ORDER = [
         "Put the elephant in the basket — but before that, move the cup onto the plate.",
         Q(P("cup", "plate", "on"), P("elephant", "basket", "in")),
     ),
-    bug(
-        "'Start with the X: ...' and 'do the Y, same Z' refused",
+    case(
         "Start with the knife: put it in the box. Then do the scissors, same box.",
         Q(P("knife", "container", "in"), P("scissors", "container", "in")),
     ),
@@ -450,8 +451,7 @@ ORDER = [
         "After you've put the block in the bowl, put the doll in the bowl as well.",
         Q(P("block", "bowl", "in"), P("doll", "bowl", "in")),
     ),
-    bug(
-        "'it' in 'only after you've put the banana in it' unresolved",
+    case(
         "Move the bowl to the basket, but only after you've put the banana in it.",
         Q(P("banana", "bowl", "in"), P("bowl", "basket", "in")),
     ),
@@ -586,8 +586,7 @@ SIDES = [
 
 OCCLUSION = [
     case("Heads up: the doll is underneath the box. Fetch it for me, please.", H("doll")),
-    bug(
-        "'got covered by' and 'dig it out' refused",
+    case(
         "I think the bunny got covered by the tub — can you dig it out and put it in the hamper?",
         P("bunny", "basket", "in"),
     ),
@@ -597,8 +596,7 @@ OCCLUSION = [
         "My elephant is under the box!! Can you get it out?",
         H("elephant"),
     ),
-    bug(
-        "holds a container (any of them) instead of the tape",
+    case(
         "Lift the container off the tape and hand me the tape.",
         H("tape"),
     ),

@@ -273,7 +273,11 @@ def _parse_sentences(instruction: str) -> Goal:
             r"^(?:if so|if yes|if it is|if they are|if there is|if there are|if it does)\b,?\s*(?P<rest>.+)$", sentence
         )
         if m and asked is not None:
-            steps.append(Conditional(asked, _actions(instruction, m.group("rest"), last_obj, asked.subject), None))
+            pieces = re.split(r"[;,]\s*(?:if no|if not|otherwise|else)\b,?\s*", m.group("rest"), maxsplit=1)
+            then_text, else_text = pieces[0], (pieces[1] if len(pieces) > 1 else None)
+            then = _actions(instruction, then_text, last_obj, asked.subject)
+            otherwise = _actions(instruction, else_text, last_obj, asked.subject) if else_text else None
+            steps.append(Conditional(asked, then, otherwise))  # "If yes, A; if no, B."
             asked = None
             continue
         m = re.match(
@@ -284,6 +288,13 @@ def _parse_sentences(instruction: str) -> Goal:
             otherwise = _actions(instruction, m.group("rest"), last_obj, asked.subject)
             steps.append(Conditional(asked, None, otherwise))  # type: ignore[arg-type]
             asked = None
+            continue
+        m = re.match(r"^(?:then |next |and )?do the same (?:with|for|to) (?P<x>.+)$", sentence)
+        last = steps[-1].steps[-1] if steps and isinstance(steps[-1], Sequence) else (steps[-1] if steps else None)
+        if m and isinstance(last, (Place, Hold)):  # "Put the knife in the box. Then do the same with the scissors."
+            obj = _selector(instruction, m.group("x"), last_obj)
+            last_obj[:] = [obj]
+            steps.append(dataclasses.replace(last, obj=obj))
             continue
         m = re.match(
             r"^(?:otherwise|else|if not|if (?:it|they|that) (?:is|are|does|do) not|if (?:it|they) (?:is|are) not "
@@ -419,12 +430,12 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
     )
     if m is None:
         m = re.match(rf"^after (?:you have |you |having )?(?P<sooner>{_VERB}.+?), (?P<later>.+)$", s) or re.match(
-            rf"^(?P<later>{_VERB}.+?),? after (?:you have |you |having )(?P<sooner>{_VERB}.+)$", s
+            rf"^(?P<later>{_VERB}.+?),? (?:but )?(?:only )?after (?:you have |you |having )(?P<sooner>{_VERB}.+)$", s
         )
-    if m:
-        sooner = _actions(instruction, m.group("sooner"), last_obj, None)
-        later = _actions(instruction, m.group("later"), last_obj, None)
-        return _in_order(sooner, later)
+    if m:  # parsed in the order said, so "it" refers back: "move the bowl ..., but only after ... in it"
+        said = sorted(("sooner", "later"), key=m.start)
+        done = {role: _actions(instruction, m.group(role), last_obj, None) for role in said}
+        return _in_order(done["sooner"], done["later"])
     m = _LEADING_EXCLUSION.match(s)
     if m and re.match(rf"^{_VERB}", m.group("rest")):
         step = _actions(instruction, m.group("rest"), last_obj, None)
@@ -456,7 +467,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         return Conditional(cond, then, otherwise)
     if not re.match(rf"^(?:{PICK}|{PLACE}|{STACK})\b", s):
         # a clause of context before the action ("a child is coming over, put ...")
-        parts = re.split(r",\s*", s)
+        parts = re.split(r",\s*|:\s+", s)  # "the knife: put it in the box"
         for i in range(1, len(parts)):
             rest = ", ".join(parts[i:])
             if re.match(rf"^(?:{PICK}|{PLACE}|{STACK})\b", rest):
@@ -573,6 +584,9 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
     if m:  # "I need the detergent. Could you hand it over?"
         texts.append(m.group("x"))
     texts.append(clause)  # a noun phrase alone
+    words = clause.split()
+    # else the noun phrase the clause ends with: "the toddler keeps grabbing dangerous things"
+    texts.extend(" ".join(words[i:]) for i in range(1, len(words)) if words[i - 1] not in ("the", "a", "an"))
     for text in texts:
         try:
             subject = _selector(instruction, text, last_obj)
@@ -643,7 +657,7 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
     splits = (
         rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
         rf"thirdly|second|third|fourth)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
-        rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b)|"
+        rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b|(?:hand|give|pass) me\b)|"
         r",? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
     )
     parts = [q.strip(" ,") for p in re.split(splits, text) for q in _split_second_placements(p) if q.strip(" ,")]
@@ -704,6 +718,9 @@ def _means_dropped(steps: list[Step], markers: list[str]) -> tuple[list[Step], l
             kinds = step.obj.kinds or frozenset()
             if kinds and all(k.kinds[x].cover for x in kinds):
                 continue
+            lifted_off = {x for r in step.obj.relations if r.kind == "located_on" and r.ref for x in r.ref.kinds or ()}
+            if isinstance(later, (Hold, Place)) and lifted_off & (later.obj.kinds or frozenset()):
+                continue  # "lift the container off the tape and hand me the tape"
             if isinstance(later, Place) and (later.obj.kinds, later.obj.colours) == (kinds, step.obj.colours):
                 continue
         out.append((step, marker))
@@ -858,7 +875,7 @@ def _antecedent(instruction: str, obj: Selector, named: list[Selector]) -> Selec
         return obj
     for candidate in named:
         if not candidate.pronoun:
-            return candidate
+            return dataclasses.replace(candidate, quantity="all") if obj.quantity == "all" else candidate
     raise _error(instruction, obj.text, "'it' refers to nothing named before; name the object")
 
 
@@ -1123,6 +1140,8 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     t = re.sub(r"\s+", " ", t).strip()
     if t in PRONOUNS or t in {"that one", "this one", "the same one", "the same object"}:
         return Selector(original, pronoun=True)
+    if re.fullmatch(r"(?:all|each|both|every one) of (?:them|those|these)|them all|all of it", t):
+        return Selector(original, pronoun=True, quantity="all")  # "move all of them": every one of what was named
     t = re.sub(r"^(?:what|whatever|whichever)\b", "something", t)  # "pick up what a child would sleep with"
     # locators that only say where the object is now: "the doll from the bowl", "the block hidden under the box"
     t = re.sub(

@@ -137,7 +137,8 @@ REPLACEMENTS = (
     (r"(^|\band\s+|,\s*|then\s+)(put|place|drop|set)\s+((?:the\s+)?[a-z]+)\s+inside\s*$", r"\1\2 \3 inside it"),
     (r"\ba pair of\b", "two"),
     (r"\bany\s+(?=(?:two|three|four|five|\d+)\b)", ""),
-    (r"\b(?:has|have)?\s*(?:already\s+)?got\b", "has"),
+    (r"\bgot (covered|hidden|buried|stuck|trapped|moved|knocked|dropped|tucked)\b", r"was \1"),
+    (r"\b(?:(?:has|have)\s+)?(?:already\s+)?got\b", "has"),
     (r"^\s*if you (?:can )?(?:see|spot|find|notice)\b", "if there is"),
     (r"^(\s*if\b[^,]*?)\s+then\s+", r"\1, "),  # "if the bowl is empty then place ..."
     (r"^\s*(?:only if|provided)\b", "if"),
