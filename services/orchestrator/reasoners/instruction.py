@@ -14,10 +14,15 @@ The grammar is small and paraphrase-tolerant:
   relations ("the bowl next to the cup", "the bowl that contains the most items", "the bowl
   that matches its color", "the smallest container it still fits in", "an empty plate"), sides
   from the robot's point of view ("the bowl on the left", "the rightmost cup", "the block to the
-  left of the cup", "the bowl in front of the plate", "the cup behind the basket", "the middle one")
-- structure: "first ... then ..." and several sentences (:class:`Sequence`); "if X, A;
-  otherwise B" and "A. If there is no X, B" (:class:`Conditional`); "restore everything to how it
-  was" (:class:`Restore`); "replay what I demonstrated" (:class:`Imitate`).
+  left of the cup", "the bowl in front of the plate", "the cup behind the basket", "the middle one"),
+  where an object is now ("the doll in the bowl", "everything on the plate", "the mug off the plate")
+- structure: "first ... then ..." and several sentences (:class:`Sequence`), order words inside a
+  sentence ("..., but first ...", "... last"), "before"/"after"; "if X, A; otherwise B", "A if X",
+  "A unless X", "A. If there is no X, B", "Is the mug empty? If so, A" (:class:`Conditional`);
+  "restore everything to how it was" (:class:`Restore`); "replay what I demonstrated" (:class:`Imitate`)
+- discourse: "it"/"that"/"all of them" refer back to what an earlier clause, statement or question
+  named; "put the scissors in too" reuses the last destination; "something for that" reuses a
+  purpose stated before ("I need to cut some string").
 
 :func:`parse` raises :class:`ReasonerError` naming the part it did not understand.
 """
