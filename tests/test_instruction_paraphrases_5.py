@@ -153,8 +153,7 @@ PICK_AND_PLACE = [
         P("doll", "container", "in"),
     ),
     case("Put the beaker and the flask on the platter.", P(sel({"cup", "bottle"}, quantity="all"), "plate", "on")),
-    bug(
-        "silently wrong: 'the elephant and the rabbit' becomes the rabbit alone, one object; the elephant is dropped",
+    case(
         "Take the elephant and the rabbit and drop them in the bin.",
         P(sel(ANIMALS, quantity="all"), "basket", "in"),
     ),
@@ -191,8 +190,7 @@ WORLD_KNOWLEDGE = [
         "I'm making ratatouille tonight — put the veg for it on the plate.",
         P("eggplant", "plate", "on"),
     ),
-    bug(
-        "silently wrong: the 'on' of 'munch on' becomes the placement relation: on the bowl, not in it",
+    case(
         "Something I could munch on, in the bowl please.",
         P("banana", "bowl", "in"),
     ),
@@ -294,8 +292,7 @@ SUPERLATIVES = [
         "Drop the smallest block into the largest bowl.",
         P(sel("block", superlative="min"), sel("bowl", superlative="max"), "in"),
     ),
-    bug(
-        "silently wrong: 'Out of the blocks, which is the littlest?' drops the blocks: the smallest object of any kind",
+    case(
         "Out of the blocks, which is the littlest? Put that one in the cup.",
         P(sel("block", superlative="min"), "cup", "in"),
     ),
@@ -338,8 +335,7 @@ EXCLUSION = [
         "Except for the bleach, put all the things on the table in the crate.",
         P(sel("*", quantity="all", exclude=["bleach"]), "basket", "in"),
     ),
-    bug(
-        "silently wrong: 'Don't touch the mug; ... all the other stuff' drops the exclusion: the mug is moved too",
+    case(
         "Don't touch the mug; put all the other stuff on the plate.",
         P(sel("*", quantity="all", exclude=["cup"]), "plate", "on"),
     ),
@@ -438,9 +434,7 @@ CONDITIONS = [
         "If bowl have something inside, you put the doll on plate.",
         C("occupied", "bowl", P("doll", "plate", "on")),
     ),
-    bug(
-        "silently wrong: 'check whether the basket's empty and, if it is, put the elephant in it' becomes an "
-        "unconditional placement into an empty basket",
+    case(
         "Could you check whether the basket's empty and, if it is, put the elephant in it?",
         C("empty", "basket", P("elephant", "basket", "in")),
     ),
@@ -589,9 +583,7 @@ LOCATION = [
     ),
     case("Hand me the banana that's on the plate.", H(sel("banana", relations=ON("plate")))),
     case("Grab the doll sitting in the bowl and give it to me.", H(sel("doll", relations=IN("bowl")))),
-    bug(
-        "silently wrong: 'empty the plate into the bowl' becomes a placement of an empty plate (the plate "
-        "itself) in the bowl, not of what is on it",
+    case(
         "Could you empty the plate into the bowl?",
         P(sel("*", quantity="all", relations=ON("plate")), "bowl", "in"),
     ),

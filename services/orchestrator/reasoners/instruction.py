@@ -873,6 +873,19 @@ def _conjoined(instruction: str, text: str, last_obj: list[Selector]) -> list[Se
     return named
 
 
+def _both(instruction: str, text: str, last_obj: list[Selector]) -> Selector | None:
+    """ "the elephant and the rabbit": every object of the named kinds, when the parts are plain kind names
+    (with attributes, "the red block and the blue cup", a placement says one at a time)."""
+    if not re.search(r"\band\b", text):
+        return None
+    named = _conjoined(instruction, text, last_obj)
+    if not named or not all(
+        n.colours == frozenset() and n.size is None and not n.superlative and not n.words for n in named
+    ):
+        return None
+    return Selector(text, kinds=frozenset().union(*(n.kinds or () for n in named)), quantity="all")
+
+
 def _antecedent(instruction: str, obj: Selector, named: list[Selector]) -> Selector:
     """ "it" in "get it": the first of ``named`` (the object named before, in an earlier action or statement,
     else the condition's subject), when there is one."""
@@ -912,8 +925,8 @@ def _place(
         return Sequence(tuple(Place(o, dest, relation) for o in (obj, *more)))
     named = _conjoined(instruction, obj.text, last_obj)
     if named:  # "put the knife and the scissors in the box"
-        if all(n.colours == frozenset() and n.size is None and not n.superlative and not n.words for n in named):
-            both = Selector(obj.text, kinds=frozenset().union(*(n.kinds for n in named)), quantity="all")
+        both = _both(instruction, obj.text, last_obj)
+        if both is not None:
             last_obj[:] = [both]
             return Place(both, dest, _relation(prep, dest))
         last_obj[:] = [named[-1]]  # "the red block and the blue cup": one placement each, in the order named
@@ -1001,8 +1014,8 @@ def _split_at_preposition(
         if prep not in allow:
             continue
         obj_text, dest_text = rest[: m.start()].strip(" ,"), rest[m.end() :].strip(" ,")
-        if not obj_text or not dest_text:
-            continue
+        if not obj_text or not dest_text or _PREP_SPLIT.match(dest_text):
+            continue  # "something i could munch on | in the bowl": a destination never starts with a preposition
         excluded = _EXCLUDE.search(obj_text)
         if excluded and _PREP_SPLIT.search(re.sub(r"\b(?:on|from|in) the table\b", "", obj_text[: excluded.start()])):
             continue  # "all the toys in the hamper except the one | in the bowl": inside the exclusion
@@ -1160,6 +1173,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     located = _located(instruction, t, last_obj)
     if located is not None:
         return located
+    both = _both(instruction, original, last_obj)
+    if both is not None:
+        return both
     t = re.sub(
         r"(?<!apart)(?<!away)(?<!different)(?<!far)(?<!farthest)(?<!furthest)(?<!other)"
         r"\s+(?:from|out of|off)\s+(?:the|a|an|that|this)\s+[a-z ]+$",

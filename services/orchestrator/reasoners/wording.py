@@ -261,6 +261,18 @@ REPLACEMENTS = (
     (r"\bi\s+(?:want|need|would\s+like)\s+you\s+to\s+", ""),
     (r"\bgo\s+ahead\s+and\s+", ""),
     (r"\bplease\b,?\s*", ""),
+    # after the politeness is gone ("could you empty the plate into the bowl")
+    (r"^\s*empty (?:out )?(the [a-z]+) (?=(?:into|in|onto|on)\b)", r"put everything from \1 "),  # its contents
+    (r"^\s*(?:do not|never) (?:touch|move|take|disturb) (the [a-z ]+?)\s*[;,:]\s*(.+)$", r"\2 except \1"),
+    (
+        r"^\s*(?:check|see|find out|look) (?:whether|if) (.+?),? and,? if (?:it is|so|yes|they are|there is),?\s+",
+        r"if \1, ",
+    ),
+    (
+        r"^\s*(?:out of|of|among|from) (?:all )?(the [a-z]+s),\s*(?:which|what)(?: one)? (?:is|"
+        r"are) (?:the )?(\w+est)\b",
+        r"which is the \2 of \1",
+    ),
     (r"\s+", " "),
 )
 
