@@ -88,62 +88,51 @@ CRAFT = {"glue", "tape", "scissors"}
 # -- the battery ------------------------------------------------------------------------------------
 
 PICK_AND_PLACE = [
-    bug(
-        "refused: a verbless 'X to the Y' is not read as a placement",
+    case(
         "mug to the hamper, thanks",
         P("cup", "basket", "in"),
     ),
     case("Could you put the elephant into the bowl for me, please?", P("elephant", "bowl", "in")),
     case("Pop the cleaner into the bucket.", P("bleach", "container", "in")),
     case("Please take the knife and lay it down on the plate.", P("knife", "plate", "on")),
-    bug(
-        "refused: the reason after the comma ('the kids are coming over and I don't want them lying around') "
-        "is read as part of the destination",
+    case(
         "I need the scissors in the tub, the kids are coming over and I don't want them lying around.",
         P("scissors", "container", "in"),
     ),
-    bug(
-        "refused: the non-native 'Can you to put ...' (a stray 'to') is not read",
+    case(
         "Can you to put the bottle on plate?",
         P("bottle", "plate", "on"),
     ),
     case("Put please the cube in bowl.", P("block", "bowl", "in")),
-    bug(
-        "refused: 'him' is not read as a pronoun for the elephant (only 'it' is)",
+    case(
         "I want my elephant! Put him on the plate!",
         P("elephant", "plate", "on"),
     ),
     case("Can the bunny go in the basket? He's sleepy.", P("bunny", "basket", "in")),
-    bug(
-        "refused: the correction 'sorry, I meant the basket' after a dash is read as a second destination",
+    case(
         "Put the mug in the bowl — sorry, I meant the basket.",
         P("cup", "basket", "in"),
     ),
-    bug(
-        "refused: the correction 'the glue, no, the tape' is not read ('no' taken as an attribute)",
+    case(
         "Put the glue, no, the tape, on the plate.",
         P("tape", "plate", "on"),
     ),
     case("Maybe drop the mouse in the crate?", P("mouse", "basket", "in")),
-    bug(
-        "refused: the hedge 'I think the X should probably go in the Y' is not read as a placement",
+    case(
         "I think the banana should probably go in the basin.",
         P("banana", "bowl", "in"),
     ),
-    bug(
-        "refused: the question 'Is it possible to ...?' is not read as a request",
+    case(
         "Is it possible to move the doll onto the saucer?",
         P("doll", "plate", "on"),
     ),
     case("Hand me the roll of tape.", H("tape")),
     case("Give me the bleach bottle, carefully.", H("bleach")),
-    bug(
-        "refused: 'Could I get the X?' is not read as asking to be handed it",
+    case(
         "Could I get the aubergine, please?",
         H("eggplant"),
     ),
-    bug(
-        "refused: 'hold on to the X' is not read as holding it ('on', 'to' taken as attributes)",
+    case(
         "Hold on to the mouse for a second.",
         H("mouse"),
     ),
@@ -164,8 +153,7 @@ PICK_AND_PLACE = [
     ),
     case("For the next trial, put the glue bottle on the plate, please.", P("glue", "plate", "on")),
     case("Place the shears inside the basin.", P("scissors", "bowl", "in")),
-    bug(
-        "refused: the arrow shorthand 'X -> Y' is not read as a placement",
+    case(
         "eggplant -> plate, asap",
         P("eggplant", "plate", "on"),
     ),
@@ -222,20 +210,17 @@ WORLD_KNOWLEDGE = [
     case("I need to stick this label back on. Pass me something sticky.", H(sel(ADHESIVES))),
     case("Put something a vegan could eat on the saucer.", P(sel(FOOD), "plate", "on")),
     case("Please put the electronic gadget in the crate.", P("mouse", "basket", "in")),
-    bug(
-        "refused: the aside ', I'm peckish' is read as part of the object",
+    case(
         "Hand me the fruit, I'm peckish.",
         H("banana"),
     ),
     case("Pick up the sharp object and put it in the tub.", P(sel(SHARP), "container", "in")),
     case("My son wants to play. Put one of his toys on the plate.", P(sel(TOYS, quantity=("one", 1)), "plate", "on")),
-    bug(
-        "refused: 'Could all the X go in the Y?' is not read as a placement",
+    case(
         "Could all the drinkware go in the basket, please?",
         P(sel(DRINKWARE, quantity="all"), "basket", "in"),
     ),
-    bug(
-        "refused: no knowledge phrase for 'arts and crafts' (the craft predicate has no rule)",
+    case(
         "Get something you'd use for arts and crafts and put it in the bowl.",
         P(sel(CRAFT), "bowl", "in"),
     ),
@@ -264,8 +249,7 @@ ATTRIBUTES = [
         "Put the tiny green doll in the big white bowl.",
         P(sel("doll", colours={"green"}, size="small"), sel("bowl", colours={"white"}, size="large"), "in"),
     ),
-    bug(
-        "refused: the contrast ', not the black one' is read as attributes of the bottle",
+    case(
         "Grab the grey bottle, not the black one.",
         H(sel("bottle", colours={"grey"})),
     ),
@@ -281,8 +265,7 @@ SUPERLATIVES = [
     case("Give me the largest toy, please.", H(sel(TOYS, superlative="max"))),
     case("Which animal is the biggest? Hand it to me.", H(sel(ANIMALS, superlative="max"))),
     case("Put the doll in whichever cup is the biggest.", P("doll", sel("cup", superlative="max"), "in")),
-    bug(
-        "refused: 'the biggest thing you can see' ('you can see' read as a knowledge description)",
+    case(
         "We're calibrating the gripper on big objects today, so take the biggest thing you can see and set it "
         "on the plate.",
         P(sel("*", superlative="max"), "plate", "on"),
@@ -351,8 +334,7 @@ EXCLUSION = [
 ]
 
 ODD_ONE_OUT = [
-    bug(
-        "refused: 'the one that's different' is not read as the odd one out",
+    case(
         "Hand me the one that's different.",
         H(sel("*", odd=True)),
     ),
@@ -360,8 +342,7 @@ ODD_ONE_OUT = [
     case("Take whatever doesn't go with the rest and drop it on the plate.", P(sel("*", odd=True), "plate", "on")),
     case("Spot the item that doesn't belong and hand it over.", H(sel("*", odd=True))),
     case("Find the thing that's out of place and pop it in the cup.", P(sel("*", odd=True), "cup", "in")),
-    bug(
-        "refused: 'oddball' is not read as the odd one out",
+    case(
         "Drop the oddball into the bowl, please.",
         P(sel("*", odd=True), "bowl", "in"),
     ),
@@ -382,8 +363,7 @@ QUANTITIES = [
     case("Each of the cubes goes in the bowl.", P(sel("block", quantity="all"), "bowl", "in")),
     case("Grab a couple of animals and put them in the hamper.", P(sel(ANIMALS, quantity=2), "basket", "in")),
     case("Put three of the toys on the plate.", P(sel(TOYS, quantity=3), "plate", "on")),
-    bug(
-        "refused: 'every last X' ('last' taken as an attribute)",
+    case(
         "Every last block goes in the crate.",
         P(sel("block", quantity="all"), "basket", "in"),
     ),
@@ -424,13 +404,11 @@ CONDITIONS = [
         C("empty", "bowl", P("banana", "bowl", "in"), P("banana", "plate", "on")),
     ),
     case("If you can find a doll, put it in the bowl.", C("exists", "doll", P("doll", "bowl", "in"))),
-    bug(
-        "refused: the terse condition 'if no cup then ...'",
+    case(
         "if no cup then put the block on the plate",
         C("absent", "cup", P("block", "plate", "on")),
     ),
-    bug(
-        "refused: the non-native condition 'If bowl have something inside' is not read",
+    case(
         "If bowl have something inside, you put the doll on plate.",
         C("occupied", "bowl", P("doll", "plate", "on")),
     ),
@@ -438,8 +416,7 @@ CONDITIONS = [
         "Could you check whether the basket's empty and, if it is, put the elephant in it?",
         C("empty", "basket", P("elephant", "basket", "in")),
     ),
-    bug(
-        "refused: a trailing 'if the plate is clear' followed by '; if it isn't, ...' is not read",
+    case(
         "Put the bunny on the plate if the plate is clear; if it isn't, put it in the basket.",
         C("empty", "plate", P("bunny", "plate", "on"), P("bunny", "basket", "in")),
     ),
@@ -467,8 +444,7 @@ ORDER = [
         "First the glue in the bowl, then the tape in the basket.",
         Q(P("glue", "bowl", "in"), P("tape", "basket", "in")),
     ),
-    bug(
-        "refused: steps numbered '(1) ... (2) ...' in parentheses",
+    case(
         "(1) put the block in the bowl (2) put the bowl in the basket",
         Q(P("block", "bowl", "in"), P("bowl", "basket", "in")),
     ),
@@ -476,8 +452,7 @@ ORDER = [
         "Put the doll on the plate. Afterwards, put the bunny in the basket.",
         Q(P("doll", "plate", "on"), P("bunny", "basket", "in")),
     ),
-    bug(
-        "refused: 'Before you do anything else,' is read as a step ('do anything else')",
+    case(
         "Before you do anything else, move the mug into the basket; then put the banana on the plate.",
         Q(P("cup", "basket", "in"), P("banana", "plate", "on")),
     ),
@@ -504,8 +479,7 @@ ORDER = [
         "Could you put the elephant on the plate and then, when you're done, the bunny in the bowl?",
         Q(P("elephant", "plate", "on"), P("bunny", "bowl", "in")),
     ),
-    bug(
-        "refused: 'Next, the X goes into the Y' (a 'goes' step after 'Next,') is not read",
+    case(
         "Take the cup to the plate first. Next, the doll goes into the cup.",
         Q(P("cup", "plate", "on"), P("doll", "cup", "in")),
     ),
@@ -514,8 +488,7 @@ ORDER = [
         "Put the bottle in the basket; once it's in, put the cup on the plate.",
         Q(P("bottle", "basket", "in"), P("cup", "plate", "on")),
     ),
-    bug(
-        "refused: 'and finish by putting ...' is not read as the last step",
+    case(
         "Start by moving the bleach into the bin, and finish by putting the knife in the box.",
         Q(P("bleach", "basket", "in"), P("knife", "container", "in")),
     ),
@@ -530,8 +503,7 @@ RELATIONS = [
         "Drop the doll into whichever bowl is farthest from the plate.",
         P("doll", sel("bowl", relations=[("far_from", "plate")]), "in"),
     ),
-    bug(
-        "refused: 'there' does not refer to the bowl the question before asks about",
+    case(
         "Which bowl has the fewest things in it? Put the mouse there.",
         P("mouse", sel("bowl", relations=[("fewest_items", None)]), "in"),
     ),
@@ -552,8 +524,7 @@ RELATIONS = [
         P("banana", sel("bowl", superlative="min", relations=[("fits", None)]), "in"),
     ),
     case("Put the block on an empty plate.", P("block", sel("plate", relations=[("empty", None)]), "on")),
-    bug(
-        "refused: 'non-empty' is not read as occupied",
+    case(
         "Drop the cube in one of the non-empty bowls.",
         P("block", sel("bowl", relations=[("occupied", None)]), "in"),
     ),
@@ -587,8 +558,7 @@ LOCATION = [
         "Could you empty the plate into the bowl?",
         P(sel("*", quantity="all", relations=ON("plate")), "bowl", "in"),
     ),
-    bug(
-        "refused: 'All the X that are in the Y should go on the Z' is not read",
+    case(
         "All the toys that are in the basket should go on the plate.",
         P(sel(TOYS, quantity="all", relations=IN("basket")), "plate", "on"),
     ),
@@ -605,8 +575,7 @@ SIDES = [
     case("Grab the rightmost bowl.", H(sel("bowl", words=("right",)))),
     case("Put the doll in the bowl on the far right.", P("doll", sel("bowl", words=("right",)), "in")),
     case("Hand me the block at the front.", H(sel("block", words=("front",)))),
-    bug(
-        "refused: 'very' in 'at the very back' is unknown",
+    case(
         "Move the cup at the very back onto the plate.",
         P(sel("cup", words=("back",)), "plate", "on"),
     ),
@@ -633,8 +602,7 @@ OCCLUSION = [
         H("glue"),
     ),
     case("The tape got hidden under the cover. Could you fetch it for me?", H("tape")),
-    bug(
-        "refused: 'can you rescue him and put him in the hamper' after the statement ('rescue', 'him' not read)",
+    case(
         "My elephant is stuck under the box, can you rescue him and put him in the hamper?",
         P("elephant", "basket", "in"),
     ),
@@ -654,8 +622,7 @@ STACKING = [
         S(sel("bowl", quantity="all")),
     ),
     case("Stack all the containers into one pile.", S(sel(kinds_ge=CONTAINERS, quantity="all"))),
-    bug(
-        "refused: 'one on top of another' ('another' unknown)",
+    case(
         "Pile the blocks one on top of another.",
         S(sel("block", quantity="all")),
     ),
@@ -676,8 +643,7 @@ RESTORE = [
     case("Put everything back to its original place once I've finished shuffling.", R),
     case("Note the current layout; after I move things around, restore it.", R),
     case("Once I've rearranged stuff, please undo all my changes.", R),
-    bug(
-        "refused: 'return the table to the way it is now' is not read as a restore",
+    case(
         "After I scramble everything, return the table to the way it is now.",
         R,
     ),
@@ -693,12 +659,11 @@ IMITATE = [
     case("I'll do a demo; you copy it afterwards.", I),
     case("Pay attention to my hands and then repeat what they did.", I),
     case("Can you copy me once I'm done moving things?", I),
-    bug(
-        "refused: 'show you some moves ... Replicate them exactly' is not read as an imitation",
+    case(
         "I'm going to show you some moves. Replicate them exactly.",
         I,
     ),
-    bug("refused: 'Do as I do' is not read as an imitation", "Do as I do once I'm finished.", I),
+    case("Do as I do once I'm finished.", I),
 ]
 
 CASES = (

@@ -38,7 +38,8 @@ from .knowledge import load, singular
 from .wording import normalise, sentences
 
 PICK = (
-    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|spot|identify|pick|grab|take|lift\s+up|lift|grasp|fetch|get|hold|"
+    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|spot|identify|rescue|pick|grab|take|lift\s+up|lift|grasp|fetch|"
+    r"get|hold|"
     r"retrieve|collect|hand\s+me|give\s+me|remove|"
     r"find|locate|uncover)"
 )
@@ -82,7 +83,7 @@ FILLER = {
     "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now", "down",
     "me", "up", "my", "your", "our", "their", "his", "her", "else", "own", "little", "favourite", "favorite",
 }  # fmt: skip
-PRONOUNS = {"it", "them", "this", "that", "one", "itself"}
+PRONOUNS = {"it", "them", "this", "that", "one", "itself", "him", "her"}
 MASS_NOUNS = (
     "food", "stuff", "produce", "cutlery", "stationery", "kitchenware", "laundry", "drinkware", "tableware", "dishware",
     "crockery", "glassware", "silverware",
@@ -194,6 +195,7 @@ _RESTORE = re.compile(
     r"where (?:it|they|each one|everything) (?:started|began)|how it (?:looks|is) (?:right )?now|take note of where|"
     r"look(?:s)? (?:like|the way|as) (?:it|they) (?:does|do|is|are|looks?) (?:right )?now|"
     r"(?:like|how|as) (?:it|they|everything|things) (?:was|were|looked) (?:before|at first|earlier)|"
+    r"looks? like (?:it does )?now|the way (?:it|they|everything) (?:is|are|looks?) (?:right )?now|"
     r"(?:to|back to) where (?:it|they|everything) (?:is|are) (?:right )?now|undo (?:it|that|this|the mess|"
     r"my changes)\b|"
     r"\b(?:reset|return|restore) (?:the table|everything|the scene|things) to this\b|where you first saw (?:it|"
@@ -207,7 +209,8 @@ _IMITATE = re.compile(
     r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
     r"follow my (?:example|lead)|repeat the same|same steps|copy me|do it the same way|"
     r"the same way (?:as )?i (?:do|did)|"
-    r"(?:look at|see|watch) how i (?:rearrange|arrange|move|place|put|do)|what my hands do|copy (?:exactly )?what i do)"
+    r"(?:look at|see|watch) how i (?:rearrange|arrange|move|place|put|do)|what my hands do|copy (?:exactly )?what i do|"
+    r"replicate (?:them|it|my|the|what)|do as i do|do as i did)"
 )
 
 
@@ -421,7 +424,11 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
         return Conditional(cond if negated else _negate(cond), then, otherwise)
     # "A if C[; otherwise B]": the condition after the action
-    m = re.match(rf"^(?P<then>{_VERB}.+?),? if (?P<cond>.+?)(?:(?:,|;)? (?:otherwise|else|if not),? (?P<else>.+))?$", s)
+    m = re.match(
+        rf"^(?P<then>{_VERB}.+?),? if (?P<cond>.+?)(?:(?:,|;)? (?:otherwise|else|if not|"
+        rf"if (?:it|they) (?:is|are|does|do) not),? (?P<else>.+))?$",
+        s,
+    )
     if m:
         cond, negated = _condition(instruction, m.group("cond"), last_obj)
         then = _actions(instruction, m.group("then"), last_obj, cond.subject)
@@ -482,7 +489,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         else:
             if _MODAL.search(s) and previous:
                 return None  # a constraint restating the goal ("every container must be in the stack")
-            if re.match(r"^[a-z0-9 ]+? (?:in|into|inside|on|onto) [a-z]", s) and not _STATEMENT.match(s):
+            if re.match(r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to) [a-z]", s) and not _STATEMENT.match(s):
                 try:  # "doll in the bowl please", "banana in the bowl first, then ...": placements without a verb
                     return _actions(instruction, f"put {s}", last_obj, None)
                 except ReasonerError:
@@ -494,7 +501,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
 
 _STATEMENT = re.compile(
     r"^(?:(?:i think|i believe|note that|remember that|by the way|fyi)\s*,?\s*)?(?P<x>.+?)\s+"
-    r"(?:is|are|was|were|has been|have been|got|lies|lie|sits|sit|might be|may be|should be|could be)\b"
+    r"(?:is|are|was|were|has been|have been|got|lies|lie|sits|sit|(?:might|may|should|could) (?:already )?be)\b"
 )
 
 
@@ -605,7 +612,7 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
 
 def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[Condition, bool]:
     t = text.strip()
-    m = re.match(r"^there (?:is|are) (?:no|not any|none)\b\s*(?P<x>.*)$", t) or re.match(
+    m = re.match(r"^(?:there (?:is|are) )?(?:no|not any|none)\b\s*(?P<x>.*)$", t) or re.match(
         r"^there (?:is not|are not) (?:an?|any)\b\s*(?P<x>.*)$", t
     )
     if m:
@@ -635,8 +642,8 @@ def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[C
     if m:
         return Condition("empty", _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(
-        r"^(?P<x>.+?) (?:already )?(?:has|contains|holds) (?:something|anything|an? \w+|items?|objects?|stuff)"
-        r"(?: (?:in|on|inside) it)?$",
+        r"^(?P<x>.+?) (?:already )?(?:has|have|contains|holds) (?:something|anything|an? \w+|items?|objects?|stuff)"
+        r"(?: (?:in|on|inside)(?: it)?)?(?: already)?$",
         t,
     )
     if m:
@@ -663,6 +670,7 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         rf",? (?:and )?then |(?:,| and) (?:and )?(?:afterwards|after that|finally|next|subsequently|lastly|secondly|"
         rf"thirdly|second|third|fourth)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
         rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b|(?:hand|give|pass) me\b)|"
+        r", (?=(?:i|we|it|they|he|she|the [a-z]+|my [a-z]+) (?:is|are|was|were|am|will|do not|keeps?|might|may)\b)|"
         r",? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
     )
     parts = [q.strip(" ,") for p in re.split(splits, text) for q in _split_second_placements(p) if q.strip(" ,")]
@@ -732,7 +740,10 @@ def _means_dropped(steps: list[Step], markers: list[str]) -> tuple[list[Step], l
     return [s for s, _ in out], [m for _, m in out]
 
 
-_ASIDE = re.compile(r"^(?:i|we|it|this|that|they|he|she) (?:want|need|would like|like|am|are|is|was|will|have|had)\b")
+_ASIDE = re.compile(
+    r"^(?:i|we|it|this|that|they|he|she|you) (?:want|need|would like|like|am|are|is|was|will|have|had|do not)\b|"
+    r"^(?:the|my|our) [a-z]+ (?:is|are|was|were|will|keeps?|might|may)\b"
+)
 
 
 def _order_words_joined(parts: list[str]) -> list[str]:
@@ -801,7 +812,7 @@ def _split_second_placements(text: str) -> list[str]:
 def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
     text = re.sub(
         rf"^({STACK}\b.*?)\s+(?:(?:inside|into|in|on top of|onto|on|atop)\s+(?:each other|one another)|"
-        r"one (?:inside|into|in|onto|on|atop) the other)$|"
+        r"one (?:inside|into|in|onto|on|atop) (?:the other|another))$|"
         rf"^({STACK}\b.*?)\s+(?:together|up|into (?:a|one) "
         r"(?:single )?(?:stack|pile|tower))$",
         lambda m: m.group(1) or m.group(2),
@@ -955,6 +966,8 @@ def _same_destination(instruction: str, rest: str, last_obj: list[Selector]) -> 
     if m is None:
         return None
     before = _DISCOURSE.get().last_place
+    if before is None and m.group("prep") is None and last_obj and not last_obj[0].pronoun:
+        before = ("in", last_obj[0])  # "Which bowl has the fewest things? Put the mouse there."
     if before is None:
         raise _error(instruction, rest, "it names no destination, and no placement before it says where")
     prep = {"on top": "on"}.get(m.group("prep") or "", m.group("prep") or before[0])
@@ -1089,7 +1102,8 @@ _ODD = re.compile(
     r"(?:that |which )?(?:does not|do not) (?:go|fit|belong) (?:in )?with the (?:others|rest)|"
     r"(?:that |which )?(?:does not|do not) match (?:the others|the rest)|"
     r"(?:that is |which is |that are |)?(?:not like|unlike) the (?:others|rest)|(?:that is |which is )?out of place|"
-    r"\bmisfit\b|\boutlier\b|\bintruder(?: among (?:these|the|them)(?: objects| things| items)?)?|(?:that |"
+    r"\bmisfit\b|\boutlier\b|\boddball\b|(?:that|which) is different\b(?: from the (?:others|rest))?|"
+    r"\bintruder(?: among (?:these|the|them)(?: objects| things| items)?)?|(?:that |"
     r"which )?(?:stands|stand) out(?: from the (?:others|rest|group))?|"
     r"(?:that is |which is )?unlike the other (?:ones|objects|items|things)|"
     r"^(?:the )?odd (?=(?:object|item|thing|one)\b)|"

@@ -132,7 +132,7 @@ kinds:
     size_class: medium
 
 phrases:
-  - words: [[ratatouille], [stew], [soup], [salad], [curry], [stir, fry], [cook], [recipe], [ingredient], [dinner], [vegetable], [veggie]]
+  - words: [[ratatouille], [stew], [soup], [salad], [curry], [stir, fry], [cook], [recipe], [ingredient], [dinner], [vegetable], [veggie], [veg]]
     predicates: [cooking_ingredient]
   - words: [[eat], [edible], [food], [hungry], [lunch], [breakfast]]
     predicates: [edible]
@@ -172,6 +172,8 @@ phrases:
     predicates: [animal]
   - words: [[office], [desk], [stationery]]
     predicates: [office]
+  - words: [[craft], [crafts], [arts]]
+    predicates: [craft]
 
 predicates:
   toy: a toy that children play with for fun

@@ -70,12 +70,12 @@ REPLACEMENTS = (
     (r"^(" + "|".join(PAST) + r")\b", lambda m: PAST[m.group(1)]),  # "... if you moved X"
     (
         r",?\s*and,?\s*(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|"
-        r"in place)d?\b,?\s*",
+        r"in place|in|on|down|placed)d?\b,?\s*",
         ", then ",
     ),
     (
         r",\s*(?:and )?(?:once|when|after) (?:that|this|it) (?:is|has been|was) (?:done|finished|complete|there|"
-        r"in place)d?\b,?\s*",
+        r"in place|in|on|down|placed)d?\b,?\s*",
         ", then ",
     ),
     (r"(?:^|\s)\d\)\s*", ". "),  # "1) mug on plate 2) block in mug": numbered steps
@@ -96,7 +96,8 @@ REPLACEMENTS = (
     (r"^\s*(?:quick one|quick question|one more thing|also|next up|ok then|right then)\s*[:,]\s*", ""),
     (r"(^|,\s*|;\s*|\band\s+)(?:just|only|simply|gently|carefully|slowly|quickly|perhaps)\s+(?=[a-z0-9])", r"\1"),
     (
-        r"^\s*(?:could|can|would|will|might) (the [a-z ]+?) (?:go|be put|be placed|be moved) (in|into|inside|on|"
+        r"^\s*(?:could|can|would|will|might) ((?:the|all the|every|each|both) [a-z ]+?) (?:go|be put|be placed|"
+        r"be moved) (in|into|inside|on|"
         r"onto)\s+",
         r"put \1 \2 ",
     ),
@@ -114,7 +115,8 @@ REPLACEMENTS = (
         r"when you get a chance)\s*$",
         "",
     ),
-    (r",\s*(?:i am|we are|i'm) (?:starving|hungry|tired|bored|busy|late|in a hurry|in a rush)\s*$", ""),
+    (r",\s*(?:i am|we are|i'm) (?:starving|hungry|peckish|tired|bored|busy|late|in a hurry|in a rush)\s*$", ""),
+    (r",\s*not the [a-z ]+?(?: one)?\s*$", ""),  # "grab the grey bottle, not the black one"
     (r"(except (the [a-z ]+?))\s*,\s*\2 (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r"\1"),
     (r",\s*(the [a-z ]+?) (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r" except \1"),
     # corrections: "in the basket, no, sorry, in the bowl", "the blue block, no wait, the orange block"
@@ -123,15 +125,46 @@ REPLACEMENTS = (
         r"sorry|wait|i mean|actually))*\s*,?\s*(?=(?:in|into|on|onto|inside) the )",
         "",
     ),
-    (r"\bthe [a-z ]+?\s*,?\s*no(?:\s*,?\s*(?:sorry|wait|i mean|actually))+\s*,?\s*(?=the )", ""),
+    (r"\bthe [a-z ]+?\s*,?\s*no(?:\s*,?\s*(?:sorry|wait|i mean|actually))*\s*,?\s*(?=the )", ""),
+    (r"\b(in|into|on|onto|inside) the [a-z ]+?\s*,?\s*(?:no,?\s*)?(?:sorry,?\s*)?i (?:meant|mean)\s+(?=the )", r"\1 "),
     (r"^\s*you (?:could|can|might|should|would)\s+", ""),  # "perhaps you could set ..."
     (r"\b(should|would|could|must|need|did|was|were|has|have)n't\b", r"\1 not"),
     (r"\bcan't\b|\bcannot\b", "can not"),
     (r"\bwon't\b", "will not"),
     (r"^((?:the|a|an|some|something|anything)\b[a-z ]*?)\s*,\s*(into|in|onto|on)\s+", r"put \1 \2 "),
+    (r"\b(?:can|could|would|will) you to\b", r"you"),  # "can you to put ..."
+    (r"^\s*(?:is it possible|would it be possible|is there any way) (?:for you )?to\s+", ""),
+    (
+        r"^\s*(?:i think|i guess|i believe|maybe|perhaps)\s+((?:the|all the|every|each|both) [a-z ]+?) (?:should|"
+        r"could|might|must)(?: probably| maybe| really)? (?:go|be put|be placed|end up) (in|into|inside|on|onto)\s+",
+        r"put \1 \2 ",
+    ),
+    (r"\bhold on to\b|\bhold onto\b", "hold"),
+    (r"\s*->\s*", " to "),
+    (r",?\s*(?:and )?then you(?: are| will be) (?:done|finished)\s*$", ""),
+    (r",?\s*in (?:that|this|the same) order\s*$", ""),
+    (r",?\s*when you are (?:done|finished)(?: with that| with it)?\s*,?", ""),
+    (
+        r"(?:(?<=thing)|(?<=things)|(?<=object)|(?<=objects)|(?<=item)|(?<=items)|(?<=one))\s+(?:that )?you can "
+        r"(?:see|find|reach)\b",
+        "",
+    ),  # "the biggest thing you can see"
+    (
+        r",?\s*leaving ((?:the [a-z ]+?)(?: and the [a-z ]+?)?) (?:where (?:it is|they are)|alone|in place|"
+        r"untouched|be)\s*$",
+        r" except \1",
+    ),
+    (r",\s*any (?:\d+|one|two|three|four)\s*$", ""),
+    (r"\bevery last\b", "every"),
+    (r"\bnon-?empty\b", "occupied"),
+    (r"\b(?:that|which) (?:are|is) (in|on|inside) the\b", r"\1 the"),
+    (r"\bvery\s+", ""),
+    (r"\bbefore you do anything else\b,?", "first"),
+    (r",?\s*and (?:finish|end) (?:by|with)\s+", ", then "),
+    (r"(?:^|\s)\(\d\)\s*", ". "),  # "(1) put ... (2) put ..."
     (r"\bkindly\s+|\bmaybe\s+", ""),
     (r"\bplease\s+to\s+", ""),
-    (r"^\s*can i (?:have|get)\b", "give me"),
+    (r"^\s*(?:can|could|may) i (?:have|get|please have)\b", "give me"),
     (r"(^|,\s*|;\s*)(?:please\s+)?you\s+(?=(?:take|put|grab|pick|place|move|set|drop|get|bring|stack)\b)", r"\1"),
     (r"(^|\band\s+|,\s*|then\s+)(put|place|drop|set)\s+(in|into|inside|on|onto)\b", r"\1\2 it \3"),
     (r"(^|\band\s+|,\s*|then\s+)(put|place|drop|set)\s+((?:the\s+)?[a-z]+)\s+inside\s*$", r"\1\2 \3 inside it"),
@@ -178,12 +211,14 @@ REPLACEMENTS = (
     ),
     # statements of where a thing should end up: "the banana goes on the plate", "i need the doll in the bowl"
     (
-        r"^\s*i\s+(?:need|want|would like)\s+((?:the|a|an|this|these|those|all|every)\s+[a-z ]+?)\s+"
+        r"^\s*(?:i|we)\s+(?:need|want|would like)\s+((?:the|a|an|this|these|those|all|every|\d+|two|"
+        r"three)\s+[a-z ]+?)\s+"
         r"(in|into|inside|on|onto)\s+",
         r"put \1 \2 ",
     ),
     (
-        r"(^\s*(?:first\s+)?|,\s*(?:and\s+)?(?:then|second(?:ly)?|third(?:ly)?|next|finally|lastly)\s+|"
+        r"(^\s*(?:(?:first|next|then|after that|finally|lastly),?\s+)?|,\s*(?:and\s+)?(?:then|second(?:ly)?|"
+        r"third(?:ly)?|next|finally|lastly)\s+|"
         r";\s*(?:then\s+)?)"
         r"((?:the|a|an|this|these|those|every|all|each|both|everything)\b(?:(?!\b(?:that|which|who|"
         r"then)\b)[a-z ])*?)\s+"
