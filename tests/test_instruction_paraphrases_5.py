@@ -165,8 +165,7 @@ PICK_AND_PLACE = [
         P("knife", "container", "in"),
     ),
     case("Would you pick up the action figure and put it in the bin?", P("doll", "basket", "in")),
-    bug(
-        "refused: the closing remark 'then you're done' is read as a step",
+    case(
         "Put the jar into the bucket, then you're done.",
         P("bottle", "container", "in"),
     ),
@@ -474,8 +473,7 @@ ORDER = [
         "Put the mouse in the basket, then the glue in the basket, then the tape in the basket.",
         Q(P("mouse", "basket", "in"), P("glue", "basket", "in"), P("tape", "basket", "in")),
     ),
-    bug(
-        "refused: the aside 'when you're done' inside 'and then, ..., the bunny in the bowl'",
+    case(
         "Could you put the elephant on the plate and then, when you're done, the bunny in the bowl?",
         Q(P("elephant", "plate", "on"), P("bunny", "bowl", "in")),
     ),

@@ -36,6 +36,8 @@ REPLACEMENTS = (
     (r"\b(that|which|what|who)'s\b", r"\1 is"),
     (r"\bthere's\b", "there is"),
     (r"\byou'll\b", "you will"),
+    (r"\b(you|we|they)'re\b", r"\1 are"),
+    (r"\bi'm\b", "i am"),
     (r"\bi'd\b", "i would"),
     (r"\b(i|we|they)'ve\b", r"\1 have"),
     (r"\bit'll\b", "it will"),
