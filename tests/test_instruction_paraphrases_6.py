@@ -36,6 +36,11 @@ X out", "holding the most", "whichever bowl isn't empty" and one restore wording
 
 The live working tree differed from 4ed1457 only in an uncommitted README.md when this was
 recorded: the same 154 pass there.
+
+Afterwards only the silently wrong goals were fixed (the next commit): six now parse as meant, and
+"put it there" after "the smallest bowl the block will fit in" is refused instead (a placement of
+an object into itself is never meant). The 39 refusals stay marked: this battery remains the
+measurement of wordings the parser was not fixed against (its first-run 77 % is the figure to quote).
 """
 
 from __future__ import annotations
@@ -207,8 +212,7 @@ WORLD_KNOWLEDGE = [
         "Put away anything sharp in the box so nobody cuts themselves.",
         P(sel(SHARP, quantity=("one", "all")), "container", "in"),
     ),
-    bug(
-        "silently wrong: 'her toys' is read as one toy (quantity 'one'), not all of them",
+    case(
         "My niece is visiting; please put her toys in the hamper.",
         P(sel(TOYS, quantity="all"), "basket", "in"),
     ),
@@ -274,8 +278,7 @@ SUPERLATIVES = [
         "I want the biggest bunny!",
         H(sel("bunny", superlative="max")),
     ),
-    bug(
-        "silently wrong: 'Of the bottles,' is dropped: 'the tallest one' selects the tallest object of any kind",
+    case(
         "Of the bottles, put the tallest one in the basket.",
         P(sel("bottle", superlative="max"), "basket", "in"),
     ),
@@ -287,8 +290,7 @@ SUPERLATIVES = [
         "Put the smallest toy in the biggest cup.",
         P(sel(TOYS, superlative="min"), sel("cup", superlative="max"), "in"),
     ),
-    bug(
-        "silently wrong: 'that's the smallest' is dropped: any bowl is put on the plate",
+    case(
         "The bowl that's the smallest — put it on the plate.",
         P(sel("bowl", superlative="min"), "plate", "on"),
     ),
@@ -408,8 +410,7 @@ CONDITIONS = [
         "Put the mouse on the plate if you see one.",
         C("exists", "mouse", P("mouse", "plate", "on")),
     ),
-    bug(
-        "silently wrong: the condition 'No banana? Then' is dropped: the eggplant goes in the bowl unconditionally",
+    case(
         "No banana? Then the eggplant goes in the bowl.",
         C("absent", "banana", P("eggplant", "bowl", "in")),
     ),
@@ -480,8 +481,7 @@ ORDER = [
         "Put the doll in the bowl first and the bunny in the basket second.",
         Q(P("doll", "bowl", "in"), P("bunny", "basket", "in")),
     ),
-    bug(
-        "silently wrong: the step 'After the cube is in the cup,' is dropped: the cup goes on the plate alone",
+    case(
         "After the cube is in the cup, put the cup on the plate.",
         Q(P("block", "cup", "in"), P("cup", "plate", "on")),
     ),
@@ -545,7 +545,7 @@ RELATIONS = [
         P("bunny", sel("bowl", relations=[("matches_colour", None)]), "in"),
     ),
     bug(
-        "silently wrong: 'it' in 'put it there' is read as the bowl (put into itself), not the block",
+        "refused: 'it' in 'put it there' is not resolved to the block (it once put the bowl into itself)",
         "Find the smallest bowl the block will fit in and put it there.",
         P("block", sel("bowl", superlative="min", relations=[("fits", None)]), "in"),
     ),
@@ -639,8 +639,7 @@ OCCLUSION = [
     ),
     case("The glue is hidden under the cover. Drop it into the bowl.", P("glue", "bowl", "in")),
     case("Look, the doll is under the container! Get it out and give it to me.", H("doll")),
-    bug(
-        "silently wrong: 'it' is read as 'up by the box' (anything next to the box), not the tape",
+    case(
         "The tape's been covered up by the box. Move it onto the plate.",
         P("tape", "plate", "on"),
     ),

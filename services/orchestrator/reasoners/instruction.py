@@ -278,7 +278,8 @@ def _parse_sentences(instruction: str) -> Goal:
             last_obj[:] = [question.subject]
             continue
         m = re.match(
-            r"^(?:if so|if yes|if it is|if they are|if there is|if there are|if it does)\b,?\s*(?P<rest>.+)$", sentence
+            r"^(?:if so|if yes|if it is|if they are|if there is|if there are|if it does|then)\b,?\s*(?P<rest>.+)$",
+            sentence,
         )
         if m and asked is not None:
             pieces = re.split(r"[;,]\s*(?:if no|if not|otherwise|else)\b,?\s*", m.group("rest"), maxsplit=1)
@@ -360,6 +361,12 @@ def _yes_no_question(instruction: str, sentence: str, last_obj: list[Selector]) 
         except ReasonerError:
             return None
         return _negate(cond) if negated else cond
+    m = re.match(r"^(?:no|not any) (?P<x>[a-z ]+)$", sentence)
+    if m is not None:  # "No banana? Then ...": asked whether there is none
+        try:
+            return Condition("absent", _selector(instruction, m.group("x"), last_obj))
+        except ReasonerError:
+            return None
     m = re.match(r"^(?:is|are) (?P<there>there )?(?P<x>.+)$", sentence)
     if m is None:
         return None
@@ -588,7 +595,7 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
     if q and q.group("x") not in ("is", "are", "of"):
         texts.append(f"the {q.group('x')} that {q.group('rest')}")
     m = _STATEMENT.match(clause)
-    if m:
+    if m and not re.search(r"\b(?:that|which|who)$", m.group("x")):  # not "the bowl that | is the smallest"
         texts.append(m.group("x"))
     m = re.match(
         r"^(?:i|we) (?:need|want|would like|am looking for|are looking for) (?P<x>(?:the|a|an|some|my|our) .+)$", clause
@@ -598,13 +605,16 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
     texts.append(clause)  # a noun phrase alone
     words = clause.split()
     # else the noun phrase the clause ends with: "the toddler keeps grabbing dangerous things"
-    texts.extend(" ".join(words[i:]) for i in range(1, len(words)) if words[i - 1] not in ("the", "a", "an"))
-    for text in texts:
+    ending = [" ".join(words[i:]) for i in range(1, len(words)) if words[i - 1] not in ("the", "a", "an")]
+    ending = [e for e in ending if not _PREP_SPLIT.match(e) and not re.match(r"(?:up|by|for|with|from|of|at)\b", e)]
+    for text in texts + ending:
         try:
             subject = _selector(instruction, text, last_obj)
         except ReasonerError:
             continue
         useful = subject.odd_one_out or subject.predicates or subject.relations or subject.superlative
+        if text in ending and not (subject.kinds or subject.predicates):
+            continue
         if not subject.pronoun and (not subject.generic or useful):
             return subject
     return None
@@ -950,6 +960,8 @@ def _place(
         if not candidates:
             raise _error(instruction, text, "the destination 'it' refers to nothing named before")
         dest = candidates[0]
+    if obj == dest:
+        raise _error(instruction, text, f"it would put {obj.text!r} into itself; name the object to move")
     last_obj[:] = [obj]
     _DISCOURSE.get().last_place = (prep, dest)
     return Place(obj, dest, _relation(prep, dest))
@@ -1134,10 +1146,11 @@ def _adjectives_first(text: str) -> str:
     )
     if m is None:
         return text
-    plain = set(COLOURS) | set(COLOUR_SYNONYMS) | set(SIZE_WORDS) | {"and", "or"}
+    plain = set(COLOURS) | set(COLOUR_SYNONYMS) | set(SIZE_WORDS) | SMALLEST | BIGGEST | {"and", "or", "the"}
     if not all(w in plain for w in m.group("adj").split()):
         return text
-    return f"{m.group('det') or ''}{m.group('adj')} {m.group('np')}"
+    adjectives = re.sub(r"^the ", "", m.group("adj"))  # "the bowl that is the smallest": the smallest bowl
+    return f"{m.group('det') or ''}{adjectives} {m.group('np')}"
 
 
 _LOCATED = re.compile(
@@ -1379,7 +1392,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             raise _error(instruction, original, f"it names two objects ({w!r} and {sorted(kinds)[0]!r})")
         elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:
             raise _error(instruction, original, f"the word {w!r} is not an attribute the reasoner knows")
-    if plural and quantity == "one" and re.match(r"^(?:the|all|these|those)\b", t):
+    if plural and quantity == "one" and re.match(r"^(?:the|all|these|those|my|your|his|her|our|their)\b", t):
         quantity = "all"
     if quantity == "one" and re.match(r"^(?:the|all)\b", t) and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t):
         quantity = "all"  # "the food": all of it

@@ -45,6 +45,7 @@ REPLACEMENTS = (
     (r"\b(\w+)'s\s+(?=(?:hidden|hiding|under|beneath|underneath|covered|in|on|inside|empty|full)\b)", r"\1 is "),
     (r"\bi'll\b", "i will"),
     (r"\b(?:you've|you have)\b", "you have"),
+    (r"\b(\w+)'s been\b", r"\1 has been"),  # "the tape's been covered"
     (r"(\w)'s\b", r"\1"),  # possessive: "the bunny's colour" -> "the bunny colour"
     # gerunds after "before/after/by/start by/mind": the verb's plain form
     (r"\b(put|set|get|cut)ting\b", r"\1"),
@@ -192,7 +193,8 @@ REPLACEMENTS = (
     (r"\b(?:hand|pass) over\b|\bpass me\b|\bbring me\b", "give me"),
     (r"\bdig (it|them|the [a-z]+) out\b", r"take \1"),
     (
-        r"^\s*of (?:all )?(?:the )?([a-z]+s),\s*(pick|grab|take|get)(?: up)? the (\w+est)(?: one)?\b",
+        r"^\s*(?:out )?of (?:all )?(?:the )?([a-z]+s),\s*(pick|grab|take|get|put|place|move|drop|set)(?: up)? "
+        r"the (\w+est)(?: one)?\b",
         r"\2 the \3 of the \1",
     ),
     (r"\s+(?:that (?:is|are) |which (?:is|are) )?(?:on|from) the table(?=\s+(?:in|into|inside|onto|on|to)\b)", ""),
@@ -298,6 +300,11 @@ REPLACEMENTS = (
     (r"\bi\s+(?:want|need|would\s+like)\s+you\s+to\s+", ""),
     (r"\bgo\s+ahead\s+and\s+", ""),
     (r"\bplease\b,?\s*", ""),
+    # "after the cube is in the cup, put the cup on the plate": that placement first
+    (
+        r"^\s*(?:after|once|as soon as) (the [a-z ]+?) (?:is|are) (in|on|inside|onto) (the [a-z ]+?),\s*",
+        r"put \1 \2 \3, then ",
+    ),
     # after the politeness is gone ("could you empty the plate into the bowl")
     (r"^\s*empty (?:out )?(the [a-z]+) (?=(?:into|in|onto|on)\b)", r"put everything from \1 "),  # its contents
     (r"^\s*(?:do not|never) (?:touch|move|take|disturb) (the [a-z ]+?)\s*[;,:]\s*(.+)$", r"\2 except \1"),
