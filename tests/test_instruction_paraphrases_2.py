@@ -19,10 +19,8 @@ every case here passes now and only the first-run 58 % measures unseen wordings.
 
 from __future__ import annotations
 
-import difflib
-import re
-
 import pytest
+from paraphrase_battery import assert_battery_size, assert_nothing_repeated
 
 # tests/ is on sys.path (rootdir conftest, no package), as for ``fakes``; import the helpers only,
 # never the first file's test functions (pytest would collect them a second time here).
@@ -663,53 +661,11 @@ def test_rejected_with_the_part_not_understood(text, part):
 # -- the battery is new -----------------------------------------------------------------------------
 
 
-def _norm(text: str) -> str:
-    return " ".join(re.findall(r"[a-z0-9']+", text.lower()))
-
-
-def _seen() -> set[str]:
-    import pathlib
-
-    import yaml
-
-    root = pathlib.Path(__file__).resolve().parents[1]
-    probes = {
-        str(yaml.safe_load(p.read_text()).get("instruction", ""))
-        for p in [*root.glob("tasks/*/*.yaml"), *root.glob("tests/heldout_tasks/*.yaml")]
-    }
-    first = {c.values[0] for c in FIRST_CASES} | {r[0] for r in FIRST_REJECTED}
-    return {_norm(t) for t in probes | first if t}
-
-
-def _ours() -> list[str]:
-    return [c.values[0] for c in CASES] + [r[0] for r in REJECTED]
-
-
 def test_battery_size():
-    assert len(CASES) >= 120 and len(REJECTED) >= 10
-    assert len({_norm(t) for t in _ours()}) == len(_ours())  # no duplicates
+    assert_battery_size(CASES, REJECTED, cases_at_least=120, rejected_at_least=10)
 
 
-def _words_apart(a: list[str], b: list[str]) -> int:
-    """The word-level edit distance between two instructions."""
-    row = list(range(len(b) + 1))
-    for i, x in enumerate(a, 1):
-        prev, row[0] = row[0], i
-        for j, y in enumerate(b, 1):
-            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (x != y))
-    return row[-1]
-
-
-def test_no_case_repeats_a_probe_or_a_first_battery_instruction():
-    """None identical, and none near-identical (after normalising case and punctuation: at most one
-    word changed, added or dropped, or 92 % of the characters alike), to a probe, a held-out task
-    or the first battery."""
-    seen = _seen()
-    close = [
-        (t, s)
-        for t in map(_norm, _ours())
-        for s in seen
-        if _words_apart(t.split(), s.split()) <= 1
-        or difflib.SequenceMatcher(None, t, s, autojunk=False).ratio() >= 0.92
-    ]
-    assert not close, close
+def test_no_case_repeats_a_probe_or_an_earlier_battery_instruction():
+    """None identical or near-identical (``paraphrase_battery.near``) to a probe, a held-out task or
+    an instruction of the first battery."""
+    assert_nothing_repeated(CASES, REJECTED, [(FIRST_CASES, FIRST_REJECTED)])

@@ -38,6 +38,7 @@ measures unseen wordings either: quote its first-run 62 %.
 from __future__ import annotations
 
 import pytest
+from paraphrase_battery import assert_battery_size, assert_nothing_repeated
 
 # tests/ is on sys.path (rootdir conftest, no package), as for ``fakes``; import the helpers only,
 # never the other files' test functions (pytest would collect them a second time here).
@@ -67,13 +68,11 @@ from test_instruction_paraphrases_2 import (
     HAZARDS,
     SHARP,
     SOFT,
-    _norm,
 )
 from test_instruction_paraphrases_2 import CASES as SECOND_CASES
 from test_instruction_paraphrases_2 import REJECTED as SECOND_REJECTED
 from test_instruction_paraphrases_3 import CASES as THIRD_CASES
 from test_instruction_paraphrases_3 import REJECTED as THIRD_REJECTED
-from test_instruction_paraphrases_3 import _near
 
 
 @pytest.fixture(autouse=True)
@@ -705,37 +704,13 @@ def test_rejected_with_the_part_not_understood(text, part):
 # -- the battery is new -----------------------------------------------------------------------------
 
 
-def _seen() -> set[str]:
-    """The instructions written before this battery: the probes, the held-out tasks and the first
-    three batteries (cases and refusals)."""
-    import pathlib
-
-    import yaml
-
-    root = pathlib.Path(__file__).resolve().parents[1]
-    probes = {
-        str(yaml.safe_load(p.read_text()).get("instruction", ""))
-        for p in [*root.glob("tasks/*/*.yaml"), *root.glob("tests/heldout_tasks/*.yaml")]
-    }
-    earlier = {c.values[0] for c in FIRST_CASES + SECOND_CASES + THIRD_CASES} | {
-        r[0] for r in FIRST_REJECTED + SECOND_REJECTED + THIRD_REJECTED
-    }
-    return {_norm(t) for t in probes | earlier if t}
-
-
-def _ours() -> list[str]:
-    return [c.values[0] for c in CASES] + [r[0] for r in REJECTED]
-
-
 def test_battery_size():
-    assert len(CASES) == 200 and len(REJECTED) >= 15
-    assert len({_norm(t) for t in _ours()}) == len(_ours())  # no duplicates
+    assert_battery_size(CASES, REJECTED, cases_at_least=200, rejected_at_least=15)
 
 
 def test_no_case_repeats_a_probe_or_an_earlier_battery_instruction():
-    """None identical, and none near-identical (after normalising case and punctuation: at most one
-    word changed, added or dropped, or 92 % of the characters alike), to a probe, a held-out task
-    or an instruction of the first three batteries (the third battery's cheap-bounds-first test)."""
-    seen = _seen()
-    close = [(t, s) for t in map(_norm, _ours()) for s in seen if _near(t, s)]
-    assert not close, close
+    """None identical or near-identical (``paraphrase_battery.near``) to a probe, a held-out task or
+    an instruction of the first three batteries."""
+    assert_nothing_repeated(
+        CASES, REJECTED, [(FIRST_CASES, FIRST_REJECTED), (SECOND_CASES, SECOND_REJECTED), (THIRD_CASES, THIRD_REJECTED)]
+    )
