@@ -43,6 +43,14 @@ def test_different_colour_kind_or_side_words_are_different_objects():
     assert labels(out) == ["green bowl", "green dish"]
 
 
+def test_a_measured_colour_that_flips_does_not_make_a_new_object():
+    # LM2 under label drift: the cup, measured white on the plate, read grey back at its start after the
+    # reset; as a new object its demonstrated move was lost from the replay
+    ids = Identities()
+    ids.observe([det("beaker", 0.58, -0.24, colour="white")])
+    assert labels(ids.observe([det("cup", 0.36, -0.3, colour="grey")])) == ["beaker"]
+
+
 def test_the_nearest_missing_object_of_the_description_is_the_one():
     ids = Identities()
     ids.observe([det("bowl 1", 0.5, 0.3), det("bowl 2", 0.5, -0.3)])

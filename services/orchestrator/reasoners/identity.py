@@ -24,9 +24,13 @@ LABEL_ARGS = ("label", "target_label")
 
 
 def _attributes(d: dict[str, Any]) -> tuple[str | None, str, frozenset[str]]:
-    """What must agree for two labels to name one object: kind, colour, and size/side words."""
-    extra = frozenset(w for w in g.words(d["label"]) if w in g.SIZES or w in {"left", "right"} or w.isdigit())
-    return g.colour_of(d), g.kind_name(d), extra
+    """What must agree for two labels to name one object: kind, and the colour, size and side words of
+    the label. Not perception's measured colour: it flips as light changes (a white cup reads grey in a
+    shadow), while the detector's own words are what tells two such objects apart."""
+    ws = g.words(d["label"])
+    colour = next(("grey" if w == "gray" else w for w in ws if ("grey" if w == "gray" else w) in g.COLOURS), None)
+    extra = frozenset(w for w in ws if w in g.SIZES or w in {"left", "right"} or w.isdigit())
+    return colour, g.kind_name(d), extra
 
 
 class Identities:
