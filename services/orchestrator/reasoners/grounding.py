@@ -10,6 +10,8 @@ import math
 import re
 from typing import Any
 
+from .instruction import LOCATORS
+
 ARTICLES = {"the", "a", "an", "some", "that", "this", "my", "your"}
 NOUN_SYNONYMS: dict[str, set[str]] = {
     "cup": {"mug", "beaker"},
@@ -345,7 +347,7 @@ def select(
 
 
 def _only_locators(sel) -> bool:
-    return bool(sel.relations) and all(r.kind in ("located_in", "located_on") for r in sel.relations)
+    return bool(sel.relations) and all(r.kind in LOCATORS for r in sel.relations)
 
 
 # -- sides, from the robot's point of view (base frame: x forward, +y to the robot's left) -----------
@@ -429,7 +431,7 @@ def _apply_relation(rel, cands, detections, subject, ignore, scores) -> list[dic
         if subject is None:
             return cands
         return [c for c in cands if c["label"] != subject["label"] and is_receptacle(c) and fits(subject, c)]
-    if rel.kind in ("located_in", "located_on"):  # "the doll in the bowl": in (or on) any of the references
+    if rel.kind in LOCATORS:  # "the doll in the bowl": in (or on) any of the references
         refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else []
         held = is_in if rel.kind == "located_in" else (lambda c, r: rests_on(c, r) or is_in(c, r))
         return [c for c in cands if any(c["label"] != r["label"] and held(c, r) for r in refs)]

@@ -93,6 +93,11 @@ MASS_NOUNS = (
 # -- the goal ---------------------------------------------------------------------------------------
 
 
+# the relations that say where an object is now ("the doll in the bowl"): true when it is chosen, not
+# once it has been moved
+LOCATORS = frozenset({"located_in", "located_on"})
+
+
 @dataclasses.dataclass(frozen=True)
 class Relation:
     # next_to | far_from | left_of | right_of | in_front_of | behind | most_items | fewest_items |
@@ -119,6 +124,11 @@ class Selector:
     # side words: "left", "right", "front", "back", "middle" (a label word such as perception's "left
     # bowl", else the geometry from the robot's point of view: left = +y, front = towards the robot)
     words: tuple[str, ...] = ()
+
+    @property
+    def located(self) -> bool:
+        """The phrase says where the object is now ("the doll in the bowl")."""
+        return any(r.kind in LOCATORS for r in self.relations)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -1053,7 +1063,7 @@ def _split_at_preposition(
             first_error = first_error or exc
             continue
         found.append((obj, prep, dest))
-        if not any(r.kind.startswith("located_") for r in dest.relations):
+        if not any(r.kind in LOCATORS for r in dest.relations):
             break
     if found:
         # "put everything on the plate in the basket": the last phrase is where it goes, the one before it

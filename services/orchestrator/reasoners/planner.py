@@ -197,7 +197,7 @@ class Planner:
                     self.locks[key] = holding
                 elif obj_sel.generic or obj_sel.kinds is None or len(objs) > 1:
                     self.locks[key] = holding  # another object of the description is already in hand
-            obj = self._locked(key, objs, everything, holding, where_it_was=_located(obj_sel))
+            obj = self._locked(key, objs, everything, holding, where_it_was=obj_sel.located)
             if obj is None:
                 return self._uncover(obj_sel, dets, holding, avoid=[pre_dest] if pre_dest else [])
             dest = pre_dest or self._resolve_dest(step, dets, holding, held, obj, {obj["label"]})
@@ -311,12 +311,12 @@ class Planner:
         everything = self._all(dets, held)
         objs = g.select(step.obj, everything)
         key = (id(step), "obj")
-        chosen_before = _located(step.obj) and self.locks.get(key) == holding
+        chosen_before = step.obj.located and self.locks.get(key) == holding
         if holding and (chosen_before or any(o["label"] == holding for o in objs)):
             self.locks[key] = holding
             return Finished(f"holding the {holding}, which is {step.obj.text!r}")
         others = [o for o in objs if o["label"] != holding]
-        obj = self._locked(key, others, everything, holding, where_it_was=_located(step.obj))
+        obj = self._locked(key, others, everything, holding, where_it_was=step.obj.located)
         if obj is None:
             return self._uncover(step.obj, dets, holding, avoid=[])
         return PickUp(obj["label"], why=f"the {obj['label']} is {step.obj.text!r}")
@@ -422,8 +422,3 @@ def _beside_contents(dest: Det, dets: list[Det], obj: Det, ignore: set[str]) -> 
             if d > best_d + 1e-6:
                 best, best_d = (round(x - cx, 3), round(y - cy, 3)), d
     return best
-
-
-def _located(sel: Selector) -> bool:
-    """The phrase says where the object is now ("the doll in the bowl"): true only until it is moved."""
-    return any(r.kind in ("located_in", "located_on") for r in sel.relations)
