@@ -20,6 +20,8 @@ from typing import Any
 import pytest
 
 from services.orchestrator.errors import ReasonerError
+from services.orchestrator.reasoners.goal import Exactly
+from services.orchestrator.reasoners.goal import InOrder as Sequence
 from services.orchestrator.reasoners.instruction import (
     Conditional,
     Hold,
@@ -27,7 +29,6 @@ from services.orchestrator.reasoners.instruction import (
     Place,
     Restore,
     Selector,
-    Sequence,
     Stack,
     parse,
 )
@@ -120,10 +121,11 @@ def check_selector(s: Any, spec: Any, where: str) -> list[str]:
         if (set(got) if key == "colours" else got) != want:
             bad.append(f"{where}: {attr} {got!r}, expected {want!r}")
     want_q = spec.get("quantity", "one")
-    if s.quantity not in (want_q if isinstance(want_q, tuple) else (want_q,)):
+    got_q = s.quantity.n if isinstance(s.quantity, Exactly) else str(s.quantity)
+    if got_q not in (want_q if isinstance(want_q, tuple) else (want_q,)):
         bad.append(f"{where}: quantity {s.quantity!r}, expected {want_q!r}")
-    if set(s.words) != set(spec.get("words", ())):
-        bad.append(f"{where}: side words {s.words}, expected {tuple(spec.get('words', ()))}")
+    if set(s.sides) != set(spec.get("words", ())):
+        bad.append(f"{where}: side words {s.sides}, expected {tuple(spec.get('words', ()))}")
     want_rel = spec.get("relations", [])
     if [r.kind for r in s.relations] != [r[0] for r in want_rel]:
         bad.append(f"{where}: relations {[r.kind for r in s.relations]}, expected {[r[0] for r in want_rel]}")

@@ -15,13 +15,13 @@ from pigey_protocol.messages.common import FailureCode
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners import grounding as g
+from services.orchestrator.reasoners.goal import InOrder
 from services.orchestrator.reasoners.instruction import (
     Conditional,
     Hold,
     Imitate,
     Place,
     Restore,
-    Sequence,
     Stack,
     parse,
 )
@@ -78,7 +78,7 @@ def test_on_and_synonyms(text, relation):
 )
 def test_world_knowledge_phrases_map_to_predicates(text, predicate):
     goal = parse(text)
-    assert predicate in goal.obj.predicates and goal.obj.generic and goal.obj.quantity == "one"
+    assert predicate in goal.obj.predicates and goal.obj.generic and goal.obj.one
 
 
 def test_attributes_superlatives_disjunction_and_odd_one_out():
@@ -86,7 +86,7 @@ def test_attributes_superlatives_disjunction_and_odd_one_out():
     assert parse("grab the largest item and set it on the plate").obj.superlative == "max"
     assert parse("move the tiniest thing onto the plate").obj.superlative == "min"
     sel = parse("Pick up a red or a blue object and put it on the plate.").obj
-    assert sel.colours == {"red", "blue"} and sel.quantity == "one"
+    assert sel.colours == {"red", "blue"} and sel.one
     assert parse("put a green or yellow doll on the plate").obj.colours == {"green", "yellow"}
     assert parse("Pick up the object that doesn't belong with the others and put it on the plate.").obj.odd_one_out
     assert parse("take the odd one out and put it on the plate").obj.odd_one_out
@@ -94,16 +94,16 @@ def test_attributes_superlatives_disjunction_and_odd_one_out():
 
 
 def test_quantities_and_exclusion():
-    assert parse("Put exactly 2 objects in the cup.").obj.quantity == 2
-    assert parse("place exactly two items into the cup").obj.quantity == 2
+    assert parse("Put exactly 2 objects in the cup.").obj.count == 2
+    assert parse("place exactly two items into the cup").obj.count == 2
     sel = parse("put everything except the cup in the basket").obj
-    assert sel.quantity == "all" and sel.exclude[0].kinds == {"cup"}
+    assert sel.universal and sel.exclude[0].kinds == {"cup"}
     sel = parse("move all the objects apart from the doll and the mouse into the basket").obj
-    assert sel.quantity == "all" and {tuple(e.kinds) for e in sel.exclude} == {("doll",), ("mouse",)}
+    assert sel.universal and {tuple(e.kinds) for e in sel.exclude} == {("doll",), ("mouse",)}
     assert parse("Pick up a container.").obj.kinds >= {"cup", "bowl", "basket"}
-    assert parse("put all the toys in the basket").obj.quantity == "all"
+    assert parse("put all the toys in the basket").obj.universal
     goal = parse("A child is coming over \u2014 put the items they would want to play with in the basket.")
-    assert goal.obj.quantity == "all" and goal.obj.predicates == ("toy",) and goal.dest.kinds == {"basket"}
+    assert goal.obj.universal and goal.obj.predicates == ("toy",) and goal.dest.kinds == {"basket"}
 
 
 def test_relations_in_destinations():
@@ -140,10 +140,10 @@ def test_relations_in_destinations():
 def test_sides_from_the_robots_point_of_view(text, role, side, relation):
     goal = parse(text)
     sel = getattr(goal, role)
-    assert sel.words == side
+    assert sel.sides == side
     assert [r.kind for r in sel.relations] == ([relation] if relation else [])
     other = goal.dest if role == "obj" else goal.obj
-    assert not other.words and not other.relations  # the side phrase never leaks into the other noun phrase
+    assert not other.sides and not other.relations  # the side phrase never leaks into the other noun phrase
 
 
 def test_colour_matching_wordings_and_pronouns_from_statements():
@@ -178,9 +178,9 @@ def test_conditions_orders_stacks_restore_and_imitation():
     assert isinstance(goal, Conditional) and goal.condition.kind == "exists"
     assert goal.then.dest.kinds == {"plate"} and goal.otherwise.dest.kinds == {"bowl"}
     goal = parse("First pick up the cup and put it on the plate. Then pick up the cup and put it in the basket.")
-    assert isinstance(goal, Sequence) and [s.dest.kinds for s in goal.steps] == [{"plate"}, {"basket"}]
+    assert isinstance(goal, InOrder) and [s.dest.kinds for s in goal.steps] == [{"plate"}, {"basket"}]
     goal = parse("put the cup on the plate, then put it in the basket")
-    assert isinstance(goal, Sequence) and goal.steps[1].obj.kinds == {"cup"}
+    assert isinstance(goal, InOrder) and goal.steps[1].obj.kinds == {"cup"}
     assert isinstance(parse("Stack all the containers. Every container must be in the stack."), Stack)
     assert isinstance(parse("nest the bowls"), Stack)
     assert isinstance(parse("Pick up the doll."), Hold) and isinstance(parse("grab the tape"), Hold)
@@ -191,7 +191,7 @@ def test_conditions_orders_stacks_restore_and_imitation():
 
 
 def _placements(goal) -> list[tuple[set, set, str]]:
-    steps = goal.steps if isinstance(goal, Sequence) else (goal,)
+    steps = goal.steps if isinstance(goal, InOrder) else (goal,)
     return [(set(s.obj.kinds), set(s.dest.kinds), s.relation) for s in steps]
 
 
@@ -242,7 +242,7 @@ def test_a_noun_phrase_is_read_whole_not_from_its_last_known_word():
         parse("Pick up the shiny cup.")
     with pytest.raises(ReasonerError, match="the word 'flurble' is not an attribute"):
         parse("Put the flurble doll cup on the plate.")
-    assert parse("Put the three mugs onto the saucer.").obj.quantity == "all"
+    assert parse("Put the three mugs onto the saucer.").obj.universal
     assert parse("Stack up all the cups.").obj.kinds == {"cup"}
     assert parse("Grab hold of the computer mouse.").obj.kinds == {"mouse"}
 
@@ -256,7 +256,7 @@ def test_a_purpose_said_before_and_adjectives_said_after_the_noun():
     assert big.kinds == {"cup"} and big.size == "large"
     assert parse("Pick up the one that is red.").obj.colours == {"red"}
     cleared = parse("Clear the plate into the bowl.")
-    assert cleared.obj.quantity == "all" and [r.kind for r in cleared.obj.relations] == ["located_on"]
+    assert cleared.obj.universal and [r.kind for r in cleared.obj.relations] == ["located_on"]
 
 
 @pytest.mark.parametrize(
@@ -494,12 +494,12 @@ def test_an_object_named_by_where_it_is_stays_chosen_once_it_is_moved():
     inside["centroid_m"] = [0.62, 0.25, 0.04]
     assert isinstance(planner.next([bowl, inside, outside, plate], None), Finished)
     everything = parse("Put everything on the plate in the basket.")
-    assert everything.obj.quantity == "all" and [r.kind for r in everything.obj.relations] == ["located_on"]
+    assert everything.obj.universal and [r.kind for r in everything.obj.relations] == ["located_on"]
     rim = det("green doll", 0.6, -0.1, z=0.05, ex=(0.12, 0.05, 0.05))  # on the rim: perception sees it outside
     assert [d["label"] for d in g.select(goal.obj, [bowl, rim, outside, plate])][:1] == ["green doll"]  # the nearest
     assert g.select(parse("Put everything in the bowl on the plate.").obj, [bowl, rim, outside, plate]) == []
     out_of = parse("Take everything out of the bowl and put it in the basket.")
-    assert out_of.obj.quantity == "all" and [r.kind for r in out_of.obj.relations] == ["located_in"]
+    assert out_of.obj.universal and [r.kind for r in out_of.obj.relations] == ["located_in"]
     pick = Planner(parse("Pick up the doll in the bowl."))
     assert pick.next([bowl, outside, det("doll", 0.6, -0.22, z=0.04, ex=(0.12, 0.05, 0.05))], None).obj == "doll"
     assert isinstance(pick.next([bowl, outside, det("doll", 0.5, 0, z=0.3)], "doll"), Finished)
@@ -785,7 +785,7 @@ def test_episode_unparseable_instruction_is_a_reasoner_error(tmp_path):
 
 def test_keep_out_clause_and_knowledge_adjectives():
     goal = parse("Put every toy in the basket, but keep dangerous things out of it.")
-    assert goal.obj.quantity == "all" and goal.keep_out[0].predicates == ("hazard",)
+    assert goal.obj.universal and goal.keep_out[0].predicates == ("hazard",)
     assert parse("put the sharp objects in the bowl").obj.kinds == {"scissors", "knife"}
     assert "edible" in parse("put the edible items on the plate").obj.predicates
 
@@ -820,7 +820,7 @@ def test_episode_gives_up_clearly_when_the_only_target_cannot_be_lifted(tmp_path
         ("Nest the bowls inside each other.", Stack),
         ("stack the cups on top of each other", Stack),
         ("pile all the containers up", Stack),
-        ("Put the mug on the plate first, and then put it in the basket.", Sequence),
+        ("Put the mug on the plate first, and then put it in the basket.", InOrder),
         ("Soon I will mix things up while you cannot see. Afterwards put every object back where it was at the start.",
          Restore),
         ("Watch me move things one at a time, then do what I did.", Imitate),

@@ -10,7 +10,7 @@ import math
 import re
 from typing import Any
 
-from .instruction import LOCATORS
+from .goal import LOCATORS, Extreme, Rel
 
 ARTICLES = {"the", "a", "an", "some", "that", "this", "my", "your"}
 NOUN_SYNONYMS: dict[str, set[str]] = {
@@ -309,9 +309,9 @@ def select(
     if sel.size:
         group = list(cands)
         cands = [d for d in cands if _matches_size_word(sel.size, d, group)]
-    for side in sel.words:  # "left", "right", ...: a label word (perception's "left bowl"), else geometry
+    for side in sel.sides:  # "left", "right", ...: a label word (perception's "left bowl"), else geometry
         labelled = [d for d in cands if side in words(d["label"])]
-        cands = labelled or by_side(side, cands, plural=sel.quantity != "one")
+        cands = labelled or by_side(side, cands, plural=not sel.one)
     scores: dict[str, float] = {d["label"]: 1.0 for d in cands}
     if sel.predicates:
         kept = []
@@ -326,13 +326,22 @@ def select(
                 kept.append(d)
                 scores[d["label"]] = strength
         cands = kept
+    if sel.any_of:  # "anything sharp or poisonous": a member of any of them, the strongest first
+        kept = []
+        for d in cands:
+            k = kind_of(d)
+            strength = max((k.has(p) for p in sel.any_of), default=0.0) if k else 0.0
+            if strength >= STRONG:
+                kept.append(d)
+                scores[d["label"]] = scores.get(d["label"], 1.0) * strength
+        cands = kept
     for ex in sel.exclude:
         named = {d["label"] for d in select(ex, detections, subject=subject)}  # "except the cup": every cup
         cands = [d for d in cands if d["label"] not in named]
     before_relations = cands
     for rel in sel.relations:
         cands = _apply_relation(rel, cands, detections, subject, ignore_in_counts | exclude, scores)
-    if not cands and sel.quantity == "one" and before_relations and _only_locators(sel):
+    if not cands and sel.one and before_relations and _only_locators(sel):
         # "the doll in the bowl" when perception sees no doll inside (resting on the rim, say): the doll
         # nearest the bowl, not none (a universal "everything on the plate" stays empty)
         refs = [r for rel in sel.relations for r in select(rel.ref, detections, subject=subject)[:1]]
@@ -340,8 +349,8 @@ def select(
     if sel.odd_one_out:
         cands = odd_one_out(cands)
     if sel.superlative:
-        cands = sorted(cands, key=volume, reverse=sel.superlative == "max")
-    elif not sel.words and not any(r.kind in ORDERING_RELATIONS for r in sel.relations):
+        cands = sorted(cands, key=volume, reverse=sel.superlative is Extreme.MAX)
+    elif not sel.sides and not any(r.kind in ORDERING_RELATIONS for r in sel.relations):
         cands = sorted(cands, key=lambda d: -scores.get(d["label"], 1.0))
     return cands
 
@@ -391,55 +400,92 @@ def towards(side: str, obj: dict[str, Any], ref: dict[str, Any]) -> bool:
     return a >= SIDE_MIN_M and abs(-ay * dx + ax * dy) <= SIDE_CONE * a
 
 
+def _references(rel, cands, detections, subject) -> list[dict[str, Any]]:
+    """The reference objects of ``rel`` (the moved object when it names none), not among ``cands`` when
+    others exist."""
+    refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else ([subject] if subject else [])
+    return [r for r in refs if all(r["label"] != c["label"] for c in cands)] or refs
+
+
+def _on_side(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    side = SIDE_RELATIONS[rel.kind]
+    refs = _references(rel, cands, detections, subject)
+    if not refs:
+        return []
+    ref = refs[0]
+    others = [c for c in cands if c["label"] != ref["label"]]
+    inside = [c for c in others if towards(side, c, ref)]
+    # none in the cone: whatever lies on that side at all, the most clearly sideways first
+    chosen = inside or sorted((c for c in others if along(side, c) > along(side, ref)), key=lambda c: -along(side, c))
+    return sorted(chosen, key=lambda c: xy_distance(c, ref)) if inside else chosen
+
+
+def _by_distance(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    refs = _references(rel, cands, detections, subject)
+    if not refs:
+        return []
+    ref = refs[0]
+    ordered = sorted((c for c in cands if c["label"] != ref["label"]), key=lambda c: xy_distance(c, ref))
+    return ordered if rel.kind is Rel.NEXT_TO else ordered[::-1]
+
+
+def _by_contents(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    counted = [d for d in detections if d["label"] not in ignore]
+    return sorted(cands, key=lambda c: len(contents(c, counted)), reverse=rel.kind is Rel.MOST_ITEMS)
+
+
+def _same_colour(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    ref = subject
+    if rel.ref is not None:
+        refs = select(rel.ref, detections, subject=subject)
+        ref = refs[0] if refs else None
+    if ref is None:
+        return []
+    colour = colour_of(ref)
+    return [c for c in cands if c["label"] != ref["label"] and colour_of(c) == colour]
+
+
+def _fitting(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    if subject is None:
+        return cands
+    return [c for c in cands if c["label"] != subject["label"] and is_receptacle(c) and fits(subject, c)]
+
+
+def _located(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    """ "the doll in the bowl": in (or, for located_on, on or in) any of the references."""
+    refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else []
+    held = is_in if rel.kind is Rel.LOCATED_IN else (lambda c, r: rests_on(c, r) or is_in(c, r))
+    return [c for c in cands if any(c["label"] != r["label"] and held(c, r) for r in refs)]
+
+
+def _emptiness(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    want_empty = rel.kind is Rel.EMPTY
+    return [c for c in cands if (not contents(c, detections, ignore)) == want_empty]
+
+
+# one function per relation kind: (relation, candidates, detections, subject, labels not counted, scores)
+# -> the candidates that satisfy it, in the order it ranks them
+RELATION_FILTERS = {
+    Rel.LEFT_OF: _on_side,
+    Rel.RIGHT_OF: _on_side,
+    Rel.IN_FRONT_OF: _on_side,
+    Rel.BEHIND: _on_side,
+    Rel.NEXT_TO: _by_distance,
+    Rel.FAR_FROM: _by_distance,
+    Rel.MOST_ITEMS: _by_contents,
+    Rel.FEWEST_ITEMS: _by_contents,
+    Rel.MATCHES_COLOUR: _same_colour,
+    Rel.FITS: _fitting,
+    Rel.LOCATED_IN: _located,
+    Rel.LOCATED_ON: _located,
+    Rel.EMPTY: _emptiness,
+    Rel.OCCUPIED: _emptiness,
+}
+assert set(RELATION_FILTERS) == set(Rel), "every relation kind needs a filter"
+
+
 def _apply_relation(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
-    if rel.kind in SIDE_RELATIONS:
-        side = SIDE_RELATIONS[rel.kind]
-        refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else ([subject] if subject else [])
-        refs = [r for r in refs if all(r["label"] != c["label"] for c in cands)] or refs
-        if not refs:
-            return []
-        ref = refs[0]
-        others = [c for c in cands if c["label"] != ref["label"]]
-        inside = [c for c in others if towards(side, c, ref)]
-        # none in the cone: whatever lies on that side at all, the most clearly sideways first
-        chosen = inside or sorted(
-            (c for c in others if along(side, c) > along(side, ref)), key=lambda c: -along(side, c)
-        )
-        return sorted(chosen, key=lambda c: xy_distance(c, ref)) if inside else chosen
-    if rel.kind in ("next_to", "far_from"):
-        refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else ([subject] if subject else [])
-        refs = [r for r in refs if all(r["label"] != c["label"] for c in cands)] or refs
-        if not refs:
-            return []
-        ref = refs[0]
-        ordered = sorted((c for c in cands if c["label"] != ref["label"]), key=lambda c: xy_distance(c, ref))
-        return ordered if rel.kind == "next_to" else ordered[::-1]
-    if rel.kind in ("most_items", "fewest_items"):
-        counted = [d for d in detections if d["label"] not in ignore]
-        ordered = sorted(cands, key=lambda c: len(contents(c, counted)), reverse=rel.kind == "most_items")
-        return ordered
-    if rel.kind == "matches_colour":
-        ref = subject
-        if rel.ref is not None:
-            refs = select(rel.ref, detections, subject=subject)
-            ref = refs[0] if refs else None
-        if ref is None:
-            return []
-        colour = colour_of(ref)
-        return [c for c in cands if c["label"] != ref["label"] and colour_of(c) == colour]
-    if rel.kind == "fits":
-        if subject is None:
-            return cands
-        return [c for c in cands if c["label"] != subject["label"] and is_receptacle(c) and fits(subject, c)]
-    if rel.kind in LOCATORS:  # "the doll in the bowl": in (or on) any of the references
-        refs = select(rel.ref, detections, subject=subject) if rel.ref is not None else []
-        held = is_in if rel.kind == "located_in" else (lambda c, r: rests_on(c, r) or is_in(c, r))
-        return [c for c in cands if any(c["label"] != r["label"] and held(c, r) for r in refs)]
-    if rel.kind == "empty":
-        return [c for c in cands if not contents(c, detections, ignore)]
-    if rel.kind == "occupied":
-        return [c for c in cands if contents(c, detections, ignore)]
-    return cands
+    return RELATION_FILTERS[rel.kind](rel, cands, detections, subject, ignore, scores)
 
 
 def rests_on(obj: dict[str, Any], surface: dict[str, Any]) -> bool:

@@ -16,7 +16,7 @@ The grammar is small and paraphrase-tolerant:
   from the robot's point of view ("the bowl on the left", "the rightmost cup", "the block to the
   left of the cup", "the bowl in front of the plate", "the cup behind the basket", "the middle one"),
   where an object is now ("the doll in the bowl", "everything on the plate", "the mug off the plate")
-- structure: "first ... then ..." and several sentences (:class:`Sequence`), order words inside a
+- structure: "first ... then ..." and several sentences (:class:`InOrder`), order words inside a
   sentence ("..., but first ...", "... last"), "before"/"after"; "if X, A; otherwise B", "A if X",
   "A unless X", "A. If there is no X, B", "Is the mug empty? If so, A" (:class:`Conditional`);
   "restore everything to how it was" (:class:`Restore`); "replay what I demonstrated" (:class:`Imitate`)
@@ -34,6 +34,31 @@ import dataclasses
 import re
 
 from ..errors import ReasonerError
+from .goal import (
+    ALL,
+    LOCATORS,
+    ONE,
+    Condition,
+    Conditional,
+    Exactly,
+    Extreme,
+    Goal,
+    Hold,
+    Imitate,
+    InOrder,
+    Place,
+    Placement,
+    Quantity,
+    Rel,
+    Relation,
+    Restore,
+    Selector,
+    Side,
+    Size,
+    Stack,
+    Step,
+    Test,
+)
 from .knowledge import load, singular
 from .wording import normalise, sentences
 
@@ -90,101 +115,15 @@ MASS_NOUNS = (
 )  # fmt: skip
 
 
-# -- the goal ---------------------------------------------------------------------------------------
+# -- the goal (reasoners/goal.py) -------------------------------------------------------------------
 
 
-# the relations that say where an object is now ("the doll in the bowl"): true when it is chosen, not
-# once it has been moved
-LOCATORS = frozenset({"located_in", "located_on"})
+def _rel(kind: str, ref: Selector | None = None) -> Relation:
+    return Relation(Rel(kind), ref)
 
 
-@dataclasses.dataclass(frozen=True)
-class Relation:
-    # next_to | far_from | left_of | right_of | in_front_of | behind | most_items | fewest_items |
-    # matches_colour | fits | empty | occupied | located_in | located_on (where the object is when chosen:
-    # "the doll in the bowl", "everything on the plate")
-    kind: str
-    ref: Selector | None = None  # the reference object (None with a pronoun: the moved object)
-
-
-@dataclasses.dataclass(frozen=True)
-class Selector:
-    text: str
-    kinds: frozenset[str] | None = None  # allowed kinds (None: any object)
-    colours: frozenset[str] = frozenset()  # any of these
-    size: str | None = None  # a size word the label or the extents must agree with
-    superlative: str | None = None  # "min" | "max" (by size)
-    predicates: tuple[str, ...] = ()  # knowledge predicates (all required)
-    exclude: tuple[Selector, ...] = ()
-    quantity: str | int = "one"  # "one" | "all" | an exact count
-    relations: tuple[Relation, ...] = ()
-    odd_one_out: bool = False
-    pronoun: bool = False  # "it": resolved by the planner to the clause's reference
-    generic: bool = False  # "object", "item", "something": any graspable thing
-    # side words: "left", "right", "front", "back", "middle" (a label word such as perception's "left
-    # bowl", else the geometry from the robot's point of view: left = +y, front = towards the robot)
-    words: tuple[str, ...] = ()
-
-    @property
-    def located(self) -> bool:
-        """The phrase says where the object is now ("the doll in the bowl")."""
-        return any(r.kind in LOCATORS for r in self.relations)
-
-
-@dataclasses.dataclass(frozen=True)
-class Place:
-    obj: Selector
-    dest: Selector
-    # "in" | "on" | beside a reference on the table: "beside" (any side), "left_of", "right_of",
-    # "in_front_of", "behind" (the robot's point of view)
-    relation: str
-    keep_out: tuple[Selector, ...] = ()  # "... but keep the sharp things out of it": cleared from the destination
-
-    @property
-    def target(self) -> Selector:
-        return self.dest
-
-
-@dataclasses.dataclass(frozen=True)
-class Hold:
-    obj: Selector
-
-
-@dataclasses.dataclass(frozen=True)
-class Stack:
-    obj: Selector
-
-
-@dataclasses.dataclass(frozen=True)
-class Condition:
-    kind: str  # "empty" | "occupied" | "exists" | "absent"
-    subject: Selector
-
-
-@dataclasses.dataclass(frozen=True)
-class Conditional:
-    condition: Condition
-    then: Step
-    otherwise: Step | None
-
-
-@dataclasses.dataclass(frozen=True)
-class Sequence:
-    steps: tuple[Step, ...]
-
-
-@dataclasses.dataclass(frozen=True)
-class Restore:
-    pass
-
-
-@dataclasses.dataclass(frozen=True)
-class Imitate:
-    pass
-
-
-Step = Place | Hold | Stack | Conditional | Sequence | Restore | Imitate
-Goal = Step
+def _quantity(q: str | int) -> Quantity:
+    return ONE if q == "one" else ALL if q == "all" else Exactly(int(q))
 
 
 _NO_RULE = "no object knowledge rule matches this description"
@@ -309,7 +248,7 @@ def _parse_sentences(instruction: str) -> Goal:
             asked = None
             continue
         m = re.match(r"^(?:then |next |and )?do the same (?:with|for|to) (?P<x>.+)$", sentence)
-        last = steps[-1].steps[-1] if steps and isinstance(steps[-1], Sequence) else (steps[-1] if steps else None)
+        last = steps[-1].steps[-1] if steps and isinstance(steps[-1], InOrder) else (steps[-1] if steps else None)
         if m and isinstance(last, (Place, Hold)):  # "Put the knife in the box. Then do the same with the scissors."
             obj = _selector(instruction, m.group("x"), last_obj)
             last_obj[:] = [obj]
@@ -344,7 +283,7 @@ def _parse_sentences(instruction: str) -> Goal:
             "expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', "
             "or a restore/replay request",
         )
-    return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
+    return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
 
 
 _MODAL = re.compile(r"\b(?:must|should|make sure|ensure|needs? to|has to|have to)\b")
@@ -374,7 +313,7 @@ def _yes_no_question(instruction: str, sentence: str, last_obj: list[Selector]) 
     m = re.match(r"^(?:no|not any) (?P<x>[a-z ]+)$", sentence)
     if m is not None:  # "No banana? Then ...": asked whether there is none
         try:
-            return Condition("absent", _selector(instruction, m.group("x"), last_obj))
+            return Condition(Test.ABSENT, _selector(instruction, m.group("x"), last_obj))
         except ReasonerError:
             return None
     m = re.match(r"^(?:is|are) (?P<there>there )?(?P<x>.+)$", sentence)
@@ -400,8 +339,8 @@ def _subject_from(cond: Condition, then: Step) -> Condition:
     destination (the object, for "if it is there")."""
     if not cond.subject.pronoun or not isinstance(then, Place):
         return cond
-    subject = then.dest if cond.kind in ("empty", "occupied") else then.obj
-    return Condition(cond.kind, subject)
+    subject = then.dest if cond.test in (Test.EMPTY, Test.OCCUPIED) else then.obj
+    return Condition(cond.test, subject)
 
 
 def _verbless_otherwise(other: str | None) -> str | None:
@@ -412,15 +351,14 @@ def _verbless_otherwise(other: str | None) -> str | None:
 
 
 def _negate(cond: Condition) -> Condition:
-    opposite = {"empty": "occupied", "occupied": "empty", "exists": "absent", "absent": "exists"}
-    return Condition(opposite[cond.kind], cond.subject)
+    return cond.negated()
 
 
-def _in_order(first: Step, second: Step) -> Sequence:
+def _in_order(first: Step, second: Step) -> InOrder:
     steps: list[Step] = []
     for step in (first, second):
-        steps.extend(step.steps if isinstance(step, Sequence) else (step,))
-    return Sequence(tuple(steps))
+        steps.extend(step.steps if isinstance(step, InOrder) else (step,))
+    return InOrder(tuple(steps))
 
 
 def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: list[Selector]) -> Step | None:
@@ -489,8 +427,8 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         then = _actions(instruction, m.group("then"), last_obj, cond.subject)
         other = _verbless_otherwise(m.group("else"))
         otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
-        if cond.kind == "absent" and otherwise is None:  # "if there is no X, B": B is the fallback
-            return Conditional(Condition("exists", cond.subject), None, then)  # type: ignore[arg-type]
+        if cond.test is Test.ABSENT and otherwise is None:  # "if there is no X, B": B is the fallback
+            return Conditional(Condition(Test.EXISTS, cond.subject), None, then)  # type: ignore[arg-type]
         if negated:
             then, otherwise = otherwise, then
         return Conditional(cond, then, otherwise)
@@ -636,20 +574,20 @@ def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[C
         r"^there (?:is not|are not) (?:an?|any)\b\s*(?P<x>.*)$", t
     )
     if m:
-        return Condition("absent", _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.ABSENT, _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(
         r"^there (?:is|are) (?:already )?(?:something|anything|stuff|items?|objects?|things?) (?:already )?"
         r"(?:in|on|inside) (?P<x>.+)$",
         t,
     )
     if m:  # "unless there is already something in the bowl"
-        return Condition("occupied", _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.OCCUPIED, _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(r"^there (?:is|are) nothing (?:in|on|inside) (?P<x>.+)$", t)
     if m:  # "if there is nothing in it"
-        return Condition("empty", _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.EMPTY, _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(r"^there (?:is|are) (?P<x>.+)$", t)
     if m:
-        return Condition("exists", _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.EXISTS, _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(
         r"^(?P<x>.+?) (?:is|are|looks|seems) (?P<neg>not )?(?P<state>empty|full|occupied|filled|free|clear)$", t
     )
@@ -657,17 +595,17 @@ def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[C
         subject = _selector(instruction, m.group("x"), last_obj)
         empty = m.group("state") in ("empty", "free", "clear")
         negated = bool(m.group("neg"))
-        return Condition("empty" if empty else "occupied", subject), negated
+        return Condition(Test.EMPTY if empty else "occupied", subject), negated
     m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:nothing|no \w+)(?: (?:in|on|inside) it)?$", t)
     if m:
-        return Condition("empty", _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.EMPTY, _selector(instruction, m.group("x"), last_obj)), False
     m = re.match(
         r"^(?P<x>.+?) (?:already )?(?:has|have|contains|holds) (?:something|anything|an? \w+|items?|objects?|stuff)"
         r"(?: (?:in|on|inside)(?: it)?)?(?: already)?$",
         t,
     )
     if m:
-        return Condition("occupied", _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.OCCUPIED, _selector(instruction, m.group("x"), last_obj)), False
     raise _error(instruction, text, "conditions can test 'the X is empty/full', 'there is (no) X'")
 
 
@@ -736,7 +674,7 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
         kept.append(markers[i])
     steps, kept = _means_dropped(steps, kept)
     steps = _reordered(steps, kept)  # parsed in the order said (for "it"), done in the order asked
-    return steps[0] if len(steps) == 1 else Sequence(tuple(steps))
+    return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
 
 
 def _means_dropped(steps: list[Step], markers: list[str]) -> tuple[list[Step], list[str]]:
@@ -842,16 +780,16 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
     if m:
         obj = _selector(instruction, m.group("obj"), last_obj)
         plural = re.search(r"s$", m.group("obj").strip()) is not None
-        if m.group("dest") and obj.quantity == "one" and not plural and not obj.generic:
+        if m.group("dest") and obj.one and not plural and not obj.generic:
             dest = _selector(
                 instruction, m.group("dest"), last_obj, reference=obj
             )  # "stack the red block on the blue one"
             last_obj[:] = [obj]
-            return Place(obj, dest, "in" if m.group("prep") in PREP_IN else "on")
+            return Place(obj, dest, Placement.IN if m.group("prep") in PREP_IN else Placement.ON)
         if m.group("dest"):
             _selector(instruction, m.group("dest"), last_obj)  # "stack the plates in the dishwasher": say so
-        if obj.quantity == "one":
-            obj = dataclasses.replace(obj, quantity="all")
+        if obj.one:
+            obj = dataclasses.replace(obj, quantity=ALL)
         last_obj[:] = [obj]
         return Stack(obj)
     m = re.match(rf"^(?P<verb>{PICK})\s+(?P<rest>.+)$", text)
@@ -911,10 +849,10 @@ def _both(instruction: str, text: str, last_obj: list[Selector]) -> Selector | N
         return None
     named = _conjoined(instruction, text, last_obj)
     if not named or not all(
-        n.colours == frozenset() and n.size is None and not n.superlative and not n.words for n in named
+        n.colours == frozenset() and n.size is None and not n.superlative and not n.sides for n in named
     ):
         return None
-    return Selector(text, kinds=frozenset().union(*(n.kinds or () for n in named)), quantity="all")
+    return Selector(text, kinds=frozenset().union(*(n.kinds or () for n in named)), quantity=ALL)
 
 
 def _antecedent(instruction: str, obj: Selector, named: list[Selector]) -> Selector:
@@ -924,13 +862,13 @@ def _antecedent(instruction: str, obj: Selector, named: list[Selector]) -> Selec
         return obj
     for candidate in named:
         if not candidate.pronoun:
-            return dataclasses.replace(candidate, quantity="all") if obj.quantity == "all" else candidate
+            return dataclasses.replace(candidate, quantity=ALL) if obj.universal else candidate
     raise _error(instruction, obj.text, "'it' refers to nothing named before; name the object")
 
 
 def _place(
     instruction: str, text: str, last_obj: list[Selector], context: Selector | None, default_obj: Selector | None = None
-) -> Place | Sequence:
+) -> Place | InOrder:
     m = re.match(rf"^{PLACE}\s+(?P<rest>.+)$", text)
     assert m
     rest = m.group("rest")
@@ -945,7 +883,7 @@ def _place(
     if split is None:
         raise _error(instruction, text, "expected 'put <object> in/on/next to <destination>'")
     obj, prep, dest = split
-    if dest.exclude and not obj.exclude and obj.quantity == "all":  # "put everything in the basket except the mouse"
+    if dest.exclude and not obj.exclude and obj.universal:  # "put everything in the basket except the mouse"
         obj, dest = dataclasses.replace(obj, exclude=dest.exclude), dataclasses.replace(dest, exclude=())
     also = _conjoined(instruction, dest.text, last_obj) if prep not in PLACE_SIDES.values() else []
     if also and not obj.pronoun:  # "put the knife in the box and the scissors (too)": both go in the box
@@ -953,7 +891,7 @@ def _place(
         relation = _relation(prep, dest)
         _DISCOURSE.get().last_place = (prep, dest)
         last_obj[:] = [more[-1]]
-        return Sequence(tuple(Place(o, dest, relation) for o in (obj, *more)))
+        return InOrder(tuple(Place(o, dest, relation) for o in (obj, *more)))
     named = _conjoined(instruction, obj.text, last_obj)
     if named:  # "put the knife and the scissors in the box"
         both = _both(instruction, obj.text, last_obj)
@@ -961,7 +899,7 @@ def _place(
             last_obj[:] = [both]
             return Place(both, dest, _relation(prep, dest))
         last_obj[:] = [named[-1]]  # "the red block and the blue cup": one placement each, in the order named
-        return Sequence(tuple(Place(o, dest, _relation(prep, dest)) for o in named))
+        return InOrder(tuple(Place(o, dest, _relation(prep, dest)) for o in named))
     # "grab the cup and put it ...": the picked object; else the one named before; else the condition's
     # subject ("if there is a knife, put it in the box")
     obj = _antecedent(instruction, obj, [c for c in (default_obj, *last_obj[:1], context) if c is not None])
@@ -1018,16 +956,16 @@ def _split_at_side(instruction: str, rest: str, last_obj: list[Selector]) -> tup
     return obj, PLACE_SIDES[m.group("rel")], ref
 
 
-def _relation(prep: str, dest: Selector) -> str:
+def _relation(prep: str, dest: Selector) -> Placement:
     if prep in PLACE_SIDES.values():
-        return prep
+        return Placement(prep)
     if prep in PREP_IN:
-        return "in"
+        return Placement.IN
     if prep in PREP_ON:
-        return "on"
+        return Placement.ON
     kinds = dest.kinds or frozenset()
     k = load()
-    return "in" if kinds and all(k.kinds[x].receptacle == "in" for x in kinds) else "on"
+    return Placement.IN if kinds and all(k.kinds[x].receptacle == "in" for x in kinds) else Placement.ON
 
 
 _PREP_SPLIT = re.compile(r"\b(into|inside|within|onto|atop|upon|in|on|over|to)\b")
@@ -1182,10 +1120,10 @@ def _located(instruction: str, text: str, last_obj: list[Selector]) -> Selector 
         where = _selector(instruction, m.group("where"), last_obj)
     except ReasonerError:
         return None
-    if head.pronoun or where.pronoun or where.quantity != "one" or where.generic:
+    if head.pronoun or where.pronoun or not where.one or where.generic:
         return None
     kind = "located_in" if m.group("prep") in (*PREP_IN, "out of") else "located_on"  # from/off: in or on
-    return dataclasses.replace(head, text=text, relations=(*head.relations, Relation(kind, where)))
+    return dataclasses.replace(head, text=text, relations=(*head.relations, _rel(kind, where)))
 
 
 def _selector(instruction: str, text: str, last_obj: list[Selector], reference: Selector | None = None) -> Selector:
@@ -1196,7 +1134,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     if t in PRONOUNS or t in {"that one", "this one", "the same one", "the same object"}:
         return Selector(original, pronoun=True)
     if re.fullmatch(r"(?:all|each|both|every one) of (?:them|those|these)|them all|all of it", t):
-        return Selector(original, pronoun=True, quantity="all")  # "move all of them": every one of what was named
+        return Selector(original, pronoun=True, quantity=ALL)  # "move all of them": every one of what was named
     t = re.sub(r"^(?:what|whatever|whichever)\b", "something", t)  # "pick up what a child would sleep with"
     # locators that only say where the object is now: "the doll from the bowl", "the block hidden under the box"
     t = re.sub(
@@ -1235,46 +1173,46 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t = _ODD.sub(" ", t)
     m = _SIDE_OF.search(t)
     if m:
-        relations.append(Relation(SIDE_TOKENS[m.group("side")], _selector(instruction, m.group("x"), last_obj)))
+        relations.append(_rel(SIDE_TOKENS[m.group("side")], _selector(instruction, m.group("x"), last_obj)))
         t = t[: m.start()]
     for pattern, kind in ((_NEXT_TO, "next_to"), (_FAR, "far_from")):
         m = pattern.search(t)
         if m:
-            relations.append(Relation(kind, _selector(instruction, m.group("x"), last_obj)))
+            relations.append(_rel(kind, _selector(instruction, m.group("x"), last_obj)))
             t = t[: m.start()]
     m = _MOST.search(t)
     if m:
         relations.append(
-            Relation("most_items" if m.group("which").startswith(("most", "greatest")) else "fewest_items")
+            _rel("most_items" if m.group("which").startswith(("most", "greatest")) else "fewest_items")
         )
         t = t[: m.start()]
     m = _FULLEST.search(t)
     if m:
         relations.append(
-            Relation("most_items" if m.group(0).startswith(("fullest", "most", "busiest")) else "fewest_items")
+            _rel("most_items" if m.group(0).startswith(("fullest", "most", "busiest")) else "fewest_items")
         )
         t = _FULLEST.sub(" ", t)
     m = _MATCH.search(t)
     if m:
         ref_text = re.sub(r"\b(?:its|their|his|her) colou?rs?\b|\bit\b|\bthem\b", "", m.group("x")).strip()
         ref = _selector(instruction, ref_text, last_obj) if ref_text else None
-        relations.append(Relation("matches_colour", ref))
+        relations.append(_rel("matches_colour", ref))
         t = t[: m.start()]
     m = _HOLDS_IT.search(t)
     if m:  # "the smallest container that can hold it": one it fits in
-        relations.append(Relation("fits", None))
+        relations.append(_rel("fits", None))
         t = t[: m.start()]
     m = _FITS.search(t)
     capacity = re.search(r"\bfits?\b|\b(?:can|could|will|would) (?:still )?(?:go|be put)\b", m.group(0)) if m else None
     if m and m.group("who") not in {"that", "which"} and capacity:
-        relations.append(Relation("fits", None))
+        relations.append(_rel("fits", None))
         t = t[: m.start()]
     m = re.search(r"\s*(?:that|which) (?:is|are) not (?:empty|free|clear)$", t)
     if m:
-        relations.append(Relation("occupied"))
+        relations.append(_rel("occupied"))
         t = t[: m.start()]
     if _EMPTY.search(t) and not re.search(r"\bempty\b.*\b(?:of|out)\b", t):
-        relations.append(Relation("empty"))
+        relations.append(_rel("empty"))
         t = _EMPTY.sub(" ", t)
     m = re.search(r"\s*(?:that|which) (?:is|are) not (?P<x>[a-z ]+)$", t)
     if m and k.predicates_for(m.group("x")):  # "everything that isn't sharp": the sharp things excluded
@@ -1282,10 +1220,10 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         t = t[: m.start()]
     m = _OCCUPIED.search(t)
     if m:
-        relations.append(Relation("occupied"))
+        relations.append(_rel("occupied"))
         t = t[: m.start()]
     if re.search(r"\b(?:occupied|full|filled|non-empty)\b", t):
-        relations.append(Relation("occupied"))
+        relations.append(_rel("occupied"))
         t = re.sub(r"\b(?:that is |which is )?(?:occupied|full|filled|non-empty)\b", " ", t)
     t = re.sub(r"\s+", " ", t).strip()
     m = _KNOWLEDGE_CLAUSE.match(t)
@@ -1416,13 +1354,13 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
         text=original,
         kinds=frozenset(kinds) if kinds else None,
         colours=frozenset(colours),
-        size=size,
-        superlative=superlative,
+        size=Size(size) if size else None,
+        superlative=Extreme(superlative) if superlative else None,
         predicates=tuple(predicates),
         exclude=tuple(exclude),
-        quantity=quantity,
+        quantity=_quantity(quantity),
         relations=tuple(relations),
         odd_one_out=odd,
         generic=generic,
-        words=tuple(dict.fromkeys(sides)),
+        sides=tuple(Side(x) for x in dict.fromkeys(sides)),
     )

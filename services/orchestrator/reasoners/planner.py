@@ -25,7 +25,7 @@ from typing import Any
 
 from ..errors import ReasonerError
 from . import grounding as g
-from .instruction import Conditional, Hold, Place, Selector, Sequence, Stack
+from .goal import Conditional, Hold, InOrder, Place, Placement, Rel, Selector, Stack, Test
 from .knowledge import STRONG
 
 Det = dict[str, Any]
@@ -95,26 +95,25 @@ class Planner:
     # -- steps -------------------------------------------------------------------------------------
 
     def _step(self, step, dets: list[Det], holding: str | None, held: Det | None) -> Action:
-        if isinstance(step, Sequence):
-            i = self.seq_index.get(id(step), 0)
-            while True:
-                action = self._step(step.steps[i], dets, holding, held)
-                if not isinstance(action, Finished) or i == len(step.steps) - 1:
-                    return action
-                i += 1
-                self.seq_index[id(step)] = i
-        if isinstance(step, Conditional):
-            branch = step.then if self._holds(step, dets, holding, held) else step.otherwise
-            if branch is None:
-                return Finished("the condition does not hold, so there is nothing to do")
-            return self._step(branch, dets, holding, held)
-        if isinstance(step, Place):
-            return self._place(step, dets, holding, held)
-        if isinstance(step, Hold):
-            return self._hold(step, dets, holding, held)
-        if isinstance(step, Stack):
-            return self._stack(step, dets, holding, held)
-        raise ReasonerError(f"the planner cannot carry out {type(step).__name__}")
+        run = self._STEPS.get(type(step))
+        if run is None:
+            raise ReasonerError(f"the planner cannot carry out {type(step).__name__}")
+        return run(self, step, dets, holding, held)
+
+    def _in_order(self, step: InOrder, dets: list[Det], holding: str | None, held: Det | None) -> Action:
+        i = self.seq_index.get(id(step), 0)
+        while True:
+            action = self._step(step.steps[i], dets, holding, held)
+            if not isinstance(action, Finished) or i == len(step.steps) - 1:
+                return action
+            i += 1
+            self.seq_index[id(step)] = i
+
+    def _conditional(self, step: Conditional, dets: list[Det], holding: str | None, held: Det | None) -> Action:
+        branch = step.then if self._holds(step, dets, holding, held) else step.otherwise
+        if branch is None:
+            return Finished("the condition does not hold, so there is nothing to do")
+        return self._step(branch, dets, holding, held)
 
     def _all(self, dets: list[Det], held: Det | None) -> list[Det]:
         return dets + ([held] if held else [])
@@ -128,14 +127,14 @@ class Planner:
         if holding:
             movers.add(holding)
         subjects = g.select(cond.subject, dets, exclude=movers, ignore_in_counts=movers)
-        if cond.kind == "exists":
+        if cond.test is Test.EXISTS:
             return bool(subjects)
-        if cond.kind == "absent":
+        if cond.test is Test.ABSENT:
             return not subjects
         if not subjects:
             raise ReasonerError(f"the condition names {cond.subject.text!r}, which perception does not report")
         inside = g.contents(subjects[0], dets, ignore=movers)
-        return not inside if cond.kind == "empty" else bool(inside)
+        return not inside if cond.test is Test.EMPTY else bool(inside)
 
     # -- locking a choice --------------------------------------------------------------------------
 
@@ -162,9 +161,9 @@ class Planner:
 
     def _resolve_dest(self, step: Place, dets, holding, held, subject: Det | None, movers: set[str]) -> Det:
         key = (id(step), "dest")
-        needs_subject = any(r.kind in ("fits", "matches_colour") for r in step.dest.relations)
+        needs_subject = any(r.kind in (Rel.FITS, Rel.MATCHES_COLOUR) for r in step.dest.relations)
         cands = g.select(step.dest, dets, subject=subject, exclude=movers, ignore_in_counts=movers)
-        if step.relation == "in":
+        if step.relation is Placement.IN:
             cands = [c for c in cands if not (g.kind_of(c) and g.kind_of(c).cover)] or cands
         if needs_subject and subject is None:
             cands = []
@@ -177,7 +176,7 @@ class Planner:
     def _place(self, step: Place, dets: list[Det], holding, held) -> Action:
         everything = self._all(dets, held)
         obj_sel = step.obj
-        dest_needs_subject = any(r.kind in ("fits", "matches_colour") for r in step.dest.relations)
+        dest_needs_subject = any(r.kind in (Rel.FITS, Rel.MATCHES_COLOUR) for r in step.dest.relations)
         pre_dest = None
         if not dest_needs_subject:
             movers = {holding} if holding else set()  # the moved object does not count in "an empty plate"
@@ -190,7 +189,7 @@ class Planner:
         objs = g.select(obj_sel, everything, exclude=exclude)
         if obj_sel.generic and pre_dest is not None:  # "an object": not one that holds things for the destination
             objs = [o for o in objs if o["label"] != pre_dest["label"]]
-        if obj_sel.quantity == "one":
+        if obj_sel.one:
             key = (id(step), "obj")
             if holding and any(o["label"] == holding for o in objs) and self.locks.get(key) != holding:
                 if self.locks.get(key) is None or not any(o["label"] == self.locks[key] for o in objs):
@@ -216,8 +215,8 @@ class Planner:
             )
         dest = pre_dest or self._resolve_dest(step, dets, holding, held, objs[0] if objs else None, set())
         objs = [o for o in objs if o["label"] != dest["label"]]
-        if isinstance(obj_sel.quantity, int):
-            return self._count(step, obj_sel.quantity, objs, dest, dets, holding)
+        if obj_sel.count is not None:
+            return self._count(step, obj_sel.count, objs, dest, dets, holding)
         # universal: every object of the description, and nothing that does not belong
         wanted = {o["label"] for o in objs}
         clear = None if step.relation in g.PLACE_SIDES else self._clear(step, dest, dets, wanted, holding, objs)
@@ -342,7 +341,7 @@ class Planner:
                     continue  # nested out of sight after the robot placed it
                 missing = above if top is None else below
                 raise ReasonerError(f"the {missing} of the stack is no longer detected")
-            if above != holding and g.placed(top, base, "on"):
+            if above != holding and g.placed(top, base, Placement.ON):
                 continue
             return Move(above, below, why=f"stack the {above} onto the {below}")
         return Finished(f"every one of {step.obj.text!r} is in one stack: {' <- '.join(order)}")
@@ -391,6 +390,15 @@ class Planner:
             at=(x, y, 0.0),
             why=f"no {sel.text!r} in sight: it may be under the {choice['label']}; lift that aside and look again",
         )
+
+    # one method per step type (the goal module's Step union)
+    _STEPS = {
+        InOrder: _in_order,
+        Conditional: _conditional,
+        Place: _place,
+        Hold: _hold,
+        Stack: _stack,
+    }
 
 
 MAX_OFFSET_M = 0.04
