@@ -284,7 +284,12 @@ def to_json(goal: Step | None) -> Any:
     if goal is None:
         return None
     if isinstance(goal, Place):
-        out = {"step": "place", "obj": _sel_json(goal.obj), "relation": str(goal.relation), "dest": _sel_json(goal.dest)}
+        out = {
+            "step": "place",
+            "obj": _sel_json(goal.obj),
+            "relation": str(goal.relation),
+            "dest": _sel_json(goal.dest),
+        }
         if goal.keep_out:
             out["keep_out"] = [_sel_json(s) for s in goal.keep_out]
         return out

@@ -29,7 +29,6 @@ The grammar is small and paraphrase-tolerant:
 
 from __future__ import annotations
 
-import contextvars
 import dataclasses
 import re
 
@@ -129,7 +128,8 @@ def _quantity(q: str | int) -> Quantity:
 _NO_RULE = "no object knowledge rule matches this description"
 
 
-def _error(instruction: str, part: str, why: str) -> ReasonerError:
+def _error(ctx: ParseContext | str, part: str, why: str) -> ReasonerError:
+    instruction = ctx if isinstance(ctx, str) else ctx.instruction
     return ReasonerError(f"the offline reasoner did not understand {part!r} in {instruction!r}: {why}")
 
 
@@ -163,20 +163,20 @@ _IMITATE = re.compile(
 )
 
 
-_BY_MEANING = contextvars.ContextVar("by_meaning", default=False)
-
-
 @dataclasses.dataclass
-class _Discourse:
-    """What the instruction said so far that a later clause leaves out: the latest placement ("put the
-    scissors in too": the same destination) and a purpose stated ("I need to cut some string, hand me
-    something for that")."""
+class ParseContext:
+    """Everything a clause may need from the rest of the instruction, passed explicitly: the instruction
+    (for messages), the objects named so far (``named[0]`` is what "it" refers back to), the latest
+    placement ("put the scissors in too": the same destination), a purpose stated ("I need to cut some
+    string, hand me something for that"), whether descriptive clauses may be read by meaning (the
+    embedding fallback), and what the reader corrected or skipped (``notes``, shown in the trace)."""
 
+    instruction: str
+    by_meaning: bool = False
+    named: list[Selector] = dataclasses.field(default_factory=list)
     last_place: tuple[str, Selector] | None = None
     purpose: str | None = None
-
-
-_DISCOURSE: contextvars.ContextVar[_Discourse] = contextvars.ContextVar("discourse")
+    notes: list[str] = dataclasses.field(default_factory=list)
 
 
 def parse(instruction: str) -> Goal:
@@ -187,44 +187,33 @@ def parse(instruction: str) -> Goal:
     covers (so a trial reading, such as splitting at the wrong "to", never succeeds by a guess).
     """
     try:
-        return _parse(instruction)
+        return _parse_sentences(ParseContext(instruction))
     except ReasonerError as first:
         if _NO_RULE not in str(first):
             raise
-        token = _BY_MEANING.set(True)
         try:
-            return _parse(instruction)
+            return _parse_sentences(ParseContext(instruction, by_meaning=True))
         except ReasonerError:
             raise first from None
-        finally:
-            _BY_MEANING.reset(token)
 
 
-def _parse(instruction: str) -> Goal:
-    token = _DISCOURSE.set(_Discourse())
-    try:
-        return _parse_sentences(instruction)
-    finally:
-        _DISCOURSE.reset(token)
-
-
-def _parse_sentences(instruction: str) -> Goal:
+def _parse_sentences(ctx: ParseContext) -> Goal:
+    instruction = ctx.instruction
     text = normalise(instruction)
     if not text:
-        raise _error(instruction, instruction, "the instruction is empty")
+        raise _error(ctx, instruction, "the instruction is empty")
     if _RESTORE.search(text):
         return Restore()
     if _IMITATE.search(text):
         return Imitate()
     steps: list[Step] = []
-    last_obj: list[Selector] = []
     unused: list[str] = []
     asked: Condition | None = None  # "Is the mug empty? If so, ...": the question is the condition
     for sentence in sentences(text):
-        question = _yes_no_question(instruction, sentence, last_obj)
+        question = _yes_no_question(ctx, sentence)
         if question is not None:
             asked = question
-            last_obj[:] = [question.subject]
+            ctx.named[:] = [question.subject]
             continue
         m = re.match(
             r"^(?:if so|if yes|if it is|if they are|if there is|if there are|if it does|then)\b,?\s*(?P<rest>.+)$",
@@ -233,8 +222,8 @@ def _parse_sentences(instruction: str) -> Goal:
         if m and asked is not None:
             pieces = re.split(r"[;,]\s*(?:if no|if not|otherwise|else)\b,?\s*", m.group("rest"), maxsplit=1)
             then_text, else_text = pieces[0], (pieces[1] if len(pieces) > 1 else None)
-            then = _actions(instruction, then_text, last_obj, asked.subject)
-            otherwise = _actions(instruction, else_text, last_obj, asked.subject) if else_text else None
+            then = _actions(ctx, then_text, asked.subject)
+            otherwise = _actions(ctx, else_text, asked.subject) if else_text else None
             steps.append(Conditional(asked, then, otherwise))  # "If yes, A; if no, B."
             asked = None
             continue
@@ -243,15 +232,15 @@ def _parse_sentences(instruction: str) -> Goal:
             sentence,
         )
         if m and asked is not None:
-            otherwise = _actions(instruction, m.group("rest"), last_obj, asked.subject)
+            otherwise = _actions(ctx, m.group("rest"), asked.subject)
             steps.append(Conditional(asked, None, otherwise))  # type: ignore[arg-type]
             asked = None
             continue
         m = re.match(r"^(?:then |next |and )?do the same (?:with|for|to) (?P<x>.+)$", sentence)
         last = steps[-1].steps[-1] if steps and isinstance(steps[-1], InOrder) else (steps[-1] if steps else None)
         if m and isinstance(last, (Place, Hold)):  # "Put the knife in the box. Then do the same with the scissors."
-            obj = _selector(instruction, m.group("x"), last_obj)
-            last_obj[:] = [obj]
+            obj = _selector(ctx, m.group("x"))
+            ctx.named[:] = [obj]
             steps.append(dataclasses.replace(last, obj=obj))
             continue
         m = re.match(
@@ -261,15 +250,13 @@ def _parse_sentences(instruction: str) -> Goal:
         )
         if m and steps and isinstance(steps[-1], Conditional) and steps[-1].otherwise is None:
             cond = steps[-1]  # "If X, A. Otherwise, B."
-            otherwise = _actions(instruction, m.group("rest"), last_obj, cond.condition.subject)
+            otherwise = _actions(ctx, m.group("rest"), cond.condition.subject)
             steps[-1] = Conditional(cond.condition, cond.then, otherwise)
             continue
-        step = _sentence(instruction, sentence, steps, last_obj)
+        step = _sentence(ctx, sentence, steps)
         if step is None:
             if steps and _SEQUENCING.match(sentence):  # "... Then dance.": an order it cannot follow
-                raise _error(
-                    instruction, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'"
-                )
+                raise _error(ctx, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'")
             unused.append(sentence)
             continue
         if isinstance(step, Conditional) and step.then is None and steps:  # "A. If there is no X, B": A else B
@@ -278,7 +265,7 @@ def _parse_sentences(instruction: str) -> Goal:
     if not steps:
         part = unused[0] if unused else text
         raise _error(
-            instruction,
+            ctx,
             part,
             "expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', "
             "or a restore/replay request",
@@ -299,21 +286,21 @@ _LEADING_EXCLUSION = re.compile(
 )
 
 
-def _yes_no_question(instruction: str, sentence: str, last_obj: list[Selector]) -> Condition | None:
+def _yes_no_question(ctx: ParseContext, sentence: str) -> Condition | None:
     """ "is the mug empty", "are there any knives": a condition asked, when it reads as one."""
     m = re.match(
         r"^(?:check|see|find out|look|tell me|verify) (?:whether|if) (?P<statement>.+?)(?: or not)?$", sentence
     )
     if m is not None:  # "check whether the bowl is empty": the same question, as a statement
         try:
-            cond, negated = _condition(instruction, m.group("statement"), last_obj)
+            cond, negated = _condition(ctx, m.group("statement"))
         except ReasonerError:
             return None
         return _negate(cond) if negated else cond
     m = re.match(r"^(?:no|not any) (?P<x>[a-z ]+)$", sentence)
     if m is not None:  # "No banana? Then ...": asked whether there is none
         try:
-            return Condition(Test.ABSENT, _selector(instruction, m.group("x"), last_obj))
+            return Condition(Test.ABSENT, _selector(ctx, m.group("x")))
         except ReasonerError:
             return None
     m = re.match(r"^(?:is|are) (?P<there>there )?(?P<x>.+)$", sentence)
@@ -328,7 +315,7 @@ def _yes_no_question(instruction: str, sentence: str, last_obj: list[Selector]) 
             return None
         statement = f"{parts.group('subject')} is {parts.group('state')}"
     try:
-        cond, negated = _condition(instruction, statement, last_obj)
+        cond, negated = _condition(ctx, statement)
     except ReasonerError:
         return None
     return _negate(cond) if negated else cond
@@ -361,22 +348,22 @@ def _in_order(first: Step, second: Step) -> InOrder:
     return InOrder(tuple(steps))
 
 
-def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: list[Selector]) -> Step | None:
+def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | None:
     s = _SEQUENCING.sub("", sentence)
     m = re.match(rf"^(?P<context>.+?), (?P<rest>{_VERB}.+)$", s)
     if m and _PURPOSE.match(m.group("context")):  # the purpose first, for "something for that" in the action
-        _DISCOURSE.get().purpose = _PURPOSE.match(m.group("context")).group("purpose")
-    s = _with_purpose(s)
+        ctx.purpose = _PURPOSE.match(m.group("context")).group("purpose")
+    s = _with_purpose(ctx, s)
     # "unless C, A" / "A unless C[, in which case B]": A when C does not hold
     m = re.match(r"^unless (?P<cond>.+?), (?P<then>.+)$", s) or re.match(
         r"^(?P<then>.+?),? unless (?P<cond>.+?)(?:,? in which case,? (?P<else>.+))?$", s
     )
     if m:
-        cond, negated = _condition(instruction, m.group("cond"), last_obj)
-        then = _actions(instruction, m.group("then"), last_obj, cond.subject)
+        cond, negated = _condition(ctx, m.group("cond"))
+        then = _actions(ctx, m.group("then"), cond.subject)
         cond = _subject_from(cond, then)
         other = m.groupdict().get("else")
-        otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
+        otherwise = _actions(ctx, other, cond.subject) if other else None
         return Conditional(cond if negated else _negate(cond), then, otherwise)
     # "A if C[; otherwise B]": the condition after the action
     m = re.match(
@@ -385,11 +372,11 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         s,
     )
     if m:
-        cond, negated = _condition(instruction, m.group("cond"), last_obj)
-        then = _actions(instruction, m.group("then"), last_obj, cond.subject)
+        cond, negated = _condition(ctx, m.group("cond"))
+        then = _actions(ctx, m.group("then"), cond.subject)
         cond = _subject_from(cond, then)
         other = _verbless_otherwise(m.group("else"))
-        otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
+        otherwise = _actions(ctx, other, cond.subject) if other else None
         return Conditional(_negate(cond) if negated else cond, then, otherwise)
     # order by "before"/"after": "before you A, B" (B first), "A after you B" (B first)
     m = re.match(r"^before (?:you |that )?(?P<later>.+?), (?P<sooner>.+)$", s) or re.match(
@@ -401,21 +388,19 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         )
     if m:  # parsed in the order said, so "it" refers back: "move the bowl ..., but only after ... in it"
         said = sorted(("sooner", "later"), key=m.start)
-        done = {role: _actions(instruction, m.group(role), last_obj, None) for role in said}
+        done = {role: _actions(ctx, m.group(role), None) for role in said}
         return _in_order(done["sooner"], done["later"])
     m = _LEADING_EXCLUSION.match(s)
     if m and re.match(rf"^{_VERB}", m.group("rest")):
-        step = _actions(instruction, m.group("rest"), last_obj, None)
+        step = _actions(ctx, m.group("rest"), None)
         if isinstance(step, (Place, Hold, Stack)):
-            excluded = tuple(
-                _selector(instruction, x, last_obj) for x in re.split(r"\s+(?:and|or|nor)\s+|,\s*", m.group("x"))
-            )
+            excluded = tuple(_selector(ctx, x) for x in re.split(r"\s+(?:and|or|nor)\s+|,\s*", m.group("x")))
             return dataclasses.replace(step, obj=dataclasses.replace(step.obj, exclude=(*step.obj.exclude, *excluded)))
         return step
     # "the doll is under the box; fetch it": a statement, then the action
     m = re.match(rf"^(?P<said>[^;]+); (?P<rest>{_VERB}.+)$", s)
     if m:
-        _note_subject(instruction, m.group("said"), last_obj)
+        _note_subject(ctx, m.group("said"))
         s = m.group("rest")
     m = re.match(
         rf"^if (?P<cond>.+?)(?:, | (?={_VERB}))(?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not|"
@@ -423,10 +408,10 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         s,
     )
     if m:
-        cond, negated = _condition(instruction, m.group("cond"), last_obj)
-        then = _actions(instruction, m.group("then"), last_obj, cond.subject)
+        cond, negated = _condition(ctx, m.group("cond"))
+        then = _actions(ctx, m.group("then"), cond.subject)
         other = _verbless_otherwise(m.group("else"))
-        otherwise = _actions(instruction, other, last_obj, cond.subject) if other else None
+        otherwise = _actions(ctx, other, cond.subject) if other else None
         if cond.test is Test.ABSENT and otherwise is None:  # "if there is no X, B": B is the fallback
             return Conditional(Condition(Test.EXISTS, cond.subject), None, then)  # type: ignore[arg-type]
         if negated:
@@ -438,7 +423,7 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
         for i in range(1, len(parts)):
             rest = ", ".join(parts[i:])
             if re.match(rf"^(?:{PICK}|{PLACE}|{STACK})\b", rest):
-                _note_subject(instruction, ", ".join(parts[:i]), last_obj)  # "the block is covered, pick it up"
+                _note_subject(ctx, ", ".join(parts[:i]))  # "the block is covered, pick it up"
                 s = rest
                 break
         else:
@@ -446,12 +431,12 @@ def _sentence(instruction: str, sentence: str, previous: list[Step], last_obj: l
                 return None  # a constraint restating the goal ("every container must be in the stack")
             if re.match(r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to) [a-z]", s) and not _STATEMENT.match(s):
                 try:  # "doll in the bowl please", "banana in the bowl first, then ...": placements without a verb
-                    return _actions(instruction, f"put {s}", last_obj, None)
+                    return _actions(ctx, f"put {s}", None)
                 except ReasonerError:
                     pass
-            _note_subject(instruction, s, last_obj)
+            _note_subject(ctx, s)
             return None
-    return _actions(instruction, s, last_obj, None)
+    return _actions(ctx, s, None)
 
 
 _STATEMENT = re.compile(
@@ -491,15 +476,15 @@ _FOR_THAT = re.compile(
 )
 
 
-def _with_purpose(text: str) -> str:
+def _with_purpose(ctx: ParseContext, text: str) -> str:
     """ "hand me something for that" after "I need to cut some string": something to cut some string."""
-    purpose = _DISCOURSE.get().purpose
+    purpose = ctx.purpose
     if purpose is None:
         return text
     return _FOR_THAT.sub(lambda m: f"{m.group('head')} to {purpose}", text)
 
 
-def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> None:
+def _note_subject(ctx: ParseContext, sentence: str) -> None:
     """A statement or question without an action names what a later "it" refers to: "the elephant is
     hidden under the box", "I hid the doll under the box", "under the box is the block", "which is the
     biggest bowl?", "one of these is not like the others", or a fronted noun phrase ("the mouse, put it
@@ -508,15 +493,15 @@ def _note_subject(instruction: str, sentence: str, last_obj: list[Selector]) -> 
     for clause in clauses:
         m = _PURPOSE.match(clause.strip())
         if m:
-            _DISCOURSE.get().purpose = m.group("purpose")
+            ctx.purpose = m.group("purpose")
     for clause in reversed(clauses):
-        subject = _subject_of(instruction, clause.strip(), last_obj)
+        subject = _subject_of(ctx, clause.strip())
         if subject is not None:
-            last_obj[:] = [subject]
+            ctx.named[:] = [subject]
             return
 
 
-def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Selector | None:
+def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
     texts: list[str] = []
     if _ODD_STATEMENT.match(clause) or (
         re.match(r"^(?:there is|there are|one|something)\b", clause) and _ODD.search(clause)
@@ -557,7 +542,7 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
     ending = [e for e in ending if not _PREP_SPLIT.match(e) and not re.match(r"(?:up|by|for|with|from|of|at)\b", e)]
     for text in texts + ending:
         try:
-            subject = _selector(instruction, text, last_obj)
+            subject = _selector(ctx, text)
         except ReasonerError:
             continue
         useful = subject.odd_one_out or subject.predicates or subject.relations or subject.superlative
@@ -568,45 +553,45 @@ def _subject_of(instruction: str, clause: str, last_obj: list[Selector]) -> Sele
     return None
 
 
-def _condition(instruction: str, text: str, last_obj: list[Selector]) -> tuple[Condition, bool]:
+def _condition(ctx: ParseContext, text: str) -> tuple[Condition, bool]:
     t = text.strip()
     m = re.match(r"^(?:there (?:is|are) )?(?:no|not any|none)\b\s*(?P<x>.*)$", t) or re.match(
         r"^there (?:is not|are not) (?:an?|any)\b\s*(?P<x>.*)$", t
     )
     if m:
-        return Condition(Test.ABSENT, _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.ABSENT, _selector(ctx, m.group("x"))), False
     m = re.match(
         r"^there (?:is|are) (?:already )?(?:something|anything|stuff|items?|objects?|things?) (?:already )?"
         r"(?:in|on|inside) (?P<x>.+)$",
         t,
     )
     if m:  # "unless there is already something in the bowl"
-        return Condition(Test.OCCUPIED, _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.OCCUPIED, _selector(ctx, m.group("x"))), False
     m = re.match(r"^there (?:is|are) nothing (?:in|on|inside) (?P<x>.+)$", t)
     if m:  # "if there is nothing in it"
-        return Condition(Test.EMPTY, _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.EMPTY, _selector(ctx, m.group("x"))), False
     m = re.match(r"^there (?:is|are) (?P<x>.+)$", t)
     if m:
-        return Condition(Test.EXISTS, _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.EXISTS, _selector(ctx, m.group("x"))), False
     m = re.match(
         r"^(?P<x>.+?) (?:is|are|looks|seems) (?P<neg>not )?(?P<state>empty|full|occupied|filled|free|clear)$", t
     )
     if m:
-        subject = _selector(instruction, m.group("x"), last_obj)
+        subject = _selector(ctx, m.group("x"))
         empty = m.group("state") in ("empty", "free", "clear")
         negated = bool(m.group("neg"))
         return Condition(Test.EMPTY if empty else "occupied", subject), negated
     m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:nothing|no \w+)(?: (?:in|on|inside) it)?$", t)
     if m:
-        return Condition(Test.EMPTY, _selector(instruction, m.group("x"), last_obj)), False
+        return Condition(Test.EMPTY, _selector(ctx, m.group("x"))), False
     m = re.match(
         r"^(?P<x>.+?) (?:already )?(?:has|have|contains|holds) (?:something|anything|an? \w+|items?|objects?|stuff)"
         r"(?: (?:in|on|inside)(?: it)?)?(?: already)?$",
         t,
     )
     if m:
-        return Condition(Test.OCCUPIED, _selector(instruction, m.group("x"), last_obj)), False
-    raise _error(instruction, text, "conditions can test 'the X is empty/full', 'there is (no) X'")
+        return Condition(Test.OCCUPIED, _selector(ctx, m.group("x"))), False
+    raise _error(ctx, text, "conditions can test 'the X is empty/full', 'there is (no) X'")
 
 
 _KEEP_OUT = re.compile(
@@ -615,12 +600,12 @@ _KEEP_OUT = re.compile(
 )
 
 
-def _actions(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
+def _actions(ctx: ParseContext, text: str, context: Selector | None) -> Step:
     """One clause, possibly "A, then B" / "A and then B"."""
     m = _KEEP_OUT.search(text)
     if m and m.start() > 0:
-        keep_out = _selector(instruction, m.group("x"), last_obj)
-        step = _actions(instruction, text[: m.start()], last_obj, context)
+        keep_out = _selector(ctx, m.group("x"))
+        step = _actions(ctx, text[: m.start()], context)
         if isinstance(step, Place):
             return dataclasses.replace(step, keep_out=(*step.keep_out, keep_out))
         return step
@@ -661,16 +646,16 @@ def _actions(instruction: str, text: str, last_obj: list[Selector], context: Sel
     for i, p in enumerate(parts):
         m = re.match(r"^do the same (?:with|for|to) (?P<x>.+)$", p.strip(" ,"))
         if m and steps and isinstance(steps[-1], (Place, Hold)):  # "..., then do the same with the glue"
-            obj = _selector(instruction, m.group("x"), last_obj)
-            last_obj[:] = [obj]
+            obj = _selector(ctx, m.group("x"))
+            ctx.named[:] = [obj]
             steps.append(dataclasses.replace(steps[-1], obj=obj))
             kept.append(markers[i])
             continue
         m = re.match(r"^(?:find|locate|look for|spot|identify)\s+(?P<x>.+)$", p.strip(" ,"))
         if m and i < len(parts) - 1:  # "find the bowl the same colour as the bunny and put the bunny in it"
-            last_obj[:] = [_selector(instruction, m.group("x"), last_obj)]
+            ctx.named[:] = [_selector(ctx, m.group("x"))]
             continue
-        steps.append(_action(instruction, p.strip(" ,"), last_obj, context))
+        steps.append(_action(ctx, p.strip(" ,"), context))
         kept.append(markers[i])
     steps, kept = _means_dropped(steps, kept)
     steps = _reordered(steps, kept)  # parsed in the order said (for "it"), done in the order asked
@@ -767,7 +752,7 @@ def _split_second_placements(text: str) -> list[str]:
     return [*out, text[start:]]
 
 
-def _action(instruction: str, text: str, last_obj: list[Selector], context: Selector | None) -> Step:
+def _action(ctx: ParseContext, text: str, context: Selector | None) -> Step:
     text = re.sub(
         rf"^({STACK}\b.*?)\s+(?:(?:inside|into|in|on top of|onto|on|atop)\s+(?:each other|one another)|"
         r"one (?:inside|into|in|onto|on|atop) (?:the other|another))$|"
@@ -778,63 +763,61 @@ def _action(instruction: str, text: str, last_obj: list[Selector], context: Sele
     )
     m = re.match(rf"^{STACK}\s+(?P<obj>.+?)(?:\s+(?P<prep>on|onto|in|into|inside)\s+(?P<dest>.+))?(?: up)?$", text)
     if m:
-        obj = _selector(instruction, m.group("obj"), last_obj)
+        obj = _selector(ctx, m.group("obj"))
         plural = re.search(r"s$", m.group("obj").strip()) is not None
         if m.group("dest") and obj.one and not plural and not obj.generic:
-            dest = _selector(
-                instruction, m.group("dest"), last_obj, reference=obj
-            )  # "stack the red block on the blue one"
-            last_obj[:] = [obj]
+            dest = _selector(ctx, m.group("dest"), reference=obj)  # "stack the red block on the blue one"
+            ctx.named[:] = [obj]
             return Place(obj, dest, Placement.IN if m.group("prep") in PREP_IN else Placement.ON)
         if m.group("dest"):
-            _selector(instruction, m.group("dest"), last_obj)  # "stack the plates in the dishwasher": say so
+            _selector(ctx, m.group("dest"))  # "stack the plates in the dishwasher": say so
         if obj.one:
             obj = dataclasses.replace(obj, quantity=ALL)
-        last_obj[:] = [obj]
+        ctx.named[:] = [obj]
         return Stack(obj)
     m = re.match(rf"^(?P<verb>{PICK})\s+(?P<rest>.+)$", text)
     if m:
         rest = m.group("rest")
         m2 = re.match(rf"^(?P<obj>.+?),?\s+(?:and\s+|then\s+|to\s+)+(?P<place>{PLACE}\b.*)$", rest)
         if m2:
-            saved = list(last_obj)
+            saved = list(ctx.named)
             try:
-                obj = _selector(instruction, re.sub(r"\s+up$", "", m2.group("obj")), last_obj)
-                obj = _antecedent(instruction, obj, [*last_obj[:1], *([context] if context else [])])
-                last_obj[:] = [obj]
-                return _place(instruction, m2.group("place"), last_obj, context, default_obj=obj)
+                obj = _selector(ctx, re.sub(r"\s+up$", "", m2.group("obj")))
+                obj = _antecedent(ctx, obj, [*ctx.named[:1], *([context] if context else [])])
+                ctx.named[:] = [obj]
+                return _place(ctx, m2.group("place"), context, default_obj=obj)
             except ReasonerError:
                 # "something to stick the pieces back together": a purpose clause, not a second action
-                last_obj[:] = saved
+                ctx.named[:] = saved
                 if not re.match(r"^to\s", rest[m2.end("obj") :].strip(" ,")):
                     raise
         # "take the cup to the basket" / "grab the doll and drop it in the bowl" without a place verb
         split = None
         if m.group("verb") in ("take", "get"):
             try:
-                split = _split_at_preposition(instruction, rest, last_obj, allow=PREP_IN | PREP_ON | PREP_TO)
+                split = _split_at_preposition(ctx, rest, allow=PREP_IN | PREP_ON | PREP_TO)
             except ReasonerError:
                 split = None
         if split is not None:
             obj, prep, dest = split
-            last_obj[:] = [obj]
+            ctx.named[:] = [obj]
             return Place(obj, dest, _relation(prep, dest))
-        obj = _selector(instruction, re.sub(r"\s+up$", "", rest), last_obj)
-        obj = _antecedent(instruction, obj, [*last_obj[:1], *([context] if context else [])])
-        last_obj[:] = [obj]
+        obj = _selector(ctx, re.sub(r"\s+up$", "", rest))
+        obj = _antecedent(ctx, obj, [*ctx.named[:1], *([context] if context else [])])
+        ctx.named[:] = [obj]
         return Hold(obj)
     if re.match(rf"^{PLACE}\b", text):
-        return _place(instruction, text, last_obj, context)
-    raise _error(instruction, text, "expected a clause starting with a verb such as pick up, put, place or stack")
+        return _place(ctx, text, context)
+    raise _error(ctx, text, "expected a clause starting with a verb such as pick up, put, place or stack")
 
 
-def _conjoined(instruction: str, text: str, last_obj: list[Selector]) -> list[Selector]:
+def _conjoined(ctx: ParseContext, text: str) -> list[Selector]:
     """ "the knife and the scissors": the named objects, when each part names a kind; else []."""
     parts = [p for p in re.split(r",\s*(?:and\s+)?|\s+and\s+", text) if p.strip()]
     if len(parts) < 2:
         return []
     try:
-        named = [_selector(instruction, p, last_obj) for p in parts]
+        named = [_selector(ctx, p) for p in parts]
     except ReasonerError:
         return []
     if any(n.pronoun or n.generic or not n.kinds or n.exclude or n.relations for n in named):
@@ -842,12 +825,12 @@ def _conjoined(instruction: str, text: str, last_obj: list[Selector]) -> list[Se
     return named
 
 
-def _both(instruction: str, text: str, last_obj: list[Selector]) -> Selector | None:
+def _both(ctx: ParseContext, text: str) -> Selector | None:
     """ "the elephant and the rabbit": every object of the named kinds, when the parts are plain kind names
     (with attributes, "the red block and the blue cup", a placement says one at a time)."""
     if not re.search(r"\band\b", text):
         return None
-    named = _conjoined(instruction, text, last_obj)
+    named = _conjoined(ctx, text)
     if not named or not all(
         n.colours == frozenset() and n.size is None and not n.superlative and not n.sides for n in named
     ):
@@ -855,7 +838,7 @@ def _both(instruction: str, text: str, last_obj: list[Selector]) -> Selector | N
     return Selector(text, kinds=frozenset().union(*(n.kinds or () for n in named)), quantity=ALL)
 
 
-def _antecedent(instruction: str, obj: Selector, named: list[Selector]) -> Selector:
+def _antecedent(ctx: ParseContext, obj: Selector, named: list[Selector]) -> Selector:
     """ "it" in "get it": the first of ``named`` (the object named before, in an earlier action or statement,
     else the condition's subject), when there is one."""
     if not obj.pronoun:
@@ -863,55 +846,55 @@ def _antecedent(instruction: str, obj: Selector, named: list[Selector]) -> Selec
     for candidate in named:
         if not candidate.pronoun:
             return dataclasses.replace(candidate, quantity=ALL) if obj.universal else candidate
-    raise _error(instruction, obj.text, "'it' refers to nothing named before; name the object")
+    raise _error(ctx, obj.text, "'it' refers to nothing named before; name the object")
 
 
 def _place(
-    instruction: str, text: str, last_obj: list[Selector], context: Selector | None, default_obj: Selector | None = None
+    ctx: ParseContext, text: str, context: Selector | None, default_obj: Selector | None = None
 ) -> Place | InOrder:
     m = re.match(rf"^{PLACE}\s+(?P<rest>.+)$", text)
     assert m
     rest = m.group("rest")
     # "put it in the Y" after a pick: the pronoun is the picked object
     try:
-        split = _split_at_preposition(instruction, rest, last_obj, context=context)
+        split = _split_at_preposition(ctx, rest, context=context)
     except ReasonerError:
         split = None
         if not _SIDE_PLACE.match(rest) and not _IMPLICIT_DEST.match(rest):
             raise
-    split = split or _split_at_side(instruction, rest, last_obj) or _same_destination(instruction, rest, last_obj)
+    split = split or _split_at_side(ctx, rest) or _same_destination(ctx, rest)
     if split is None:
-        raise _error(instruction, text, "expected 'put <object> in/on/next to <destination>'")
+        raise _error(ctx, text, "expected 'put <object> in/on/next to <destination>'")
     obj, prep, dest = split
     if dest.exclude and not obj.exclude and obj.universal:  # "put everything in the basket except the mouse"
         obj, dest = dataclasses.replace(obj, exclude=dest.exclude), dataclasses.replace(dest, exclude=())
-    also = _conjoined(instruction, dest.text, last_obj) if prep not in PLACE_SIDES.values() else []
+    also = _conjoined(ctx, dest.text) if prep not in PLACE_SIDES.values() else []
     if also and not obj.pronoun:  # "put the knife in the box and the scissors (too)": both go in the box
         dest, more = also[0], also[1:]
         relation = _relation(prep, dest)
-        _DISCOURSE.get().last_place = (prep, dest)
-        last_obj[:] = [more[-1]]
+        ctx.last_place = (prep, dest)
+        ctx.named[:] = [more[-1]]
         return InOrder(tuple(Place(o, dest, relation) for o in (obj, *more)))
-    named = _conjoined(instruction, obj.text, last_obj)
+    named = _conjoined(ctx, obj.text)
     if named:  # "put the knife and the scissors in the box"
-        both = _both(instruction, obj.text, last_obj)
+        both = _both(ctx, obj.text)
         if both is not None:
-            last_obj[:] = [both]
+            ctx.named[:] = [both]
             return Place(both, dest, _relation(prep, dest))
-        last_obj[:] = [named[-1]]  # "the red block and the blue cup": one placement each, in the order named
+        ctx.named[:] = [named[-1]]  # "the red block and the blue cup": one placement each, in the order named
         return InOrder(tuple(Place(o, dest, _relation(prep, dest)) for o in named))
     # "grab the cup and put it ...": the picked object; else the one named before; else the condition's
     # subject ("if there is a knife, put it in the box")
-    obj = _antecedent(instruction, obj, [c for c in (default_obj, *last_obj[:1], context) if c is not None])
+    obj = _antecedent(ctx, obj, [c for c in (default_obj, *ctx.named[:1], context) if c is not None])
     if dest.pronoun:  # "put the banana in it": the condition's subject, else the object named before
-        candidates = [c for c in (context, *last_obj[:1]) if c is not None and not c.pronoun and c != obj]
+        candidates = [c for c in (context, *ctx.named[:1]) if c is not None and not c.pronoun and c != obj]
         if not candidates:
-            raise _error(instruction, text, "the destination 'it' refers to nothing named before")
+            raise _error(ctx, text, "the destination 'it' refers to nothing named before")
         dest = candidates[0]
     if obj == dest:
-        raise _error(instruction, text, f"it would put {obj.text!r} into itself; name the object to move")
-    last_obj[:] = [obj]
-    _DISCOURSE.get().last_place = (prep, dest)
+        raise _error(ctx, text, f"it would put {obj.text!r} into itself; name the object to move")
+    ctx.named[:] = [obj]
+    ctx.last_place = (prep, dest)
     return Place(obj, dest, _relation(prep, dest))
 
 
@@ -920,18 +903,18 @@ _IMPLICIT_DEST = re.compile(
 )
 
 
-def _same_destination(instruction: str, rest: str, last_obj: list[Selector]) -> tuple[Selector, str, Selector] | None:
+def _same_destination(ctx: ParseContext, rest: str) -> tuple[Selector, str, Selector] | None:
     """ "put the scissors in too", "the tape there as well": where the placement before it went."""
     m = _IMPLICIT_DEST.match(rest)
     if m is None:
         return None
-    before = _DISCOURSE.get().last_place
-    if before is None and m.group("prep") is None and last_obj and not last_obj[0].pronoun:
-        before = ("in", last_obj[0])  # "Which bowl has the fewest things? Put the mouse there."
+    before = ctx.last_place
+    if before is None and m.group("prep") is None and ctx.named and not ctx.named[0].pronoun:
+        before = ("in", ctx.named[0])  # "Which bowl has the fewest things? Put the mouse there."
     if before is None:
-        raise _error(instruction, rest, "it names no destination, and no placement before it says where")
+        raise _error(ctx, rest, "it names no destination, and no placement before it says where")
     prep = {"on top": "on"}.get(m.group("prep") or "", m.group("prep") or before[0])
-    return _selector(instruction, m.group("obj"), last_obj), prep, before[1]
+    return _selector(ctx, m.group("obj")), prep, before[1]
 
 
 _SIDE_PLACE = re.compile(
@@ -945,14 +928,14 @@ PLACE_SIDES = {
 }  # fmt: skip
 
 
-def _split_at_side(instruction: str, rest: str, last_obj: list[Selector]) -> tuple[Selector, str, Selector] | None:
+def _split_at_side(ctx: ParseContext, rest: str) -> tuple[Selector, str, Selector] | None:
     """ "the cup next to the plate", "the banana to the left of the bowl": a place on the table beside a
     reference object (Place.relation "beside", "left_of", "right_of", "in_front_of" or "behind")."""
     m = _SIDE_PLACE.match(rest)
     if m is None:
         return None
-    obj = _selector(instruction, m.group("obj"), last_obj)
-    ref = _selector(instruction, m.group("dest"), last_obj, reference=obj)
+    obj = _selector(ctx, m.group("obj"))
+    ref = _selector(ctx, m.group("dest"), reference=obj)
     return obj, PLACE_SIDES[m.group("rel")], ref
 
 
@@ -972,9 +955,8 @@ _PREP_SPLIT = re.compile(r"\b(into|inside|within|onto|atop|upon|in|on|over|to)\b
 
 
 def _split_at_preposition(
-    instruction: str,
+    ctx: ParseContext,
     rest: str,
-    last_obj: list[Selector],
     *,
     allow: set[str] | None = None,
     context: Selector | None = None,
@@ -995,8 +977,8 @@ def _split_at_preposition(
         if re.search(r"\b(?:is|are|sits|sit|lies|lie|was|were)$|\s(?:that|which)$", obj_text):
             continue  # "the cup that is on the plate": the preposition belongs to the object
         try:
-            obj = _selector(instruction, obj_text, last_obj)
-            dest = _selector(instruction, dest_text, last_obj, reference=obj)
+            obj = _selector(ctx, obj_text)
+            dest = _selector(ctx, dest_text, reference=obj)
         except ReasonerError as exc:
             first_error = first_error or exc
             continue
@@ -1108,7 +1090,7 @@ _LOCATED = re.compile(
 )
 
 
-def _located(instruction: str, text: str, last_obj: list[Selector]) -> Selector | None:
+def _located(ctx: ParseContext, text: str) -> Selector | None:
     """ "the doll in the bowl", "everything on the plate", "the block that is in the cup": the object
     described by where it is now (a ``located_in``/``located_on`` relation), when both phrases are plain
     noun phrases; else None (the caller reads the text as one phrase)."""
@@ -1116,8 +1098,8 @@ def _located(instruction: str, text: str, last_obj: list[Selector]) -> Selector 
     if m is None or _EXCLUDE.search(m.group("head")):  # "all the toys except the one in the bowl": the exclusion's
         return None
     try:
-        head = _selector(instruction, m.group("head"), last_obj)
-        where = _selector(instruction, m.group("where"), last_obj)
+        head = _selector(ctx, m.group("head"))
+        where = _selector(ctx, m.group("where"))
     except ReasonerError:
         return None
     if head.pronoun or where.pronoun or not where.one or where.generic:
@@ -1126,7 +1108,7 @@ def _located(instruction: str, text: str, last_obj: list[Selector]) -> Selector 
     return dataclasses.replace(head, text=text, relations=(*head.relations, _rel(kind, where)))
 
 
-def _selector(instruction: str, text: str, last_obj: list[Selector], reference: Selector | None = None) -> Selector:
+def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -> Selector:
     original = text.strip(" ,")
     t = " " + original + " "
     t = re.sub(r"\b(?:on|from|in) the table\b|\bin the scene\b|\bover there\b|\bhere\b", " ", t)
@@ -1145,10 +1127,10 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     )
     t = re.sub(r"\b(?:a\s+)?(?:piece|pair|bit|kind|sort|type)\s+of\s+", "", t)
     t = _adjectives_first(t)
-    located = _located(instruction, t, last_obj)
+    located = _located(ctx, t)
     if located is not None:
         return located
-    both = _both(instruction, original, last_obj)
+    both = _both(ctx, original)
     if both is not None:
         return both
     t = re.sub(
@@ -1166,25 +1148,23 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     if m:
         for part in re.split(r",\s*(?:and\s+)?|\s+and\s+|\s+or\s+|\s+nor\s+", m.group("x")):
             if part.strip():
-                exclude.append(_selector(instruction, part, last_obj))
+                exclude.append(_selector(ctx, part))
         t = t[: m.start()].strip()
     if _ODD.search(t):
         odd = True
         t = _ODD.sub(" ", t)
     m = _SIDE_OF.search(t)
     if m:
-        relations.append(_rel(SIDE_TOKENS[m.group("side")], _selector(instruction, m.group("x"), last_obj)))
+        relations.append(_rel(SIDE_TOKENS[m.group("side")], _selector(ctx, m.group("x"))))
         t = t[: m.start()]
     for pattern, kind in ((_NEXT_TO, "next_to"), (_FAR, "far_from")):
         m = pattern.search(t)
         if m:
-            relations.append(_rel(kind, _selector(instruction, m.group("x"), last_obj)))
+            relations.append(_rel(kind, _selector(ctx, m.group("x"))))
             t = t[: m.start()]
     m = _MOST.search(t)
     if m:
-        relations.append(
-            _rel("most_items" if m.group("which").startswith(("most", "greatest")) else "fewest_items")
-        )
+        relations.append(_rel("most_items" if m.group("which").startswith(("most", "greatest")) else "fewest_items"))
         t = t[: m.start()]
     m = _FULLEST.search(t)
     if m:
@@ -1195,7 +1175,7 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     m = _MATCH.search(t)
     if m:
         ref_text = re.sub(r"\b(?:its|their|his|her) colou?rs?\b|\bit\b|\bthem\b", "", m.group("x")).strip()
-        ref = _selector(instruction, ref_text, last_obj) if ref_text else None
+        ref = _selector(ctx, ref_text) if ref_text else None
         relations.append(_rel("matches_colour", ref))
         t = t[: m.start()]
     m = _HOLDS_IT.search(t)
@@ -1229,9 +1209,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
     m = _KNOWLEDGE_CLAUSE.match(t)
     if m:
         clause = m.group("clause")
-        found = k.predicates_for(clause) or (k.predicates_by_meaning(clause) if _BY_MEANING.get() else ())
+        found = k.predicates_for(clause) or (k.predicates_by_meaning(clause) if ctx.by_meaning else ())
         if not found:
-            raise _error(instruction, clause, _NO_RULE)
+            raise _error(ctx, clause, _NO_RULE)
         if len(found) > 1 and not frozenset.intersection(*(k.members(p) for p in found)):
             found = found[:1]  # no kind is all of them: "for cutting vegetables" asks for a cutting tool
         predicates.extend(found)
@@ -1321,12 +1301,12 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             predicates.extend(p for p in described if p not in predicates)
             noun_words = noun_words[:-1]
             continue
-        raise _error(instruction, original, f"no known object, category or description in it (unknown word {last!r})")
+        raise _error(ctx, original, f"no known object, category or description in it (unknown word {last!r})")
     else:
         if predicates or colours or superlative or relations or odd or sides or quantity == "all" or exclude:
             generic, plural = True, False
         else:
-            raise _error(instruction, original, "it names no object")
+            raise _error(ctx, original, "it names no object")
     extra = [w for w in leftover if w not in FILLER and w not in PRONOUNS]
     for w in extra:
         if w in SIZE_WORDS:
@@ -1337,9 +1317,9 @@ def _selector(instruction: str, text: str, last_obj: list[Selector], reference: 
             predicates.extend(p for p in k.predicates_for(w) if p not in predicates)
         elif k.noun([w]) not in (None, *(kinds or ())) and kinds and not re.search(r"\b(?:and|or|nor)\b", t):
             # "the scissors in the box, the knife": two objects in one phrase, not a knife
-            raise _error(instruction, original, f"it names two objects ({w!r} and {sorted(kinds)[0]!r})")
+            raise _error(ctx, original, f"it names two objects ({w!r} and {sorted(kinds)[0]!r})")
         elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:
-            raise _error(instruction, original, f"the word {w!r} is not an attribute the reasoner knows")
+            raise _error(ctx, original, f"the word {w!r} is not an attribute the reasoner knows")
     if plural and quantity == "one" and re.match(r"^(?:the|all|these|those|my|your|his|her|our|their)\b", t):
         quantity = "all"
     if quantity == "one" and re.match(r"^(?:the|all)\b", t) and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t):
