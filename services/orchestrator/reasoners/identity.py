@@ -28,7 +28,7 @@ def _attributes(d: dict[str, Any]) -> tuple[str | None, str, frozenset[str]]:
     the label. Not perception's measured colour: it flips as light changes (a white cup reads grey in a
     shadow), while the detector's own words are what tells two such objects apart."""
     ws = g.words(d["label"])
-    colour = next(("grey" if w == "gray" else w for w in ws if ("grey" if w == "gray" else w) in g.COLOURS), None)
+    colour = next((g.colour_of({"label": w}) for w in ws if g.colour_of({"label": w})), None)
     extra = frozenset(w for w in ws if w in g.SIZES or w in {"left", "right"} or w.isdigit())
     return colour, g.kind_name(d), extra
 

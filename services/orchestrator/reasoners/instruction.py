@@ -33,6 +33,7 @@ import dataclasses
 import re
 
 from ..errors import ReasonerError
+from . import lexicon
 from .goal import (
     ALL,
     LOCATORS,
@@ -58,60 +59,29 @@ from .goal import (
     Step,
     Test,
 )
-from .knowledge import load, singular
+from .knowledge import load
+from .lexicon import singular
 from .wording import normalise, sentences
 
-PICK = (
-    r"(?:(?:grab|take|get|catch)\s+hold\s+of|pick\s+up|spot|identify|rescue|pick|grab|take|lift\s+up|lift|grasp|fetch|"
-    r"get|hold|"
-    r"retrieve|collect|hand\s+me|give\s+me|remove|"
-    r"find|locate|uncover)"
-)
-PLACE = (
-    r"(?:put|place|set|drop|move|leave|lay|transfer|stick|toss|throw|store|deposit|bring|carry|relocate|shift|pop|"
-    r"chuck|lower)"
-)
-STACK = r"(?:stack|nest|pile)"
-PREP_IN = {"in", "into", "inside", "within"}
-PREP_ON = {"on", "onto", "atop", "over", "upon"}
-PREP_TO = {"to"}
-COLOURS = {"red", "orange", "yellow", "green", "blue", "purple", "pink", "white", "grey", "black", "brown"}
-COLOUR_SYNONYMS = {
-    "gray": "grey", "violet": "purple", "magenta": "pink", "navy": "blue", "crimson": "red", "scarlet": "red",
-    "ruby": "red", "maroon": "red", "azure": "blue", "cyan": "blue",
-    "golden": "yellow", "gold": "yellow", "lilac": "purple", "lavender": "purple", "ivory": "white",
-    "charcoal": "black", "tan": "brown", "beige": "brown", "silver": "grey",
-}  # fmt: skip
-SIZE_WORDS = {
-    "small": "small",
-    "little": "small",
-    "tiny": "small",
-    "medium": "medium",
-    "large": "large",
-    "big": "large",
-    "wee": "small",
-    "mini": "small",
-    "huge": "large",
-    "giant": "large",
-    "massive": "large",
-}
-SMALLEST = {"smallest", "tiniest", "teeniest", "weeniest", "littlest", "least big", "shortest", "lightest"}
-BIGGEST = {"biggest", "largest", "tallest", "heaviest", "hugest"}
-GENERIC = {"object", "item", "thing", "something", "anything", "everything", "stuff", "one", "ones"}
-UNIVERSAL_WORDS = {"all", "every", "each", "everything"}
-EXISTENTIAL_WORDS = {"a", "an", "any", "some", "something", "anything", "one"}
-NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
-FILLER = {
-    "the", "of", "that", "which", "is", "are", "table", "scene", "here", "there", "please", "also", "other",
-    "remaining", "rest", "available", "visible", "from", "in", "on", "this", "these", "those", "just", "only",
-    "single", "exactly", "precisely", "you", "see", "can", "lying", "sitting", "placed", "currently", "now", "down",
-    "me", "up", "my", "your", "our", "their", "his", "her", "else", "own", "little", "favourite", "favorite",
-}  # fmt: skip
-PRONOUNS = {"it", "them", "this", "that", "one", "itself", "him", "her"}
-MASS_NOUNS = (
-    "food", "stuff", "produce", "cutlery", "stationery", "kitchenware", "laundry", "drinkware", "tableware", "dishware",
-    "crockery", "glassware", "silverware",
-)  # fmt: skip
+LEXICON = lexicon.load()
+PICK = LEXICON.verb_pattern("hold")
+PLACE = LEXICON.verb_pattern("place")
+STACK = LEXICON.verb_pattern("stack")
+PREP_IN = set(LEXICON.prepositions["in"])
+PREP_ON = set(LEXICON.prepositions["on"])
+PREP_TO = set(LEXICON.prepositions["to"])
+COLOURS = set(LEXICON.canonical_colours)
+COLOUR_SYNONYMS = {w: c for w, c in LEXICON.colours.items() if w != c}
+SIZE_WORDS = dict(LEXICON.sizes)
+SMALLEST = {w for w, c in LEXICON.superlatives.items() if c == "min"}
+BIGGEST = {w for w, c in LEXICON.superlatives.items() if c == "max"}
+GENERIC = set(LEXICON.generic)
+UNIVERSAL_WORDS = set(LEXICON.universal)
+EXISTENTIAL_WORDS = set(LEXICON.existential)
+NUMBERS = dict(LEXICON.numbers)
+FILLER = set(LEXICON.fillers)
+PRONOUNS = set(LEXICON.pronouns)
+MASS_NOUNS = LEXICON.mass_nouns
 
 
 # -- the goal (reasoners/goal.py) -------------------------------------------------------------------

@@ -20,6 +20,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
+from .lexicon import singular
+
 if TYPE_CHECKING:
     from .embedding import Embedder
 
@@ -183,21 +185,6 @@ def _stems(word: str) -> tuple[str, ...]:
     return ()
 
 
-def singular(word: str) -> str:
-    word = word.lower()
-    if word in {"scissors", "glass", "shears", "ratatouille", "bus", "lens"}:
-        return word
-    if word.endswith("ies") and len(word) > 4:
-        return word[:-3] + "y"
-    if word.endswith(("ches", "shes", "xes", "sses")):
-        return word[:-2]
-    if word.endswith("ves") and len(word) > 4:
-        return word[:-3] + "fe" if word.endswith("ives") else word[:-3] + "f"
-    if word.endswith("s") and not word.endswith(("ss", "us")) and len(word) > 3:
-        return word[:-1]
-    return word
-
-
 def _words(text: str) -> tuple[str, ...]:
     return tuple(singular(w) for w in re.findall(r"[a-z]+", text.lower()))
 
@@ -221,6 +208,8 @@ def load(path: str | None = None) -> Knowledge:
             size_class=entry.get("size_class", "medium"),
             footprint=entry.get("footprint", "box"),
         )
+        if kind.receptacle not in (None, "in", "on"):
+            raise ValueError(f'knowledge kind {name!r}: receptacle {kind.receptacle!r}; known: in, on (quote "on")')
         if kind.footprint not in FOOTPRINTS:
             raise ValueError(f"knowledge kind {name!r}: footprint {kind.footprint!r}; known: {', '.join(FOOTPRINTS)}")
         kinds[name] = kind

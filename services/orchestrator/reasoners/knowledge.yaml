@@ -86,7 +86,7 @@ kinds:
     synonyms: [platter, saucer, dish plate]
     categories: [dish, kitchenware, surface]
     properties: {kitchenware: 1.0, serving: 1.0}
-    receptacle: on
+    receptacle: "on"
     graspable: false
     size_class: large
     footprint: round

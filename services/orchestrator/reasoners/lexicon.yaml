@@ -1,0 +1,215 @@
+# The words of instructions the offline reasoner reads, beside knowledge.yaml (which holds the
+# objects: kinds, synonyms, categories, properties). Loaded and checked by lexicon.py; the
+# instruction reader, its spelling tolerance and grounding all take their word lists from here.
+#
+# verbs        the verbs of each frame, as phrases. hold: the goal is to hold the object ("pick up",
+#              "hand me"); place: move it somewhere ("put", "drop"); stack: build one stack;
+#              unsupported: actions the robot cannot do (refused by name, never guessed).
+# prepositions the words that introduce a destination, by the placement they ask for.
+# colours      canonical colour -> other words for it; sizes: canonical size -> words;
+# superlatives min / max -> words (by size); sides: side word -> canonical side.
+# generic      nouns that name any object ("thing", "item"); universal / existential: quantity words;
+# numbers      number words -> value; pronouns; mass_nouns (a "the" before them means all of it);
+# fillers      words a noun phrase may carry that say nothing about which object it is.
+# texting      texting forms and common misspellings of function words -> their plain spelling
+#              (whole tokens only).
+# contractions contractions written without an apostrophe -> their expansion (whole tokens only).
+# known_words  real words the spelling tolerance must never "correct" into a known object or word,
+#              beside the system dictionary (/usr/share/dict/words, Debian's wamerican, when
+#              installed): chiefly household objects the robot does not have, so "jug" is refused as
+#              an unknown object instead of read as "mug".
+
+verbs:
+  hold: [grab hold of, take hold of, get hold of, catch hold of, pick up, pick out, spot, identify, rescue, pick, grab,
+         take, lift up, lift, grasp, fetch, get, hold, retrieve, collect, hand me, give me, remove, find, locate, uncover]
+  place: [put, place, set, drop, move, leave, lay, transfer, stick, toss, throw, store, deposit, bring, carry, relocate,
+          shift, pop, chuck, lower, slide, plop, stash, park, return]
+  stack: [stack, nest, pile]
+  unsupported: [wipe, pour, open, close, fold, cut, chop, slice, sing, dance, wash, clean, cook, boil, fry, eat, drink,
+                throw away, turn on, turn off, switch on, switch off, unlock, lock, write, draw, paint, peel, squeeze,
+                shake, spin, kick, sweep, mop, iron, charge, plug in, tie, untie, sew, knit, type, call, weigh, measure,
+                smash, break, tear, rip, light, burn, heat, microwave, freeze, melt, feed, pet, wrap, unwrap]
+
+prepositions:
+  in: [in, into, inside, within]
+  on: [on, onto, atop, over, upon]
+  to: [to]
+
+colours:
+  red: [crimson, scarlet, ruby, maroon, reddish]
+  orange: [orangish]
+  yellow: [golden, gold, yellowish]
+  green: [greenish]
+  blue: [navy, azure, cyan, bluish, blueish]
+  purple: [violet, lilac, lavender, purplish]
+  pink: [magenta, pinkish]
+  white: [ivory]
+  grey: [gray, silver, charcoal grey, greyish, grayish]
+  black: [charcoal]
+  brown: [tan, beige, brownish]
+
+sizes:
+  small: [small, little, tiny, wee, mini, smallish, teeny]
+  medium: [medium, mid, middle-sized, average]
+  large: [large, big, huge, giant, massive, biggish, largish]
+
+superlatives:
+  min: [smallest, tiniest, teeniest, weeniest, littlest, least big, shortest, lightest]
+  max: [biggest, largest, tallest, heaviest, hugest]
+
+sides:
+  left: [left, leftmost]
+  right: [right, rightmost]
+  front: [front, frontmost]
+  back: [back, backmost, rear]
+  middle: [middle, middlemost, central, center, centre]
+
+generic: [object, item, thing, something, anything, everything, stuff, one, ones]
+universal: [all, every, each, everything]
+existential: [a, an, any, some, something, anything, one]
+numbers: {one: 1, two: 2, three: 3, four: 4, five: 5, six: 6}
+pronouns: [it, them, this, that, one, itself, him, her]
+mass_nouns: [food, stuff, produce, cutlery, stationery, kitchenware, laundry, drinkware, tableware, dishware, crockery,
+             glassware, silverware]
+
+fillers: [the, of, that, which, is, are, table, scene, here, there, please, also, other, remaining, rest, available,
+          visible, from, in, on, this, these, those, just, only, single, exactly, precisely, you, see, can, lying,
+          sitting, placed, currently, now, down, me, up, my, your, our, their, his, her, else, own, little, favourite,
+          favorite]
+
+texting:
+  u: you
+  ya: you
+  yu: you
+  ur: your
+  r: are
+  pls: please
+  plz: please
+  plse: please
+  pleas: please
+  pleae: please
+  pleaes: please
+  thx: thanks
+  thnx: thanks
+  ty: thanks
+  da: the
+  teh: the
+  hte: the
+  th: the
+  tha: the
+  thr: the
+  n: and
+  nd: and
+  an': and
+  "&": and
+  w/: with
+  w/o: without
+  wit: with
+  b4: before
+  bc: because
+  cuz: because
+  coz: because
+  abt: about
+  thru: through
+  rn: now
+  nvm: never mind
+  k: okay
+  ok: okay
+  kk: okay
+  wat: what
+  wht: what
+  sumthing: something
+  smth: something
+  sth: something
+  evrything: everything
+  everythin: everything
+  evrythin: everything
+  anythin: anything
+  nothin: nothing
+  somethin: something
+  gimme: give me
+  gimmie: give me
+  lemme: let me
+  wanna: want to
+  gonna: going to
+  gotta: have to
+  outta: out of
+  ontop: onto
+  insde: inside
+  intothe: into the
+  inthe: in the
+  onthe: on the
+  tothe: to the
+  2nd: second
+  1st: first
+  3rd: third
+  frist: first
+  firts: first
+  fisrt: first
+  thne: then
+  thn: then
+  hten: then
+  aftr: after
+  befor: before
+  otherwse: otherwise
+  otherwize: otherwise
+  othewise: otherwise
+  els: else
+  incase: in case
+  pleeease: please
+  pleeeease: please
+  plzz: please
+  plss: please
+  bowlz: bowls
+  blox: blocks
+
+contractions:
+  dont: do not
+  doesnt: does not
+  didnt: did not
+  isnt: is not
+  arent: are not
+  wasnt: was not
+  werent: were not
+  cant: can not
+  wont: will not
+  wouldnt: would not
+  shouldnt: should not
+  couldnt: could not
+  hasnt: has not
+  havent: have not
+  hadnt: had not
+  mustnt: must not
+  theres: there is
+  thats: that is
+  whats: what is
+  wheres: where is
+  heres: here is
+  im: i am
+  ive: i have
+  youre: you are
+  youve: you have
+  youll: you will
+  theyre: they are
+  weve: we have
+  lets: let us
+  itll: it will
+  ill: i will
+  id: i would
+  wed: we would
+  whos: who is
+  hows: how is
+
+known_words: [jug, pan, pot, kettle, spoon, fork, chopsticks, ladle, spatula, whisk, tray, mat, napkin, towel, sponge,
+              pen, pencil, marker, crayon, eraser, ruler, stapler, notebook, book, paper, folder, envelope, letter,
+              phone, laptop, tablet, keyboard, monitor, screen, remote, charger, cable, battery, headphones, camera,
+              keys, key, wallet, coin, coins, glasses, watch, ring, hat, sock, socks, shoe, shoes, shirt, glove,
+              ball, car, truck, train, teddy, puzzle, dice, card, cards, balloon, kite, robot, dog, cat, fish,
+              apple, orange, lemon, lime, grape, grapes, pear, peach, carrot, potato, tomato, onion, pepper, egg,
+              eggs, bread, cheese, cake, cookie, candy, sandwich, pizza, water, milk, juice, coffee, tea, soup,
+              soap, shampoo, toothbrush, comb, brush, mirror, candle, lamp, vase, flower, flowers, plant, pillow,
+              blanket, chair, sofa, drawer, shelf, door, window, floor, sink, fridge, oven, stove, microwave,
+              dishwasher, bin, bag, backpack, jar, can, tin, lid, cork, straw, bucket, hammer, screwdriver, wrench,
+              nail, screw, drill, saw, rope, string, thread, needle, button, zipper, sticker, stamp, clip, pin,
+              magnet, sponge, rag, cloth, doll, bunny, mouse, cube, mug, cup, plate, bowl, basket, box, knife,
+              scissors, glue, tape, banana, eggplant, bottle, bleach]
