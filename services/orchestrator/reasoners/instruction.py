@@ -61,6 +61,7 @@ from .goal import (
 )
 from .knowledge import load
 from .lexicon import singular
+from .reader import read
 from .wording import normalise, sentences
 
 LEXICON = lexicon.load()
@@ -169,7 +170,9 @@ def parse(instruction: str) -> Goal:
 
 def _parse_sentences(ctx: ParseContext) -> Goal:
     instruction = ctx.instruction
-    text = normalise(instruction)
+    reading = read(instruction)
+    ctx.notes.extend(reading.notes)
+    text = normalise(reading.text)
     if not text:
         raise _error(ctx, instruction, "the instruction is empty")
     if _RESTORE.search(text):

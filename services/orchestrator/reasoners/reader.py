@@ -1,0 +1,376 @@
+"""The instruction reader's front end: the words people type, before the clause grammar reads them.
+
+Token by token, against a closed vocabulary (``lexicon.yaml`` and ``knowledge.yaml``):
+
+1. texting forms and common slips of function words ("u", "pls", "da", "teh") and contractions
+   written without an apostrophe ("dont", "theres", "thats"; "its" by the word after it);
+2. spelling tolerance: a word no dictionary knows ("bananna", "scisors", "baskit") is read as the
+   one vocabulary word within a small edit distance (optimal string alignment: 1 edit for words of
+   up to 5 letters, 2 beyond), when exactly one is nearest. A real word is never corrected: the
+   system dictionary (``/usr/share/dict/words``, Debian's wamerican, when installed) and the
+   lexicon's ``known_words`` keep "jug" a jug, so it is refused as an unknown object instead of
+   read as "mug". Every correction is noted (:attr:`Reading.notes`, shown in the trace), and
+   :func:`suggest` gives the "did you mean" of a refusal;
+
+then phrase by phrase:
+
+3. numbered steps ("1. ...  2) ...") become sentences, so each keeps its own condition;
+4. corrections said mid-sentence ("in the bowl, no wait, on the plate", "two blocks, sorry,
+   three", "the cup, I mean the mug", "pick up, no, put the cup ...") replace the phrase of the same
+   kind before the correction mark: a destination, a count, an object, a verb or a whole clause;
+5. statements and wishes become requests ("the banana belongs on the plate", "the knife should be
+   in the box", "make the cup go on the plate", "I'd love the mug on the plate", "let's put ...");
+   a recovery "put it back in/on Y" names its destination (only "put everything back" is a restore).
+
+What it cannot place it leaves alone: the clause grammar (:mod:`.instruction`) decides, and skips
+words a noun phrase does not need.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import re
+from pathlib import Path
+
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+from . import lexicon
+from .knowledge import load as load_knowledge
+
+DICTIONARY_FILE = Path("/usr/share/dict/words")
+# grammar words worth correcting towards, beside the lexicon's and the object knowledge's
+_GRAMMAR_WORDS = (
+    "empty full except then first after before otherwise unless behind front next beside there table other every "
+    "each where which again already basket inside outside everything something anything nothing between left right "
+    "bottom middle smallest biggest largest please thanks could would should pick place"
+).split()
+_ITS_IS = frozenset(
+    "empty full in on inside under underneath beneath there not hidden covered already a an the gone out done ok okay "
+    "still fallen over behind next".split()
+)
+
+
+@dataclasses.dataclass
+class Reading:
+    """An instruction as the grammar reads it, and what the reader changed on the way."""
+
+    text: str
+    notes: list[str] = dataclasses.field(default_factory=list)
+    corrections: dict[str, str] = dataclasses.field(default_factory=dict)  # typed word -> word read
+
+
+@functools.lru_cache(maxsize=1)
+def _dictionary() -> frozenset[str]:
+    try:
+        text = DICTIONARY_FILE.read_text(errors="ignore")
+    except OSError:
+        return frozenset()
+    return frozenset(w.lower() for w in text.split() if "'" not in w)
+
+
+@functools.lru_cache(maxsize=1)
+def _vocabulary() -> tuple[frozenset[str], tuple[str, ...]]:
+    """(every word known as a word, the words a misspelling may be read as)."""
+    lex = lexicon.load()
+    k = load_knowledge()
+    objects: set[str] = set()
+    for kind in k.kinds.values():
+        for phrase in (kind.name, *kind.synonyms, *kind.categories):
+            objects.update(re.findall(r"[a-z]+", phrase))
+    for rule in k.rules:
+        for alt in rule.words:
+            objects.update(alt)
+    targets = set(objects) | set(_GRAMMAR_WORDS)
+    for frame in ("hold", "place", "stack"):
+        for phrase in lex.verbs[frame]:
+            targets.update(re.findall(r"[a-z]+", phrase))
+    for group in (lex.colours, lex.sizes, lex.superlatives, lex.sides, lex.generic, lex.universal):
+        targets.update(w for w in group if " " not in w)
+    for words in lex.prepositions.values():
+        targets.update(words)
+    plurals = {lexicon_plural(t) for t in objects}
+    targets |= plurals
+    targets = {t for t in targets if len(t) >= 3}
+    known = _dictionary() | lex.words() | targets | set(lex.texting) | set(lex.contractions)
+    return frozenset(known), tuple(sorted(targets))
+
+
+def lexicon_plural(noun: str) -> str:
+    if noun.endswith(("s", "x", "ch", "sh")):
+        return noun + "es"
+    if noun.endswith("y") and noun[-2:-1] not in "aeiou":
+        return noun[:-1] + "ies"
+    if noun.endswith("fe"):
+        return noun[:-2] + "ves"
+    return noun + "s"
+
+
+def _max_edits(word: str) -> int:
+    return 1 if len(word) <= 5 else 2
+
+
+def correct(word: str) -> str | None:
+    """The vocabulary word a misspelt ``word`` stands for, or None (a known word, or no single nearest)."""
+    known, targets = _vocabulary()
+    if len(word) < 3 or word in known or not word.isalpha():
+        return None
+    limit = _max_edits(word)
+    found = process.extract(word, targets, scorer=OSA.distance, score_cutoff=limit, limit=8)
+    if not found:
+        return None
+    best = min(d for _, d, _ in found)
+    nearest = [t for t, d, _ in found if d == best]
+    if len(word) == 3 and (best > 1 or len(nearest[0]) < 4):
+        return None  # three letters: only an obvious slip of a longer word ("bol" -> bowl)
+    if len(nearest) > 1:
+        same_start = [t for t in nearest if t[0] == word[0]]
+        if len(same_start) == 1:
+            return same_start[0]
+        return None
+    return nearest[0]
+
+
+def suggest(word: str) -> str | None:
+    """A "did you mean" for a word the reader does not know: the nearest vocabulary word within 2 edits."""
+    _, targets = _vocabulary()
+    word = word.lower()
+    found = process.extractOne(word, targets, scorer=OSA.distance, score_cutoff=2)
+    return found[0] if found and found[0] != word else None
+
+
+_TOKEN = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*(?:'[a-z]+)?|->|[^\sa-z0-9]")
+
+
+def _tokens(text: str) -> list[str]:
+    return _TOKEN.findall(text)
+
+
+def _join(tokens: list[str]) -> str:
+    out = ""
+    for t in tokens:
+        if out and (t[0].isalnum() or t in ("(", "&", "-", "->")) and not out.endswith(("(", " ")):
+            out += " "
+        out += t
+        if t in ("-", "->"):
+            out += " "
+    return re.sub(r"\s+", " ", out).strip()
+
+
+def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
+    lex = lexicon.load()
+    out: list[str] = []
+    for i, t in enumerate(tokens):
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else ""
+        start = not out or out[-1] in ".!?;:"
+        if t == "2" and nxt in ("the", "da", "teh", "a", "my", "your") and out and out[-1] not in ("exactly", "the"):
+            out.append("to")  # "move the cup 2 the basket"
+            continue
+        if t == "its":
+            if nxt in _ITS_IS:
+                out.extend(["it", "is"])
+            elif nxt == "been":
+                out.extend(["it", "has"])
+            else:
+                out.append("its")
+            continue
+        if t in ("id", "ill", "lets") and not start:
+            out.append(t)
+            continue
+        if t in lex.texting and t not in ("a",):
+            out.extend(lex.texting[t].split())
+            continue
+        if t in lex.contractions:
+            out.extend(lex.contractions[t].split())
+            continue
+        if t.endswith("'s") or t.endswith("'re") or t.endswith("'ll") or "'" in t:
+            out.append(t)
+            continue
+        fixed = correct(t)
+        if fixed is not None:
+            reading.corrections[t] = fixed
+            reading.notes.append(f"read {t!r} as {fixed!r}")
+            out.append(fixed)
+            continue
+        out.append(t)
+    return out
+
+
+# -- phrases ----------------------------------------------------------------------------------------
+
+_NUMBERED = re.compile(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*[.)]\s+(?=[a-z(])")
+_PREP = r"(?:in|into|inside|on|onto|on top of|next to|beside|near|by|behind|in front of|to the left of|to the right of)"
+_MARK = (
+    r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b))|"
+    r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|"
+    r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
+)
+_CORRECTION = re.compile(
+    rf"\s*(?:,|;|:|-|\.\.\.|!)?\s*\b(?:{_MARK})\b(?:\s*[,!.:;-]?\s*\b(?:{_MARK})\b)*\s*[,!.:;-]*\s*"
+    r"(?:it'?s\s+|it is\s+)?"
+)
+_DETERMINER = r"(?:the|a|an|my|your|that|this|those|these|all|every|each|both|some|any)"
+_NUMBER_WORDS = r"(?:\d+|one|two|three|four|five|six|a couple(?: of)?|a pair of)"
+
+
+def _correction_kind(right: str, verbs: str) -> str | None:
+    if re.match(rf"^{_PREP}\b", right):
+        return "destination"
+    if re.match(rf"^{_NUMBER_WORDS}\b", right):
+        return "count"
+    if re.match(rf"^{verbs}\b", right):
+        return "clause"
+    if re.match(rf"^{_DETERMINER}\b", right):
+        return "object"
+    return None
+
+
+def _apply_corrections(text: str) -> str:
+    """ "put the cup in the bowl, no wait, on the plate" -> "put the cup on the plate"."""
+    lex = lexicon.load()
+    verbs = lex.verb_pattern("hold", "place", "stack")
+    for _ in range(4):  # a few corrections in one instruction
+        changed = False
+        for m in _CORRECTION.finditer(text):
+            if m.start() == 0 or not re.search(
+                r"[,;:!-]|\b(?:wait|sorry|oops|actually|i mean|i meant|rather|make "
+                r"that|scratch that|my bad)\b",
+                m.group(0),
+            ):
+                continue  # a bare "no" without a pause is not a correction ("no knife")
+            before, rest = text[: m.start()], text[m.end() :]
+            # the corrected phrase: up to the next clause break
+            cut = re.search(r"\s*(?:[,;.!?]|\band then\b|\bthen\b|\band\b(?=\s+(?:" + verbs + r")\b))", rest)
+            right, after = (rest[: cut.start()], rest[cut.start() :]) if cut else (rest, "")
+            kind = _correction_kind(right, verbs)
+            if kind is None or not right.strip():
+                continue
+            new_before = _replace_last(before, right, kind, verbs)
+            if new_before is None:
+                continue
+            text = new_before + after
+            changed = True
+            break
+        if not changed:
+            break
+    return text
+
+
+def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
+    if kind == "destination":
+        spots = list(re.finditer(rf"\b{_PREP}\b", before))
+        if not spots:
+            return None
+        return before[: spots[-1].start()] + right
+    if kind == "count":
+        spots = list(re.finditer(rf"\b{_NUMBER_WORDS}\b", before))
+        if not spots:
+            return None
+        return before[: spots[-1].start()] + right + before[spots[-1].end() :]
+    if kind == "clause":
+        spots = list(re.finditer(rf"(?:^|[,;.]\s*|\b(?:and|then)\s+)(?={verbs}\b)", before))
+        if not spots:
+            return None
+        return before[: spots[-1].end()] + right
+    # an object: the last noun phrase before the mark (from its determiner to a preposition or the end)
+    spots = list(re.finditer(rf"\b{_DETERMINER}\b", before))
+    if not spots:
+        return None
+    start = spots[-1].start()
+    tail = before[start:]
+    prep = re.search(rf"\s+{_PREP}\s", tail)
+    if prep and prep.start() > 0:
+        return before[:start] + right + tail[prep.start() :]
+    return before[:start] + right
+
+
+_POLITE = r"(?:(?:please|can you|could you|would you|will you|can u|could u|pls)\s+)*"
+_WISH = re.compile(
+    r"^(?:(?:i|we)\s+(?:would|'d)?\s*(?:really\s+)?(?:like|love|prefer|want|need)|i'd (?:like|love|prefer)|"
+    r"(?:can|could|may)\s+(?:we|i)\s+(?:have|get)|let'?s\s+have|let us have|how about|what about)\s+"
+    rf"(?P<obj>{_DETERMINER}\b.+?)\s+(?P<prep>{_PREP})\s+(?P<dest>.+)$"
+)
+_SHOULD_BE = re.compile(
+    rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b).*?)\s+(?:(?:should|must|ought to|"
+    r"needs? to|has to|have to|wants? to|is supposed to|are supposed to|is meant to|are meant to|is to|are to|"
+    r"can)\s+(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept)(?:\s+back)?|"
+    r"belongs?(?:\s+back)?|goes(?:\s+back)?|"
+    r"lives?|go back)\s+(?P<prep>" + _PREP + r")\s+(?P<dest>.+)$"
+)
+_MAKE = re.compile(
+    rf"^{_POLITE}(?:make|get|have|let)\s+(?P<obj>{_DETERMINER}\b.+?)\s+(?:go|be|sit|end up|land|move)(?:\s+back)?\s+"
+    rf"(?P<prep>{_PREP})\s+(?P<dest>.+)$"
+)
+_LETS = re.compile(
+    r"^(?:let'?s|let us|we should|we need to|we have to|you should|you need to|you have to|"
+    r"you must)\s+"
+)
+_BACK = re.compile(
+    rf"\b(?P<verb>put|place|set|move|return|bring|get|stick|pop|drop)\s+(?P<obj>.+?)"
+    r"(?<!\bthe)(?<!\bvery)"
+    rf"\s+back\s+"
+    rf"(?P<prep>{_PREP})\s+(?!where\b)"
+)
+
+
+@functools.lru_cache(maxsize=1)
+def _object_words() -> frozenset[str]:
+    k = load_knowledge()
+    words: set[str] = set()
+    for kind in k.kinds.values():
+        for phrase in (kind.name, *kind.synonyms, *kind.categories):
+            words.update(re.findall(r"[a-z]+", phrase))
+    return frozenset(words)
+
+
+def _names_an_object(phrase: str) -> bool:
+    return any(lexicon.singular(w) in _object_words() for w in re.findall(r"[a-z]+", phrase))
+
+
+def _requests(sentence: str) -> str:
+    """A statement or wish of where something should be, as the request it is (only when its destination
+    names an object: "every container must be in the stack" restates a goal, it asks for no placement)."""
+    s = sentence
+    for pattern in (_WISH, _SHOULD_BE, _MAKE):
+        m = pattern.match(s)
+        if m and _names_an_object(m.group("dest")):
+            return f"put {m.group('obj')} {m.group('prep')} {m.group('dest')}"
+    return s
+
+
+def _sentence_pieces(text: str) -> list[str]:
+    return re.split(r"((?<!\d)[.!?;]+(?!\d))", text)
+
+
+def read(instruction: str) -> Reading:
+    """The instruction with texting, typos, numbered steps, corrections and wishes read (see the module)."""
+    reading = Reading("")
+    text = instruction.strip().lower()
+    text = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
+    text = re.sub(r"[\u2014\u2013]", " - ", text).replace("\u2026", "...")
+    text = re.sub(r"\bw/o\b", " without ", text)
+    text = re.sub(r"\bw/", " with ", text)
+    text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
+    text = re.sub(r"[\"*_~`]", " ", text)
+    text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
+    text = _NUMBERED.sub(lambda m: ". first " if m.group(1) == "1" else ". then ", text)
+    tokens = _words_of_tokens(_tokens(text), reading)
+    text = _join(tokens)
+    text = re.sub(r"^[.\s]+", "", text)
+    text = _apply_corrections(text)
+    pieces = _sentence_pieces(text)
+    out = []
+    for piece in pieces:
+        if re.fullmatch(r"[.!?;]+", piece):
+            out.append(piece)
+            continue
+        p = piece.strip()
+        lead = re.match(r"^(?:(?:first|then|next|and then|after that|finally|lastly)\s+)?", p).group(0)
+        body = p[len(lead) :]
+        if re.match(_LETS.pattern + lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", body):
+            body = _LETS.sub("", body)
+        body = _BACK.sub(lambda m: f"{m.group('verb')} {m.group('obj')} {m.group('prep')} ", body)
+        out.append(" " + lead + _requests(body))
+    reading.text = re.sub(r"\s+", " ", "".join(out)).strip()
+    return reading
