@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up everything Pigey needs on a fresh Debian/Ubuntu machine, idempotently:
-#   1. Debian packages for headless MuJoCo rendering (EGL / OSMesa via Mesa),
+#   1. Debian packages for headless MuJoCo rendering (EGL / OSMesa via Mesa) and the English word list
+#      (wamerican: the offline reasoner's spelling tolerance never "corrects" a real word),
 #   2. the virtual environment .venv/ with the exact versions in requirements.lock,
 #   3. this repository (protocol/ and the services) installed editable, giving .venv/bin/pigey.
 # With --test (what `make test` runs) also what only the tests need: Debian's chromium (the web
@@ -11,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-DEBIAN_PACKAGES=(libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6)
+DEBIAN_PACKAGES=(libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6 wamerican)
 TEST_DEBIAN_PACKAGES=(chromium docker-compose)
 LOCKS=(requirements.lock)
 if [ "${1:-}" = "--test" ]; then
