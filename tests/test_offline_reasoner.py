@@ -236,12 +236,13 @@ def test_a_condition_after_its_action_tests_the_actions_destination():
 
 
 def test_a_noun_phrase_is_read_whole_not_from_its_last_known_word():
-    # the longest known ending of "the shiny cup" is "cup"; the words before it must still be understood
-    # (a clause that failed to split, "the doll in the cup and put the cup", once parsed as a cup)
-    with pytest.raises(ReasonerError, match="the word 'shiny' is not an attribute"):
-        parse("Pick up the shiny cup.")
-    with pytest.raises(ReasonerError, match="the word 'flurble' is not an attribute"):
+    # a describing word perception cannot check is skipped, with a note ("the shiny cup" is still a cup),
+    # but a word of the clause's structure never is: "the doll in the cup and put the cup" once parsed as a cup
+    assert parse("Pick up the shiny cup.").obj.kinds == {"cup"}
+    with pytest.raises(ReasonerError, match="it names two objects"):
         parse("Put the flurble doll cup on the plate.")
+    with pytest.raises(ReasonerError, match="did not understand 'put the cup'"):
+        parse("Take the doll in the cup and put the cup.")
     assert parse("Put the three mugs onto the saucer.").obj.universal
     assert parse("Stack up all the cups.").obj.kinds == {"cup"}
     assert parse("Grab hold of the computer mouse.").obj.kinds == {"mouse"}

@@ -19,7 +19,6 @@ cases:
     goal: 'put(knife, in, box)'
   - text: "Put bottle in the basket please, is for recycling."
     goal: 'put(bottle, in, basket)'
-    bug: "refused: the non-native aside ', is for recycling' is read as part of the destination"
   - text: "Robot please give me the toy elephant."
     goal: 'hold(elephant)'
   - text: "Mommy says put the rabbit in the toy box."
@@ -71,7 +70,6 @@ cases:
     goal: 'hold(tape)'
   - text: "I need the computer mouse on the plate for the next photo."
     goal: 'put(mouse, on, plate)'
-    bug: "refused: the purpose 'for the next photo' is read as part of the destination"
   - text: "Please put the doll in the bowl. Don't drop it!"
     goal: 'put(doll, in, bowl)'
   - text: "Okay robot, next the cube goes in the basin."
@@ -237,7 +235,6 @@ cases:
     goal: 'put(all|2 banana, on, plate)'
   - text: "I need exactly one block in the cup."
     goal: 'put(one|1 block, in, cup)'
-    bug: "refused: 'I need exactly one X in the Y' is not read as an action"
   - text: "All 3 blocks go in the bin."
     goal: 'put(all|3 block, in, basket)'
     bug: "refused: 'All 3 Xs go in the Y' is not read as an action"
@@ -302,7 +299,6 @@ cases:
     goal: 'seq(put(block, in, cup), put(cup, on, plate))'
   - text: "Put the bleach in the bucket, and when you've done that, put the knife in the bucket too."
     goal: 'seq(put(bleach, in, box), put(knife, in, box))'
-    bug: "refused: ', and when you've done that,' between the steps is read as part of the first destination"
   - text: "Step 1: banana on the plate. Step 2: eggplant on the plate."
     goal: 'seq(put(banana, on, plate), put(eggplant, on, plate))'
   - text: "Put the tape in the cup, then put the cup into the basket."

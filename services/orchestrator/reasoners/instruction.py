@@ -61,7 +61,7 @@ from .goal import (
 )
 from .knowledge import load
 from .lexicon import singular
-from .reader import read
+from .reader import read, suggest
 from .wording import normalise, sentences
 
 LEXICON = lexicon.load()
@@ -1081,6 +1081,52 @@ def _located(ctx: ParseContext, text: str) -> Selector | None:
     return dataclasses.replace(head, text=text, relations=(*head.relations, _rel(kind, where)))
 
 
+# words that belong to the structure of a clause, never to a noun phrase as an attribute: a noun phrase
+# carrying one is a wrong split of the clause, not an object with an unknown attribute
+_STRUCTURAL = frozenset(
+    {w for frame in ("hold", "place", "stack", "unsupported") for v in LEXICON.verbs[frame] for w in v.split()}
+    | {w for words in LEXICON.prepositions.values() for w in words}
+    | LEXICON.clause_openers
+    | LEXICON.pronouns
+    | set(NUMBERS)
+    | set(
+        "and or nor not no is are was were be been being has have had do does did will would can could should must "
+        "off out from with of at by under over underneath beneath below above between near behind then than it them "
+        "there here what whatever which that who whose into onto inside".split()
+    )
+)
+
+
+def _is_head(k, word: str) -> bool:
+    """``word`` can be the noun of a phrase: a kind, a category or a generic noun ("thing")."""
+    return bool(k.noun([word]) or k.category_members(word) or singular(word) in GENERIC)
+
+
+def _phrase_end(ctx: ParseContext, k, words: list[str]) -> list[str]:
+    """The words of a noun phrase up to a clause opener that follows its noun ("the basket | where it
+    belongs", "the box | so nobody trips"); the rest is skipped (noted)."""
+    for i, w in enumerate(words):
+        if i and w in LEXICON.clause_openers and any(_is_head(k, x) for x in words[:i]):
+            ctx.notes.append(f"skipped {' '.join(words[i:])!r} after {' '.join(words[:i])!r}")
+            return words[:i]
+    return words
+
+
+def _unknown_object(ctx: ParseContext, phrase: str, words: list[str]) -> ReasonerError:
+    """The phrase names an object the reasoner does not know: refuse it by name, never a related kind."""
+    k = load()
+    unknown = [w for w in words if not _is_head(k, w) and w not in FILLER and not k.predicates_for(w)]
+    word = unknown[-1] if unknown else words[-1]
+    hint = suggest(word)
+    mean = f"; did you mean {hint!r}?" if hint else ""
+    known = ", ".join(sorted(k.kinds))
+    return _error(
+        ctx,
+        phrase,
+        f"no known object, category or description in it (unknown word {word!r}{mean} known objects: {known})",
+    )
+
+
 def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -> Selector:
     original = text.strip(" ,")
     t = " " + original + " "
@@ -1240,6 +1286,9 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
                  "some", "the", "both", "of", "color", "colored", "coloured"):  # fmt: skip
             continue
         noun_words.append(w)
+    # words after the head noun that start a clause or say nothing about the object end the phrase
+    # ("the basket where it belongs", "the plate again"): skipped, and noted for the trace
+    noun_words = _phrase_end(ctx, k, noun_words)
     # the head noun: the longest known noun phrase at the end; earlier words must be known too
     while noun_words:
         name, n = k.noun_span(noun_words) or (None, 0)
@@ -1274,7 +1323,11 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             predicates.extend(p for p in described if p not in predicates)
             noun_words = noun_words[:-1]
             continue
-        raise _error(ctx, original, f"no known object, category or description in it (unknown word {last!r})")
+        if last in LEXICON.skippable and any(_is_head(k, w) for w in noun_words[:-1]):
+            ctx.notes.append(f"skipped {last!r} after {' '.join(noun_words[:-1])!r}")
+            noun_words = noun_words[:-1]
+            continue
+        raise _unknown_object(ctx, original, noun_words)
     else:
         if predicates or colours or superlative or relations or odd or sides or quantity == "all" or exclude:
             generic, plural = True, False
@@ -1288,11 +1341,19 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             continue
         elif k.predicates_for(w):  # "dangerous things", "edible items", "soft toys"
             predicates.extend(p for p in k.predicates_for(w) if p not in predicates)
-        elif k.noun([w]) not in (None, *(kinds or ())) and kinds and not re.search(r"\b(?:and|or|nor)\b", t):
+        elif k.noun([w]) not in (None, *(kinds or ())) and kinds and re.search(r"\bor\b", t):
+            kinds.add(k.noun([w]))  # "the knife or the scissors": either
+        elif k.noun([w]) not in (None, *(kinds or ())) and kinds and not re.search(r"\b(?:and|nor)\b", t):
             # "the scissors in the box, the knife": two objects in one phrase, not a knife
             raise _error(ctx, original, f"it names two objects ({w!r} and {sorted(kinds)[0]!r})")
-        elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:
+        elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC and w in _STRUCTURAL:
             raise _error(ctx, original, f"the word {w!r} is not an attribute the reasoner knows")
+        elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:
+            # a describing word the reasoner cannot check ("the shiny cup"): the object is still the cup
+            ctx.notes.append(f"ignored {w!r} in {original!r}: not an attribute perception reports")
+    any_of: tuple[str, ...] = ()
+    if len(predicates) > 1 and re.search(r"\bor\b", t) and not re.search(r"\band\b", t):
+        any_of, predicates = tuple(predicates), []  # "anything sharp or poisonous": either property
     if plural and quantity == "one" and re.match(r"^(?:the|all|these|those|my|your|his|her|our|their)\b", t):
         quantity = "all"
     if quantity == "one" and re.match(r"^(?:the|all)\b", t) and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t):
@@ -1310,6 +1371,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         size=Size(size) if size else None,
         superlative=Extreme(superlative) if superlative else None,
         predicates=tuple(predicates),
+        any_of=any_of,
         exclude=tuple(exclude),
         quantity=_quantity(quantity),
         relations=tuple(relations),

@@ -59,6 +59,8 @@ class Lexicon:
     texting: dict[str, str]
     contractions: dict[str, str]
     known_words: frozenset[str]
+    skippable: frozenset[str]
+    clause_openers: frozenset[str]
 
     @property
     def canonical_colours(self) -> frozenset[str]:
@@ -89,6 +91,8 @@ class Lexicon:
             self.texting.values(),
             self.contractions.values(),
             self.known_words,
+            self.skippable,
+            self.clause_openers,
         ):
             for phrase in group:
                 out.update(re.findall(r"[a-z]+", phrase))
@@ -181,6 +185,8 @@ def load(path: str | None = None) -> Lexicon:
         texting=_mapping(data.get("texting"), f"{where}.texting"),
         contractions=_mapping(data.get("contractions"), f"{where}.contractions"),
         known_words=frozenset(_strings(data.get("known_words"), f"{where}.known_words")),
+        skippable=frozenset(_strings(data.get("skippable"), f"{where}.skippable")),
+        clause_openers=frozenset(_strings(data.get("clause_openers"), f"{where}.clause_openers")),
     )
     clash = sorted(set(lexicon.texting) & set(lexicon.contractions))
     if clash:

@@ -213,3 +213,14 @@ known_words: [jug, pan, pot, kettle, spoon, fork, chopsticks, ladle, spatula, wh
               nail, screw, drill, saw, rope, string, thread, needle, button, zipper, sticker, stamp, clip, pin,
               magnet, sponge, rag, cloth, doll, bunny, mouse, cube, mug, cup, plate, bowl, basket, box, knife,
               scissors, glue, tape, banana, eggplant, bottle, bleach]
+
+# skippable    words that may follow the noun of a phrase without saying which object it is
+#              ("the plate again", "the basket too"): skipped, with a note in the trace.
+# clause_openers words that start a clause after a noun phrase ("the basket where it belongs",
+#              "the box so nobody trips"): the phrase ends before them.
+skippable: [again, too, also, now, please, thanks, there, here, back, away, already, anymore, today, right, quickly,
+            carefully, gently, slowly, soon, asap, properly, nicely, neatly, safely, instead, then, first, later, ok,
+            okay, pronto, real, quick, thx, thank, cheers, anywhere, somewhere, over, together, all, both, yet,
+            again, mate, buddy, robot, bot, dude, sir, kindly, hey, hi, lol, haha, pal]
+clause_openers: [where, so, because, since, for, when, while, as, before, after, if, like, without, until, unless,
+                 cause, coz, cuz, thanks, thank]
