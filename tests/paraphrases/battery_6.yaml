@@ -23,7 +23,6 @@ cases:
     goal: 'hold(elephant)'
   - text: "Mommy says put the rabbit in the toy box."
     goal: 'put(bunny, in, basket)'
-    bug: "refused: the frame 'Mommy says' before the instruction is not read"
   - text: "Can the figurine go on the plate now?"
     goal: 'put(doll, on, plate)'
   - text: "Let's get the eggplant into the bowl."
@@ -49,10 +48,8 @@ cases:
     goal: 'put(bleach, in, basket)'
   - text: "Hmm, put the glass in the basket, I guess."
     goal: 'put(cup, in, basket)'
-    bug: "refused: the hedge ', I guess' is read as part of the destination"
   - text: "Put the knife on the plate — actually, no, put it in the box."
     goal: 'put(knife, in, box)'
-    bug: "refused: the correction '— actually, no, put it in the box' is read as part of the destination"
   - text: "Put the stuffed bunny in the basket — wait, I meant the elephant."
     goal: 'put(elephant, in, basket)'
     bug: "refused: the correction '— wait, I meant the elephant' is read as part of the destination"
@@ -74,7 +71,6 @@ cases:
     goal: 'put(doll, in, bowl)'
   - text: "Okay robot, next the cube goes in the basin."
     goal: 'put(block, in, bowl)'
-    bug: "refused: the address 'Okay robot,' before 'next the X goes in the Y' is not read"
 
   # ---- world knowledge ----
   - text: "I want to cut out some pictures from a magazine. Could you hand me something for that?"
@@ -163,7 +159,6 @@ cases:
     goal: 'hold(smallest block)'
   - text: "I want the biggest bunny!"
     goal: 'hold(largest bunny)'
-    bug: "refused: 'I want the X!' is not read as a request to hand it over"
   - text: "Of the bottles, put the tallest one in the basket."
     goal: 'put(largest bottle, in, basket)'
   - text: "put the smallest item in the largest bowl"
@@ -263,7 +258,6 @@ cases:
     bug: "refused: the condition 'nothing is in the cup' is not read as 'the cup is empty'"
   - text: "If the plate is taken, put the mug in the basket."
     goal: 'if(occupied(plate), put(cup, in, basket))'
-    bug: "refused: the condition 'the plate is taken' is not read as 'the plate is occupied'"
   - text: "When the cup is empty, put the tape in it; when it isn't, put the tape in the bowl."
     goal: 'if(empty(cup), put(tape, in, cup), put(tape, in, bowl))'
     bug: "refused: the second branch 'when it isn't,' is not read as 'otherwise'"

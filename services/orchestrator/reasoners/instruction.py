@@ -235,6 +235,7 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
         if isinstance(step, Conditional) and step.then is None and steps:  # "A. If there is no X, B": A else B
             step = Conditional(step.condition, steps.pop(), step.otherwise)
         steps.append(step)
+    steps = _requests_merged(steps)
     if not steps:
         part = unused[0] if unused else text
         raise _error(
@@ -244,6 +245,17 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             "or a restore/replay request",
         )
     return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
+
+
+def _requests_merged(steps: list[Step]) -> list[Step]:
+    """A Hold followed by a step on the same object says one thing twice ("I need the detergent. Could you hand
+    it over?", "I want my elephant! Put him on the plate!"): the later step alone."""
+    out: list[Step] = []
+    for step in steps:
+        if out and isinstance(out[-1], Hold) and isinstance(step, (Hold, Place)) and step.obj == out[-1].obj:
+            out.pop()
+        out.append(step)
+    return out
 
 
 _MODAL = re.compile(r"\b(?:must|should|make sure|ensure|needs? to|has to|have to)\b")
@@ -304,9 +316,11 @@ def _subject_from(cond: Condition, then: Step) -> Condition:
 
 
 def _verbless_otherwise(other: str | None) -> str | None:
-    """ "..., otherwise on the plate": the same object goes there."""
+    """ "..., otherwise on the plate" / "..., otherwise the basket": the same object goes there."""
     if other and re.match(r"^(?:in|into|inside|on|onto|on top of|next to|beside)\b", other):
         return f"put it {other}"
+    if other and re.match(r"^(?:the|a|an|any|some)\s+[a-z ]+$", other) and not re.search(rf"\b{_VERB}", other):
+        return f"put it to {other}"  # in or on by what the destination is
     return other
 
 
@@ -329,13 +343,14 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
     s = _with_purpose(ctx, s)
     # "unless C, A" / "A unless C[, in which case B]": A when C does not hold
     m = re.match(r"^unless (?P<cond>.+?), (?P<then>.+)$", s) or re.match(
-        r"^(?P<then>.+?),? unless (?P<cond>.+?)(?:,? in which case,? (?P<else>.+))?$", s
+        r"^(?P<then>.+?),? unless (?P<cond>.+?)(?:,? (?:in which case|otherwise|or else|else|if so),? (?P<else>.+))?$",
+        s,
     )
     if m:
         cond, negated = _condition(ctx, m.group("cond"))
         then = _actions(ctx, m.group("then"), cond.subject)
         cond = _subject_from(cond, then)
-        other = m.groupdict().get("else")
+        other = _verbless_otherwise(m.groupdict().get("else"))
         otherwise = _actions(ctx, other, cond.subject) if other else None
         return Conditional(cond if negated else _negate(cond), then, otherwise)
     # "A if C[; otherwise B]": the condition after the action
@@ -400,6 +415,10 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
                 s = rest
                 break
         else:
+            inner = _inner_action(ctx, s)
+            if inner is not None:
+                s = inner
+                return _actions(ctx, s, None)
             if _MODAL.search(s) and previous:
                 return None  # a constraint restating the goal ("every container must be in the stack")
             if re.match(r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to) [a-z]", s) and not _STATEMENT.match(s):
@@ -410,6 +429,33 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
             _note_subject(ctx, s)
             return None
     return _actions(ctx, s, None)
+
+
+def _inner_action(ctx: ParseContext, s: str) -> str | None:
+    """The action of a sentence that does not start with it, without a comma before it: a preamble that names
+    no object ("yo robot put the cup ...", "ok so now grab ..."), or a statement run into the request ("there
+    is a doll under the box grab it": the statement names what "it" is). None when there is no such action."""
+    k = load()
+    if re.match(r"^(?:which|what|where|who|how|is|are|does|do|did|can|could|would|will|was|were)\b", s):
+        return None  # a question
+    for m in re.finditer(rf"(?<=\s)(?=(?:{PICK}|{PLACE}|{STACK})\s+\S)", s):
+        before, rest = s[: m.start()].strip(), s[m.start() :]
+        if re.search(r"\b(?:of|out|in|the|a|an|to|my|your)$", before):
+            continue  # "out of place", "the set": the word is no verb here
+        if re.search(r"\b(?:if|unless|when|before|after|once|until|whether|then)\b", before):
+            return None  # an order or a condition: the grammar's, not a preamble
+        words = re.findall(r"[a-z]+", before)
+        names = [w for w in words if _is_head(k, w) and singular(w) not in GENERIC]
+        if re.search(r"\b(?:i|we|you|he|she|they|someone|somebody)\b", before):
+            return None  # a statement with its own subject ("i have put the tape under the lid")
+        if not names:
+            ctx.notes.append(f"skipped {before!r} before the request")
+            return rest
+        if re.search(r"\b(?:is|are|was|were|sits|lies|has|have|fell|dropped|rolled|got|hides|hid|hidden)\b", before):
+            _note_subject(ctx, before)
+            return rest
+        return None
+    return None
 
 
 _STATEMENT = re.compile(
@@ -513,7 +559,7 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
     # else the noun phrase the clause ends with: "the toddler keeps grabbing dangerous things"
     ending = [" ".join(words[i:]) for i in range(1, len(words)) if words[i - 1] not in ("the", "a", "an")]
     ending = [e for e in ending if not _PREP_SPLIT.match(e) and not re.match(r"(?:up|by|for|with|from|of|at)\b", e)]
-    for text in texts + ending:
+    for text in texts + ending + _named_phrases(clause):
         try:
             subject = _selector(ctx, text)
         except ReasonerError:
@@ -524,6 +570,15 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
         if not subject.pronoun and (not subject.generic or useful):
             return subject
     return None
+
+
+def _named_phrases(clause: str) -> list[str]:
+    """The noun phrases "the <words> <known noun>" inside a clause, when it names exactly one object ("oops,
+    the red cup fell over": the red cup)."""
+    k = load()
+    found = [m.group(0) for m in re.finditer(r"\b(?:the|a|an|my|your|that|this)\s+(?:[a-z]+\s+){0,2}?[a-z]+\b", clause)]
+    named = [p for p in found if _is_head(k, p.split()[-1]) and singular(p.split()[-1]) not in GENERIC]
+    return named if len({singular(p.split()[-1]) for p in named}) == 1 else []
 
 
 def _condition(ctx: ParseContext, text: str) -> tuple[Condition, bool]:
@@ -540,21 +595,29 @@ def _condition(ctx: ParseContext, text: str) -> tuple[Condition, bool]:
     )
     if m:  # "unless there is already something in the bowl"
         return Condition(Test.OCCUPIED, _selector(ctx, m.group("x"))), False
-    m = re.match(r"^there (?:is|are) nothing (?:in|on|inside) (?P<x>.+)$", t)
+    m = re.match(r"^there (?:is|are) nothing(?: at all)? (?:in|on|inside|on top of) (?P<x>.+)$", t)
     if m:  # "if there is nothing in it"
         return Condition(Test.EMPTY, _selector(ctx, m.group("x"))), False
     m = re.match(r"^there (?:is|are) (?P<x>.+)$", t)
     if m:
         return Condition(Test.EXISTS, _selector(ctx, m.group("x"))), False
     m = re.match(
-        r"^(?P<x>.+?) (?:is|are|looks|seems) (?P<neg>not )?(?P<state>empty|full|occupied|filled|free|clear)$", t
+        r"^(?P<x>.+?) (?:is|are|looks|seems|looks like it is)"
+        r"(?: already| still| completely| totally| now| all| pretty)? (?P<neg>not )?"
+        r"(?:already |still |completely |totally )?(?P<state>empty|full|occupied|filled|free|clear|taken|used|in use)"
+        r"(?: already| now| inside| up)?$",
+        t,
     )
     if m:
         subject = _selector(ctx, m.group("x"))
         empty = m.group("state") in ("empty", "free", "clear")
         negated = bool(m.group("neg"))
         return Condition(Test.EMPTY if empty else "occupied", subject), negated
-    m = re.match(r"^(?P<x>.+?) (?:has|contains|holds) (?:nothing|no \w+)(?: (?:in|on|inside) it)?$", t)
+    m = re.match(
+        r"^(?P<x>.+?) (?:has|contains|holds|has got) (?:nothing|no \w+)(?: else)?"
+        r"(?: (?:in|on|inside|in it|on it|inside it|in there|on top))?$",
+        t,
+    )
     if m:
         return Condition(Test.EMPTY, _selector(ctx, m.group("x"))), False
     m = re.match(
@@ -587,6 +650,8 @@ def _actions(ctx: ParseContext, text: str, context: Selector | None) -> Step:
         rf"thirdly|second|third|fourth)\b,? |; (?:secondly,? |thirdly,? |then,? )?|"
         rf", (?={PICK}\b|{PLACE}\b)|,? and (?={PLACE}\b|(?:hand|give|pass) me\b)|"
         r", (?=(?:i|we|it|they|he|she|the [a-z]+|my [a-z]+) (?:is|are|was|were|am|will|do not|keeps?|might|may)\b)|"
+        r", (?=(?:i|we|he|she|they|my|our|his|her|their)\s+"
+        r"(?!(?:put|place|set|move|take|grab|pick|give|hand)\b)[a-z]+)|"
         r",? but (?=first\b|before (?:that|this|you do that|doing that)\b)"
     )
     parts = [q.strip(" ,") for p in re.split(splits, text) for q in _split_second_placements(p) if q.strip(" ,")]
@@ -658,6 +723,7 @@ def _means_dropped(steps: list[Step], markers: list[str]) -> tuple[list[Step], l
 
 _ASIDE = re.compile(
     r"^(?:i|we|it|this|that|they|he|she|you) (?:want|need|would like|like|am|are|is|was|will|have|had|do not)\b|"
+    r"^(?:i|we|he|she|they|my|our|his|her|their) (?!(?:put|place|set|move|take|grab|pick|give|hand)\b)[a-z]+|"
     r"^(?:the|my|our) [a-z]+ (?:is|are|was|were|will|keeps?|might|may)\b"
 )
 
@@ -997,7 +1063,8 @@ _FULLEST = re.compile(
 )
 _MATCH = re.compile(
     r"\s*(?:that |which )?(?:matches|match|has the same color as|is the same color as|of the same color as|with the "
-    r"same color as|in the same color as|same color as|the color of|whose color (?:matches|is the same as)|"
+    r"same color as|in the same color as|same color as|the color of|"
+    r"whose color (?:matches|is the same as|is that of|is)|"
     r"(?:that is |which is |that has |which has )?"
     r"(?:of|in|with|having) (?:the same|a matching|its|their) color|(?:that is |which is )?(?:the )?same color)"
     r"\s*(?:as\s+)?(?P<x>.*)$"
@@ -1289,6 +1356,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
     # words after the head noun that start a clause or say nothing about the object end the phrase
     # ("the basket where it belongs", "the plate again"): skipped, and noted for the trace
     noun_words = _phrase_end(ctx, k, noun_words)
+    head_word = noun_words[-1] if noun_words else None
     # the head noun: the longest known noun phrase at the end; earlier words must be known too
     while noun_words:
         name, n = k.noun_span(noun_words) or (None, 0)
@@ -1318,6 +1386,8 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         if last in FILLER:
             noun_words = noun_words[:-1]
             continue
+        if last == head_word and last in LEXICON.known_words and k.noun([last]) is None:
+            raise _unknown_object(ctx, original, noun_words)  # "hand me the laptop": not the mouse it goes with
         described = k.predicates_for(last)
         if described:  # "something sticky", "anything poisonous", "a veggie"
             predicates.extend(p for p in described if p not in predicates)

@@ -61,6 +61,7 @@ class Lexicon:
     known_words: frozenset[str]
     skippable: frozenset[str]
     clause_openers: frozenset[str]
+    hedges: tuple[str, ...]  # longest first
 
     @property
     def canonical_colours(self) -> frozenset[str]:
@@ -93,6 +94,7 @@ class Lexicon:
             self.known_words,
             self.skippable,
             self.clause_openers,
+            self.hedges,
         ):
             for phrase in group:
                 out.update(re.findall(r"[a-z]+", phrase))
@@ -187,6 +189,7 @@ def load(path: str | None = None) -> Lexicon:
         known_words=frozenset(_strings(data.get("known_words"), f"{where}.known_words")),
         skippable=frozenset(_strings(data.get("skippable"), f"{where}.skippable")),
         clause_openers=frozenset(_strings(data.get("clause_openers"), f"{where}.clause_openers")),
+        hedges=tuple(sorted(set(_strings(data.get("hedges"), f"{where}.hedges")), key=lambda h: (-len(h), h))),
     )
     clash = sorted(set(lexicon.texting) & set(lexicon.contractions))
     if clash:

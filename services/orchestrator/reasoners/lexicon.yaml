@@ -222,5 +222,14 @@ skippable: [again, too, also, now, please, thanks, there, here, back, away, alre
             carefully, gently, slowly, soon, asap, properly, nicely, neatly, safely, instead, then, first, later, ok,
             okay, pronto, real, quick, thx, thank, cheers, anywhere, somewhere, over, together, all, both, yet,
             again, mate, buddy, robot, bot, dude, sir, kindly, hey, hi, lol, haha, pal]
-clause_openers: [where, so, because, since, for, when, while, as, before, after, if, like, without, until, unless,
-                 cause, coz, cuz, thanks, thank]
+clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz, thanks, thank]
+
+# hedges       phrases that soften a request without changing it, removed wherever they stand
+#              (whole words only; longest first).
+hedges: [if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
+         if you don't mind, if you dont mind, if you would not mind, if that is okay, if that is ok, if that's ok,
+         if that's okay, if possible, when you have a moment,
+         when you get a chance, when you get a sec, by any chance, i guess, i think, i suppose, i reckon, i believe,
+         probably, possibly, perhaps, maybe, kind of, sort of, please and thank you, thank you very much, thank you,
+         thanks a lot, thanks a bunch, thanks so much, thanks, cheers, for me, real quick, quickly, if you like,
+         no rush, no hurry, at your convenience, whenever you can, if you please, pretty please]

@@ -272,6 +272,10 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         spots = list(re.finditer(rf"(?:^|[,;.]\s*|\b(?:and|then)\s+)(?={verbs}\b)", before))
         if not spots:
             return None
+        replaced = before[spots[-1].end() :]
+        said = re.match(rf"^{verbs}\s+(?P<obj>.+?)(?:\s+{_PREP}\s.*)?$", replaced)
+        if said and re.search(r"\b(?:it|them)\b", right) and not re.match(r"^(?:it|them)\b", said.group("obj")):
+            right = re.sub(r"\b(?:it|them)\b", said.group("obj"), right, count=1)  # "..., actually put it on Y"
         return before[: spots[-1].end()] + right
     # an object: the last noun phrase before the mark (from its determiner to a preposition or the end)
     spots = list(re.finditer(rf"\b{_DETERMINER}\b", before))
@@ -328,6 +332,12 @@ def _names_an_object(phrase: str) -> bool:
     return any(lexicon.singular(w) in _object_words() for w in re.findall(r"[a-z]+", phrase))
 
 
+_NEED = re.compile(
+    r"^(?:(?:i|we)\s+(?:really\s+)?(?:need|want|would like|'d like|would love)|can i have|could i have|can i get|"
+    rf"could i get|i'll take|i will take)\s+(?P<obj>(?:{_DETERMINER}|something|anything)\b.*)$"
+)
+
+
 def _requests(sentence: str) -> str:
     """A statement or wish of where something should be, as the request it is (only when its destination
     names an object: "every container must be in the stack" restates a goal, it asks for no placement)."""
@@ -336,11 +346,40 @@ def _requests(sentence: str) -> str:
         m = pattern.match(s)
         if m and _names_an_object(m.group("dest")):
             return f"put {m.group('obj')} {m.group('prep')} {m.group('dest')}"
+    m = _NEED.match(s)
+    if m and not re.search(rf"\s{_PREP}\s", m.group("obj")) and not re.search(r"\b(?:to|so|and|but)\b", m.group("obj")):
+        return f"give me {m.group('obj')}"  # "i need the scissors": hand them over
+    m = _NEED.match(s)
+    if (
+        m
+        and re.match(r"(?:something|anything|a thing|an item|a tool|an object)\b", m.group("obj"))
+        and not re.search(rf"\s{_PREP}\s", m.group("obj"))
+    ):
+        return f"give me {m.group('obj')}"  # "i need something to make a salad"
     return s
 
 
 def _sentence_pieces(text: str) -> list[str]:
     return re.split(r"((?<!\d)[.!?;]+(?!\d))", text)
+
+
+_CONTINUES = re.compile(r"(?:otherwise|else|if|unless|or|and if|but if|if not|when|in case)\b")
+
+
+def _numbered_step(m: re.Match) -> str:
+    """A list marker as a sentence break and an order word, except before an item that continues a condition
+    ("2. otherwise put it on the plate")."""
+    follows = m.string[m.end() :]
+    if _CONTINUES.match(follows):
+        return ". "
+    return ". first " if m.group(1) == "1" else ". then "
+
+
+def _without_hedges(text: str) -> str:
+    """ "could you possibly put ..., if it's not too much trouble": the request without its softening."""
+    for hedge in lexicon.load().hedges:
+        text = re.sub(rf"(?:,\s*)?(?<![a-z']){re.escape(hedge)}(?![a-z'])(?:\s*,)?", " ", text)
+    return re.sub(r"\s+", " ", text)
 
 
 def read(instruction: str) -> Reading:
@@ -354,11 +393,23 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
     text = re.sub(r"[\"*_~`]", " ", text)
     text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
-    text = _NUMBERED.sub(lambda m: ". first " if m.group(1) == "1" else ". then ", text)
+    text = _NUMBERED.sub(_numbered_step, text)
     tokens = _words_of_tokens(_tokens(text), reading)
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
+    text = _without_hedges(text)
+    text = re.sub(
+        r",?\s*(?:and\s+)?(?:when|once|after|as soon as)\s+(?:you have|you've|you are|you're|that is|that's|it is|it's)"
+        r"\s+(?:done|finished|through)(?:\s+(?:with\s+)?(?:that|this|it))?\s*,?\s*",
+        ", then ",
+        text,
+    )
     text = _apply_corrections(text)
+    text = re.sub(
+        r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
+        "if",
+        text,
+    )  # a condition said mid-sentence
     pieces = _sentence_pieces(text)
     out = []
     for piece in pieces:
