@@ -209,7 +209,10 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             steps.append(Conditional(asked, None, otherwise))  # type: ignore[arg-type]
             asked = None
             continue
-        m = re.match(r"^(?:then |next |and )?do the same (?:with|for|to) (?P<x>.+)$", sentence)
+        m = re.match(r"^(?:then |next |and )?do the same (?:with|for|to) (?P<x>.+)$", sentence) or re.match(
+            r"^(?:then|next|and then|after that|and|also|now)\b,? (?P<x>(?:the|a|an|my|your|all|every|both)\b[a-z ]*)$",
+            sentence,
+        )
         last = steps[-1].steps[-1] if steps and isinstance(steps[-1], InOrder) else (steps[-1] if steps else None)
         if m and isinstance(last, (Place, Hold)):  # "Put the knife in the box. Then do the same with the scissors."
             obj = _selector(ctx, m.group("x"))
@@ -486,12 +489,14 @@ _ODD_STATEMENT = re.compile(
 
 
 _PURPOSE = re.compile(
-    r"^(?:i|we) (?:really )?(?:need|want|have|would like|would love|am going|are going|plan|am trying|are trying) "
-    r"to (?P<purpose>.+)$"
+    r"^(?:i|we) (?:really )?(?:(?:need|want|have|would like|would love|am going|are going|plan|am trying|are trying) "
+    r"to|(?:am|are) (?:about to|going to|trying to)|(?:am|are|will be)(?= (?:making|cooking|baking|preparing|fixing|"
+    r"repairing|mending|wrapping|cleaning|cutting|building|gluing|writing)\b)) (?P<purpose>.+)$"
 )
 _FOR_THAT = re.compile(
-    r"\b(?P<head>something|anything|a tool|an object|a thing|one|what i need) "
-    r"(?:for (?:that|it|this|the job)|to do (?:that|it|this) with|i can do (?:that|it) with)\b"
+    r"\b(?P<head>something|anything|a tool|an object|a thing|one|what i need|what i will need|what i would need|"
+    r"what we need|the thing i need|the tool i need|the right thing|the right tool)"
+    r"(?: (?:for (?:that|it|this|the job)|to do (?:that|it|this) with|i can do (?:that|it) with|for it)\b|(?=\s*$))"
 )
 
 
@@ -586,8 +591,9 @@ def _condition(ctx: ParseContext, text: str) -> tuple[Condition, bool]:
     m = re.match(r"^(?:there (?:is|are) )?(?:no|not any|none)\b\s*(?P<x>.*)$", t) or re.match(
         r"^there (?:is not|are not) (?:an?|any)\b\s*(?P<x>.*)$", t
     )
-    if m:
-        return Condition(Test.ABSENT, _selector(ctx, m.group("x"))), False
+    if m:  # "there is no knife (in it)": where "it" is the step's own destination, anywhere is as safe
+        x = re.sub(r"\s+(?:in|on|inside|on top of|near|next to)\s+(?:it|them|there|that)$", "", m.group("x"))
+        return Condition(Test.ABSENT, _selector(ctx, x)), False
     m = re.match(
         r"^there (?:is|are) (?:already )?(?:something|anything|stuff|items?|objects?|things?) (?:already )?"
         r"(?:in|on|inside) (?P<x>.+)$",
@@ -682,7 +688,11 @@ def _actions(ctx: ParseContext, text: str, context: Selector | None) -> Step:
     steps: list[Step] = []
     kept: list[str] = []
     for i, p in enumerate(parts):
-        m = re.match(r"^do the same (?:with|for|to) (?P<x>.+)$", p.strip(" ,"))
+        m = re.match(r"^do the same (?:with|for|to) (?P<x>.+)$", p.strip(" ,")) or (
+            re.match(r"^(?P<x>(?:the|a|an|my|your|this|that|those|these|all|every|both)\b[a-z ]*)$", p.strip(" ,"))
+            if i and not re.search(rf"\b(?:{_VERB}|in|into|on|onto|to|is|are)\b", p)
+            else None
+        )
         if m and steps and isinstance(steps[-1], (Place, Hold)):  # "..., then do the same with the glue"
             obj = _selector(ctx, m.group("x"))
             ctx.named[:] = [obj]

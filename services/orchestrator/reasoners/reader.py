@@ -296,9 +296,11 @@ _WISH = re.compile(
     rf"(?P<obj>{_DETERMINER}\b.+?)\s+(?P<prep>{_PREP})\s+(?P<dest>.+)$"
 )
 _SHOULD_BE = re.compile(
-    rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b).*?)\s+(?:(?:should|must|ought to|"
+    rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b).*?)\s+(?:(?:all\s+|both\s+|each\s+)?"
+    r"(?:should|must|ought to|"
     r"needs? to|has to|have to|wants? to|is supposed to|are supposed to|is meant to|are meant to|is to|are to|"
-    r"can)\s+(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept)(?:\s+back)?|"
+    r"can)\s+(?:all\s+|both\s+)?(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept)"
+    r"(?:\s+back)?|"
     r"belongs?(?:\s+back)?|goes(?:\s+back)?|"
     r"lives?|go back)\s+(?P<prep>" + _PREP + r")\s+(?P<dest>.+)$"
 )
