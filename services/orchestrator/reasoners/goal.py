@@ -330,8 +330,10 @@ def _sel_json(s: Selector) -> dict[str, Any]:
         out["quantity"] = "all" if s.universal else s.count
     if s.odd_one_out:
         out["odd_one_out"] = True
-    if s.generic:
-        out["generic"] = True
+    if s.pronoun:
+        out["pronoun"] = True  # "it": the planner resolves it to the clause's reference
+    if s.generic or s.kinds is None:
+        out["generic"] = s.generic
     return out
 
 
@@ -423,7 +425,8 @@ def _sel(data: Any, where: str, kinds: frozenset[str], predicates: frozenset[str
         quantity=quantity,
         relations=tuple(relations),
         odd_one_out=bool(d.get("odd_one_out")),
-        generic=bool(d.get("generic")) or names is None,
+        pronoun=bool(d.get("pronoun")),
+        generic=bool(d["generic"]) if "generic" in d else names is None and not d.get("pronoun"),
         sides=tuple(_enum(Side, x, f"{where}.sides") for x in d.get("sides") or ()),
     )
 
@@ -439,6 +442,7 @@ def _schema_selector(depth: int) -> dict[str, Any]:
         "any_of": {"type": "array", "items": {"type": "string"}, "description": "knowledge predicates, any"},
         "quantity": {"anyOf": [{"enum": ["one", "all"]}, {"type": "integer", "minimum": 1}]},
         "odd_one_out": {"type": "boolean"},
+        "pronoun": {"type": "boolean", "description": "an unresolved 'it' (prefer naming the object)"},
         "sides": {"type": "array", "items": {"enum": [m.value for m in Side]}},
     }
     if depth > 0:

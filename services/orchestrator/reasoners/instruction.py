@@ -151,19 +151,27 @@ class ParseContext:
 
 
 def parse(instruction: str) -> Goal:
-    """The goal an instruction asks for. Raises :class:`ReasonerError` naming the part not understood.
+    """The goal an instruction asks for. Raises :class:`ReasonerError` naming the part not understood."""
+    return understand(instruction)[0]
+
+
+def understand(instruction: str) -> tuple[Goal, list[str]]:
+    """The goal an instruction asks for, and what the reader corrected or skipped on the way ("read 'bananna'
+    as 'banana'", "ignored 'shiny' ..."). Raises :class:`ReasonerError` naming the part not understood.
 
     Descriptive clauses are read by the keyword rules of object knowledge; only when the whole
     instruction fails that way is it parsed again with the embedding fallback for clauses no rule
     covers (so a trial reading, such as splitting at the wrong "to", never succeeds by a guess).
     """
+    ctx = ParseContext(instruction)
     try:
-        return _parse_sentences(ParseContext(instruction))
+        return _parse_sentences(ctx), ctx.notes
     except ReasonerError as first:
         if _NO_RULE not in str(first):
             raise
+        ctx = ParseContext(instruction, by_meaning=True)
         try:
-            return _parse_sentences(ParseContext(instruction, by_meaning=True))
+            return _parse_sentences(ctx), ctx.notes
         except ReasonerError:
             raise first from None
 

@@ -29,6 +29,7 @@ state, the images and the episode memory.
 from __future__ import annotations
 
 import copy
+import json
 import math
 from typing import Any
 
@@ -38,8 +39,10 @@ from ..errors import ReasonerError
 from ..tools import ToolCall
 from . import grounding as g
 from .base import Decision, Reasoner, TurnView
+from .fallback import GoalFallback
+from .goal import Imitate, Restore, to_json
 from .identity import Identities
-from .instruction import Imitate, Restore, parse
+from .instruction import parse, understand
 from .planner import Finished, Move, PickUp, Planner
 
 __all__ = ["OfflineReasoner", "parse"]
@@ -84,6 +87,7 @@ class OfflineReasoner(Reasoner):
         self._reset()
 
     def _reset(self) -> None:
+        self.reading: list[str] = []  # said once, in the first turn's thought
         self.planner: Planner | None = None
         self.first: dict[str, dict[str, Any]] | None = None  # the first perception, by label
         self.first_exterior: np.ndarray | None = None
@@ -101,8 +105,23 @@ class OfflineReasoner(Reasoner):
         self.identities = Identities()
 
     def begin(self, instruction, tools) -> None:
+        """Reads the instruction into a goal. A refused instruction goes once to the optional fallback model
+        (``PIGEY_OFFLINE_FALLBACK_URL``, :mod:`.fallback`) when one is set; what the reader corrected and the
+        model's reading are said in the first turn's thought, so the trace shows them."""
         self._reset()
-        self.goal = parse(instruction)
+        try:
+            self.goal, notes = understand(instruction)
+            self.reading = [f"reading the instruction: {'; '.join(notes)}"] if notes else []
+        except ReasonerError as refusal:
+            fallback = GoalFallback.from_env()
+            if fallback is None:
+                raise
+            answer = fallback.read(instruction, refusal)
+            self.goal = answer.goal
+            self.reading = [
+                f"the offline reader refused ({refusal}); the fallback model {answer.model!r} at {answer.url} read "
+                f"it as {json.dumps(to_json(answer.goal))}"
+            ]
         if not isinstance(self.goal, (Restore, Imitate)):
             self.planner = Planner(self.goal)
 
@@ -112,7 +131,11 @@ class OfflineReasoner(Reasoner):
         """Plans on stable object names (labels may drift between perceives: :mod:`.identity`); the
         call goes out with the labels perception reports now."""
         assert self.goal is not None, "begin() first"
-        return self.identities.decision(self._decide(self.identities.view(view)))
+        decision = self.identities.decision(self._decide(self.identities.view(view)))
+        if self.reading:
+            decision = Decision(f"{' '.join(self.reading)}. {decision.thought}", decision.call)
+            self.reading = []
+        return decision
 
     def _decide(self, view: TurnView) -> Decision:
         if view.open_loop:
