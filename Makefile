@@ -26,7 +26,7 @@ test-slow: setup-test
 	$(PY) -m pytest -m slow $(PYTEST_FLAGS)
 
 bench: setup
-	for target in rpc sim perception tamp vla episode; do $(VENV)/bin/pigey bench $$target --json; done
+	for target in rpc sim perception tamp vla episode parser; do $(VENV)/bin/pigey bench $$target --json; done
 
 clean:
 	rm -rf $(VENV) .pytest_cache

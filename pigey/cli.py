@@ -134,6 +134,7 @@ BENCHMARKS: dict[str, str] = {
     "tamp": "pigey.bench.tamp:run_tamp_bench",
     "vla": "pigey.bench.vla:run_vla_bench",
     "episode": "pigey.bench.episode:run_episode_bench",
+    "parser": "pigey.bench.parser:run_parser_bench",
 }
 
 

@@ -175,3 +175,13 @@ def test_the_checker_compares_by_meaning():
     assert not notation.check(g.Hold(_sel(kinds=None)), "hold(box+)")
     assert notation.check(g.Hold(CUP), "hold(box+)")
     assert not notation.check(g.InOrder((g.Restore(), g.Imitate())), "seq(restore, imitate)")
+
+
+def test_the_parser_benchmark_reports_its_figures(monkeypatch):
+    from pigey.bench import parser as bench
+
+    texts = [case.text for battery in BATTERIES for case in battery.cases][:40]
+    monkeypatch.setattr(bench, "_instructions", lambda: texts)
+    result = bench.run_parser_bench(rounds=1)
+    assert result["instructions"] == 40 and result["parse_median_ms"] > 0
+    assert result["parse_p99_ms"] >= result["parse_median_ms"] and "baseline_read_median_ms" in result
