@@ -1,11 +1,11 @@
 """``pigey bench parser``: how long the offline reasoner takes to read an instruction into a goal.
 
 Every instruction of the paraphrase batteries (``tests/paraphrases/battery_*.yaml``, cases and
-refusals; not the blind ones waiting for their first run in ``tests/paraphrases/blind/``) is parsed ``rounds`` times, interleaved
-instruction by instruction with its front end alone (:func:`reader.read`: texting, spelling,
-corrections) as the baseline measured in the same run, so machine noise hits both alike. Knowledge,
-lexicon and dictionary are loaded once before timing (as in a running reasoner). Goal: a median
-parse of at most 5 ms.
+refusals; not the blind ones waiting for their first run in ``tests/paraphrases/blind/``) is
+parsed ``rounds`` times, interleaved instruction by instruction with its front end alone
+(:func:`reader.read`: texting, spelling, corrections), the baseline measured in the same run, so
+machine noise hits both alike. Knowledge, lexicon and dictionary are loaded before timing (as in
+a running reasoner). Goal: a median parse of at most 5 ms.
 """
 
 from __future__ import annotations
