@@ -9,11 +9,11 @@ scene:
     - id: near_plate
       kind: plate
       colour: green
-      pose: {x: 0.36, y: 0.18}
+      pose: {x: 0.35, y: 0.18}
     - id: far_plate
       kind: plate
       colour: blue
-      pose: {x: 0.66, y: 0.18}
+      pose: {x: 0.67, y: 0.18}
     - id: elephant
       kind: elephant
       colour: grey
