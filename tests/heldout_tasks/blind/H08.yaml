@@ -12,7 +12,7 @@ scene:
     - id: plate
       kind: plate
       colour: white
-      pose: {x: 0.62, y: -0.28}
+      pose: {x: 0.60, y: -0.32}
     - id: bowl
       kind: bowl
       colour: red
@@ -21,7 +21,7 @@ scene:
     - id: basket
       kind: basket
       colour: brown
-      pose: {x: 0.56, y: 0.31}
+      pose: {x: 0.55, y: 0.33}
     - id: banana
       kind: banana
       colour: yellow
