@@ -281,7 +281,6 @@ cases:
     goal: 'seq(put(banana, on, plate), put(eggplant, in, bowl))'
   - text: "Drop the block in the cup and then put the cup on the plate, in that order please."
     goal: 'seq(put(block, in, cup), put(cup, on, plate))'
-    bug: "refused: ', in that order please' is read as part of the destination"
   - text: "We need the bowl in the basket eventually, but first put the doll in the bowl."
     goal: 'seq(put(doll, in, bowl), put(bowl, in, basket))'
     bug: "refused: 'We need the X in the Y eventually, but first ...' is not read"

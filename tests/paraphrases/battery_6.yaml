@@ -34,7 +34,6 @@ cases:
     bug: "refused: the label 'trial 3:' before a verbless 'X into Y' is not read"
   - text: "Put the tumbler in the bowl, would you?"
     goal: 'put(cup, in, bowl)'
-    bug: "refused: the tag question ', would you?' is read as part of the destination"
   - text: "I'm clearing up, so the detergent needs to go in the bucket."
     goal: 'put(bleach, in, box)'
     bug: "refused: the reason 'I'm clearing up, so' and 'the X needs to go in the Y' are not read"
@@ -210,7 +209,6 @@ cases:
     goal: 'put(odd *, on, plate)'
   - text: "What doesn't belong in this group? Drop it in the cup."
     goal: 'put(odd *, in, cup)'
-    bug: "refused: the question 'What doesn't belong in this group?' names no odd one out for 'it'"
 
   # ---- quantities ----
   - text: "Put 2 cups in the basket."
@@ -225,14 +223,12 @@ cases:
     goal: 'hold(2 block)'
   - text: "Put 5 objects into the crate, any will do."
     goal: 'put(5 *, in, basket)'
-    bug: "refused: the aside ', any will do' is read as part of the destination"
   - text: "Put both bananas on the plate."
     goal: 'put(all|2 banana, on, plate)'
   - text: "I need exactly one block in the cup."
     goal: 'put(one|1 block, in, cup)'
   - text: "All 3 blocks go in the bin."
     goal: 'put(all|3 block, in, basket)'
-    bug: "refused: 'All 3 Xs go in the Y' is not read as an action"
   - text: "Every bowl goes into the basket."
     goal: 'put(all bowl, in, basket)'
   - text: "Place two things on the plate, please."

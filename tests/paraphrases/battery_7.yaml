@@ -10,7 +10,6 @@ cases:
     goal: 'hold(elephant)'
   - text: "put da mugg on the plate"
     goal: 'put(cup, on, plate)'
-    bug: "first run: refused: the offline reasoner did not understand 'the mugg' in 'put da mugg on the plate': no known object, category or description in it (unknown word 'mugg'; did you mean 'mug'? known objects: banana, basket"
   - text: "stack all teh blocks pls"
     goal: 'stack(all block)'
   - text: "dont put the knife in the bowl put it in the box"
@@ -25,10 +24,8 @@ cases:
     goal: 'hold(largest block)'
   - text: "put the red blcok in the blue bowll"
     goal: 'put(red block, in, blue bowl)'
-    bug: "first run: refused: the offline reasoner did not understand 'the blue bowll' in 'put the red blcok in the blue bowll': no known object, category or description in it (unknown word 'bowll'; did you mean 'bowl'? known obje"
   - text: "if the cup is empty put the glue stik in it"
     goal: 'if(empty(cup), put(glue, in, cup))'
-    bug: "first run: refused: the offline reasoner did not understand 'the glue stik in it' in 'if the cup is empty put the glue stik in it': it names no destination, and no placement before it says where"
   - text: "put all the toys in the bin except the dol"
     goal: 'put(all toy except[doll], in, basket)'
   - text: "put teh eggplnt next to the bananna"
@@ -47,7 +44,6 @@ cases:
     goal: 'put(mouse, left_of, tape)'
   - text: "put the dol in the bowl thats closest to the mugg"
     goal: 'put(doll, in, bowl next_to[cup])'
-    bug: "first run: refused: the offline reasoner did not understand 'the mugg' in 'put the dol in the bowl thats closest to the mugg': no known object, category or description in it (unknown word 'mugg'; did you mean 'mug'? know"
   - text: "put evrything back how it was b4 pls"
     goal: 'restore'
   - text: "watch wat i do then do the same thing ok"
@@ -91,7 +87,6 @@ cases:
     goal: 'seq(put(yellow block, on, green block), put(red block, on, yellow block))'
   - text: "1. check if there's a knife on the table. 2. if there is, put it in the box. 3. if not, put the scissors in the box."
     goal: 'if(exists(knife), put(knife, in, box), put(scissors, in, box))'
-    bug: "first run: refused: the offline reasoner did not understand 'there is' in \"1. check if there's a knife on the table. 2. if there is, put it in the box. 3. if not, put the scissors in the box.\": conditions can test 'the X"
   - text: "1. Put the doll in the cup. 2. Put the cup in the basket."
     goal: 'seq(put(doll, in, cup), put(cup, in, basket))'
   - text: "1) put the eggplant in the bowl unless the bowl already has something in it 2) put the banana on the plate"
@@ -132,13 +127,10 @@ cases:
     goal: 'put(eggplant, in, bowl)'
   - text: "It would be nice to have the mouse next to the tape."
     goal: 'put(mouse, beside, tape)'
-    bug: "first run: refused: the offline reasoner did not understand 'it would be nice to have the mouse next to the tape' in 'It would be nice to have the mouse next to the tape.': expected an action such as 'put the X in the Y'"
   - text: "The blocks should all be in one stack."
     goal: 'stack(all block)'
-    bug: "first run: refused: the offline reasoner did not understand 'the blocks should all be in one stack' in 'The blocks should all be in one stack.': expected an action such as 'put the X in the Y', 'pick up the X', 'stack th"
   - text: "I'd love it if you handed me the glue stick."
     goal: 'hold(glue)'
-    bug: "first run: refused: the offline reasoner did not understand 'handed me the glue stick' in \"I'd love it if you handed me the glue stick.\": expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', "
   - text: "The bleach shouldn't be anywhere near the food; it goes in the box."
     goal: 'put(bleach, in, box)'
     bug: "first run: refused: the offline reasoner did not understand 'the bleach should not be anywhere near the food; it goes in the box' in \"The bleach shouldn't be anywhere near the food; it goes in the box.\": expected an acti"
@@ -155,18 +147,14 @@ cases:
     goal: 'put(bottle, behind, bowl)'
   - text: "What I want is all the bowls in one pile."
     goal: 'stack(all bowl)'
-    bug: "first run: refused: the offline reasoner did not understand 'what i want is all the bowls in one pile' in 'What I want is all the bowls in one pile.': expected an action such as 'put the X in the Y', 'pick up the X', 'st"
   - text: "The doll that's in the cup ought to be in the bowl."
     goal: 'put(doll in[cup], in, bowl)'
   - text: "I wish the elephant were in the smallest box it fits in."
     goal: 'put(elephant, in, smallest box fits)'
-    bug: "first run: refused: the offline reasoner did not understand 'i wish the elephant were in the smallest box it fits in' in 'I wish the elephant were in the smallest box it fits in.': expected an action such as 'put the X i"
   - text: "The tape's place is to the right of the glue."
     goal: 'put(tape, right_of, glue)'
-    bug: "first run: refused: the offline reasoner did not understand 'the tape place is right_of the glue' in \"The tape's place is to the right of the glue.\": expected an action such as 'put the X in the Y', 'pick up the X', 'sta"
   - text: "It'd be great if the kitchen knife ended up behind the basket."
     goal: 'put(knife, behind, basket)'
-    bug: "first run: refused: the offline reasoner did not understand \"it'd be great if the kitchen knife ended up behind_of the basket\" in \"It'd be great if the kitchen knife ended up behind the basket.\": expected an action such "
   - text: "The bunny needs to go in the bowl that has the fewest things in it."
     goal: 'put(bunny, in, bowl fewest_items)'
   - text: "The way it was before is how I want it."
@@ -194,15 +182,12 @@ cases:
     goal: 'stack(all block)'
   - text: "Perhaps the elephant would look better beside the bunny."
     goal: 'put(elephant, beside, bunny)'
-    bug: "first run: refused: the offline reasoner did not understand 'the elephant would look better beside the bunny' in 'Perhaps the elephant would look better beside the bunny.': expected an action such as 'put the X in the Y'"
   - text: "Would you mind putting the mug in the basket, if you get a chance?"
     goal: 'put(cup, in, basket)'
-    bug: "first run: refused: the offline reasoner did not understand 'you get a chance' in 'Would you mind putting the mug in the basket, if you get a chance?': conditions can test 'the X is empty/full', 'there is (no) X'"
   - text: "I think maybe the tape should go in the cup, if that's ok."
     goal: 'put(tape, in, cup)'
   - text: "I was sort of wondering if you could put the smallest block in the cup."
     goal: 'put(smallest block, in, cup)'
-    bug: "first run: refused: the offline reasoner did not understand 'i was wondering if you could put the smallest block in the cup' in 'I was sort of wondering if you could put the smallest block in the cup.': expected an actio"
   - text: "If you don't mind, put everything except the bleach in the basket."
     goal: 'put(all * except[bleach], in, basket)'
   - text: "Could you maybe grab the purple doll for me?"
@@ -213,7 +198,6 @@ cases:
     goal: 'put(bottle, left_of, bowl)'
   - text: "Would it be too much to ask to put the toys in the basket, apart from the blocks?"
     goal: 'put(all toy except[block], in, basket)'
-    bug: "first run: refused: the offline reasoner did not understand 'would it be too much to ask to put the toys in the basket, apart from the blocks' in 'Would it be too much to ask to put the toys in the basket, apart from the"
   - text: "I suppose you could put the glue in the empty cup."
     goal: 'put(glue, in, empty cup)'
   - text: "Could you perhaps put the doll in the bowl with the most things in it?"
@@ -226,15 +210,12 @@ cases:
     goal: 'imitate'
   - text: "Kind of hoping you'd put two blocks in the basket."
     goal: 'put(2 block, in, basket)'
-    bug: "first run: refused: the offline reasoner did not understand \"hoping you'd put two blocks in the basket\" in \"Kind of hoping you'd put two blocks in the basket.\": expected an action such as 'put the X in the Y', 'pick up t"
   - text: "Could you possibly put the scissors behind the box, just to be safe?"
     goal: 'put(scissors, behind, box)'
-    bug: "first run: refused: the offline reasoner did not understand 'the box, to be safe' in 'Could you possibly put the scissors behind the box, just to be safe?': no known object, category or description in it (unknown word 's"
   - text: "Not sure, but maybe put the large bunny in the largest basket?"
     goal: 'put(large bunny, in, largest basket)'
   - text: "If it's no bother, put the rabbit in the green bowl."
     goal: 'put(bunny, in, green bowl)'
-    bug: "first run: refused: the offline reasoner did not understand 'it is no bother' in \"If it's no bother, put the rabbit in the green bowl.\": conditions can test 'the X is empty/full', 'there is (no) X'"
   - text: "Perhaps pick up the cup nearest the plate?"
     goal: 'hold(cup next_to[plate])'
   - text: "I think the blue doll might be under the box; could you possibly fetch it for me?"
@@ -288,7 +269,6 @@ cases:
     bug: "first run: silently wrong: goal.obj: sides ['left'], expected ['right']; goal.dest: selects kinds ['cup'], expected ['basket']; goal.dest: sides ['right'], expected []"
   - text: "First the bunny in the basket, then the doll — no, reverse that."
     goal: 'seq(put(doll, in, basket), put(bunny, in, basket))'
-    bug: "first run: refused: the offline reasoner did not understand 'first the bunny in the basket, then the doll, no, reverse that' in 'First the bunny in the basket, then the doll \u2014 no, reverse that.': expected an action such "
   - text: "Put the yellow doll, no, the white doll, on the plate."
     goal: 'put(white doll, on, plate)'
   - text: "Put the scissors in the cup, wait, in the box, yes, the box."
@@ -323,7 +303,6 @@ cases:
     goal: 'hold(tape)'
   - text: "My son broke his toy car and wants to fix it himself, so hand me the glue and I'll pass it on to him."
     goal: 'hold(glue)'
-    bug: "first run: refused: the offline reasoner did not understand 'the glue and i will pass it on to him' in \"My son broke his toy car and wants to fix it himself, so hand me the glue and I'll pass it on to him.\": no known obj"
   - text: "Since the bowl on the left is already full of fruit, put the eggplant in the one on the right instead."
     goal: 'put(eggplant, in, right bowl)'
     bug: "first run: silently wrong: goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], "
@@ -352,10 +331,8 @@ cases:
     bug: "first run: silently wrong: goal.obj: selects kinds ['container'], expected ['doll']"
   - text: "Since the small box is too tiny for the elephant, put it in the smallest container it actually fits in."
     goal: 'put(elephant, in, smallest container fits)'
-    bug: "first run: refused: the offline reasoner did not understand 'it in the smallest container it actually fits in' in 'Since the small box is too tiny for the elephant, put it in the smallest container it actually fits in.':"
   - text: "My flatmate keeps stealing my snacks, so hide the banana in the box."
     goal: 'put(banana, in, box)'
-    bug: "first run: refused: the offline reasoner did not understand 'my flatmate keeps stealing my snacks, hide the banana in the box' in 'My flatmate keeps stealing my snacks, so hide the banana in the box.': expected an action"
   - text: "We're doing crafts with the kids later, so gather the arts and crafts things into the basket, except the scissors, which I'll hand out myself."
     goal: 'put(all craft except[scissors], in, basket)'
     bug: "first run: refused: the offline reasoner did not understand 'we are doing crafts with the kids later, gather the arts and crafts things into the basket, except the scissors, which i will hand out myself' in \"We're doing "
@@ -372,7 +349,6 @@ cases:
     goal: 'put(bunny, in, basket)'
   - text: "Put the block in the basket, so nobody trips."
     goal: 'put(block, in, basket)'
-    bug: "first run: refused: the offline reasoner did not understand 'the basket, nobody trips' in 'Put the block in the basket, so nobody trips.': no known object, category or description in it (unknown word 'trips'; did you mea"
   - text: "Put the scissors in the box where they belong."
     goal: 'put(scissors, in, box)'
   - text: "Place the eggplant on the plate for now."
@@ -385,32 +361,26 @@ cases:
     goal: 'put(knife, in, box)'
   - text: "Put the glue in the cup once more."
     goal: 'put(glue, in, cup)'
-    bug: "first run: refused: the offline reasoner did not understand 'the cup once more' in 'Put the glue in the cup once more.': no known object, category or description in it (unknown word 'more'; did you mean 'move'? known obj"
   - text: "Drop the tape in the basket when you get a sec."
     goal: 'put(tape, in, basket)'
   - text: "Put the eggplant in the large bowl, like yesterday."
     goal: 'put(eggplant, in, large bowl)'
   - text: "Put the mouse to the left of the tape, same as always."
     goal: 'put(mouse, left_of, tape)'
-    bug: "first run: refused: the offline reasoner did not understand 'the tape, same as always' in 'Put the mouse to the left of the tape, same as always.': no known object, category or description in it (unknown word 'always'; d"
   - text: "Stack the blocks, nice and neat."
     goal: 'stack(all block)'
-    bug: "first run: refused: the offline reasoner did not understand 'the blocks, nice and neat' in 'Stack the blocks, nice and neat.': no known object, category or description in it (unknown word 'neat'; did you mean 'eat'? know"
   - text: "Put the doll in the cup, carefully, it's fragile."
     goal: 'put(doll, in, cup)'
   - text: "Hand me the bleach, slowly, with the cap up."
     goal: 'hold(bleach)'
-    bug: "first run: refused: the offline reasoner did not understand 'the bleach, slowly, with the cap' in 'Hand me the bleach, slowly, with the cap up.': no known object, category or description in it (unknown word 'cap'; did yo"
   - text: "Put all the toys in the basket before bedtime."
     goal: 'put(all toy, in, basket)'
-    bug: "first run: refused: the offline reasoner did not understand 'the basket before bedtime' in 'Put all the toys in the basket before bedtime.': no known object, category or description in it (unknown word 'before' known obj"
   - text: "Put the banana in front of the cup so I remember to eat it."
     goal: 'put(banana, in_front_of, cup)'
   - text: "Put the small block on the big block, just like in the picture."
     goal: 'put(small block, on, large block)'
   - text: "Put the bunny in the bowl nearest the basket, as you did before."
     goal: 'put(bunny, in, bowl next_to[basket])'
-    bug: "first run: refused: the offline reasoner did not understand 'the basket, as you did before' in 'Put the bunny in the bowl nearest the basket, as you did before.': no known object, category or description in it (unknown w"
   - text: "Put the bottle to the right of the cup, on the table there."
     goal: 'put(bottle, right_of, cup)'
   - text: "Put the bunny on the plate and leave it there."
@@ -418,7 +388,6 @@ cases:
     bug: "first run: silently wrong: goal: expected a placement, got InOrder(steps=(Place(obj='the bunny' ..."
   - text: "Put the red bowl on the plate, right in the centre of it."
     goal: 'put(red bowl, on, plate)'
-    bug: "first run: refused: the offline reasoner did not understand 'the plate, right in the centre of it' in 'Put the red bowl on the plate, right in the centre of it.': no known object, category or description in it (unknown w"
   - text: "Put everything from the bowl into the basket, all of it, don't leave anything behind."
     goal: 'put(all * in[bowl], in, basket)'
     bug: "first run: refused: the offline reasoner did not understand 'the basket, all of it, do not leave anything behind_of' in \"Put everything from the bowl into the basket, all of it, don't leave anything behind.\": no known ob"
@@ -513,7 +482,6 @@ cases:
     goal: 'if(exists(blue cup), hold(blue cup), hold(cup))'
   - text: "Put the elephant in the large box if it's empty, or else in the basket."
     goal: 'if(empty(large box), put(elephant, in, large box), put(elephant, in, basket))'
-    bug: "first run: refused: the offline reasoner did not understand 'it is empty, or' in \"Put the elephant in the large box if it's empty, or else in the basket.\": conditions can test 'the X is empty/full', 'there is (no) X'"
   - text: "If there aren't any blocks in the bowl, put two in."
     goal: 'if(absent(block in[bowl]), put(2 block, in, bowl))'
     bug: "first run: refused: the offline reasoner did not understand 'two in' in \"If there aren't any blocks in the bowl, put two in.\": it names no destination, and no placement before it says where"
@@ -524,15 +492,12 @@ cases:
     bug: "first run: silently wrong: goal.condition: selects kinds [], expected ['knife', 'scissors']; goal.condition: relations [], expected ['located_in']; goal.then: expected nothing, got Place(obj='the bunny' ..."
   - text: "If there's any bleach, put it in the box; if there isn't, put the bottle in the box."
     goal: 'if(exists(bleach), put(bleach, in, box), put(bottle, in, box))'
-    bug: "first run: refused: the offline reasoner did not understand 'if there is not' in \"If there's any bleach, put it in the box; if there isn't, put the bottle in the box.\": expected a clause starting with a verb such as pick"
   - text: "If the green bowl is empty put the banana in it, otherwise the yellow bowl."
     goal: 'if(empty(green bowl), put(banana, in, green bowl), put(banana, in, yellow bowl))'
   - text: "If you can find a knife, hide it in the box."
     goal: 'if(exists(knife), put(knife, in, box))'
-    bug: "first run: refused: the offline reasoner did not understand 'hide it in the box' in 'If you can find a knife, hide it in the box.': expected a clause starting with a verb such as pick up, put, place or stack"
   - text: "If the doll is in the cup, take it out and put it on the plate."
     goal: 'if(exists(doll in[cup]), put(doll in[cup], on, plate))'
-    bug: "first run: refused: the offline reasoner did not understand 'the doll is in the cup' in 'If the doll is in the cup, take it out and put it on the plate.': conditions can test 'the X is empty/full', 'there is (no) X'"
   - text: "If there's a yellow block, stack the yellow blocks; if not, stack the red ones."
     goal: 'if(exists(yellow block), stack(all yellow block), stack(all red block))'
     bug: "first run: silently wrong: goal.otherwise.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', "
@@ -550,10 +515,8 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'it on there' in 'Whoops, I knocked the bunny off the plate; stick it back on there.': it names no destination, and no placement before it says where"
   - text: "Put anything sharp or poisonous in the box."
     goal: 'put(all scissors|knife|bleach, in, box)'
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "Anything edible goes on the plate."
     goal: 'put(all food, on, plate)'
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "Ugh, the blocks fell over. Stack them again."
     goal: 'stack(all block)'
     bug: "first run: refused: the offline reasoner did not understand 'them again' in 'Ugh, the blocks fell over. Stack them again.': no known object, category or description in it (unknown word 'again' known objects: banana, bask"
@@ -564,7 +527,6 @@ cases:
     bug: "first run: silently wrong: goal.obj: selects kinds ['block', 'bunny', 'doll', 'elephant'], expected ['banana', 'block', 'bunny', 'doll', 'eggplant', 'elephant']"
   - text: "Put anything sticky in the basket."
     goal: 'put(all sticky, in, basket)'
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "I messed up the whole table, put everything back the way it was before I messed it up."
     goal: 'restore'
   - text: "The cat knocked the elephant into the bowl; move it back into the basket."
@@ -575,7 +537,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the box this time' in 'Oh no, the knife slid off the plate. Put it in the box this time.': no known object, category or description in it (unknown word 'time';"
   - text: "Put any doll or bunny you see into the basket."
     goal: 'put(all doll|bunny, in, basket)'
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "Everything in the basket should come out and go on the plate."
     goal: 'put(all * in[basket], on, plate)'
     bug: "first run: refused: the offline reasoner did not understand 'the basket should come out and on the plate' in 'Everything in the basket should come out and go on the plate.': the word 'should' is not an attribute the reas"
@@ -584,7 +545,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'it' in 'Oops, I tipped the bowl and the eggplant rolled out - put it back in the bowl.': 'it' refers to nothing named before; name the object"
   - text: "Put anything red or blue in the bin."
     goal: 'put(all red|blue *, in, basket)'
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "My bad, I moved the tape. Put it back beside the glue."
     goal: 'put(tape, beside, glue)'
   - text: "Something knocked everything over; set the table back to how it was at the start."
@@ -598,7 +558,6 @@ cases:
     goal: 'stack(all bowl)'
   - text: "Damn, the bottle tipped over. Stand it up next to the bowl."
     goal: 'put(bottle, beside, bowl)'
-    bug: "first run: refused: the offline reasoner did not understand 'damn, the bottle tipped over' in 'Damn, the bottle tipped over. Stand it up next to the bowl.': expected an action such as 'put the X in the Y', 'pick up the X"
   - text: "Put anything electronic or used for cleaning into the box."
     goal: 'put(all mouse|bleach, in, box)'
     bug: "first run: refused: the offline reasoner did not understand 'anything electronic or used for cleaning' in 'Put anything electronic or used for cleaning into the box.': no known object, category or description in it (unkn"
@@ -620,7 +579,6 @@ cases:
     goal: 'seq(put(bunny, in, basket), put(doll, in, basket))'
   - text: "Put the knife in the box. Before that, put the scissors in the box."
     goal: 'seq(put(scissors, in, box), put(knife, in, box))'
-    bug: "first run: refused: the offline reasoner did not understand 'that' in 'Put the knife in the box. Before that, put the scissors in the box.': expected a clause starting with a verb such as pick up, put, place or stack"
   - text: "Hand me the tape last; first put the glue in the cup."
     goal: 'seq(put(glue, in, cup), hold(tape))'
   - text: "Stack the blocks after you've put the banana on the plate."

@@ -191,7 +191,7 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
     unused: list[str] = []
     asked: Condition | None = None  # "Is the mug empty? If so, ...": the question is the condition
     for sentence in sentences(text):
-        question = _yes_no_question(ctx, sentence)
+        question = _yes_no_question(ctx, _SEQUENCING.sub("", sentence))
         if question is not None:
             asked = question
             ctx.named[:] = [question.subject]
@@ -217,6 +217,21 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             steps.append(Conditional(asked, None, otherwise))  # type: ignore[arg-type]
             asked = None
             continue
+        if re.fullmatch(r"reverse the order", sentence) and steps:  # "A, then B - no, reverse that"
+            last = steps.pop()
+            steps.extend(reversed(last.steps) if isinstance(last, InOrder) else (last,))
+            if not isinstance(last, InOrder) and len(steps) > 1:
+                steps[-2:] = steps[-2:][::-1]
+            continue
+        m = re.match(
+            r"^(?:but )?(?:before (?:that|this|doing that|you do that|you do)|first of all|but first),? (?P<rest>.+)$",
+            sentence,
+        )
+        if m and steps:  # "Put the knife in the box. Before that, put the scissors in the box."
+            earlier = _sentence(ctx, m.group("rest"), steps)
+            if earlier is not None:
+                steps.insert(len(steps) - 1, earlier)
+                continue
         m = re.match(r"^(?:then |next |and )?do the same (?:with|for|to) (?P<x>.+)$", sentence) or re.match(
             r"^(?:then|next|and then|after that|and|also|now)\b,? (?P<x>(?:the|a|an|my|your|all|every|both)\b[a-z ]*)$",
             sentence,
@@ -268,6 +283,12 @@ def _requests_merged(steps: list[Step]) -> list[Step]:
         out.append(step)
     return out
 
+
+# the words that start the other branch of a condition ("..., otherwise B", "...; if there isn't, B")
+_ELSE = (
+    r"(?:otherwise|else|or else|or otherwise|if not|if none|if there (?:is|are) (?:not|none|no)|"
+    r"if (?:it|they) (?:is|are|does|do) not)"
+)
 
 _MODAL = re.compile(r"\b(?:must|should|make sure|ensure|needs? to|has to|have to)\b")
 
@@ -366,8 +387,7 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
         return Conditional(cond if negated else _negate(cond), then, otherwise)
     # "A if C[; otherwise B]": the condition after the action
     m = re.match(
-        rf"^(?P<then>{_VERB}.+?),? if (?P<cond>.+?)(?:(?:,|;)? (?:otherwise|else|if not|"
-        rf"if (?:it|they) (?:is|are|does|do) not),? (?P<else>.+))?$",
+        rf"^(?P<then>{_VERB}.+?),? if (?P<cond>.+?)(?:(?:,|;)? {_ELSE},? (?P<else>.+))?$",
         s,
     )
     if m:
@@ -402,8 +422,7 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
         _note_subject(ctx, m.group("said"))
         s = m.group("rest")
     m = re.match(
-        rf"^if (?P<cond>.+?)(?:, | (?={_VERB}))(?:then )?(?P<then>.+?)(?:(?:,|;)? (?:otherwise|else|if not|"
-        rf"if (?:it|they) (?:does not|do not|is not|are not)),? (?P<else>.+))?$",
+        rf"^if (?P<cond>.+?)(?:, | (?={_VERB}))(?:then )?(?P<then>.+?)(?:(?:,|;)? {_ELSE},? (?P<else>.+))?$",
         s,
     )
     if m:
@@ -641,7 +660,12 @@ def _condition(ctx: ParseContext, text: str) -> tuple[Condition, bool]:
     )
     if m:
         return Condition(Test.OCCUPIED, _selector(ctx, m.group("x"))), False
-    raise _error(ctx, text, "conditions can test 'the X is empty/full', 'there is (no) X'")
+    m = re.match(r"^(?P<x>.+?) (?P<neg>(?:is|are) not|is|are|sits|lies) (?P<where>(?:in|inside|on|onto) .+)$", t)
+    if m:  # "if the doll is in the cup": there is a doll in the cup
+        subject = _selector(ctx, f"{m.group('x')} {m.group('where')}")
+        if subject.located:
+            return Condition(Test.EXISTS, subject), m.group("neg").endswith("not")
+    raise _error(ctx, text, "conditions can test 'the X is empty/full', 'there is (no) X', 'the X is in the Y'")
 
 
 _KEEP_OUT = re.compile(
@@ -910,7 +934,8 @@ def _place(
     ctx: ParseContext, text: str, context: Selector | None, default_obj: Selector | None = None
 ) -> Place | InOrder:
     m = re.match(rf"^{PLACE}\s+(?P<rest>.+)$", text)
-    assert m
+    if m is None:  # a place verb with nothing after it
+        raise _error(ctx, text, "expected 'put <object> in/on/next to <destination>'")
     rest = m.group("rest")
     # "put it in the Y" after a pick: the pronoun is the picked object
     try:
@@ -942,7 +967,15 @@ def _place(
         return InOrder(tuple(Place(o, dest, _relation(prep, dest)) for o in named))
     # "grab the cup and put it ...": the picked object; else the one named before; else the condition's
     # subject ("if there is a knife, put it in the box")
+    said_it = obj.pronoun
     obj = _antecedent(ctx, obj, [c for c in (default_obj, *ctx.named[:1], context) if c is not None])
+    if (
+        not said_it
+        and obj.one
+        and not obj.superlative
+        and re.match(r"^(?:anything|any (?!one\b)\w+s?\b.*\b(?:you see|you find|there is|there are|here))", obj.text)
+    ):
+        obj = dataclasses.replace(obj, quantity=ALL)  # "put anything sharp in the box": every sharp thing
     if dest.pronoun:  # "put the banana in it": the condition's subject, else the object named before
         candidates = [c for c in (context, *ctx.named[:1]) if c is not None and not c.pronoun and c != obj]
         if not candidates:
@@ -1153,7 +1186,11 @@ def _located(ctx: ParseContext, text: str) -> Selector | None:
     described by where it is now (a ``located_in``/``located_on`` relation), when both phrases are plain
     noun phrases; else None (the caller reads the text as one phrase)."""
     m = _LOCATED.match(text)
-    if m is None or _EXCLUDE.search(m.group("head")):  # "all the toys except the one in the bowl": the exclusion's
+    if (
+        m is None
+        or _EXCLUDE.search(m.group("head"))
+        or re.search(r"\b(?:apart|aside|away|other|different)$", m.group("head"))
+    ):  # "all the toys except the one in the bowl": the exclusion's
         return None
     try:
         head = _selector(ctx, m.group("head"))
@@ -1189,12 +1226,36 @@ def _is_head(k, word: str) -> bool:
 
 def _phrase_end(ctx: ParseContext, k, words: list[str]) -> list[str]:
     """The words of a noun phrase up to a clause opener that follows its noun ("the basket | where it
-    belongs", "the box | so nobody trips"); the rest is skipped (noted)."""
+    belongs", "the box | so nobody trips", "the basket | before bedtime"); the rest is skipped (noted).
+    Never a rest that names an object: that says something the phrase needs ("the cup | or the bowl if ...")."""
     for i, w in enumerate(words):
         if i and w in LEXICON.clause_openers and any(_is_head(k, x) for x in words[:i]):
+            if _names_object(k, words[i:]):
+                return words
             ctx.notes.append(f"skipped {' '.join(words[i:])!r} after {' '.join(words[:i])!r}")
             return words[:i]
     return words
+
+
+def _names_object(k, words: list[str]) -> bool:
+    return any(k.noun([w]) or k.category_members(w) for w in words)
+
+
+_CONDITION_WORDS = re.compile(r"\b(?:if|unless|otherwise|else|or|except|but|and|then|not|no|when|once|only)\b")
+
+
+def _without_aside(ctx: ParseContext, text: str) -> str:
+    """ "the basket, to be safe", "the box, same as always": a phrase and an aside after a comma that names
+    no object and carries no condition, alternative, exclusion or order (those the grammar must read)."""
+    if "," not in text:
+        return text
+    head, _, tail = text.partition(",")
+    k = load()
+    words = re.findall(r"[a-z]+", tail)
+    if not words or _CONDITION_WORDS.search(tail) or _names_object(k, words) or not re.search(r"[a-z]", head):
+        return text
+    ctx.notes.append(f"skipped {tail.strip()!r} after {head.strip()!r}")
+    return head
 
 
 def _unknown_object(ctx: ParseContext, phrase: str, words: list[str]) -> ReasonerError:
@@ -1214,7 +1275,7 @@ def _unknown_object(ctx: ParseContext, phrase: str, words: list[str]) -> Reasone
 
 def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -> Selector:
     original = text.strip(" ,")
-    t = " " + original + " "
+    t = " " + _without_aside(ctx, original) + " "
     t = re.sub(r"\b(?:on|from|in) the table\b|\bin the scene\b|\bover there\b|\bhere\b", " ", t)
     t = re.sub(r"\s+", " ", t).strip()
     if t in PRONOUNS or t in {"that one", "this one", "the same one", "the same object"}:
@@ -1278,7 +1339,9 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         t = _FULLEST.sub(" ", t)
     m = _MATCH.search(t)
     if m:
-        ref_text = re.sub(r"\b(?:its|their|his|her) colou?rs?\b|\bit\b|\bthem\b", "", m.group("x")).strip()
+        ref_text = re.sub(
+            r"\b(?:its|their|his|her) colou?rs?\b|\bit\b|\bthem\b|\bhim\b|\bher\b", "", m.group("x")
+        ).strip()
         ref = _selector(ctx, ref_text) if ref_text else None
         relations.append(_rel("matches_colour", ref))
         t = t[: m.start()]

@@ -102,7 +102,15 @@ class Lexicon:
 
 
 class _WordLoader(yaml.SafeLoader):
-    """YAML 1.1 reads bare ``on``/``off``/``yes``/``no`` as booleans; in a word list they are words."""
+    """YAML 1.1 reads bare ``on``/``off``/``yes``/``no`` as booleans; in a word list they are words. A key
+    given twice in one mapping is an error (PyYAML would keep the last silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        keys = [self.construct_object(k, deep=deep) for k, _ in node.value]
+        twice = sorted({str(k) for k in keys if keys.count(k) > 1})
+        if twice:
+            raise LexiconError(f"line {node.start_mark.line + 1}: {', '.join(twice)} given twice in one mapping")
+        return super().construct_mapping(node, deep=deep)
 
 
 _WordLoader.yaml_implicit_resolvers = {

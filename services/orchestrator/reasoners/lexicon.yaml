@@ -129,8 +129,6 @@ texting:
   somethin: something
   gimme: give me
   gimmie: give me
-  lemme: let me
-  wanna: want to
   gonna: going to
   gotta: have to
   outta: out of
@@ -162,6 +160,32 @@ texting:
   plss: please
   bowlz: bowls
   blox: blocks
+  mv: move
+  bx: box
+  lft: left
+  rgt: right
+  rt: right
+  nr: near
+  btwn: between
+  frnt: front
+  obj: object
+  dat: that
+  dis: this
+  dem: them
+  em: them
+  "'em": them
+  w/e: whatever
+  wateva: whatever
+  watever: whatever
+  whatev: whatever
+  wanna: want to
+  ppl: people
+  bcuz: because
+  becuz: because
+  u're: you are
+  ya'll: you all
+  dunno: do not know
+  lemme: let me
 
 contractions:
   dont: do not
@@ -222,7 +246,9 @@ skippable: [again, too, also, now, please, thanks, there, here, back, away, alre
             carefully, gently, slowly, soon, asap, properly, nicely, neatly, safely, instead, then, first, later, ok,
             okay, pronto, real, quick, thx, thank, cheers, anywhere, somewhere, over, together, all, both, yet,
             again, mate, buddy, robot, bot, dude, sir, kindly, hey, hi, lol, haha, pal]
-clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz, thanks, thank]
+clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz, thanks, thank, before, after, this,
+                 once, right, same, nice, as, its, it, they, she, he, we, you, i, theyre, whichever, just, to, with,
+                 from, away, near, until, till, while]
 
 # hedges       phrases that soften a request without changing it, removed wherever they stand
 #              (whole words only; longest first).
@@ -232,4 +258,22 @@ hedges: [if it is not too much trouble, if it's not too much trouble, if that is
          when you get a chance, when you get a sec, by any chance, i guess, i think, i suppose, i reckon, i believe,
          probably, possibly, perhaps, maybe, kind of, sort of, please and thank you, thank you very much, thank you,
          thanks a lot, thanks a bunch, thanks so much, thanks, cheers, for me, real quick, quickly, if you like,
-         no rush, no hurry, at your convenience, whenever you can, if you please, pretty please]
+         no rush, no hurry, at your convenience, whenever you can, if you please, pretty please,
+         i was wondering if you could, i was wondering whether you could, i was wondering whether you might,
+         i was wondering if you might, i wonder if you could, do you think you could, do you think you can,
+         might i ask you to, may i ask you to, would it be too much to ask to, would it be too much to ask you to,
+         i am hoping you would, i'm hoping you'd, hoping you would, hoping you'd, i was hoping you could,
+         i was hoping you would, sorry to bother you but, sorry to bother you, sorry to bother,
+         it would be great if you could, it'd be great if you could, it would be nice if you could,
+         it'd be nice if you could, it would be lovely if you could, would you be able to, are you able to,
+         if it is no bother, if it's no bother, if it is alright with you, if it's alright with you,
+         if it is okay with you, if it's okay with you, if that's alright, if that is alright, when you get a moment,
+         when you have a sec, if you get a chance, if you have a chance, if that makes sense, you're the best,
+         you are the best, thanks a million, thank you so much, much appreciated, appreciate it, just to be safe,
+         to be safe, to be on the safe side, if you would be so kind, would you kindly, kindly, um, umm, uh, erm,
+         hmm, hmmm, oh, ah, you know, like i said, as i said, okay so, ok so, alright so, so yeah,
+         i'd love it if you, i would love it if you, i'd like it if you, i would like it if you,
+         i'd appreciate it if you, i would appreciate it if you, i'd love it if you could, i would love it if you could,
+         i'd like it if you could, i would like it if you could, i'd appreciate it if you could,
+         i would appreciate it if you could, i'd love it if you would, i would appreciate it if you would, just,
+         please do]

@@ -44,7 +44,8 @@ DICTIONARY_FILE = Path("/usr/share/dict/words")
 _GRAMMAR_WORDS = (
     "empty full except then first after before otherwise unless behind front next beside there table other every "
     "each where which again already basket inside outside everything something anything nothing between left right "
-    "bottom middle smallest biggest largest please thanks could would should pick place"
+    "bottom middle smallest biggest largest please thanks could would should pick place from with over under top "
+    "side move stack hand give grab"
 ).split()
 _ITS_IS = frozenset(
     "empty full in on inside under underneath beneath there not hidden covered already a an the gone out done ok okay "
@@ -112,24 +113,56 @@ def _max_edits(word: str) -> int:
 
 
 def correct(word: str) -> str | None:
-    """The vocabulary word a misspelt ``word`` stands for, or None (a known word, or no single nearest)."""
+    """The vocabulary word a misspelt ``word`` stands for, or None (a known word, or no single nearest).
+
+    Nearest by edit distance; candidates that are one word in two numbers ("mug", "mugs" for "mugg") are
+    one candidate, in the number the typed word has. A word with at most one vowel may also be an
+    abbreviation: the one target whose letters it keeps in order ("blks" -> blocks, "nxt" -> next)."""
     known, targets = _vocabulary()
     if len(word) < 3 or word in known or not word.isalpha():
         return None
     limit = _max_edits(word)
-    found = process.extract(word, targets, scorer=OSA.distance, score_cutoff=limit, limit=8)
-    if not found:
+    found = process.extract(word, targets, scorer=OSA.distance, score_cutoff=limit, limit=12)
+    if found:
+        best = min(d for _, d, _ in found)
+        nearest = [t for t, d, _ in found if d == best]
+        if len({lexicon.singular(t) for t in nearest}) == 1:
+            nearest = [_in_number_of(word, nearest)]
+        if len(word) == 3 and (best > 1 or len(nearest[0]) < 4):
+            return _abbreviation(word, targets)  # three letters: only an obvious slip of a longer word ("bol")
+        if len(nearest) > 1:  # a letter left out is the likeliest slip ("frm": from, not fry)
+            kept = [t for t in nearest if _keeps_in_order(word, t)]
+            same_start = [t for t in nearest if t[0] == word[0]]
+            for group in (kept, same_start):
+                if len({lexicon.singular(t) for t in group}) == 1:
+                    return _in_number_of(word, group)
+            return None
+        return _in_number_of(word, [nearest[0], lexicon.singular(nearest[0])], limit)
+    return _abbreviation(word, targets)
+
+
+def _in_number_of(word: str, candidates: list[str], limit: int | None = None) -> str:
+    """Of candidates naming one word, the singular unless the typed word ends in -s (within ``limit`` edits)."""
+    plural = word.endswith("s")
+    for c in candidates:
+        if (c != lexicon.singular(c)) == plural and (limit is None or OSA.distance(word, c) <= limit):
+            return c
+    return candidates[0]
+
+
+def _abbreviation(word: str, targets: tuple[str, ...]) -> str | None:
+    if sum(ch in "aeiou" for ch in word) > 1:
         return None
-    best = min(d for _, d, _ in found)
-    nearest = [t for t, d, _ in found if d == best]
-    if len(word) == 3 and (best > 1 or len(nearest[0]) < 4):
-        return None  # three letters: only an obvious slip of a longer word ("bol" -> bowl)
-    if len(nearest) > 1:
-        same_start = [t for t in nearest if t[0] == word[0]]
-        if len(same_start) == 1:
-            return same_start[0]
+    hits = [t for t in targets if t[0] == word[0] and len(t) > len(word) and _keeps_in_order(word, t)]
+    hits = [t for t in hits if len(word) >= 0.6 * len(re.sub("[aeiou]", "", t))]
+    if len({lexicon.singular(t) for t in hits}) != 1:
         return None
-    return nearest[0]
+    return _in_number_of(word, sorted(hits, key=len))
+
+
+def _keeps_in_order(short: str, long: str) -> bool:
+    it = iter(long)
+    return all(ch in it for ch in short)
 
 
 def suggest(word: str) -> str | None:
@@ -210,7 +243,10 @@ _CORRECTION = re.compile(
     rf"\s*(?:,|;|:|-|\.\.\.|!)?\s*\b(?:{_MARK})\b(?:\s*[,!.:;-]?\s*\b(?:{_MARK})\b)*\s*[,!.:;-]*\s*"
     r"(?:it'?s\s+|it is\s+)?"
 )
-_DETERMINER = r"(?:the|a|an|my|your|that|this|those|these|all|every|each|both|some|any)"
+_DETERMINER = (
+    r"(?:the|a|an|my|your|that|this|those|these|all|every|each|both|some|any|exactly|only|just|precisely|\d+|one|"
+    r"two|three|four|five)"
+)
 _NUMBER_WORDS = r"(?:\d+|one|two|three|four|five|six|a couple(?: of)?|a pair of)"
 
 
@@ -296,13 +332,47 @@ _WISH = re.compile(
     rf"(?P<obj>{_DETERMINER}\b.+?)\s+(?P<prep>{_PREP})\s+(?P<dest>.+)$"
 )
 _SHOULD_BE = re.compile(
-    rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b).*?)\s+(?:(?:all\s+|both\s+|each\s+)?"
+    rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b|[a-z]+s\b|[a-z]+ things\b|my\b).*?)\s+"
+    r"(?:(?:all\s+|both\s+|each\s+)?"
     r"(?:should|must|ought to|"
     r"needs? to|has to|have to|wants? to|is supposed to|are supposed to|is meant to|are meant to|is to|are to|"
     r"can)\s+(?:all\s+|both\s+)?(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept)"
     r"(?:\s+back)?|"
-    r"belongs?(?:\s+back)?|goes(?:\s+back)?|"
-    r"lives?|go back)\s+(?P<prep>" + _PREP + r")\s+(?P<dest>.+)$"
+    r"belongs?(?:\s+back)?|goes(?:\s+back)?|go|"
+    r"lives?|go back|should be sitting|should be kept|should be put|needs to be put|has to be put)\s+(?P<prep>"
+    + _PREP
+    + r")\s+(?P<dest>.+)$"
+)
+_OBJ = r"(?P<obj>[a-z][a-z' ]*?)"
+_STATEMENT_FORMS = tuple(
+    re.compile(p)
+    for p in (
+        rf"^(?:what i (?:want|need|would like|'d like)|what i'd like|my wish|all i (?:want|ask)|the plan|the idea) is "
+        rf"(?:for |to have |to get |that )?{_OBJ} (?:to be |to go |to end up |to sit |be |is |are )?"
+        rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^i wish {_OBJ} (?:were|was|would be|could be|would go) (?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^it(?: would|'d| will) be (?:nice|great|good|lovely|better|best|ideal|perfect|cool) (?:if {_OBJ} "
+        r"(?:were|was|went|could be|would be|is|are|ended up|sat)|to have (?P<obj2>[a-z][a-z' ]*?)) "
+        rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^{_OBJ}(?:'s)? (?:place|spot|home|proper place|right place|rightful place) is (?P<prep>{_PREP}) "
+        rf"(?P<dest>.+)$",
+        rf"^(?:i'd|i would|we'd|we would) (?:love|like|prefer) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) "
+        rf"(?P<dest>.+)$",
+        rf"^(?:i|we) (?:want|need) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^{_OBJ} would (?:look|be|fit|sit) (?:nice|nicer|better|good|great|best|happier) (?P<prep>{_PREP}) "
+        rf"(?P<dest>.+)$",
+    )
+)
+_STACK_WISH = tuple(
+    re.compile(p)
+    for p in (
+        rf"^(?:(?:i|we) (?:want|need|would like|'d like)|what i want is|i'd like|i'd love|i would love|make) {_OBJ} "
+        r"(?:all )?(?:in|into) (?:one|a|a single|one single|the same|one big|a big|one tall|a tall) "
+        r"(?:stack|pile|tower)$",
+        rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?(?:be |go )?"
+        r"(?:in|into) (?:one|a|a single|one single|the same|one big|a big) (?:stack|pile|tower)$",
+        rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?be stacked(?: up)?$",
+    )
 )
 _MAKE = re.compile(
     rf"^{_POLITE}(?:make|get|have|let)\s+(?P<obj>{_DETERMINER}\b.+?)\s+(?:go|be|sit|end up|land|move)(?:\s+back)?\s+"
@@ -340,14 +410,32 @@ _NEED = re.compile(
 )
 
 
+def _universal(obj: str) -> str:
+    """A bare plural said of where things go is every one of them ("bananas go in the bowl": all the
+    bananas); "anything X" likewise ("anything sharp goes in the box")."""
+    obj = obj.strip()
+    if re.match(r"^(?:anything|any)\b", obj):
+        return re.sub(r"^(?:anything|any)\b", "everything" if obj.startswith("anything") else "all the", obj, count=1)
+    if re.match(rf"^{_DETERMINER}\b|^(?:everything|something)\b", obj):
+        return obj
+    last = obj.split()[-1]
+    return f"all the {obj}" if last != lexicon.singular(last) else f"the {obj}"
+
+
 def _requests(sentence: str) -> str:
     """A statement or wish of where something should be, as the request it is (only when its destination
     names an object: "every container must be in the stack" restates a goal, it asks for no placement)."""
     s = sentence
-    for pattern in (_WISH, _SHOULD_BE, _MAKE):
+    for pattern in _STACK_WISH:
+        m = pattern.match(s)
+        if m and _names_an_object(m.group("obj")):
+            return f"stack {_universal(m.group('obj'))}"
+    for pattern in (_WISH, _SHOULD_BE, _MAKE, *_STATEMENT_FORMS):
         m = pattern.match(s)
         if m and _names_an_object(m.group("dest")):
-            return f"put {m.group('obj')} {m.group('prep')} {m.group('dest')}"
+            obj = m.groupdict().get("obj") or m.groupdict().get("obj2")
+            if obj and _names_an_object(obj) or re.match(r"(?:everything|something|anything)\b", obj or ""):
+                return f"put {_universal(obj)} {m.group('prep')} {m.group('dest')}"
     m = _NEED.match(s)
     if m and not re.search(rf"\s{_PREP}\s", m.group("obj")) and not re.search(r"\b(?:to|so|and|but)\b", m.group("obj")):
         return f"give me {m.group('obj')}"  # "i need the scissors": hand them over
@@ -359,6 +447,46 @@ def _requests(sentence: str) -> str:
     ):
         return f"give me {m.group('obj')}"  # "i need something to make a salad"
     return s
+
+
+# wordings of learners and hurried typists, to the spelling the grammar reads
+_NORMALISE = (
+    (r"\bbehind of\b", "behind"),
+    (r"\bnext of\b", "next to"),
+    (r"\bat (?:the )?(left|right)(?: hand)?(?: side)? (?:from|of)\b", r"to the \1 of"),
+    (r"\b(?:stand|be|sit) at (?:the )?(left|right) (?:side )?from\b", r"\1 of"),
+    (r"\bat (?:the )?(left|right)(?: hand)? side\b", r"on the \1"),
+    (r"\bmost far\b|\bmore far\b", "farthest"),
+    (r"\bmost near\b|\bmore near\b|\bmost close\b", "nearest"),
+    (r"\bthe more (big|large)\b", "the biggest"),
+    (r"\bthe more (small|little)\b", "the smallest"),
+    (r"\bsame colou?r like\b", "same colour as"),
+    (r"\b(?:that is |which is )?different from the (?:others|rest|other ones)\b", "that does not belong"),
+    (r"\b(that|which|what) (?:stay|stays|staying|sit|sits) (on|in|inside)\b", r"that is \2"),
+    (r"(?<=[a-z]) what (?:is|are|has|have)\b", " that is"),
+    (r"\bgive to me\b", "give me"),
+    (r"\b(must|should|can|could|will|would) to\b", r"\1"),
+    (r"^(?:is|it is|is it) possible (?:that )?(?:you|to)\s+", ""),
+    (
+        r"\bone on (?:the )?other\b|\bone over (?:the )?other\b|\bone on top (?:of )?(?:the )?other\b",
+        "on top of each other",
+    ),
+    (r"\b(?:which|that) having\b", "with"),
+    (r"\bwhich (?:has|have) (?:the )?(most|fewest|least)\b", r"with the \1"),
+    (r"^put please\b", "please put"),
+    (r"\bif (the )?([a-z]+) (empty|full)\b", r"if the \2 is \3"),
+    (r"\b(?:a|one) (?:single )?(?:stack|pile|tower) of\b", "stack of"),
+    (r"\bhide\b", "put"),
+    (r"\bgather\b", "put"),
+    (r"\bstand (it|them|the [a-z]+) (?:back )?(?:up )?(?=next|beside|in|on|behind|near)", r"put \1 "),
+    (r",?\s*(?:whichever|i do not care which|i don't care which|either one|any one|either is fine)\s*$", ""),
+    (r"\b(?:first|second|third|fourth|last|final|next) step\s*[:,.-]\s*", ". then "),
+    (
+        r"[,;.-]?\s*(?:no,?\s*)?(?:reverse that|the other way (?:a)?round|other way (?:a)?round|in the opposite order|"
+        r"in reverse order|reverse the order)\b[:,.]?",
+        ". reverse the order. ",
+    ),
+)
 
 
 def _sentence_pieces(text: str) -> list[str]:
@@ -379,9 +507,14 @@ def _numbered_step(m: re.Match) -> str:
 
 def _without_hedges(text: str) -> str:
     """ "could you possibly put ..., if it's not too much trouble": the request without its softening."""
-    for hedge in lexicon.load().hedges:
-        text = re.sub(rf"(?:,\s*)?(?<![a-z']){re.escape(hedge)}(?![a-z'])(?:\s*,)?", " ", text)
-    return re.sub(r"\s+", " ", text)
+    for _ in range(3):  # a hedge inside another ("i was sort of wondering if you could")
+        before = text
+        for hedge in lexicon.load().hedges:
+            text = re.sub(rf"(?:,\s*)?(?<![a-z']){re.escape(hedge)}(?![a-z'])(?:\s*,)?", " ", text)
+            text = re.sub(r"\s+", " ", text)
+        if text == before:
+            break
+    return text
 
 
 def read(instruction: str) -> Reading:
@@ -390,6 +523,7 @@ def read(instruction: str) -> Reading:
     text = instruction.strip().lower()
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
     text = re.sub(r"[\u2014\u2013]", " - ", text).replace("\u2026", "...")
+    text = re.sub(r"\bw/e\b", " whatever ", text)
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
@@ -400,6 +534,8 @@ def read(instruction: str) -> Reading:
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
     text = _without_hedges(text)
+    for pattern, repl in _NORMALISE:
+        text = re.sub(pattern, repl, text)
     text = re.sub(
         r",?\s*(?:and\s+)?(?:when|once|after|as soon as)\s+(?:you have|you've|you are|you're|that is|that's|it is|it's)"
         r"\s+(?:done|finished|through)(?:\s+(?:with\s+)?(?:that|this|it))?\s*,?\s*",

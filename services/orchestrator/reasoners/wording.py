@@ -18,7 +18,8 @@ _SIDE_END = r"(?=\s*(?:$|[,.;!?]|(?:of the table|and|then|in|into|inside|on|onto
 # past forms after "if you" or "once you have": the verb's plain form
 PAST = {
     "moved": "move", "placed": "place", "dropped": "drop", "grabbed": "grab", "picked": "pick", "stacked": "stack",
-    "took": "take", "taken": "take", "brought": "bring", "transferred": "transfer",
+    "took": "take", "taken": "take", "brought": "bring", "transferred": "transfer", "handed": "hand",
+    "gave": "give", "passed": "pass", "fetched": "fetch", "lifted": "lift", "tossed": "toss", "popped": "pop",
 }  # fmt: skip
 
 REPLACEMENTS = (
