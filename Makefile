@@ -32,5 +32,5 @@ clean:
 	rm -rf $(VENV) .pytest_cache
 
 lint: setup
-	$(VENV)/bin/ruff check protocol pigey services tests
-	$(VENV)/bin/ruff format --check protocol pigey services tests
+	$(VENV)/bin/ruff check protocol pigey services apps tests
+	$(VENV)/bin/ruff format --check protocol pigey services apps tests

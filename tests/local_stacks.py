@@ -9,9 +9,9 @@ from collections.abc import Iterator
 
 from pigey_protocol.testing import free_port, private_namespace
 
+from apps.run import BACKEND_SERVICES
+from apps.up import LocalStack
 from pigey.runtime.config import load_config
-from pigey.runtime.run import BACKEND_SERVICES
-from pigey.runtime.up import LocalStack
 
 
 @contextlib.contextmanager

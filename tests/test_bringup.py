@@ -219,7 +219,7 @@ def test_smoke_brings_up_the_stack_and_every_call_answers():
 
 
 def test_bench_rpc_prints_one_json_object_with_the_documented_keys():
-    from pigey.bench.rpc import run_rpc_bench
+    from apps.bench.rpc import run_rpc_bench
 
     result = run_rpc_bench(iterations=20)
     for transport in ("zenoh", "jsonl"):

@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 from local_stacks import backend_stack
 
-from pigey.eval import EvalOptions, run_eval
-from pigey.eval.scoring import (
+from apps.eval import EvalOptions, run_eval
+from apps.eval.scoring import (
     FAILURE_MODES,
     FALSE_SUCCESS,
     GRASP,
@@ -21,8 +21,8 @@ from pigey.eval.scoring import (
     classify_failure,
     protected_ids,
 )
-from pigey.eval.suite import CATEGORIES
-from pigey.runtime.run import task_files
+from apps.eval.suite import CATEGORIES
+from apps.run import task_files
 
 ONE_PER_CATEGORY = "PP3,WK1,CL1,MS4,SR1,OB3,ER1,LM2"
 

@@ -15,9 +15,9 @@ from local_stacks import backend_stack
 from pigey_protocol.messages.robot_bridge import ResetRequest
 from pigey_protocol.services import robot_bridge
 
+from apps.run import task_files
+from apps.up import LocalStack
 from pigey.runtime.connections import ServiceConnections
-from pigey.runtime.run import task_files
-from pigey.runtime.up import LocalStack
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners.offline import OfflineReasoner

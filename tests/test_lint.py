@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PATHS = ["protocol", "pigey", "services", "tests"]
+PATHS = ["protocol", "pigey", "services", "apps", "tests"]
 
 
 def _ruff() -> str:

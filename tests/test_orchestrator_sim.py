@@ -12,9 +12,9 @@ from fakes.fake_openai_server import FakeOpenAI
 from pigey_protocol.messages.robot_bridge import EvaluateRequest, ResetRequest
 from pigey_protocol.services import robot_bridge
 
+from apps.run import backend_stack, task_files
 from pigey.runtime.config import load_config
 from pigey.runtime.connections import ServiceConnections
-from pigey.runtime.run import backend_stack, task_files
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode
 from services.orchestrator.reasoners.base import build_reasoner

@@ -15,12 +15,12 @@ from pigey_protocol.messages.perception import PerceiveRequest, VerifyCandidateR
 from pigey_protocol.messages.robot_bridge import ObserveRequest
 from pigey_protocol.services import perception
 
+from pigey.task.objects import COLOURS
+from pigey.task.scene import load_scene, place
 from services.perception.core import PerceptionCore
 from services.perception.noise import SynonymDrift
 from services.perception.sim_detector import SimDetector
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot
-from services.robot_bridge.sim.objects import COLOURS
-from services.robot_bridge.sim.scene import load_scene, place
 from services.robot_bridge.sim.world import build_world
 
 

@@ -22,13 +22,13 @@ from pigey_protocol.messages.common import Observation
 from pigey_protocol.messages.perception import PerceiveRequest
 from PIL import Image
 
+from pigey.task.scene import load_scene, place
 from services.perception.core import PerceptionCore
-from services.perception.detector import DETECTORS, Detector, build_detector
+from services.perception.detector import Detector, build_detector, detector_names
 from services.perception.errors import DetectorError, PerceptionError
 from services.perception.gemini import GeminiDetector, box_pixels, build_request, parse_response
 from services.perception.sim_detector import SimDetector
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot
-from services.robot_bridge.sim.scene import load_scene, place
 from services.robot_bridge.sim.world import build_world
 
 FIXTURE = Path(__file__).parent / "fixtures" / "gemini_robotics_er_response.json"
@@ -75,7 +75,7 @@ def detector_for(name: str, observation: Observation) -> Iterator[Detector]:
         yield GeminiDetector("test-key", base_url=url)
 
 
-@pytest.mark.parametrize("name", sorted(DETECTORS))
+@pytest.mark.parametrize("name", detector_names())
 def test_every_detector_meets_the_contract(name):
     robot = sim("tabletop")
     observation = robot.observe(None, depth=True, segmentation=True)

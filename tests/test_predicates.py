@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from services.robot_bridge.sim.predicates import (
+from pigey.task.predicates import (
     NEAR_DEFAULT_M,
     ON_XY_FALLBACK_M,
     POSE_TOLERANCE_M,

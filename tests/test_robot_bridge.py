@@ -13,10 +13,10 @@ from pigey_protocol.messages.common import Empty, Trajectory
 from pigey_protocol.services import robot_bridge
 from sim_motion import joint_path, solve_ik, top_down
 
+from pigey.task.objects import OBJECT_KINDS
+from pigey.task.scene import Placement
 from services.robot_bridge.core import RobotBridgeCore, SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
-from services.robot_bridge.sim.objects import OBJECT_KINDS
-from services.robot_bridge.sim.scene import Placement
 
 
 def Placed(  # noqa: N802 - reads like the dataclass it builds
@@ -269,7 +269,7 @@ def test_scenes_render_to_png_files(tmp_path):
 
 
 def test_sim_bench_reports_the_documented_keys():
-    from pigey.bench.sim import run_sim_bench
+    from apps.bench.sim import run_sim_bench
 
     result = run_sim_bench(physics_steps=500, control_steps=5)
     assert result["physics_steps_per_s"] > 0 and result["raw_mujoco_steps_per_s"] > 0

@@ -20,7 +20,7 @@ from pigey_protocol.errors import ErrorReply
 from pigey_protocol.services import SERVICES
 from pigey_protocol.transport import ZenohClientTransport
 
-from pigey.runtime.run import BACKEND_SERVICES
+from apps.run import BACKEND_SERVICES
 
 MUTATIONS_PER_METHOD = 12
 ODD_VALUES = ["a string", -7, 3.5, True, None, [1, "x"], {"k": [None]}, b"\x00\xff", -(2**63)]

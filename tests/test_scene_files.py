@@ -8,10 +8,10 @@ import textwrap
 
 import pytest
 
-from services.robot_bridge.sim import scene as scene_module
-from services.robot_bridge.sim.objects import OBJECT_KINDS
-from services.robot_bridge.sim.predicates import EpisodeRecord, parse
-from services.robot_bridge.sim.scene import (
+from pigey.task import scene as scene_module
+from pigey.task.objects import OBJECT_KINDS
+from pigey.task.predicates import EpisodeRecord, parse
+from pigey.task.scene import (
     BUILTIN_SCENES,
     DEFAULT_TABLE,
     DemoMove,

@@ -10,10 +10,10 @@ from pigey_protocol.messages.robot_bridge import EvaluateRequest, ResetRequest
 from pigey_protocol.services import robot_bridge
 from pigey_protocol.testing import free_port, private_namespace
 
+from apps.run import task_files
+from apps.up import LocalStack
 from pigey.runtime.config import load_config
 from pigey.runtime.connections import ServiceConnections
-from pigey.runtime.run import task_files
-from pigey.runtime.up import LocalStack
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode
 from services.orchestrator.reasoners.offline import OfflineReasoner

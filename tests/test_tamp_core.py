@@ -23,8 +23,8 @@ from pigey_protocol.messages.tamp import DropAboveRequest, LookAwayRequest, Look
 from pigey_protocol.services import robot_bridge, tamp
 from tamp_scenes import box_detection
 
-from pigey.bench.tamp import SimStack
-from services.robot_bridge.sim.scene import Placement
+from apps.bench.tamp import SimStack
+from pigey.task.scene import Placement
 from services.tamp.core import TampCore, TampSettings
 from services.tamp.local import InProcessClient
 from services.tamp.model import SceneModel

@@ -1,6 +1,6 @@
 """Pick then DropAbove in simulation over seeded samples of library objects and receptacles.
 
-Each trial (``pigey.bench.tamp.run_trial``) places a random graspable object and a receptacle it
+Each trial (``apps.bench.tamp.run_trial``) places a random graspable object and a receptacle it
 fits, sometimes a distractor, then runs the real TAMP core on sim perception; success is the
 simulator's ``in`` / ``on`` predicate once the object came to rest. The default suite runs a
 small sample; the slow suite the benchmark's 100 trials (acceptance: at least 95 %).
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from pigey.bench.tamp import GRASPABLE, RECEPTACLES, fits, run_tamp_bench, run_trial, trial_setup
+from apps.bench.tamp import GRASPABLE, RECEPTACLES, fits, run_tamp_bench, run_trial, trial_setup
 
 
 def test_trial_setups_are_seeded_and_only_pair_objects_with_receptacles_they_fit():

@@ -10,11 +10,11 @@ from pathlib import Path
 
 import pytest
 
-from pigey.eval.suite import CATEGORIES
-from pigey.runtime.run import TASKS_DIR, task_files
-from services.robot_bridge.sim.objects import OBJECT_KINDS
-from services.robot_bridge.sim.predicates import EpisodeRecord
-from services.robot_bridge.sim.scene import Placement, initial_snapshot, load_task, place
+from apps.eval.suite import CATEGORIES
+from apps.run import TASKS_DIR, task_files
+from pigey.task.objects import OBJECT_KINDS
+from pigey.task.predicates import EpisodeRecord
+from pigey.task.scene import Placement, initial_snapshot, load_task, place
 
 PAPER_INSTRUCTIONS = {
     "PP1": "Pick up the doll and put it in the bowl.",

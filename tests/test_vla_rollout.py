@@ -17,9 +17,9 @@ from pigey_protocol.messages.common import Empty
 from pigey_protocol.messages.vla_server import PolicyMetadata, RolloutRequest
 from pigey_protocol.services import robot_bridge, vla_server
 
+from pigey.task.scene import Placement, load_scene, place
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
-from services.robot_bridge.sim.scene import Placement, load_scene, place
 from services.vla_server.backends.scripted import ScriptedPolicy
 from services.vla_server.backends.scripted_language import Intent, parse
 from services.vla_server.core import VlaServerCore
@@ -179,7 +179,7 @@ def test_prompt_parser_knows_only_label_words_and_a_few_verbs(prompt, intent):
 
 
 def test_vla_bench_reports_the_documented_keys():
-    from pigey.bench.vla import run_vla_bench
+    from apps.bench.vla import run_vla_bench
 
     result = run_vla_bench(iterations=10, trials=1)
     for key in ("infer_median_ms", "echo_median_ms", "overhead_ratio", "rollout_realtime_factor"):

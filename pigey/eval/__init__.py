@@ -1,13 +1,11 @@
-"""``pigey eval``: the capability-probe suite over tasks x conditions x trials, scored like the paper.
+"""Old import path of ``pigey eval``, kept only for callers not yet moved.
 
-- :mod:`.suite`: which task files run (suite ids, categories, external files).
-- :mod:`.scoring`: binary success per the paper's scoring protocol and the first-failure mode of a
-  failed episode, classified from its trace.
-- :mod:`.report`: ``results.json`` and ``results.md`` (per-task counts, category x condition
-  table, first-failure-mode table, perturbations fired).
-- :mod:`.runner`: the episodes themselves, resumable, on one or several simulated stacks.
+The evaluation harness is an app (:mod:`apps.eval`), above the library; this package is the one
+place the library names an app, listed as an ignored import in the import contract
+(``pyproject.toml``). It exists for ``tests/test_heldout_tasks.py``, which is being rewritten
+elsewhere; delete it when that file imports :mod:`apps.eval`.
 """
 
-from .runner import EvalOptions, run_eval
+from apps.eval import EvalOptions, run_eval
 
 __all__ = ["EvalOptions", "run_eval"]

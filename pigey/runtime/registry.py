@@ -1,8 +1,20 @@
-"""The one registry of service implementations: service name -> factory that builds its core.
+"""Plug-in lookup by entry points: service name -> factory, backend name -> builder, and so on.
 
-Factories are imported lazily so a process imports only the service it runs (the orchestrator
-does not load MuJoCo). A factory takes a :class:`ServiceContext` and returns a core object
-(see :mod:`pigey_protocol.server`).
+Nothing here names a service. Each implementation is declared in ``pyproject.toml`` under
+``[project.entry-points."<group>"]`` and read with :mod:`importlib.metadata`, so a package outside
+this repository adds a backend by declaring an entry point in its own metadata. Entry points are
+loaded on demand, so a process imports only what it runs (the orchestrator does not load MuJoCo).
+
+Groups (the value is ``"module:attribute"``; what the attribute is depends on the group):
+
+- ``pigey.services``: service name -> factory taking a :class:`ServiceContext`, returning a core
+  (see :mod:`pigey_protocol.server`).
+- ``pigey.robot_backends``, ``pigey.tamp_backends``, ``pigey.vla_backends``: backend name ->
+  builder taking a :class:`ServiceContext`.
+- ``pigey.detectors``, ``pigey.reasoners``, ``pigey.embedders``: name -> factory.
+
+An unknown name gets a :class:`~pigey.errors.ConfigError` (or the caller's error type) with a
+did-you-mean and the names that exist.
 """
 
 from __future__ import annotations
@@ -10,27 +22,22 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import importlib
-import os
 from collections.abc import Callable, Mapping
+from importlib.metadata import EntryPoint, entry_points
 from typing import Any, TypeVar
-
-from pigey_protocol.services import SERVICES
 
 from ..errors import ConfigError
 from .config import RuntimeConfig
 from .connections import ServiceConnections
 
-# A service whose implementation has not landed is served by the placeholder, whose every
-# method answers `unavailable`; each service's issue replaces its line with its own factory.
-_PLACEHOLDER = "pigey.runtime.placeholder:build"
-SERVICE_FACTORIES: dict[str, str] = {
-    "robot_bridge": "services.robot_bridge.service:build",
-    "perception": "services.perception.service:build",
-    "tamp": "services.tamp.service:build",
-    "vla_server": "services.vla_server.service:build",
-    "orchestrator": "services.orchestrator.service:build",
-}
-assert SERVICE_FACTORIES.keys() == SERVICES.keys(), "every service in the protocol needs a factory"
+SERVICES_GROUP = "pigey.services"
+ROBOT_BACKENDS = "pigey.robot_backends"
+TAMP_BACKENDS = "pigey.tamp_backends"
+VLA_BACKENDS = "pigey.vla_backends"
+DETECTORS = "pigey.detectors"
+REASONERS = "pigey.reasoners"
+EMBEDDERS = "pigey.embedders"
+GROUPS = (SERVICES_GROUP, ROBOT_BACKENDS, TAMP_BACKENDS, VLA_BACKENDS, DETECTORS, REASONERS, EMBEDDERS)
 
 
 @dataclasses.dataclass
@@ -43,8 +50,25 @@ class ServiceContext:
     options: dict[str, Any] = dataclasses.field(default_factory=dict)  # service-specific flags
 
 
+def registered(group: str) -> dict[str, EntryPoint]:
+    """Name -> entry point for every implementation installed under ``group``, sorted by name."""
+    found = {ep.name: ep for ep in entry_points(group=group)}
+    if not found:
+        raise ConfigError(
+            f"no entry points in group {group!r}: the pigey package's metadata is missing; "
+            "reinstall it (`make setup`, or `pip install -e .` in the checkout)"
+        )
+    return dict(sorted(found.items()))
+
+
+def load_registered(group: str, name: str, what: str, error: type[Exception] = ConfigError) -> Any:
+    """The object entry point ``name`` of ``group`` names, imported now; ``error`` with a did-you-mean if none."""
+    return choose(registered(group), name, what, error).load()
+
+
 def factory_for(service: str) -> Callable[[ServiceContext], Any]:
-    return load_target(choose(SERVICE_FACTORIES, service, "service"))
+    """The factory of ``service`` (group ``pigey.services``)."""
+    return load_registered(SERVICES_GROUP, service, "service")
 
 
 T = TypeVar("T")
@@ -68,13 +92,7 @@ def load_target(target: str) -> Any:
     return value
 
 
-def build_backend(
-    context: ServiceContext,
-    backends: Mapping[str, Callable[[ServiceContext], T]],
-    env_var: str,
-    default: str,
-    what: str,
-) -> T:
-    """A service's backend: ``context.options["backend"]``, else ``$env_var``, else ``default``."""
-    name = context.options.get("backend") or os.environ.get(env_var, default)
-    return choose(backends, name, what)(context)
+def build_backend(context: ServiceContext, group: str, name: str, what: str) -> Any:
+    """A service's backend: ``context.options["backend"]``, else ``name``, built by ``group``'s entry point."""
+    chosen = context.options.get("backend") or name
+    return load_registered(group, chosen, what)(context)

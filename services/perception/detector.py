@@ -8,7 +8,8 @@ metric (centroid, extents, colour, visible fraction, points) is computed from de
 - ``gemini`` (:class:`.gemini.GeminiDetector`): Gemini Robotics-ER over its REST API.
 
 To plug in another open-vocabulary detector, subclass :class:`Detector`, return one
-:class:`InstanceMask` per object per camera, and add a line to :data:`DETECTORS`. Its contract
+:class:`InstanceMask` per object per camera, and declare it in the entry-point group
+``pigey.detectors`` (``pyproject.toml``, or your own package's metadata). Its contract
 test is ``tests/test_perception_detectors.py``: every detector must pass it.
 """
 
@@ -20,6 +21,8 @@ from collections.abc import Sequence
 
 import numpy as np
 from pigey_protocol.messages.common import Observation
+
+from pigey.runtime.registry import DETECTORS, load_registered, registered
 
 from .errors import PerceptionError
 
@@ -57,14 +60,11 @@ class Detector(abc.ABC):
         """
 
 
-# name -> "module:factory"; the factory takes no arguments and reads its settings from the env.
-DETECTORS: dict[str, str] = {
-    "sim": "services.perception.sim_detector:SimDetector.from_env",
-    "gemini": "services.perception.gemini:GeminiDetector.from_env",
-}
+def detector_names() -> tuple[str, ...]:
+    """The detectors installed (entry-point group ``pigey.detectors``)."""
+    return tuple(registered(DETECTORS))
 
 
 def build_detector(name: str) -> Detector:
-    from pigey.runtime.registry import choose, load_target
-
-    return load_target(choose(DETECTORS, name, "detector", PerceptionError))()
+    """The detector ``name``; its factory takes no arguments and reads its own settings."""
+    return load_registered(DETECTORS, name, "detector", PerceptionError)()

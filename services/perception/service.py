@@ -1,6 +1,6 @@
 """Factory the runtime calls to build the perception core.
 
-Environment: ``PIGEY_DETECTOR`` (``sim`` default, or ``gemini``; see :data:`.detector.DETECTORS`),
+Environment: ``PIGEY_DETECTOR`` (``sim`` default, or ``gemini``; entry-point group ``pigey.detectors``),
 ``PIGEY_SIM_DETECTOR_NAMING`` (``scene`` default: the scene's labels; ``category``: the category
 only, perception then tells duplicates apart itself), ``PIGEY_PERCEPTION_LABEL_NOISE`` (synonym
 drift rate in [0, 1], default 0 = off) with ``PIGEY_PERCEPTION_NOISE_SEED`` (default 0), and

@@ -170,7 +170,7 @@ class SimulatedBridgeCore(RobotBridgeCore):
         return sim.ground_truth()
 
     def sim_evaluate(self, request: rb.EvaluateRequest) -> rb.EvaluateReply:
-        from .sim.predicates import PredicateError, check_ids, parse
+        from pigey.task.predicates import PredicateError, check_ids, parse
 
         sim: Any = self.robot
         try:

@@ -1,4 +1,6 @@
-"""Factory the runtime calls to build the robot bridge core, with one registry of backends.
+"""Factory the runtime calls to build the robot bridge core; backends are entry points.
+
+Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``droid``).
 
 Environment: ``PIGEY_ROBOT_BACKEND`` (``mujoco`` default, or ``droid``), ``PIGEY_ROBOT_SCENE``
 (the scene the simulator starts with, default ``tabletop``), ``PIGEY_DROID_ADDRESS`` (the DROID
@@ -8,20 +10,20 @@ NUC's zerorpc address, default ``tcp://127.0.0.1:4242``).
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
 
 import yaml
 from pigey_protocol.errors import BadRequest
 from pigey_protocol.messages.robot_bridge import ResetRequest
 
-from pigey.runtime.registry import ServiceContext, build_backend
+from pigey.runtime.registry import ROBOT_BACKENDS, ServiceContext, build_backend
+from pigey.task.scene import SceneError, load_scene, load_task, place
 
 from .core import RobotBridgeCore, SimulatedBridgeCore
 
 
-def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
+def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
+    # Imported here, not at the top: MuJoCo and its assets cost start-up time a DROID bridge never needs.
     from .sim.mujoco_robot import MujocoRobot
-    from .sim.scene import SceneError, load_scene, load_task, place
     from .sim.world import build_world
 
     def task_for(request: ResetRequest):
@@ -52,17 +54,12 @@ def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
     return SimulatedBridgeCore(robot, scene_loader=load)
 
 
-def _build_droid(context: ServiceContext) -> RobotBridgeCore:
+def build_droid(context: ServiceContext) -> RobotBridgeCore:
+    # Imported here: zerorpc/gevent are needed only with a real robot.
     from .droid import DroidRobot
 
     return RobotBridgeCore(DroidRobot(os.environ.get("PIGEY_DROID_ADDRESS", "tcp://127.0.0.1:4242")))
 
 
-BACKENDS: dict[str, Callable[[ServiceContext], RobotBridgeCore]] = {
-    "mujoco": _build_mujoco,
-    "droid": _build_droid,
-}
-
-
 def build(context: ServiceContext) -> RobotBridgeCore:
-    return build_backend(context, BACKENDS, "PIGEY_ROBOT_BACKEND", "mujoco", "robot backend")
+    return build_backend(context, ROBOT_BACKENDS, os.environ.get("PIGEY_ROBOT_BACKEND", "mujoco"), "robot backend")

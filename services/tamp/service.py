@@ -1,4 +1,4 @@
-"""Factory the runtime calls to build the TAMP core, with one registry of backends.
+"""Factory the runtime calls to build the TAMP core; backends are entry points (``pigey.tamp_backends``).
 
 The core talks to ``robot_bridge`` and ``perception`` through the process's service connections
 (zenoh or JSON lines, from configuration). Environment: ``PIGEY_TAMP_BACKEND`` (``ompl``, the
@@ -11,12 +11,11 @@ table). The same planner serves the simulator and a real robot.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
 
 from pigey_protocol.services import perception, robot_bridge
 
 from pigey.errors import ConfigError
-from pigey.runtime.registry import ServiceContext, build_backend
+from pigey.runtime.registry import TAMP_BACKENDS, ServiceContext, build_backend
 
 from .collision import TableModel
 from .core import TampCore, TampSettings
@@ -31,7 +30,7 @@ def _settings() -> TampSettings:
     return TampSettings(table=TableModel(top_z=table_z))
 
 
-def _build_ompl(context: ServiceContext) -> TampCore:
+def build_ompl(context: ServiceContext) -> TampCore:
     return TampCore(
         context.connections.client(robot_bridge.SPEC),
         context.connections.client(perception.SPEC),
@@ -39,10 +38,5 @@ def _build_ompl(context: ServiceContext) -> TampCore:
     )
 
 
-BACKENDS: dict[str, Callable[[ServiceContext], TampCore]] = {
-    "ompl": _build_ompl,
-}
-
-
 def build(context: ServiceContext) -> TampCore:
-    return build_backend(context, BACKENDS, "PIGEY_TAMP_BACKEND", "ompl", "TAMP backend")
+    return build_backend(context, TAMP_BACKENDS, os.environ.get("PIGEY_TAMP_BACKEND", "ompl"), "TAMP backend")

@@ -1,4 +1,6 @@
-"""Factory the runtime calls to build the vla_server core, with one registry of policy backends.
+"""Factory the runtime calls to build the vla_server core; policy backends are entry points.
+
+Backends: group ``pigey.vla_backends`` in ``pyproject.toml`` (``scripted``, ``openpi``, ``torch``).
 
 Environment:
 
@@ -20,12 +22,11 @@ from __future__ import annotations
 import errno
 import logging
 import os
-from collections.abc import Callable
 
 from pigey_protocol.services import robot_bridge
 
 from pigey.errors import ConfigError
-from pigey.runtime.registry import ServiceContext, build_backend
+from pigey.runtime.registry import VLA_BACKENDS, ServiceContext, build_backend
 
 from .core import VlaServerCore
 from .policy import LockedPolicy, Policy
@@ -36,13 +37,14 @@ log = logging.getLogger("pigey.vla_server")
 DEFAULT_WS_PORT = 8000
 
 
-def _build_scripted(context: ServiceContext) -> Policy:
+def build_scripted(context: ServiceContext) -> Policy:
+    # Each backend module is imported by its builder: only the chosen one loads (torch is optional).
     from .backends.scripted import ScriptedPolicy
 
     return ScriptedPolicy()
 
 
-def _build_openpi(context: ServiceContext) -> Policy:
+def build_openpi(context: ServiceContext) -> Policy:
     from .backends.openpi_proxy import OpenpiPolicy
 
     return OpenpiPolicy(
@@ -52,7 +54,7 @@ def _build_openpi(context: ServiceContext) -> Policy:
     )
 
 
-def _build_torch(context: ServiceContext) -> Policy:
+def build_torch(context: ServiceContext) -> Policy:
     from .backends.torch_file import TorchPolicy
 
     path = os.environ.get("PIGEY_VLA_TORCH_PATH")
@@ -65,16 +67,9 @@ def _build_torch(context: ServiceContext) -> Policy:
     )
 
 
-BACKENDS: dict[str, Callable[[ServiceContext], Policy]] = {
-    "scripted": _build_scripted,
-    "openpi": _build_openpi,
-    "torch": _build_torch,
-}
-
-
 def build_policy(context: ServiceContext) -> Policy:
     """The policy named by ``context.options["backend"]`` or ``PIGEY_VLA_BACKEND`` (default ``scripted``)."""
-    return build_backend(context, BACKENDS, "PIGEY_VLA_BACKEND", "scripted", "vla backend")
+    return build_backend(context, VLA_BACKENDS, os.environ.get("PIGEY_VLA_BACKEND", "scripted"), "vla backend")
 
 
 def _ws_port(context: ServiceContext) -> tuple[int, bool]:

@@ -35,9 +35,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 from pigey_protocol.messages.robot_bridge import SimEvent
 
-from .objects import object_kind
-from .predicates import BodySnapshot, EpisodeRecord, Event, WorldSnapshot
-from .scene import (
+from pigey.task.objects import object_kind
+from pigey.task.predicates import BodySnapshot, EpisodeRecord, Event, WorldSnapshot
+from pigey.task.scene import (
     ANY_OBJECT,
     Demonstrate,
     DisplaceAfterRelease,

@@ -23,12 +23,13 @@ import numpy as np
 from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState, Segment
 from pigey_protocol.messages.robot_bridge import ObjectState, SimStateReply
 
+from pigey.task.objects import object_kind
+from pigey.task.predicates import GRIPPER_ID, TABLE_ID
+from pigey.task.scene import Perturbation, Placement
+
 from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
 from .episode import SimEpisode
 from .geom_bounds import geom_world_aabb
-from .objects import object_kind
-from .predicates import GRIPPER_ID, TABLE_ID
-from .scene import Perturbation, Placement
 from .world import (
     CAMERAS,
     GRIPPER_CTRL_CLOSED,

@@ -11,8 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
+from pigey.task.scene import load_scene, place
+
 from .mujoco_robot import MujocoRobot
-from .scene import load_scene, place
 from .world import CAMERAS, build_world
 
 

@@ -1,6 +1,6 @@
 """Run the episodes of an evaluation: tasks x conditions x trials, resumable, on N stacks.
 
-Each episode goes through :func:`pigey.runtime.run.run_episode` (reset the simulator to the task
+Each episode goes through :func:`apps.run.run_episode` (reset the simulator to the task
 file with seed = trial index, run the orchestrator's loop, which sees none of the task file, then
 evaluate the success predicate on ground truth). Afterwards the harness alone reads the
 simulator's event log (``sim_state``: grasps, perturbations fired); nothing of it reaches the
@@ -32,13 +32,14 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
-from ..errors import ConfigError
-from ..runtime.config import RuntimeConfig
+from pigey.errors import ConfigError
+from pigey.runtime.config import RuntimeConfig
+
 from .report import summarise, write_results
 from .scoring import SYSTEM, classify_failure, is_success, read_tool_results
 from .suite import EvalTask, select_tasks
 
-log = logging.getLogger("pigey.eval")
+log = logging.getLogger("apps.eval")
 
 CONDITIONS = ("agentic", "direct", "open_loop")
 STACK_START_TIMEOUT_S = 300.0
@@ -172,8 +173,8 @@ def worker_stacks(config: RuntimeConfig, workers: int) -> Iterator[list[RuntimeC
     """One stack configuration per worker (see the module docstring)."""
     from pigey_protocol.testing import free_port, private_namespace
 
-    from ..runtime.run import BACKEND_SERVICES, backend_stack
-    from ..runtime.up import LocalStack
+    from apps.run import BACKEND_SERVICES, backend_stack
+    from apps.up import LocalStack
 
     if workers == 1:
         with backend_stack(config) as stack_config, _quiet("pigey.run"):
@@ -219,7 +220,7 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
     """One episode, scored and classified: the record ``runs.jsonl`` keeps."""
     from pigey_protocol.services import robot_bridge
 
-    from ..runtime.run import RunSpec, run_episode
+    from apps.run import RunSpec, run_episode
 
     task = job.task
     spec = RunSpec(
@@ -300,7 +301,7 @@ def _failed_parts(robot: Any, success: str) -> list[str]:
     from pigey_protocol.messages.robot_bridge import EvaluateRequest
     from pigey_protocol.services import robot_bridge
 
-    from services.robot_bridge.sim.predicates import And, parse
+    from pigey.task.predicates import And, parse
 
     pred = parse(success)
     failed = []
@@ -340,7 +341,7 @@ def _work(
 ) -> None:
     from pigey_protocol.services import robot_bridge
 
-    from ..runtime.connections import ServiceConnections
+    from pigey.runtime.connections import ServiceConnections
 
     connections = ServiceConnections(stack_config)
     try:

@@ -23,14 +23,14 @@ from pigey_protocol.services import robot_bridge
 from pigey_protocol.testing import free_port, private_namespace
 from pigey_protocol.transport import live_services, open_session
 
-from ..errors import ConfigError, PigeyError
-from .config import RuntimeConfig
-from .up import LocalStack
+from apps.up import LocalStack
+from pigey.errors import ConfigError, PigeyError
+from pigey.runtime.config import RuntimeConfig
 
 log = logging.getLogger("pigey.run")
 
 BACKEND_SERVICES = ("robot_bridge", "perception", "tamp", "vla_server")
-TASKS_DIR = Path(__file__).resolve().parents[2] / "tasks"
+TASKS_DIR = Path(__file__).resolve().parents[1] / "tasks"
 
 
 @dataclasses.dataclass
@@ -61,7 +61,7 @@ def task_files() -> dict[str, Path]:
 
 def read_task_file(path: Path) -> Any:
     """The validated task file (a ``TaskSpec``): raises ConfigError saying what is wrong with it."""
-    from services.robot_bridge.sim.scene import SceneError, load_task
+    from pigey.task.scene import SceneError, load_task
 
     try:
         task = load_task(path)

@@ -165,8 +165,7 @@ def markdown(results: Mapping[str, Any], tasks: Sequence[EvalTask]) -> str:
     lines += [
         "## First-failure modes (counts of failed episodes)",
         "",
-        "Classified from each failed episode's trace and the simulator's grasp events "
-        "(rules: `pigey/eval/scoring.py`).",
+        "Classified from each failed episode's trace and the simulator's grasp events (rules: `apps/eval/scoring.py`).",
         "",
     ]
     lines += ["| First-failure mode | " + " | ".join(heads) + " |", "|---|" + "---:|" * len(conds)]

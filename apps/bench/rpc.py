@@ -105,7 +105,7 @@ def serve_bench(router_endpoint: str, namespace: str) -> None:
 
 @contextlib.contextmanager
 def bench_server(router_endpoint: str, namespace: str) -> Iterator[int]:
-    cmd = [sys.executable, "-m", "pigey.bench.rpc", "--serve", router_endpoint, namespace]
+    cmd = [sys.executable, "-m", "apps.bench.rpc", "--serve", router_endpoint, namespace]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env={**os.environ, "PIGEY_LOG_LEVEL": "warning"})
     try:
         assert proc.stdout is not None
@@ -216,7 +216,7 @@ def _wait_for(fn: Callable[[], object], timeout_s: float = 20.0) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="pigey.bench.rpc")
+    parser = argparse.ArgumentParser(prog="apps.bench.rpc")
     parser.add_argument("--serve", nargs=2, metavar=("ROUTER", "NAMESPACE"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.serve:

@@ -18,8 +18,8 @@ from pigey_protocol.services import SERVICES
 from pigey_protocol.testing import free_port, private_namespace
 from pigey_protocol.transport import ZenohClientTransport
 
-from .config import RuntimeConfig
-from .up import STACK_ORDER, LocalStack, print_table
+from apps.up import STACK_ORDER, LocalStack, print_table
+from pigey.runtime.config import RuntimeConfig
 
 CALL_TIMEOUT_S = 10.0
 

@@ -16,9 +16,9 @@ import numpy as np
 from pigey_protocol.messages.robot_bridge import ResetRequest
 from pigey_protocol.services import robot_bridge
 
+from apps.run import backend_stack, task_files
 from pigey.runtime.config import load_config
 from pigey.runtime.connections import ServiceConnections
-from pigey.runtime.run import backend_stack, task_files
 
 
 def run_episode_bench(seeds: int = 3, task: str = "PP3") -> dict:

@@ -23,11 +23,11 @@ import numpy as np
 from pigey_protocol.messages.tamp import DropAboveRequest, PickRequest
 from pigey_protocol.services import perception, robot_bridge
 
+from pigey.task.objects import OBJECT_KINDS, object_kind
+from pigey.task.predicates import evaluate
+from pigey.task.scene import Placement
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
-from services.robot_bridge.sim.objects import OBJECT_KINDS, object_kind
-from services.robot_bridge.sim.predicates import evaluate
-from services.robot_bridge.sim.scene import Placement
 from services.tamp.core import TampCore, TampSettings
 from services.tamp.local import InProcessClient
 from services.tamp.model import SceneModel

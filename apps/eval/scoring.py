@@ -62,7 +62,7 @@ def protected_ids(success: str, scene_ids: Iterable[str]) -> frozenset[str]:
     """Objects the success predicate says must stay put: for each top-level conjunct
     ``unmoved(*, except=[...])`` every scene id not excepted, for ``unmoved(a, b)`` a and b.
     ``unmoved(*)`` with no exceptions is a goal (restore everything), not a non-target rule."""
-    from services.robot_bridge.sim.predicates import And, Unmoved, parse
+    from pigey.task.predicates import And, Unmoved, parse
 
     pred = parse(success)
     conjuncts = pred.items if isinstance(pred, And) else (pred,)

@@ -21,15 +21,15 @@ from pathlib import Path
 from pigey_protocol.errors import PigeyProtocolError
 from pigey_protocol.services import SERVICES
 
-from .errors import PigeyError
-from .runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
-from .runtime.logs import setup_logging
+from pigey.errors import PigeyError
+from pigey.runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
+from pigey.runtime.logs import setup_logging
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
 
 def _cmd_serve(args: argparse.Namespace) -> int:
-    from .runtime.host import run_service
+    from pigey.runtime.host import run_service
 
     options = {"ws_port": args.ws_port} if args.ws_port is not None else {}
     if args.http_port is not None:
@@ -38,7 +38,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
 
 
 def _cmd_up(args: argparse.Namespace) -> int:
-    from .runtime.up import STACK_ORDER, run_up
+    from apps.up import STACK_ORDER, run_up
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="up")
@@ -75,7 +75,7 @@ def _cmd_health(args: argparse.Namespace) -> int:
     """Exit 0 when every named service answers health (compose healthchecks run this)."""
     from pigey_protocol.errors import RpcError
 
-    from .runtime.connections import ServiceConnections
+    from pigey.runtime.connections import ServiceConnections
 
     config = load_config(args)
     connections = ServiceConnections(config)
@@ -95,7 +95,7 @@ def _cmd_health(args: argparse.Namespace) -> int:
 
 
 def _cmd_smoke(args: argparse.Namespace) -> int:
-    from .runtime.smoke import run_smoke
+    from apps.smoke import run_smoke
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="smoke")
@@ -103,7 +103,7 @@ def _cmd_smoke(args: argparse.Namespace) -> int:
 
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
-    from services.robot_bridge.sim.scene import BUILTIN_SCENES, scene_names
+    from pigey.task.scene import BUILTIN_SCENES, scene_names
 
     names = args.names or list(scene_names())
     for name in names:
@@ -128,17 +128,17 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
 
 # One entry per benchmark: name -> "module:function" returning a JSON-able dict (imported lazily).
 BENCHMARKS: dict[str, str] = {
-    "rpc": "pigey.bench.rpc:run_rpc_bench",
-    "sim": "pigey.bench.sim:run_sim_bench",
-    "perception": "pigey.bench.perception:run_perception_bench",
-    "tamp": "pigey.bench.tamp:run_tamp_bench",
-    "vla": "pigey.bench.vla:run_vla_bench",
-    "episode": "pigey.bench.episode:run_episode_bench",
+    "rpc": "apps.bench.rpc:run_rpc_bench",
+    "sim": "apps.bench.sim:run_sim_bench",
+    "perception": "apps.bench.perception:run_perception_bench",
+    "tamp": "apps.bench.tamp:run_tamp_bench",
+    "vla": "apps.bench.vla:run_vla_bench",
+    "episode": "apps.bench.episode:run_episode_bench",
 }
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from .runtime.run import RunSpec, exit_code, run_episode, spec_from_task, task_files
+    from apps.run import RunSpec, exit_code, run_episode, spec_from_task, task_files
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="run")
@@ -181,7 +181,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def _cmd_tasks(args: argparse.Namespace) -> int:
     import yaml
 
-    from .runtime.run import task_files
+    from apps.run import task_files
 
     for task_id, path in task_files().items():
         data = yaml.safe_load(path.read_text())

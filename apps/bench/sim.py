@@ -13,8 +13,8 @@ import time
 
 import numpy as np
 
+from pigey.task.scene import load_scene, place
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot, mujoco
-from services.robot_bridge.sim.scene import load_scene, place
 from services.robot_bridge.sim.world import build_world
 
 CAMERAS = ("exterior_1", "wrist")

@@ -17,10 +17,10 @@ import numpy as np
 from pigey_protocol.messages.perception import PerceiveRequest
 from pigey_protocol.messages.robot_bridge import ObserveRequest
 
+from pigey.task.scene import load_scene, place
 from services.perception.core import PerceptionCore
 from services.perception.sim_detector import SimDetector
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot
-from services.robot_bridge.sim.scene import load_scene, place
 from services.robot_bridge.sim.world import build_world
 
 KINDS = ("cup", "bowl", "doll", "block", "banana", "mouse", "tape", "bottle", "knife", "eggplant", "glue", "bunny")

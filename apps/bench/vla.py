@@ -29,10 +29,10 @@ from pigey_protocol.testing import local_router, served_service
 from websockets.sync.client import connect
 from websockets.sync.server import serve
 
+from pigey.task.objects import OBJECT_KINDS
+from pigey.task.scene import load_scene, place
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot
-from services.robot_bridge.sim.objects import OBJECT_KINDS
-from services.robot_bridge.sim.scene import load_scene, place
 from services.robot_bridge.sim.world import build_world
 from services.vla_server import wire
 from services.vla_server.backends.scripted import ScriptedPolicy

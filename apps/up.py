@@ -24,8 +24,8 @@ from pigey_protocol import ServiceClient
 from pigey_protocol.services import SERVICES, service_spec
 from pigey_protocol.transport import ZenohClientTransport, ZenohConfig, live_services, open_session
 
-from ..errors import ConfigError, PigeyError
-from .config import RuntimeConfig
+from pigey.errors import ConfigError, PigeyError
+from pigey.runtime.config import RuntimeConfig
 
 log = logging.getLogger("pigey.up")
 
