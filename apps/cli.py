@@ -103,7 +103,7 @@ def _cmd_smoke(args: argparse.Namespace) -> int:
 
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
-    from pigey.task.scene import BUILTIN_SCENES, scene_names
+    from pigey.task import BUILTIN_SCENES, load_scene, scene_names
 
     names = args.names or list(scene_names())
     for name in names:
@@ -115,8 +115,8 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
             return EXIT_USAGE
     if not args.render:
         for name in names:
-            objects = BUILTIN_SCENES[name]["objects"] if name in BUILTIN_SCENES else []
-            print(f"{name:14} {', '.join(o['id'] for o in objects)}")
+            ids = load_scene(name).ids if name in BUILTIN_SCENES else ()
+            print(f"{name:14} {', '.join(ids)}")
         return EXIT_OK
     from services.robot_bridge.sim.snapshot import render_scene
 

@@ -16,6 +16,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import yaml
 from pigey_protocol import ServiceClient
 from pigey_protocol.errors import RpcError
 from pigey_protocol.messages.robot_bridge import EvaluateRequest, ResetRequest
@@ -26,11 +27,15 @@ from pigey_protocol.transport import live_services, open_session
 from apps.up import LocalStack
 from pigey.errors import ConfigError, PigeyError
 from pigey.runtime.config import RuntimeConfig
+from pigey.runtime.connections import ServiceConnections
+from pigey.task import TASKS_DIR, SceneError, load_task
+from services.orchestrator.backends import RemoteBackends
+from services.orchestrator.loop import Episode, EpisodeConfig
+from services.orchestrator.reasoners.base import build_reasoner
 
 log = logging.getLogger("pigey.run")
 
 BACKEND_SERVICES = ("robot_bridge", "perception", "tamp", "vla_server")
-TASKS_DIR = Path(__file__).resolve().parents[1] / "tasks"
 
 
 @dataclasses.dataclass
@@ -47,9 +52,7 @@ class RunSpec:
 
 
 def task_files() -> dict[str, Path]:
-    """Task id -> file, for every task file under ``tasks/``."""
-    import yaml
-
+    """Task id -> file, for every task file under ``tasks/`` (the built-in scenes have no id)."""
     out = {}
     for path in sorted(TASKS_DIR.rglob("*.yaml")):
         with contextlib.suppress(yaml.YAMLError, OSError):
@@ -61,8 +64,6 @@ def task_files() -> dict[str, Path]:
 
 def read_task_file(path: Path) -> Any:
     """The validated task file (a ``TaskSpec``): raises ConfigError saying what is wrong with it."""
-    from pigey.task.scene import SceneError, load_task
-
     try:
         task = load_task(path)
     except SceneError as exc:
@@ -110,11 +111,6 @@ def backend_stack(config: RuntimeConfig) -> Iterator[RuntimeConfig]:
 
 def run_episode(config: RuntimeConfig, spec: RunSpec) -> dict[str, Any]:
     """Run one episode; returns DESIGN.md section 4's JSON object (plus ``message`` and ``video``)."""
-    from pigey.runtime.connections import ServiceConnections
-    from services.orchestrator.backends import RemoteBackends
-    from services.orchestrator.loop import Episode, EpisodeConfig
-    from services.orchestrator.reasoners.base import build_reasoner
-
     with backend_stack(config) as stack_config:
         connections = ServiceConnections(stack_config)
         try:

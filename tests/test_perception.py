@@ -15,8 +15,8 @@ from pigey_protocol.messages.perception import PerceiveRequest, VerifyCandidateR
 from pigey_protocol.messages.robot_bridge import ObserveRequest
 from pigey_protocol.services import perception
 
+from pigey.task import load_scene, place
 from pigey.task.objects import COLOURS
-from pigey.task.scene import load_scene, place
 from services.perception.core import PerceptionCore
 from services.perception.noise import SynonymDrift
 from services.perception.sim_detector import SimDetector

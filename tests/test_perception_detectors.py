@@ -22,7 +22,7 @@ from pigey_protocol.messages.common import Observation
 from pigey_protocol.messages.perception import PerceiveRequest
 from PIL import Image
 
-from pigey.task.scene import load_scene, place
+from pigey.task import load_scene, place
 from services.perception.core import PerceptionCore
 from services.perception.detector import Detector, build_detector, detector_names
 from services.perception.errors import DetectorError, PerceptionError

@@ -13,8 +13,8 @@ from pigey_protocol.messages.common import Empty, Trajectory
 from pigey_protocol.services import robot_bridge
 from sim_motion import joint_path, solve_ik, top_down
 
+from pigey.task import Placement
 from pigey.task.objects import OBJECT_KINDS
-from pigey.task.scene import Placement
 from services.robot_bridge.core import RobotBridgeCore, SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
 

@@ -4,16 +4,16 @@ from __future__ import annotations
 
 import itertools
 import math
+import re
 import textwrap
+from pathlib import Path
 
 import pytest
 
-from pigey.task import scene as scene_module
-from pigey.task.objects import OBJECT_KINDS
-from pigey.task.predicates import EpisodeRecord, parse
-from pigey.task.scene import (
+from pigey.task import (
     BUILTIN_SCENES,
     DEFAULT_TABLE,
+    TASKS_DIR,
     DemoMove,
     Demonstrate,
     DisplaceAfterRelease,
@@ -28,6 +28,8 @@ from pigey.task.scene import (
     place,
     scene_names,
 )
+from pigey.task.objects import OBJECT_KINDS
+from pigey.task.predicates import EpisodeRecord, parse
 
 
 def obj(id_: str, kind: str, x: float | None = None, y: float | None = None, **extra) -> dict:
@@ -68,16 +70,33 @@ def test_builtin_scene_names_match_the_brief():
     assert {o.kind for o in load_scene("kitchen").objects} == {"eggplant", "banana", "bowl", "basket", "glue"}
 
 
-def test_load_scene_does_not_mutate_builtin_dicts():
-    before = repr(BUILTIN_SCENES)
-    load_scene("kitchen")
-    load_task({"scene": "hidden_doll"})
-    assert repr(BUILTIN_SCENES) == before
+def test_builtin_scenes_are_the_bare_scene_files_beside_the_suite():
+    assert {name: path.parent for name, path in BUILTIN_SCENES.items()} == {
+        name: TASKS_DIR / "scenes" for name in scene_names()
+    }
+    for name, path in BUILTIN_SCENES.items():
+        assert load_scene(path) == load_scene(name)
+        assert load_task({"scene": name}).scene == load_scene(name)
 
 
-def test_docstring_example_loads():
-    text = scene_module.__doc__.split("YAML::")[1].split("A *bare scene file*")[0]
-    spec = load_task(textwrap.dedent(text))
+DOCS = Path(__file__).resolve().parents[1] / "docs" / "task_files.md"
+
+
+def _doc_yaml_blocks() -> list[str]:
+    return re.findall(r"```yaml\n(.*?)```", DOCS.read_text(), flags=re.S)
+
+
+def test_every_yaml_example_in_the_format_reference_loads():
+    blocks = _doc_yaml_blocks()
+    assert len(blocks) >= 2
+    for block in blocks:
+        load_task(block)
+
+
+def test_the_reference_example_loads_as_documented():
+    reference = DOCS.read_text().split("## Reference")[1]
+    text = re.findall(r"```yaml\n(.*?)```", reference, flags=re.S)[0]
+    spec = load_task(text)
     assert spec.id == "OB1"
     assert spec.category == "obstacle"
     assert str(spec.predicate) == "and(in(doll, basket), not(in(cover, basket)))"

@@ -9,8 +9,8 @@ from pigey_protocol import BadRequest
 from pigey_protocol.messages import robot_bridge as rb
 from sim_motion import joint_path, solve_ik, top_down
 
+from pigey.task import load_task, place
 from pigey.task.predicates import evaluate
-from pigey.task.scene import load_task, place
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot
 from services.robot_bridge.sim.world import build_world

@@ -24,7 +24,7 @@ from pigey_protocol.services import robot_bridge, tamp
 from tamp_scenes import box_detection
 
 from apps.bench.tamp import SimStack
-from pigey.task.scene import Placement
+from pigey.task import Placement
 from services.tamp.core import TampCore, TampSettings
 from services.tamp.local import InProcessClient
 from services.tamp.model import SceneModel

@@ -12,9 +12,9 @@ import pytest
 
 from apps.eval.suite import CATEGORIES
 from apps.run import TASKS_DIR, task_files
+from pigey.task import Placement, initial_snapshot, load_task, place
 from pigey.task.objects import OBJECT_KINDS
 from pigey.task.predicates import EpisodeRecord
-from pigey.task.scene import Placement, initial_snapshot, load_task, place
 
 PAPER_INSTRUCTIONS = {
     "PP1": "Pick up the doll and put it in the bowl.",

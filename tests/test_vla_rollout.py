@@ -17,7 +17,7 @@ from pigey_protocol.messages.common import Empty
 from pigey_protocol.messages.vla_server import PolicyMetadata, RolloutRequest
 from pigey_protocol.services import robot_bridge, vla_server
 
-from pigey.task.scene import Placement, load_scene, place
+from pigey.task import Placement, load_scene, place
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.vla_server.backends.scripted import ScriptedPolicy

@@ -31,7 +31,7 @@ from pigey_protocol.services import robot_bridge, vla_server
 from websockets.sync.client import connect
 
 from pigey.errors import ConfigError
-from pigey.task.scene import Placement
+from pigey.task import Placement
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.vla_server import wire

@@ -17,7 +17,7 @@ import numpy as np
 from pigey_protocol.messages.perception import PerceiveRequest
 from pigey_protocol.messages.robot_bridge import ObserveRequest
 
-from pigey.task.scene import load_scene, place
+from pigey.task import load_scene, place
 from services.perception.core import PerceptionCore
 from services.perception.sim_detector import SimDetector
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot

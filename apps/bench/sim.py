@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from pigey.task.scene import load_scene, place
+from pigey.task import load_scene, place
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot, mujoco
 from services.robot_bridge.sim.world import build_world
 

@@ -23,9 +23,9 @@ import numpy as np
 from pigey_protocol.messages.tamp import DropAboveRequest, PickRequest
 from pigey_protocol.services import perception, robot_bridge
 
+from pigey.task import Placement
 from pigey.task.objects import OBJECT_KINDS, object_kind
 from pigey.task.predicates import evaluate
-from pigey.task.scene import Placement
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.tamp.core import TampCore, TampSettings

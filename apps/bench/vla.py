@@ -29,8 +29,8 @@ from pigey_protocol.testing import local_router, served_service
 from websockets.sync.client import connect
 from websockets.sync.server import serve
 
+from pigey.task import load_scene, place
 from pigey.task.objects import OBJECT_KINDS
-from pigey.task.scene import load_scene, place
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot
 from services.robot_bridge.sim.world import build_world

@@ -16,7 +16,7 @@ from pigey_protocol.errors import BadRequest
 from pigey_protocol.messages.robot_bridge import ResetRequest
 
 from pigey.runtime.registry import ROBOT_BACKENDS, ServiceContext, build_backend
-from pigey.task.scene import SceneError, load_scene, load_task, place
+from pigey.task import SceneError, load_scene, load_task, place
 
 from .core import RobotBridgeCore, SimulatedBridgeCore
 

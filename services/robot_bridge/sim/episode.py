@@ -35,9 +35,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from pigey_protocol.messages.robot_bridge import SimEvent
 
-from pigey.task.objects import object_kind
-from pigey.task.predicates import BodySnapshot, EpisodeRecord, Event, WorldSnapshot
-from pigey.task.scene import (
+from pigey.task import (
     ANY_OBJECT,
     Demonstrate,
     DisplaceAfterRelease,
@@ -48,6 +46,8 @@ from pigey.task.scene import (
     RemoveOnContact,
     ShuffleWhileBlind,
 )
+from pigey.task.objects import object_kind
+from pigey.task.predicates import BodySnapshot, EpisodeRecord, Event, WorldSnapshot
 
 if TYPE_CHECKING:
     from .mujoco_robot import MujocoRobot

@@ -23,9 +23,9 @@ import numpy as np
 from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState, Segment
 from pigey_protocol.messages.robot_bridge import ObjectState, SimStateReply
 
+from pigey.task import Perturbation, Placement
 from pigey.task.objects import object_kind
 from pigey.task.predicates import GRIPPER_ID, TABLE_ID
-from pigey.task.scene import Perturbation, Placement
 
 from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
 from .episode import SimEpisode

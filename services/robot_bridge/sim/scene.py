@@ -5,6 +5,6 @@ exists for ``tests/test_heldout_tasks.py``, which is being rewritten elsewhere; 
 file imports :func:`pigey.task.load_task`.
 """
 
-from pigey.task.scene import load_task
+from pigey.task import load_task
 
 __all__ = ["load_task"]

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pigey.task.scene import load_scene, place
+from pigey.task import load_scene, place
 
 from .mujoco_robot import MujocoRobot
 from .world import CAMERAS, build_world
