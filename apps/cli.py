@@ -11,7 +11,6 @@ import importlib
 import importlib.util
 import json
 import logging
-import os
 import signal
 import sys
 import threading
@@ -21,11 +20,15 @@ from pathlib import Path
 from pigey_protocol.errors import PigeyProtocolError
 from pigey_protocol.services import SERVICES
 
-from pigey.errors import PigeyError
+from pigey import settings
+from pigey.errors import ConfigError, PigeyError
 from pigey.runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
 from pigey.runtime.logs import setup_logging
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+
+# Each command imports what it needs inside its handler, for start-up cost: `pigey config`,
+# `pigey tasks` or `pigey serve perception` must not load MuJoCo, OMPL, torch or the orchestrator.
 
 
 def _cmd_serve(args: argparse.Namespace) -> int:
@@ -240,9 +243,57 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 _HTTP_PORT_HELP = "orchestrator: HTTP API and viewer port (default $PIGEY_HTTP_PORT or 8080; 0 = any free port)"
 
 
+def _cmd_config(args: argparse.Namespace) -> int:
+    """Every setting with its effective value (secrets masked), type, default, unit and meaning."""
+    try:
+        table = list(settings.rows())
+    except ConfigError as exc:
+        print(f"pigey config: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    if args.markdown:
+        print(settings.markdown_table(), end="")
+        return EXIT_OK
+    if args.json:
+        print(
+            json.dumps(
+                [
+                    {
+                        "group": r.group,
+                        "variable": r.env,
+                        "type": r.type,
+                        "default": None if r.secret and r.default is not None else r.default,
+                        "unit": r.unit,
+                        "meaning": r.meaning,
+                        "secret": r.secret,
+                        "set": r.is_set,
+                        "value": settings.mask(r),
+                    }
+                    for r in table
+                ],
+                indent=2,
+            )
+        )
+        return EXIT_OK
+    group = None
+    for r in table:
+        if r.group != group:
+            group = r.group
+            print(f"[{settings.GROUPS[group].title or group}]")
+        where = "set" if r.is_set else "default"
+        unit = f" [{r.unit}]" if r.unit else ""
+        print(f"  {r.env:30} {settings.mask(r):28} {where:7} {r.type}{unit}: {r.meaning}")
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
+    defaults = settings.AppSettings.from_env()
     parser = argparse.ArgumentParser(prog="pigey", description="Pigey: a closed-loop physical agent orchestrator.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("config", help="print every PIGEY_* setting: effective value, type, default, meaning")
+    p.add_argument("--json", action="store_true", help="print a JSON list")
+    p.add_argument("--markdown", action="store_true", help="print the reference table (defaults) as Markdown")
+    p.set_defaults(func=_cmd_config)
 
     p = sub.add_parser("up", help="start a zenoh router and every service locally (foreground)")
     add_runtime_arguments(p)
@@ -291,15 +342,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", default="tabletop", help="built-in scene for an INSTRUCTION [%(default)s]")
     p.add_argument(
         "--reasoner",
-        default=os.environ.get("PIGEY_REASONER", "offline"),
+        default=defaults.reasoner,
         help="offline, anthropic, openai [%(default)s]",
     )
     p.add_argument("--condition", default="agentic", choices=["agentic", "direct", "open_loop"])
     p.add_argument("--seed", type=int, default=0, help="pose randomisation seed [%(default)s]")
     p.add_argument("--max-steps", type=int, default=40, help="tool-call budget T_max [%(default)s]")
-    p.add_argument(
-        "--trace-dir", default=os.environ.get("PIGEY_TRACE_DIR", "traces"), help="where traces go [%(default)s]"
-    )
+    p.add_argument("--trace-dir", default=defaults.trace_dir, help="where traces go [%(default)s]")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_run)
@@ -331,7 +380,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--reasoner",
-        default=os.environ.get("PIGEY_REASONER", "offline"),
+        default=defaults.reasoner,
         help="offline, anthropic, openai [%(default)s]",
     )
     p.add_argument("--workers", type=int, default=1, help="parallel simulated stacks, one namespace each [%(default)s]")

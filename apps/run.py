@@ -11,7 +11,6 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import logging
-import os
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -28,6 +27,7 @@ from apps.up import LocalStack
 from pigey.errors import ConfigError, PigeyError
 from pigey.runtime.config import RuntimeConfig
 from pigey.runtime.connections import ServiceConnections
+from pigey.settings import AppSettings
 from pigey.task import TASKS_DIR, SceneError, load_task
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode, EpisodeConfig
@@ -99,7 +99,7 @@ def backend_stack(config: RuntimeConfig) -> Iterator[RuntimeConfig]:
         yield config
         return
     embedded = dataclasses.replace(
-        config, namespace=private_namespace("run"), log_level=os.environ.get("PIGEY_RUN_CHILD_LOG", "warning")
+        config, namespace=private_namespace("run"), log_level=AppSettings.from_env().run_child_log
     )
     router = f"tcp/127.0.0.1:{free_port()}"
     log.info("no running stack: starting an embedded one on %s", router)

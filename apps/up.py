@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import dataclasses
 import logging
-import os
 import signal
 import subprocess
 import sys
@@ -26,6 +25,7 @@ from pigey_protocol.transport import ZenohClientTransport, ZenohConfig, live_ser
 
 from pigey.errors import ConfigError, PigeyError
 from pigey.runtime.config import RuntimeConfig
+from pigey.settings import subprocess_env
 
 log = logging.getLogger("pigey.up")
 
@@ -101,7 +101,7 @@ class LocalStack:
             self._spawn(name)
 
     def _spawn(self, name: str) -> None:
-        env = {**os.environ, **self.config.child_env(), **self.extra_env}
+        env = subprocess_env(**self.config.child_env(), **self.extra_env)
         cmd = [sys.executable, "-m", "pigey", "serve", name, *self.service_args.get(name, [])]
         self.children[name] = Child(name, subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL))
 

@@ -22,6 +22,7 @@ from pigey_protocol.messages.common import Observation
 from pigey_protocol.messages.perception import PerceiveRequest
 from PIL import Image
 
+from pigey.settings import PerceptionSettings
 from pigey.task import load_scene, place
 from services.perception.core import PerceptionCore
 from services.perception.detector import Detector, build_detector, detector_names
@@ -149,4 +150,4 @@ def test_gemini_api_failures_answer_unavailable_and_a_missing_key_is_a_clear_err
     monkeypatch.delenv("GEMINI_API_KEY", raising=False)
     monkeypatch.delenv("GOOGLE_API_KEY", raising=False)
     with pytest.raises(DetectorError, match="set GEMINI_API_KEY"):
-        GeminiDetector.from_env()
+        GeminiDetector.from_settings(PerceptionSettings.from_env({}))

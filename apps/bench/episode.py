@@ -19,13 +19,12 @@ from pigey_protocol.services import robot_bridge
 from apps.run import backend_stack, task_files
 from pigey.runtime.config import load_config
 from pigey.runtime.connections import ServiceConnections
+from services.orchestrator.backends import RemoteBackends
+from services.orchestrator.loop import Episode
+from services.orchestrator.reasoners.offline import OfflineReasoner
 
 
 def run_episode_bench(seeds: int = 3, task: str = "PP3") -> dict:
-    from services.orchestrator.backends import RemoteBackends
-    from services.orchestrator.loop import Episode
-    from services.orchestrator.reasoners.offline import OfflineReasoner
-
     config = load_config(None)
     task_text = task_files()[task].read_text()
     overheads, backend_s, walls, calls, statuses = [], [], [], [], []

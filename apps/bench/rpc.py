@@ -34,6 +34,8 @@ from pigey_protocol.transport import (
     open_session,
 )
 
+from pigey.settings import subprocess_env
+
 SMALL_BYTES = 1024
 IMAGE_SHAPE = (480, 640, 3)
 
@@ -106,7 +108,7 @@ def serve_bench(router_endpoint: str, namespace: str) -> None:
 @contextlib.contextmanager
 def bench_server(router_endpoint: str, namespace: str) -> Iterator[int]:
     cmd = [sys.executable, "-m", "apps.bench.rpc", "--serve", router_endpoint, namespace]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env={**os.environ, "PIGEY_LOG_LEVEL": "warning"})
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=subprocess_env(PIGEY_LOG_LEVEL="warning"))
     try:
         assert proc.stdout is not None
         line = proc.stdout.readline()

@@ -20,12 +20,15 @@ import dataclasses
 import time
 
 import numpy as np
+from pigey_protocol.messages.perception import PerceiveRequest
 from pigey_protocol.messages.tamp import DropAboveRequest, PickRequest
 from pigey_protocol.services import perception, robot_bridge
 
 from pigey.task import Placement
 from pigey.task.objects import OBJECT_KINDS, object_kind
 from pigey.task.predicates import evaluate
+from services.perception.core import PerceptionCore
+from services.perception.sim_detector import SimDetector
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.tamp.core import TampCore, TampSettings
@@ -113,9 +116,6 @@ class SimStack:
     """Simulated robot bridge + sim perception + TAMP, wired in process (no transport)."""
 
     def __init__(self, placements: list[Placement], *, images: bool = False) -> None:
-        from services.perception.core import PerceptionCore
-        from services.perception.sim_detector import SimDetector
-
         self.bridge = SimulatedBridgeCore(make_robot(list(placements)), _no_reset)
         self.perception = PerceptionCore(SimDetector(), observe=self.bridge.observe)
         self.tamp = TampCore(
@@ -192,8 +192,6 @@ def plan_timing(picks: int = 50, seed: int = 1000) -> tuple[list[float], list[fl
 
 
 def _perceive_request():
-    from pigey_protocol.messages.perception import PerceiveRequest
-
     return PerceiveRequest()
 
 

@@ -32,8 +32,17 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
+from pigey_protocol.messages.robot_bridge import EvaluateRequest
+from pigey_protocol.services import robot_bridge
+from pigey_protocol.testing import free_port, private_namespace
+
+from apps.run import BACKEND_SERVICES, RunSpec, backend_stack, run_episode
+from apps.up import LocalStack
 from pigey.errors import ConfigError
 from pigey.runtime.config import RuntimeConfig
+from pigey.runtime.connections import ServiceConnections
+from pigey.settings import AppSettings
+from pigey.task.predicates import And, parse
 
 from .report import summarise, write_results
 from .scoring import SYSTEM, classify_failure, is_success, read_tool_results
@@ -171,17 +180,12 @@ class Progress:
 @contextlib.contextmanager
 def worker_stacks(config: RuntimeConfig, workers: int) -> Iterator[list[RuntimeConfig]]:
     """One stack configuration per worker (see the module docstring)."""
-    from pigey_protocol.testing import free_port, private_namespace
-
-    from apps.run import BACKEND_SERVICES, backend_stack
-    from apps.up import LocalStack
-
     if workers == 1:
         with backend_stack(config) as stack_config, _quiet("pigey.run"):
             yield [stack_config]
         return
     router = f"tcp/127.0.0.1:{free_port()}"
-    child_log = os.environ.get("PIGEY_RUN_CHILD_LOG", "warning")
+    child_log = AppSettings.from_env().run_child_log
     log.info("starting a router on %s and %d stacks", router, workers)
     with contextlib.ExitStack() as stacks:  # exits in reverse: the router-owning stack 0 stops last
         started = []
@@ -218,10 +222,6 @@ def _quiet(logger: str) -> Iterator[None]:
 
 def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOptions) -> dict[str, Any]:
     """One episode, scored and classified: the record ``runs.jsonl`` keeps."""
-    from pigey_protocol.services import robot_bridge
-
-    from apps.run import RunSpec, run_episode
-
     task = job.task
     spec = RunSpec(
         instruction=task.instruction,
@@ -298,11 +298,6 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
 def _failed_parts(robot: Any, success: str) -> list[str]:
     """The top-level conjuncts of a false predicate that are false (harness-side diagnosis: which
     part of the goal was missed, e.g. a non-target object displaced)."""
-    from pigey_protocol.messages.robot_bridge import EvaluateRequest
-    from pigey_protocol.services import robot_bridge
-
-    from pigey.task.predicates import And, parse
-
     pred = parse(success)
     failed = []
     for part in pred.items if isinstance(pred, And) else (pred,):
@@ -339,9 +334,6 @@ def _work(
     options: EvalOptions,
     errors: list[BaseException],
 ) -> None:
-    from pigey_protocol.services import robot_bridge
-
-    from pigey.runtime.connections import ServiceConnections
 
     connections = ServiceConnections(stack_config)
     try:

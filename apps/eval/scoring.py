@@ -36,6 +36,8 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from pigey.task.predicates import And, Unmoved, parse
+
 GROUNDING = "grounding"
 REASONING = "reasoning/planning"
 GRASP = "grasp execution"
@@ -62,8 +64,6 @@ def protected_ids(success: str, scene_ids: Iterable[str]) -> frozenset[str]:
     """Objects the success predicate says must stay put: for each top-level conjunct
     ``unmoved(*, except=[...])`` every scene id not excepted, for ``unmoved(a, b)`` a and b.
     ``unmoved(*)`` with no exceptions is a goal (restore everything), not a non-target rule."""
-    from pigey.task.predicates import And, Unmoved, parse
-
     pred = parse(success)
     conjuncts = pred.items if isinstance(pred, And) else (pred,)
     ids = set(scene_ids)

@@ -7,6 +7,8 @@ import hashlib
 from collections.abc import Sequence
 from pathlib import Path
 
+from apps.run import read_task_file
+from apps.run import task_files as suite_files
 from pigey.errors import ConfigError
 
 from .scoring import protected_ids
@@ -40,8 +42,6 @@ class EvalTask:
 
     @staticmethod
     def load(path: Path) -> EvalTask:
-        from apps.run import read_task_file
-
         task = read_task_file(path)
         if not task.success:
             raise ConfigError(f"task file {path} has no success predicate; pigey eval scores every task by one")
@@ -68,8 +68,6 @@ def select_tasks(selector: str | None, task_files: Sequence[str | Path] = ()) ->
     """Suite tasks named by ``selector`` (comma list of ids, id prefixes such as ``ER``, or
     category names such as ``"Error recovery"``; None or ``all``: every suite task unless external
     files are given), then the external ``task_files`` in the order given."""
-    from apps.run import task_files as suite_files
-
     suite = {task_id: EvalTask.load(path) for task_id, path in suite_files().items()}
     chosen: list[EvalTask] = []
     if selector is None or selector.strip().lower() == "all":

@@ -1,30 +1,15 @@
 """Runtime configuration of a service or client process: CLI flags over environment over defaults.
 
-Environment variables (all optional):
-
-========================  ==========================================================  ======================
-variable                  meaning                                                     default
-========================  ==========================================================  ======================
-PIGEY_NAMESPACE           key namespace shared by one stack                           ``default``
-PIGEY_ZENOH_MODE          ``client`` (through a router), ``peer`` or ``router``       ``client``
-PIGEY_ZENOH_CONNECT       comma-separated zenoh endpoints to connect to               ``tcp/127.0.0.1:7447``
-PIGEY_ZENOH_LISTEN        comma-separated zenoh endpoints to listen on                (none)
-PIGEY_ZENOH_CONFIG        a zenoh JSON5 file (TLS, access control)                    (none)
-PIGEY_TRANSPORTS          what a service serves on: ``zenoh``, ``jsonl`` or both      ``zenoh``
-PIGEY_JSONL_HOST          JSON-lines listen address                                   ``127.0.0.1``
-PIGEY_JSONL_PORT          JSON-lines port (0 = any free port)                         per service, 7611-7615
-PIGEY_ENDPOINT_<SERVICE>  how clients reach SERVICE: ``zenoh`` or ``jsonl://HOST:PORT``  ``zenoh``
-PIGEY_MAX_PAYLOAD_BYTES   largest request or reply on any transport                   67108864
-PIGEY_LOG_LEVEL           ``debug``, ``info``, ``warning``, ``error``                 ``info``
-PIGEY_LOG_FORMAT          ``json``, ``text`` or ``auto`` (text on a terminal)         ``auto``
-========================  ==========================================================  ======================
+The variables (``PIGEY_NAMESPACE``, ``PIGEY_ZENOH_*``, ``PIGEY_TRANSPORTS``, ``PIGEY_JSONL_*``,
+``PIGEY_ENDPOINT_<SERVICE>``, ``PIGEY_MAX_PAYLOAD_BYTES``, ``PIGEY_LOG_*``) are
+:class:`pigey.settings.RuntimeSettings`; ``pigey config`` lists them. :func:`load_config` merges
+them with the connection flags and checks the result.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
 import re
 from collections.abc import Mapping
 
@@ -34,6 +19,7 @@ from pigey_protocol.transport.base import DEFAULT_MAX_PAYLOAD_BYTES
 from pigey_protocol.transport.zenoh import ZenohConfig, ZenohConfigError
 
 from ..errors import ConfigError
+from ..settings import RuntimeSettings
 
 TRANSPORTS = ("zenoh", "jsonl")
 DEFAULT_ROUTER_ENDPOINT = "tcp/127.0.0.1:7447"
@@ -128,70 +114,64 @@ def _split(value: str | None) -> tuple[str, ...] | None:
     return tuple(item.strip() for item in value.split(",") if item.strip())
 
 
-def _int(value: str, name: str, low: int, high: int) -> int:
-    try:
-        number = int(value)
-    except ValueError:
-        raise ConfigError(f"{name}={value!r} is not an integer") from None
+def _in_range(number: int, name: str, low: int, high: int) -> int:
     if not low <= number <= high:
         raise ConfigError(f"{name}={number} is out of range [{low}, {high}]")
     return number
 
 
 def load_config(args: argparse.Namespace | None = None, env: Mapping[str, str] | None = None) -> RuntimeConfig:
-    """Build the configuration from parsed flags (see :func:`add_runtime_arguments`) and ``env``."""
-    env = os.environ if env is None else env
+    """Build the configuration from parsed flags (see :func:`add_runtime_arguments`) and the runtime
+    settings read from ``env`` (default: the process environment)."""
+    s = RuntimeSettings.from_env(env)
     a = vars(args) if args is not None else {}
 
-    def pick(flag: str, var: str) -> str | None:
-        value = a.get(flag)
-        return value if value is not None else env.get(var)
+    def pick(flag: str, value: str | None) -> str | None:
+        return a[flag] if a.get(flag) is not None else value
 
-    namespace = pick("namespace", "PIGEY_NAMESPACE") or keys.DEFAULT_NAMESPACE
+    namespace = pick("namespace", s.namespace) or keys.DEFAULT_NAMESPACE
     try:
         keys.check_chunk(namespace, "namespace")
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
 
-    connect = tuple(a["zenoh_connect"]) if a.get("zenoh_connect") else _split(env.get("PIGEY_ZENOH_CONNECT"))
-    listen = tuple(a["zenoh_listen"]) if a.get("zenoh_listen") else _split(env.get("PIGEY_ZENOH_LISTEN"))
-    mode = pick("zenoh_mode", "PIGEY_ZENOH_MODE") or "client"
+    connect = tuple(a["zenoh_connect"]) if a.get("zenoh_connect") else _split(s.zenoh_connect)
+    listen = tuple(a["zenoh_listen"]) if a.get("zenoh_listen") else _split(s.zenoh_listen)
+    mode = pick("zenoh_mode", s.zenoh_mode) or "client"
     try:
         zenoh_config = ZenohConfig(
             mode=mode,  # type: ignore[arg-type]
             connect=connect if connect is not None else (DEFAULT_ROUTER_ENDPOINT,),
             listen=listen or (),
-            config_file=pick("zenoh_config", "PIGEY_ZENOH_CONFIG") or None,
+            config_file=pick("zenoh_config", s.zenoh_config) or None,
         )
     except ZenohConfigError as exc:
         raise ConfigError(str(exc)) from None
 
-    transports = tuple(a["transport"]) if a.get("transport") else _split(env.get("PIGEY_TRANSPORTS")) or ("zenoh",)
+    transports = tuple(a["transport"]) if a.get("transport") else _split(s.transports) or ("zenoh",)
     for t in transports:
         if t not in TRANSPORTS:
             raise ConfigError(f"transport {t!r} unknown; use {' or '.join(TRANSPORTS)}")
     transports = tuple(dict.fromkeys(transports))
 
     port_value = a.get("jsonl_port")
-    if port_value is None and env.get("PIGEY_JSONL_PORT"):
-        port_value = _int(env["PIGEY_JSONL_PORT"], "PIGEY_JSONL_PORT", 0, 65535)
+    if port_value is None and s.jsonl_port is not None:
+        port_value = _in_range(s.jsonl_port, "PIGEY_JSONL_PORT", 0, 65535)
     if port_value is not None and not 0 <= port_value <= 65535:
         raise ConfigError(f"--jsonl-port {port_value} is out of range [0, 65535]")
 
     endpoints = {}
     for service in SERVICES:
-        text = env.get(f"PIGEY_ENDPOINT_{service.upper()}")
+        text = s.endpoint(service)
         if text:
             endpoints[service] = Endpoint.parse(text, service)
 
-    max_payload = DEFAULT_MAX_PAYLOAD_BYTES
-    if env.get("PIGEY_MAX_PAYLOAD_BYTES"):
-        max_payload = _int(env["PIGEY_MAX_PAYLOAD_BYTES"], "PIGEY_MAX_PAYLOAD_BYTES", 1024, 1 << 31)
+    max_payload = _in_range(s.max_payload_bytes, "PIGEY_MAX_PAYLOAD_BYTES", 1024, 1 << 31)
 
-    log_format = pick("log_format", "PIGEY_LOG_FORMAT") or "auto"
+    log_format = pick("log_format", s.log_format) or "auto"
     if log_format not in ("json", "text", "auto"):
         raise ConfigError(f"PIGEY_LOG_FORMAT={log_format!r}; use json, text or auto")
-    log_level = (pick("log_level", "PIGEY_LOG_LEVEL") or "info").lower()
+    log_level = (pick("log_level", s.log_level) or "info").lower()
     if log_level not in ("debug", "info", "warning", "error", "critical"):
         raise ConfigError(f"log level {log_level!r} unknown; use debug, info, warning or error")
 
@@ -199,7 +179,7 @@ def load_config(args: argparse.Namespace | None = None, env: Mapping[str, str] |
         namespace=namespace,
         zenoh=zenoh_config,
         transports=transports,
-        jsonl_host=pick("jsonl_host", "PIGEY_JSONL_HOST") or "127.0.0.1",
+        jsonl_host=pick("jsonl_host", s.jsonl_host) or "127.0.0.1",
         jsonl_port=port_value,
         endpoints=endpoints,
         max_payload_bytes=max_payload,

@@ -27,6 +27,7 @@ from importlib.metadata import EntryPoint, entry_points
 from typing import Any, TypeVar
 
 from ..errors import ConfigError
+from ..settings import Settings
 from .config import RuntimeConfig
 from .connections import ServiceConnections
 
@@ -42,12 +43,14 @@ GROUPS = (SERVICES_GROUP, ROBOT_BACKENDS, TAMP_BACKENDS, VLA_BACKENDS, DETECTORS
 
 @dataclasses.dataclass
 class ServiceContext:
-    """What a core factory receives: the process configuration and clients for other services."""
+    """What a core factory receives: the process configuration, clients for other services, and the
+    settings (:mod:`pigey.settings`; each group is read when the factory asks for it)."""
 
     service: str
     config: RuntimeConfig
     connections: ServiceConnections
     options: dict[str, Any] = dataclasses.field(default_factory=dict)  # service-specific flags
+    settings: Settings = dataclasses.field(default_factory=Settings)
 
 
 def registered(group: str) -> dict[str, EntryPoint]:

@@ -71,6 +71,10 @@ class EpisodeRequest:
     seed: int = 0
     reasoner_options: dict[str, Any] = dataclasses.field(default_factory=dict)  # e.g. calls=[...] for scripted
 
+    def episode_config(self) -> EpisodeConfig:
+        """The loop's configuration: every :class:`EpisodeConfig` field, taken from this request."""
+        return EpisodeConfig(**{f.name: getattr(self, f.name) for f in dataclasses.fields(EpisodeConfig)})
+
 
 def new_episode_id() -> str:
     return time.strftime("%Y%m%d-%H%M%S-") + uuid.uuid4().hex[:8]
@@ -393,12 +397,7 @@ class EpisodeManager:
                 record.reasoner,
                 backends,
                 str(self.trace_root),
-                EpisodeConfig(
-                    condition=request.condition,
-                    max_steps=request.max_steps,
-                    max_consecutive_failures=request.max_consecutive_failures,
-                    rollout_steps=request.rollout_steps,
-                ),
+                request.episode_config(),
                 episode_id=record.id,
                 listener=record.publish,
             )

@@ -102,6 +102,13 @@ class EpisodeCreate(BaseModel):
     )
     seed: int = Field(0, ge=0, description="with scene: the placement seed")
 
+    def to_request(self, default_reasoner: str) -> EpisodeRequest:
+        """The manager's request: every field as given, the server's reasoner when none is named,
+        and the script as the scripted reasoner's ``calls``."""
+        options = {"calls": [(c.name, c.args) for c in self.script]} if self.script is not None else {}
+        fields = self.model_dump(exclude={"reasoner", "script"})
+        return EpisodeRequest(**fields, reasoner=self.reasoner or default_reasoner, reasoner_options=options)
+
     @model_validator(mode="after")
     def _script_only_for_scripted(self) -> EpisodeCreate:
         if self.reasoner == "scripted" and self.script is None:
@@ -361,17 +368,7 @@ def create_app(
         summary="Queue an episode",
     )
     def create_episode(body: EpisodeCreate) -> EpisodePublic:
-        request = EpisodeRequest(
-            instruction=body.instruction,
-            reasoner=body.reasoner or default_reasoner,
-            condition=body.condition,
-            max_steps=body.max_steps,
-            max_consecutive_failures=body.max_consecutive_failures,
-            rollout_steps=body.rollout_steps,
-            scene=body.scene,
-            seed=body.seed,
-            reasoner_options=({"calls": [(c.name, c.args) for c in body.script]} if body.script is not None else {}),
-        )
+        request = body.to_request(default_reasoner)
         try:
             record = manager.submit(request)
         except QueueFull as exc:

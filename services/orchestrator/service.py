@@ -5,18 +5,9 @@ HTTP API (:mod:`.http_api`) on a thread. ``interrupt()`` (SIGTERM/SIGINT) cancel
 episode, which stops the arm; ``close()`` refuses new episodes, cancels the queued ones and stops
 the HTTP server.
 
-Environment:
-
-====================  ===================================================================  ==============
-variable              meaning                                                              default
-====================  ===================================================================  ==============
-PIGEY_HTTP_HOST       HTTP listen address (non-loopback needs PIGEY_API_TOKEN)             ``127.0.0.1``
-PIGEY_HTTP_PORT       HTTP port, ``0`` = any free port (``--http-port`` overrides it)      ``8080``
-PIGEY_API_TOKEN       bearer token every ``/v1`` route then requires                       (none)
-PIGEY_TRACE_DIR       where episode traces are written                                     ``./traces``
-PIGEY_REASONER        reasoner for episodes that name none                                 ``offline``
-PIGEY_MAX_QUEUED      episodes that may wait behind the running one (more get 429)         ``16``
-====================  ===================================================================  ==============
+Settings: :class:`pigey.settings.OrchestratorSettings` (``PIGEY_HTTP_HOST``, ``PIGEY_HTTP_PORT``,
+``PIGEY_API_TOKEN``, ``PIGEY_TRACE_DIR``, ``PIGEY_REASONER``, ``PIGEY_MAX_QUEUED``); ``pigey config``
+lists them with their defaults and meanings.
 """
 
 from __future__ import annotations
@@ -34,6 +25,7 @@ from pigey_protocol.services import SERVICES, robot_bridge
 
 from pigey.errors import ConfigError
 from pigey.runtime.registry import ServiceContext
+from pigey.settings import OrchestratorSettings
 
 from .backends import RemoteBackends
 from .episodes import EpisodeManager, EpisodeRequest
@@ -58,42 +50,38 @@ class HttpSettings:
 
     @classmethod
     def load(cls, env: Mapping[str, str] | None = None, options: Mapping[str, Any] | None = None) -> HttpSettings:
-        """Flags (``options``) over environment over defaults; refuses what would be unsafe or cannot work."""
-        env = os.environ if env is None else env
+        """Flags (``options``) over environment (default: the process's) over defaults."""
+        return cls.from_settings(OrchestratorSettings.from_env(env), options)
+
+    @classmethod
+    def from_settings(cls, env: OrchestratorSettings, options: Mapping[str, Any] | None = None) -> HttpSettings:
+        """Flags (``options``) over settings; refuses what would be unsafe or cannot work."""
         options = options or {}
         port = options.get("http_port")
         if port is None:
-            port = _int(env.get("PIGEY_HTTP_PORT", "8080"), "PIGEY_HTTP_PORT")
+            port = env.http_port
         if not 0 <= int(port) <= 65535:
             raise ConfigError(f"HTTP port {port} is out of range [0, 65535] (0 = any free port)")
-        reasoner = env.get("PIGEY_REASONER", "offline").strip() or "offline"
+        reasoner = env.reasoner.strip() or "offline"
         if reasoner not in REASONERS:
             close = difflib.get_close_matches(reasoner, list(REASONERS), n=1)
             hint = f" Did you mean {close[0]!r}?" if close else ""
             raise ConfigError(f"PIGEY_REASONER={reasoner!r} is not a reasoner.{hint} Known: {', '.join(REASONERS)}")
-        max_queued = _int(env.get("PIGEY_MAX_QUEUED", "16"), "PIGEY_MAX_QUEUED")
-        if max_queued < 1:
+        if env.max_queued < 1:
             raise ConfigError("PIGEY_MAX_QUEUED must be at least 1")
         settings = cls(
-            host=env.get("PIGEY_HTTP_HOST", "127.0.0.1").strip() or "127.0.0.1",
+            host=env.http_host.strip() or "127.0.0.1",
             port=int(port),
-            api_token=env.get("PIGEY_API_TOKEN") or None,
-            trace_dir=env.get("PIGEY_TRACE_DIR", "./traces") or "./traces",
+            api_token=env.api_token or None,
+            trace_dir=env.trace_dir or "./traces",
             reasoner=reasoner,
-            max_queued=max_queued,
+            max_queued=env.max_queued,
         )
         try:
             check_bind(settings.host, settings.api_token)
         except OrchestratorError as exc:
             raise ConfigError(str(exc)) from None
         return settings
-
-
-def _int(text: str, name: str) -> int:
-    try:
-        return int(text)
-    except ValueError:
-        raise ConfigError(f"{name}={text!r} is not an integer") from None
 
 
 def ping_services(clients: Mapping[str, Any], timeout_s: float = HEALTH_TIMEOUT_S) -> dict[str, dict[str, Any]]:
@@ -145,7 +133,7 @@ def scene_resetter(robot) -> Callable[[EpisodeRequest], None]:
 
 
 def build(context: ServiceContext) -> OrchestratorCore:
-    settings = HttpSettings.load(options=context.options)
+    settings = HttpSettings.from_settings(context.settings.orchestrator, options=context.options)
     backends = RemoteBackends.from_connections(context.connections)
     clients = {name: context.connections.client(SERVICES[name]) for name in BACKEND_SERVICES}
     manager = EpisodeManager(

@@ -53,7 +53,7 @@ class TraceWriter:
         return record
 
     def images(self, step: int, images: dict[str, np.ndarray]) -> list[str]:
-        import cv2
+        import cv2  # start-up cost: OpenCV loads only when a trace writes images
 
         paths = []
         for name, rgb in images.items():

@@ -23,6 +23,7 @@ import numpy as np
 from pigey_protocol.messages.common import Observation
 
 from pigey.runtime.registry import DETECTORS, load_registered, registered
+from pigey.settings import PerceptionSettings
 
 from .errors import PerceptionError
 
@@ -65,6 +66,7 @@ def detector_names() -> tuple[str, ...]:
     return tuple(registered(DETECTORS))
 
 
-def build_detector(name: str) -> Detector:
-    """The detector ``name``; its factory takes no arguments and reads its own settings."""
-    return load_registered(DETECTORS, name, "detector", PerceptionError)()
+def build_detector(name: str, settings: PerceptionSettings | None = None) -> Detector:
+    """The detector ``name``; its factory takes the perception settings (default: the environment's)."""
+    factory = load_registered(DETECTORS, name, "detector", PerceptionError)
+    return factory(PerceptionSettings.from_env() if settings is None else settings)

@@ -17,7 +17,6 @@ from __future__ import annotations
 import base64
 import io
 import json
-import os
 import re
 import urllib.error
 import urllib.request
@@ -26,6 +25,8 @@ from typing import Any
 
 import numpy as np
 from pigey_protocol.messages.common import CameraFrame, Observation
+
+from pigey.settings import PerceptionSettings
 
 from .detector import Detector, InstanceMask
 from .errors import DetectorError
@@ -137,7 +138,7 @@ def decode_mask(data_url: str, box: tuple[int, int, int, int], shape: tuple[int,
 
 
 def encode_png(rgb: np.ndarray) -> bytes:
-    from PIL import Image
+    from PIL import Image  # start-up cost: pillow only when the gemini detector runs
 
     buffer = io.BytesIO()
     Image.fromarray(rgb).save(buffer, format="PNG")
@@ -169,13 +170,13 @@ class GeminiDetector(Detector):
         return f"GeminiDetector(model={self.model!r}, base_url={self.base_url!r})"
 
     @classmethod
-    def from_env(cls) -> GeminiDetector:
+    def from_settings(cls, settings: PerceptionSettings) -> GeminiDetector:
         return cls(
-            os.environ.get("GEMINI_API_KEY") or os.environ.get("GOOGLE_API_KEY") or "",
-            model=os.environ.get("PIGEY_GEMINI_MODEL", DEFAULT_MODEL),
-            base_url=os.environ.get("PIGEY_GEMINI_BASE_URL", DEFAULT_BASE_URL),
-            timeout_s=float(os.environ.get("PIGEY_GEMINI_TIMEOUT_S", "30")),
-            table_z_m=float(os.environ.get("PIGEY_TABLE_Z_M", "0")),
+            settings.gemini_api_key or settings.google_api_key or "",
+            model=settings.gemini_model,
+            base_url=settings.gemini_base_url,
+            timeout_s=settings.gemini_timeout_s,
+            table_z_m=settings.table_z_m,
         )
 
     def detect(self, observation: Observation, cameras: Sequence[str]) -> list[InstanceMask]:

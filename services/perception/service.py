@@ -1,6 +1,7 @@
 """Factory the runtime calls to build the perception core.
 
-Environment: ``PIGEY_DETECTOR`` (``sim`` default, or ``gemini``; entry-point group ``pigey.detectors``),
+Settings (:class:`pigey.settings.PerceptionSettings`): ``PIGEY_DETECTOR`` (``sim`` default, or ``gemini``;
+entry-point group ``pigey.detectors``),
 ``PIGEY_SIM_DETECTOR_NAMING`` (``scene`` default: the scene's labels; ``category``: the category
 only, perception then tells duplicates apart itself), ``PIGEY_PERCEPTION_LABEL_NOISE`` (synonym
 drift rate in [0, 1], default 0 = off) with ``PIGEY_PERCEPTION_NOISE_SEED`` (default 0), and
@@ -9,14 +10,13 @@ drift rate in [0, 1], default 0 = off) with ``PIGEY_PERCEPTION_NOISE_SEED`` (def
 
 from __future__ import annotations
 
-import os
-
 from pigey_protocol.messages.common import Observation
 from pigey_protocol.messages.robot_bridge import ObserveRequest
 from pigey_protocol.services import robot_bridge
 
 from pigey.errors import ConfigError
 from pigey.runtime.registry import ServiceContext
+from pigey.settings import PerceptionSettings
 
 from .core import PerceptionCore
 from .detector import Detector, build_detector
@@ -24,13 +24,11 @@ from .errors import PerceptionError
 from .noise import SynonymDrift
 
 
-def detector_from_env() -> Detector:
-    name = os.environ.get("PIGEY_DETECTOR", "sim")
+def detector_from_settings(settings: PerceptionSettings) -> Detector:
     try:
-        detector = build_detector(name)
-        rate = float(os.environ.get("PIGEY_PERCEPTION_LABEL_NOISE", "0") or 0)
-        if rate > 0:
-            detector = SynonymDrift(detector, rate, int(os.environ.get("PIGEY_PERCEPTION_NOISE_SEED", "0")))
+        detector = build_detector(settings.detector, settings)
+        if settings.label_noise > 0:
+            detector = SynonymDrift(detector, settings.label_noise, settings.noise_seed)
     except (PerceptionError, ValueError) as exc:
         raise ConfigError(f"perception: {exc}") from None
     return detector
@@ -42,8 +40,5 @@ def build(context: ServiceContext) -> PerceptionCore:
     def observe(request: ObserveRequest) -> Observation:
         return robot.call(robot_bridge.OBSERVE, request)
 
-    try:
-        table_z = float(os.environ.get("PIGEY_TABLE_Z_M", "0"))
-    except ValueError:
-        raise ConfigError("PIGEY_TABLE_Z_M must be a number (metres)") from None
-    return PerceptionCore(detector_from_env(), observe, table_z_m=table_z)
+    settings = context.settings.perception
+    return PerceptionCore(detector_from_settings(settings), observe, table_z_m=settings.table_z_m)

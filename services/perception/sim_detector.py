@@ -8,12 +8,13 @@ perception then tells duplicates apart by the colour and size it measures itself
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
 from typing import Literal
 
 import numpy as np
 from pigey_protocol.messages.common import Observation
+
+from pigey.settings import PerceptionSettings
 
 from .detector import Detector, InstanceMask
 from .errors import PerceptionError
@@ -31,9 +32,9 @@ class SimDetector(Detector):
         self.naming = naming
 
     @classmethod
-    def from_env(cls) -> SimDetector:
+    def from_settings(cls, settings: PerceptionSettings) -> SimDetector:
         """Naming from ``PIGEY_SIM_DETECTOR_NAMING`` (``scene`` default, or ``category``)."""
-        return cls(os.environ.get("PIGEY_SIM_DETECTOR_NAMING", "scene"))  # type: ignore[arg-type]
+        return cls(settings.sim_detector_naming)  # type: ignore[arg-type]
 
     def detect(self, observation: Observation, cameras: Sequence[str]) -> list[InstanceMask]:
         labels = {s.segment_id: s.label for s in observation.segments}

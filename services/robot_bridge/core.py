@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from pigey_protocol.errors import BadRequest, NotFound
 from pigey_protocol.messages import robot_bridge as rb
 from pigey_protocol.messages.common import CancelReply, Empty, Observation
+
+from pigey.task.predicates import PredicateError, check_ids, parse
 
 from .robot import MotionOutcome, Robot
 from .safety import SafetyGuard
@@ -30,6 +32,16 @@ def eased_joint_path(q_from: np.ndarray, q_to: np.ndarray, speed_rad_s: float) -
     times = np.linspace(0.0, duration, max(2, int(duration * NAMED_MOVE_HZ)))
     s = (1 - np.cos(np.pi * times / duration)) / 2
     return times, q_from + s[:, None] * (q_to - q_from)
+
+
+M = TypeVar("M")
+
+
+def _message(cls: type[M], source: Any, **extra: Any) -> M:
+    """A ``cls`` reply filled from ``source``'s attributes of the same names, plus ``extra``: one
+    conversion for every reply that mirrors a backend value (the field list is the message's)."""
+    fields = {name: getattr(source, name) for name in cls.__struct_fields__ if name not in extra}
+    return cls(**fields, **extra)
 
 
 class RobotBridgeCore:
@@ -59,15 +71,7 @@ class RobotBridgeCore:
         return rb.CameraInfoReply(intrinsics=intrinsics, camera_to_base=extrinsics)
 
     def limits(self, request: Empty) -> rb.LimitsReply:
-        lim = self.robot.limits()
-        return rb.LimitsReply(
-            joint_lower_rad=lim.joint_lower_rad,
-            joint_upper_rad=lim.joint_upper_rad,
-            joint_velocity_max_rad_s=lim.joint_velocity_max_rad_s,
-            workspace_min_m=lim.workspace_min_m,
-            workspace_max_m=lim.workspace_max_m,
-            control_hz=lim.control_hz,
-        )
+        return _message(rb.LimitsReply, self.robot.limits())
 
     # -- motion --------------------------------------------------------------------------------
 
@@ -80,12 +84,7 @@ class RobotBridgeCore:
             self._moving.clear()
 
     def _reply(self, outcome: MotionOutcome) -> rb.MotionReply:
-        return rb.MotionReply(
-            completed=outcome.completed,
-            stopped_reason=outcome.stopped_reason,
-            elapsed_s=outcome.elapsed_s,
-            state=self.robot.state(),
-        )
+        return _message(rb.MotionReply, outcome, state=self.robot.state())
 
     def execute_trajectory(self, request: rb.ExecuteTrajectoryRequest) -> rb.MotionReply:
         traj = request.trajectory
@@ -170,8 +169,6 @@ class SimulatedBridgeCore(RobotBridgeCore):
         return sim.ground_truth()
 
     def sim_evaluate(self, request: rb.EvaluateRequest) -> rb.EvaluateReply:
-        from pigey.task.predicates import PredicateError, check_ids, parse
-
         sim: Any = self.robot
         try:
             predicate = parse(request.predicate)

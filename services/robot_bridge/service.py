@@ -2,14 +2,11 @@
 
 Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``droid``).
 
-Environment: ``PIGEY_ROBOT_BACKEND`` (``mujoco`` default, or ``droid``), ``PIGEY_ROBOT_SCENE``
-(the scene the simulator starts with, default ``tabletop``), ``PIGEY_DROID_ADDRESS`` (the DROID
-NUC's zerorpc address, default ``tcp://127.0.0.1:4242``).
+Settings: :class:`pigey.settings.RobotBridgeSettings` (``PIGEY_ROBOT_BACKEND``, ``PIGEY_ROBOT_SCENE``,
+``PIGEY_DROID_ADDRESS``; ``pigey config`` lists them).
 """
 
 from __future__ import annotations
-
-import os
 
 import yaml
 from pigey_protocol.errors import BadRequest
@@ -42,7 +39,7 @@ def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
         except (SceneError, yaml.YAMLError) as exc:
             raise BadRequest(f"invalid scene: {exc}") from None
 
-    initial = os.environ.get("PIGEY_ROBOT_SCENE", "tabletop")
+    initial = context.settings.robot_bridge.scene
     _, placements, _ = task_for(ResetRequest(scene=initial))
     robot = MujocoRobot(build_world(placements), placements)
 
@@ -58,8 +55,8 @@ def build_droid(context: ServiceContext) -> RobotBridgeCore:
     # Imported here: zerorpc/gevent are needed only with a real robot.
     from .droid import DroidRobot
 
-    return RobotBridgeCore(DroidRobot(os.environ.get("PIGEY_DROID_ADDRESS", "tcp://127.0.0.1:4242")))
+    return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address))
 
 
 def build(context: ServiceContext) -> RobotBridgeCore:
-    return build_backend(context, ROBOT_BACKENDS, os.environ.get("PIGEY_ROBOT_BACKEND", "mujoco"), "robot backend")
+    return build_backend(context, ROBOT_BACKENDS, context.settings.robot_bridge.backend, "robot backend")

@@ -18,18 +18,19 @@ import contextlib
 import copy
 import dataclasses
 import functools
-import os
 from collections.abc import Iterable, Iterator
 
 import numpy as np
 
+from pigey.settings import use_headless_gl
+
 # Same default as the simulator: MuJoCo picks its GL backend when first imported, and a process
 # that imports it here first (tests, the benchmark) may render later.
-os.environ.setdefault("MUJOCO_GL", "egl")
+use_headless_gl()
 
 import mujoco  # noqa: E402
 
-from pigey.kinematics import build_robot_mjspec  # noqa: E402
+from pigey.kinematics import build_robot_mjspec, gripper_xml  # noqa: E402
 
 from .errors import TampError  # noqa: E402
 
@@ -168,10 +169,6 @@ class CollisionChecker:
             _set_box_size(m, geom, half)
             self._enable_obstacle(geom)
             self._active[i] = True
-
-    @property
-    def obstacle_names(self) -> list[str]:
-        return list(self._names)
 
     @contextlib.contextmanager
     def ignoring(self, names: Iterable[str]) -> Iterator[None]:
@@ -316,8 +313,6 @@ def _finger_table() -> tuple[np.ndarray, list[str], np.ndarray]:
     Simulated once on the gripper's own model (the linkage has no closed form here): the
     actuator is stepped from open to closed and the pad gap recorded with the joints.
     """
-    from pigey.kinematics import gripper_xml
-
     model = mujoco.MjModel.from_xml_path(str(gripper_xml()))
     data = mujoco.MjData(model)
     left, right, base = model.body("left_pad").id, model.body("right_pad").id, model.body("base").id

@@ -20,7 +20,6 @@ from .collision import Box
 
 # Words that name open containers (grasped by the rim, filled from above).
 HOLLOW_WORDS = frozenset({"cup", "mug", "bowl", "basket", "bin", "pot", "jar", "glass", "tray"})
-FLAT_WORDS = frozenset({"plate", "dish", "saucer", "board", "mat", "coaster"})
 BOX_SAMPLE_STEP_M = 0.01
 RIM_BAND_M = 0.012  # points this close below the top make up a container's rim
 WALL_SECTORS = 16
@@ -50,21 +49,12 @@ class ObjectModel:
     def _vertical_half(self) -> float:
         return float(np.sum(np.abs(self.rotation[2, :]) * self.half_extents))
 
-    @property
-    def footprint_half(self) -> np.ndarray:
-        """Half sizes (2,) of the horizontal footprint along the world x and y axes."""
-        return np.array([np.sum(np.abs(self.rotation[i, :]) * self.half_extents) for i in (0, 1)])
-
     def words(self) -> set[str]:
         return set(re.findall(r"[a-z]+", self.label.lower()))
 
     @property
     def named_hollow(self) -> bool:
         return bool(self.words() & HOLLOW_WORDS)
-
-    @property
-    def named_flat(self) -> bool:
-        return bool(self.words() & FLAT_WORDS)
 
     def looks_hollow(self) -> bool:
         """Open at the top (a cup, a bowl, a basket): its top is a rim around nothing.

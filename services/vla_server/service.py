@@ -2,7 +2,7 @@
 
 Backends: group ``pigey.vla_backends`` in ``pyproject.toml`` (``scripted``, ``openpi``, ``torch``).
 
-Environment:
+Settings (:class:`pigey.settings.VlaSettings`; ``pigey config`` lists them):
 
 * ``PIGEY_VLA_BACKEND``: ``scripted`` (default, the embedded sim policy), ``openpi`` or ``torch``.
 * ``PIGEY_OPENPI_URL``: the openpi server for the ``openpi`` backend (default ``ws://127.0.0.1:8000``;
@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import errno
 import logging
-import os
 
 from pigey_protocol.services import robot_bridge
 
@@ -47,42 +46,35 @@ def build_scripted(context: ServiceContext) -> Policy:
 def build_openpi(context: ServiceContext) -> Policy:
     from .backends.openpi_proxy import OpenpiPolicy
 
-    return OpenpiPolicy(
-        os.environ.get("PIGEY_OPENPI_URL", "ws://127.0.0.1:8000"),
-        api_key=os.environ.get("PIGEY_OPENPI_API_KEY"),
-        observation_format=os.environ.get("PIGEY_OPENPI_FORMAT", "droid"),
-    )
+    settings = context.settings.vla_server
+    return OpenpiPolicy(settings.openpi_url, api_key=settings.openpi_api_key, observation_format=settings.openpi_format)
 
 
 def build_torch(context: ServiceContext) -> Policy:
     from .backends.torch_file import TorchPolicy
 
-    path = os.environ.get("PIGEY_VLA_TORCH_PATH")
+    settings = context.settings.vla_server
+    path = settings.torch_path
     if not path:
         raise ConfigError("the torch backend needs PIGEY_VLA_TORCH_PATH: a TorchScript .pt or a .safetensors file")
     return TorchPolicy(
         path,
-        config_path=os.environ.get("PIGEY_VLA_TORCH_CONFIG") or None,
-        device=os.environ.get("PIGEY_VLA_TORCH_DEVICE", "cpu"),
+        config_path=settings.torch_config or None,
+        device=settings.torch_device,
     )
 
 
 def build_policy(context: ServiceContext) -> Policy:
     """The policy named by ``context.options["backend"]`` or ``PIGEY_VLA_BACKEND`` (default ``scripted``)."""
-    return build_backend(context, VLA_BACKENDS, os.environ.get("PIGEY_VLA_BACKEND", "scripted"), "vla backend")
+    return build_backend(context, VLA_BACKENDS, context.settings.vla_server.backend, "vla backend")
 
 
 def _ws_port(context: ServiceContext) -> tuple[int, bool]:
     """(port, explicit): the websocket port, and whether the user asked for it (vs the default)."""
     if context.options.get("ws_port") is not None:
         return int(context.options["ws_port"]), True
-    raw = os.environ.get("PIGEY_VLA_WS_PORT")
-    if raw is None or raw == "":
-        return DEFAULT_WS_PORT, False
-    try:
-        return int(raw), True
-    except ValueError:
-        raise ConfigError(f"PIGEY_VLA_WS_PORT={raw!r} is not a port number; use e.g. 8000, or 0 for none") from None
+    port = context.settings.vla_server.ws_port
+    return (DEFAULT_WS_PORT, False) if port is None else (port, True)
 
 
 class ServedVlaCore(VlaServerCore):
@@ -98,15 +90,14 @@ class ServedVlaCore(VlaServerCore):
 
 
 def build(context: ServiceContext) -> VlaServerCore:
+    settings = context.settings.vla_server
     policy = LockedPolicy(build_policy(context))
     core = ServedVlaCore(policy, lambda: context.connections.client(robot_bridge.SPEC))
     port, explicit = _ws_port(context)
     if port:
-        host = os.environ.get("PIGEY_VLA_WS_HOST", "127.0.0.1")  # loopback unless configured (compose: 0.0.0.0)
+        host = settings.ws_host  # loopback unless configured (compose: 0.0.0.0)
         try:
-            core.websocket = PolicyWebsocketServer(
-                policy, host, port, api_key=os.environ.get("PIGEY_VLA_API_KEY")
-            ).start()
+            core.websocket = PolicyWebsocketServer(policy, host, port, api_key=settings.api_key).start()
         except OSError as exc:
             if explicit or exc.errno != errno.EADDRINUSE:
                 policy.close()

@@ -15,7 +15,6 @@ way a robot built on one thread can render on another (and be closed from any th
 from __future__ import annotations
 
 import math
-import os
 import threading
 from typing import Any
 
@@ -23,6 +22,7 @@ import numpy as np
 from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState, Segment
 from pigey_protocol.messages.robot_bridge import ObjectState, SimStateReply
 
+from pigey.settings import use_headless_gl
 from pigey.task import Perturbation, Placement
 from pigey.task.objects import object_kind
 from pigey.task.predicates import GRIPPER_ID, TABLE_ID
@@ -538,8 +538,9 @@ class MujocoRobot(Robot):
 
 def release_gl_context() -> None:
     """Detach the current EGL context from this thread so another thread may use it."""
-    if os.environ.get("MUJOCO_GL") != "egl":
+    if use_headless_gl() != "egl":
         return
+    # Optional: only the EGL backend has a context to release (osmesa/glfw have no such module).
     from mujoco import egl
     from OpenGL import EGL
 

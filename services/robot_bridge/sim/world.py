@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import os
 from pathlib import Path
 
 import numpy as np
 
-os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; must precede the first mujoco import
+from pigey.settings import use_headless_gl
+
+use_headless_gl()  # MUJOCO_GL=egl unless set: must precede the first mujoco import
 
 import mujoco  # noqa: E402
 import robotblockset  # noqa: E402

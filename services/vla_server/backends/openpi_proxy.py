@@ -72,7 +72,7 @@ def _libero_in(obs: dict[str, Any]) -> dict[str, Any]:
         position = np.asarray(obs["pigey/tcp_position"], dtype=np.float64)
         axis_angle = np.asarray(obs["pigey/tcp_axis_angle"], dtype=np.float64)
     else:
-        from pigey.kinematics import fk
+        from pigey.kinematics import fk  # start-up cost: pinocchio only for LIBERO without a TCP pose
 
         pose = fk(np.asarray(obs[JOINT_KEY], dtype=np.float64))
         position, axis_angle = pose.position, _axis_angle(pose.rotation)
@@ -111,7 +111,7 @@ class OpenpiPolicy(Policy):
     """A remote openpi policy (module docstring). ``url``: ``ws://host:port``; ``api_key``: optional."""
 
     def __init__(self, url: str, *, api_key: str | None = None, observation_format: str = "droid") -> None:
-        try:
+        try:  # start-up cost and an optional client: loaded only when this backend is chosen
             from openpi_client import websocket_client_policy
         except ImportError as exc:
             raise PolicyLoadError(

@@ -26,6 +26,8 @@ from typing import Any, Literal
 import numpy as np
 from pigey_protocol.messages.vla_server import PolicyMetadata
 
+from pigey.kinematics import ArmKinematics
+
 from ..errors import PolicyInputError
 from ..policy import DONE_KEY, GRIPPER_KEY, JOINT_KEY, PROMPT_KEY, ObservationNeeds, Policy
 from .scripted_language import Intent, parse
@@ -114,8 +116,6 @@ class ScriptedPolicy(Policy):
     """The embedded sim policy (module docstring). One instance serves one robot at a time."""
 
     def __init__(self) -> None:
-        from pigey.kinematics import ArmKinematics
-
         self.kin = ArmKinematics()
         self._metadata = PolicyMetadata(
             backend="scripted",

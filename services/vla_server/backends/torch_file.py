@@ -65,7 +65,7 @@ SAFETENSORS_DTYPES = {
 
 
 def _import_torch() -> Any:
-    try:
+    try:  # optional dependency (requirements-torch.lock): a clear error when it is missing
         import torch
     except ImportError:
         raise PolicyLoadError(
