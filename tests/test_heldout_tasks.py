@@ -14,9 +14,9 @@ from pathlib import Path
 import pytest
 from local_stacks import backend_stack
 
-from pigey.eval import EvalOptions, run_eval
-from pigey.eval.suite import CATEGORIES
-from services.robot_bridge.sim.scene import load_task
+from apps.eval import EvalOptions, run_eval
+from apps.eval.suite import CATEGORIES
+from pigey.task import load_task
 
 HELDOUT = sorted((Path(__file__).parent / "heldout_tasks").glob("*.yaml"), key=lambda p: (p.stem[0], int(p.stem[1:])))
 MIN_PER_CATEGORY = 2

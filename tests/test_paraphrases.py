@@ -178,7 +178,7 @@ def test_the_checker_compares_by_meaning():
 
 
 def test_the_parser_benchmark_reports_its_figures(monkeypatch):
-    from pigey.bench import parser as bench
+    from apps.bench import parser as bench
 
     texts = [case.text for battery in BATTERIES for case in battery.cases][:40]
     monkeypatch.setattr(bench, "_instructions", lambda: texts)

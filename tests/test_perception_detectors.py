@@ -22,13 +22,14 @@ from pigey_protocol.messages.common import Observation
 from pigey_protocol.messages.perception import PerceiveRequest
 from PIL import Image
 
+from pigey.settings import PerceptionSettings
+from pigey.task import load_scene, place
 from services.perception.core import PerceptionCore
-from services.perception.detector import DETECTORS, Detector, build_detector
+from services.perception.detector import Detector, build_detector, detector_names
 from services.perception.errors import DetectorError, PerceptionError
 from services.perception.gemini import GeminiDetector, box_pixels, build_request, parse_response
 from services.perception.sim_detector import SimDetector
 from services.robot_bridge.sim.mujoco_robot import MujocoRobot
-from services.robot_bridge.sim.scene import load_scene, place
 from services.robot_bridge.sim.world import build_world
 
 FIXTURE = Path(__file__).parent / "fixtures" / "gemini_robotics_er_response.json"
@@ -75,7 +76,7 @@ def detector_for(name: str, observation: Observation) -> Iterator[Detector]:
         yield GeminiDetector("test-key", base_url=url)
 
 
-@pytest.mark.parametrize("name", sorted(DETECTORS))
+@pytest.mark.parametrize("name", detector_names())
 def test_every_detector_meets_the_contract(name):
     robot = sim("tabletop")
     observation = robot.observe(None, depth=True, segmentation=True)
@@ -149,4 +150,4 @@ def test_gemini_api_failures_answer_unavailable_and_a_missing_key_is_a_clear_err
     monkeypatch.delenv("GEMINI_API_KEY", raising=False)
     monkeypatch.delenv("GOOGLE_API_KEY", raising=False)
     with pytest.raises(DetectorError, match="set GEMINI_API_KEY"):
-        GeminiDetector.from_env()
+        GeminiDetector.from_settings(PerceptionSettings.from_env({}))

@@ -1,27 +1,26 @@
-"""Factory the runtime calls to build the robot bridge core, with one registry of backends.
+"""Factory the runtime calls to build the robot bridge core; backends are entry points.
 
-Environment: ``PIGEY_ROBOT_BACKEND`` (``mujoco`` default, or ``droid``), ``PIGEY_ROBOT_SCENE``
-(the scene the simulator starts with, default ``tabletop``), ``PIGEY_DROID_ADDRESS`` (the DROID
-NUC's zerorpc address, default ``tcp://127.0.0.1:4242``).
+Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``droid``).
+
+Settings: :class:`pigey.settings.RobotBridgeSettings` (``PIGEY_ROBOT_BACKEND``, ``PIGEY_ROBOT_SCENE``,
+``PIGEY_DROID_ADDRESS``; ``pigey config`` lists them).
 """
 
 from __future__ import annotations
-
-import os
-from collections.abc import Callable
 
 import yaml
 from pigey_protocol.errors import BadRequest
 from pigey_protocol.messages.robot_bridge import ResetRequest
 
-from pigey.runtime.registry import ServiceContext, build_backend
+from pigey.runtime.registry import ROBOT_BACKENDS, ServiceContext, build_backend
+from pigey.task import SceneError, load_scene, load_task, place
 
 from .core import RobotBridgeCore, SimulatedBridgeCore
 
 
-def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
+def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
+    # Imported here, not at the top: MuJoCo and its assets cost start-up time a DROID bridge never needs.
     from .sim.mujoco_robot import MujocoRobot
-    from .sim.scene import SceneError, load_scene, load_task, place
     from .sim.world import build_world
 
     def task_for(request: ResetRequest):
@@ -40,7 +39,7 @@ def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
         except (SceneError, yaml.YAMLError) as exc:
             raise BadRequest(f"invalid scene: {exc}") from None
 
-    initial = os.environ.get("PIGEY_ROBOT_SCENE", "tabletop")
+    initial = context.settings.robot_bridge.scene
     _, placements, _ = task_for(ResetRequest(scene=initial))
     robot = MujocoRobot(build_world(placements), placements)
 
@@ -52,17 +51,12 @@ def _build_mujoco(context: ServiceContext) -> RobotBridgeCore:
     return SimulatedBridgeCore(robot, scene_loader=load)
 
 
-def _build_droid(context: ServiceContext) -> RobotBridgeCore:
+def build_droid(context: ServiceContext) -> RobotBridgeCore:
+    # Imported here: zerorpc/gevent are needed only with a real robot.
     from .droid import DroidRobot
 
-    return RobotBridgeCore(DroidRobot(os.environ.get("PIGEY_DROID_ADDRESS", "tcp://127.0.0.1:4242")))
-
-
-BACKENDS: dict[str, Callable[[ServiceContext], RobotBridgeCore]] = {
-    "mujoco": _build_mujoco,
-    "droid": _build_droid,
-}
+    return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address))
 
 
 def build(context: ServiceContext) -> RobotBridgeCore:
-    return build_backend(context, BACKENDS, "PIGEY_ROBOT_BACKEND", "mujoco", "robot backend")
+    return build_backend(context, ROBOT_BACKENDS, context.settings.robot_bridge.backend, "robot backend")

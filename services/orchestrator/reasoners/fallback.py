@@ -19,10 +19,12 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import os
 import re
 from collections.abc import Mapping
 from typing import Any
+
+from pigey.errors import ConfigError
+from pigey.settings import ReasonerSettings
 
 from ..errors import ReasonerError
 from . import goal as g
@@ -70,8 +72,12 @@ class GoalFallback:
 
     @classmethod
     def from_env(cls, env: Mapping[str, str] | None = None) -> GoalFallback | None:
-        env = os.environ if env is None else env
-        url = (env.get("PIGEY_OFFLINE_FALLBACK_URL") or "").strip()
+        """The fallback the settings name (:class:`pigey.settings.ReasonerSettings`), or None when no URL is set."""
+        try:
+            settings = ReasonerSettings.from_env(env)
+        except ConfigError as exc:  # a malformed value: the settings module's message says which and why
+            raise ReasonerError(str(exc)) from None
+        url = (settings.offline_fallback_url or "").strip()
         if not url:
             return None
         if not re.match(r"^https?://", url):
@@ -79,15 +85,11 @@ class GoalFallback:
                 f"PIGEY_OFFLINE_FALLBACK_URL={url!r} is not an http(s) URL; set it to an OpenAI-compatible base URL "
                 "such as http://127.0.0.1:8080/v1, or unset it"
             )
-        try:
-            timeout = float(env.get("PIGEY_OFFLINE_FALLBACK_TIMEOUT_S") or 30.0)
-        except ValueError:
-            raise ReasonerError("PIGEY_OFFLINE_FALLBACK_TIMEOUT_S must be a number of seconds") from None
         return cls(
             url,
-            model=env.get("PIGEY_OFFLINE_FALLBACK_MODEL") or "default",
-            api_key=env.get("PIGEY_OFFLINE_FALLBACK_KEY") or None,
-            timeout_s=timeout,
+            model=settings.offline_fallback_model,
+            api_key=settings.offline_fallback_key,
+            timeout_s=settings.offline_fallback_timeout_s,
         )
 
     def read(self, instruction: str, refusal: ReasonerError) -> FallbackReading:

@@ -11,7 +11,6 @@ import importlib
 import importlib.util
 import json
 import logging
-import os
 import signal
 import sys
 import threading
@@ -21,15 +20,19 @@ from pathlib import Path
 from pigey_protocol.errors import PigeyProtocolError
 from pigey_protocol.services import SERVICES
 
-from .errors import PigeyError
-from .runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
-from .runtime.logs import setup_logging
+from pigey import settings
+from pigey.errors import ConfigError, PigeyError
+from pigey.runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
+from pigey.runtime.logs import setup_logging
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
+# Each command imports what it needs inside its handler, for start-up cost: `pigey config`,
+# `pigey tasks` or `pigey serve perception` must not load MuJoCo, OMPL, torch or the orchestrator.
+
 
 def _cmd_serve(args: argparse.Namespace) -> int:
-    from .runtime.host import run_service
+    from pigey.runtime.host import run_service
 
     options = {"ws_port": args.ws_port} if args.ws_port is not None else {}
     if args.http_port is not None:
@@ -38,7 +41,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
 
 
 def _cmd_up(args: argparse.Namespace) -> int:
-    from .runtime.up import STACK_ORDER, run_up
+    from apps.up import STACK_ORDER, run_up
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="up")
@@ -75,7 +78,7 @@ def _cmd_health(args: argparse.Namespace) -> int:
     """Exit 0 when every named service answers health (compose healthchecks run this)."""
     from pigey_protocol.errors import RpcError
 
-    from .runtime.connections import ServiceConnections
+    from pigey.runtime.connections import ServiceConnections
 
     config = load_config(args)
     connections = ServiceConnections(config)
@@ -95,7 +98,7 @@ def _cmd_health(args: argparse.Namespace) -> int:
 
 
 def _cmd_smoke(args: argparse.Namespace) -> int:
-    from .runtime.smoke import run_smoke
+    from apps.smoke import run_smoke
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="smoke")
@@ -103,7 +106,7 @@ def _cmd_smoke(args: argparse.Namespace) -> int:
 
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
-    from services.robot_bridge.sim.scene import BUILTIN_SCENES, scene_names
+    from pigey.task import BUILTIN_SCENES, load_scene, scene_names
 
     names = args.names or list(scene_names())
     for name in names:
@@ -115,8 +118,8 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
             return EXIT_USAGE
     if not args.render:
         for name in names:
-            objects = BUILTIN_SCENES[name]["objects"] if name in BUILTIN_SCENES else []
-            print(f"{name:14} {', '.join(o['id'] for o in objects)}")
+            ids = load_scene(name).ids if name in BUILTIN_SCENES else ()
+            print(f"{name:14} {', '.join(ids)}")
         return EXIT_OK
     from services.robot_bridge.sim.snapshot import render_scene
 
@@ -128,18 +131,18 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
 
 # One entry per benchmark: name -> "module:function" returning a JSON-able dict (imported lazily).
 BENCHMARKS: dict[str, str] = {
-    "rpc": "pigey.bench.rpc:run_rpc_bench",
-    "sim": "pigey.bench.sim:run_sim_bench",
-    "perception": "pigey.bench.perception:run_perception_bench",
-    "tamp": "pigey.bench.tamp:run_tamp_bench",
-    "vla": "pigey.bench.vla:run_vla_bench",
-    "episode": "pigey.bench.episode:run_episode_bench",
-    "parser": "pigey.bench.parser:run_parser_bench",
+    "rpc": "apps.bench.rpc:run_rpc_bench",
+    "sim": "apps.bench.sim:run_sim_bench",
+    "perception": "apps.bench.perception:run_perception_bench",
+    "tamp": "apps.bench.tamp:run_tamp_bench",
+    "vla": "apps.bench.vla:run_vla_bench",
+    "episode": "apps.bench.episode:run_episode_bench",
+    "parser": "apps.bench.parser:run_parser_bench",
 }
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from .runtime.run import RunSpec, exit_code, run_episode, spec_from_task, task_files
+    from apps.run import RunSpec, exit_code, run_episode, spec_from_task, task_files
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="run")
@@ -182,7 +185,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def _cmd_tasks(args: argparse.Namespace) -> int:
     import yaml
 
-    from .runtime.run import task_files
+    from apps.run import task_files
 
     for task_id, path in task_files().items():
         data = yaml.safe_load(path.read_text())
@@ -241,9 +244,57 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 _HTTP_PORT_HELP = "orchestrator: HTTP API and viewer port (default $PIGEY_HTTP_PORT or 8080; 0 = any free port)"
 
 
+def _cmd_config(args: argparse.Namespace) -> int:
+    """Every setting with its effective value (secrets masked), type, default, unit and meaning."""
+    try:
+        table = list(settings.rows())
+    except ConfigError as exc:
+        print(f"pigey config: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    if args.markdown:
+        print(settings.markdown_table(), end="")
+        return EXIT_OK
+    if args.json:
+        print(
+            json.dumps(
+                [
+                    {
+                        "group": r.group,
+                        "variable": r.env,
+                        "type": r.type,
+                        "default": None if r.secret and r.default is not None else r.default,
+                        "unit": r.unit,
+                        "meaning": r.meaning,
+                        "secret": r.secret,
+                        "set": r.is_set,
+                        "value": settings.mask(r),
+                    }
+                    for r in table
+                ],
+                indent=2,
+            )
+        )
+        return EXIT_OK
+    group = None
+    for r in table:
+        if r.group != group:
+            group = r.group
+            print(f"[{settings.GROUPS[group].title or group}]")
+        where = "set" if r.is_set else "default"
+        unit = f" [{r.unit}]" if r.unit else ""
+        print(f"  {r.env:30} {settings.mask(r):28} {where:7} {r.type}{unit}: {r.meaning}")
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
+    defaults = settings.AppSettings.from_env()
     parser = argparse.ArgumentParser(prog="pigey", description="Pigey: a closed-loop physical agent orchestrator.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("config", help="print every PIGEY_* setting: effective value, type, default, meaning")
+    p.add_argument("--json", action="store_true", help="print a JSON list")
+    p.add_argument("--markdown", action="store_true", help="print the reference table (defaults) as Markdown")
+    p.set_defaults(func=_cmd_config)
 
     p = sub.add_parser("up", help="start a zenoh router and every service locally (foreground)")
     add_runtime_arguments(p)
@@ -292,15 +343,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", default="tabletop", help="built-in scene for an INSTRUCTION [%(default)s]")
     p.add_argument(
         "--reasoner",
-        default=os.environ.get("PIGEY_REASONER", "offline"),
+        default=defaults.reasoner,
         help="offline, anthropic, openai [%(default)s]",
     )
     p.add_argument("--condition", default="agentic", choices=["agentic", "direct", "open_loop"])
     p.add_argument("--seed", type=int, default=0, help="pose randomisation seed [%(default)s]")
     p.add_argument("--max-steps", type=int, default=40, help="tool-call budget T_max [%(default)s]")
-    p.add_argument(
-        "--trace-dir", default=os.environ.get("PIGEY_TRACE_DIR", "traces"), help="where traces go [%(default)s]"
-    )
+    p.add_argument("--trace-dir", default=defaults.trace_dir, help="where traces go [%(default)s]")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_run)
@@ -332,7 +381,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--reasoner",
-        default=os.environ.get("PIGEY_REASONER", "offline"),
+        default=defaults.reasoner,
         help="offline, anthropic, openai [%(default)s]",
     )
     p.add_argument("--workers", type=int, default=1, help="parallel simulated stacks, one namespace each [%(default)s]")
