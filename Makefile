@@ -6,6 +6,10 @@
 VENV := .venv
 PY := $(VENV)/bin/python
 PYTEST_FLAGS ?=
+# both cores: one worker per core, a test file's cases on one worker (its module fixtures, such as a started
+# stack, start once); TEST_WORKERS=0 runs in one process
+TEST_WORKERS ?= 2
+XDIST := $(if $(filter 0,$(TEST_WORKERS)),,-n $(TEST_WORKERS) --dist loadfile)
 
 setup:
 	@bash scripts/setup.sh
@@ -20,10 +24,10 @@ setup-test:
 	@bash scripts/setup.sh --test
 
 test: setup-test
-	$(PY) -m pytest -m "not slow" $(PYTEST_FLAGS)
+	$(PY) -m pytest -m "not slow" $(XDIST) $(PYTEST_FLAGS)
 
 test-slow: setup-test
-	$(PY) -m pytest -m slow $(PYTEST_FLAGS)
+	$(PY) -m pytest -m slow $(XDIST) $(PYTEST_FLAGS)
 
 bench: setup
 	for target in rpc sim perception tamp vla episode parser; do $(VENV)/bin/pigey bench $$target --json; done
