@@ -248,7 +248,8 @@ class OrchestratorSettings(_Group):
 
 
 class ReasonerSettings(_Group):
-    """Read by ``services/orchestrator/reasoners/`` itself for now (listed for the table)."""
+    """The reasoners' settings (``services/orchestrator/reasoners/``: the API reasoners, the offline reasoner's
+    embedding and model fallbacks)."""
 
     title: ClassVar[str] = "reasoners"
 
@@ -262,6 +263,9 @@ class ReasonerSettings(_Group):
     anthropic_api_key: str | None = setting(None, "the Anthropic API key", env="ANTHROPIC_API_KEY", secret=True)
     openai_base_url: str | None = setting(
         None, "an OpenAI-compatible server (else OPENAI_BASE_URL, else OpenAI's API)", env="PIGEY_OPENAI_BASE_URL"
+    )
+    openai_sdk_base_url: str | None = setting(
+        None, "the OpenAI SDK's own base URL variable, used when PIGEY_OPENAI_BASE_URL is unset", env="OPENAI_BASE_URL"
     )
     openai_model: str | None = setting(
         None, "the model the server serves (OpenAI's API: gpt-4.1)", env="PIGEY_OPENAI_MODEL"

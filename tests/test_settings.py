@@ -46,12 +46,17 @@ def test_each_setting_has_a_type_a_default_and_a_meaning():
 
 
 def test_only_the_settings_module_reads_the_environment():
-    allowed = {ROOT / "pigey" / "settings.py"}
-    reasoners = ROOT / "services" / "orchestrator" / "reasoners"  # switched by its own change
+    allowed = {
+        ROOT / "pigey" / "settings.py",
+        # writes, not reads: variables third-party libraries read at import (HF_HUB_OFFLINE, OMP_NUM_THREADS)
+        ROOT / "services" / "orchestrator" / "reasoners" / "embedding.py",
+        # an app setting its own process's default before anything reads it (no model in the timing)
+        ROOT / "apps" / "bench" / "parser.py",
+    }
     offenders = [
         str(path.relative_to(ROOT))
         for path in _code_files()
-        if path not in allowed and reasoners not in path.parents and re.search(r"os\.environ|getenv", path.read_text())
+        if path not in allowed and re.search(r"os\.environ|getenv", path.read_text())
     ]
     assert offenders == []
 

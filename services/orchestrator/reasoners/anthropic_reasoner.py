@@ -17,12 +17,11 @@ blocks; any others say they were not run), or plain text on the first turn.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Mapping
 from typing import Any
 
 from ..errors import ReasonerError
-from .api import ApiReasoner, ModelCall, ModelReply, Prunable, RetryPolicy, env_flag, env_int, not_run_message
+from .api import ApiReasoner, ModelCall, ModelReply, Prunable, RetryPolicy, not_run_message, reasoner_settings
 from .base import TurnView
 from .prompt import (
     ONE_TOOL_PER_TURN,
@@ -67,8 +66,8 @@ class AnthropicReasoner(ApiReasoner):
         **retry: Any,
     ) -> AnthropicReasoner:
         """A reasoner configured from the environment (see the module docstring)."""
-        env = os.environ if env is None else env
-        key = api_key or env.get("ANTHROPIC_API_KEY")
+        settings = reasoner_settings(env)
+        key = api_key or settings.anthropic_api_key
         if not key:
             raise ReasonerError(
                 "the anthropic reasoner needs an API key: set ANTHROPIC_API_KEY (and optionally PIGEY_ANTHROPIC_MODEL, "
@@ -85,9 +84,9 @@ class AnthropicReasoner(ApiReasoner):
 
         return cls(
             make_client,
-            model=model or env.get("PIGEY_ANTHROPIC_MODEL") or DEFAULT_MODEL,
-            max_tokens=max_tokens or env_int(env, "PIGEY_ANTHROPIC_MAX_TOKENS", DEFAULT_MAX_TOKENS),
-            prompt_cache=env_flag(env, "PIGEY_ANTHROPIC_PROMPT_CACHE", True) if prompt_cache is None else prompt_cache,
+            model=model or settings.anthropic_model or DEFAULT_MODEL,
+            max_tokens=max_tokens or settings.anthropic_max_tokens or DEFAULT_MAX_TOKENS,
+            prompt_cache=settings.anthropic_prompt_cache if prompt_cache is None else prompt_cache,
             retry=policy,
         )
 

@@ -25,12 +25,14 @@ from __future__ import annotations
 import abc
 import dataclasses
 import logging
-import os
 import random
 import threading
 import time
 from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
+
+from pigey.errors import ConfigError
+from pigey.settings import ReasonerSettings
 
 from ..errors import ReasonerError
 from ..tools import ToolCall, ToolSpec
@@ -59,20 +61,13 @@ class RetryPolicy:
     def from_env(cls, env: Mapping[str, str] | None = None, **overrides: Any) -> RetryPolicy:
         """``PIGEY_REASONER_RETRIES``, ``PIGEY_REASONER_BACKOFF_S``, ``PIGEY_REASONER_TIMEOUT_S``; keyword
         overrides (``retries=``, ``backoff_s=``, ...) win."""
-        env = os.environ if env is None else env
-        values: dict[str, Any] = {}
-        for field, var, kind in (
-            ("retries", "PIGEY_REASONER_RETRIES", int),
-            ("backoff_s", "PIGEY_REASONER_BACKOFF_S", float),
-            ("max_backoff_s", "PIGEY_REASONER_MAX_BACKOFF_S", float),
-            ("timeout_s", "PIGEY_REASONER_TIMEOUT_S", float),
-        ):
-            raw = env.get(var)
-            if raw not in (None, ""):
-                try:
-                    values[field] = kind(raw)
-                except ValueError:
-                    raise ReasonerError(f"{var}={raw!r} is not a valid {kind.__name__}") from None
+        s = reasoner_settings(env)
+        values: dict[str, Any] = {
+            "retries": s.retries,
+            "backoff_s": s.backoff_s,
+            "max_backoff_s": s.max_backoff_s,
+            "timeout_s": s.timeout_s,
+        }
         unknown = sorted(set(overrides) - {f.name for f in dataclasses.fields(cls)})
         if unknown:
             known = ", ".join(f.name for f in dataclasses.fields(cls))
@@ -329,23 +324,10 @@ class ApiReasoner(Reasoner):
         return ""
 
 
-def env_flag(env: Mapping[str, str], name: str, default: bool) -> bool:
-    raw = env.get(name)
-    if raw in (None, ""):
-        return default
-    value = raw.strip().lower()
-    if value in ("1", "true", "yes", "on"):
-        return True
-    if value in ("0", "false", "no", "off"):
-        return False
-    raise ReasonerError(f"{name}={raw!r}: use 1 or 0")
-
-
-def env_int(env: Mapping[str, str], name: str, default: int) -> int:
-    raw = env.get(name)
-    if raw in (None, ""):
-        return default
+def reasoner_settings(env: Mapping[str, str] | None = None) -> ReasonerSettings:
+    """The reasoners' settings from ``env`` (default: the process environment), a malformed value as a
+    :class:`ReasonerError` naming the variable (:mod:`pigey.settings`)."""
     try:
-        return int(raw)
-    except ValueError:
-        raise ReasonerError(f"{name}={raw!r} is not an integer") from None
+        return ReasonerSettings.from_env(env)
+    except ConfigError as exc:
+        raise ReasonerError(str(exc)) from None

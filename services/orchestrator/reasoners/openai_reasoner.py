@@ -28,14 +28,13 @@ from __future__ import annotations
 
 import itertools
 import json
-import os
 import re
 from collections.abc import Mapping
 from typing import Any
 
 from ..errors import ReasonerError
 from ..tools import ToolSpec
-from .api import ApiReasoner, ModelCall, ModelReply, Prunable, RetryPolicy, env_flag, env_int, not_run_message
+from .api import ApiReasoner, ModelCall, ModelReply, Prunable, RetryPolicy, not_run_message, reasoner_settings
 from .base import TurnView
 from .prompt import (
     REMINDER,
@@ -82,9 +81,9 @@ class OpenAIReasoner(ApiReasoner):
         **retry: Any,
     ) -> OpenAIReasoner:
         """A reasoner configured from the environment (see the module docstring)."""
-        env = os.environ if env is None else env
-        url = base_url or env.get("PIGEY_OPENAI_BASE_URL") or env.get("OPENAI_BASE_URL") or None
-        key = api_key or env.get("OPENAI_API_KEY")
+        settings = reasoner_settings(env)
+        url = base_url or settings.openai_base_url or settings.openai_sdk_base_url or None
+        key = api_key or settings.openai_api_key
         if not key:
             if url is None:
                 raise ReasonerError(
@@ -92,7 +91,7 @@ class OpenAIReasoner(ApiReasoner):
                     "an OpenAI-compatible server (vLLM, Ollama, llama.cpp), e.g. http://127.0.0.1:11434/v1"
                 )
             key = LOCAL_API_KEY
-        chosen = model or env.get("PIGEY_OPENAI_MODEL")
+        chosen = model or settings.openai_model
         if not chosen:
             if url is not None:
                 raise ReasonerError(
@@ -111,10 +110,10 @@ class OpenAIReasoner(ApiReasoner):
         return cls(
             make_client,
             model=chosen,
-            max_tokens=max_tokens or (env_int(env, "PIGEY_OPENAI_MAX_TOKENS", 0) or None),
+            max_tokens=max_tokens or settings.openai_max_tokens or None,
             retry=policy,
-            images=env_flag(env, "PIGEY_OPENAI_IMAGES", True) if images is None else images,
-            native_tools=env_flag(env, "PIGEY_OPENAI_TOOLS", True) if native_tools is None else native_tools,
+            images=settings.openai_images if images is None else images,
+            native_tools=settings.openai_tools if native_tools is None else native_tools,
         )
 
     # -- turns ----------------------------------------------------------------------------------------
