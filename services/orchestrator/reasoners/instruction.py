@@ -1252,7 +1252,9 @@ def _without_aside(ctx: ParseContext, text: str) -> str:
     head, _, tail = text.partition(",")
     k = load()
     words = re.findall(r"[a-z]+", tail)
-    if not words or _CONDITION_WORDS.search(tail) or _names_object(k, words) or not re.search(r"[a-z]", head):
+    # ", not lying out where the kids play": a "not" that negates no object is part of the aside
+    checked = re.sub(r"^\s*not\s+(?!(?:the|a|an|any|this|that|these|those|my|your|one|ones)\b)", "", tail)
+    if not words or _CONDITION_WORDS.search(checked) or _names_object(k, words) or not re.search(r"[a-z]", head):
         return text
     ctx.notes.append(f"skipped {tail.strip()!r} after {head.strip()!r}")
     return head

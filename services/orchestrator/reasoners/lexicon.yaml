@@ -161,6 +161,12 @@ texting:
   bowlz: bowls
   blox: blocks
   mv: move
+  cn: can
+  cld: could
+  cud: could
+  wud: would
+  shud: should
+  shld: should
   bx: box
   lft: left
   rgt: right

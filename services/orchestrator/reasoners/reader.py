@@ -457,6 +457,9 @@ _NORMALISE = (
     (r"\b(?:stand|be|sit) at (?:the )?(left|right) (?:side )?from\b", r"\1 of"),
     (r"\bat (?:the )?(left|right)(?: hand)? side\b", r"on the \1"),
     (r"\bmost far\b|\bmore far\b", "farthest"),
+    # from the robot's point of view: farther from it is the back, nearer is the front
+    (r"\b(?:the )?(?:furthest|farthest)(?: away)? from (?:you|the robot|the arm|your base)\b", "backmost"),
+    (r"\b(?:the )?(?:closest|nearest) to (?:you|the robot|the arm|your base)\b", "frontmost"),
     (r"\bmost near\b|\bmore near\b|\bmost close\b", "nearest"),
     (r"\bthe more (big|large)\b", "the biggest"),
     (r"\bthe more (small|little)\b", "the smallest"),
@@ -555,7 +558,11 @@ def read(instruction: str) -> Reading:
             out.append(piece)
             continue
         p = piece.strip()
-        lead = re.match(r"^(?:(?:first|then|next|and then|after that|finally|lastly)\s+)?", p).group(0)
+        lead = re.match(
+            r"^(?:(?:first|then|next|and then|after that|finally|lastly)\s+)?"
+            r"(?:(?:last|lastly|finally|at the end),?\s+)?",
+            p,
+        ).group(0)
         body = p[len(lead) :]
         if re.match(_LETS.pattern + lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", body):
             body = _LETS.sub("", body)
