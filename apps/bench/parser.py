@@ -37,6 +37,7 @@ def _percentile(values: list[float], q: float) -> float:
 
 def run_parser_bench(rounds: int = 3) -> dict:
     os.environ.setdefault("PIGEY_EMBEDDINGS", "none")  # the keyword rules alone: no model in the timing
+    # imported after that default is set, and only when this benchmark runs (start-up cost of `pigey bench`)
     from services.orchestrator.errors import ReasonerError
     from services.orchestrator.reasoners.instruction import parse
     from services.orchestrator.reasoners.reader import read
