@@ -51,7 +51,6 @@ cases:
     goal: 'put(knife, in, box)'
   - text: "Put the stuffed bunny in the basket — wait, I meant the elephant."
     goal: 'put(elephant, in, basket)'
-    bug: "refused: the correction '— wait, I meant the elephant' is read as part of the destination"
   - text: "Move the shears and the knife into the tub."
     goal: 'put(all sharp, in, box)'
   - text: "Put the banana and the aubergine in the bowl."

@@ -57,7 +57,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the plate and take everything else off it' in 'put da bananna on the plate n take everything else off it': no known object, category or description in it (unkn"
   - text: "theres a bananna hiding under the box grab it pls"
     goal: 'hold(banana)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['container'], expected ['banana']"
 
   # ---- voice 2: numbered steps ----
   - text: "1. put the banana on the plate 2. put the eggplant on the plate"
@@ -165,7 +164,6 @@ cases:
     goal: 'put(green block, in_front_of, basket)'
   - text: "The odd block out goes in the bowl."
     goal: 'put(odd block, in, bowl)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], e"
   - text: "The bunny goes in the box, but the knife has to come out of there first."
     goal: 'put(bunny, in, box, keep_out=knife)'
     bug: "first run: refused: the offline reasoner did not understand 'the bunny in the box, but the knife has to come out of there' in 'The bunny goes in the box, but the knife has to come out of there first.': it names no destin"
@@ -230,7 +228,6 @@ cases:
     goal: 'hold(scissors)'
   - text: "Put the banana in the basket, actually make that the eggplant."
     goal: 'put(eggplant, in, basket)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['banana'], expected ['eggplant']; goal.dest: selects kinds ['eggplant'], expected ['basket']"
   - text: "Stack the bowls, er, no, the blocks."
     goal: 'stack(all block)'
   - text: "Put the doll in the bowl. Wait, not the doll, the bunny."
@@ -243,7 +240,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'put the tape rightmost' in 'Put the tape on the left of the mouse \u2014 sorry, on the right.': expected 'put <object> in/on/next to <destination>'"
   - text: "Put the red block in the cup, or rather the blue block."
     goal: 'put(blue block, in, cup)'
-    bug: "first run: silently wrong: goal.obj: colours ['red'], expected ['blue']; goal.dest: selects kinds ['block'], expected ['cup']; goal.dest: colours ['blue'], expected []"
   - text: "Put the banana on the plate and then the eggplant, actually no, eggplant first."
     goal: 'seq(put(eggplant, on, plate), put(banana, on, plate))'
     bug: "first run: refused: the offline reasoner did not understand 'the eggplant, actually no, eggplant' in 'Put the banana on the plate and then the eggplant, actually no, eggplant first.': expected a clause starting with a ve"
@@ -251,7 +247,6 @@ cases:
     goal: 'put(bottle, in, basket)'
   - text: "Put the elephant in the large basket, I mean the small one."
     goal: 'put(elephant, in, small basket)'
-    bug: "first run: silently wrong: goal.dest: selects kinds ['elephant'], expected ['basket']"
   - text: "Put all the toys in the bin, um, all except the blocks."
     goal: 'put(all toy except[block], in, basket)'
     bug: "first run: silently wrong: goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], "
@@ -266,7 +261,6 @@ cases:
     goal: 'put(bleach, behind, bottle)'
   - text: "Put the leftmost cup in the basket, sorry, the rightmost one."
     goal: 'put(right cup, in, basket)'
-    bug: "first run: silently wrong: goal.obj: sides ['left'], expected ['right']; goal.dest: selects kinds ['cup'], expected ['basket']; goal.dest: sides ['right'], expected []"
   - text: "First the bunny in the basket, then the doll — no, reverse that."
     goal: 'seq(put(doll, in, basket), put(bunny, in, basket))'
   - text: "Put the yellow doll, no, the white doll, on the plate."
@@ -385,7 +379,6 @@ cases:
     goal: 'put(bottle, right_of, cup)'
   - text: "Put the bunny on the plate and leave it there."
     goal: 'put(bunny, on, plate)'
-    bug: "first run: silently wrong: goal: expected a placement, got InOrder(steps=(Place(obj='the bunny' ..."
   - text: "Put the red bowl on the plate, right in the centre of it."
     goal: 'put(red bowl, on, plate)'
   - text: "Put everything from the bowl into the basket, all of it, don't leave anything behind."
@@ -463,19 +456,16 @@ cases:
     goal: 'if(empty(bowl), put(bunny, in, bowl))'
   - text: "Put the eggplant in the red bowl if there is one, otherwise the plate."
     goal: 'if(exists(red bowl), put(eggplant, in, red bowl), put(eggplant, on, plate))'
-    bug: "first run: silently wrong: goal.condition: selects kinds ['eggplant'], expected ['bowl']; goal.condition: colours [], expected ['red']"
   - text: "If there's a bleach bottle on the table, put it in the box."
     goal: 'if(exists(bleach), put(bleach, in, box))'
   - text: "If the basket is empty, put the blocks in it; otherwise stack them."
     goal: 'if(empty(basket), put(all block, in, basket), stack(all block))'
-    bug: "first run: silently wrong: goal.otherwise.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', "
   - text: "When there's no banana, just hand me the eggplant."
     goal: 'if(absent(banana), hold(eggplant))'
   - text: "If the box is occupied, put the knife in the basket, else in the box."
     goal: 'if(occupied(box), put(knife, in, basket), put(knife, in, box))'
   - text: "Should there be a mouse here, put it next to the tape."
     goal: 'if(exists(mouse), put(mouse, beside, tape))'
-    bug: "first run: silently wrong: goal: expected a conditional, got Place(obj='a mouse here' ..."
   - text: "Unless there's already something on the plate, put the banana on it."
     goal: 'if(empty(plate), put(banana, on, plate))'
   - text: "If there's a blue cup, give me that; otherwise give me any cup."
@@ -505,7 +495,6 @@ cases:
     goal: 'if(empty(small box), put(tape, in, small box))'
   - text: "If there are no toys in the basket, put the elephant in it, or on the plate if there are."
     goal: 'if(absent(toy in[basket]), put(elephant, in, basket), put(elephant, on, plate))'
-    bug: "first run: silently wrong: goal.then.dest: selects kinds ['block', 'bunny', 'doll', 'elephant'], expected ['basket']; goal.then.dest: relations ['located_in'], expected []"
 
   # ---- voice 10: recovery wording, "or", anything/everything ----
   - text: "Oops, the cup fell - put it back on the plate."
@@ -531,10 +520,8 @@ cases:
     goal: 'restore'
   - text: "The cat knocked the elephant into the bowl; move it back into the basket."
     goal: 'put(elephant, in, basket)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['bowl'], expected ['elephant']"
   - text: "Oh no, the knife slid off the plate. Put it in the box this time."
     goal: 'put(knife, in, box)'
-    bug: "first run: refused: the offline reasoner did not understand 'the box this time' in 'Oh no, the knife slid off the plate. Put it in the box this time.': no known object, category or description in it (unknown word 'time';"
   - text: "Put any doll or bunny you see into the basket."
     goal: 'put(all doll|bunny, in, basket)'
   - text: "Everything in the basket should come out and go on the plate."
@@ -542,7 +529,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the basket should come out and on the plate' in 'Everything in the basket should come out and go on the plate.': the word 'should' is not an attribute the reas"
   - text: "Oops, I tipped the bowl and the eggplant rolled out - put it back in the bowl."
     goal: 'put(eggplant, in, bowl)'
-    bug: "first run: refused: the offline reasoner did not understand 'it' in 'Oops, I tipped the bowl and the eggplant rolled out - put it back in the bowl.': 'it' refers to nothing named before; name the object"
   - text: "Put anything red or blue in the bin."
     goal: 'put(all red|blue *, in, basket)'
   - text: "My bad, I moved the tape. Put it back beside the glue."
@@ -596,7 +582,6 @@ cases:
     goal: 'put(bunny behind[box], in, basket)'
   - text: "Put the odd cup out on the plate."
     goal: 'put(odd cup, on, plate)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], e"
   - text: "Put the brown elephant in the bowl with the fewest things."
     goal: 'put(brown elephant, in, bowl fewest_items)'
   - text: "Put the black mouse in the smallest bowl it fits in."

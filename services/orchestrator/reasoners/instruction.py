@@ -196,6 +196,8 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             asked = question
             ctx.named[:] = [question.subject]
             continue
+        if asked is not None:  # "2. if there is, ...": the list's order word before the answer to the question
+            sentence = re.sub(r"^(?:then|next|and then)\s+(?=if\b)", "", sentence)
         m = re.match(
             r"^(?:if so|if yes|if it is|if they are|if there is|if there are|if it does|then)\b,?\s*(?P<rest>.+)$",
             sentence,
@@ -258,7 +260,8 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
                 raise _error(ctx, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'")
             unused.append(sentence)
             continue
-        if isinstance(step, Conditional) and step.then is None and steps:  # "A. If there is no X, B": A else B
+        if isinstance(step, Conditional) and step.then is None and steps and not _SEQUENCING.match(sentence):
+            # "A. If there is no X, B": A else B (not "1. A 2. if there is no X, B": two steps of a list)
             step = Conditional(step.condition, steps.pop(), step.otherwise)
         steps.append(step)
     steps = _requests_merged(steps)
@@ -343,7 +346,8 @@ def _subject_from(cond: Condition, then: Step) -> Condition:
     destination (the object, for "if it is there")."""
     if not cond.subject.pronoun or not isinstance(then, Place):
         return cond
-    subject = then.dest if cond.test in (Test.EMPTY, Test.OCCUPIED) else then.obj
+    one = re.fullmatch(r"(?:one|any|some)", cond.subject.text.strip())  # "put X in the red bowl if there is one"
+    subject = then.dest if cond.test in (Test.EMPTY, Test.OCCUPIED) or one else then.obj
     return Condition(cond.test, subject)
 
 
@@ -499,7 +503,8 @@ _HID = re.compile(
     r"(?P<x>.+?) (?:under|in|inside|behind|beneath|below|on|with)\b"
 )
 _THERE_IS = re.compile(
-    r"^there (?:is|are) (?P<x>.+?) (?:hidden |covered |lying |sitting |tucked )?(?:under|beneath|below|inside|behind)\b"
+    r"^there (?:is|are) (?P<x>.+?) (?:hidden |hiding |covered |lying |sitting |tucked |stuck )?"
+    r"(?:under|underneath|beneath|below|inside|behind)\b"
 )
 _QUESTION = re.compile(r"^(?:which|what) (?P<x>\w+) (?P<rest>.+)$")
 
@@ -591,7 +596,12 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
     # else the noun phrase the clause ends with: "the toddler keeps grabbing dangerous things"
     ending = [" ".join(words[i:]) for i in range(1, len(words)) if words[i - 1] not in ("the", "a", "an")]
     ending = [e for e in ending if not _PREP_SPLIT.match(e) and not re.match(r"(?:up|by|for|with|from|of|at)\b", e)]
-    for text in texts + ending + _named_phrases(clause):
+    m = re.match(
+        r"^(?:the|a) [a-z ]+? (?:is|are) (?:hiding|covering|on top of|over) (?P<x>(?:the|a|an|my) .+)$", clause
+    )
+    if m:  # "the box is hiding the glue stick": what it hides
+        texts.insert(0, m.group("x"))
+    for text in texts + _named_phrases(clause) + ending:
         try:
             subject = _selector(ctx, text)
         except ReasonerError:
@@ -610,6 +620,9 @@ def _named_phrases(clause: str) -> list[str]:
     k = load()
     found = [m.group(0) for m in re.finditer(r"\b(?:the|a|an|my|your|that|this)\s+(?:[a-z]+\s+){0,2}?[a-z]+\b", clause)]
     named = [p for p in found if _is_head(k, p.split()[-1]) and singular(p.split()[-1]) not in GENERIC]
+    if len({singular(p.split()[-1]) for p in named}) > 1:  # "the cat knocked the elephant into the bowl"
+        named = [p for p in named if not (k.noun([p.split()[-1]]) and k.kinds[k.noun([p.split()[-1]])].receptacle)]
+        named = [p for p in named if not (k.noun([p.split()[-1]]) and k.kinds[k.noun([p.split()[-1]])].cover)]
     return named if len({singular(p.split()[-1]) for p in named}) == 1 else []
 
 
@@ -852,6 +865,8 @@ def _action(ctx: ParseContext, text: str, context: Selector | None) -> Step:
             return Place(obj, dest, Placement.IN if m.group("prep") in PREP_IN else Placement.ON)
         if m.group("dest"):
             _selector(ctx, m.group("dest"))  # "stack the plates in the dishwasher": say so
+        if obj.pronoun:  # "..., otherwise stack them": what was named before
+            obj = _antecedent(ctx, obj, [*ctx.named[:1], *([context] if context else [])])
         if obj.one:
             obj = dataclasses.replace(obj, quantity=ALL)
         ctx.named[:] = [obj]
@@ -978,9 +993,12 @@ def _place(
         obj = dataclasses.replace(obj, quantity=ALL)  # "put anything sharp in the box": every sharp thing
     if dest.pronoun:  # "put the banana in it": the condition's subject, else the object named before
         candidates = [c for c in (context, *ctx.named[:1]) if c is not None and not c.pronoun and c != obj]
+        # "unless there's a knife on the plate, put the banana on it": the plate the knife is on, not the knife
+        candidates = [r.ref for c in candidates for r in c.relations if r.kind in LOCATORS and r.ref] + candidates
         if not candidates:
             raise _error(ctx, text, "the destination 'it' refers to nothing named before")
-        dest = candidates[0]
+        receptacles = [c for c in candidates if c.kinds and all(load().kinds[x].receptacle for x in c.kinds)]
+        dest = (receptacles or candidates)[0]
     if obj == dest:
         raise _error(ctx, text, f"it would put {obj.text!r} into itself; name the object to move")
     ctx.named[:] = [obj]
@@ -1344,6 +1362,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         ref_text = re.sub(
             r"\b(?:its|their|his|her) colou?rs?\b|\bit\b|\bthem\b|\bhim\b|\bher\b", "", m.group("x")
         ).strip()
+        ref_text = re.sub(r"^(?:the )?colou?r of\s+", "", ref_text)  # "matches the colour of the bowl"
         ref = _selector(ctx, ref_text) if ref_text else None
         relations.append(_rel("matches_colour", ref))
         t = t[: m.start()]
@@ -1505,8 +1524,12 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             # a describing word the reasoner cannot check ("the shiny cup"): the object is still the cup
             ctx.notes.append(f"ignored {w!r} in {original!r}: not an attribute perception reports")
     any_of: tuple[str, ...] = ()
-    if len(predicates) > 1 and re.search(r"\bor\b", t) and not re.search(r"\band\b", t):
+    if len(predicates) > 1 and re.search(r"\bor\b", t) and not re.search(r"\band\b", t) and not kinds:
         any_of, predicates = tuple(predicates), []  # "anything sharp or poisonous": either property
+    elif predicates and kinds and re.search(r"\bor\b", t) and not re.search(r"\band\b", t):
+        # "a fruit or a vegetable", "anything electronic or sticky": a kind or a property, either
+        kinds = set(kinds) | {x for p in predicates for x in k.members(p)}
+        predicates = []
     if plural and quantity == "one" and re.match(r"^(?:the|all|these|those|my|your|his|her|our|their)\b", t):
         quantity = "all"
     if quantity == "one" and re.match(r"^(?:the|all)\b", t) and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t):

@@ -50,7 +50,7 @@ colours:
 
 sizes:
   small: [small, little, tiny, wee, mini, smallish, teeny]
-  medium: [medium, mid, middle-sized, average]
+  medium: [medium, mid, med, middle-sized, average]
   large: [large, big, huge, giant, massive, biggish, largish]
 
 superlatives:
@@ -161,6 +161,12 @@ texting:
   bowlz: bowls
   blox: blocks
   mv: move
+  blu: blue
+  grn: green
+  ylw: yellow
+  prpl: purple
+  pnk: pink
+  whatevs: whatever
   cn: can
   cld: could
   cud: could
@@ -277,7 +283,7 @@ hedges: [if it is not too much trouble, if it's not too much trouble, if that is
          when you have a sec, if you get a chance, if you have a chance, if that makes sense, you're the best,
          you are the best, thanks a million, thank you so much, much appreciated, appreciate it, just to be safe,
          to be safe, to be on the safe side, if you would be so kind, would you kindly, kindly, um, umm, uh, erm,
-         hmm, hmmm, oh, ah, you know, like i said, as i said, okay so, ok so, alright so, so yeah,
+         hmm, hmmm, oh, ah, you know, right away, straight away, at once, asap, like i said, as i said, okay so, ok so, alright so, so yeah,
          i'd love it if you, i would love it if you, i'd like it if you, i would like it if you,
          i'd appreciate it if you, i would appreciate it if you, i'd love it if you could, i would love it if you could,
          i'd like it if you could, i would like it if you could, i'd appreciate it if you could,

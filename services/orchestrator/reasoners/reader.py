@@ -313,16 +313,53 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         if said and re.search(r"\b(?:it|them)\b", right) and not re.match(r"^(?:it|them)\b", said.group("obj")):
             right = re.sub(r"\b(?:it|them)\b", said.group("obj"), right, count=1)  # "..., actually put it on Y"
         return before[: spots[-1].end()] + right
-    # an object: the last noun phrase before the mark (from its determiner to a preposition or the end)
-    spots = list(re.finditer(rf"\b{_DETERMINER}\b", before))
-    if not spots:
+    # an object: the noun phrase before the mark it corrects (from its determiner to a preposition or the end)
+    spans = []
+    for m in re.finditer(r"\b(?:the|a|an|my|your|that|this|those|these|all|every)\b", before):
+        end = re.search(rf"\s+(?:{_PREP}|to|from|onto|into)\s|,|$", before[m.start() + 1 :])
+        spans.append((m.start(), m.start() + 1 + end.start()))
+    if not spans:
         return None
-    start = spots[-1].start()
-    tail = before[start:]
-    prep = re.search(rf"\s+{_PREP}\s", tail)
-    if prep and prep.start() > 0:
-        return before[:start] + right + tail[prep.start() :]
-    return before[:start] + right
+    start, stop = _corrected_span(before, spans, right)
+    words = before[start:stop].split()
+    if re.search(r"\bones?$", right) and len(words) > 1:  # "the small one": the small basket
+        right = re.sub(r"\bones?$", words[-1], right)
+    elif _attribute_types(right.split()[-1]) and len(words) > 1:  # "I mean the smallest": the smallest basket
+        right = f"{right} {words[-1]}"
+    return before[:start] + right + before[stop:]
+
+
+_ATTRIBUTE_TYPES = ("colours", "sizes", "sides", "superlatives")
+
+
+def _attribute_types(phrase: str) -> set[str]:
+    lex = lexicon.load()
+    words = re.findall(r"[a-z]+", phrase)
+    return {
+        kind for kind in _ATTRIBUTE_TYPES for w in words if w in getattr(lex, kind) or w.rstrip("most") in lex.sides
+    }
+
+
+def _is_container(word: str) -> bool | None:
+    k = load_knowledge()
+    name = k.noun([word])
+    return None if name is None else bool(k.kinds[name].receptacle or k.kinds[name].cover)
+
+
+def _corrected_span(before: str, spans: list[tuple[int, int]], right: str) -> tuple[int, int]:
+    """Which noun phrase a correction replaces: the last of the same sort (a container for a container: "put
+    the doll in the basket, no wait, the bunny" corrects the doll), or, for "the X one", the last with an
+    attribute like X ("the leftmost cup ..., sorry, the rightmost one")."""
+    noun = right.split()[-1]
+    if noun in ("one", "ones") or _attribute_types(noun):
+        wanted = _attribute_types(right)
+        alike = [sp for sp in spans if wanted & _attribute_types(before[sp[0] : sp[1]])]
+        return (alike or spans)[-1]
+    sort = _is_container(noun)
+    if sort is None:
+        return spans[-1]
+    same = [sp for sp in spans if _is_container(before[sp[0] : sp[1]].split()[-1]) == sort]
+    return (same or spans)[-1]
 
 
 _POLITE = r"(?:(?:please|can you|could you|would you|will you|can u|could u|pls)\s+)*"
@@ -484,6 +521,12 @@ _NORMALISE = (
     (r"\bstand (it|them|the [a-z]+) (?:back )?(?:up )?(?=next|beside|in|on|behind|near)", r"put \1 "),
     (r",?\s*(?:whichever|i do not care which|i don't care which|either one|any one|either is fine)\s*$", ""),
     (r"\b(?:first|second|third|fourth|last|final|next) step\s*[:,.-]\s*", ". then "),
+    (r"\bthe odd (?!one\b)([a-z]+) out\b", r"the \1 that does not belong"),
+    (r",?\s*and (?:then )?leave (?:it|them)(?: there| alone| be| where (?:it is|they are))?\s*(?=$|[.!?])", ""),
+    (r"^should there be (.+?),", r"if there is \1,"),
+    (r"\bwhatever (?:is|are|sits|lies) (in|on|inside|on top of)\b", r"everything \1"),
+    (r"^make (.+?) on top of each other\b", r"stack \1"),
+    (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
     (
         r"[,;.-]?\s*(?:no,?\s*)?(?:reverse that|the other way (?:a)?round|other way (?:a)?round|in the opposite order|"
         r"in reverse order|reverse the order)\b[:,.]?",
@@ -496,7 +539,7 @@ def _sentence_pieces(text: str) -> list[str]:
     return re.split(r"((?<!\d)[.!?;]+(?!\d))", text)
 
 
-_CONTINUES = re.compile(r"(?:otherwise|else|if|unless|or|and if|but if|if not|when|in case)\b")
+_CONTINUES = re.compile(r"(?:otherwise|else|or|and if|but if|if not|if no|if there is not|if there isn't)\b")
 
 
 def _numbered_step(m: re.Match) -> str:
@@ -506,6 +549,19 @@ def _numbered_step(m: re.Match) -> str:
     if _CONTINUES.match(follows):
         return ". "
     return ". first " if m.group(1) == "1" else ". then "
+
+
+def _in_number_order(text: str) -> str:
+    """Numbered items written out of order ("2. put the cup ... 1. put the block ...") in the order of their
+    numbers, when they are a complete list 1..n."""
+    parts = re.split(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*[.)]\s+(?=[a-z(])", text)
+    if len(parts) < 5 or parts[0].strip():
+        return text
+    numbers = [int(n) for n in parts[1::2]]
+    if sorted(numbers) != list(range(1, len(numbers) + 1)) or numbers == sorted(numbers):
+        return text
+    items = sorted(zip(numbers, parts[2::2], strict=True))
+    return " ".join(f"{n}. {item.strip()}" for n, item in items)
 
 
 def _without_hedges(text: str) -> str:
@@ -532,11 +588,20 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
     text = re.sub(r"[\"*_~`]", " ", text)
     text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
-    text = _NUMBERED.sub(_numbered_step, text)
+    text = _NUMBERED.sub(_numbered_step, _in_number_order(text))
     tokens = _words_of_tokens(_tokens(text), reading)
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
     text = _without_hedges(text)
+    fell = re.search(
+        r"\b(?:fell|fallen|rolled|slid|dropped|came|tipped|tumbled) (?:out of|off|off of|from) (the [a-z]+)", text
+    )
+    if fell:  # "the glue fell out of the cup, put it back in": back into the cup
+        text = re.sub(
+            r"\b(put|place|set|stick|pop) (it|them) back (in|into|on|onto)(?=\s*(?:$|[.!?,;]))",
+            rf"\1 \2 \3 {fell.group(1)}",
+            text,
+        )
     for pattern, repl in _NORMALISE:
         text = re.sub(pattern, repl, text)
     text = re.sub(
