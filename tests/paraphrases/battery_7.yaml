@@ -17,7 +17,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'do not put the knife in the bowl put it in the box' in 'dont put the knife in the bowl put it in the box': expected an action such as 'put the X in the Y', 'pi"
   - text: "theres a bunnie under the box get it 4 me"
     goal: 'hold(bunny)'
-    bug: "first run: refused: the offline reasoner did not understand 'it 4 me' in 'theres a bunnie under the box get it 4 me': no known object, category or description in it (unknown word '4' known objects: banana, basket, bleach"
   - text: "put evrything thats on the plate in the baskit"
     goal: 'put(all * on[plate], in, basket)'
   - text: "hand me the biggest blok"
@@ -508,7 +507,6 @@ cases:
     goal: 'put(all food, on, plate)'
   - text: "Ugh, the blocks fell over. Stack them again."
     goal: 'stack(all block)'
-    bug: "first run: refused: the offline reasoner did not understand 'them again' in 'Ugh, the blocks fell over. Stack them again.': no known object, category or description in it (unknown word 'again' known objects: banana, bask"
   - text: "Sorry, I dropped the banana; could you put it back in the bowl?"
     goal: 'put(banana, in, bowl)'
   - text: "Put everything that's a toy or food in the basket."

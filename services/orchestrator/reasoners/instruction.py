@@ -455,7 +455,11 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
                 return _actions(ctx, s, None)
             if _MODAL.search(s) and previous:
                 return None  # a constraint restating the goal ("every container must be in the stack")
-            if re.match(r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to) [a-z]", s) and not _STATEMENT.match(s):
+            if re.match(
+                r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to|beside|next to|near|behind_of|in_front_of|left_of|"
+                r"right_of) [a-z]",
+                s,
+            ) and not _STATEMENT.match(s):
                 try:  # "doll in the bowl please", "banana in the bowl first, then ...": placements without a verb
                     return _actions(ctx, f"put {s}", None)
                 except ReasonerError:
@@ -480,6 +484,9 @@ def _inner_action(ctx: ParseContext, s: str) -> str | None:
             return None  # an order or a condition: the grammar's, not a preamble
         words = re.findall(r"[a-z]+", before)
         names = [w for w in words if _is_head(k, w) and singular(w) not in GENERIC]
+        if re.search(r"(?:^|,\s*|\s)so(?: please| now| just)?$", before):
+            _note_subject(ctx, before)  # a reason, then the request: "we're about to eat so clear the toys ..."
+            return rest
         if re.search(r"\b(?:i|we|you|he|she|they|someone|somebody)\b", before):
             return None  # a statement with its own subject ("i have put the tape under the lid")
         if not names:
@@ -618,7 +625,12 @@ def _named_phrases(clause: str) -> list[str]:
     """The noun phrases "the <words> <known noun>" inside a clause, when it names exactly one object ("oops,
     the red cup fell over": the red cup)."""
     k = load()
-    found = [m.group(0) for m in re.finditer(r"\b(?:the|a|an|my|your|that|this)\s+(?:[a-z]+\s+){0,2}?[a-z]+\b", clause)]
+    found = [
+        m.group(0)
+        for m in re.finditer(
+            r"\b(?:the|a|an|my|your|his|her|their|our|that|this)\s+(?:[a-z]+\s+){0,2}?[a-z]+\b", clause
+        )
+    ]
     named = [p for p in found if _is_head(k, p.split()[-1]) and singular(p.split()[-1]) not in GENERIC]
     if len({singular(p.split()[-1]) for p in named}) > 1:  # "the cat knocked the elephant into the bowl"
         named = [p for p in named if not (k.noun([p.split()[-1]]) and k.kinds[k.noun([p.split()[-1]])].receptacle)]

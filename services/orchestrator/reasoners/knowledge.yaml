@@ -30,7 +30,7 @@
 #   tests/test_knowledge_embeddings.py measures them.
 kinds:
   doll:
-    synonyms: [figurine, figure, toy figure, action figure, puppet]
+    synonyms: [figurine, figure, toy figure, action figure, puppet, dolly, dollie]
     categories: [toy, doll]
     properties: {toy: 1.0, soft_toy: 0.9, child_safe: 1.0}
     size_class: small

@@ -200,6 +200,9 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
         if t == "2" and nxt in ("the", "da", "teh", "a", "my", "your") and out and out[-1] not in ("exactly", "the"):
             out.append("to")  # "move the cup 2 the basket"
             continue
+        if t == "4" and nxt in ("me", "u", "you", "us") and out and not out[-1].isdigit():
+            out.append("for")  # "get it 4 me"
+            continue
         if t == "its":
             if nxt in _ITS_IS:
                 out.extend(["it", "is"])
@@ -526,6 +529,23 @@ _NORMALISE = (
     (r"^should there be (.+?),", r"if there is \1,"),
     (r"\bwhatever (?:is|are|sits|lies) (in|on|inside|on top of)\b", r"everything \1"),
     (r"^make (.+?) on top of each other\b", r"stack \1"),
+    (
+        r"\b(stack|pile) (them|'em|em|it) (?:all )?(?:up )?(?:again |once more )?"
+        r"(?:neatly|nicely|carefully|properly|again)?(?=\s*(?:$|[.!?,;]))",
+        r"\1 \2",
+    ),
+    (r",?\s*(?:and )?nothing (?:more|else)\s*(?=$|[.!?])", ""),
+    (
+        r"\bclear (the [a-z ]+?|everything|all the [a-z ]+?) (?:off|from|out of) (the [a-z]+) and "
+        r"(?=put|place|move|drop)",
+        r"take \1 from \2 and ",
+    ),
+    (
+        r"^(?:can|could|would|will|might) (?P<obj>(?:the|a|an|my|your|this|that|all the|every) [a-z ]+?) "
+        r"(?:go|be put|be placed|be moved|sit|stand) (?P<prep>behind|next to|beside|near|in front of|to the left of|"
+        r"to the right of) ",
+        r"put \g<obj> \g<prep> ",
+    ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
     (
         r"[,;.-]?\s*(?:no,?\s*)?(?:reverse that|the other way (?:a)?round|other way (?:a)?round|in the opposite order|"
@@ -548,6 +568,8 @@ def _numbered_step(m: re.Match) -> str:
     follows = m.string[m.end() :]
     if _CONTINUES.match(follows):
         return ". "
+    if re.match(r"(?:then|next|first|finally|lastly|after that)\b", follows):
+        return ". "  # "2) then put ...": the item has its order word
     return ". first " if m.group(1) == "1" else ". then "
 
 
