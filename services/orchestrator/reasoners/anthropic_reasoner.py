@@ -76,7 +76,7 @@ class AnthropicReasoner(ApiReasoner):
         policy = RetryPolicy.from_env(env, **retry)
 
         def make_client():
-            import anthropic
+            import anthropic  # start-up cost: the SDK loads only when this reasoner is used
 
             # max_retries=0: the retries are ours (RetryPolicy), the same for every API reasoner.
             # base_url=None lets the SDK read ANTHROPIC_BASE_URL.
@@ -164,12 +164,12 @@ class AnthropicReasoner(ApiReasoner):
         self.messages.append({"role": "user", "content": results})
 
     def _api_errors(self) -> tuple[type[BaseException], ...]:
-        import anthropic
+        import anthropic  # start-up cost, as in make_client
 
         return (anthropic.APIError,)
 
     def _connection_errors(self) -> tuple[type[BaseException], ...]:
-        import anthropic
+        import anthropic  # start-up cost, as in make_client
 
         return (anthropic.APIConnectionError,)
 

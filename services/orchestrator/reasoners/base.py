@@ -21,6 +21,8 @@ from typing import Any
 
 import numpy as np
 
+from pigey.runtime.registry import choose, load_target
+
 from ..errors import OrchestratorError
 from ..tools import ToolCall, ToolResult, ToolSpec
 
@@ -69,6 +71,4 @@ REASONERS: dict[str, str] = {
 
 
 def build_reasoner(name: str, **options: Any) -> Reasoner:
-    from pigey.runtime.registry import choose, load_target
-
     return load_target(choose(REASONERS, name, "reasoner", OrchestratorError))(**options)

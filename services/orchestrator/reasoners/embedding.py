@@ -24,6 +24,7 @@ import threading
 
 import numpy as np
 
+from pigey.runtime.registry import choose, load_target
 from pigey.settings import ReasonerSettings
 
 from ..errors import OrchestratorError
@@ -124,8 +125,6 @@ def embedder(name: str | None = None) -> Embedder:
     Raises :class:`OrchestratorError` for an unknown name (listing the known ones) and when
     ``minilm`` is asked for but is not installed (saying what to install).
     """
-    from pigey.runtime.registry import choose, load_target
-
     name = (name or ReasonerSettings.from_env().embeddings or DEFAULT).strip().lower()
     target = choose(EMBEDDERS, name, f"embedder (${ENV_VAR})", OrchestratorError)
     with _LOCK:

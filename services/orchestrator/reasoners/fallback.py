@@ -100,7 +100,7 @@ class GoalFallback:
         predicates = frozenset(k.descriptions)
         system = PROMPT.format(kinds=", ".join(sorted(kinds)), predicates=", ".join(sorted(predicates)))
         user = f"Instruction: {instruction}\nThe offline reader could not read it: {refusal}"
-        import openai
+        import openai  # start-up cost, as in __init__
 
         try:
             reply = self._client.chat.completions.create(

@@ -14,6 +14,7 @@ from typing import Any
 
 from . import lexicon
 from .goal import LOCATORS, Extreme, Rel
+from .knowledge import load as load_knowledge
 from .lexicon import singular
 
 ARTICLES = {"the", "a", "an", "some", "that", "this", "my", "your"}
@@ -81,9 +82,7 @@ HELD_Z_M = 0.15  # a detection this high above the table is in the air (held), n
 
 
 def kind_of(d: dict[str, Any]):
-    from .knowledge import load
-
-    return load().kind_of(d["label"])
+    return load_knowledge().kind_of(d["label"])
 
 
 def kind_name(d: dict[str, Any]) -> str:

@@ -15,15 +15,14 @@ import dataclasses
 import functools
 import re
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import yaml
 
+from .embedding import Embedder
+from .embedding import embedder as process_embedder
 from .lexicon import singular
-
-if TYPE_CHECKING:
-    from .embedding import Embedder
 
 KNOWLEDGE_FILE = Path(__file__).with_name("knowledge.yaml")
 STRONG = 0.5  # a property at least this strong makes an object a member
@@ -146,8 +145,6 @@ class Knowledge:
         if not re.search(r"[a-z]", clause.lower()) or not self.descriptions:
             return ()
         if embedder is None:
-            from .embedding import embedder as process_embedder
-
             embedder = process_embedder()
         names, table = self._description_vectors(embedder)
         if table.shape[1] == 0:

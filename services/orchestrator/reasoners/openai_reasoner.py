@@ -102,7 +102,7 @@ class OpenAIReasoner(ApiReasoner):
         policy = RetryPolicy.from_env(env, **retry)
 
         def make_client():
-            import openai
+            import openai  # start-up cost: the SDK loads only when this reasoner is used
 
             # max_retries=0: the retries are ours (RetryPolicy), the same for every API reasoner.
             return openai.OpenAI(api_key=key, base_url=url, max_retries=0, timeout=policy.timeout_s)
@@ -221,12 +221,12 @@ class OpenAIReasoner(ApiReasoner):
         self.messages.append({"role": "user", "content": note})
 
     def _api_errors(self) -> tuple[type[BaseException], ...]:
-        import openai
+        import openai  # start-up cost, as in make_client
 
         return (openai.APIError,)
 
     def _connection_errors(self) -> tuple[type[BaseException], ...]:
-        import openai
+        import openai  # start-up cost, as in make_client
 
         return (openai.APIConnectionError,)
 

@@ -205,7 +205,7 @@ def encode_image(camera: str, rgb: np.ndarray) -> EncodedImage:
     """A (H, W, 3) uint8 RGB image as base64 PNG, scaled down to at most :data:`MAX_IMAGE_SIDE`."""
     import base64
 
-    import cv2
+    import cv2  # start-up cost: only the API reasoners encode images
 
     rgb = np.ascontiguousarray(rgb)
     if rgb.dtype != np.uint8:
