@@ -14,6 +14,7 @@ from typing import Any
 
 from . import lexicon
 from .goal import LOCATORS, Extreme, Rel
+from .knowledge import STRONG
 from .knowledge import load as load_knowledge
 from .lexicon import singular
 
@@ -235,8 +236,6 @@ def select(
     ``exclude``: labels that cannot be chosen (the destination, the held object...);
     ``ignore_in_counts``: labels not counted as contents ("the bowl with the most items").
     """
-    from .knowledge import STRONG
-
     if sel.pronoun:
         return [subject] if subject is not None else []
     cands = [d for d in detections if d["label"] not in exclude and _matches_kind(sel, d)]

@@ -203,9 +203,9 @@ class TurnContent:
 
 def encode_image(camera: str, rgb: np.ndarray) -> EncodedImage:
     """A (H, W, 3) uint8 RGB image as base64 PNG, scaled down to at most :data:`MAX_IMAGE_SIDE`."""
-    import base64
+    import base64  # with cv2: start-up cost, only the API reasoners encode images
 
-    import cv2  # start-up cost: only the API reasoners encode images
+    import cv2
 
     rgb = np.ascontiguousarray(rgb)
     if rgb.dtype != np.uint8:
