@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import logging
+import os
 import signal
 import subprocess
 import sys
@@ -101,7 +102,8 @@ class LocalStack:
             self._spawn(name)
 
     def _spawn(self, name: str) -> None:
-        env = subprocess_env(**self.config.child_env(), **self.extra_env)
+        # the child stops by itself if this process dies without stopping it (a crash, SIGKILL)
+        env = subprocess_env(**self.config.child_env(), PIGEY_PARENT_PID=str(os.getpid()), **self.extra_env)
         cmd = [sys.executable, "-m", "pigey", "serve", name, *self.service_args.get(name, [])]
         self.children[name] = Child(name, subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL))
 

@@ -139,6 +139,11 @@ class RuntimeSettings(_Group):
     endpoint_orchestrator: str | None = setting(
         None, "how clients reach orchestrator: zenoh or jsonl://HOST:PORT", env="PIGEY_ENDPOINT_ORCHESTRATOR"
     )
+    parent_pid: int | None = setting(
+        None,
+        "the process that started this service (pigey up, run, eval); the service stops when it is gone",
+        env="PIGEY_PARENT_PID",
+    )
     max_payload_bytes: int = setting(
         DEFAULT_MAX_PAYLOAD_BYTES,
         "largest request or reply on any transport",

@@ -228,3 +228,33 @@ def test_bench_rpc_prints_one_json_object_with_the_documented_keys():
             assert {"median_ms", "p90_ms", "raw_median_ms", "ratio"} <= row.keys()
             assert row["median_ms"] > 0 and row["p90_ms"] >= row["median_ms"]
             assert row["ratio"] == pytest.approx(row["median_ms"] / row["raw_median_ms"], rel=0.01)
+
+
+def test_a_service_stops_when_the_process_that_started_it_is_gone(router_endpoint):
+    """`pigey up` / `pigey eval` give each service PIGEY_PARENT_PID: a parent that crashes (here a stand-in
+    killed with SIGKILL) must not leave the service serving."""
+    port = free_port()
+    parent = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(120)"])
+    proc = subprocess.Popen(
+        [*PIGEY, "serve", "perception", "--transport", "jsonl", "--jsonl-port", str(port)],
+        env=_env(router_endpoint, private_namespace(), PIGEY_PARENT_PID=str(parent.pid)),
+        stderr=subprocess.DEVNULL,
+    )
+    client = ServiceClient(SERVICES["perception"], JsonLinesClientTransport("127.0.0.1", port))
+    try:
+        deadline = time.monotonic() + 30
+        while True:
+            try:
+                client.health()
+                break
+            except Unavailable:
+                assert time.monotonic() < deadline, "the service never answered"
+                assert proc.poll() is None, "the service stopped while its parent was alive"
+                time.sleep(0.1)
+        parent.kill()
+        parent.wait(timeout=10)
+        assert proc.wait(timeout=15) == 0  # stopped cleanly within a few polls
+    finally:
+        client.close()
+        proc.kill()
+        parent.kill()

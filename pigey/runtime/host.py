@@ -9,8 +9,10 @@ running call finish, answers queued calls ``unavailable`` and closes the core.
 from __future__ import annotations
 
 import logging
+import os
 import signal
 import threading
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -19,6 +21,7 @@ from pigey_protocol.services import service_spec
 from pigey_protocol.transport import JsonLinesServerTransport, ZenohServerTransport, open_session
 from pigey_protocol.transport.base import ServerTransport
 
+from ..settings import RuntimeSettings
 from .config import RuntimeConfig
 from .connections import ServiceConnections
 from .logs import setup_logging
@@ -55,6 +58,9 @@ def run_service(
         server = ServiceServer(spec, core, transports, namespace=config.namespace)
         if install_signals and threading.current_thread() is threading.main_thread():
             _install_stop_signals(server)
+        parent = RuntimeSettings.from_env().parent_pid
+        if parent:
+            _watch_parent(parent, server)
         server.start()
         log.info(
             "serving %s (%s) on %s",
@@ -72,13 +78,39 @@ def run_service(
             session.close()
 
 
+def _stop(server: ServiceServer) -> None:
+    interrupt = getattr(server.core, "interrupt", None)
+    if callable(interrupt):
+        interrupt()  # let a long-running call (a rollout, a trajectory) end early
+    server.request_stop()
+
+
+PARENT_POLL_S = 0.5
+
+
+def _watch_parent(pid: int, server: ServiceServer) -> None:
+    """Stop the service once the process that started it is gone (``PIGEY_PARENT_PID``): a ``pigey up`` or
+    ``pigey eval`` that crashed or was SIGKILLed must not leave services serving, a robot among them."""
+
+    def watch() -> None:
+        while True:
+            time.sleep(PARENT_POLL_S)
+            try:
+                os.kill(pid, 0)
+            except ProcessLookupError:
+                log.warning("the parent process %d is gone; stopping", pid, extra={"event": "parent_gone"})
+                _stop(server)
+                return
+            except PermissionError:
+                pass  # alive, another user's
+
+    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
+
+
 def _install_stop_signals(server: ServiceServer) -> None:
     def stop(signum: int, _frame: Any) -> None:
         log.info("received %s; stopping", signal.Signals(signum).name)
-        interrupt = getattr(server.core, "interrupt", None)
-        if callable(interrupt):
-            interrupt()  # let a long-running call (a rollout, a trajectory) end early
-        server.request_stop()
+        _stop(server)
 
     signal.signal(signal.SIGTERM, stop)
     signal.signal(signal.SIGINT, stop)
