@@ -14,7 +14,6 @@ cases:
     goal: 'stack(all block)'
   - text: "dont put the knife in the bowl put it in the box"
     goal: 'put(knife, in, box)'
-    bug: "first run: refused: the offline reasoner did not understand 'do not put the knife in the bowl put it in the box' in 'dont put the knife in the bowl put it in the box': expected an action such as 'put the X in the Y', 'pi"
   - text: "theres a bunnie under the box get it 4 me"
     goal: 'hold(bunny)'
   - text: "put evrything thats on the plate in the baskit"
@@ -103,7 +102,6 @@ cases:
     goal: 'seq(put(pink doll, in, bowl matches_colour), hold(bunny))'
   - text: "1) bottle next to the cup 2) knife in the box, but only if the box is empty"
     goal: 'seq(put(bottle, beside, cup), if(empty(box), put(knife, in, box)))'
-    bug: "first run: refused: the offline reasoner did not understand 'knife in the box if the box is empty' in '1) bottle next to the cup 2) knife in the box, but only if the box is empty': expected an action such as 'put the X i"
   - text: "1. Put the bunny in the basket. 2. Stack the blocks. 3. Give me the glue."
     goal: 'seq(put(bunny, in, basket), stack(all block), hold(glue))'
   - text: "1) Take whatever is in the cup and put it on the plate 2) then put the doll in the cup"
@@ -131,10 +129,8 @@ cases:
     goal: 'hold(glue)'
   - text: "The bleach shouldn't be anywhere near the food; it goes in the box."
     goal: 'put(bleach, in, box)'
-    bug: "first run: refused: the offline reasoner did not understand 'the bleach should not be anywhere near the food; it goes in the box' in \"The bleach shouldn't be anywhere near the food; it goes in the box.\": expected an acti"
   - text: "My mug belongs on the plate, not in the bowl."
     goal: 'put(cup, on, plate)'
-    bug: "first run: refused: the offline reasoner did not understand 'the plate, not in the bowl' in 'My mug belongs on the plate, not in the bowl.': it names two objects ('plate' and 'bowl')"
   - text: "Everything on the plate should end up in the basket."
     goal: 'put(all * on[plate], in, basket)'
   - text: "The cuddly toys live in the basket."
@@ -172,7 +168,6 @@ cases:
     goal: 'put(banana, in, bowl)'
   - text: "I guess the tape could go in the box."
     goal: 'put(tape, in, box)'
-    bug: "first run: refused: the offline reasoner did not understand 'the tape could' in 'I guess the tape could go in the box.': no known object, category or description in it (unknown word 'could' known objects: banana, basket,"
   - text: "If it's not too much trouble, could you hand me the scissors?"
     goal: 'hold(scissors)'
   - text: "Could you possibly stack the blocks?"
@@ -236,7 +231,6 @@ cases:
     goal: 'put(glue, beside, box)'
   - text: "Put the tape on the left of the mouse — sorry, on the right."
     goal: 'put(tape, right_of, mouse)'
-    bug: "first run: refused: the offline reasoner did not understand 'put the tape rightmost' in 'Put the tape on the left of the mouse \u2014 sorry, on the right.': expected 'put <object> in/on/next to <destination>'"
   - text: "Put the red block in the cup, or rather the blue block."
     goal: 'put(blue block, in, cup)'
   - text: "Put the banana on the plate and then the eggplant, actually no, eggplant first."
@@ -271,7 +265,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the basket, not the basket, the bowl -' in 'Put the glue stick in the basket \u2014 not the basket, the bowl \u2014 thanks.': it names two objects ('basket' and 'bowl')"
   - text: "Put three blocks in the bowl, hmm, no, just one block."
     goal: 'put(block, in, bowl)'
-    bug: "first run: refused: the offline reasoner did not understand 'the bowl, hmm, no, one block' in 'Put three blocks in the bowl, hmm, no, just one block.': it names two objects ('bowl' and 'block')"
   - text: "Stack the cups. Oh, I meant the bowls, not the cups."
     goal: 'stack(all bowl)'
 

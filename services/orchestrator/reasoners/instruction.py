@@ -459,9 +459,11 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
                 r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to|beside|next to|near|behind_of|in_front_of|left_of|"
                 r"right_of) [a-z]",
                 s,
-            ) and not _STATEMENT.match(s):
+            ) and (not _STATEMENT.match(s) or re.search(r"\b(?:if|unless)\b", s)):
                 try:  # "doll in the bowl please", "banana in the bowl first, then ...": placements without a verb
-                    return _actions(ctx, f"put {s}", None)
+                    said = _sentence(ctx, f"put {s}", previous)
+                    if said is not None:
+                        return said
                 except ReasonerError:
                     pass
             _note_subject(ctx, s)
@@ -501,7 +503,8 @@ def _inner_action(ctx: ParseContext, s: str) -> str | None:
 
 _STATEMENT = re.compile(
     r"^(?:(?:i think|i believe|note that|remember that|by the way|fyi)\s*,?\s*)?(?P<x>.+?)\s+"
-    r"(?:is|are|was|were|has been|have been|got|lies|lie|sits|sit|(?:might|may|should|could) (?:already )?be)\b"
+    r"(?:is|are|was|were|has been|have been|got|lies|lie|sits|sit|"
+    r"(?:might|may|should|could|must) (?:not |never )?(?:already )?be)\b"
 )
 
 
@@ -1283,6 +1286,12 @@ def _without_aside(ctx: ParseContext, text: str) -> str:
     k = load()
     words = re.findall(r"[a-z]+", tail)
     # ", not lying out where the kids play": a "not" that negates no object is part of the aside
+    if re.match(
+        r"^\s*(?:and )?not (?:in|on|into|onto|inside|near|next to|beside|behind|in front of) (?:the|a|an|my) \w+\s*$",
+        tail,
+    ):
+        ctx.notes.append(f"read {tail.strip()!r} as the destination it is not")  # "on the plate, not in the bowl"
+        return head
     checked = re.sub(r"^\s*not\s+(?!(?:the|a|an|any|this|that|these|those|my|your|one|ones)\b)", "", tail)
     if not words or _CONDITION_WORDS.search(checked) or _names_object(k, words) or not re.search(r"[a-z]", head):
         return text

@@ -238,7 +238,8 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
 _NUMBERED = re.compile(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*[.)]\s+(?=[a-z(])")
 _PREP = r"(?:in|into|inside|on|onto|on top of|next to|beside|near|by|behind|in front of|to the left of|to the right of)"
 _MARK = (
-    r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b))|"
+    r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
+    r"rather\b))|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
 )
@@ -254,7 +255,7 @@ _NUMBER_WORDS = r"(?:\d+|one|two|three|four|five|six|a couple(?: of)?|a pair of)
 
 
 def _correction_kind(right: str, verbs: str) -> str | None:
-    if re.match(rf"^{_PREP}\b", right):
+    if re.match(rf"^(?:{_PREP}|(?:on|to) the (?:left|right))\b", right):
         return "destination"
     if re.match(rf"^{_NUMBER_WORDS}\b", right):
         return "count"
@@ -301,12 +302,24 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         spots = list(re.finditer(rf"\b{_PREP}\b", before))
         if not spots:
             return None
+        replaced = before[spots[-1].start() :]
+        of = re.match(r"^(?:on|to) the (?:left|right)(?: hand)?(?: side)? of (?P<ref>.+)$", replaced)
+        if of and re.fullmatch(r"(?:on|to) the (?:left|right)(?: side)?", right.strip()):
+            right = f"{right.strip()} of {of.group('ref')}"  # "to the left of the mouse - sorry, on the right"
+        ref = re.search(r"\b(?P<np>(?:the|a|an|my|your) [a-z ]+)$", replaced)
+        if ref and re.search(r"\b(?:it|that one)$", right.strip()):
+            right = re.sub(r"\b(?:it|that one)$", ref.group("np"), right.strip())  # "beside the cup, no, inside it"
         return before[: spots[-1].start()] + right
     if kind == "count":
-        spots = list(re.finditer(rf"\b{_NUMBER_WORDS}\b", before))
+        spots = list(re.finditer(rf"\b{_NUMBER_WORDS}\b(?P<noun> [a-z]+)?", before))
         if not spots:
             return None
-        return before[: spots[-1].start()] + right + before[spots[-1].end() :]
+        last = spots[-1]
+        if re.fullmatch(rf"{_NUMBER_WORDS} [a-z]+", right.strip()) and last.group("noun"):
+            return before[: last.start()] + right + before[last.end() :]  # "three blocks, no, one block"
+        return (
+            before[: last.start()] + right + before[last.start() + len(last.group(0)) - len(last.group("noun") or "") :]
+        )
     if kind == "clause":
         spots = list(re.finditer(rf"(?:^|[,;.]\s*|\b(?:and|then)\s+)(?={verbs}\b)", before))
         if not spots:
@@ -372,11 +385,13 @@ _WISH = re.compile(
     rf"(?P<obj>{_DETERMINER}\b.+?)\s+(?P<prep>{_PREP})\s+(?P<dest>.+)$"
 )
 _SHOULD_BE = re.compile(
-    rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b|[a-z]+s\b|[a-z]+ things\b|my\b).*?)\s+"
+    rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b|[a-z]+s\b|[a-z]+ things\b|my\b|it\b|they\b)"
+    r".*?)\s+"
     r"(?:(?:all\s+|both\s+|each\s+)?"
     r"(?:should|must|ought to|"
     r"needs? to|has to|have to|wants? to|is supposed to|are supposed to|is meant to|are meant to|is to|are to|"
-    r"can)\s+(?:all\s+|both\s+)?(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept)"
+    r"can|could|might|may|would)\s+(?:all\s+|both\s+)?"
+    r"(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept)"
     r"(?:\s+back)?|"
     r"belongs?(?:\s+back)?|goes(?:\s+back)?|go|"
     r"lives?|go back|should be sitting|should be kept|should be put|needs to be put|has to be put)\s+(?P<prep>"
@@ -454,6 +469,8 @@ def _universal(obj: str) -> str:
     """A bare plural said of where things go is every one of them ("bananas go in the bowl": all the
     bananas); "anything X" likewise ("anything sharp goes in the box")."""
     obj = obj.strip()
+    if obj in ("it", "they", "them", "this", "that"):
+        return obj
     if re.match(r"^(?:anything|any)\b", obj):
         return re.sub(r"^(?:anything|any)\b", "everything" if obj.startswith("anything") else "all the", obj, count=1)
     if re.match(rf"^{_DETERMINER}\b|^(?:everything|something)\b", obj):
@@ -474,7 +491,11 @@ def _requests(sentence: str) -> str:
         m = pattern.match(s)
         if m and _names_an_object(m.group("dest")):
             obj = m.groupdict().get("obj") or m.groupdict().get("obj2")
-            if obj and _names_an_object(obj) or re.match(r"(?:everything|something|anything)\b", obj or ""):
+            if (
+                obj
+                and _names_an_object(obj)
+                or re.match(r"(?:everything|something|anything|it|they|them)\b", obj or "")
+            ):
                 return f"put {_universal(obj)} {m.group('prep')} {m.group('dest')}"
     m = _NEED.match(s)
     if m and not re.search(rf"\s{_PREP}\s", m.group("obj")) and not re.search(r"\b(?:to|so|and|but)\b", m.group("obj")):
@@ -535,6 +556,11 @@ _NORMALISE = (
         r"\1 \2",
     ),
     (r",?\s*(?:and )?nothing (?:more|else)\s*(?=$|[.!?])", ""),
+    (  # "don't put the knife in the bowl, put it in the box": the knife, in the box
+        r"^(?:do not|dont|don't|never) (?:put|place|move|drop|set) (?P<obj>[a-z ]+?) (?:in|into|on|onto) (?:the|a) "
+        r"[a-z]+,?\s+(?:but |instead |rather |just )?(?P<verb>put|place|move|drop|set) (?:it|them)\b",
+        r"\g<verb> \g<obj>",
+    ),
     (
         r"\bclear (the [a-z ]+?|everything|all the [a-z ]+?) (?:off|from|out of) (the [a-z]+) and "
         r"(?=put|place|move|drop)",
@@ -591,11 +617,16 @@ def _without_hedges(text: str) -> str:
     for _ in range(3):  # a hedge inside another ("i was sort of wondering if you could")
         before = text
         for hedge in lexicon.load().hedges:
-            text = re.sub(rf"(?:,\s*)?(?<![a-z']){re.escape(hedge)}(?![a-z'])(?:\s*,)?", " ", text)
+            text = re.sub(
+                rf"(?:,\s*)?(?<![a-z']){re.escape(hedge)}(?![a-z'])(?:\s*,)?",
+                lambda m: ", " if "," in m.group(0) else " ",  # a pause around it stays a pause
+                text,
+            )
             text = re.sub(r"\s+", " ", text)
         if text == before:
             break
-    return text
+    text = re.sub(r"^[\s,;:]+", "", text)  # a hedge that opened the sentence leaves no pause before it
+    return re.sub(r"([.!?;:])\s*,\s*", r"\1 ", text)
 
 
 def read(instruction: str) -> Reading:
