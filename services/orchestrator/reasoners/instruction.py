@@ -1,6 +1,16 @@
-"""Instruction understanding for the offline reasoner: words in, a typed goal out.
+"""Instruction understanding for the offline reasoner: words in, a typed goal (:mod:`.goal`) out.
 
-The grammar is small and paraphrase-tolerant:
+Design: a two-stage reader. :mod:`.reader` is a token-level front end against the closed
+vocabulary (:mod:`.lexicon`, :mod:`.knowledge`): texting forms, spelling tolerance, hedges,
+numbered steps, corrections, statements and wishes become the plain imperative this module reads.
+This module is the clause grammar: it splits sentences and clauses at order, condition and
+reference cues, reads each clause's frame (verb, object phrase, destination), and reads noun
+phrases slot by slot (quantity, attributes, relations, exclusion, head noun), skipping words a
+phrase does not need (noted in :attr:`ParseContext.notes`) and refusing an unknown object by name.
+The clause patterns are still regular expressions over the normalised text, not a full grammar:
+wordings outside them are refused (or, rarely, misread), which the blind batteries measure.
+
+What the clause grammar reads:
 
 - verbs: pick up / grab / take / lift / grasp / fetch / get (hold), put / place / set / drop /
   move / leave / lay / transfer / stick (place), stack / nest / pile (stack)
