@@ -10,6 +10,7 @@ from pigey_protocol.services import SERVICES
 
 from pigey.errors import ConfigError
 from pigey.runtime import registry
+from services.orchestrator.errors import OrchestratorError
 from services.orchestrator.reasoners import base as reasoners_base
 from services.orchestrator.reasoners import embedding
 
@@ -38,13 +39,12 @@ def test_an_empty_group_says_to_reinstall():
         registry.registered("pigey.no_such_group")
 
 
-def test_the_reasoner_and_embedder_groups_mirror_their_modules_tables():
-    # The reasoners package still resolves names through its own tables; until it reads these
-    # groups itself, the two must agree.
-    as_table = {name: ep.value for name, ep in registry.registered(registry.REASONERS).items()}
-    assert as_table == dict(sorted(reasoners_base.REASONERS.items()))
-    as_table = {name: ep.value for name, ep in registry.registered(registry.EMBEDDERS).items()}
-    assert as_table == dict(sorted(embedding.EMBEDDERS.items()))
+def test_reasoners_and_embedders_are_found_by_their_entry_points():
+    assert set(reasoners_base.REASONERS) == {"offline", "anthropic", "openai", "scripted"}
+    assert set(embedding.EMBEDDERS) == {"auto", "minilm", "none"}
+    assert type(reasoners_base.build_reasoner("offline")).__name__ == "OfflineReasoner"
+    with pytest.raises(OrchestratorError, match="Did you mean 'offline'"):
+        reasoners_base.build_reasoner("ofline")
 
 
 def test_the_library_names_no_service_even_in_a_string():

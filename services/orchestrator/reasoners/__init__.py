@@ -1,1 +1,2 @@
-"""Reasoners: what decides the next tool call. One registry, :data:`base.REASONERS`."""
+"""Reasoners: what decides the next tool call. One registry: the ``pigey.reasoners`` entry points
+(:data:`base.REASONERS`)."""

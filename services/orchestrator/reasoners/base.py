@@ -21,7 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from pigey.runtime.registry import choose, load_target
+from pigey.runtime.registry import REASONERS as REASONERS_GROUP
+from pigey.runtime.registry import load_registered, registered
 
 from ..errors import OrchestratorError
 from ..tools import ToolCall, ToolResult, ToolSpec
@@ -60,15 +61,11 @@ class Reasoner(abc.ABC):
         """Release network clients and the like."""
 
 
-# name -> "module:factory"; a factory takes keyword options (e.g. calls=[...] for scripted) and
-# reads the rest of its settings from the environment.
-REASONERS: dict[str, str] = {
-    "offline": "services.orchestrator.reasoners.offline:OfflineReasoner",
-    "anthropic": "services.orchestrator.reasoners.anthropic_reasoner:AnthropicReasoner.from_env",
-    "openai": "services.orchestrator.reasoners.openai_reasoner:OpenAIReasoner.from_env",
-    "scripted": "services.orchestrator.reasoners.scripted:ScriptedReasoner",
-}
+# name -> "module:factory", read from the ``pigey.reasoners`` entry points (pyproject.toml), the one registry: a
+# package of one's own adds a reasoner there. A factory takes keyword options (e.g. calls=[...] for scripted)
+# and reads the rest of its settings from pigey.settings.
+REASONERS: dict[str, str] = {name: ep.value for name, ep in registered(REASONERS_GROUP).items()}
 
 
 def build_reasoner(name: str, **options: Any) -> Reasoner:
-    return load_target(choose(REASONERS, name, "reasoner", OrchestratorError))(**options)
+    return load_registered(REASONERS_GROUP, name, "reasoner", OrchestratorError)(**options)

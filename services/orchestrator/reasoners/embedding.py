@@ -1,7 +1,8 @@
 """Sentence embeddings for the offline reasoner's meaning fallback (``Knowledge.predicates_by_meaning``).
 
 An :class:`Embedder` turns texts into vectors whose dot product is their cosine similarity. The
-implementations are registered by name in :data:`EMBEDDERS`; ``$PIGEY_EMBEDDINGS`` picks one:
+implementations are registered by name as ``pigey.embedders`` entry points (:data:`EMBEDDERS`);
+``$PIGEY_EMBEDDINGS`` picks one:
 
 - ``auto`` (default): ``minilm`` when sentence-transformers and the bundled model are installed,
   else ``none``.
@@ -24,7 +25,8 @@ import threading
 
 import numpy as np
 
-from pigey.runtime.registry import choose, load_target
+from pigey.runtime.registry import EMBEDDERS as EMBEDDERS_GROUP
+from pigey.runtime.registry import choose, load_target, registered
 from pigey.settings import ReasonerSettings
 
 from ..errors import OrchestratorError
@@ -109,11 +111,7 @@ def auto_embedder() -> Embedder:
 
 
 # name -> "module:factory"; a factory takes no arguments.
-EMBEDDERS: dict[str, str] = {
-    "auto": "services.orchestrator.reasoners.embedding:auto_embedder",
-    "minilm": "services.orchestrator.reasoners.embedding:MiniLMEmbedder",
-    "none": "services.orchestrator.reasoners.embedding:NoEmbedder",
-}
+EMBEDDERS: dict[str, str] = {name: ep.value for name, ep in registered(EMBEDDERS_GROUP).items()}  # entry points
 
 _BUILT: dict[str, Embedder] = {}
 _LOCK = threading.RLock()  # auto_embedder builds minilm or none while holding it
@@ -126,7 +124,7 @@ def embedder(name: str | None = None) -> Embedder:
     ``minilm`` is asked for but is not installed (saying what to install).
     """
     name = (name or ReasonerSettings.from_env().embeddings or DEFAULT).strip().lower()
-    target = choose(EMBEDDERS, name, f"embedder (${ENV_VAR})", OrchestratorError)
+    target = choose(EMBEDDERS, name, f"embedder (${ENV_VAR})", OrchestratorError)  # the entry points' names
     with _LOCK:
         if name not in _BUILT:
             _BUILT[name] = load_target(target)()
