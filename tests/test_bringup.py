@@ -40,6 +40,29 @@ def _wait_live(session, namespace: str, services: set[str], timeout_s: float = 3
         time.sleep(0.1)
 
 
+def _serve_perception_over_jsonl(router: str, **extra: str) -> tuple[subprocess.Popen, ServiceClient]:
+    """`pigey serve perception` on JSON lines only (no router needed), and a client to it."""
+    port = free_port()
+    proc = subprocess.Popen(
+        [*PIGEY, "serve", "perception", "--transport", "jsonl", "--jsonl-port", str(port)],
+        env=_env(router, private_namespace(), **extra),
+        stderr=subprocess.DEVNULL,
+    )
+    return proc, ServiceClient(SERVICES["perception"], JsonLinesClientTransport("127.0.0.1", port))
+
+
+def _wait_health(client: ServiceClient, proc: subprocess.Popen, timeout_s: float = 30.0):
+    """The service's first health reply; fails if it does not answer in time or exits first."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            return client.health()[0]
+        except Unavailable:
+            assert time.monotonic() < deadline, "the service never answered"
+            assert proc.poll() is None, f"the service exited with {proc.returncode} before answering"
+            time.sleep(0.1)
+
+
 @pytest.fixture
 def session(router_endpoint):
     s = client_session(router_endpoint)
@@ -98,23 +121,10 @@ def test_a_killed_service_yields_unavailable_quickly(router_endpoint, session):
 
 
 def test_serve_over_json_lines_only(router_endpoint):
-    port = free_port()
-    proc = subprocess.Popen(
-        [*PIGEY, "serve", "perception", "--transport", "jsonl", "--jsonl-port", str(port)],
-        env=_env(router_endpoint, private_namespace()),
-        stderr=subprocess.DEVNULL,
-    )
-    client = ServiceClient(SERVICES["perception"], JsonLinesClientTransport("127.0.0.1", port))
+    proc, client = _serve_perception_over_jsonl(router_endpoint)
     try:
-        deadline = time.monotonic() + 30
-        while True:
-            try:
-                health, _ = client.health()
-                break
-            except Unavailable:
-                assert time.monotonic() < deadline
-                time.sleep(0.1)
-        assert health.transports == [f"jsonl:127.0.0.1:{port}"]
+        health = _wait_health(client, proc)
+        assert health.transports == [f"jsonl:127.0.0.1:{client.transport.port}"]
         proc.send_signal(signal.SIGINT)
         assert proc.wait(timeout=10) == 0
     finally:
@@ -233,24 +243,10 @@ def test_bench_rpc_prints_one_json_object_with_the_documented_keys():
 def test_a_service_stops_when_the_process_that_started_it_is_gone(router_endpoint):
     """`pigey up` / `pigey eval` give each service PIGEY_PARENT_PID: a parent that crashes (here a stand-in
     killed with SIGKILL) must not leave the service serving."""
-    port = free_port()
     parent = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(120)"])
-    proc = subprocess.Popen(
-        [*PIGEY, "serve", "perception", "--transport", "jsonl", "--jsonl-port", str(port)],
-        env=_env(router_endpoint, private_namespace(), PIGEY_PARENT_PID=str(parent.pid)),
-        stderr=subprocess.DEVNULL,
-    )
-    client = ServiceClient(SERVICES["perception"], JsonLinesClientTransport("127.0.0.1", port))
+    proc, client = _serve_perception_over_jsonl(router_endpoint, PIGEY_PARENT_PID=str(parent.pid))
     try:
-        deadline = time.monotonic() + 30
-        while True:
-            try:
-                client.health()
-                break
-            except Unavailable:
-                assert time.monotonic() < deadline, "the service never answered"
-                assert proc.poll() is None, "the service stopped while its parent was alive"
-                time.sleep(0.1)
+        _wait_health(client, proc)  # fails if the service stopped while its parent was alive
         parent.kill()
         parent.wait(timeout=10)
         assert proc.wait(timeout=15) == 0  # stopped cleanly within a few polls

@@ -498,15 +498,12 @@ def _requests(sentence: str) -> str:
             ):
                 return f"put {_universal(obj)} {m.group('prep')} {m.group('dest')}"
     m = _NEED.match(s)
-    if m and not re.search(rf"\s{_PREP}\s", m.group("obj")) and not re.search(r"\b(?:to|so|and|but)\b", m.group("obj")):
-        return f"give me {m.group('obj')}"  # "i need the scissors": hand them over
-    m = _NEED.match(s)
-    if (
-        m
-        and re.match(r"(?:something|anything|a thing|an item|a tool|an object)\b", m.group("obj"))
-        and not re.search(rf"\s{_PREP}\s", m.group("obj"))
-    ):
-        return f"give me {m.group('obj')}"  # "i need something to make a salad"
+    if m and not re.search(rf"\s{_PREP}\s", m.group("obj")):
+        obj = m.group("obj")  # "i need the scissors", "i need something to make a salad": hand it over
+        if not re.search(r"\b(?:to|so|and|but)\b", obj) or re.match(
+            r"(?:something|anything|a thing|an item|a tool|an object)\b", obj
+        ):
+            return f"give me {obj}"
     return s
 
 
