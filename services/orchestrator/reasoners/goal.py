@@ -44,8 +44,6 @@ class Rel(enum.StrEnum):
 
 # the relations that say where an object is now: they hold when it is chosen, not once it has moved
 LOCATORS = frozenset({Rel.LOCATED_IN, Rel.LOCATED_ON})
-# relations with no reference object
-UNARY = frozenset({Rel.MOST_ITEMS, Rel.FEWEST_ITEMS, Rel.FITS, Rel.EMPTY, Rel.OCCUPIED})
 
 
 class Placement(enum.StrEnum):
@@ -58,11 +56,6 @@ class Placement(enum.StrEnum):
     RIGHT_OF = "right_of"
     IN_FRONT_OF = "in_front_of"
     BEHIND = "behind"
-
-
-BESIDE_PLACEMENTS = frozenset(
-    {Placement.BESIDE, Placement.LEFT_OF, Placement.RIGHT_OF, Placement.IN_FRONT_OF, Placement.BEHIND}
-)
 
 
 class Test(enum.StrEnum):

@@ -88,7 +88,6 @@ SMALLEST = {w for w, c in LEXICON.superlatives.items() if c == "min"}
 BIGGEST = {w for w, c in LEXICON.superlatives.items() if c == "max"}
 GENERIC = set(LEXICON.generic)
 UNIVERSAL_WORDS = set(LEXICON.universal)
-EXISTENTIAL_WORDS = set(LEXICON.existential)
 NUMBERS = dict(LEXICON.numbers)
 FILLER = set(LEXICON.fillers)
 PRONOUNS = set(LEXICON.pronouns)
