@@ -52,7 +52,10 @@ class LocalStack:
         start_router: bool = True,
         extra_env: dict[str, str] | None = None,
         service_args: dict[str, list[str]] | None = None,
+        service_python: dict[str, str] | None = None,
     ) -> None:
+        """``service_python`` runs a service with another interpreter (the libero robot bridge runs
+        from ``.venv-libero``); the others run with this process's."""
         for name in services:
             service_spec(name)
         self.services = list(services)
@@ -65,6 +68,7 @@ class LocalStack:
         self.config = dataclasses.replace(config, zenoh=ZenohConfig(mode="client", connect=(connect,)))
         self.extra_env = dict(extra_env or {})
         self.service_args = dict(service_args or {})
+        self.service_python = dict(service_python or {})
         self.router: zenoh.Session | None = None
         self.session: zenoh.Session | None = None
         self.children: dict[str, Child] = {}
@@ -104,7 +108,8 @@ class LocalStack:
     def _spawn(self, name: str) -> None:
         # the child stops by itself if this process dies without stopping it (a crash, SIGKILL)
         env = subprocess_env(**self.config.child_env(), PIGEY_PARENT_PID=str(os.getpid()), **self.extra_env)
-        cmd = [sys.executable, "-m", "pigey", "serve", name, *self.service_args.get(name, [])]
+        python = self.service_python.get(name, sys.executable)
+        cmd = [python, "-m", "pigey", "serve", name, *self.service_args.get(name, [])]
         self.children[name] = Child(name, subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL))
 
     def restart(self, name: str, timeout_s: float = 60.0) -> None:

@@ -165,6 +165,14 @@ class RobotBridgeSettings(_Group):
     droid_address: str = setting(
         "tcp://127.0.0.1:4242", "the DROID NUC's zerorpc address (droid backend)", env="PIGEY_DROID_ADDRESS"
     )
+    libero_scene: str = setting(
+        "libero_object_swap/0",
+        "the LIBERO task the libero backend starts with: '<suite>/<task index>'",
+        env="PIGEY_LIBERO_SCENE",
+    )
+    libero_image_size: int = setting(
+        224, "side of the libero backend's square camera images", env="PIGEY_LIBERO_IMAGE_SIZE", unit="px"
+    )
 
 
 class PerceptionSettings(_Group):

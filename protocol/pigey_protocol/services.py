@@ -116,6 +116,14 @@ class robot_bridge:
         10.0,
         simulator_only=True,
     )
+    LIBERO_TASK = MethodSpec(
+        "libero_task", Empty, rb.LiberoTaskReply, "The LIBERO task reset to (libero backend only).", 5.0,
+        simulator_only=True,
+    )
+    LIBERO_SUCCESS = MethodSpec(
+        "libero_success", Empty, rb.LiberoSuccessReply, "LIBERO's own success check (libero backend only).", 10.0,
+        simulator_only=True,
+    )
     SPEC = _service(
         "robot_bridge",
         "The robot or simulator.",
@@ -132,6 +140,8 @@ class robot_bridge:
         SIM_SEGMENTATION,
         SIM_STATE,
         SIM_EVALUATE,
+        LIBERO_TASK,
+        LIBERO_SUCCESS,
     )
 
 

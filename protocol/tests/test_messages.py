@@ -46,7 +46,7 @@ def test_tool_backends_named_in_the_design_exist():
 
 def test_simulator_only_methods_are_marked():
     flagged = {m.name for m in SERVICES["robot_bridge"].methods if m.simulator_only}
-    assert flagged == {"sim_segmentation", "sim_state", "sim_evaluate"}
+    assert flagged == {"sim_segmentation", "sim_state", "sim_evaluate", "libero_task", "libero_success"}
 
 
 def test_unknown_method_and_service_suggest_the_closest_name():

@@ -1,6 +1,7 @@
 """Factory the runtime calls to build the robot bridge core; backends are entry points.
 
-Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``droid``).
+Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``droid``, and ``libero``,
+which runs only from ``.venv-libero``).
 
 Settings: :class:`pigey.settings.RobotBridgeSettings` (``PIGEY_ROBOT_BACKEND``, ``PIGEY_ROBOT_SCENE``,
 ``PIGEY_DROID_ADDRESS``; ``pigey config`` lists them).
@@ -12,7 +13,9 @@ import yaml
 from pigey_protocol.errors import BadRequest
 from pigey_protocol.messages.robot_bridge import ResetRequest
 
+from pigey.errors import ConfigError
 from pigey.runtime.registry import ROBOT_BACKENDS, ServiceContext, build_backend
+from pigey.settings import use_headless_gl
 from pigey.task import SceneError, load_scene, load_task, place
 
 from .core import RobotBridgeCore, SimulatedBridgeCore
@@ -56,6 +59,22 @@ def build_droid(context: ServiceContext) -> RobotBridgeCore:
     from .droid import DroidRobot
 
     return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address))
+
+
+def build_libero(context: ServiceContext) -> RobotBridgeCore:
+    # Imported here: LIBERO, robosuite and MuJoCo 3 exist only in .venv-libero (scripts/setup.sh --libero).
+    use_headless_gl()
+    try:
+        from .libero.core import LiberoBridgeCore
+        from .libero.robot import LiberoRobot
+    except ImportError as exc:
+        raise ConfigError(
+            f"the libero backend needs the LIBERO-PRO environment ({exc}); run scripts/setup.sh --libero "
+            "and serve it with .venv-libero/bin/pigey serve robot_bridge (make libero-bridge)"
+        ) from None
+    settings = context.settings.robot_bridge
+    return LiberoBridgeCore(LiberoRobot(settings.libero_scene, width=settings.libero_image_size,
+                                        height=settings.libero_image_size))
 
 
 def build(context: ServiceContext) -> RobotBridgeCore:

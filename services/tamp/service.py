@@ -2,8 +2,9 @@
 
 The core talks to ``robot_bridge`` and ``perception`` through the process's service connections
 (zenoh or JSON lines, from configuration). Settings: :class:`pigey.settings.TampServiceSettings`:
-``PIGEY_TAMP_BACKEND`` (``ompl``, the default and only one: pinocchio IK + OMPL RRTConnect + a
-MuJoCo collision model of the robot and the perceived objects) and ``PIGEY_TAMP_TABLE_Z`` (the
+``PIGEY_TAMP_BACKEND`` (``ompl``, the default: pinocchio IK + OMPL RRTConnect + a MuJoCo collision
+model of the robot and the perceived objects; or ``analytic``: closed-loop cartesian servoing from
+above, no arm model, the paper's LIBERO-PRO grasp controller, :mod:`services.tamp.analytic`) and ``PIGEY_TAMP_TABLE_Z`` (the
 table top's height in the base frame, metres; set it for a real robot mounted above or below it).
 The same planner serves the simulator and a real robot.
 """
@@ -24,6 +25,16 @@ def _settings(context: ServiceContext) -> TampSettings:
 
 def build_ompl(context: ServiceContext) -> TampCore:
     return TampCore(
+        context.connections.client(robot_bridge.SPEC),
+        context.connections.client(perception.SPEC),
+        settings=_settings(context),
+    )
+
+
+def build_analytic(context: ServiceContext) -> TampCore:
+    from .analytic import AnalyticTampCore
+
+    return AnalyticTampCore(
         context.connections.client(robot_bridge.SPEC),
         context.connections.client(perception.SPEC),
         settings=_settings(context),

@@ -113,6 +113,7 @@ class LimitsReply(Message):
     workspace_min_m: tuple[float, float, float]  # TCP box in the base frame
     workspace_max_m: tuple[float, float, float]
     control_hz: float
+    cartesian_step_m_s: float = 0.2  # TCP speed a linear cartesian step action of 1.0 commands
 
 
 # --- simulator-only -------------------------------------------------------------------------
@@ -172,3 +173,23 @@ class EvaluateRequest(Message):
 class EvaluateReply(Message):
     holds: bool
     snapshots: int  # world snapshots the predicate was evaluated over (initial, each release, now)
+
+
+class LiberoTaskReply(Message):
+    """The LIBERO task a ``libero`` bridge was last reset to (the benchmark's own specification)."""
+
+    scene: str  # "<suite>/<task index>", e.g. "libero_object_swap/3"
+    suite: str
+    task_index: int
+    instruction: str  # the task's language instruction, as LIBERO states it
+    horizon: int  # openpi's standard control-step horizon for the suite (20 Hz)
+    init_index: int  # which official initial state the reset used (its seed)
+    init_states: int  # how many the task has
+
+
+class LiberoSuccessReply(Message):
+    """LIBERO's own ``check_success`` (the task's BDDL goal) on the current simulator state."""
+
+    success: bool
+    scene: str
+    init_index: int
