@@ -193,7 +193,41 @@ def _cmd_tasks(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_eval_libero(args: argparse.Namespace) -> int:
+    from .eval.libero import CONDITIONS, DEFAULT_PYTHON, SUITES, LiberoOptions, run_libero_eval
+
+    config = load_config(args)
+    setup_logging(config.log_level, config.log_format, service="eval")
+    conditions = args.conditions if args.conditions != "agentic,direct,open_loop" else ",".join(CONDITIONS)
+    try:
+        tasks = [int(t) for t in args.libero_tasks.split(",")] if args.libero_tasks else list(range(10))
+    except ValueError:
+        raise ConfigError(f"--libero-tasks takes task indices 0-9, got {args.libero_tasks!r}") from None
+    options = LiberoOptions(
+        suites=[s.strip() for s in args.suites.split(",")] if args.suites else list(SUITES),
+        tasks=tasks,
+        conditions=[c.strip() for c in conditions.split(",") if c.strip()],
+        trials=args.trials,
+        out=Path(args.out if args.out != "runs/eval" else "runs/libero-pro"),
+        reasoner=args.reasoner,
+        vla_backend=args.vla_backend,
+        workers=args.workers,
+        max_steps=args.max_steps,
+        max_episodes=args.max_episodes,
+        libero_python=Path(args.libero_python) if args.libero_python else DEFAULT_PYTHON,
+        progress=not args.no_progress,
+    )
+    results = run_libero_eval(config, options)
+    if args.json:
+        print(json.dumps(results))
+    else:
+        sys.stdout.write(Path(options.out, "results.md").read_text(encoding="utf-8"))
+    return EXIT_OK if results["complete"] else EXIT_FAILED
+
+
 def _cmd_eval(args: argparse.Namespace) -> int:
+    if args.suite == "libero-pro":
+        return _cmd_eval_libero(args)
     from .eval import EvalOptions, run_eval
     from .eval.report import CONDITION_TITLES, column_order
 
@@ -389,6 +423,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-episodes", type=int, metavar="N", help="run at most N new episodes, then stop (resumable)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument("--json", action="store_true", help="print the results object as JSON")
+    p.add_argument(
+        "--suite",
+        choices=("probes", "libero-pro"),
+        default="probes",
+        help="probes: our task files; libero-pro: the paper's six LIBERO-PRO suites [%(default)s]",
+    )
+    p.add_argument(
+        "--suites",
+        metavar="NAMES",
+        help="libero-pro: comma list of object_swap, object_task, spatial_swap, spatial_task, goal_swap, goal_task [all]",
+    )
+    p.add_argument("--libero-tasks", metavar="INDICES", help="libero-pro: comma list of task indices 0-9 [all]")
+    p.add_argument("--libero-python", metavar="PATH", help="libero-pro: the interpreter of .venv-libero [the repo's]")
+    p.add_argument("--vla-backend", default="scripted", help="libero-pro: the VLA server's backend [%(default)s]")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_eval)
 
