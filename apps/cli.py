@@ -24,6 +24,7 @@ from pigey import settings
 from pigey.errors import ConfigError, PigeyError
 from pigey.runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
 from pigey.runtime.logs import setup_logging
+from pigey.runtime.registry import choose
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
@@ -45,7 +46,9 @@ def _cmd_up(args: argparse.Namespace) -> int:
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="up")
-    services = args.services.split(",") if args.services else list(STACK_ORDER)
+    services = [s.strip() for s in args.services.split(",") if s.strip()] if args.services else list(STACK_ORDER)
+    for name in services:  # before the router starts
+        choose(SERVICES, name, "service", ConfigError)
     return run_up(
         config,
         services,
@@ -80,6 +83,8 @@ def _cmd_health(args: argparse.Namespace) -> int:
 
     from pigey.runtime.connections import ServiceConnections
 
+    for name in args.services:
+        choose(SERVICES, name, "service", ConfigError)
     config = load_config(args)
     connections = ServiceConnections(config)
     failed = False
@@ -106,16 +111,13 @@ def _cmd_smoke(args: argparse.Namespace) -> int:
 
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
+    from apps.run import check_scene
     from pigey.task import BUILTIN_SCENES, load_scene, scene_names
 
     names = args.names or list(scene_names())
     for name in names:
-        if name not in BUILTIN_SCENES and not Path(name).exists():
-            print(
-                f"pigey scenes: no built-in scene or file {name!r}; built-in: {', '.join(scene_names())}",
-                file=sys.stderr,
-            )
-            return EXIT_USAGE
+        if not Path(name).exists():
+            check_scene(name)
     if not args.render:
         for name in names:
             ids = load_scene(name).ids if name in BUILTIN_SCENES else ()
@@ -142,7 +144,7 @@ BENCHMARKS: dict[str, str] = {
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from apps.run import RunSpec, exit_code, run_episode, spec_from_task, task_files
+    from apps.run import check_spec, exit_code, find_task, run_episode, scene_spec, spec_from_task
 
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="run")
@@ -155,19 +157,14 @@ def _cmd_run(args: argparse.Namespace) -> int:
     }
     if args.task or args.task_file:
         if args.instruction:
-            print("pigey run: give an INSTRUCTION or --task/--task-file, not both", file=sys.stderr)
-            return EXIT_USAGE
-        path = Path(args.task_file) if args.task_file else task_files().get(args.task or "")
-        if path is None:
-            known = ", ".join(task_files()) or "none"
-            print(f"pigey run: unknown task {args.task!r}; known: {known}", file=sys.stderr)
-            return EXIT_USAGE
+            raise ConfigError("give an INSTRUCTION or --task/--task-file, not both")
+        path = Path(args.task_file) if args.task_file else find_task(args.task)
         spec = spec_from_task(path, **options)
     elif args.instruction:
-        spec = RunSpec(instruction=args.instruction, scene=args.scene, **options)
+        spec = scene_spec(args.scene, args.instruction, **options)
     else:
-        print("pigey run: give an INSTRUCTION, --task ID or --task-file FILE", file=sys.stderr)
-        return EXIT_USAGE
+        raise ConfigError("give an INSTRUCTION, --task ID or --task-file FILE")
+    check_spec(spec)  # before any stack is looked for or started
     result = run_episode(config, spec)
     if args.json:
         print(json.dumps({k: v for k, v in result.items() if k not in ("message", "video")}))
@@ -355,7 +352,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("health", help="check that services answer health (exit 1 if one does not)")
-    p.add_argument("services", nargs="*", choices=list(SERVICES), help="services to check [all]")
+    p.add_argument("services", nargs="*", metavar="SERVICE", help=f"services to check: {', '.join(SERVICES)} [all]")
     p.add_argument("--timeout", type=float, default=3.0, help="seconds per service [%(default)s]")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_health)
@@ -400,15 +397,42 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def typed_errors() -> tuple[type[Exception], ...]:
+    """The root exception of every package the CLI reaches (each error the code raises on purpose): these
+    print one line and exit 2; anything else is a bug and keeps its traceback."""
+    from pigey.kinematics.errors import KinematicsError
+    from pigey.task import PredicateError, SceneError
+    from services.orchestrator.errors import OrchestratorError
+    from services.perception.errors import PerceptionError
+    from services.tamp.errors import TampError
+
+    return (
+        PigeyError,
+        PigeyProtocolError,
+        SceneError,
+        PredicateError,
+        KinematicsError,
+        OrchestratorError,
+        PerceptionError,
+        TampError,
+    )
+
+
+def one_line(exc: BaseException) -> str:
+    """``exc``'s message on one line (a multi-line message joined with ' | ')."""
+    return " | ".join(line.strip() for line in str(exc).splitlines() if line.strip()) or type(exc).__name__
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command == "router" and not args.listen:
         args.listen = [DEFAULT_ROUTER_ENDPOINT]
+    errors = typed_errors()
     try:
         return args.func(args)
-    except (PigeyError, PigeyProtocolError) as exc:
-        print(f"pigey {args.command}: {exc}", file=sys.stderr)
+    except errors as exc:
+        print(f"pigey {args.command}: {one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         return EXIT_FAILED

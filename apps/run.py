@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import difflib
 import logging
 from collections.abc import Iterator
 from pathlib import Path
@@ -28,8 +29,9 @@ from pigey.errors import ConfigError, PigeyError
 from pigey.runtime.config import RuntimeConfig
 from pigey.runtime.connections import ServiceConnections
 from pigey.settings import AppSettings
-from pigey.task import TASKS_DIR, SceneError, load_task
+from pigey.task import BUILTIN_SCENES, TASKS_DIR, SceneError, load_scene, load_task, scene_names
 from services.orchestrator.backends import RemoteBackends
+from services.orchestrator.errors import OrchestratorError
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners.base import build_reasoner
 
@@ -62,8 +64,69 @@ def task_files() -> dict[str, Path]:
     return out
 
 
+def find_task(task_id: str) -> Path:
+    """The file of suite task ``task_id``, matched case-insensitively (``pp3`` is ``PP3``); raises
+    ConfigError with a did-you-mean and the known ids when there is none."""
+    files = task_files()
+    by_lower = {name.lower(): path for name, path in files.items()}
+    path = files.get(task_id) or by_lower.get(task_id.strip().lower())
+    if path is not None:
+        return path
+    close = difflib.get_close_matches(task_id.upper(), list(files), n=1)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    raise ConfigError(f"unknown task {task_id!r}{hint} (`pigey tasks` lists them: {', '.join(files) or 'none'})")
+
+
+def check_reasoner(name: str) -> None:
+    """Raise ConfigError unless reasoner ``name`` exists and its settings (API key, model) are complete.
+
+    Builds the reasoner and closes it: construction reads settings only (no network), so this costs
+    milliseconds and runs before any stack boots."""
+    try:
+        build_reasoner(name).close()
+    except OrchestratorError as exc:
+        raise ConfigError(str(exc)) from None
+
+
+def check_scene(scene: str) -> None:
+    """Raise ConfigError unless ``scene`` is a built-in scene name (``pigey scenes``), with a did-you-mean."""
+    if scene in BUILTIN_SCENES:
+        return
+    close = difflib.get_close_matches(scene, scene_names(), n=1)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    raise ConfigError(f"unknown scene {scene!r}{hint} (built-in: {', '.join(scene_names())}; or give a scene file)")
+
+
+def check_spec(spec: RunSpec) -> None:
+    """Everything about ``spec`` that can be checked without a stack: the reasoner (name, keys), the scene,
+    seed and budget. Raises ConfigError saying what to change; ``pigey run``/``eval`` call it first."""
+    if spec.seed < 0:
+        raise ConfigError(f"--seed must be 0 or more, got {spec.seed}")
+    if spec.max_steps < 1:
+        raise ConfigError(f"--max-steps must be at least 1, got {spec.max_steps}")
+    if spec.scene is not None:
+        check_scene(spec.scene)
+    check_reasoner(spec.reasoner)
+
+
+def scene_spec(scene: str, instruction: str, **options: Any) -> RunSpec:
+    """A RunSpec for INSTRUCTION in ``scene``: a built-in scene name, or a scene/task file (sent as YAML)."""
+    path = Path(scene)
+    if scene not in BUILTIN_SCENES and (path.suffix in (".yaml", ".yml") or path.is_file()):
+        if not path.is_file():
+            raise ConfigError(f"--scene: no such file {scene!r}")
+        try:
+            load_scene(path)
+        except SceneError as exc:
+            raise ConfigError(f"invalid scene file: {exc}") from None
+        return RunSpec(instruction=instruction, task_yaml=path.read_text(encoding="utf-8"), **options)
+    return RunSpec(instruction=instruction, scene=scene, **options)
+
+
 def read_task_file(path: Path) -> Any:
     """The validated task file (a ``TaskSpec``): raises ConfigError saying what is wrong with it."""
+    if not Path(path).is_file():
+        raise ConfigError(f"--task-file: no such file {str(path)!r}")
     try:
         task = load_task(path)
     except SceneError as exc:
@@ -110,7 +173,10 @@ def backend_stack(config: RuntimeConfig) -> Iterator[RuntimeConfig]:
 
 
 def run_episode(config: RuntimeConfig, spec: RunSpec) -> dict[str, Any]:
-    """Run one episode; returns DESIGN.md section 4's JSON object (plus ``message`` and ``video``)."""
+    """Run one episode; returns DESIGN.md section 4's JSON object (plus ``message`` and ``video``).
+
+    Checks ``spec`` (:func:`check_spec`) before it looks for or starts a stack."""
+    check_spec(spec)
     with backend_stack(config) as stack_config:
         connections = ServiceConnections(stack_config)
         try:

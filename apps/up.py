@@ -191,7 +191,17 @@ class LocalStack:
             self.router = None
 
 
+def viewer_url(rows: list[dict[str, object]]) -> str | None:
+    """The web viewer's URL: the ``http:`` address the orchestrator's health lists, or None."""
+    for r in rows:
+        for address in str(r.get("listens", "")).split():
+            if r["service"] == "orchestrator" and address.startswith("http:"):
+                return address.removeprefix("http:").rstrip("/") + "/"
+    return None
+
+
 def print_table(rows: list[dict[str, object]], out: TextIO) -> None:
+    """The start-up table: one row per service, then the viewer's URL when the orchestrator serves it."""
     cols = ["service", "pid", "backend", "health_ms", "listens"]
     widths = {c: max(len(c), *(len(str(r.get(c, ""))) for r in rows)) for c in cols}
     out.write("  ".join(c.ljust(widths[c]) for c in cols) + "\n")
@@ -200,6 +210,9 @@ def print_table(rows: list[dict[str, object]], out: TextIO) -> None:
             out.write(f"{str(r['service']).ljust(widths['service'])}  ERROR {r['error']}\n")
         else:
             out.write("  ".join(str(r.get(c, "")).ljust(widths[c]) for c in cols) + "\n")
+    url = viewer_url(rows)
+    if url is not None:
+        out.write(f"viewer: {url}  (HTTP API: {url}docs)\n")
     out.flush()
 
 

@@ -166,7 +166,7 @@ def test_up_starts_every_service_and_ctrl_c_stops_them_all(session):
     router = f"tcp/127.0.0.1:{free_port()}"
     proc = subprocess.Popen(
         [*PIGEY, "up", "--router-listen", router, "--namespace", namespace],
-        env={**os.environ, "PIGEY_LOG_FORMAT": "json"},
+        env={**os.environ, "PIGEY_LOG_FORMAT": "json", "PIGEY_HTTP_PORT": "0"},
         stdout=subprocess.PIPE,
         stderr=subprocess.DEVNULL,
         text=True,
@@ -185,6 +185,8 @@ def test_up_starts_every_service_and_ctrl_c_stops_them_all(session):
         assert f"all 5 services live in namespace '{namespace}'" in text
         for name in SERVICES:
             assert f"zenoh:pigey/{namespace}/{name}/*" in text
+        viewer = next(line for line in out_lines if line.startswith("viewer: "))
+        assert viewer.split()[1].startswith("http://127.0.0.1:") and viewer.split()[1].endswith("/")
         watcher = client_session(router)
         try:
             assert live_services(watcher, namespace) == set(SERVICES)

@@ -49,7 +49,7 @@ def test_pp3_runs_to_done_with_success_and_a_complete_trace(tmp_path):
 
 def test_usage_errors_exit_2_with_a_message(tmp_path):
     proc = run("--task", "PP99", cwd=tmp_path)
-    assert proc.returncode == 2 and "unknown task 'PP99'; known: " in proc.stderr and "PP3" in proc.stderr
+    assert proc.returncode == 2 and "unknown task 'PP99'" in proc.stderr and "PP3" in proc.stderr
     proc = run(cwd=tmp_path)
     assert proc.returncode == 2 and "give an INSTRUCTION" in proc.stderr
     bad = tmp_path / "bad.yaml"

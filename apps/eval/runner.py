@@ -36,7 +36,7 @@ from pigey_protocol.messages.robot_bridge import EvaluateRequest
 from pigey_protocol.services import robot_bridge
 from pigey_protocol.testing import free_port, private_namespace
 
-from apps.run import BACKEND_SERVICES, RunSpec, backend_stack, run_episode
+from apps.run import BACKEND_SERVICES, RunSpec, backend_stack, check_reasoner, run_episode
 from apps.up import LocalStack
 from pigey.errors import ConfigError
 from pigey.runtime.config import RuntimeConfig
@@ -78,6 +78,11 @@ class EvalOptions:
             raise ConfigError(f"--trials must be at least 1, got {self.trials}")
         if self.workers < 1:
             raise ConfigError(f"--workers must be at least 1, got {self.workers}")
+        if self.max_steps < 1:
+            raise ConfigError(f"--max-steps must be at least 1, got {self.max_steps}")
+        if self.max_episodes is not None and self.max_episodes < 0:
+            raise ConfigError(f"--max-episodes must be 0 or more, got {self.max_episodes}")
+        check_reasoner(self.reasoner)  # names and API keys: before any stack starts (run_eval selects tasks next)
 
 
 @dataclasses.dataclass(frozen=True)

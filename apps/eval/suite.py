@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import hashlib
 from collections.abc import Sequence
 from pathlib import Path
@@ -80,9 +81,11 @@ def select_tasks(selector: str | None, task_files: Sequence[str | Path] = ()) ->
             matches = _match(word, suite)
             if not matches:
                 cats = ", ".join(name for _, name in CATEGORIES)
+                close = difflib.get_close_matches(word.upper(), list(suite), n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
                 raise ConfigError(
-                    f"--tasks: {word!r} is no task id, id prefix or category; ids: {', '.join(sorted(suite))}; "
-                    f"categories: {cats}"
+                    f"--tasks: {word!r} is no task id, id prefix or category{hint} (ids: {', '.join(sorted(suite))}; "
+                    f"categories: {cats})"
                 )
             chosen += [t for t in matches if t not in chosen]
     for path in task_files:
@@ -100,8 +103,9 @@ def select_tasks(selector: str | None, task_files: Sequence[str | Path] = ()) ->
 
 def _match(word: str, suite: dict[str, EvalTask]) -> list[EvalTask]:
     lowered = word.lower()
-    if word in suite:
-        return [suite[word]]
+    exact = [t for name, t in suite.items() if name.lower() == lowered]  # ids are case-insensitive: pp3 is PP3
+    if exact:
+        return exact
     by_category = [t for t in suite.values() if t.category.lower() == lowered]
     by_prefix = [t for t in suite.values() if t.id.lower().rstrip("0123456789") == lowered]
     return sorted(by_category or by_prefix, key=_suite_key)

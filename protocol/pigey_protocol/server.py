@@ -43,8 +43,10 @@ class ServiceServer:
     """Dispatches calls for ``spec`` to ``core``.
 
     ``namespace`` is the key namespace the transports serve under; ``backend`` is the name of
-    the implementation reported by health; ``max_queue`` bounds waiting calls (beyond it new
-    calls get ``busy``).
+    the implementation reported by health (default: the core's ``backend_name``); ``max_queue``
+    bounds waiting calls (beyond it new calls get ``busy``). A core that listens elsewhere too
+    (the orchestrator's HTTP API and viewer) names those addresses in ``extra_addresses``
+    (e.g. ``("http:http://127.0.0.1:8080",)``); health lists them after the transports'.
     """
 
     def __init__(
@@ -241,7 +243,7 @@ class ServiceServer:
             uptime_s=time.monotonic() - self._started_at,
             ready=self._running and not self._stopping.is_set(),
             methods=sorted(self._handlers),
-            transports=[t.address() for t in self.transports],
+            transports=[t.address() for t in self.transports] + list(getattr(self.core, "extra_addresses", ())),
             busy=self._busy,
             queued=self._queued,
         )

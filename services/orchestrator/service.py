@@ -106,6 +106,7 @@ class OrchestratorCore:
         self.manager = manager
         self.server = server
         self.backend_name = reasoner  # what `pigey up` shows as this service's backend
+        self.extra_addresses = (f"http:{server.url}",)  # health lists it: `pigey up` prints the viewer's URL
 
     def interrupt(self) -> None:
         self.manager.cancel_running()

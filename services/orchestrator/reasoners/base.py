@@ -67,5 +67,30 @@ class Reasoner(abc.ABC):
 REASONERS: dict[str, str] = {name: ep.value for name, ep in registered(REASONERS_GROUP).items()}
 
 
+# What people type for a reasoner that is registered under its API's name.
+PROVIDER_NAMES: dict[str, str] = {
+    "claude": "anthropic",
+    "sonnet": "anthropic",
+    "opus": "anthropic",
+    "gpt": "openai",
+    "chatgpt": "openai",
+    "ollama": "openai",
+    "vllm": "openai",
+    "llama.cpp": "openai",
+}
+
+
 def build_reasoner(name: str, **options: Any) -> Reasoner:
+    """The reasoner registered as ``name`` (case-insensitive), built with ``options``.
+
+    Raises OrchestratorError for an unknown name (with a did-you-mean: ``claude`` -> ``anthropic``) and the
+    reasoner's own ReasonerError when its settings are incomplete (an API reasoner without a key)."""
+    if name not in REASONERS and name.lower() in REASONERS:
+        name = name.lower()
+    elif name not in REASONERS and name.lower() in PROVIDER_NAMES:
+        meant = PROVIDER_NAMES[name.lower()]
+        raise OrchestratorError(
+            f"unknown reasoner {name!r}. Did you mean {meant!r} (the {meant} API reasoner)? "
+            f"Known: {', '.join(REASONERS)}"
+        )
     return load_registered(REASONERS_GROUP, name, "reasoner", OrchestratorError)(**options)
