@@ -5,8 +5,12 @@
   files, timing), ``episode_end``.
 - ``images/step_NNN_<camera>.png``: the images each step returned.
 - ``memory.json``: the episode memory after the newest step (replaced atomically).
-- ``result.json``: the final result; ``video.mp4``: the exterior and wrist views side by side, one
-  frame per step plus the frames of each VLA rollout (MPEG-4 Part 2, plays in desktop players).
+- ``result.json``: the final result; ``video.mp4``: the exterior and wrist views side by side at a
+  constant :data:`VIDEO_FPS`: each step's images held for :data:`STEP_HOLD_S`, then every frame of
+  each VLA rollout (one per control step: 15 Hz policies play in real time). H.264 in fragmented MP4
+  (:mod:`.video`): browsers play it inline, and a crash leaves every finished second decodable.
+  TAMP motion shows as the step's before/after images: the robot bridge executes a trajectory in one
+  call, so there is no frame to record mid-motion.
 """
 
 from __future__ import annotations
@@ -21,8 +25,9 @@ from typing import Any
 import numpy as np
 
 VIDEO_HEIGHT = 240
-VIDEO_FPS = 8.0
-STEP_FRAME_REPEAT = 4  # a step's frame stays on screen this many video frames (0.5 s)
+VIDEO_FPS = 15.0  # DROID's control rate: a rollout's frames play in real time
+STEP_HOLD_S = 0.5  # a step's images stay on screen this long
+STEP_FRAME_REPEAT = round(VIDEO_FPS * STEP_HOLD_S)
 PNG_COMPRESSION = 1  # zlib level: fast to write while the episode runs, ~20 % larger than the default
 
 
@@ -74,8 +79,8 @@ class TraceWriter:
         frame = np.concatenate([_resize_to_height(v, VIDEO_HEIGHT) for v in views], axis=1)
         self._write_frame(frame, repeat)
 
-    def rollout_frames(self, frames: dict[str, np.ndarray], every: int = 4) -> None:
-        """Frames of a VLA rollout, (T, H, W, 3) per camera, every ``every``-th one."""
+    def rollout_frames(self, frames: dict[str, np.ndarray], every: int = 1) -> None:
+        """Frames of a VLA rollout, (T, H, W, 3) per camera, every ``every``-th one (default all: real time)."""
         streams = [
             frames[n] for n in ("exterior_1", "exterior_image_1_left", "wrist", "wrist_image_left") if n in frames
         ]
@@ -88,19 +93,16 @@ class TraceWriter:
     def _write_frame(self, frame: np.ndarray, repeat: int) -> None:
         import cv2
 
+        from .video import Mp4Writer
+
         with self._lock:
             if self._video is None:
-                h, w = frame.shape[:2]
-                self._video_size = (w, h)
-                self._video = cv2.VideoWriter(
-                    str(self.dir / "video.mp4"), cv2.VideoWriter_fourcc(*"mp4v"), VIDEO_FPS, (w, h)
-                )
+                self._video = Mp4Writer(self.dir / "video.mp4", VIDEO_FPS)
+                self._video_size = (frame.shape[1], frame.shape[0])
             if (frame.shape[1], frame.shape[0]) != self._video_size:
                 frame = cv2.resize(frame, self._video_size)
-            bgr = cv2.cvtColor(np.ascontiguousarray(frame), cv2.COLOR_RGB2BGR)
-            for _ in range(repeat):
-                self._video.write(bgr)
-                self.frames_written += 1
+            self._video.write(frame, repeat)
+            self.frames_written += repeat
 
     def memory(self, memory: dict[str, Any]) -> None:
         self._atomic_json("memory.json", memory)
@@ -109,7 +111,7 @@ class TraceWriter:
         self._atomic_json("result.json", result)
         with self._lock:
             if self._video is not None:
-                self._video.release()
+                self._video.close()
                 self._video = None
             self._events.close()
 

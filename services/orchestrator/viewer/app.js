@@ -162,6 +162,30 @@ function stepCard(callId) {
   return card;
 }
 
+// The episode's H.264 MP4, inline. Its state is mirrored in data-* attributes (ready-state, duration, error)
+// and a caption, so a reader and a headless test see whether it plays.
+function episodeVideo(src) {
+  const caption = el("figcaption", { class: "meta" }, "loading video…");
+  const video = el("video", { id: "episode-video", controls: true, muted: true, playsInline: true, preload: "auto" });
+  const update = () => {
+    video.setAttribute("data-ready-state", String(video.readyState));
+    if (Number.isFinite(video.duration)) {
+      video.setAttribute("data-duration", video.duration.toFixed(3));
+      caption.textContent = `video: ${video.duration.toFixed(1)} s (${video.videoWidth}×${video.videoHeight})`;
+    }
+  };
+  for (const name of ["loadedmetadata", "loadeddata", "canplay", "canplaythrough", "durationchange"]) {
+    video.addEventListener(name, update);
+  }
+  video.addEventListener("error", () => {
+    const code = video.error ? video.error.code : 0;
+    video.setAttribute("data-error", String(code));
+    caption.textContent = code === 4 ? "no video for this episode (or the browser cannot play it)" : "the video did not load";
+  });
+  video.src = src;
+  return el("figure", { class: "episode-video" }, video, caption);
+}
+
 const handlers = {
   episode_start(event) {
     setStatus("running");
@@ -201,6 +225,7 @@ const handlers = {
   },
   episode_end(event, id) {
     setStatus(event.final_status);
+    const src = withToken(`/v1/episodes/${encodeURIComponent(id)}/video`);
     $("final").replaceChildren(
       el(
         "div",
@@ -208,8 +233,9 @@ const handlers = {
         `Final status: ${event.final_status}`,
         event.message ? ` — ${event.message}` : "",
         ` · ${event.steps} steps in ${event.wall_s} s · `,
-        el("a", { href: withToken(`/v1/episodes/${encodeURIComponent(id)}/video`) }, "video"),
+        el("a", { href: src, download: `${id}.mp4` }, "download video"),
       ),
+      episodeVideo(src),
     );
   },
 };
