@@ -16,6 +16,7 @@ import sys
 import threading
 from collections.abc import Callable
 from pathlib import Path
+from typing import NoReturn
 
 from pigey_protocol.errors import PigeyProtocolError
 from pigey_protocol.services import SERVICES
@@ -283,9 +284,16 @@ def _cmd_config(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with its usage errors on one line (``pigey run: argument --condition: ...; see --help``), exit 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USAGE, f"{self.prog}: {message} (see `{self.prog} --help`)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     defaults = settings.AppSettings.from_env()
-    parser = argparse.ArgumentParser(prog="pigey", description="Pigey: a closed-loop physical agent orchestrator.")
+    parser = _Parser(prog="pigey", description="Pigey: a closed-loop physical agent orchestrator.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("config", help="print every PIGEY_* setting: effective value, type, default, meaning")

@@ -18,6 +18,7 @@ import pytest
 import zenoh
 
 from apps.cli import main
+from apps.eval.suite import select_tasks
 from apps.run import find_task
 
 FAKES = Path(__file__).parent / "fakes"
@@ -52,7 +53,10 @@ def cli(monkeypatch, capsys):
     def run(*argv: str) -> tuple[int, list[str], float]:
         capsys.readouterr()
         started = time.monotonic()
-        code = main(list(argv))
+        try:
+            code = main(list(argv))
+        except SystemExit as exit_:  # argparse's usage errors exit from parse_args
+            code = exit_.code
         seconds = time.monotonic() - started
         err = capsys.readouterr().err
         assert not spawned, f"{argv}: a stack was started ({spawned})"
@@ -86,6 +90,8 @@ BAD = [
     (("health", "tampp"), "unknown service 'tampp'. Did you mean 'tamp'?"),
     (("bench", "rcp"), "'rcp' is not built yet"),
     (("run", "go", "--namespace", "a/b"), "namespace"),
+    (("run", "go", "--condition", "blind"), "argument --condition: invalid choice: 'blind'"),
+    (("run", "go", "--seed", "one"), "argument --seed: invalid int value: 'one'"),
 ]
 
 
@@ -109,6 +115,9 @@ def test_an_invalid_task_file_is_one_line_with_what_is_wrong(cli, tmp_path):
 def test_task_ids_are_case_insensitive():
     assert find_task("pp3") == find_task("PP3") and find_task("pp3").stem == "PP3"
     assert find_task(" wk1 ").stem == "WK1"
+    # pigey eval: an id in any case is that task (not every task of its prefix); a prefix is still a prefix
+    assert [t.id for t in select_tasks("pp3,Er1")] == ["PP3", "ER1"]
+    assert [t.id for t in select_tasks("pp")] == ["PP1", "PP2", "PP3", "PP4"]
 
 
 @pytest.mark.parametrize(
