@@ -19,7 +19,9 @@ placement, perturbations and predicates as ``pigey run`` and ``pigey eval``.
 - **Seeding**: ``reset(seed=s)`` places the scene's objects and fires its perturbations with seed ``s``
   (the trial seed of ``pigey eval``); without a seed one is drawn from the env's generator.
 
-The predicate is ground truth: fine for a learning signal, never shown to the orchestrator.
+Perturbations fire as in ``pigey run``, on the same triggers. A demonstration (the LM tasks) advances one
+move per observation, as it does per Perceive there; since every step observes, it plays over the first
+few steps. The predicate is ground truth: fine for a learning signal, never shown to the orchestrator.
 """
 
 from __future__ import annotations
