@@ -1,7 +1,7 @@
 # Two commands on a fresh machine:
 #   make demo   set up, then run the main job
 #   make test   set up, then run the test suite (what CI runs)
-.PHONY: setup setup-test demo smoke test test-slow bench lint clean
+.PHONY: setup setup-test setup-libero demo smoke test test-slow bench bench-libero eval-libero libero-bridge lint clean
 
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -23,6 +23,19 @@ smoke: setup
 setup-test:
 	@bash scripts/setup.sh --test
 
+# LIBERO-PRO: .venv-libero (its own MuJoCo 3 environment), the bridge served from it, the benchmark.
+setup-libero:
+	@bash scripts/setup.sh --libero
+
+libero-bridge: setup-libero
+	PIGEY_ROBOT_BACKEND=libero .venv-libero/bin/pigey serve robot_bridge
+
+eval-libero: setup-libero
+	$(VENV)/bin/pigey eval --suite libero-pro --trials 1 --out runs/libero-pro
+
+bench-libero: setup-libero
+	$(VENV)/bin/pigey bench libero --json
+
 test: setup-test
 	$(PY) -m pytest -m "not slow" $(XDIST) $(PYTEST_FLAGS)
 
@@ -33,7 +46,7 @@ bench: setup
 	for target in rpc sim perception tamp vla episode parser; do $(VENV)/bin/pigey bench $$target --json; done
 
 clean:
-	rm -rf $(VENV) .pytest_cache
+	rm -rf $(VENV) .venv-libero .pytest_cache
 
 lint: setup
 	$(VENV)/bin/ruff check protocol pigey services apps tests

@@ -141,6 +141,7 @@ BENCHMARKS: dict[str, str] = {
     "vla": "apps.bench.vla:run_vla_bench",
     "episode": "apps.bench.episode:run_episode_bench",
     "parser": "apps.bench.parser:run_parser_bench",
+    "libero": "apps.bench.libero:run_libero_bench",
 }
 
 
@@ -437,7 +438,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--suites",
         metavar="NAMES",
-        help="libero-pro: comma list of object_swap, object_task, spatial_swap, spatial_task, goal_swap, goal_task [all]",
+        help="libero-pro: comma list of object_swap, object_task, spatial_swap, spatial_task, goal_swap, "
+        "goal_task [all]",
     )
     p.add_argument("--libero-tasks", metavar="INDICES", help="libero-pro: comma list of task indices 0-9 [all]")
     p.add_argument("--libero-python", metavar="PATH", help="libero-pro: the interpreter of .venv-libero [the repo's]")
@@ -455,23 +457,24 @@ def build_parser() -> argparse.ArgumentParser:
 
 def typed_errors() -> tuple[type[Exception], ...]:
     """The root exception of every package the CLI reaches (each error the code raises on purpose): these
-    print one line and exit 2; anything else is a bug and keeps its traceback."""
-    from pigey.kinematics.errors import KinematicsError
-    from pigey.task import PredicateError, SceneError
-    from services.orchestrator.errors import OrchestratorError
-    from services.perception.errors import PerceptionError
-    from services.tamp.errors import TampError
+    print one line and exit 2; anything else is a bug and keeps its traceback.
 
-    return (
-        PigeyError,
-        PigeyProtocolError,
-        SceneError,
-        PredicateError,
-        KinematicsError,
-        OrchestratorError,
-        PerceptionError,
-        TampError,
-    )
+    A package that does not import here (the LIBERO environment has no pinocchio or OMPL) cannot raise
+    either, so it is left out rather than stopping ``pigey serve robot_bridge`` there."""
+    roots: list[type[Exception]] = [PigeyError, PigeyProtocolError]
+    for module, name in (
+        ("pigey.task", "SceneError"),
+        ("pigey.task", "PredicateError"),
+        ("pigey.kinematics.errors", "KinematicsError"),
+        ("services.orchestrator.errors", "OrchestratorError"),
+        ("services.perception.errors", "PerceptionError"),
+        ("services.tamp.errors", "TampError"),
+    ):
+        try:
+            roots.append(getattr(importlib.import_module(module), name))
+        except ImportError:
+            continue
+    return tuple(roots)
 
 
 def one_line(exc: BaseException) -> str:

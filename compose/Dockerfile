@@ -20,5 +20,9 @@ RUN apt-get update -qq \
 ARG WITH_TORCH=0
 RUN if [ "$WITH_TORCH" = "1" ]; then .venv/bin/pip install --no-deps -r requirements-torch.lock; fi
 
+# The LIBERO-PRO robot bridge's image (docker-compose.libero.yml) also builds .venv-libero.
+ARG WITH_LIBERO=0
+RUN if [ "$WITH_LIBERO" = "1" ]; then bash scripts/setup.sh --libero && rm -rf /root/.cache; fi
+
 ENTRYPOINT ["pigey"]
 CMD ["--help"]

@@ -12,7 +12,12 @@ import yaml
 
 COMPOSE = Path(__file__).resolve().parents[1] / "compose"
 BASE = COMPOSE / "docker-compose.yml"
-OVERRIDES = [None, COMPOSE / "docker-compose.gpu.yml", COMPOSE / "docker-compose.robot.yml"]
+OVERRIDES = [
+    None,
+    COMPOSE / "docker-compose.gpu.yml",
+    COMPOSE / "docker-compose.robot.yml",
+    COMPOSE / "docker-compose.libero.yml",
+]
 PIGEY_SERVICES = ("robot_bridge", "perception", "tamp", "vla_server", "orchestrator")
 
 
@@ -36,7 +41,7 @@ def config(tmp_path: Path, override: Path | None) -> dict:
     )
 
 
-@pytest.mark.parametrize("override", OVERRIDES, ids=["base", "gpu", "robot"])
+@pytest.mark.parametrize("override", OVERRIDES, ids=["base", "gpu", "robot", "libero"])
 def test_every_compose_combination_validates(tmp_path, override):
     services = config(tmp_path, override)["services"]
     assert {"router", *PIGEY_SERVICES} <= set(services)

@@ -213,8 +213,9 @@ def run_libero_eval(config: RuntimeConfig, options: LiberoOptions) -> dict[str, 
     ]
     if options.max_episodes is not None:
         pending = pending[: options.max_episodes]
-    progress = Progress(len(pending), len(cases) * len(options.conditions) * options.trials - len(pending),
-                        enabled=options.progress)
+    progress = Progress(
+        len(pending), len(cases) * len(options.conditions) * options.trials - len(pending), enabled=options.progress
+    )
     started = time.monotonic()
     if pending:
         jobs: queue.Queue[Job] = queue.Queue()
@@ -304,7 +305,9 @@ def render_markdown(results: dict[str, Any]) -> str:
         cells = []
         for suite in SUITES:
             v = row["suites"].get(suite)
-            cells.append("–" if v is None else f"{100 * v['successes'] / v['episodes']:.0f} ({v['successes']}/{v['episodes']})")
+            cells.append(
+                "–" if v is None else f"{100 * v['successes'] / v['episodes']:.0f} ({v['successes']}/{v['episodes']})"
+            )
         mean = "–" if row["mean"] is None else f"{row['mean']:.1f}"
         label = f"ours, {cond}: {results['reasoner']} + {results['vla_backend']} VLA"
         lines.append(f"| {label} | " + " | ".join(cells) + f" | {mean} |")

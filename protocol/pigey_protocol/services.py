@@ -117,11 +117,19 @@ class robot_bridge:
         simulator_only=True,
     )
     LIBERO_TASK = MethodSpec(
-        "libero_task", Empty, rb.LiberoTaskReply, "The LIBERO task reset to (libero backend only).", 5.0,
+        "libero_task",
+        Empty,
+        rb.LiberoTaskReply,
+        "The LIBERO task reset to (libero backend only).",
+        5.0,
         simulator_only=True,
     )
     LIBERO_SUCCESS = MethodSpec(
-        "libero_success", Empty, rb.LiberoSuccessReply, "LIBERO's own success check (libero backend only).", 10.0,
+        "libero_success",
+        Empty,
+        rb.LiberoSuccessReply,
+        "LIBERO's own success check (libero backend only).",
+        10.0,
         simulator_only=True,
     )
     SPEC = _service(

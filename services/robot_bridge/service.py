@@ -73,8 +73,9 @@ def build_libero(context: ServiceContext) -> RobotBridgeCore:
             "and serve it with .venv-libero/bin/pigey serve robot_bridge (make libero-bridge)"
         ) from None
     settings = context.settings.robot_bridge
-    return LiberoBridgeCore(LiberoRobot(settings.libero_scene, width=settings.libero_image_size,
-                                        height=settings.libero_image_size))
+    return LiberoBridgeCore(
+        LiberoRobot(settings.libero_scene, width=settings.libero_image_size, height=settings.libero_image_size)
+    )
 
 
 def build(context: ServiceContext) -> RobotBridgeCore:

@@ -40,13 +40,16 @@ HOLLOW_MAX_HEIGHT_M = 0.08  # wide objects lower than this are taken by the rim
 POSITION_TOLERANCE_M = 0.008
 SERVO_GAIN = 0.6  # fraction of the remaining error commanded per control step
 SERVO_MAX_STEP_S = 8.0  # give up a straight-line move after this much robot time
-GRIPPER_STEPS = 15  # control steps for the fingers to open or close
+GRIPPER_STEPS = 15
+STALL_STEPS, STALL_M = 6, 0.002  # under 2 mm in 6 control steps: the TCP has stopped
+STALL_NEAR_M = 0.03  # stopped this close to the target (a load the controller holds short): arrived
 
 
 @dataclasses.dataclass(frozen=True)
 class _Held:
     label: str
     bottom_below_tcp_m: float  # the held object's bottom, this far below the TCP
+    centre_from_tcp_xy_m: tuple[float, float] = (0.0, 0.0)  # its centre, this far from the TCP (a rim grasp)
 
 
 class AnalyticTampCore(TampCore):
@@ -114,7 +117,8 @@ class AnalyticTampCore(TampCore):
                 f"the fingers closed on nothing (gap {run.state.gripper_aperture_m * 1000:.1f} mm); "
                 f"{request.label!r} may have moved or slipped: Perceive and retry",
             )
-        self._held_analytic = _Held(request.label, tcp_z - bottom)
+        offset = centre[:2] - grasp_xy
+        self._held_analytic = _Held(request.label, tcp_z - bottom, (float(offset[0]), float(offset[1])))
         return f"holding {request.label!r} ({kind} grasp, {run.state.gripper_aperture_m * 1000:.0f} mm)"
 
     def _drop_above(self, request: DropAboveRequest, run: _Run) -> str:
@@ -136,10 +140,12 @@ class AnalyticTampCore(TampCore):
             drop = centre[:2] + np.array([request.dx_m, request.dy_m])
             surface = float(centre[2] + extents[2] / 2)
             where = f"over {request.target_label!r}"
+        drop = drop - np.asarray(held.centre_from_tcp_xy_m)  # the held object's centre over the drop point
         carry_z = max(surface + CARRY_ABOVE_M + held.bottom_below_tcp_m, float(tcp[2]))
         self._servo(run, [tcp[0], tcp[1], carry_z], closed=True, what="lift")
         self._servo(run, [*drop, carry_z], closed=True, what="carry")
-        self._servo(run, [*drop, surface + DROP_CLEARANCE_M + held.bottom_below_tcp_m], closed=True, what="lower")
+        lowest = surface + DROP_CLEARANCE_M + held.bottom_below_tcp_m
+        self._servo(run, [*drop, lowest], closed=True, what="lower", until_contact=True)
         self._gripper(run, closed=False)
         self._servo(run, [*drop, carry_z], closed=False, what="retreat")
         self._held_analytic = None
@@ -156,18 +162,27 @@ class AnalyticTampCore(TampCore):
         )
         run.state = reply.state
 
-    def _servo(self, run: _Run, target, *, closed: bool, what: str) -> None:
-        """Move the TCP in a straight line to ``target`` (base frame, m), the fingers held open or closed."""
+    def _servo(self, run: _Run, target, *, closed: bool, what: str, until_contact: bool = False) -> None:
+        """Move the TCP in a straight line to ``target`` (base frame, m), the fingers held open or closed.
+
+        ``until_contact``: a move that stalls (the held object has come to rest on the surface below)
+        has arrived, rather than failed."""
         limits = self._limits_reply()
         target = np.asarray(target, dtype=float)
         lo, hi = np.asarray(limits.workspace_min_m) + 0.005, np.asarray(limits.workspace_max_m) - 0.005
         target = np.clip(target, lo, hi)
         speed = self._speed_at_one(limits)
+        recent: list[np.ndarray] = []
         for _ in range(int(SERVO_MAX_STEP_S * limits.control_hz)):
             self._check_cancel()
-            error = target - np.asarray(run.state.ee_pose.position)
+            position = np.asarray(run.state.ee_pose.position)
+            error = target - position
             if np.linalg.norm(error) < POSITION_TOLERANCE_M:
                 return
+            recent = [*recent[-(STALL_STEPS - 1) :], position]
+            stalled = len(recent) == STALL_STEPS and np.linalg.norm(recent[-1] - recent[0]) < STALL_M
+            if stalled and (until_contact or np.linalg.norm(error) < STALL_NEAR_M):
+                return  # resting on the surface, or as close as the controller gets under the load
             # command the velocity that would cover SERVO_GAIN of the error in one control period
             self._step(run, SERVO_GAIN * error * limits.control_hz / speed, closed)
         raise _Failed(

@@ -48,7 +48,7 @@ LABELS = yaml.safe_load((pathlib.Path(__file__).with_name("labels.yaml")).read_t
 
 
 def label_for(name: str) -> str:
-    """``"akita_black_bowl_2"`` -> ``"black bowl"``; unlisted categories: ``"alphabet_soup_1"`` -> ``"alphabet soup"``."""
+    """``"akita_black_bowl_2"`` -> ``"black bowl"``; unlisted: ``"alphabet_soup_1"`` -> ``"alphabet soup"``."""
     category = re.sub(r"_\d+$", "", name)
     return LABELS.get(category, category.replace("_", " "))
 
