@@ -5,8 +5,8 @@ The core talks to ``robot_bridge`` and ``perception`` through the process's serv
 ``PIGEY_TAMP_BACKEND`` (``ompl``, the default: pinocchio IK + OMPL RRTConnect + a MuJoCo collision
 model of the robot and the perceived objects; or ``analytic``: closed-loop cartesian servoing from
 above, no arm model, the paper's LIBERO-PRO grasp controller, :mod:`services.tamp.analytic`) and
-``PIGEY_TAMP_TABLE_Z`` (the table top's height in the base frame, metres; set it for a real robot mounted above or below it).
-The same planner serves the simulator and a real robot.
+``PIGEY_TAMP_TABLE_Z`` (the table top's height in the base frame, metres; set it for a real robot
+mounted above or below it). The same planner serves the simulator and a real robot.
 """
 
 from __future__ import annotations
