@@ -124,6 +124,21 @@ class RuntimeSettings(_Group):
     jsonl_port: int | None = setting(
         None, "JSON-lines port, 0 = any free (unset: per service, 7611-7615)", env="PIGEY_JSONL_PORT", unit="port"
     )
+    jsonl_token: str | None = setting(
+        None,
+        "JSON-lines shared secret: servers answer only requests carrying it, clients send it (required off loopback)",
+        env="PIGEY_JSONL_TOKEN",
+        secret=True,
+    )
+    jsonl_max_connections: int = setting(
+        64, "JSON-lines clients served at once per service (one more gets busy)", env="PIGEY_JSONL_MAX_CONNECTIONS"
+    )
+    jsonl_idle_timeout_s: float = setting(
+        300.0,
+        "a JSON-lines connection with nothing in flight is closed after this long without a request, 0 = never",
+        env="PIGEY_JSONL_IDLE_TIMEOUT_S",
+        unit="s",
+    )
     endpoint_robot_bridge: str | None = setting(
         None, "how clients reach robot_bridge: zenoh or jsonl://HOST:PORT", env="PIGEY_ENDPOINT_ROBOT_BRIDGE"
     )

@@ -9,7 +9,7 @@ import pytest
 from pigey_protocol.server import ServiceServer
 from pigey_protocol.services import tamp
 from pigey_protocol.testing import serve_in_thread
-from pigey_protocol.transport import JsonLinesServerTransport
+from pigey_protocol.transport import InsecureBind, JsonLinesClientTransport, JsonLinesServerTransport
 from test_rpc_contract import TampCore
 
 
@@ -99,3 +99,54 @@ def test_client_disconnecting_mid_call_does_not_hurt_the_server(jsonl_server):
     fresh.send(b'{"id": 2, "method": "pick", "params": {"label": "cup"}}\n')
     assert fresh.recv()["result"]["success"] is True
     fresh.close()
+
+
+def _serve(**kw):
+    transport = JsonLinesServerTransport("127.0.0.1", 0, max_payload_bytes=64 * 1024, **kw)
+    return transport, serve_in_thread(ServiceServer(tamp.SPEC, TampCore(), [transport], namespace="wire"))
+
+
+def test_a_non_loopback_bind_without_a_shared_secret_is_refused():
+    with pytest.raises(InsecureBind, match="PIGEY_JSONL_TOKEN"):
+        JsonLinesServerTransport("0.0.0.0", 0)
+    JsonLinesServerTransport("0.0.0.0", 0, token="a-long-shared-secret")  # with one it may
+
+
+def test_with_a_token_only_requests_that_carry_it_are_answered():
+    transport, serving = _serve(token="a-long-shared-secret")
+    with serving:
+        c = LineClient(transport.port)
+        c.send(b'{"id": 1, "method": "health"}\n')
+        reply = c.recv()
+        assert reply["error"]["code"] == "refused" and "token" in reply["error"]["message"]
+        c.send(b'{"id": 2, "method": "health", "token": "a-long-shared-secret"}\n')
+        assert c.recv()["result"]["service"] == "tamp"
+        for i in range(3):  # MAX_AUTH_FAILURES wrong tokens in a row: the connection is closed
+            c.send(b'{"id": %d, "method": "health", "token": "wrong"}\n' % (10 + i))
+            assert c.recv()["error"]["code"] == "refused"
+        assert c.reader.readline() == b""
+        c.close()
+        client = JsonLinesClientTransport("127.0.0.1", transport.port, token="a-long-shared-secret")
+        ok, _ = client.call("tamp", "health", b"{}", 5.0)
+        client.close()
+        assert ok
+
+
+def test_connections_beyond_the_cap_get_busy_and_idle_ones_are_closed():
+    transport, serving = _serve(max_connections=3, idle_timeout_s=1.0)
+    with serving:
+        held = [LineClient(transport.port) for _ in range(3)]
+        for i, c in enumerate(held):  # each one served
+            c.send(b'{"id": %d, "method": "health"}\n' % i)
+            assert c.recv()["result"]["service"] == "tamp"
+        extra = LineClient(transport.port)
+        assert extra.recv()["error"]["code"] == "busy" and extra.reader.readline() == b""
+        extra.close()
+        for c in held:  # idle past 1 s: closed by the server (the read ends), generously bounded
+            c.sock.settimeout(20)
+            assert c.reader.readline() == b""
+            c.close()
+        after = LineClient(transport.port)  # the slots are free again
+        after.send(b'{"id": 9, "method": "health"}\n')
+        assert after.recv()["result"]["service"] == "tamp"
+        after.close()

@@ -19,6 +19,7 @@ from pigey_protocol.transport.base import DEFAULT_MAX_PAYLOAD_BYTES
 from pigey_protocol.transport.zenoh import ZenohConfig, ZenohConfigError
 
 from ..errors import ConfigError
+from ..security import check_secret
 from ..settings import RuntimeSettings
 
 TRANSPORTS = ("zenoh", "jsonl")
@@ -53,6 +54,9 @@ class RuntimeConfig:
     transports: tuple[str, ...] = ("zenoh",)
     jsonl_host: str = "127.0.0.1"
     jsonl_port: int | None = None  # None: the service's default port
+    jsonl_token: str | None = dataclasses.field(default=None, repr=False)  # shared secret; never printed
+    jsonl_max_connections: int = 64
+    jsonl_idle_timeout_s: float | None = 300.0  # None: never
     endpoints: Mapping[str, Endpoint] = dataclasses.field(default_factory=dict)
     max_payload_bytes: int = DEFAULT_MAX_PAYLOAD_BYTES
     log_level: str = "info"
@@ -73,10 +77,14 @@ class RuntimeConfig:
             "PIGEY_ZENOH_LISTEN": ",".join(self.zenoh.listen),
             "PIGEY_TRANSPORTS": ",".join(self.transports),
             "PIGEY_JSONL_HOST": self.jsonl_host,
+            "PIGEY_JSONL_MAX_CONNECTIONS": str(self.jsonl_max_connections),
+            "PIGEY_JSONL_IDLE_TIMEOUT_S": str(self.jsonl_idle_timeout_s or 0),
             "PIGEY_MAX_PAYLOAD_BYTES": str(self.max_payload_bytes),
             "PIGEY_LOG_LEVEL": self.log_level,
             "PIGEY_LOG_FORMAT": self.log_format,
         }
+        if self.jsonl_token:
+            env["PIGEY_JSONL_TOKEN"] = self.jsonl_token
         if self.zenoh.config_file:
             env["PIGEY_ZENOH_CONFIG"] = self.zenoh.config_file
         for service, endpoint in self.endpoints.items():
@@ -181,6 +189,9 @@ def load_config(args: argparse.Namespace | None = None, env: Mapping[str, str] |
         transports=transports,
         jsonl_host=pick("jsonl_host", s.jsonl_host) or "127.0.0.1",
         jsonl_port=port_value,
+        jsonl_token=check_secret("PIGEY_JSONL_TOKEN", s.jsonl_token),
+        jsonl_max_connections=_in_range(s.jsonl_max_connections, "PIGEY_JSONL_MAX_CONNECTIONS", 1, 100_000),
+        jsonl_idle_timeout_s=s.jsonl_idle_timeout_s if s.jsonl_idle_timeout_s > 0 else None,
         endpoints=endpoints,
         max_payload_bytes=max_payload,
         log_level=log_level,

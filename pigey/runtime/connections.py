@@ -40,7 +40,10 @@ class ServiceConnections:
         endpoint = self.config.endpoint_for(spec.name)
         if endpoint.kind == "jsonl":
             transport = JsonLinesClientTransport(
-                endpoint.host, endpoint.port, max_payload_bytes=self.config.max_payload_bytes
+                endpoint.host,
+                endpoint.port,
+                max_payload_bytes=self.config.max_payload_bytes,
+                token=self.config.jsonl_token,
             )
         else:
             transport = ZenohClientTransport(

@@ -18,9 +18,10 @@ from typing import Any
 
 from pigey_protocol import ServiceServer
 from pigey_protocol.services import service_spec
-from pigey_protocol.transport import JsonLinesServerTransport, ZenohServerTransport, open_session
+from pigey_protocol.transport import InsecureBind, JsonLinesServerTransport, ZenohServerTransport, open_session
 from pigey_protocol.transport.base import ServerTransport
 
+from ..errors import ConfigError
 from ..settings import RuntimeSettings
 from .config import RuntimeConfig
 from .connections import ServiceConnections
@@ -50,11 +51,18 @@ def run_service(
         if session is not None:
             transports.append(ZenohServerTransport(session, max_payload_bytes=config.max_payload_bytes))
         if "jsonl" in config.transports:
-            transports.append(
-                JsonLinesServerTransport(
-                    config.jsonl_host, config.jsonl_port_for(service), max_payload_bytes=config.max_payload_bytes
+            try:
+                jsonl = JsonLinesServerTransport(
+                    config.jsonl_host,
+                    config.jsonl_port_for(service),
+                    max_payload_bytes=config.max_payload_bytes,
+                    token=config.jsonl_token,
+                    max_connections=config.jsonl_max_connections,
+                    idle_timeout_s=config.jsonl_idle_timeout_s,
                 )
-            )
+            except InsecureBind as exc:
+                raise ConfigError(str(exc)) from None
+            transports.append(jsonl)
         server = ServiceServer(spec, core, transports, namespace=config.namespace)
         if install_signals and threading.current_thread() is threading.main_thread():
             _install_stop_signals(server)

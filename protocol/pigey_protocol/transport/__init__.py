@@ -1,7 +1,7 @@
 """Transports: zenoh (default, msgpack) and JSON lines over TCP. Same client/server API."""
 
 from .base import ClientTransport, IncomingCall, ServerTransport
-from .jsonl import JsonLinesClientTransport, JsonLinesServerTransport
+from .jsonl import InsecureBind, JsonLinesClientTransport, JsonLinesServerTransport, is_loopback
 from .zenoh import (
     ZenohClientTransport,
     ZenohConfig,
@@ -14,6 +14,7 @@ from .zenoh import (
 __all__ = [
     "ClientTransport",
     "IncomingCall",
+    "InsecureBind",
     "JsonLinesClientTransport",
     "JsonLinesServerTransport",
     "ServerTransport",
@@ -21,6 +22,7 @@ __all__ = [
     "ZenohConfig",
     "ZenohConfigError",
     "ZenohServerTransport",
+    "is_loopback",
     "live_services",
     "open_session",
 ]

@@ -1,6 +1,6 @@
 """JSON lines over TCP: one JSON object per line, for clients that cannot run zenoh.
 
-Request::  {"id": 7, "method": "pick", "params": {"label": "cup"}, "timeout_ms": 30000, "service": "tamp"}
+Request::  {"id": 7, "method": "pick", "params": {"label": "cup"}, "timeout_ms": 30000, "service": "tamp", "token": "…"}
 Reply::    {"id": 7, "result": {...}}   or   {"id": 7, "error": {"code": "...", "message": "...", "retryable": false}}
 
 ``params`` defaults to ``{}``; ``service`` and ``timeout_ms`` are optional. Several requests
@@ -9,23 +9,62 @@ order. A line that is not a valid envelope is answered with ``"id": null`` and `
 a line over the size limit is answered with ``too_large`` and the connection is closed (the
 stream cannot be resynchronised). Arrays travel as ``{"__ndarray__": true, "dtype", "shape",
 "data": base64}``.
+
+Resources and access: a server with a shared secret (``token``) answers only requests whose
+``token`` matches (others get ``refused``; the connection is closed after
+:data:`MAX_AUTH_FAILURES`), and refuses to listen beyond loopback without one. At most
+``max_connections`` clients are served at once (one more gets ``busy`` and is closed), and a
+connection with nothing in flight that sends no complete line for ``idle_timeout_s`` seconds is
+closed.
 """
 
 from __future__ import annotations
 
+import hmac
+import ipaddress
 import itertools
 import logging
 import socket
 import threading
+import time
 from typing import Any
 
 import msgspec
 
 from ..codec import JSON
-from ..errors import BadRequest, NotFound, RpcError, RpcTimeout, TooLarge, Unavailable
+from ..errors import (
+    BadRequest,
+    Busy,
+    NotFound,
+    PigeyProtocolError,
+    Refused,
+    RpcError,
+    RpcTimeout,
+    TooLarge,
+    Unavailable,
+)
 from .base import DEFAULT_MAX_PAYLOAD_BYTES, ClientTransport, IncomingCall, OnCall, ServerTransport
 
 log = logging.getLogger(__name__)
+
+DEFAULT_MAX_CONNECTIONS = 64
+DEFAULT_IDLE_TIMEOUT_S = 300.0
+MAX_AUTH_FAILURES = 3
+
+
+class InsecureBind(PigeyProtocolError):
+    """A JSON-lines server was asked to listen beyond loopback without a shared secret."""
+
+
+def is_loopback(host: str) -> bool:
+    """True for ``localhost`` and loopback addresses; a host name counts as exposed (it may resolve anywhere)."""
+    bare = host.strip("[]").lower()
+    if bare == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(bare).is_loopback
+    except ValueError:
+        return False
 
 
 class _RequestEnvelope(msgspec.Struct, forbid_unknown_fields=True):
@@ -34,6 +73,7 @@ class _RequestEnvelope(msgspec.Struct, forbid_unknown_fields=True):
     params: msgspec.Raw = msgspec.Raw(b"{}")
     timeout_ms: int | None = None
     service: str | None = None
+    token: str | None = None
 
 
 _ABSENT = msgspec.Raw(b"")
@@ -62,6 +102,9 @@ class _Connection:
         self.server = server
         self.write_lock = threading.Lock()
         self.closed = False
+        self.in_flight = 0  # calls dispatched and not yet answered
+        self.last_active = time.monotonic()
+        self.auth_failures = 0
 
     def send(self, data: bytes) -> None:
         with self.write_lock:
@@ -76,35 +119,81 @@ class _Connection:
         self.send(_reply_line(request_id, b"error", JSON.encode(err.to_reply())))
 
     def serve(self) -> None:
-        limit = self.server.max_payload_bytes
-        reader = self.sock.makefile("rb", buffering=1 << 16)
+        """Read lines until EOF, an oversize line, too many bad tokens, or the idle timeout."""
+        server = self.server
+        limit, idle = server.max_payload_bytes, server.idle_timeout_s
+        buf, scanned = bytearray(), 0
+        self.sock.settimeout(idle)
         try:
-            while not self.server.stopping:
-                line = reader.readline(limit + 1)
-                if not line:
-                    break
-                if len(line) > limit and not line.endswith(b"\n"):
+            while not server.stopping and not self.closed:
+                newline = buf.find(b"\n", scanned)
+                if newline >= 0:
+                    line = bytes(buf[: newline + 1])
+                    del buf[: newline + 1]
+                    scanned = 0
+                    if len(line) > limit + 1:
+                        self.error(None, TooLarge(f"line exceeds the {limit}-byte limit; closing the connection"))
+                        break
+                    self.last_active = time.monotonic()
+                    if line.strip() and not self._handle(line):
+                        break
+                    continue
+                scanned = len(buf)
+                if len(buf) > limit:
                     self.error(None, TooLarge(f"line exceeds the {limit}-byte limit; closing the connection"))
                     break
-                if line.strip():
-                    self._handle(line)
+                try:
+                    chunk = self.sock.recv(1 << 16)
+                except TimeoutError:
+                    chunk = None
+                if chunk == b"":
+                    if buf.strip():
+                        self._handle(bytes(buf))
+                    break
+                if chunk:
+                    buf += chunk
+                if idle is not None and self.idle_for() > idle:
+                    log.info("closing an idle JSON-lines connection to %s", server.service)
+                    break
         except OSError:
             pass
         finally:
             self.close()
 
-    def _handle(self, line: bytes) -> None:
+    def idle_for(self) -> float:
+        """Seconds since the last complete line or reply, 0 while a call is in flight."""
+        with self.write_lock:
+            return 0.0 if self.in_flight else time.monotonic() - self.last_active
+
+    def _handle(self, line: bytes) -> bool:
+        """Dispatch one line; False when the connection must close (too many bad tokens)."""
         try:
             env = _decode_request(line)
         except (msgspec.ValidationError, msgspec.DecodeError) as exc:
             self.error(_guess_id(line), BadRequest(f"invalid JSON-lines request: {exc}"))
-            return
+            return True
+        expected = self.server.token
+        if expected is not None and not hmac.compare_digest((env.token or "").encode(), expected.encode()):
+            self.auth_failures += 1
+            self.error(env.id, Refused('missing or wrong token: send the server\'s shared secret as "token"'))
+            return self.auth_failures < MAX_AUTH_FAILURES
+        self.auth_failures = 0  # counted in a row
         if env.service is not None and env.service != self.server.service:
             self.error(env.id, NotFound(f"this endpoint serves {self.server.service!r}, not {env.service!r}"))
-            return
+            return True
         timeout_s = env.timeout_ms / 1000.0 if env.timeout_ms is not None and env.timeout_ms >= 0 else None
         assert self.server.on_call is not None
+        with self.write_lock:
+            self.in_flight += 1
         self.server.on_call(_JsonlCall(self, env.id, env.method, bytes(env.params), timeout_s))
+        return True
+
+    def answered(self, data: bytes) -> None:
+        """Send one call's reply and count it done."""
+        with self.write_lock:
+            self.in_flight -= 1
+            self.last_active = time.monotonic()
+        self.send(data)
 
     def close(self) -> None:
         with self.write_lock:
@@ -133,22 +222,46 @@ class _JsonlCall(IncomingCall):
         self._id = request_id
 
     def reply_ok(self, payload: bytes) -> None:
-        self._conn.send(_reply_line(self._id, b"result", payload))
+        self._conn.answered(_reply_line(self._id, b"result", payload))
 
     def reply_error(self, payload: bytes) -> None:
-        self._conn.send(_reply_line(self._id, b"error", payload))
+        self._conn.answered(_reply_line(self._id, b"error", payload))
 
 
 class JsonLinesServerTransport(ServerTransport):
-    """Listens on ``host:port`` (port 0 picks a free one; see :meth:`port`)."""
+    """Listens on ``host:port`` (port 0 picks a free one; see :meth:`port`).
+
+    ``token``: the shared secret every request must carry (required off loopback; :class:`InsecureBind`
+    otherwise); ``max_connections``: clients served at once; ``idle_timeout_s``: a connection with
+    nothing in flight is closed after this many seconds without a complete line (None: never).
+    """
 
     codec = JSON
     kind = "jsonl"
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 0, *, max_payload_bytes: int = DEFAULT_MAX_PAYLOAD_BYTES):
+    def __init__(
+        self,
+        host: str = "127.0.0.1",
+        port: int = 0,
+        *,
+        max_payload_bytes: int = DEFAULT_MAX_PAYLOAD_BYTES,
+        token: str | None = None,
+        max_connections: int = DEFAULT_MAX_CONNECTIONS,
+        idle_timeout_s: float | None = DEFAULT_IDLE_TIMEOUT_S,
+    ):
+        if not token and not is_loopback(host):
+            raise InsecureBind(
+                f"refusing to serve JSON lines on {host!r} without a shared secret: anyone who reaches it could "
+                'call the service. Set PIGEY_JSONL_TOKEN (clients send it as "token") or bind 127.0.0.1.'
+            )
+        if max_connections < 1:
+            raise ValueError("max_connections must be at least 1")
         self.host = host
         self.requested_port = port
         self.max_payload_bytes = max_payload_bytes
+        self.token = token or None
+        self.max_connections = max_connections
+        self.idle_timeout_s = idle_timeout_s
         self.service = ""
         self.on_call: OnCall | None = None
         self.stopping = False
@@ -180,11 +293,20 @@ class JsonLinesServerTransport(ServerTransport):
                 continue
             except OSError:
                 break
-            sock.settimeout(None)
             sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
             conn = _Connection(sock, self)
             with self._lock:
-                self._conns.add(conn)
+                full = len(self._conns) >= self.max_connections
+                if not full:
+                    self._conns.add(conn)
+            if full:
+                log.warning(
+                    "refused a JSON-lines connection to %s: %d already open", self.service, self.max_connections
+                )
+                sock.settimeout(1.0)
+                conn.error(None, Busy(f"{self.max_connections} connections are open (the limit); try again later"))
+                conn.close()
+                continue
             threading.Thread(target=conn.serve, name=f"jsonl-conn-{self.service}", daemon=True).start()
 
     def forget(self, conn: _Connection) -> None:
@@ -226,9 +348,11 @@ class JsonLinesClientTransport(ClientTransport):
         *,
         connect_timeout_s: float = 2.0,
         max_payload_bytes: int = DEFAULT_MAX_PAYLOAD_BYTES,
+        token: str | None = None,
     ) -> None:
         self.host = host
         self.port = port
+        self._token = b',"token":' + _encode_json(token) if token else b""
         self._connect_timeout = connect_timeout_s
         self._max_payload = max_payload_bytes
         self._ids = itertools.count(1)
@@ -302,8 +426,8 @@ class JsonLinesClientTransport(ClientTransport):
         with self._lock:
             self._pending[request_id] = pending
         line = (
-            b'{"id":%d,"service":%s,"method":%s,"timeout_ms":%d,"params":'
-            % (request_id, _encode_json(service), _encode_json(method), int(timeout_s * 1000))
+            b'{"id":%d,"service":%s,"method":%s,"timeout_ms":%d%s,"params":'
+            % (request_id, _encode_json(service), _encode_json(method), int(timeout_s * 1000), self._token)
             + payload
             + b"}\n"
         )
@@ -338,4 +462,4 @@ class JsonLinesClientTransport(ClientTransport):
             self._drop_connection(sock)
 
 
-__all__ = ["JsonLinesClientTransport", "JsonLinesServerTransport"]
+__all__ = ["InsecureBind", "JsonLinesClientTransport", "JsonLinesServerTransport", "is_loopback"]
