@@ -265,6 +265,18 @@ class OrchestratorSettings(_Group):
     max_queued: int = setting(
         16, "episodes that may wait behind the running one (more get 429)", env="PIGEY_MAX_QUEUED", unit="episodes"
     )
+    http_max_connections: int = setting(
+        100, "HTTP connections served at once (requests beyond get 503)", env="PIGEY_HTTP_MAX_CONNECTIONS"
+    )
+    http_header_timeout_s: float = setting(
+        10.0,
+        "a request's headers must arrive within this long, else the connection is closed",
+        env="PIGEY_HTTP_HEADER_TIMEOUT_S",
+        unit="s",
+    )
+    http_keepalive_s: int = setting(
+        5, "an idle keep-alive HTTP connection is closed after this long", env="PIGEY_HTTP_KEEPALIVE_S", unit="s"
+    )
 
 
 class ReasonerSettings(_Group):

@@ -236,8 +236,18 @@ def test_a_token_is_required_on_every_api_route_when_configured(harness):
         assert wrong.status_code == 403 and wrong.json()["detail"] == "invalid token", path
         assert bare.request(method, path, headers={"Authorization": "Basic abc"}).status_code == 401
     assert bare.get("/v1/episodes", headers={"Authorization": f"Bearer {TOKEN}"}).status_code == 200
-    assert bare.get("/v1/episodes", params={"access_token": TOKEN}).status_code == 200  # EventSource, <img>
-    assert bare.get("/v1/episodes", params={"access_token": "wrong"}).status_code == 403
+    assert bare.get("/v1/episodes", params={"access_token": TOKEN}).status_code == 401  # never in a URL
+    assert bare.post("/v1/session").status_code == 401
+    # EventSource, <img>: the session cookie, set with the bearer header, for GET routes only
+    opened = bare.post("/v1/session", headers={"Authorization": f"Bearer {TOKEN}"})
+    cookie = opened.headers["set-cookie"]
+    assert opened.status_code == 200 and "HttpOnly" in cookie and "SameSite=strict" in cookie and TOKEN not in cookie
+    assert bare.get("/v1/episodes").status_code == 200 and bare.get("/v1/health").status_code == 200
+    assert bare.post("/v1/episodes", json={"instruction": INSTRUCTION}).status_code == 401  # not for POST
+    bare.cookies.clear()
+    bare.cookies.set("pigey_session", "forged-ticket")
+    assert bare.get("/v1/episodes").status_code == 401
+    bare.cookies.clear()
     assert h.wait(episode["id"])["status"] == "done"
     assert bare.get("/").status_code == 200 and bare.get("/viewer/app.js").status_code == 200  # static, no data
     bare.close()
@@ -251,6 +261,9 @@ def test_without_a_token_the_api_is_open_on_loopback(harness):
 def test_binding_a_non_loopback_address_without_a_token_is_refused(host):
     with pytest.raises(ConfigError, match="PIGEY_API_TOKEN"):
         HttpSettings.load(env={"PIGEY_HTTP_HOST": host})
+    for placeholder in ("change-me-to-a-long-random-string", "<token>", "your-api-token", "abc"):
+        with pytest.raises(ConfigError, match="PIGEY_API_TOKEN"):  # the .env.example one is no secret
+            HttpSettings.load(env={"PIGEY_HTTP_HOST": host, "PIGEY_API_TOKEN": placeholder})
     settings = HttpSettings.load(env={"PIGEY_HTTP_HOST": host, "PIGEY_API_TOKEN": TOKEN})
     assert settings.api_token == TOKEN and TOKEN not in repr(settings)
 
@@ -539,3 +552,67 @@ def test_the_viewer_shows_the_steps_of_a_running_episode_in_headless_chromium(ha
     assert "look at the scene first" in dom  # the reasoner's thought for step 1
     assert f'src="/v1/episodes/{episode["id"]}/images/step_001_wrist.png"' in dom
     assert h.wait(episode["id"])["status"] == "done"
+
+
+# -- resources ----------------------------------------------------------------------------------------
+
+
+def test_slow_header_sockets_are_closed_and_the_server_keeps_serving(tmp_path):
+    """Slowloris: 40 sockets each trickling a request's headers a byte at a time are all closed by the
+    header deadline (1 s here; the default, PIGEY_HTTP_HEADER_TIMEOUT_S, is 10 s), well within 30 s."""
+    import socket
+
+    from pigey.settings import OrchestratorSettings
+
+    assert OrchestratorSettings.from_env({}).http_header_timeout_s <= 30
+    manager = EpisodeManager(FakeBackends, tmp_path / "traces")
+    server = HttpServer(create_app(manager), "127.0.0.1", free_port(), header_timeout_s=1.0).start()
+    try:
+        socks = []
+        for _ in range(40):
+            sock = socket.create_connection(("127.0.0.1", server.port), timeout=5)
+            sock.sendall(b"GET /v1/episodes HTTP/1.1\r\nHost: x\r\n")
+            socks.append(sock)
+        started, open_ = time.monotonic(), set(range(len(socks)))
+        while open_ and time.monotonic() - started < 30:
+            for i in list(open_):
+                try:
+                    socks[i].sendall(b"X")  # one more header byte, never the blank line
+                    socks[i].settimeout(0.01)
+                    if socks[i].recv(1) == b"":
+                        open_.discard(i)
+                except (TimeoutError, BlockingIOError):
+                    pass
+                except OSError:  # reset or broken pipe: closed by the server
+                    open_.discard(i)
+            time.sleep(0.2)
+        closed_after = time.monotonic() - started
+        for sock in socks:
+            sock.close()
+        assert not open_, f"{len(open_)} of {len(socks)} slow-header sockets still open after {closed_after:.0f} s"
+        assert httpx.get(f"{server.url}/v1/episodes", timeout=10).status_code == 200
+    finally:
+        server.stop()
+        manager.shutdown()
+
+
+def test_connections_beyond_the_cap_get_503(tmp_path):
+    import socket
+
+    manager = EpisodeManager(FakeBackends, tmp_path / "traces")
+    server = HttpServer(create_app(manager), "127.0.0.1", free_port(), max_connections=4).start()
+    try:
+        held = [socket.create_connection(("127.0.0.1", server.port), timeout=5) for _ in range(5)]
+        deadline = time.monotonic() + 15  # until the server has accepted them all
+        while httpx.get(f"{server.url}/v1/episodes", timeout=10).status_code != 503:
+            assert time.monotonic() < deadline, "5 held connections and a cap of 4, yet no 503"
+            time.sleep(0.1)
+        for sock in held:
+            sock.close()
+        deadline = time.monotonic() + 15
+        while httpx.get(f"{server.url}/v1/episodes", timeout=10).status_code != 200:
+            assert time.monotonic() < deadline, "the server did not recover after the held connections closed"
+            time.sleep(0.1)
+    finally:
+        server.stop()
+        manager.shutdown()

@@ -1,8 +1,13 @@
 """The orchestrator's HTTP API (DESIGN.md section 4) and the web viewer, on FastAPI.
 
 Routes (all under ``/v1`` need ``Authorization: Bearer <PIGEY_API_TOKEN>`` when a token is set;
-``?access_token=<token>`` is accepted too, for ``EventSource`` and ``<img>``, which cannot send
-headers):
+``EventSource``, ``<img>`` and ``<a>``, which cannot send headers, use a session cookie instead:
+``POST /v1/session`` with the bearer header sets ``pigey_session``, a random ticket valid for
+:data:`SESSION_TTL_S`, HttpOnly, SameSite=Strict, accepted on ``GET`` only (no cross-site form can
+start or cancel an episode with it). The token is never accepted in a query string: URLs end up in
+logs and browser history):
+
+- ``POST /v1/session`` → 200 :class:`SessionPublic` and the cookie.
 
 - ``POST /v1/episodes`` (:class:`EpisodeCreate`) → 201 :class:`EpisodePublic`; 429 when the queue
   is full; 422 for a bad body (``detail`` as FastAPI gives it, plus one readable ``message``).
@@ -19,13 +24,18 @@ headers):
 
 Tokens are compared in constant time and never logged (uvicorn's access log is off; the request
 log here writes the path without its query string).
+
+Resources (:class:`HttpServer`): at most ``max_connections`` connections are served at once (uvicorn's
+``limit_concurrency``: requests beyond it get 503), a connection must finish sending a request's
+headers within ``header_timeout_s`` of connecting or of its previous response (slow-header clients are
+closed), headers are limited to :data:`MAX_HEADER_BYTES`, and an idle keep-alive connection is closed
+after ``keepalive_s``.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
-import ipaddress
 import json
 import logging
 import re
@@ -38,6 +48,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import h11
 import uvicorn
 from fastapi import APIRouter, Depends, FastAPI, Header, HTTPException, Query, Request, status
 from fastapi.exceptions import RequestValidationError
@@ -45,6 +56,9 @@ from fastapi.responses import FileResponse, JSONResponse, Response, StreamingRes
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
+from uvicorn.protocols.http.h11_impl import H11Protocol
+
+from pigey.security import is_loopback
 
 from .episodes import (
     EpisodeEnded,
@@ -66,6 +80,10 @@ log = logging.getLogger("pigey.orchestrator.http")
 VIEWER_DIR = Path(__file__).parent / "viewer"
 IMAGE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*\.png$")
 SSE_KEEPALIVE_S = 15.0
+SESSION_COOKIE = "pigey_session"
+SESSION_TTL_S = 12 * 3600
+MAX_SESSIONS = 1024  # tickets kept; the oldest is dropped beyond this
+MAX_HEADER_BYTES = 16 * 1024  # request line and headers together
 
 ReasonerName = Literal[tuple(REASONERS)]  # type: ignore[valid-type]
 ConditionName = Literal[tuple(CONDITIONS)]  # type: ignore[valid-type]
@@ -183,6 +201,15 @@ class Message(BaseModel):
     detail: str
 
 
+class ValidationMessage(BaseModel):
+    detail: list[dict[str, Any]] | str
+    message: str = Field(description="every problem in one readable line")
+
+
+class SessionPublic(BaseModel):
+    expires_in_s: int = Field(description="the pigey_session cookie is valid this long")
+
+
 def _ts(value: float | None) -> datetime | None:
     return None if value is None else datetime.fromtimestamp(value, UTC)
 
@@ -203,15 +230,6 @@ def to_public(record: EpisodeRecord, manager: EpisodeManager) -> EpisodePublic:
 # -- auth -------------------------------------------------------------------------------------------
 
 
-def is_loopback(host: str) -> bool:
-    if host.strip("[]").lower() == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host.strip("[]")).is_loopback
-    except ValueError:
-        return False  # a host name: it may resolve to anything; treat it as exposed
-
-
 def check_bind(host: str, api_token: str | None) -> None:
     """Refuse to expose the API beyond loopback without a token."""
     if not api_token and not is_loopback(host):
@@ -221,26 +239,54 @@ def check_bind(host: str, api_token: str | None) -> None:
         )
 
 
+class Sessions:
+    """Session tickets for the viewer's cookie: random, expiring, at most ``max_tickets`` kept."""
+
+    def __init__(self, ttl_s: float = SESSION_TTL_S, max_tickets: int = MAX_SESSIONS) -> None:
+        self.ttl_s, self.max_tickets = ttl_s, max_tickets
+        self._expiry: dict[str, float] = {}  # insertion order = age
+        self._lock = threading.Lock()
+
+    def issue(self) -> str:
+        ticket = secrets.token_urlsafe(32)
+        now = time.monotonic()
+        with self._lock:
+            for old in [t for t, expiry in self._expiry.items() if expiry <= now]:
+                del self._expiry[old]
+            while len(self._expiry) >= self.max_tickets:
+                del self._expiry[next(iter(self._expiry))]
+            self._expiry[ticket] = now + self.ttl_s
+        return ticket
+
+    def valid(self, ticket: str) -> bool:
+        with self._lock:
+            expiry = self._expiry.get(ticket)
+        return expiry is not None and expiry > time.monotonic()
+
+
 _bearer = HTTPBearer(auto_error=False, description="PIGEY_API_TOKEN, when the server has one")
 
 
 def require_token(
-    request: Request,
-    credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
-    access_token: Annotated[str | None, Query(include_in_schema=False)] = None,
+    request: Request, credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)]
 ) -> None:
-    """401 without a token, 403 with a wrong one; nothing to check when the server has no token."""
+    """401 without a token, 403 with a wrong one; nothing to check when the server has no token.
+
+    A GET may show the session cookie instead (``POST /v1/session``)."""
     expected: bytes | None = request.app.state.api_token
     if expected is None:
         return
-    given = credentials.credentials if credentials is not None else access_token
-    if not given:
+    if credentials is None:
+        ticket = request.cookies.get(SESSION_COOKIE)
+        if ticket and request.method in ("GET", "HEAD") and request.app.state.sessions.valid(ticket):
+            return
         raise HTTPException(
             status.HTTP_401_UNAUTHORIZED,
-            "missing token: send 'Authorization: Bearer <PIGEY_API_TOKEN>'",
+            "missing token: send 'Authorization: Bearer <PIGEY_API_TOKEN>' (browsers: the cookie POST /v1/session "
+            "sets, for GET)",
             headers={"WWW-Authenticate": "Bearer"},
         )
-    if not secrets.compare_digest(given.encode(), expected):
+    if not secrets.compare_digest(credentials.credentials.encode(), expected):
         raise HTTPException(status.HTTP_403_FORBIDDEN, "invalid token")
 
 
@@ -332,8 +378,18 @@ def create_app(
     )
     app.state.manager = manager
     app.state.api_token = api_token.encode() if api_token else None
+    app.state.sessions = Sessions()
     app.add_middleware(BodyLimit, limit=MAX_BODY_BYTES)
-    api = APIRouter(prefix="/v1", dependencies=[Depends(require_token)])
+    api = APIRouter(
+        prefix="/v1",
+        dependencies=[Depends(require_token)],
+        responses={
+            401: {"model": Message, "description": "no token (the server has one)"},
+            403: {"model": Message, "description": "a wrong token"},
+            422: {"model": ValidationMessage, "description": "a bad parameter or body"},
+            503: {"description": "the server is at its connection limit, or shutting down"},
+        },
+    )
 
     @app.exception_handler(RequestValidationError)
     async def _validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
@@ -364,7 +420,11 @@ def create_app(
         "/episodes",
         status_code=status.HTTP_201_CREATED,
         response_model=EpisodePublic,
-        responses={429: {"model": Message}, 503: {"model": Message}},
+        responses={
+            413: {"model": ValidationMessage, "description": "a body over the size limit"},
+            429: {"model": Message},
+            503: {"model": Message},
+        },
         summary="Queue an episode",
     )
     def create_episode(body: EpisodeCreate) -> EpisodePublic:
@@ -416,6 +476,7 @@ def create_app(
         responses={
             200: {"content": {"text/event-stream": {}}, "description": "history, then live events"},
             204: {"description": "the episode has ended and nothing follows Last-Event-ID"},
+            400: {"model": Message, "description": "Last-Event-ID is not an event index"},
             404: {"model": Message},
         },
         summary="Server-sent events of one episode",
@@ -491,6 +552,20 @@ def create_app(
             )
         return FileResponse(_trace_file(record, "video.mp4"), media_type="video/mp4")
 
+    # -- session ----------------------------------------------------------------------------------
+
+    @api.post("/session", response_model=SessionPublic, summary="Set the viewer's session cookie (GET routes)")
+    def open_session(response: Response) -> SessionPublic:
+        response.set_cookie(
+            SESSION_COOKIE,
+            app.state.sessions.issue(),
+            max_age=SESSION_TTL_S,
+            path="/v1",
+            httponly=True,
+            samesite="strict",
+        )
+        return SessionPublic(expires_in_s=SESSION_TTL_S)
+
     # -- health -----------------------------------------------------------------------------------
 
     @api.get("/health", response_model=HealthPublic, summary="Liveness and latency of every service")
@@ -541,13 +616,67 @@ def _trace_file(record: EpisodeRecord, *parts: str) -> Path:
 # -- serving ----------------------------------------------------------------------------------------
 
 
+class _HeaderDeadlineH11(H11Protocol):
+    """uvicorn's h11 protocol with a deadline on each request's headers.
+
+    uvicorn times out only idle keep-alive connections; a client that sends a request's headers one
+    byte at a time holds its connection forever. Here the headers of a request must be complete within
+    ``header_timeout_s`` of the connection opening (or of the previous request's first byte), else the
+    connection is closed.
+    """
+
+    header_timeout_s = 10.0
+
+    def connection_made(self, transport) -> None:  # type: ignore[override]
+        super().connection_made(transport)
+        self._header_timer: asyncio.TimerHandle | None = None
+        self._arm()
+
+    def _arm(self) -> None:
+        if self._header_timer is None:
+            self._header_timer = self.loop.call_later(self.header_timeout_s, self._headers_late)
+
+    def _disarm(self) -> None:
+        if self._header_timer is not None:
+            self._header_timer.cancel()
+            self._header_timer = None
+
+    def data_received(self, data: bytes) -> None:
+        super().data_received(data)
+        if self.conn.their_state is h11.IDLE:
+            self._arm()  # a request has begun (or bytes before one): its headers are due
+        else:
+            self._disarm()
+
+    def connection_lost(self, exc: Exception | None) -> None:
+        self._disarm()
+        super().connection_lost(exc)
+
+    def _headers_late(self) -> None:
+        self._header_timer = None
+        if self.conn.their_state is h11.IDLE and not self.transport.is_closing():
+            log.info("closing a connection from %s: no complete request headers in time", self.client)
+            self.transport.close()
+
+
 class HttpServer:
     """uvicorn on a thread, serving ``app`` on ``host:port`` (0 = any free port).
 
     The socket is bound in the constructor, so a taken port fails at once with a clear error.
+    ``max_connections``: served at once (more get 503); ``header_timeout_s``: a request's headers must
+    arrive within it; ``keepalive_s``: an idle keep-alive connection is closed after it.
     """
 
-    def __init__(self, app: FastAPI, host: str = "127.0.0.1", port: int = 8080) -> None:
+    def __init__(
+        self,
+        app: FastAPI,
+        host: str = "127.0.0.1",
+        port: int = 8080,
+        *,
+        max_connections: int = 100,
+        header_timeout_s: float = 10.0,
+        keepalive_s: int = 5,
+    ) -> None:
         family = socket.AF_INET6 if ":" in host.strip("[]") else socket.AF_INET
         self.socket = socket.socket(family, socket.SOCK_STREAM)
         self.socket.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
@@ -562,8 +691,18 @@ class HttpServer:
         self.socket.listen(128)
         self.host = host
         self.port = self.socket.getsockname()[1]
+        protocol = type("HeaderDeadlineH11", (_HeaderDeadlineH11,), {"header_timeout_s": header_timeout_s})
         config = uvicorn.Config(
-            app, log_level="warning", access_log=False, timeout_graceful_shutdown=3, lifespan="off", log_config=None
+            app,
+            log_level="warning",
+            access_log=False,
+            timeout_graceful_shutdown=3,
+            lifespan="off",
+            log_config=None,
+            http=protocol,
+            limit_concurrency=max_connections,
+            timeout_keep_alive=keepalive_s,
+            h11_max_incomplete_event_size=MAX_HEADER_BYTES,
         )
         self.server = uvicorn.Server(config)
         self.thread = threading.Thread(target=self._serve, name="http-api", daemon=True)

@@ -6,7 +6,8 @@ episode, which stops the arm; ``close()`` refuses new episodes, cancels the queu
 the HTTP server.
 
 Settings: :class:`pigey.settings.OrchestratorSettings` (``PIGEY_HTTP_HOST``, ``PIGEY_HTTP_PORT``,
-``PIGEY_API_TOKEN``, ``PIGEY_TRACE_DIR``, ``PIGEY_REASONER``, ``PIGEY_MAX_QUEUED``); ``pigey config``
+``PIGEY_API_TOKEN`` (a placeholder is refused), ``PIGEY_TRACE_DIR``, ``PIGEY_REASONER``, ``PIGEY_MAX_QUEUED``,
+``PIGEY_HTTP_MAX_CONNECTIONS``, ``PIGEY_HTTP_HEADER_TIMEOUT_S``, ``PIGEY_HTTP_KEEPALIVE_S``); ``pigey config``
 lists them with their defaults and meanings.
 """
 
@@ -25,6 +26,7 @@ from pigey_protocol.services import SERVICES, robot_bridge
 
 from pigey.errors import ConfigError
 from pigey.runtime.registry import ServiceContext
+from pigey.security import check_secret
 from pigey.settings import OrchestratorSettings
 
 from .backends import RemoteBackends
@@ -47,6 +49,9 @@ class HttpSettings:
     trace_dir: str = "./traces"
     reasoner: str = "offline"
     max_queued: int = 16
+    max_connections: int = 100
+    header_timeout_s: float = 10.0
+    keepalive_s: int = 5
 
     @classmethod
     def load(cls, env: Mapping[str, str] | None = None, options: Mapping[str, Any] | None = None) -> HttpSettings:
@@ -69,13 +74,20 @@ class HttpSettings:
             raise ConfigError(f"PIGEY_REASONER={reasoner!r} is not a reasoner.{hint} Known: {', '.join(REASONERS)}")
         if env.max_queued < 1:
             raise ConfigError("PIGEY_MAX_QUEUED must be at least 1")
+        if env.http_max_connections < 1 or env.http_header_timeout_s <= 0 or env.http_keepalive_s < 1:
+            raise ConfigError(
+                "PIGEY_HTTP_MAX_CONNECTIONS, PIGEY_HTTP_HEADER_TIMEOUT_S and PIGEY_HTTP_KEEPALIVE_S must be positive"
+            )
         settings = cls(
             host=env.http_host.strip() or "127.0.0.1",
             port=int(port),
-            api_token=env.api_token or None,
+            api_token=check_secret("PIGEY_API_TOKEN", env.api_token),
             trace_dir=env.trace_dir or "./traces",
             reasoner=reasoner,
             max_queued=env.max_queued,
+            max_connections=env.http_max_connections,
+            header_timeout_s=env.http_header_timeout_s,
+            keepalive_s=env.http_keepalive_s,
         )
         try:
             check_bind(settings.host, settings.api_token)
@@ -149,7 +161,14 @@ def build(context: ServiceContext) -> OrchestratorCore:
         default_reasoner=settings.reasoner,
     )
     try:
-        server = HttpServer(app, settings.host, settings.port).start()
+        server = HttpServer(
+            app,
+            settings.host,
+            settings.port,
+            max_connections=settings.max_connections,
+            header_timeout_s=settings.header_timeout_s,
+            keepalive_s=settings.keepalive_s,
+        ).start()
     except OrchestratorError as exc:
         manager.shutdown()
         raise ConfigError(str(exc)) from None

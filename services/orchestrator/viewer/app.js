@@ -22,9 +22,10 @@ function el(tag, attrs, ...children) {
   return node;
 }
 
-function withToken(url) {
-  if (!state.token) return url;
-  return url + (url.includes("?") ? "&" : "?") + "access_token=" + encodeURIComponent(state.token);
+// EventSource, <img> and <a> cannot send the bearer header: POST /v1/session sets an HttpOnly
+// cookie the server accepts on GET routes (the token never goes into a URL).
+async function openSession() {
+  if (state.token) await api("/v1/session", { method: "POST" });
 }
 
 async function api(path, options = {}) {
@@ -123,7 +124,7 @@ async function select(id) {
 }
 
 function follow(id) {
-  const source = new EventSource(withToken(`/v1/episodes/${encodeURIComponent(id)}/events`));
+  const source = new EventSource(`/v1/episodes/${encodeURIComponent(id)}/events`);
   state.source = source;
   for (const kind of KINDS) {
     source.addEventListener(kind, (message) => {
@@ -190,7 +191,7 @@ const handlers = {
     const images = card.querySelector(".images");
     images.replaceChildren(
       ...(event.image_urls || []).map((url) =>
-        el("img", { src: withToken(url), alt: url.split("/").pop(), loading: "lazy" }),
+        el("img", { src: url, alt: url.split("/").pop(), loading: "lazy" }),
       ),
     );
   },
@@ -208,7 +209,7 @@ const handlers = {
         `Final status: ${event.final_status}`,
         event.message ? ` — ${event.message}` : "",
         ` · ${event.steps} steps in ${event.wall_s} s · `,
-        el("a", { href: withToken(`/v1/episodes/${encodeURIComponent(id)}/video`) }, "video"),
+        el("a", { href: `/v1/episodes/${encodeURIComponent(id)}/video` }, "video"),
       ),
     );
   },
@@ -244,11 +245,12 @@ $("submit-form").addEventListener("submit", async (e) => {
   select(reply.id);
 });
 
-$("token-form").addEventListener("submit", (e) => {
+$("token-form").addEventListener("submit", async (e) => {
   e.preventDefault();
   state.token = $("token").value.trim();
   sessionStorage.setItem("pigey_token", state.token);
   $("token-form").hidden = true;
+  await openSession();
   refreshList();
   refreshHealth();
   if (state.selected) select(state.selected);
@@ -274,7 +276,9 @@ async function refreshHealth() {
 }
 
 const wanted = new URLSearchParams(location.search).get("episode");
-if (wanted) select(wanted);
+openSession().then(() => {
+  if (wanted) select(wanted);
+});
 refreshList();
 refreshHealth();
 setInterval(refreshList, 2000);
