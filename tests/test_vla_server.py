@@ -123,6 +123,27 @@ def test_healthz_and_api_key(scripted, monkeypatch):
         client._ws.close()
 
 
+def test_a_frame_over_16_mib_closes_the_connection_with_1009_and_the_server_serves_on(scripted):
+    with PolicyWebsocketServer(scripted, "127.0.0.1", 0) as server:
+        with connect(f"ws://127.0.0.1:{server.port}", compression=None, max_size=None) as raw:
+            raw.recv()  # metadata
+            raw.send(b"\x00" * (32 * 1024 * 1024))
+            with pytest.raises(websockets.ConnectionClosed) as closed:
+                raw.recv(timeout=20)
+            assert closed.value.rcvd is not None and closed.value.rcvd.code == 1009
+        client = WebsocketClientPolicy("127.0.0.1", server.port)
+        assert client.infer(droid_observation())["actions"].shape == (15, 8)
+        client._ws.close()
+
+
+@pytest.mark.parametrize("host", ["0.0.0.0", "192.168.1.20", "::"])
+def test_the_websocket_off_loopback_needs_an_api_key(scripted, host):
+    from services.vla_server.websocket_server import InsecureWebsocket
+
+    with pytest.raises(InsecureWebsocket, match="PIGEY_VLA_API_KEY"):
+        PolicyWebsocketServer(scripted, host, 0)
+
+
 @pytest.mark.parametrize(
     "value",
     [

@@ -26,10 +26,11 @@ from pigey_protocol.services import robot_bridge
 
 from pigey.errors import ConfigError
 from pigey.runtime.registry import VLA_BACKENDS, ServiceContext, build_backend
+from pigey.security import check_secret
 
 from .core import VlaServerCore
 from .policy import LockedPolicy, Policy
-from .websocket_server import PolicyWebsocketServer
+from .websocket_server import InsecureWebsocket, PolicyWebsocketServer
 
 log = logging.getLogger("pigey.vla_server")
 
@@ -97,7 +98,11 @@ def build(context: ServiceContext) -> VlaServerCore:
     if port:
         host = settings.ws_host  # loopback unless configured (compose: 0.0.0.0)
         try:
-            core.websocket = PolicyWebsocketServer(policy, host, port, api_key=settings.api_key).start()
+            api_key = check_secret("PIGEY_VLA_API_KEY", settings.api_key)
+            core.websocket = PolicyWebsocketServer(policy, host, port, api_key=api_key).start()
+        except (ConfigError, InsecureWebsocket) as exc:
+            policy.close()
+            raise ConfigError(str(exc)) from None
         except OSError as exc:
             if explicit or exc.errno != errno.EADDRINUSE:
                 policy.close()

@@ -2,8 +2,11 @@
 
 Exchange (what ``openpi_client.websocket_client_policy.WebsocketClientPolicy`` expects):
 
-1. The client connects to ``ws://host:port`` (no compression, no size limit). With an API key
-   configured, the handshake needs the header ``Authorization: Api-Key <key>`` (else HTTP 401).
+1. The client connects to ``ws://host:port`` (no compression). With an API key configured, the
+   handshake needs the header ``Authorization: Api-Key <key>`` (else HTTP 401); a server that listens
+   beyond loopback must have one (:class:`InsecureWebsocket` otherwise). A frame over
+   :data:`MAX_FRAME_BYTES` (16 MiB; an observation with two 224² images is ~0.3 MiB) closes the
+   connection with 1009 (MESSAGE_TOO_BIG) before it is buffered whole.
 2. The server sends one binary frame: the policy metadata (openpi msgpack, :mod:`.wire`).
 3. Per request the client sends one binary frame, an observation dict; the server answers one
    binary frame: the policy's result dict (``actions`` (chunk, action_dim) and any extras) plus
@@ -30,21 +33,44 @@ import websockets
 from websockets.frames import CloseCode
 from websockets.sync.server import Server, ServerConnection, serve
 
+from pigey.security import is_loopback
+
 from . import wire
+from .errors import VlaError
 from .policy import Policy, check_actions, metadata_dict
 
 log = logging.getLogger("pigey.vla_server.websocket")
 
 HEALTH_PATH = "/healthz"
+MAX_FRAME_BYTES = 16 * 1024 * 1024
+
+
+class InsecureWebsocket(VlaError):
+    """The websocket would listen beyond loopback without an API key."""
 
 
 class PolicyWebsocketServer:
     """Serves ``policy`` on ``host:port`` (``port=0``: the OS picks; see :attr:`port`).
 
-    ``api_key``: when set, connections must send ``Authorization: Api-Key <api_key>``.
+    ``api_key``: when set, connections must send ``Authorization: Api-Key <api_key>``; required when
+    ``host`` is not loopback. ``max_frame_bytes``: larger frames close the connection with 1009.
     """
 
-    def __init__(self, policy: Policy, host: str = "0.0.0.0", port: int = 8000, *, api_key: str | None = None):
+    def __init__(
+        self,
+        policy: Policy,
+        host: str = "127.0.0.1",
+        port: int = 8000,
+        *,
+        api_key: str | None = None,
+        max_frame_bytes: int = MAX_FRAME_BYTES,
+    ):
+        if not api_key and not is_loopback(host):
+            raise InsecureWebsocket(
+                f"refusing to serve the openpi websocket on {host!r} without an API key: anyone who reaches it "
+                "could drive the policy. Set PIGEY_VLA_API_KEY (clients send 'Authorization: Api-Key <key>') "
+                "or bind 127.0.0.1 (PIGEY_VLA_WS_HOST)."
+            )
         self.policy = policy
         self.host = host
         self.api_key = api_key or None
@@ -53,7 +79,7 @@ class PolicyWebsocketServer:
             host,
             port,
             compression=None,
-            max_size=None,
+            max_size=max_frame_bytes,
             process_request=self._process_request,
             server_header="pigey-vla-server",
         )
