@@ -177,6 +177,12 @@ class RobotBridgeSettings(_Group):
 
     backend: str = setting("mujoco", "robot backend (entry points pigey.robot_backends)", env="PIGEY_ROBOT_BACKEND")
     scene: str = setting("tabletop", "the scene the simulator starts with", env="PIGEY_ROBOT_SCENE")
+    scene_dirs: str | None = setting(
+        None,
+        "comma-separated folders whose task/scene files a reset may name (unset: the suite's tasks/); "
+        "other names than built-in scenes are refused",
+        env="PIGEY_SCENE_DIRS",
+    )
     droid_address: str = setting(
         "tcp://127.0.0.1:4242", "the DROID NUC's zerorpc address (droid backend)", env="PIGEY_DROID_ADDRESS"
     )

@@ -166,6 +166,23 @@ def test_a_scene_is_prepared_before_the_episode_and_a_failed_reset_ends_it_error
     assert bad["status"] == "error" and bad["steps"] == 0 and "no built-in scene 'nowhere'" in bad["message"]
 
 
+def test_a_scene_that_names_a_file_elsewhere_ends_the_episode_unknown_scene_without_its_content(tmp_path):
+    """The robot bridge's own scene resolution (``task_for``) as the episode's prepare step: the HTTP
+    ``scene`` field cannot make the simulator host read a file and quote it back."""
+    from pigey_protocol.messages.robot_bridge import ResetRequest
+
+    from services.robot_bridge.service import task_for
+
+    h = Harness(tmp_path, prepare=lambda request: task_for(ResetRequest(scene=request.scene, seed=request.seed)))
+    try:
+        bad = [h.wait(h.post(scene=name)["id"]) for name in ("/etc/passwd", "../../../../etc/passwd.yaml")]
+    finally:
+        h.close()
+    for episode in bad:
+        assert episode["status"] == "error" and "unknown scene" in episode["message"], episode["message"]
+        assert "root:" not in episode["message"]
+
+
 @pytest.mark.parametrize(
     ("body", "field"),
     [

@@ -525,3 +525,58 @@ def test_initial_snapshot_of_hidden_doll_scene_satisfies_its_predicates():
     assert parse("under(doll, container)").evaluate(record)
     assert not parse("in(doll, container)").evaluate(record)
     assert parse("and(unmoved(*), on(doll, table), not(grasped(doll)))").evaluate(record)
+
+
+# -- scene names from requests ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["/etc/passwd", "/etc/hostname", "../../../../etc/passwd.yaml", "scenes/../../../etc/x.yaml", "tabletop\n", ""],
+)
+def test_a_scene_name_outside_the_builtins_and_folders_is_unknown_and_never_read(name):
+    from pigey_protocol.errors import BadRequest
+    from pigey_protocol.messages.robot_bridge import ResetRequest
+
+    from pigey.task import resolve_scene_name
+    from services.robot_bridge.service import task_for
+
+    with pytest.raises(SceneError, match="unknown scene") as err:
+        resolve_scene_name(name)
+    assert "root:" not in str(err.value) and "tabletop" in str(err.value)  # the built-ins are listed
+    with pytest.raises(BadRequest, match="unknown scene") as err:
+        task_for(ResetRequest(scene=name))
+    assert "root:" not in str(err.value)
+
+
+def test_scene_yaml_must_be_a_mapping_so_a_path_in_it_is_not_read():
+    from pigey_protocol.errors import BadRequest
+    from pigey_protocol.messages.robot_bridge import ResetRequest
+
+    from services.robot_bridge.service import task_for
+
+    with pytest.raises(BadRequest, match="YAML mapping") as err:
+        task_for(ResetRequest(scene_yaml="/etc/passwd"))
+    assert "root:" not in str(err.value)
+
+
+def test_task_files_under_configured_folders_may_be_named_and_links_out_are_refused(tmp_path):
+    from pigey.task import resolve_scene_name
+    from services.robot_bridge.service import scene_folders
+
+    assert scene_folders(None) == (TASKS_DIR,) and scene_folders(f" {tmp_path} ,") == (tmp_path,)
+    suite_task = next(TASKS_DIR.rglob("*.yaml"))
+    assert resolve_scene_name(str(suite_task.relative_to(TASKS_DIR))) == suite_task.resolve()
+    mine = tmp_path / "mine.yaml"
+    mine.write_text(suite_task.read_text())
+    assert resolve_scene_name("mine.yaml", [tmp_path]) == mine.resolve()
+    assert resolve_scene_name(str(mine), [tmp_path]) == mine.resolve()
+    assert load_scene(resolve_scene_name("mine.yaml", [tmp_path])).objects
+    outside = tmp_path.parent / f"{tmp_path.name}-outside.yaml"
+    outside.write_text(suite_task.read_text())
+    (tmp_path / "link.yaml").symlink_to(outside)
+    for name in ("link.yaml", str(outside), "mine.yaml"):
+        folders = [tmp_path] if name != "mine.yaml" else [TASKS_DIR]
+        with pytest.raises(SceneError, match="unknown scene"):
+            resolve_scene_name(name, folders)
+    assert resolve_scene_name("tabletop", [tmp_path]) == "tabletop"

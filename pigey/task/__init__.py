@@ -13,7 +13,7 @@ these specs in :mod:`services.robot_bridge.sim`.
 - :mod:`.objects`: the object kinds (shapes, sizes, colours); :mod:`.geometry`: their footprints.
 """
 
-from .loader import BUILTIN_SCENES, SCENES_DIR, TASKS_DIR, load_scene, load_task, scene_names
+from .loader import BUILTIN_SCENES, SCENES_DIR, TASKS_DIR, load_scene, load_task, resolve_scene_name, scene_names
 from .placement import initial_snapshot, place
 from .predicates import PredicateError, evaluate, parse
 from .schema import (
@@ -63,6 +63,7 @@ __all__ = [
     "evaluate",
     "initial_snapshot",
     "load_scene",
+    "resolve_scene_name",
     "load_task",
     "parse",
     "place",

@@ -65,6 +65,30 @@ def scene_names() -> tuple[str, ...]:
     return tuple(sorted(BUILTIN_SCENES))
 
 
+def resolve_scene_name(name: str, folders: Sequence[str | Path] = (TASKS_DIR,)) -> str | Path:
+    """What a scene *name* from a request may mean: a built-in scene (returned as is) or a ``.yaml``/``.yml``
+    task or scene file inside one of ``folders`` (relative to a folder, or absolute; symbolic links
+    resolved first), returned as its path.
+
+    Anything else (a file elsewhere, ``..`` out of a folder, YAML text) raises :class:`SceneError`
+    "unknown scene" before anything is read, so a request cannot make the simulator host read, or quote
+    back, an arbitrary file."""
+    if name in BUILTIN_SCENES:
+        return name
+    shown = name if len(name) <= 80 else name[:77] + "..."
+    known = f"built-in scenes: {', '.join(scene_names())}; or a task file under {', '.join(map(str, folders))}"
+    if "\n" not in name and name.endswith((".yaml", ".yml")) and "\x00" not in name:
+        for folder in folders:
+            root = Path(folder).resolve()
+            try:
+                path = (root / name).resolve()
+            except (OSError, RuntimeError, ValueError):
+                continue
+            if path.is_relative_to(root) and path.is_file():
+                return path
+    raise SceneError(f"unknown scene {shown!r} ({known})")
+
+
 class Loader:
     """Validating builder of specs from parsed YAML; ``origin`` (the file) prefixes every error."""
 

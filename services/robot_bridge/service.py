@@ -3,19 +3,49 @@
 Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``droid``).
 
 Settings: :class:`pigey.settings.RobotBridgeSettings` (``PIGEY_ROBOT_BACKEND``, ``PIGEY_ROBOT_SCENE``,
-``PIGEY_DROID_ADDRESS``; ``pigey config`` lists them).
+``PIGEY_SCENE_DIRS``, ``PIGEY_DROID_ADDRESS``; ``pigey config`` lists them).
+
+A reset's ``scene`` is a *name*: a built-in scene or a task file under ``PIGEY_SCENE_DIRS``
+(:func:`pigey.task.resolve_scene_name`); a path anywhere else is "unknown scene", never read.
 """
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import yaml
 from pigey_protocol.errors import BadRequest
 from pigey_protocol.messages.robot_bridge import ResetRequest
 
 from pigey.runtime.registry import ROBOT_BACKENDS, ServiceContext, build_backend
-from pigey.task import SceneError, load_scene, load_task, place
+from pigey.task import TASKS_DIR, SceneError, load_scene, load_task, place, resolve_scene_name
 
 from .core import RobotBridgeCore, SimulatedBridgeCore
+
+
+def scene_folders(setting: str | None) -> tuple[Path, ...]:
+    """The folders of ``PIGEY_SCENE_DIRS`` (unset or empty: the suite's ``tasks/``)."""
+    folders = tuple(Path(p.strip()).expanduser() for p in (setting or "").split(",") if p.strip())
+    return folders or (TASKS_DIR,)
+
+
+def task_for(request: ResetRequest, folders: tuple[Path, ...] = (TASKS_DIR,)):
+    """(scene, placements, perturbations) for a reset request; BadRequest for an unknown or invalid scene."""
+    try:
+        if request.scene is not None:
+            scene, perturbations = load_scene(resolve_scene_name(request.scene, folders)), ()
+        else:
+            parsed = yaml.safe_load(request.scene_yaml or "")
+            if isinstance(parsed, dict) and "scene" in parsed:
+                task = load_task(parsed)
+                scene, perturbations = task.scene, task.perturbations
+            elif isinstance(parsed, dict):
+                scene, perturbations = load_scene(parsed), ()
+            else:  # a bare string would be read as a path: scene_yaml carries YAML text only
+                raise SceneError(f"scene_yaml must be a YAML mapping (a task or scene), not {type(parsed).__name__}")
+        return scene, place(scene, request.seed), perturbations
+    except (SceneError, yaml.YAMLError) as exc:
+        raise BadRequest(f"invalid scene: {exc}") from None
 
 
 def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
@@ -23,28 +53,14 @@ def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
     from .sim.mujoco_robot import MujocoRobot
     from .sim.world import build_world
 
-    def task_for(request: ResetRequest):
-        """(scene, placements, perturbations) for a reset request."""
-        try:
-            if request.scene is not None:
-                scene, perturbations = load_scene(request.scene), ()
-            else:
-                parsed = yaml.safe_load(request.scene_yaml or "")
-                if isinstance(parsed, dict) and "scene" in parsed:
-                    task = load_task(parsed)
-                    scene, perturbations = task.scene, task.perturbations
-                else:
-                    scene, perturbations = load_scene(parsed), ()
-            return scene, place(scene, request.seed), perturbations
-        except (SceneError, yaml.YAMLError) as exc:
-            raise BadRequest(f"invalid scene: {exc}") from None
+    folders = scene_folders(context.settings.robot_bridge.scene_dirs)
 
     initial = context.settings.robot_bridge.scene
-    _, placements, _ = task_for(ResetRequest(scene=initial))
+    _, placements, _ = task_for(ResetRequest(scene=initial), folders)
     robot = MujocoRobot(build_world(placements), placements)
 
     def load(request: ResetRequest) -> tuple[str, int]:
-        scene, placements, perturbations = task_for(request)
+        scene, placements, perturbations = task_for(request, folders)
         robot.replace_world(build_world(placements), placements, perturbations, request.seed)
         return scene.name, len(placements)
 
