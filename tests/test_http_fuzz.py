@@ -1,97 +1,92 @@
-"""Fuzz the orchestrator's HTTP API from its own OpenAPI schema: every operation, path parameters and
-JSON bodies drawn by hypothesis (valid-shaped episode requests with wrong or extreme values, arbitrary
-JSON, non-JSON bytes). No case may get a 5xx; every 4xx carries a readable message."""
+"""Fuzz the orchestrator's HTTP API from its own OpenAPI schema with schemathesis, against the real app
+(real uvicorn on loopback, a token required, episodes on fake backends).
+
+- every operation: bodies, path and query parameters and headers drawn from the schema, valid and
+  invalid; schemathesis's checks (no 5xx, status codes and content types the schema declares, replies
+  that match their schema, invalid data refused, valid data accepted);
+- stateful: sequences that follow the schema's links (create an episode, then get it, follow its
+  events, cancel it);
+- requests without the token or with a wrong one get 401 / 403, never data.
+"""
 
 from __future__ import annotations
 
-import re
-import urllib.parse
-
 import pytest
+import schemathesis
 from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
-from test_orchestrator_http import Harness
+from schemathesis.generation.modes import GenerationMode
+from schemathesis.specs.openapi.checks import ignored_auth
+from test_orchestrator_http import TOKEN, Harness
 
-JSON_LEAVES = (
-    st.none()
-    | st.booleans()
-    | st.integers(-(2**70), 2**70)
-    | st.floats(allow_nan=False, allow_infinity=False)
-    | st.text(max_size=30)
-)
-JSON = st.recursive(
-    JSON_LEAVES,
-    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=10), inner, max_size=4),
-    max_leaves=12,
+AUTH = {"Authorization": f"Bearer {TOKEN}"}
+TIMEOUT_S = 15.0
+FUZZ = settings(
+    max_examples=15,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
 
 
 @pytest.fixture(scope="module")
 def api(tmp_path_factory):
-    harness = Harness(tmp_path_factory.mktemp("fuzz"), max_queue=4)
-    operations = []
-    for path, items in harness.client.get("/openapi.json").json()["paths"].items():
-        for method, op in items.items():
-            operations.append((method.upper(), path, "requestBody" in op))
-    yield harness, operations
+    harness = Harness(tmp_path_factory.mktemp("fuzz"), api_token=TOKEN, max_queue=4)
+    yield harness
     harness.close()
 
 
-def episode_bodies(schema_fields: list[str]):
-    """Episode-shaped bodies: the schema's own fields, each with an arbitrary JSON value."""
-    return st.dictionaries(st.sampled_from(schema_fields), JSON, max_size=len(schema_fields))
+@pytest.fixture(scope="module")
+def api_schema(api):
+    return schemathesis.openapi.from_url(f"{api.server.url}/openapi.json", headers=AUTH)
 
 
-FIELDS = [
-    "instruction",
-    "reasoner",
-    "condition",
-    "max_steps",
-    "max_consecutive_failures",
-    "rollout_steps",
-    "script",
-    "scene",
-    "seed",
-]
+def _operations(api_schema) -> list:
+    return [result.ok() for result in api_schema.get_all_operations()]
 
 
-@settings(
-    max_examples=250, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow]
-)
-@given(
-    data=st.data(),
-    body=episode_bodies(FIELDS) | JSON,
-    param=st.text(max_size=40) | st.sampled_from(["..", "../../etc/passwd", "%00", "a" * 500, "step_001_wrist.png"]),
-    raw=st.none() | st.binary(max_size=40),
-)
-def test_no_request_gets_a_server_error(api, data, body, param, raw):
-    harness, operations = api
-    method, path, has_body = data.draw(st.sampled_from(operations))
-    url = re.sub(r"\{[^}]+\}", urllib.parse.quote(param, safe="") or "x", path)
-    kwargs = {}
-    if has_body or method == "POST":
-        kwargs = (
-            {"content": raw, "headers": {"content-type": "application/json"}} if raw is not None else {"json": body}
-        )
-    if path.endswith("/events"):
-        kwargs["timeout"] = 2.0
-    response = harness.client.request(method, url, **kwargs)
-    assert response.status_code < 500, (method, url, kwargs, response.status_code, response.text[:300])
-    if 400 <= response.status_code < 500 and response.headers.get("content-type", "").startswith("application/json"):
-        detail = response.json()
-        assert detail.get("message") or detail.get("detail"), detail
+@pytest.mark.parametrize("mode", [GenerationMode.POSITIVE, GenerationMode.NEGATIVE])
+def test_every_operation_answers_as_its_schema_says(api, api_schema, mode):
+    # (schemathesis.pytest.from_fixture needs a pytest private attribute pytest 9 no longer has: the
+    # operations are driven here with their own hypothesis strategies instead)
+    operations = _operations(api_schema)
+    assert len(operations) >= 9
+    for operation in operations:
+
+        @given(case=operation.as_strategy(generation_mode=mode))
+        @FUZZ
+        def check(case):
+            response = case.call(base_url=api.server.url, headers=AUTH, timeout=TIMEOUT_S)
+            case.validate_response(response, additional_checks=[ignored_auth])
+
+        check()
+
+
+def test_stateful_sequences_along_the_schema_links(api, api_schema):
+    base = api_schema.as_state_machine()
+
+    followed = []  # (operation, status) of calls on an episode the sequence created
+
+    class Machine(base):  # type: ignore[misc, valid-type]
+        def get_call_kwargs(self, case):
+            return {"base_url": api.server.url, "headers": AUTH, "timeout": TIMEOUT_S}
+
+        def after_call(self, response, case):
+            super().after_call(response, case)
+            if "{episode_id}" in case.operation.path and response.status_code < 300:
+                followed.append((case.operation.label, response.status_code))
+
+    Machine.run(settings=settings(FUZZ, max_examples=15, stateful_step_count=5))
+    assert followed, "no sequence followed a link from a created episode"
 
 
 def test_oversize_bodies_are_refused_with_413(api):
-    harness, _ = api
     big = b'{"instruction": "' + b"x" * 2_000_000 + b'"}'
-    response = harness.client.post("/v1/episodes", content=big, headers={"content-type": "application/json"})
+    response = api.client.post("/v1/episodes", content=big, headers={"content-type": "application/json"})
     assert response.status_code == 413 and "limited to" in response.json()["message"]
 
     def chunks():
         for _ in range(40):
             yield b"x" * 50_000
 
-    response = harness.client.post("/v1/episodes", content=chunks(), headers={"content-type": "application/json"})
+    response = api.client.post("/v1/episodes", content=chunks(), headers={"content-type": "application/json"})
     assert response.status_code == 413
-    assert harness.client.get("/v1/episodes").status_code == 200  # still serving
+    assert api.client.get("/v1/episodes").status_code == 200  # still serving

@@ -8,14 +8,15 @@ start or cancel an episode with it). The token is never accepted in a query stri
 logs and browser history):
 
 - ``POST /v1/session`` → 200 :class:`SessionPublic` and the cookie.
-
 - ``POST /v1/episodes`` (:class:`EpisodeCreate`) → 201 :class:`EpisodePublic`; 429 when the queue
-  is full; 422 for a bad body (``detail`` as FastAPI gives it, plus one readable ``message``).
+  is full; 409 when the named reasoner is not available here (no API key, ...); 422 for a bad body
+  or an undeclared query parameter (``detail`` as FastAPI gives it, plus one readable ``message``).
 - ``GET /v1/episodes`` → :class:`EpisodesPublic` (newest first); ``GET /v1/episodes/{id}`` → 404
   for an unknown id.
 - ``GET /v1/episodes/{id}/events``: server-sent events, the history then live events, one SSE
   event per trace event (``event:`` its kind, ``id:`` its index, ``data:`` the JSON record); the
-  stream ends after ``episode_end``. ``Last-Event-ID`` resumes; 204 once there is nothing more.
+  stream ends after ``episode_end``. ``Last-Event-ID`` (an event index, else 422) resumes; 204
+  once there is nothing more.
 - ``POST /v1/episodes/{id}/cancel``: queued → ``cancelled`` without running; running → the arm is
   stopped and the episode ends ``cancelled``; 409 when it has already ended.
 - ``GET /v1/episodes/{id}/images/{name}`` (PNG of a step), ``GET /v1/episodes/{id}/video`` (MP4).
@@ -23,7 +24,8 @@ logs and browser history):
 - ``GET /`` the viewer (static, no data, no token needed), ``/openapi.json``, ``/docs``.
 
 Tokens are compared in constant time and never logged (uvicorn's access log is off; the request
-log here writes the path without its query string).
+log here writes the path without its query string). Every status code a route returns is declared
+in the OpenAPI schema (``tests/test_http_fuzz.py`` checks it with schemathesis).
 
 Resources (:class:`HttpServer`): at most ``max_connections`` connections are served at once (uvicorn's
 ``limit_concurrency``: requests beyond it get 503), a connection must finish sending a request's
@@ -106,7 +108,20 @@ class EpisodeCreate(BaseModel):
 
     model_config = ConfigDict(
         extra="forbid",
-        json_schema_extra={"examples": [{"instruction": "put the cup in the basket", "reasoner": "offline"}]},
+        json_schema_extra={
+            "examples": [{"instruction": "put the cup in the basket", "reasoner": "offline"}],
+            # the cross-field rule of _script_only_for_scripted, so schema-driven clients know it
+            "allOf": [
+                {
+                    "if": {"properties": {"reasoner": {"const": "scripted"}}, "required": ["reasoner"]},
+                    "then": {"required": ["script"], "properties": {"script": {"type": "array"}}},
+                },
+                {
+                    "if": {"properties": {"script": {"type": "array"}}, "required": ["script"]},
+                    "then": {"required": ["reasoner"], "properties": {"reasoner": {"const": "scripted"}}},
+                },
+            ],
+        },
     )
     instruction: Annotated[str, StringConstraints(strip_whitespace=True, min_length=1, max_length=2000)]
     reasoner: ReasonerName | None = Field(None, description="default: the server's PIGEY_REASONER")
@@ -170,6 +185,18 @@ class EpisodePublic(BaseModel):
     trace_dir: str | None = None
     events: int = Field(0, description="events recorded so far")
     links: EpisodeLinks
+
+
+# OpenAPI links: what a client (or a stateful fuzzer) can call next with an episode's id
+EPISODE_LINKS = {
+    name: {"operationId": op, "parameters": {"episode_id": "$response.body#/id"}}
+    for name, op in (
+        ("GetEpisode", "get_episode"),
+        ("CancelEpisode", "cancel_episode"),
+        ("EpisodeEvents", "episode_events"),
+        ("EpisodeVideo", "episode_video"),
+    )
+}
 
 
 class EpisodesPublic(BaseModel):
@@ -290,6 +317,31 @@ def require_token(
         raise HTTPException(status.HTTP_403_FORBIDDEN, "invalid token")
 
 
+def reject_unknown_query(request: Request) -> None:
+    """422 for a query parameter the route does not declare (a typo, or a token pasted into a URL)."""
+    route = request.scope.get("route")
+    dependant = getattr(route, "dependant", None)
+    if dependant is None:
+        return
+    known = {p.alias for p in _query_params(dependant)}
+    unknown = sorted(set(request.query_params) - known)
+    if unknown:
+        hint = " (tokens go in the Authorization header, never in a URL)" if "access_token" in unknown else ""
+        raise RequestValidationError(
+            [
+                {"type": "extra_forbidden", "loc": ["query", name], "msg": f"unknown query parameter{hint}"}
+                for name in unknown
+            ]
+        )
+
+
+def _query_params(dependant) -> list:
+    params = list(dependant.query_params)
+    for sub in dependant.dependencies:
+        params += _query_params(sub)
+    return params
+
+
 def get_manager(request: Request) -> EpisodeManager:
     return request.app.state.manager
 
@@ -375,6 +427,7 @@ def create_app(
         title="Pigey orchestrator",
         version="0.1.0",
         description="Submit instructions, follow episodes live, cancel them. See DESIGN.md section 4.",
+        generate_unique_id_function=lambda route: route.name,  # operationIds: the handlers' names
     )
     app.state.manager = manager
     app.state.api_token = api_token.encode() if api_token else None
@@ -382,7 +435,7 @@ def create_app(
     app.add_middleware(BodyLimit, limit=MAX_BODY_BYTES)
     api = APIRouter(
         prefix="/v1",
-        dependencies=[Depends(require_token)],
+        dependencies=[Depends(require_token), Depends(reject_unknown_query)],
         responses={
             401: {"model": Message, "description": "no token (the server has one)"},
             403: {"model": Message, "description": "a wrong token"},
@@ -421,6 +474,9 @@ def create_app(
         status_code=status.HTTP_201_CREATED,
         response_model=EpisodePublic,
         responses={
+            201: {"description": "queued", "links": EPISODE_LINKS},
+            400: {"model": Message, "description": "a body that cannot be parsed (not UTF-8 JSON)"},
+            409: {"model": ValidationMessage, "description": "the reasoner is not available on this server"},
             413: {"model": ValidationMessage, "description": "a body over the size limit"},
             429: {"model": Message},
             503: {"model": Message},
@@ -435,13 +491,9 @@ def create_app(
             raise HTTPException(status.HTTP_429_TOO_MANY_REQUESTS, str(exc), headers={"Retry-After": "5"}) from None
         except ShuttingDown as exc:
             raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(exc)) from None
-        except ReasonerUnavailable as exc:
+        except ReasonerUnavailable as exc:  # a valid name this server is not set up for (e.g. no API key)
             return JSONResponse(  # type: ignore[return-value]
-                status_code=422,
-                content={
-                    "detail": [{"type": "reasoner_unavailable", "loc": ["body", "reasoner"], "msg": str(exc)}],
-                    "message": f"reasoner: {exc}",
-                },
+                status_code=status.HTTP_409_CONFLICT, content={"detail": str(exc), "message": f"reasoner: {exc}"}
             )
         return to_public(record, manager)
 
@@ -453,7 +505,11 @@ def create_app(
         records = [r for r in manager.list() if status_ is None or r.status == status_]
         return EpisodesPublic(data=[to_public(r, manager) for r in records[:limit]], count=len(records))
 
-    @api.get("/episodes/{episode_id}", response_model=EpisodePublic, responses={404: {"model": Message}})
+    @api.get(
+        "/episodes/{episode_id}",
+        response_model=EpisodePublic,
+        responses={200: {"description": "the episode", "links": EPISODE_LINKS}, 404: {"model": Message}},
+    )
     def get_episode(record: RecordDep) -> EpisodePublic:
         return to_public(record, manager)
 
@@ -476,21 +532,18 @@ def create_app(
         responses={
             200: {"content": {"text/event-stream": {}}, "description": "history, then live events"},
             204: {"description": "the episode has ended and nothing follows Last-Event-ID"},
-            400: {"model": Message, "description": "Last-Event-ID is not an event index"},
             404: {"model": Message},
         },
         summary="Server-sent events of one episode",
     )
     async def episode_events(
         record: RecordDep,
-        last_event_id: Annotated[str | None, Header(alias="Last-Event-ID")] = None,
+        last_event_id: Annotated[  # str, not str | None: a header is absent or a string, never JSON null
+            str,
+            Header(alias="Last-Event-ID", pattern=r"^[0-9]{1,9}$", description="the index of the last event seen"),
+        ] = None,  # type: ignore[assignment]
     ) -> Response:
-        skip = 0
-        if last_event_id is not None:
-            try:
-                skip = int(last_event_id) + 1
-            except ValueError:
-                raise HTTPException(status.HTTP_400_BAD_REQUEST, "Last-Event-ID must be an event index") from None
+        skip = 0 if last_event_id is None else int(last_event_id) + 1
         sub = record.subscribe(asyncio.get_running_loop())
         if skip >= len(sub.history) and sub.history and sub.history[-1].get("kind") == "episode_end":
             sub.close()
