@@ -271,6 +271,12 @@ class OrchestratorSettings(_Group):
     max_queued: int = setting(
         16, "episodes that may wait behind the running one (more get 429)", env="PIGEY_MAX_QUEUED", unit="episodes"
     )
+    min_free_disk_mb: int = setting(
+        200,
+        "episodes are refused (HTTP 507) while the trace folder's disk has less free",
+        env="PIGEY_MIN_FREE_DISK_MB",
+        unit="MiB",
+    )
     http_max_connections: int = setting(
         100, "HTTP connections served at once (requests beyond get 503)", env="PIGEY_HTTP_MAX_CONNECTIONS"
     )

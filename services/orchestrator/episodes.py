@@ -14,6 +14,13 @@ subscribers. Each episode's history ends with exactly one ``episode_end``, inclu
 never ran. :meth:`EpisodeManager.subscribe` returns the history so far and an :class:`asyncio.Queue`
 that receives every later event, in order, with no gap and no duplicate (both are taken under one
 lock); events are handed to the subscriber's event loop with ``call_soon_threadsafe``.
+
+Durability: every state change (queued, running, ended) is appended to ``<trace_root>/episodes.jsonl``
+(:class:`EpisodeIndex`, one JSON line per change, fsynced). A new manager on the same folder reads it
+back: ended episodes answer as before (their events from their trace), and episodes the previous
+process left ``queued`` or ``running`` are reconciled: marked ``error`` with an ``episode_end`` in
+their trace (and a ``result.json``), and ``stop_arm`` is called when one was running. An episode is
+refused (:class:`DiskLow`) while the trace folder's disk has less than ``min_free_bytes`` free.
 """
 
 from __future__ import annotations
@@ -21,7 +28,10 @@ from __future__ import annotations
 import asyncio
 import collections
 import dataclasses
+import json
 import logging
+import os
+import shutil
 import threading
 import time
 import uuid
@@ -59,6 +69,79 @@ class ReasonerUnavailable(OrchestratorError):
     """The requested reasoner could not be built (unknown name, missing API key, ...)."""
 
 
+class DiskLow(OrchestratorError):
+    """The trace folder's disk is (nearly) full, or the episode index cannot be written; free space first."""
+
+
+INDEX_FILE = "episodes.jsonl"
+DEFAULT_MIN_FREE_BYTES = 200 * 1024 * 1024
+
+
+def _fsync_dir(path: Path) -> None:
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+class EpisodeIndex:
+    """``<root>/episodes.jsonl``: one line per episode state change, the last line of an id wins.
+
+    Each append is written, flushed and fsynced before it returns (the file is opened per append, so
+    no handle stays open); a torn last line (a crash mid-write) is skipped on reading."""
+
+    def __init__(self, root: Path) -> None:
+        self.path = Path(root) / INDEX_FILE
+        self._lock = threading.Lock()
+
+    def load(self) -> dict[str, dict[str, Any]]:
+        entries: dict[str, dict[str, Any]] = {}
+        try:
+            text = self.path.read_text(encoding="utf-8", errors="replace")
+        except FileNotFoundError:
+            return entries
+        for line in text.splitlines():
+            try:
+                entry = json.loads(line)
+            except ValueError:
+                continue  # a torn line
+            if isinstance(entry, dict) and isinstance(entry.get("id"), str):
+                entries.pop(entry["id"], None)  # re-inserted: the order is that of the last change
+                entries[entry["id"]] = entry
+        return dict(sorted(entries.items(), key=lambda kv: kv[1].get("created_at") or 0))
+
+    def append(self, entry: dict[str, Any]) -> None:
+        """Raises OSError when the line cannot be made durable."""
+        line = json.dumps(entry, default=str, separators=(",", ":")) + "\n"
+        with self._lock:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            new = not self.path.exists()
+            with open(self.path, "a", encoding="utf-8") as f:
+                f.write(line)
+                f.flush()
+                os.fsync(f.fileno())
+            if new:
+                _fsync_dir(self.path.parent)
+
+    def rewrite(self, entries: list[dict[str, Any]]) -> None:
+        """Replace the file by ``entries`` (one line each), atomically."""
+        tmp = self.path.with_name(f".{INDEX_FILE}.tmp")
+        with self._lock:
+            with open(tmp, "w", encoding="utf-8") as f:
+                for entry in entries:
+                    f.write(json.dumps(entry, default=str, separators=(",", ":")) + "\n")
+                f.flush()
+                os.fsync(f.fileno())
+            os.replace(tmp, self.path)
+            _fsync_dir(self.path.parent)
+
+
 @dataclasses.dataclass(frozen=True)
 class EpisodeRequest:
     instruction: str
@@ -83,7 +166,7 @@ def new_episode_id() -> str:
 class EpisodeRecord:
     """What the manager knows of one episode. Read it through :meth:`snapshot` (thread-safe)."""
 
-    def __init__(self, episode_id: str, request: EpisodeRequest, reasoner: Reasoner) -> None:
+    def __init__(self, episode_id: str, request: EpisodeRequest, reasoner: Reasoner | None) -> None:
         self.id = episode_id
         self.request = request
         self.reasoner = reasoner
@@ -101,6 +184,66 @@ class EpisodeRecord:
         self.episode: Episode | None = None
         self._subscribers: list[tuple[asyncio.AbstractEventLoop, asyncio.Queue]] = []
         self._lock = threading.Lock()
+        self.on_end: Callable[[EpisodeRecord], None] | None = None  # called once, after episode_end
+        self._restored_events: int | None = None  # restored from the index: events not loaded yet
+
+    @classmethod
+    def restore(cls, entry: dict[str, Any]) -> EpisodeRecord:
+        """An ended episode as the index recorded it (its events are read from its trace on demand)."""
+        request = EpisodeRequest(
+            instruction=str(entry.get("instruction", "")),
+            reasoner=str(entry.get("reasoner", "")),
+            condition=str(entry.get("condition", "agentic")),
+            max_steps=int(entry.get("max_steps") or 0),
+        )
+        record = cls(entry["id"], request, None)
+        record.status = str(entry.get("status") or "error")
+        record.message = str(entry.get("message") or "")
+        for name in ("created_at", "started_at", "finished_at", "wall_s"):
+            setattr(record, name, entry.get(name, getattr(record, name)))
+        record.steps = int(entry.get("steps") or 0)
+        record.tool_calls = list(entry.get("tool_calls") or [])
+        record.trace_dir = entry.get("trace_dir")
+        record.cancel_requested = bool(entry.get("cancel_requested"))
+        record._restored_events = int(entry.get("events") or 0)
+        return record
+
+    def _load_restored_events(self) -> None:
+        """(under the lock) the trace's events of a restored episode, ending with one episode_end."""
+        if self._restored_events is None:
+            return
+        self._restored_events = None
+        events: list[dict[str, Any]] = []
+        if self.trace_dir:
+            try:
+                with open(Path(self.trace_dir) / "events.jsonl", encoding="utf-8", errors="replace") as f:
+                    for line in f:
+                        try:
+                            event = json.loads(line)
+                        except ValueError:
+                            continue
+                        if isinstance(event, dict):
+                            events.append(event)
+            except OSError:
+                pass
+        if not events or events[-1].get("kind") != "episode_end":
+            events.append(self._end_event(self.status, self.message))
+        self.events = events
+
+    def _end_event(self, status: str, message: str) -> dict[str, Any]:
+        return {
+            "t": round(time.time(), 3),
+            "kind": "episode_end",
+            "episode_id": self.id,
+            "instruction": self.request.instruction,
+            "condition": self.request.condition,
+            "reasoner": self.request.reasoner,
+            "final_status": status,
+            "message": message,
+            "steps": self.steps,
+            "wall_s": 0.0 if self.started_at is None else round(time.time() - self.started_at, 3),
+            "trace_dir": self.trace_dir,
+        }
 
     @property
     def finished(self) -> bool:
@@ -125,14 +268,19 @@ class EpisodeRecord:
                 "wall_s": self.wall_s,
                 "cancel_requested": self.cancel_requested,
                 "trace_dir": self.trace_dir,
-                "events": len(self.events),
+                "events": len(self.events) if self._restored_events is None else self._restored_events,
             }
+
+    def index_entry(self) -> dict[str, Any]:
+        """What the index keeps: the snapshot (tool calls included)."""
+        return self.snapshot()
 
     # -- events ---------------------------------------------------------------------------------------
 
     def publish(self, event: dict[str, Any]) -> None:
         """Record one event and hand it to every subscriber (any thread)."""
         with self._lock:
+            self._load_restored_events()
             if self.events and self.events[-1].get("kind") == "episode_end":
                 return  # the history is closed; nothing follows episode_end
             self._apply(event)
@@ -145,6 +293,9 @@ class EpisodeRecord:
                     continue
                 alive.append((loop, q))
             self._subscribers = alive
+            ended = event.get("kind") == "episode_end"
+        if ended and self.on_end is not None:
+            self.on_end(self)
 
     def _apply(self, event: dict[str, Any]) -> None:
         kind = event.get("kind")
@@ -169,6 +320,7 @@ class EpisodeRecord:
     def subscribe(self, loop: asyncio.AbstractEventLoop) -> Subscription:
         q: asyncio.Queue = asyncio.Queue()
         with self._lock:
+            self._load_restored_events()
             history = list(self.events)
             if not (history and history[-1].get("kind") == "episode_end"):
                 self._subscribers.append((loop, q))
@@ -180,21 +332,7 @@ class EpisodeRecord:
 
     def end_without_running(self, status: str, message: str) -> None:
         """Close an episode that never ran (cancelled while queued, refused at shutdown, ...)."""
-        self.publish(
-            {
-                "t": round(time.time(), 3),
-                "kind": "episode_end",
-                "episode_id": self.id,
-                "instruction": self.request.instruction,
-                "condition": self.request.condition,
-                "reasoner": self.request.reasoner,
-                "final_status": status,
-                "message": message,
-                "steps": self.steps,
-                "wall_s": 0.0 if self.started_at is None else round(time.time() - self.started_at, 3),
-                "trace_dir": self.trace_dir,
-            }
-        )
+        self.publish(self._end_event(status, message))
 
 
 @dataclasses.dataclass
@@ -221,8 +359,9 @@ class EpisodeManager:
     ``reasoner_factory(name, **options)`` builds a reasoner at submission, so a reasoner that cannot
     be built is refused before the episode is queued. ``prepare(request)``, when given, runs on the
     worker just before the episode (e.g. resets the simulated scene); if it raises, the episode ends
-    ``error`` with its message. ``max_history`` bounds the finished episodes kept in memory (their
-    traces stay on disk).
+    ``error`` with its message. ``max_history`` bounds the finished episodes kept in memory and in the
+    index (their traces stay on disk). ``stop_arm()`` is called (on a thread) when the index shows an
+    episode the previous process left running; ``min_free_bytes``: episodes are refused below it.
     """
 
     def __init__(
@@ -234,6 +373,8 @@ class EpisodeManager:
         prepare: Prepare | None = None,
         max_queue: int = 16,
         max_history: int = 500,
+        stop_arm: Callable[[], None] | None = None,
+        min_free_bytes: int = DEFAULT_MIN_FREE_BYTES,
     ) -> None:
         if max_queue < 1:
             raise ValueError("max_queue must be at least 1")
@@ -243,27 +384,84 @@ class EpisodeManager:
         self.prepare = prepare
         self.max_queue = max_queue
         self.max_history = max_history
+        self.min_free_bytes = min_free_bytes
+        self.index = EpisodeIndex(self.trace_root)
         self._records: dict[str, EpisodeRecord] = {}  # insertion order = submission order
         self._queue: collections.deque[EpisodeRecord] = collections.deque()
         self._running: EpisodeRecord | None = None
         self._cond = threading.Condition()
         self._stopping = False
+        self.reconciled = self._reconcile(stop_arm)
         self._worker = threading.Thread(target=self._work, name="episode-worker", daemon=True)
         self._worker.start()
+
+    # -- durability -------------------------------------------------------------------------------
+
+    def _reconcile(self, stop_arm: Callable[[], None] | None) -> list[str]:
+        """Restore the index's episodes; end the ones a previous process left unfinished. Returns their ids."""
+        self.trace_root.mkdir(parents=True, exist_ok=True)
+        entries = list(self.index.load().values())[-self.max_history :]
+        orphans, was_running = [], False
+        for entry in entries:
+            if entry.get("status") in (QUEUED, RUNNING):
+                was_running = was_running or entry["status"] == RUNNING
+                entry.update(
+                    status="error",
+                    message=f"the orchestrator stopped while this episode was {entry['status']}; it did not finish",
+                    finished_at=time.time(),
+                )
+                orphans.append(entry["id"])
+            record = EpisodeRecord.restore(entry)
+            if record.id in orphans:
+                _close_orphan_trace(record)
+            self._records[record.id] = record
+        try:
+            self.index.rewrite([r.index_entry() for r in self._records.values()])
+        except OSError as exc:
+            log.error("could not rewrite the episode index %s: %s", self.index.path, exc)
+        if orphans:
+            log.warning("%d episode(s) left unfinished by a previous run marked error: %s", len(orphans), orphans)
+        if was_running and stop_arm is not None:
+            threading.Thread(target=_stop_quietly, args=(stop_arm,), name="orphan-stop", daemon=True).start()
+        return orphans
+
+    def _record_change(self, record: EpisodeRecord) -> None:
+        try:
+            self.index.append(record.index_entry())
+        except OSError as exc:
+            log.error("episode %s: could not update the index %s: %s", record.id, self.index.path, exc)
+
+    def _check_disk(self) -> None:
+        try:
+            free = shutil.disk_usage(self.trace_root).free
+        except OSError as exc:
+            raise DiskLow(f"cannot read the free space of {self.trace_root}: {exc}") from None
+        if free < self.min_free_bytes:
+            raise DiskLow(
+                f"only {free / 2**20:.0f} MiB free where traces go ({self.trace_root}); an episode needs "
+                f"{self.min_free_bytes / 2**20:.0f} MiB (PIGEY_MIN_FREE_DISK_MB): free space first"
+            )
 
     # -- submit / query ---------------------------------------------------------------------------
 
     def submit(self, request: EpisodeRequest) -> EpisodeRecord:
-        """Queue an episode; raises QueueFull, ShuttingDown or ReasonerUnavailable."""
+        """Queue an episode; raises QueueFull, ShuttingDown, DiskLow or ReasonerUnavailable."""
         with self._cond:
             self._check_room()
+        self._check_disk()
         try:
             reasoner = self.reasoner_factory(request.reasoner, **request.reasoner_options)
         except Exception as exc:  # noqa: BLE001 - any factory failure is the caller's to read
             raise ReasonerUnavailable(f"reasoner {request.reasoner!r} is not available: {exc}") from exc
         record = EpisodeRecord(new_episode_id(), request, reasoner)
+        record.on_end = self._record_change
         with self._cond:
             self._check_room()  # again: the reasoner was built outside the lock
+            try:
+                self.index.append(record.index_entry())
+            except OSError as exc:
+                reasoner.close()
+                raise DiskLow(f"the episode index {self.index.path} cannot be written: {exc}") from None
             self._records[record.id] = record
             self._queue.append(record)
             self._forget_old()
@@ -383,6 +581,11 @@ class EpisodeManager:
 
     def _run(self, record: EpisodeRecord) -> None:
         request = record.request
+        try:
+            self._check_disk()
+        except DiskLow as exc:
+            record.end_without_running("error", str(exc))
+            return
         if self.prepare is not None and not record.cancel_requested:
             try:
                 self.prepare(request)
@@ -409,6 +612,7 @@ class EpisodeManager:
             record.episode = episode
             record.trace_dir = str(episode.trace.dir)
             cancel_now = record.cancel_requested
+        self._record_change(record)  # running, with its trace folder
         if cancel_now:
             episode.cancel()
         try:
@@ -419,3 +623,52 @@ class EpisodeManager:
             record.end_without_running("error", f"{type(exc).__name__}: {exc}")
             return
         record.end_without_running(result.final_status, result.message)  # no-op when the loop already ended it
+
+
+def _stop_quietly(stop_arm: Callable[[], None]) -> None:
+    try:
+        stop_arm()
+        log.info("told the arm to stop (an episode of the previous run was still running)")
+    except Exception as exc:  # noqa: BLE001 - logged; nothing else can be done at start-up
+        log.error("could not tell the arm to stop after an unfinished episode: %s", exc)
+
+
+def _close_orphan_trace(record: EpisodeRecord) -> None:
+    """Append the missing ``episode_end`` to an orphan's events.jsonl and write its result.json (best effort)."""
+    if not record.trace_dir:
+        return
+    folder = Path(record.trace_dir)
+    events = folder / "events.jsonl"
+    try:
+        last = events.read_text(encoding="utf-8", errors="replace").rstrip("\n").rsplit("\n", 1)[-1]
+    except OSError:
+        return  # no trace was started
+    try:
+        if '"kind": "episode_end"' not in last and '"kind":"episode_end"' not in last:
+            with open(events, "a", encoding="utf-8") as f:
+                f.write(json.dumps(record._end_event(record.status, record.message), default=str) + "\n")
+                f.flush()
+                os.fsync(f.fileno())
+        result = folder / "result.json"
+        if not result.exists():
+            snap = record.snapshot()
+            result.write_text(
+                json.dumps(
+                    {
+                        "episode_id": record.id,
+                        "instruction": snap["instruction"],
+                        "condition": snap["condition"],
+                        "reasoner": snap["reasoner"],
+                        "final_status": record.status,
+                        "message": record.message,
+                        "steps": record.steps,
+                        "tool_calls": snap["tool_calls"],
+                        "trace_dir": record.trace_dir,
+                    },
+                    indent=2,
+                    default=str,
+                ),
+                encoding="utf-8",
+            )
+    except OSError as exc:
+        log.error("could not close the trace of unfinished episode %s: %s", record.id, exc)

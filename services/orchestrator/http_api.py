@@ -9,10 +9,11 @@ logs and browser history):
 
 - ``POST /v1/session`` → 200 :class:`SessionPublic` and the cookie.
 - ``POST /v1/episodes`` (:class:`EpisodeCreate`) → 201 :class:`EpisodePublic`; 429 when the queue
-  is full; 409 when the named reasoner is not available here (no API key, ...); 422 for a bad body
+  is full; 409 when the named reasoner is not available here (no API key, ...); 507 below the free
+  disk threshold; 422 for a bad body
   or an undeclared query parameter (``detail`` as FastAPI gives it, plus one readable ``message``).
 - ``GET /v1/episodes`` → :class:`EpisodesPublic` (newest first); ``GET /v1/episodes/{id}`` → 404
-  for an unknown id.
+  for an unknown id. Episodes of earlier runs on the same trace folder are listed too (the index).
 - ``GET /v1/episodes/{id}/events``: server-sent events, the history then live events, one SSE
   event per trace event (``event:`` its kind, ``id:`` its index, ``data:`` the JSON record); the
   stream ends after ``episode_end``. ``Last-Event-ID`` (an event index, else 422) resumes; 204
@@ -63,6 +64,7 @@ from uvicorn.protocols.http.h11_impl import H11Protocol
 from pigey.security import is_loopback
 
 from .episodes import (
+    DiskLow,
     EpisodeEnded,
     EpisodeManager,
     EpisodeRecord,
@@ -480,6 +482,7 @@ def create_app(
             413: {"model": ValidationMessage, "description": "a body over the size limit"},
             429: {"model": Message},
             503: {"model": Message},
+            507: {"model": Message, "description": "too little free disk where traces go (PIGEY_MIN_FREE_DISK_MB)"},
         },
         summary="Queue an episode",
     )
@@ -491,6 +494,8 @@ def create_app(
             raise HTTPException(status.HTTP_429_TOO_MANY_REQUESTS, str(exc), headers={"Retry-After": "5"}) from None
         except ShuttingDown as exc:
             raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(exc)) from None
+        except DiskLow as exc:
+            raise HTTPException(status.HTTP_507_INSUFFICIENT_STORAGE, str(exc)) from None
         except ReasonerUnavailable as exc:  # a valid name this server is not set up for (e.g. no API key)
             return JSONResponse(  # type: ignore[return-value]
                 status_code=status.HTTP_409_CONFLICT, content={"detail": str(exc), "message": f"reasoner: {exc}"}

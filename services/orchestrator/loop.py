@@ -31,7 +31,7 @@ from .memory import EpisodeMemory
 from .reasoners.base import Decision, Reasoner, TurnView
 from .rules import apply_grasp_sensor, check
 from .tools import TOOLS, ToolCall, ToolResult, validate
-from .trace import TraceWriter
+from .trace import TraceWriteError, TraceWriter
 
 FINAL_STATUSES = ("done", "max_steps", "aborted_consecutive_fails", "reasoner_error", "cancelled", "error")
 OPEN_LOOP_ACTIONS = ("Pick", "DropAbove", "Release", "GoHome", "VLARollout")
@@ -115,15 +115,15 @@ class Episode:
 
     def run(self) -> EpisodeResult:
         started = time.monotonic()
-        self._emit(
-            "episode_start",
-            instruction=self.instruction,
-            condition=self.config.condition,
-            reasoner=self.reasoner.name,
-            max_steps=self.config.max_steps,
-        )
         status, message = "error", ""
         try:
+            self._emit(
+                "episode_start",
+                instruction=self.instruction,
+                condition=self.config.condition,
+                reasoner=self.reasoner.name,
+                max_steps=self.config.max_steps,
+            )
             self.reasoner.begin(self.instruction, TOOLS)
             CONDITIONS[self.config.condition](self)
             status, message = "max_steps", f"used all {self.config.max_steps} tool calls without Done"
@@ -156,11 +156,21 @@ class Episode:
                 **dict(getattr(self.reasoner, "usage", {}) or {}),
             },
         )
-        self._emit(
-            "episode_end", **{k: v for k, v in self.result.to_json().items() if k not in ("tool_calls", "episode_id")}
-        )
-        self.trace.memory(self.memory.to_json())
-        self.trace.finish(self.result.to_json())
+        try:  # result.json before episode_end: an episode never reports its end without its files
+            try:
+                self.trace.memory(self.memory.to_json())
+                self.trace.result(self.result.to_json())
+            except TraceWriteError as exc:
+                self.result = dataclasses.replace(
+                    self.result, final_status="error", message=f"{exc} (the episode had ended {status})"
+                )
+            self._emit(
+                "episode_end",
+                **{k: v for k, v in self.result.to_json().items() if k not in ("tool_calls", "episode_id")},
+            )
+            self.trace.finish(None)
+        finally:
+            self.trace.close()  # every handle released, whatever failed above
         return self.result
 
     def view(self, open_loop: bool = False) -> TurnView:

@@ -7,7 +7,8 @@ the HTTP server.
 
 Settings: :class:`pigey.settings.OrchestratorSettings` (``PIGEY_HTTP_HOST``, ``PIGEY_HTTP_PORT``,
 ``PIGEY_API_TOKEN`` (a placeholder is refused), ``PIGEY_TRACE_DIR``, ``PIGEY_REASONER``, ``PIGEY_MAX_QUEUED``,
-``PIGEY_HTTP_MAX_CONNECTIONS``, ``PIGEY_HTTP_HEADER_TIMEOUT_S``, ``PIGEY_HTTP_KEEPALIVE_S``); ``pigey config``
+``PIGEY_MIN_FREE_DISK_MB``, ``PIGEY_HTTP_MAX_CONNECTIONS``, ``PIGEY_HTTP_HEADER_TIMEOUT_S``,
+``PIGEY_HTTP_KEEPALIVE_S``); ``pigey config``
 lists them with their defaults and meanings.
 """
 
@@ -49,6 +50,7 @@ class HttpSettings:
     trace_dir: str = "./traces"
     reasoner: str = "offline"
     max_queued: int = 16
+    min_free_disk_mb: int = 200
     max_connections: int = 100
     header_timeout_s: float = 10.0
     keepalive_s: int = 5
@@ -85,6 +87,7 @@ class HttpSettings:
             trace_dir=env.trace_dir or "./traces",
             reasoner=reasoner,
             max_queued=env.max_queued,
+            min_free_disk_mb=max(0, env.min_free_disk_mb),
             max_connections=env.http_max_connections,
             header_timeout_s=env.http_header_timeout_s,
             keepalive_s=env.http_keepalive_s,
@@ -153,6 +156,8 @@ def build(context: ServiceContext) -> OrchestratorCore:
         settings.trace_dir,
         prepare=scene_resetter(clients["robot_bridge"]),
         max_queue=settings.max_queued,
+        stop_arm=backends.stop,  # an episode of the previous run was still moving it
+        min_free_bytes=settings.min_free_disk_mb * 2**20,
     )
     app = create_app(
         manager,

@@ -5,8 +5,13 @@
   files, timing), ``episode_end``.
 - ``images/step_NNN_<camera>.png``: the images each step returned.
 - ``memory.json``: the episode memory after the newest step (replaced atomically).
-- ``result.json``: the final result; ``video.mp4``: the exterior and wrist views side by side, one
+- ``result.json``: the final result, written (and synced) before the ``episode_end`` event;
+  ``video.mp4``: the exterior and wrist views side by side, one
   frame per step plus the frames of each VLA rollout (MPEG-4 Part 2, plays in desktop players).
+
+A write that fails (disk full, folder removed) raises :class:`TraceWriteError` naming the file: an
+image OpenCV could not write is an error, never a silently missing file. :meth:`TraceWriter.close`
+releases every handle and is safe to call on any path, any number of times.
 """
 
 from __future__ import annotations
@@ -20,10 +25,16 @@ from typing import Any
 
 import numpy as np
 
+from .errors import OrchestratorError
+
 VIDEO_HEIGHT = 240
 VIDEO_FPS = 8.0
 STEP_FRAME_REPEAT = 4  # a step's frame stays on screen this many video frames (0.5 s)
 PNG_COMPRESSION = 1  # zlib level: fast to write while the episode runs, ~20 % larger than the default
+
+
+class TraceWriteError(OrchestratorError):
+    """A trace file could not be written (disk full, permissions, folder gone); the episode cannot be trusted."""
 
 
 def json_default(value: Any) -> Any:
@@ -48,8 +59,11 @@ class TraceWriter:
     def event(self, kind: str, **fields: Any) -> dict[str, Any]:
         record = {"t": round(time.time(), 3), "kind": kind, **fields}
         with self._lock:
-            self._events.write(json.dumps(record, default=json_default) + "\n")
-            self._events.flush()
+            try:
+                self._events.write(json.dumps(record, default=json_default) + "\n")
+                self._events.flush()
+            except (OSError, ValueError) as exc:  # ValueError: the file is closed
+                raise TraceWriteError(f"could not append to {self.dir / 'events.jsonl'}: {exc}") from None
         return record
 
     def images(self, step: int, images: dict[str, np.ndarray]) -> list[str]:
@@ -61,7 +75,12 @@ class TraceWriter:
                 continue
             rel = f"images/step_{step:03d}_{name}.png"
             bgr = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR)
-            cv2.imwrite(str(self.dir / rel), bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+            try:
+                written = cv2.imwrite(str(self.dir / rel), bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+            except cv2.error as exc:
+                raise TraceWriteError(f"could not write {self.dir / rel}: {exc}") from None
+            if not written:  # OpenCV reports a full disk or a missing folder only by this result
+                raise TraceWriteError(f"could not write {self.dir / rel} (disk full or the folder not writable?)")
             paths.append(rel)
         return paths
 
@@ -105,8 +124,22 @@ class TraceWriter:
     def memory(self, memory: dict[str, Any]) -> None:
         self._atomic_json("memory.json", memory)
 
-    def finish(self, result: dict[str, Any]) -> None:
+    def result(self, result: dict[str, Any]) -> None:
+        """Write ``result.json`` (atomically, synced)."""
         self._atomic_json("result.json", result)
+
+    def close(self) -> None:
+        """Release the events file and the video, whatever happened before (idempotent)."""
+        with self._lock:
+            if self._video is not None:
+                self._video.release()
+                self._video = None
+            self._events.close()
+
+    def finish(self, result: dict[str, Any] | None) -> None:
+        """Write ``result.json`` (unless None: already written by :meth:`result`) and release the files."""
+        if result is not None:
+            self._atomic_json("result.json", result)
         with self._lock:
             if self._video is not None:
                 self._video.release()
@@ -115,8 +148,15 @@ class TraceWriter:
 
     def _atomic_json(self, name: str, value: dict[str, Any]) -> None:
         tmp = self.dir / f".{name}.tmp"
-        tmp.write_text(json.dumps(value, indent=2, default=json_default), encoding="utf-8")
-        os.replace(tmp, self.dir / name)
+        try:
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(json.dumps(value, indent=2, default=json_default))
+                f.flush()
+                if name == "result.json":
+                    os.fsync(f.fileno())
+            os.replace(tmp, self.dir / name)
+        except OSError as exc:
+            raise TraceWriteError(f"could not write {self.dir / name}: {exc.strerror or exc}") from None
 
 
 def _resize_to_height(rgb: np.ndarray, height: int) -> np.ndarray:
