@@ -324,6 +324,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--listen", action="append", default=None, metavar="ENDPOINT", help="repeatable")
     p.set_defaults(func=_cmd_router)
 
+    p = sub.add_parser("certs", help="make the CA and per-service certificates of the TLS fabric (compose/certs)")
+    from apps import certs  # the command lives in apps/certs.py
+
+    certs.add_arguments(p)
+
     p = sub.add_parser("smoke", help="bring the local stack up, check every service over the protocol, stop it")
     add_runtime_arguments(p)
     p.add_argument("--router-listen", default=None, help="router endpoint [a free loopback port]")
