@@ -147,7 +147,7 @@ def main(args) -> int:
     if unknown:
         raise CertError(f"unknown names {unknown}; use some of {', '.join(NAMES)}")
     hosts = tuple(dict.fromkeys([*DEFAULT_HOSTS, *(args.host or ())]))
-    made = generate(args.out, names, hosts=hosts, days=args.days, force=args.force)
+    made = generate(args.out, names, hosts=hosts, days=args.days, force=args.force, config_dir=args.config_dir)
     print(f"{'new' if made.new_ca else 'existing'} CA {made.out / 'ca.pem'}; certificates for {', '.join(names)}")
     print(f"hosts in every certificate: {', '.join(hosts)}; keep {made.out / 'ca-key.pem'} private")
     return 0
@@ -161,4 +161,10 @@ def add_arguments(parser) -> None:
     )
     parser.add_argument("--days", type=int, default=DEFAULT_DAYS, help="validity [%(default)s]")
     parser.add_argument("--force", action="store_true", help="make a new CA even if OUT has one")
+    parser.add_argument(
+        "--config-dir",
+        default=CONTAINER_DIR,
+        help="where the zenoh.json5 files say the certificates are: compose mounts OUT at %(default)s; "
+        "give OUT's absolute path for services run without containers",
+    )
     parser.set_defaults(func=main)
