@@ -633,3 +633,12 @@ def test_connections_beyond_the_cap_get_503(tmp_path):
     finally:
         server.stop()
         manager.shutdown()
+
+
+def test_swagger_ui_is_served_from_local_assets_not_a_cdn(harness):
+    client = harness().client
+    page = client.get("/docs")
+    assert page.status_code == 200 and "/docs-assets/swagger-ui-bundle.js" in page.text
+    assert "https://" not in page.text and "http://" not in page.text  # nothing fetched from elsewhere
+    for asset in ("swagger-ui-bundle.js", "swagger-ui.css"):
+        assert client.get(f"/docs-assets/{asset}").status_code == 200

@@ -430,6 +430,8 @@ def create_app(
         version="0.1.0",
         description="Submit instructions, follow episodes live, cancel them. See DESIGN.md section 4.",
         generate_unique_id_function=lambda route: route.name,  # operationIds: the handlers' names
+        docs_url=None,  # served below from local assets, not a CDN
+        redoc_url=None,
     )
     app.state.manager = manager
     app.state.api_token = api_token.encode() if api_token else None
@@ -647,7 +649,26 @@ def create_app(
         return FileResponse(VIEWER_DIR / "index.html", media_type="text/html", headers={"Cache-Control": "no-cache"})
 
     app.mount("/viewer", StaticFiles(directory=VIEWER_DIR), name="viewer")
+    _serve_swagger_ui(app)
     return app
+
+
+def _serve_swagger_ui(app: FastAPI) -> None:
+    """``/docs``: Swagger UI from the swagger-ui-bundle package (works offline; no CDN)."""
+    from fastapi.openapi.docs import get_swagger_ui_html
+    from swagger_ui_bundle import swagger_ui_path
+
+    app.mount("/docs-assets", StaticFiles(directory=str(swagger_ui_path)), name="docs-assets")
+
+    @app.get("/docs", include_in_schema=False)
+    def docs() -> Response:
+        return get_swagger_ui_html(
+            openapi_url="/openapi.json",
+            title=f"{app.title} - API",
+            swagger_js_url="/docs-assets/swagger-ui-bundle.js",
+            swagger_css_url="/docs-assets/swagger-ui.css",
+            swagger_favicon_url="/docs-assets/favicon-32x32.png",
+        )
 
 
 def _sse(episode_id: str, index: int, event: dict[str, Any]) -> bytes:
