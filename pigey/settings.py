@@ -124,6 +124,21 @@ class RuntimeSettings(_Group):
     jsonl_port: int | None = setting(
         None, "JSON-lines port, 0 = any free (unset: per service, 7611-7615)", env="PIGEY_JSONL_PORT", unit="port"
     )
+    jsonl_token: str | None = setting(
+        None,
+        "JSON-lines shared secret: servers answer only requests carrying it, clients send it (required off loopback)",
+        env="PIGEY_JSONL_TOKEN",
+        secret=True,
+    )
+    jsonl_max_connections: int = setting(
+        64, "JSON-lines clients served at once per service (one more gets busy)", env="PIGEY_JSONL_MAX_CONNECTIONS"
+    )
+    jsonl_idle_timeout_s: float = setting(
+        300.0,
+        "a JSON-lines connection with nothing in flight is closed after this long without a request, 0 = never",
+        env="PIGEY_JSONL_IDLE_TIMEOUT_S",
+        unit="s",
+    )
     endpoint_robot_bridge: str | None = setting(
         None, "how clients reach robot_bridge: zenoh or jsonl://HOST:PORT", env="PIGEY_ENDPOINT_ROBOT_BRIDGE"
     )
@@ -162,6 +177,12 @@ class RobotBridgeSettings(_Group):
 
     backend: str = setting("mujoco", "robot backend (entry points pigey.robot_backends)", env="PIGEY_ROBOT_BACKEND")
     scene: str = setting("tabletop", "the scene the simulator starts with", env="PIGEY_ROBOT_SCENE")
+    scene_dirs: str | None = setting(
+        None,
+        "comma-separated folders whose task/scene files a reset may name (unset: the suite's tasks/); "
+        "other names than built-in scenes are refused",
+        env="PIGEY_SCENE_DIRS",
+    )
     droid_address: str = setting(
         "tcp://127.0.0.1:4242", "the DROID NUC's zerorpc address (droid backend)", env="PIGEY_DROID_ADDRESS"
     )
@@ -257,6 +278,24 @@ class OrchestratorSettings(_Group):
     reasoner: str = setting("offline", "reasoner for episodes that name none", env="PIGEY_REASONER")
     max_queued: int = setting(
         16, "episodes that may wait behind the running one (more get 429)", env="PIGEY_MAX_QUEUED", unit="episodes"
+    )
+    min_free_disk_mb: int = setting(
+        200,
+        "episodes are refused (HTTP 507) while the trace folder's disk has less free",
+        env="PIGEY_MIN_FREE_DISK_MB",
+        unit="MiB",
+    )
+    http_max_connections: int = setting(
+        100, "HTTP connections served at once (requests beyond get 503)", env="PIGEY_HTTP_MAX_CONNECTIONS"
+    )
+    http_header_timeout_s: float = setting(
+        10.0,
+        "a request's headers must arrive within this long, else the connection is closed",
+        env="PIGEY_HTTP_HEADER_TIMEOUT_S",
+        unit="s",
+    )
+    http_keepalive_s: int = setting(
+        5, "an idle keep-alive HTTP connection is closed after this long", env="PIGEY_HTTP_KEEPALIVE_S", unit="s"
     )
 
 

@@ -1,16 +1,23 @@
 """The orchestrator's HTTP API (DESIGN.md section 4) and the web viewer, on FastAPI.
 
 Routes (all under ``/v1`` need ``Authorization: Bearer <PIGEY_API_TOKEN>`` when a token is set;
-``?access_token=<token>`` is accepted too, for ``EventSource`` and ``<img>``, which cannot send
-headers):
+``EventSource``, ``<img>`` and ``<a>``, which cannot send headers, use a session cookie instead:
+``POST /v1/session`` with the bearer header sets ``pigey_session``, a random ticket valid for
+:data:`SESSION_TTL_S`, HttpOnly, SameSite=Strict, accepted on ``GET`` only (no cross-site form can
+start or cancel an episode with it). The token is never accepted in a query string: URLs end up in
+logs and browser history):
 
+- ``POST /v1/session`` → 200 :class:`SessionPublic` and the cookie.
 - ``POST /v1/episodes`` (:class:`EpisodeCreate`) → 201 :class:`EpisodePublic`; 429 when the queue
-  is full; 422 for a bad body (``detail`` as FastAPI gives it, plus one readable ``message``).
+  is full; 409 when the named reasoner is not available here (no API key, ...); 507 below the free
+  disk threshold; 422 for a bad body
+  or an undeclared query parameter (``detail`` as FastAPI gives it, plus one readable ``message``).
 - ``GET /v1/episodes`` → :class:`EpisodesPublic` (newest first); ``GET /v1/episodes/{id}`` → 404
-  for an unknown id.
+  for an unknown id. Episodes of earlier runs on the same trace folder are listed too (the index).
 - ``GET /v1/episodes/{id}/events``: server-sent events, the history then live events, one SSE
   event per trace event (``event:`` its kind, ``id:`` its index, ``data:`` the JSON record); the
-  stream ends after ``episode_end``. ``Last-Event-ID`` resumes; 204 once there is nothing more.
+  stream ends after ``episode_end``. ``Last-Event-ID`` (an event index, else 422) resumes; 204
+  once there is nothing more.
 - ``POST /v1/episodes/{id}/cancel``: queued → ``cancelled`` without running; running → the arm is
   stopped and the episode ends ``cancelled``; 409 when it has already ended.
 - ``GET /v1/episodes/{id}/images/{name}`` (PNG of a step), ``GET /v1/episodes/{id}/video`` (MP4).
@@ -18,14 +25,20 @@ headers):
 - ``GET /`` the viewer (static, no data, no token needed), ``/openapi.json``, ``/docs``.
 
 Tokens are compared in constant time and never logged (uvicorn's access log is off; the request
-log here writes the path without its query string).
+log here writes the path without its query string). Every status code a route returns is declared
+in the OpenAPI schema (``tests/test_http_fuzz.py`` checks it with schemathesis).
+
+Resources (:class:`HttpServer`): at most ``max_connections`` connections are served at once (uvicorn's
+``limit_concurrency``: requests beyond it get 503), a connection must finish sending a request's
+headers within ``header_timeout_s`` of connecting or of its previous response (slow-header clients are
+closed), headers are limited to :data:`MAX_HEADER_BYTES`, and an idle keep-alive connection is closed
+after ``keepalive_s``.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
-import ipaddress
 import json
 import logging
 import re
@@ -38,6 +51,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import h11
 import uvicorn
 from fastapi import APIRouter, Depends, FastAPI, Header, HTTPException, Query, Request, status
 from fastapi.exceptions import RequestValidationError
@@ -45,8 +59,12 @@ from fastapi.responses import FileResponse, JSONResponse, Response, StreamingRes
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
+from uvicorn.protocols.http.h11_impl import H11Protocol
+
+from pigey.security import is_loopback
 
 from .episodes import (
+    DiskLow,
     EpisodeEnded,
     EpisodeManager,
     EpisodeRecord,
@@ -66,6 +84,10 @@ log = logging.getLogger("pigey.orchestrator.http")
 VIEWER_DIR = Path(__file__).parent / "viewer"
 IMAGE_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*\.png$")
 SSE_KEEPALIVE_S = 15.0
+SESSION_COOKIE = "pigey_session"
+SESSION_TTL_S = 12 * 3600
+MAX_SESSIONS = 1024  # tickets kept; the oldest is dropped beyond this
+MAX_HEADER_BYTES = 16 * 1024  # request line and headers together
 
 ReasonerName = Literal[tuple(REASONERS)]  # type: ignore[valid-type]
 ConditionName = Literal[tuple(CONDITIONS)]  # type: ignore[valid-type]
@@ -88,7 +110,20 @@ class EpisodeCreate(BaseModel):
 
     model_config = ConfigDict(
         extra="forbid",
-        json_schema_extra={"examples": [{"instruction": "put the cup in the basket", "reasoner": "offline"}]},
+        json_schema_extra={
+            "examples": [{"instruction": "put the cup in the basket", "reasoner": "offline"}],
+            # the cross-field rule of _script_only_for_scripted, so schema-driven clients know it
+            "allOf": [
+                {
+                    "if": {"properties": {"reasoner": {"const": "scripted"}}, "required": ["reasoner"]},
+                    "then": {"required": ["script"], "properties": {"script": {"type": "array"}}},
+                },
+                {
+                    "if": {"properties": {"script": {"type": "array"}}, "required": ["script"]},
+                    "then": {"required": ["reasoner"], "properties": {"reasoner": {"const": "scripted"}}},
+                },
+            ],
+        },
     )
     instruction: Annotated[str, StringConstraints(strip_whitespace=True, min_length=1, max_length=2000)]
     reasoner: ReasonerName | None = Field(None, description="default: the server's PIGEY_REASONER")
@@ -154,6 +189,18 @@ class EpisodePublic(BaseModel):
     links: EpisodeLinks
 
 
+# OpenAPI links: what a client (or a stateful fuzzer) can call next with an episode's id
+EPISODE_LINKS = {
+    name: {"operationId": op, "parameters": {"episode_id": "$response.body#/id"}}
+    for name, op in (
+        ("GetEpisode", "get_episode"),
+        ("CancelEpisode", "cancel_episode"),
+        ("EpisodeEvents", "episode_events"),
+        ("EpisodeVideo", "episode_video"),
+    )
+}
+
+
 class EpisodesPublic(BaseModel):
     data: list[EpisodePublic]
     count: int
@@ -183,6 +230,15 @@ class Message(BaseModel):
     detail: str
 
 
+class ValidationMessage(BaseModel):
+    detail: list[dict[str, Any]] | str
+    message: str = Field(description="every problem in one readable line")
+
+
+class SessionPublic(BaseModel):
+    expires_in_s: int = Field(description="the pigey_session cookie is valid this long")
+
+
 def _ts(value: float | None) -> datetime | None:
     return None if value is None else datetime.fromtimestamp(value, UTC)
 
@@ -203,15 +259,6 @@ def to_public(record: EpisodeRecord, manager: EpisodeManager) -> EpisodePublic:
 # -- auth -------------------------------------------------------------------------------------------
 
 
-def is_loopback(host: str) -> bool:
-    if host.strip("[]").lower() == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host.strip("[]")).is_loopback
-    except ValueError:
-        return False  # a host name: it may resolve to anything; treat it as exposed
-
-
 def check_bind(host: str, api_token: str | None) -> None:
     """Refuse to expose the API beyond loopback without a token."""
     if not api_token and not is_loopback(host):
@@ -221,27 +268,80 @@ def check_bind(host: str, api_token: str | None) -> None:
         )
 
 
+class Sessions:
+    """Session tickets for the viewer's cookie: random, expiring, at most ``max_tickets`` kept."""
+
+    def __init__(self, ttl_s: float = SESSION_TTL_S, max_tickets: int = MAX_SESSIONS) -> None:
+        self.ttl_s, self.max_tickets = ttl_s, max_tickets
+        self._expiry: dict[str, float] = {}  # insertion order = age
+        self._lock = threading.Lock()
+
+    def issue(self) -> str:
+        ticket = secrets.token_urlsafe(32)
+        now = time.monotonic()
+        with self._lock:
+            for old in [t for t, expiry in self._expiry.items() if expiry <= now]:
+                del self._expiry[old]
+            while len(self._expiry) >= self.max_tickets:
+                del self._expiry[next(iter(self._expiry))]
+            self._expiry[ticket] = now + self.ttl_s
+        return ticket
+
+    def valid(self, ticket: str) -> bool:
+        with self._lock:
+            expiry = self._expiry.get(ticket)
+        return expiry is not None and expiry > time.monotonic()
+
+
 _bearer = HTTPBearer(auto_error=False, description="PIGEY_API_TOKEN, when the server has one")
 
 
 def require_token(
-    request: Request,
-    credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
-    access_token: Annotated[str | None, Query(include_in_schema=False)] = None,
+    request: Request, credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)]
 ) -> None:
-    """401 without a token, 403 with a wrong one; nothing to check when the server has no token."""
+    """401 without a token, 403 with a wrong one; nothing to check when the server has no token.
+
+    A GET may show the session cookie instead (``POST /v1/session``)."""
     expected: bytes | None = request.app.state.api_token
     if expected is None:
         return
-    given = credentials.credentials if credentials is not None else access_token
-    if not given:
+    if credentials is None:
+        ticket = request.cookies.get(SESSION_COOKIE)
+        if ticket and request.method in ("GET", "HEAD") and request.app.state.sessions.valid(ticket):
+            return
         raise HTTPException(
             status.HTTP_401_UNAUTHORIZED,
-            "missing token: send 'Authorization: Bearer <PIGEY_API_TOKEN>'",
+            "missing token: send 'Authorization: Bearer <PIGEY_API_TOKEN>' (browsers: the cookie POST /v1/session "
+            "sets, for GET)",
             headers={"WWW-Authenticate": "Bearer"},
         )
-    if not secrets.compare_digest(given.encode(), expected):
+    if not secrets.compare_digest(credentials.credentials.encode(), expected):
         raise HTTPException(status.HTTP_403_FORBIDDEN, "invalid token")
+
+
+def reject_unknown_query(request: Request) -> None:
+    """422 for a query parameter the route does not declare (a typo, or a token pasted into a URL)."""
+    route = request.scope.get("route")
+    dependant = getattr(route, "dependant", None)
+    if dependant is None:
+        return
+    known = {p.alias for p in _query_params(dependant)}
+    unknown = sorted(set(request.query_params) - known)
+    if unknown:
+        hint = " (tokens go in the Authorization header, never in a URL)" if "access_token" in unknown else ""
+        raise RequestValidationError(
+            [
+                {"type": "extra_forbidden", "loc": ["query", name], "msg": f"unknown query parameter{hint}"}
+                for name in unknown
+            ]
+        )
+
+
+def _query_params(dependant) -> list:
+    params = list(dependant.query_params)
+    for sub in dependant.dependencies:
+        params += _query_params(sub)
+    return params
 
 
 def get_manager(request: Request) -> EpisodeManager:
@@ -329,11 +429,24 @@ def create_app(
         title="Pigey orchestrator",
         version="0.1.0",
         description="Submit instructions, follow episodes live, cancel them. See DESIGN.md section 4.",
+        generate_unique_id_function=lambda route: route.name,  # operationIds: the handlers' names
+        docs_url=None,  # served below from local assets, not a CDN
+        redoc_url=None,
     )
     app.state.manager = manager
     app.state.api_token = api_token.encode() if api_token else None
+    app.state.sessions = Sessions()
     app.add_middleware(BodyLimit, limit=MAX_BODY_BYTES)
-    api = APIRouter(prefix="/v1", dependencies=[Depends(require_token)])
+    api = APIRouter(
+        prefix="/v1",
+        dependencies=[Depends(require_token), Depends(reject_unknown_query)],
+        responses={
+            401: {"model": Message, "description": "no token (the server has one)"},
+            403: {"model": Message, "description": "a wrong token"},
+            422: {"model": ValidationMessage, "description": "a bad parameter or body"},
+            503: {"description": "the server is at its connection limit, or shutting down"},
+        },
+    )
 
     @app.exception_handler(RequestValidationError)
     async def _validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
@@ -364,7 +477,15 @@ def create_app(
         "/episodes",
         status_code=status.HTTP_201_CREATED,
         response_model=EpisodePublic,
-        responses={429: {"model": Message}, 503: {"model": Message}},
+        responses={
+            201: {"description": "queued", "links": EPISODE_LINKS},
+            400: {"model": Message, "description": "a body that cannot be parsed (not UTF-8 JSON)"},
+            409: {"model": ValidationMessage, "description": "the reasoner is not available on this server"},
+            413: {"model": ValidationMessage, "description": "a body over the size limit"},
+            429: {"model": Message},
+            503: {"model": Message},
+            507: {"model": Message, "description": "too little free disk where traces go (PIGEY_MIN_FREE_DISK_MB)"},
+        },
         summary="Queue an episode",
     )
     def create_episode(body: EpisodeCreate) -> EpisodePublic:
@@ -375,13 +496,11 @@ def create_app(
             raise HTTPException(status.HTTP_429_TOO_MANY_REQUESTS, str(exc), headers={"Retry-After": "5"}) from None
         except ShuttingDown as exc:
             raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE, str(exc)) from None
-        except ReasonerUnavailable as exc:
+        except DiskLow as exc:
+            raise HTTPException(status.HTTP_507_INSUFFICIENT_STORAGE, str(exc)) from None
+        except ReasonerUnavailable as exc:  # a valid name this server is not set up for (e.g. no API key)
             return JSONResponse(  # type: ignore[return-value]
-                status_code=422,
-                content={
-                    "detail": [{"type": "reasoner_unavailable", "loc": ["body", "reasoner"], "msg": str(exc)}],
-                    "message": f"reasoner: {exc}",
-                },
+                status_code=status.HTTP_409_CONFLICT, content={"detail": str(exc), "message": f"reasoner: {exc}"}
             )
         return to_public(record, manager)
 
@@ -393,7 +512,11 @@ def create_app(
         records = [r for r in manager.list() if status_ is None or r.status == status_]
         return EpisodesPublic(data=[to_public(r, manager) for r in records[:limit]], count=len(records))
 
-    @api.get("/episodes/{episode_id}", response_model=EpisodePublic, responses={404: {"model": Message}})
+    @api.get(
+        "/episodes/{episode_id}",
+        response_model=EpisodePublic,
+        responses={200: {"description": "the episode", "links": EPISODE_LINKS}, 404: {"model": Message}},
+    )
     def get_episode(record: RecordDep) -> EpisodePublic:
         return to_public(record, manager)
 
@@ -422,14 +545,12 @@ def create_app(
     )
     async def episode_events(
         record: RecordDep,
-        last_event_id: Annotated[str | None, Header(alias="Last-Event-ID")] = None,
+        last_event_id: Annotated[  # str, not str | None: a header is absent or a string, never JSON null
+            str,
+            Header(alias="Last-Event-ID", pattern=r"^[0-9]{1,9}$", description="the index of the last event seen"),
+        ] = None,  # type: ignore[assignment]
     ) -> Response:
-        skip = 0
-        if last_event_id is not None:
-            try:
-                skip = int(last_event_id) + 1
-            except ValueError:
-                raise HTTPException(status.HTTP_400_BAD_REQUEST, "Last-Event-ID must be an event index") from None
+        skip = 0 if last_event_id is None else int(last_event_id) + 1
         sub = record.subscribe(asyncio.get_running_loop())
         if skip >= len(sub.history) and sub.history and sub.history[-1].get("kind") == "episode_end":
             sub.close()
@@ -491,6 +612,20 @@ def create_app(
             )
         return FileResponse(_trace_file(record, "video.mp4"), media_type="video/mp4")
 
+    # -- session ----------------------------------------------------------------------------------
+
+    @api.post("/session", response_model=SessionPublic, summary="Set the viewer's session cookie (GET routes)")
+    def open_session(response: Response) -> SessionPublic:
+        response.set_cookie(
+            SESSION_COOKIE,
+            app.state.sessions.issue(),
+            max_age=SESSION_TTL_S,
+            path="/v1",
+            httponly=True,
+            samesite="strict",
+        )
+        return SessionPublic(expires_in_s=SESSION_TTL_S)
+
     # -- health -----------------------------------------------------------------------------------
 
     @api.get("/health", response_model=HealthPublic, summary="Liveness and latency of every service")
@@ -514,7 +649,26 @@ def create_app(
         return FileResponse(VIEWER_DIR / "index.html", media_type="text/html", headers={"Cache-Control": "no-cache"})
 
     app.mount("/viewer", StaticFiles(directory=VIEWER_DIR), name="viewer")
+    _serve_swagger_ui(app)
     return app
+
+
+def _serve_swagger_ui(app: FastAPI) -> None:
+    """``/docs``: Swagger UI from the swagger-ui-bundle package (works offline; no CDN)."""
+    from fastapi.openapi.docs import get_swagger_ui_html
+    from swagger_ui_bundle import swagger_ui_path
+
+    app.mount("/docs-assets", StaticFiles(directory=str(swagger_ui_path)), name="docs-assets")
+
+    @app.get("/docs", include_in_schema=False)
+    def docs() -> Response:
+        return get_swagger_ui_html(
+            openapi_url="/openapi.json",
+            title=f"{app.title} - API",
+            swagger_js_url="/docs-assets/swagger-ui-bundle.js",
+            swagger_css_url="/docs-assets/swagger-ui.css",
+            swagger_favicon_url="/docs-assets/favicon-32x32.png",
+        )
 
 
 def _sse(episode_id: str, index: int, event: dict[str, Any]) -> bytes:
@@ -541,13 +695,67 @@ def _trace_file(record: EpisodeRecord, *parts: str) -> Path:
 # -- serving ----------------------------------------------------------------------------------------
 
 
+class _HeaderDeadlineH11(H11Protocol):
+    """uvicorn's h11 protocol with a deadline on each request's headers.
+
+    uvicorn times out only idle keep-alive connections; a client that sends a request's headers one
+    byte at a time holds its connection forever. Here the headers of a request must be complete within
+    ``header_timeout_s`` of the connection opening (or of the previous request's first byte), else the
+    connection is closed.
+    """
+
+    header_timeout_s = 10.0
+
+    def connection_made(self, transport) -> None:  # type: ignore[override]
+        super().connection_made(transport)
+        self._header_timer: asyncio.TimerHandle | None = None
+        self._arm()
+
+    def _arm(self) -> None:
+        if self._header_timer is None:
+            self._header_timer = self.loop.call_later(self.header_timeout_s, self._headers_late)
+
+    def _disarm(self) -> None:
+        if self._header_timer is not None:
+            self._header_timer.cancel()
+            self._header_timer = None
+
+    def data_received(self, data: bytes) -> None:
+        super().data_received(data)
+        if self.conn.their_state is h11.IDLE:
+            self._arm()  # a request has begun (or bytes before one): its headers are due
+        else:
+            self._disarm()
+
+    def connection_lost(self, exc: Exception | None) -> None:
+        self._disarm()
+        super().connection_lost(exc)
+
+    def _headers_late(self) -> None:
+        self._header_timer = None
+        if self.conn.their_state is h11.IDLE and not self.transport.is_closing():
+            log.info("closing a connection from %s: no complete request headers in time", self.client)
+            self.transport.close()
+
+
 class HttpServer:
     """uvicorn on a thread, serving ``app`` on ``host:port`` (0 = any free port).
 
     The socket is bound in the constructor, so a taken port fails at once with a clear error.
+    ``max_connections``: served at once (more get 503); ``header_timeout_s``: a request's headers must
+    arrive within it; ``keepalive_s``: an idle keep-alive connection is closed after it.
     """
 
-    def __init__(self, app: FastAPI, host: str = "127.0.0.1", port: int = 8080) -> None:
+    def __init__(
+        self,
+        app: FastAPI,
+        host: str = "127.0.0.1",
+        port: int = 8080,
+        *,
+        max_connections: int = 100,
+        header_timeout_s: float = 10.0,
+        keepalive_s: int = 5,
+    ) -> None:
         family = socket.AF_INET6 if ":" in host.strip("[]") else socket.AF_INET
         self.socket = socket.socket(family, socket.SOCK_STREAM)
         self.socket.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
@@ -562,8 +770,18 @@ class HttpServer:
         self.socket.listen(128)
         self.host = host
         self.port = self.socket.getsockname()[1]
+        protocol = type("HeaderDeadlineH11", (_HeaderDeadlineH11,), {"header_timeout_s": header_timeout_s})
         config = uvicorn.Config(
-            app, log_level="warning", access_log=False, timeout_graceful_shutdown=3, lifespan="off", log_config=None
+            app,
+            log_level="warning",
+            access_log=False,
+            timeout_graceful_shutdown=3,
+            lifespan="off",
+            log_config=None,
+            http=protocol,
+            limit_concurrency=max_connections,
+            timeout_keep_alive=keepalive_s,
+            h11_max_incomplete_event_size=MAX_HEADER_BYTES,
         )
         self.server = uvicorn.Server(config)
         self.thread = threading.Thread(target=self._serve, name="http-api", daemon=True)

@@ -11,6 +11,11 @@
   (:mod:`.video`): browsers play it inline, and a crash leaves every finished second decodable.
   TAMP motion shows as the step's before/after images: the robot bridge executes a trajectory in one
   call, so there is no frame to record mid-motion.
+- ``result.json`` is written (and synced) before the ``episode_end`` event.
+
+A write that fails (disk full, folder removed) raises :class:`TraceWriteError` naming the file: an
+image OpenCV could not write is an error, never a silently missing file. :meth:`TraceWriter.close`
+releases every handle and is safe to call on any path, any number of times.
 """
 
 from __future__ import annotations
@@ -24,11 +29,17 @@ from typing import Any
 
 import numpy as np
 
+from .errors import OrchestratorError
+
 VIDEO_HEIGHT = 240
 VIDEO_FPS = 15.0  # DROID's control rate: a rollout's frames play in real time
 STEP_HOLD_S = 0.5  # a step's images stay on screen this long
 STEP_FRAME_REPEAT = round(VIDEO_FPS * STEP_HOLD_S)
 PNG_COMPRESSION = 1  # zlib level: fast to write while the episode runs, ~20 % larger than the default
+
+
+class TraceWriteError(OrchestratorError):
+    """A trace file could not be written (disk full, permissions, folder gone); the episode cannot be trusted."""
 
 
 def json_default(value: Any) -> Any:
@@ -53,8 +64,11 @@ class TraceWriter:
     def event(self, kind: str, **fields: Any) -> dict[str, Any]:
         record = {"t": round(time.time(), 3), "kind": kind, **fields}
         with self._lock:
-            self._events.write(json.dumps(record, default=json_default) + "\n")
-            self._events.flush()
+            try:
+                self._events.write(json.dumps(record, default=json_default) + "\n")
+                self._events.flush()
+            except (OSError, ValueError) as exc:  # ValueError: the file is closed
+                raise TraceWriteError(f"could not append to {self.dir / 'events.jsonl'}: {exc}") from None
         return record
 
     def images(self, step: int, images: dict[str, np.ndarray]) -> list[str]:
@@ -66,7 +80,12 @@ class TraceWriter:
                 continue
             rel = f"images/step_{step:03d}_{name}.png"
             bgr = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR)
-            cv2.imwrite(str(self.dir / rel), bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+            try:
+                written = cv2.imwrite(str(self.dir / rel), bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+            except cv2.error as exc:
+                raise TraceWriteError(f"could not write {self.dir / rel}: {exc}") from None
+            if not written:  # OpenCV reports a full disk or a missing folder only by this result
+                raise TraceWriteError(f"could not write {self.dir / rel} (disk full or the folder not writable?)")
             paths.append(rel)
         return paths
 
@@ -107,8 +126,22 @@ class TraceWriter:
     def memory(self, memory: dict[str, Any]) -> None:
         self._atomic_json("memory.json", memory)
 
-    def finish(self, result: dict[str, Any]) -> None:
+    def result(self, result: dict[str, Any]) -> None:
+        """Write ``result.json`` (atomically, synced)."""
         self._atomic_json("result.json", result)
+
+    def close(self) -> None:
+        """Release the events file and the video, whatever happened before (idempotent)."""
+        with self._lock:
+            if self._video is not None:
+                self._video.close()
+                self._video = None
+            self._events.close()
+
+    def finish(self, result: dict[str, Any] | None) -> None:
+        """Write ``result.json`` (unless None: already written by :meth:`result`) and release the files."""
+        if result is not None:
+            self._atomic_json("result.json", result)
         with self._lock:
             if self._video is not None:
                 self._video.close()
@@ -117,8 +150,15 @@ class TraceWriter:
 
     def _atomic_json(self, name: str, value: dict[str, Any]) -> None:
         tmp = self.dir / f".{name}.tmp"
-        tmp.write_text(json.dumps(value, indent=2, default=json_default), encoding="utf-8")
-        os.replace(tmp, self.dir / name)
+        try:
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(json.dumps(value, indent=2, default=json_default))
+                f.flush()
+                if name == "result.json":
+                    os.fsync(f.fileno())
+            os.replace(tmp, self.dir / name)
+        except OSError as exc:
+            raise TraceWriteError(f"could not write {self.dir / name}: {exc.strerror or exc}") from None
 
 
 def _resize_to_height(rgb: np.ndarray, height: int) -> np.ndarray:
