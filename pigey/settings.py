@@ -21,7 +21,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from collections.abc import Iterator, Mapping
-from typing import Any, ClassVar, TypeVar, get_args
+from typing import Any, ClassVar, Literal, TypeVar, get_args
 
 from pigey_protocol import keys
 from pigey_protocol.transport.base import DEFAULT_MAX_PAYLOAD_BYTES
@@ -164,6 +164,22 @@ class RobotBridgeSettings(_Group):
     scene: str = setting("tabletop", "the scene the simulator starts with", env="PIGEY_ROBOT_SCENE")
     droid_address: str = setting(
         "tcp://127.0.0.1:4242", "the DROID NUC's zerorpc address (droid backend)", env="PIGEY_DROID_ADDRESS"
+    )
+    lease: Literal["auto", "required", "optional"] = setting(
+        "auto",
+        "motion without a lease: auto = refused on a real robot, allowed in simulation while none is held",
+        env="PIGEY_ROBOT_LEASE",
+    )
+    lease_ttl_s: float = setting(
+        0.5,
+        "a motion lease lapses (the arm holds) this long after its last renewal",
+        env="PIGEY_ROBOT_LEASE_TTL_S",
+        unit="s",
+    )
+    realtime_factor: float = setting(
+        0.0,
+        "pace the simulator at this multiple of real time (0 = as fast as it steps)",
+        env="PIGEY_ROBOT_REALTIME_FACTOR",
     )
 
 

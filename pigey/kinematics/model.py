@@ -131,6 +131,18 @@ class ArmKinematics:
         placement = self.data.oMf[self.model.getFrameId(frame, pin.FrameType.BODY)]
         return Transform(placement.translation.copy(), placement.rotation.copy())
 
+    def frame_positions(self, q, frames: tuple[str, ...]) -> np.ndarray:
+        """(k, 3) origins of the named body frames at ``q``, metres, base frame (one FK pass)."""
+        q = self._q(q)
+        ids = []
+        for frame in frames:
+            if not self.model.existFrame(frame, pin.FrameType.BODY):
+                names = sorted({f.name for f in self.model.frames if f.type == pin.FrameType.BODY})
+                raise KinematicsError(f"unknown frame {frame!r}; body frames: {', '.join(names)}")
+            ids.append(self.model.getFrameId(frame, pin.FrameType.BODY))
+        pin.framesForwardKinematics(self.model, self.data, q)
+        return np.array([self.data.oMf[i].translation for i in ids])
+
     def jacobian(self, q) -> np.ndarray:
         """(6, 7) TCP Jacobian in the base frame: rows 0-2 linear velocity (m/s), 3-5 angular (rad/s)."""
         q = self._q(q)

@@ -244,4 +244,16 @@ class ServiceServer:
             transports=[t.address() for t in self.transports],
             busy=self._busy,
             queued=self._queued,
+            stats=self._stats(),
         )
+
+    def _stats(self) -> dict[str, float]:
+        """The core's counters (``stats()``, optional and thread-safe), {} when it has none or they fail."""
+        stats = getattr(self.core, "stats", None)
+        if not callable(stats):
+            return {}
+        try:
+            return {str(k): float(v) for k, v in stats().items()}
+        except Exception:  # noqa: BLE001 - health must answer even if a counter cannot be read
+            log.exception("%s stats failed", self.spec.name)
+            return {}

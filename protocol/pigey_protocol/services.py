@@ -90,6 +90,18 @@ class robot_bridge:
     )
     HOLD = MethodSpec("hold", rb.HoldRequest, rb.MotionReply, "Hold the current pose for a while.", 660.0)
     STOP = MethodSpec("stop", Empty, CancelReply, "Stop the arm now; cancels any running motion.", 5.0, concurrent=True)
+    ACQUIRE_LEASE = MethodSpec(
+        "acquire_lease", rb.AcquireLeaseRequest, rb.LeaseReply, "Take the exclusive motion lease.", 5.0, concurrent=True
+    )
+    RENEW_LEASE = MethodSpec(
+        "renew_lease", rb.LeaseRequest, rb.LeaseReply, "Renew the motion lease (deadman).", 1.0, concurrent=True
+    )
+    RELEASE_LEASE = MethodSpec(
+        "release_lease", rb.LeaseRequest, Empty, "Give the motion lease back.", 5.0, concurrent=True
+    )
+    STATUS = MethodSpec(
+        "status", Empty, rb.RobotStatusReply, "Motion, lease and stop status, even mid-motion.", 5.0, concurrent=True
+    )
     CAMERA_INFO = MethodSpec("camera_info", Empty, rb.CameraInfoReply, "Camera intrinsics and extrinsics.", 5.0)
     LIMITS = MethodSpec("limits", Empty, rb.LimitsReply, "Joint, velocity and workspace limits enforced.", 5.0)
     SIM_SEGMENTATION = MethodSpec(
@@ -127,6 +139,10 @@ class robot_bridge:
         MOVE_TO_NAMED,
         HOLD,
         STOP,
+        ACQUIRE_LEASE,
+        RENEW_LEASE,
+        RELEASE_LEASE,
+        STATUS,
         CAMERA_INFO,
         LIMITS,
         SIM_SEGMENTATION,
@@ -152,8 +168,8 @@ class perception:
 class tamp:
     PICK = MethodSpec("pick", tp.PickRequest, tp.ActionResult, "Grasp a detected object and lift it.", 180.0)
     DROP_ABOVE = MethodSpec("drop_above", tp.DropAboveRequest, tp.ActionResult, "Place the held object.", 180.0)
-    RELEASE = MethodSpec("release", Empty, tp.ActionResult, "Open the gripper unconditionally.", 30.0)
-    GO_HOME = MethodSpec("go_home", Empty, tp.ActionResult, "Return to the home pose.", 120.0)
+    RELEASE = MethodSpec("release", tp.MotionRequest, tp.ActionResult, "Open the gripper unconditionally.", 30.0)
+    GO_HOME = MethodSpec("go_home", tp.MotionRequest, tp.ActionResult, "Return to the home pose.", 120.0)
     LOOK_AWAY = MethodSpec("look_away", tp.LookAwayRequest, tp.ActionResult, "Turn the wrist camera away.", 720.0)
     LOOK_BACK = MethodSpec("look_back", tp.LookBackRequest, tp.ActionResult, "Poll or return from look-away.", 720.0)
     CANCEL = MethodSpec(

@@ -97,6 +97,7 @@ class EpisodeRecord:
         self.tool_calls: list[dict[str, Any]] = []
         self.trace_dir: str | None = None
         self.cancel_requested = False
+        self.stop: str | None = None  # the latest stop's outcome: stopped | stop_unconfirmed
         self.events: list[dict[str, Any]] = []
         self.episode: Episode | None = None
         self._subscribers: list[tuple[asyncio.AbstractEventLoop, asyncio.Queue]] = []
@@ -124,6 +125,7 @@ class EpisodeRecord:
                 "finished_at": self.finished_at,
                 "wall_s": self.wall_s,
                 "cancel_requested": self.cancel_requested,
+                "stop": self.stop,
                 "trace_dir": self.trace_dir,
                 "events": len(self.events),
             }
@@ -159,6 +161,8 @@ class EpisodeRecord:
                     "failure": result.get("failure") or result.get("rule_violated"),
                 }
             )
+        elif kind == "stop":
+            self.stop = event.get("status")
         elif kind == "episode_end":
             self.status = event.get("final_status", "error")
             self.message = event.get("message", "")

@@ -149,6 +149,9 @@ class EpisodePublic(BaseModel):
     wall_s: float | None = None
     queue_position: int | None = Field(None, description="0 = runs next; null unless queued")
     cancel_requested: bool = False
+    stop: Literal["stopped", "stop_unconfirmed"] | None = Field(
+        None, description="the latest robot stop: acknowledged by robot_bridge, or never acknowledged"
+    )
     trace_dir: str | None = None
     events: int = Field(0, description="events recorded so far")
     links: EpisodeLinks

@@ -7,6 +7,12 @@ episode ends on ``Done`` (``done``), at ``max_steps`` tool calls (``max_steps``)
 when the reasoner gives up (``reasoner_error``), on cancel (``cancelled``, the arm is stopped) or
 when a backend is gone (``error``, the arm is stopped).
 
+The whole episode runs under robot_bridge's motion lease (renewed on a thread; if this process
+dies the arm holds 0.5 s later). A second episode beside a running one ends ``error`` at once
+(the lease is ``busy``) without touching the arm. Every stop is the verified stop of
+:meth:`Backends.stop`: its report is a ``stop`` trace event and the result's ``stop`` field
+(``stopped`` when robot_bridge acknowledged it, ``stop_unconfirmed`` when it never did).
+
 ``direct``: the whole instruction goes to VLARollout once, then Perceive and Done.
 ``open_loop``: one Perceive; the reasoner then plans every step without seeing any outcome
 (results say only "queued"); the plan's Pick/DropAbove/Release/GoHome/VLARollout calls run in
@@ -22,7 +28,7 @@ import uuid
 from collections.abc import Callable
 from typing import Any
 
-from pigey_protocol.errors import Cancelled
+from pigey_protocol.errors import Cancelled, RpcError
 
 from .backends import Backends
 from .errors import ReasonerError, ToolArgumentError
@@ -58,6 +64,7 @@ class EpisodeResult:
     wall_s: float
     trace_dir: str
     reasoner_usage: dict[str, Any] = dataclasses.field(default_factory=dict)  # API requests and tokens, if any
+    stop: str | None = None  # the latest stop: "stopped" (acknowledged) or "stop_unconfirmed"; None = none sent
 
     def to_json(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -103,13 +110,22 @@ class Episode:
         self.last_call: ToolCall | None = None
         self.last_result: ToolResult | None = None
         self.result: EpisodeResult | None = None
+        self.stop_status: str | None = None
 
     def cancel(self) -> None:
         self.cancelled.set()
         cancel_reasoner = getattr(self.reasoner, "cancel", None)
         if callable(cancel_reasoner):
             cancel_reasoner()  # an API reasoner stops waiting between retries
-        self.backends.stop()
+        self.stop_arm("cancel")
+
+    def stop_arm(self, reason: str) -> None:
+        """The verified stop; its report goes to the trace (``stop`` event) and the result."""
+        report = self.backends.stop()
+        if report is None:  # a Backends that reports nothing
+            return
+        self.stop_status = report.status
+        self._emit("stop", reason=reason, **report.to_json())
 
     # -- running ------------------------------------------------------------------------------------
 
@@ -124,20 +140,10 @@ class Episode:
         )
         status, message = "error", ""
         try:
-            self.reasoner.begin(self.instruction, TOOLS)
-            CONDITIONS[self.config.condition](self)
-            status, message = "max_steps", f"used all {self.config.max_steps} tool calls without Done"
-        except _Stop as stop:
-            status, message = stop.status, stop.message
-        except ReasonerError as exc:
-            status, message = "reasoner_error", str(exc)
-        except (BackendDown, Cancelled) as exc:
-            status = "cancelled" if self.cancelled.is_set() else "error"
-            message = str(exc)
-            self.backends.stop()
-        except Exception as exc:  # noqa: BLE001 - an orchestrator bug ends the episode, typed, with the trace kept
-            status, message = "error", f"{type(exc).__name__}: {exc}"
-            self.backends.stop()
+            with self.backends.motion_lease(f"orchestrator/{self.id}"):
+                status, message = self._run_condition()
+        except RpcError as exc:  # the lease could not be taken: the arm belongs to someone else, or is gone
+            status, message = "error", f"robot_bridge motion lease not granted: {exc}"
         finally:
             self.reasoner.close()
         self.result = EpisodeResult(
@@ -151,6 +157,7 @@ class Episode:
             tool_calls=self.calls,
             wall_s=round(time.monotonic() - started, 3),
             trace_dir=str(self.trace.dir),
+            stop=self.stop_status,
             reasoner_usage={
                 "requests": getattr(self.reasoner, "requests", 0),
                 **dict(getattr(self.reasoner, "usage", {}) or {}),
@@ -162,6 +169,24 @@ class Episode:
         self.trace.memory(self.memory.to_json())
         self.trace.finish(self.result.to_json())
         return self.result
+
+    def _run_condition(self) -> tuple[str, str]:
+        """The condition's loop; (final status, message). Stops the arm (verified) when it ends abnormally."""
+        try:
+            self.reasoner.begin(self.instruction, TOOLS)
+            CONDITIONS[self.config.condition](self)
+            return "max_steps", f"used all {self.config.max_steps} tool calls without Done"
+        except _Stop as stop:
+            return stop.status, stop.message
+        except ReasonerError as exc:
+            return "reasoner_error", str(exc)
+        except (BackendDown, Cancelled) as exc:
+            status = "cancelled" if self.cancelled.is_set() else "error"
+            self.stop_arm(status)
+            return status, str(exc)
+        except Exception as exc:  # noqa: BLE001 - an orchestrator bug ends the episode, typed, with the trace kept
+            self.stop_arm("error")
+            return "error", f"{type(exc).__name__}: {exc}"
 
     def view(self, open_loop: bool = False) -> TurnView:
         return TurnView(

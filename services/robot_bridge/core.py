@@ -1,13 +1,20 @@
 """The robot bridge core: protocol requests in, checked commands to a :class:`Robot` out.
 
-Every motion command passes :class:`SafetyGuard` before the backend sees it. ``stop`` is a
-concurrent method: it is answered at once, even while a trajectory runs, and ends it.
-Simulator-only methods (``sim_*``) exist only when the backend is simulated.
+Every motion command passes the motion lease (:mod:`.lease`) and :class:`SafetyGuard` before the
+backend sees it. ``stop``, the lease methods and ``status`` are concurrent: answered at once,
+even while a trajectory runs. A watchdog thread stops the arm when the lease lapses; a running
+motion also polls the lease at every control step. Simulator-only methods (``sim_*``) exist
+only when the backend is simulated.
+
+``realtime_factor`` > 0 paces a simulator to that multiple of real time (1 = a real arm's pace;
+0 = as fast as it steps), so faults can be tested while the arm moves as a real one would.
 """
 
 from __future__ import annotations
 
+import logging
 import threading
+import time
 from collections.abc import Callable
 from typing import Any, TypeVar
 
@@ -16,13 +23,19 @@ from pigey_protocol.errors import BadRequest, NotFound
 from pigey_protocol.messages import robot_bridge as rb
 from pigey_protocol.messages.common import CancelReply, Empty, Observation
 
+from pigey.kinematics import ArmKinematics
 from pigey.task.predicates import PredicateError, check_ids, parse
 
+from .lease import LeaseTable
 from .robot import MotionOutcome, Robot
-from .safety import SafetyGuard
+from .safety import LINK_FRAMES, SafetyGuard
+
+log = logging.getLogger("pigey.robot_bridge")
 
 NAMED_MOVE_SPEED_RAD_S = 0.9  # peak joint speed of moves between named poses
 NAMED_MOVE_HZ = 50.0
+LEASE_TTL_S = 0.5
+WATCHDOG_PERIOD_S = 0.02
 
 
 def eased_joint_path(q_from: np.ndarray, q_to: np.ndarray, speed_rad_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -51,12 +64,40 @@ class RobotBridgeCore:
     ``unavailable``; :class:`SimulatedBridgeCore` adds them.
     """
 
-    def __init__(self, robot: Robot):
+    def __init__(
+        self,
+        robot: Robot,
+        *,
+        lease_ttl_s: float = LEASE_TTL_S,
+        lease_required: bool | None = None,
+        realtime_factor: float = 0.0,
+    ):
         self.robot = robot
         self.backend_name = robot.backend_name
-        self.guard = SafetyGuard(robot.limits(), robot.tcp_position)
+        self._kinematics = ArmKinematics()  # FR3: the links and tool rotation the guard checks
+        self.guard = self._make_guard()
+        self.leases = LeaseTable(
+            lease_ttl_s, required=(not robot.simulated) if lease_required is None else lease_required
+        )
+        self.realtime_factor = realtime_factor
         self._moving = threading.Event()
         self._stop_requested = threading.Event()
+        self._motion_lease: str | None = None
+        self._last_q = np.zeros(7)  # joint positions as of the last control poll (status)
+        self.stops_received = 0
+        self.last_stop_unix_s: float | None = None
+        self._closed = threading.Event()
+        self._watchdog = threading.Thread(target=self._watch_leases, name="lease-watchdog", daemon=True)
+        self._watchdog.start()
+
+    def _make_guard(self) -> SafetyGuard:
+        kin = self._kinematics
+        return SafetyGuard(
+            self.robot.limits(),
+            self.robot.tcp_position,
+            link_positions=lambda q: kin.frame_positions(q, LINK_FRAMES),
+            tcp_rotation=lambda q: kin.fk(q).rotation,
+        )
 
     # -- observation ---------------------------------------------------------------------------
 
@@ -71,65 +112,189 @@ class RobotBridgeCore:
         return rb.CameraInfoReply(intrinsics=intrinsics, camera_to_base=extrinsics)
 
     def limits(self, request: Empty) -> rb.LimitsReply:
-        return _message(rb.LimitsReply, self.robot.limits())
+        """The limits enforced: the backend's, less the guard's safety margins."""
+        return _message(
+            rb.LimitsReply,
+            self.robot.limits(),
+            joint_lower_rad=self.guard.lower.copy(),
+            joint_upper_rad=self.guard.upper.copy(),
+            joint_velocity_max_rad_s=self.guard.velocity_max.copy(),
+        )
+
+    # -- lease ---------------------------------------------------------------------------------
+
+    def acquire_lease(self, request: rb.AcquireLeaseRequest) -> rb.LeaseReply:
+        return self._lease_reply(self.leases.acquire(request.holder))
+
+    def renew_lease(self, request: rb.LeaseRequest) -> rb.LeaseReply:
+        return self._lease_reply(self.leases.renew(request.lease_id))
+
+    def release_lease(self, request: rb.LeaseRequest) -> Empty:
+        self.leases.release(request.lease_id)
+        return Empty()
+
+    def _lease_reply(self, lease) -> rb.LeaseReply:
+        return rb.LeaseReply(
+            lease_id=lease.lease_id,
+            holder=lease.holder,
+            ttl_s=self.leases.ttl_s,
+            remaining_s=max(0.0, lease.expires_at - time.monotonic()),
+        )
+
+    def status(self, request: Empty) -> rb.RobotStatusReply:
+        lease, remaining = self.leases.current()
+        return rb.RobotStatusReply(
+            moving=self._moving.is_set(),
+            joint_positions=self._last_q.copy(),
+            lease_holder=lease.holder if lease else None,
+            lease_remaining_s=remaining,
+            lease_required=self.leases.required,
+            lease_lapses=self.leases.lapses,
+            stops_received=self.stops_received,
+            last_stop_unix_s=self.last_stop_unix_s,
+        )
+
+    def stats(self) -> dict[str, float]:
+        """Counters for the health reply."""
+        return {
+            "stops_received": float(self.stops_received),
+            "last_stop_unix_s": float(self.last_stop_unix_s or 0.0),
+            "lease_lapses": float(self.leases.lapses),
+        }
+
+    def _watch_leases(self) -> None:
+        """Stop the arm as soon as a lease lapses (the holder stopped renewing)."""
+        while not self._closed.wait(WATCHDOG_PERIOD_S):
+            lapsed = self.leases.expire()
+            if lapsed is not None:
+                log.warning(
+                    "motion lease of %s lapsed (no renewal within %.2f s): stopping the arm",
+                    lapsed.holder,
+                    self.leases.ttl_s,
+                )
+                self._stop_requested.set()
+                self.robot.request_stop()
 
     # -- motion --------------------------------------------------------------------------------
 
-    def _run_motion(self, times: np.ndarray, positions: np.ndarray) -> MotionOutcome:
+    def _begin(self, lease_id: str | None) -> None:
+        """Raise unless motion under ``lease_id`` may start; then mark it running."""
+        self.leases.authorize(lease_id)
         self._stop_requested.clear()
+        self._motion_lease = lease_id
         self._moving.set()
+
+    def _end(self) -> None:
+        self._moving.clear()
+        self._last_q = np.asarray(self.robot.state().joint_positions, dtype=np.float64)
+
+    def _should_stop(self) -> bool:
+        """Polled by the backend during a motion: a stop, or a lapsed lease, ends it."""
+        if self.realtime_factor > 0 or self.robot.simulated:
+            state = self.robot.state()
+            self._last_q = np.asarray(state.joint_positions, dtype=np.float64)
+            if self.realtime_factor > 0:
+                self._pace(state.time_s)
+        return self._stop_requested.is_set() or not self.leases.valid(self._motion_lease)
+
+    def _pace(self, robot_time_s: float) -> None:
+        """Sleep until wall time has caught up with robot time (``realtime_factor``)."""
+        start = self._pace_start
+        if start is None:
+            self._pace_start = (time.monotonic(), robot_time_s)
+            return
+        wall0, robot0 = start
+        delay = wall0 + (robot_time_s - robot0) / self.realtime_factor - time.monotonic()
+        if delay > 0:
+            time.sleep(min(delay, 0.5))
+
+    _pace_start: tuple[float, float] | None = None
+
+    def _run_motion(self, times: np.ndarray, positions: np.ndarray, lease_id: str | None) -> MotionOutcome:
+        self._begin(lease_id)
+        self._pace_start = None
         try:
-            return self.robot.execute_trajectory(times, positions, self._stop_requested.is_set)
+            return self.robot.execute_trajectory(times, positions, self._should_stop)
         finally:
-            self._moving.clear()
+            self._end()
 
     def _reply(self, outcome: MotionOutcome) -> rb.MotionReply:
         return _message(rb.MotionReply, outcome, state=self.robot.state())
 
     def execute_trajectory(self, request: rb.ExecuteTrajectoryRequest) -> rb.MotionReply:
         traj = request.trajectory
+        self.leases.authorize(request.lease_id)
         self.guard.check_trajectory(traj.times_s, traj.positions_rad, self.robot.state().joint_positions)
-        outcome = self._run_motion(traj.times_s, traj.positions_rad)
+        outcome = self._run_motion(traj.times_s, traj.positions_rad, request.lease_id)
         if outcome.completed and request.gripper is not None:
-            self.robot.set_gripper(1.0 if request.gripper == "close" else 0.0, wait=True)
+            self._gripper(1.0 if request.gripper == "close" else 0.0, True, request.lease_id)
         return self._reply(outcome)
 
     def move_to_named(self, request: rb.MoveToNamedRequest) -> rb.MotionReply:
+        self.leases.authorize(request.lease_id)
         current = self.robot.state().joint_positions
-        times, positions = eased_joint_path(current, self.robot.named_pose(request.pose), NAMED_MOVE_SPEED_RAD_S)
+        target = self.robot.named_pose(request.pose)
+        times, positions = eased_joint_path(current, target, NAMED_MOVE_SPEED_RAD_S)
         positions[0] = current
-        self.guard.check_trajectory(times, positions, current, workspace=False)
-        return self._reply(self._run_motion(times, positions))
+        self.guard.check_trajectory(times, positions, current, workspace=False, vetted=target)
+        return self._reply(self._run_motion(times, positions, request.lease_id))
 
     def hold(self, request: rb.HoldRequest) -> rb.MotionReply:
-        self._stop_requested.clear()
-        self._moving.set()
+        self._begin(request.lease_id)
+        self._pace_start = None
         try:
-            return self._reply(self.robot.hold(request.seconds, self._stop_requested.is_set))
+            return self._reply(self.robot.hold(request.seconds, self._should_stop))
         finally:
-            self._moving.clear()
+            self._end()
 
     def step_action(self, request: rb.StepActionRequest) -> rb.StepActionReply:
+        self.leases.authorize(request.lease_id)
         self.guard.check_step_action(request.action, request.action_space, self.robot.state().joint_positions)
-        applied = self.robot.step_action(np.asarray(request.action, dtype=np.float64), request.action_space)
+        started = time.monotonic()
+        self._begin(request.lease_id)
+        try:
+            applied = self.robot.step_action(np.asarray(request.action, dtype=np.float64), request.action_space)
+        finally:
+            self._end()
+        if self.realtime_factor > 0:
+            delay = started + 1.0 / (self.robot.limits().control_hz * self.realtime_factor) - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
         observation = self.observe(rb.ObserveRequest(cameras=request.cameras)) if request.observe else None
         return rb.StepActionReply(applied_action=applied, state=self.robot.state(), observation=observation)
 
     def gripper(self, request: rb.GripperRequest) -> rb.GripperReply:
-        self.robot.set_gripper(request.position, request.wait)
+        self._gripper(request.position, request.wait, request.lease_id)
         return rb.GripperReply(state=self.robot.state())
 
+    def _gripper(self, position: float, wait: bool, lease_id: str | None) -> None:
+        self._begin(lease_id)
+        try:
+            self.robot.set_gripper(position, wait)
+        finally:
+            self._end()
+
     def stop(self, request: Empty) -> CancelReply:
-        """Concurrent: ends a running motion at its next control step; the arm holds position."""
+        """Concurrent: ends a running motion at its next control step; the arm holds position.
+
+        Counted (``status``, health ``stats``) with its wall-clock time, so a caller can verify it arrived.
+        """
         was_running = self._moving.is_set()
         self._stop_requested.set()
         self.robot.request_stop()
+        self.stops_received += 1
+        self.last_stop_unix_s = time.time()
+        log.info("stop received (a motion was %s)", "running" if was_running else "not running")
         return CancelReply(was_running=was_running)
 
     def interrupt(self) -> None:
         """Called by the runtime on SIGTERM: stop the arm before the service exits."""
         self._stop_requested.set()
         self.robot.request_stop()
+
+    def close(self) -> None:
+        """Stop the lease watchdog (idempotent); the backend is the runtime's to release."""
+        self._closed.set()
 
 
 class SimulatedBridgeCore(RobotBridgeCore):
@@ -138,15 +303,19 @@ class SimulatedBridgeCore(RobotBridgeCore):
     ``scene_loader(request)`` rebuilds the world for a reset and returns (scene name, object count).
     """
 
-    def __init__(self, robot: Robot, scene_loader: Callable[[rb.ResetRequest], tuple[str, int]]):
+    def __init__(
+        self, robot: Robot, scene_loader: Callable[[rb.ResetRequest], tuple[str, int]], **options: Any
+    ) -> None:
         if not robot.simulated:
             raise TypeError(f"{robot.backend_name} is not a simulator; serve it with RobotBridgeCore")
-        super().__init__(robot)
+        super().__init__(robot, **options)
         self._scene_loader = scene_loader
 
     def reset(self, request: rb.ResetRequest) -> rb.ResetReply:
+        self.leases.authorize(request.lease_id)
         name, count = self._scene_loader(request)
-        self.guard = SafetyGuard(self.robot.limits(), self.robot.tcp_position)
+        self._last_q = np.asarray(self.robot.state().joint_positions, dtype=np.float64)
+        self.guard = self._make_guard()
         return rb.ResetReply(
             scene=name, seed=request.seed, object_count=count, observation=self.robot.capture(None, True)
         )

@@ -22,6 +22,10 @@ NamedPose = Literal["home", "capture", "look_away"]
 ActionSpace = Literal["joint_velocity", "cartesian_velocity"]
 StopCheck = Callable[[], bool]
 
+# FR3 datasheet limits beyond position and velocity (rad/s^2, rad/s^3).
+FR3_ACCELERATION_MAX_RAD_S2 = np.array([15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0])
+FR3_JERK_MAX_RAD_S3 = np.array([7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0])
+
 # DROID's reset joints, used as "home" by both backends.
 HOME_Q = np.array([0.0, -np.pi / 5, 0.0, -4 * np.pi / 5, 0.0, 3 * np.pi / 5, 0.0])
 
@@ -39,6 +43,10 @@ class RobotLimits:
     # What a step action of 1.0 means on this backend (the safety check predicts the target with it):
     joint_step_rad_s: np.ndarray | None = None  # (7,) joint speed at 1.0; None = joint_velocity_max_rad_s
     cartesian_step_m_s: float = 0.2  # TCP speed at a linear cartesian action of 1.0
+    cartesian_angular_step_rad_s: float = 0.6  # tool rotation speed at an angular cartesian action of 1.0
+    cartesian_norm_clipped: bool = False  # the backend scales the angular part down to norm 1 (DROID)
+    joint_acceleration_max_rad_s2: np.ndarray = dataclasses.field(default_factory=FR3_ACCELERATION_MAX_RAD_S2.copy)
+    joint_jerk_max_rad_s3: np.ndarray = dataclasses.field(default_factory=FR3_JERK_MAX_RAD_S3.copy)
 
 
 @dataclasses.dataclass(frozen=True)

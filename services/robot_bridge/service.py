@@ -3,7 +3,8 @@
 Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``droid``).
 
 Settings: :class:`pigey.settings.RobotBridgeSettings` (``PIGEY_ROBOT_BACKEND``, ``PIGEY_ROBOT_SCENE``,
-``PIGEY_DROID_ADDRESS``; ``pigey config`` lists them).
+``PIGEY_DROID_ADDRESS``, ``PIGEY_ROBOT_LEASE``, ``PIGEY_ROBOT_LEASE_TTL_S``,
+``PIGEY_ROBOT_REALTIME_FACTOR``; ``pigey config`` lists them).
 """
 
 from __future__ import annotations
@@ -16,6 +17,17 @@ from pigey.runtime.registry import ROBOT_BACKENDS, ServiceContext, build_backend
 from pigey.task import SceneError, load_scene, load_task, place
 
 from .core import RobotBridgeCore, SimulatedBridgeCore
+
+
+def core_options(context: ServiceContext) -> dict:
+    """The lease and pacing options of :class:`RobotBridgeCore` from the settings."""
+    settings = context.settings.robot_bridge
+    required = {"auto": None, "required": True, "optional": False}[settings.lease]
+    return {
+        "lease_ttl_s": settings.lease_ttl_s,
+        "lease_required": required,
+        "realtime_factor": settings.realtime_factor,
+    }
 
 
 def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
@@ -48,14 +60,14 @@ def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
         robot.replace_world(build_world(placements), placements, perturbations, request.seed)
         return scene.name, len(placements)
 
-    return SimulatedBridgeCore(robot, scene_loader=load)
+    return SimulatedBridgeCore(robot, scene_loader=load, **core_options(context))
 
 
 def build_droid(context: ServiceContext) -> RobotBridgeCore:
     # Imported here: zerorpc/gevent are needed only with a real robot.
     from .droid import DroidRobot
 
-    return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address))
+    return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address), **core_options(context))
 
 
 def build(context: ServiceContext) -> RobotBridgeCore:

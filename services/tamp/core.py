@@ -29,7 +29,14 @@ from pigey_protocol.errors import BadRequest, Cancelled, Refused, RpcTimeout
 from pigey_protocol.messages import robot_bridge as rb
 from pigey_protocol.messages.common import CancelReply, Empty, FailureCode, Observation, RobotState, Trajectory
 from pigey_protocol.messages.perception import Detection, PerceiveRequest
-from pigey_protocol.messages.tamp import ActionResult, DropAboveRequest, LookAwayRequest, LookBackRequest, PickRequest
+from pigey_protocol.messages.tamp import (
+    ActionResult,
+    DropAboveRequest,
+    LookAwayRequest,
+    LookBackRequest,
+    MotionRequest,
+    PickRequest,
+)
 from pigey_protocol.services import perception as perception_spec
 from pigey_protocol.services import robot_bridge as bridge_spec
 
@@ -70,8 +77,9 @@ class _Failed(Exception):
 class _Run:
     """Bookkeeping of one action: the executed trajectory and the latest robot state."""
 
-    def __init__(self, state: RobotState) -> None:
+    def __init__(self, state: RobotState, lease_id: str | None = None) -> None:
         self.state = state
+        self.lease_id = lease_id  # robot_bridge's motion lease, passed with every motion
         self.times: list[np.ndarray] = []
         self.positions: list[np.ndarray] = []
         self._t = 0.0
@@ -150,26 +158,28 @@ class TampCore:
     # -- RPC methods ---------------------------------------------------------------------------
 
     def pick(self, request: PickRequest) -> ActionResult:
-        return self._action(lambda run: self._pick(request, run))
+        return self._action(lambda run: self._pick(request, run), lease_id=request.lease_id)
 
     def drop_above(self, request: DropAboveRequest) -> ActionResult:
-        return self._action(lambda run: self._drop_above(request, run))
+        return self._action(lambda run: self._drop_above(request, run), lease_id=request.lease_id)
 
-    def release(self, request: Empty) -> ActionResult:
+    def release(self, request: MotionRequest) -> ActionResult:
         def body(run: _Run) -> str:
-            run.state = self.bridge.call(bridge_spec.GRIPPER, rb.GripperRequest(position=0.0)).state
+            run.state = self.bridge.call(
+                bridge_spec.GRIPPER, rb.GripperRequest(position=0.0, lease_id=run.lease_id)
+            ).state
             self._held = None
             return "gripper opened"
 
-        return self._action(body)
+        return self._action(body, lease_id=request.lease_id)
 
-    def go_home(self, request: Empty) -> ActionResult:
+    def go_home(self, request: MotionRequest) -> ActionResult:
         def body(run: _Run) -> str:
             self._rise_clear(run)
             self._move_named("home", run)
             return "at home"
 
-        return self._action(body)
+        return self._action(body, lease_id=request.lease_id)
 
     def look_away(self, request: LookAwayRequest) -> ActionResult:
         def body(run: _Run) -> str:
@@ -179,7 +189,7 @@ class TampCore:
                 self._hold(request.wait_s, run)
             return f"looking away (held {request.wait_s:.1f} s)"
 
-        return self._action(body, after_cameras=[WRIST_CAMERA])
+        return self._action(body, after_cameras=[WRIST_CAMERA], lease_id=request.lease_id)
 
     def look_back(self, request: LookBackRequest) -> ActionResult:
         def body(run: _Run) -> str:
@@ -190,7 +200,7 @@ class TampCore:
             self._move_named(CAPTURE, run)
             return "back at the capture pose"
 
-        return self._action(body, before_cameras=[WRIST_CAMERA], after_cameras=ALL_CAMERAS)
+        return self._action(body, before_cameras=[WRIST_CAMERA], after_cameras=ALL_CAMERAS, lease_id=request.lease_id)
 
     def cancel(self, request: Empty) -> CancelReply:
         """Concurrent: abort the running action at its next step and stop the arm now."""
@@ -262,8 +272,18 @@ class TampCore:
 
     # -- pieces --------------------------------------------------------------------------------
 
-    def _action(self, body, *, before_cameras: list[str] | None = None, after_cameras: list[str] | None = None):
-        """Run ``body(run) -> message`` and turn its outcome into an ActionResult.
+    def _action(
+        self,
+        body,
+        *,
+        before_cameras: list[str] | None = None,
+        after_cameras: list[str] | None = None,
+        lease_id: str | None = None,
+    ):
+        """Run ``body(run) -> message`` under ``lease_id`` and turn its outcome into an ActionResult.
+
+        A motion the bridge refuses because the lease lapsed (the caller stopped renewing it) ends
+        the action at once with ``cancelled``: no further segment is sent.
 
         Images: ``before_cameras`` (None = all), ``after_cameras`` (None = all but only the wrist
         while turned away, :data:`ALL_CAMERAS` = all, even then).
@@ -273,7 +293,7 @@ class TampCore:
         t0 = time.perf_counter()
         try:
             observation = self._observe(before_cameras)
-            run = _Run(observation.robot)
+            run = _Run(observation.robot, lease_id)
             images_before = _images(observation) if self.settings.images else {}
             try:
                 message = body(run)
@@ -289,7 +309,10 @@ class TampCore:
             except Refused as exc:
                 if "already holds" in exc.message:
                     raise
-                failure, message = FailureCode.LIMIT_VIOLATION, f"robot_bridge refused a motion: {exc.message}"
+                if "lease" in exc.message:
+                    failure, message = FailureCode.CANCELLED, f"robot_bridge stopped the action: {exc.message}"
+                else:
+                    failure, message = FailureCode.LIMIT_VIOLATION, f"robot_bridge refused a motion: {exc.message}"
             if after_cameras is None:
                 after_cameras = self._default_cameras(run.state)
             after = self._observe(None if after_cameras is ALL_CAMERAS else after_cameras)
@@ -360,7 +383,9 @@ class TampCore:
             reply = self.bridge.call(
                 bridge_spec.EXECUTE_TRAJECTORY,
                 rb.ExecuteTrajectoryRequest(
-                    trajectory=Trajectory(times_s=times, positions_rad=positions), gripper=segment.gripper
+                    trajectory=Trajectory(times_s=times, positions_rad=positions),
+                    gripper=segment.gripper,
+                    lease_id=run.lease_id,
                 ),
             )
             run.record(times, positions, reply.elapsed_s)
@@ -374,14 +399,16 @@ class TampCore:
 
     def _move_named(self, pose: str, run: _Run) -> None:
         self._check_cancel()
-        reply = self.bridge.call(bridge_spec.MOVE_TO_NAMED, rb.MoveToNamedRequest(pose=pose))
+        reply = self.bridge.call(bridge_spec.MOVE_TO_NAMED, rb.MoveToNamedRequest(pose=pose, lease_id=run.lease_id))
         run.state = reply.state
         if not reply.completed:
             self._check_cancel()
             raise _Failed(FailureCode.COLLISION, f"the move to {pose} was halted ({reply.stopped_reason})")
 
     def _hold(self, seconds: float, run: _Run) -> None:
-        reply = self.bridge.call(bridge_spec.HOLD, rb.HoldRequest(seconds=seconds), timeout_s=seconds + 30.0)
+        reply = self.bridge.call(
+            bridge_spec.HOLD, rb.HoldRequest(seconds=seconds, lease_id=run.lease_id), timeout_s=seconds + 30.0
+        )
         run.state = reply.state
         if not reply.completed:
             self._check_cancel()

@@ -12,8 +12,11 @@ How it ends (``RolloutReply.failure``):
 
 * ``None``: the policy said the instruction is done (reply extra ``pigey/done``); openpi
   policies never say so, so their rollouts end by the budget;
-* ``step_budget_exhausted``: ``max_steps`` actions ran;
-* ``cancelled``: ``should_stop()`` became true (the ``cancel`` RPC, or SIGTERM);
+* ``step_budget_exhausted``: ``max_steps`` actions ran, or the policy commanded no motion for
+  ``IDLE_STEPS`` steps in a row (it has nothing to do with this subgoal: the budget is bounded by
+  the subgoal, not spent standing still);
+* ``cancelled``: ``should_stop()`` became true (the ``cancel`` RPC, or SIGTERM), or robot_bridge
+  refused a step because the caller's motion lease lapsed (the caller is gone: the arm holds);
 * ``limit_violation``: robot_bridge refused an action (the refusal is in ``detail``).
 
 Other robot_bridge errors (unavailable, timeout) propagate: the rollout did not run as asked.
@@ -38,6 +41,8 @@ from .policy import DONE_KEY, Policy, check_actions, observation_to_input, resiz
 log = logging.getLogger("pigey.vla_server.rollout")
 
 GRIPPER_THRESHOLD = 0.5
+IDLE_STEPS = 30  # 2 s at 15 Hz of no commanded motion ends the rollout
+IDLE_VELOCITY = 1e-3  # |velocity action| below this is no motion
 
 
 def prepare_action(action: np.ndarray) -> np.ndarray:
@@ -69,6 +74,8 @@ def run_rollout(
     steps = 0
     failure: FailureCode | None = FailureCode.STEP_BUDGET_EXHAUSTED
     detail = ""
+    idle = 0
+    last_gripper: float | None = None
     started = time.monotonic()
     while steps < request.max_steps:
         if should_stop():
@@ -87,16 +94,26 @@ def run_rollout(
             reply = robot.call(
                 robot_bridge.STEP_ACTION,
                 rb.StepActionRequest(
-                    action=action, action_space=action_space, observe=record, cameras=record_cameras if record else None
+                    action=action,
+                    action_space=action_space,
+                    observe=record,
+                    cameras=record_cameras if record else None,
+                    lease_id=request.lease_id,
                 ),
             )
         except Refused as err:
-            failure, detail = FailureCode.LIMIT_VIOLATION, f"robot_bridge refused step {steps + 1}: {err.message}"
+            code = FailureCode.CANCELLED if "lease" in err.message else FailureCode.LIMIT_VIOLATION
+            failure, detail = code, f"robot_bridge refused step {steps + 1}: {err.message}"
             break
         if record and reply.observation is not None:
             _record(frames, reply.observation)
         index += 1
         steps += 1
+        still = float(np.max(np.abs(action[:7]))) < IDLE_VELOCITY and action[7] == last_gripper
+        idle, last_gripper = (idle + 1 if still else 0), float(action[7])
+        if idle >= IDLE_STEPS:
+            detail = f"the policy commanded no motion for {idle} steps; ended after {steps} steps"
+            break
         if realtime:
             delay = started + steps * period_s - time.monotonic()
             if delay > 0:

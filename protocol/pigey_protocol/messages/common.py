@@ -174,3 +174,4 @@ class HealthReply(Message):
     transports: list[str]  # where it listens, e.g. "zenoh:pigey/default/tamp/*", "jsonl:127.0.0.1:7611"
     busy: bool = False  # a request is running on the worker
     queued: int = 0  # requests waiting for the worker
+    stats: dict[str, float] = {}  # service counters, e.g. robot_bridge stops_received, last_stop_unix_s

@@ -1,7 +1,10 @@
 """robot_bridge: the robot or simulator. Observations, motion, gripper, scene reset.
 
 Every motion command is checked against joint, velocity and workspace limits before anything
-moves; a violation is answered with a ``refused`` error naming the limit. Methods whose name
+moves; a violation is answered with a ``refused`` error naming the limit. Motion runs under a
+*lease* (``acquire_lease`` / ``renew_lease`` / ``release_lease``, docs/motion_lease.md): motion
+commands carry its ``lease_id``; once renewals stop for ``ttl_s`` (0.5 s) the bridge stops the
+arm and refuses motion under that id. ``stop`` never needs a lease. Methods whose name
 starts with ``sim_`` exist only in simulation (segmentation, ground truth): they are for the
 perception sim backend and the evaluation harness, never for the orchestrator.
 """
@@ -17,6 +20,7 @@ from .common import FR3_DOF, CameraIntrinsics, NonNegative, Observation, Pose, R
 
 NamedPose = Literal["home", "capture", "look_away"]
 ActionSpace = Literal["joint_velocity", "cartesian_velocity"]
+LeaseId = Annotated[str, msgspec.Meta(min_length=1, max_length=64)]
 
 
 class ResetRequest(Message):
@@ -25,6 +29,7 @@ class ResetRequest(Message):
     scene: str | None = None  # a built-in scene name
     scene_yaml: str | None = None  # a task file or scene, as YAML text
     seed: Annotated[int, msgspec.Meta(ge=0)] = 0  # pose randomisation and perturbation seed
+    lease_id: LeaseId | None = None  # the motion lease, when one is held (a reset moves the world)
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -54,6 +59,7 @@ class ExecuteTrajectoryRequest(Message):
 
     trajectory: Trajectory
     gripper: Literal["open", "close"] | None = None  # gripper command at the end, if any
+    lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
 
 
 class MotionReply(Message):
@@ -72,6 +78,7 @@ class StepActionRequest(Message):
     action_space: ActionSpace = "joint_velocity"
     observe: bool = False  # include a fresh observation in the reply
     cameras: list[str] | None = None  # with observe: which cameras (None = all)
+    lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
 
 
 class StepActionReply(Message):
@@ -83,6 +90,7 @@ class StepActionReply(Message):
 class GripperRequest(Message):
     position: Annotated[float, msgspec.Meta(ge=0, le=1)]  # 0 = fully open ... 1 = fully closed
     wait: bool = True  # return once the fingers have settled
+    lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
 
 
 class GripperReply(Message):
@@ -91,12 +99,14 @@ class GripperReply(Message):
 
 class MoveToNamedRequest(Message):
     pose: NamedPose
+    lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
 
 
 class HoldRequest(Message):
     """Hold the current pose for ``seconds`` (the world goes on: in simulation, time passes)."""
 
     seconds: Annotated[float, msgspec.Meta(ge=0, le=600)]
+    lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
 
 
 class CameraInfoReply(Message):
@@ -113,6 +123,46 @@ class LimitsReply(Message):
     workspace_min_m: tuple[float, float, float]  # TCP box in the base frame
     workspace_max_m: tuple[float, float, float]
     control_hz: float
+
+
+class AcquireLeaseRequest(Message):
+    """Ask for the exclusive motion lease; ``busy`` while another holder's lease is valid."""
+
+    holder: Annotated[str, msgspec.Meta(min_length=1, max_length=200)]  # who drives, e.g. "orchestrator/<episode>"
+
+    @classmethod
+    def example(cls) -> AcquireLeaseRequest:
+        return cls(holder="example")
+
+
+class LeaseRequest(Message):
+    """Renew or release the lease ``lease_id``."""
+
+    lease_id: LeaseId
+
+    @classmethod
+    def example(cls) -> LeaseRequest:
+        return cls(lease_id="0" * 32)
+
+
+class LeaseReply(Message):
+    lease_id: str
+    holder: str
+    ttl_s: float  # the lease lapses this long after its last renewal: renew every ttl_s / 5 or so
+    remaining_s: NonNegative  # until it lapses, as of this reply
+
+
+class RobotStatusReply(Message):
+    """Answered at once, even while a motion runs (``health`` says whether the worker is busy)."""
+
+    moving: bool  # a motion command is running
+    joint_positions: Array((FR3_DOF,), "float64")  # (7,) radians, as of the last control poll
+    lease_holder: str | None = None  # who holds the motion lease now
+    lease_remaining_s: NonNegative = 0.0
+    lease_required: bool  # motion without a lease is refused
+    lease_lapses: int  # leases that lapsed (the arm was stopped) since start-up
+    stops_received: int  # stop requests since start-up
+    last_stop_unix_s: float | None = None  # wall-clock time (time.time()) of the latest stop request
 
 
 # --- simulator-only -------------------------------------------------------------------------

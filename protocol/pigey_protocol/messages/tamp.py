@@ -15,6 +15,13 @@ from .common import FailureCode, Label, NonNegative, Trajectory
 from .perception import Detection
 
 WaitSeconds = Annotated[float, msgspec.Meta(ge=0, le=600)]
+LeaseId = Annotated[str, msgspec.Meta(min_length=1, max_length=64)]  # robot_bridge's motion lease
+
+
+class MotionRequest(Message):
+    """An action with no arguments (Release, GoHome), run under the caller's motion lease."""
+
+    lease_id: LeaseId | None = None
 
 
 class PickRequest(Message):
@@ -22,6 +29,7 @@ class PickRequest(Message):
 
     label: Label
     detections: list[Detection] | None = None  # the scene to plan against; None = perceive now
+    lease_id: LeaseId | None = None  # robot_bridge's motion lease: passed on with every motion
 
 
 class DropAboveRequest(Message):
@@ -39,6 +47,7 @@ class DropAboveRequest(Message):
     abs_y: float | None = None
     abs_z: float | None = None
     detections: list[Detection] | None = None
+    lease_id: LeaseId | None = None  # robot_bridge's motion lease: passed on with every motion
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -55,11 +64,13 @@ class DropAboveRequest(Message):
 
 class LookAwayRequest(Message):
     wait_s: WaitSeconds = 0.0
+    lease_id: LeaseId | None = None
 
 
 class LookBackRequest(Message):
     verify_only: bool = False  # True: stay turned away, return an exterior image after wait_s
     wait_s: WaitSeconds = 0.0
+    lease_id: LeaseId | None = None
 
 
 class ActionResult(Message):

@@ -41,6 +41,7 @@ class RolloutRequest(Message):
     open_loop_horizon: Annotated[int, msgspec.Meta(ge=1, le=100)] = 8  # re-query every H steps
     record_frames: bool = False  # frames of the policy's cameras, half resolution, every frame_stride steps
     frame_stride: Annotated[int, msgspec.Meta(ge=1, le=1000)] = 1
+    lease_id: Annotated[str, msgspec.Meta(min_length=1, max_length=64)] | None = None  # robot_bridge's motion lease
 
 
 class RolloutReply(Message):
