@@ -19,7 +19,7 @@ from pigey_protocol.errors import RpcTimeout
 from pigey_protocol.messages import robot_bridge as rb
 from pigey_protocol.messages.common import Empty, FailureCode
 from pigey_protocol.messages.perception import PerceiveRequest
-from pigey_protocol.messages.tamp import DropAboveRequest, LookAwayRequest, LookBackRequest, PickRequest
+from pigey_protocol.messages.tamp import DropAboveRequest, LookAwayRequest, LookBackRequest, MotionRequest, PickRequest
 from pigey_protocol.services import robot_bridge, tamp
 from tamp_scenes import box_detection
 
@@ -142,7 +142,7 @@ def test_pick_from_the_look_away_pose_and_drop_beside_a_target_with_an_offset(st
 
 def test_release_opens_the_gripper_and_forgets_the_held_object(stack):
     assert stack.tamp.pick(PickRequest(label="block")).success
-    released = stack.tamp.release(Empty())
+    released = stack.tamp.release(MotionRequest())
     assert released.success and not released.is_grasped and released.gripper_width_m > 0.08
     assert stack.tamp.drop_above(DropAboveRequest(target_label="bowl")).failure == FailureCode.NOT_HOLDING
 

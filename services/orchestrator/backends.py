@@ -34,6 +34,7 @@ from .lease import LeaseKeeper
 STOP_ATTEMPT_TIMEOUT_S = 0.5  # one robot stop call
 STOP_DEADLINE_S = 3.0  # keep retrying the robot stop this long
 CANCEL_TIMEOUT_S = 2.0
+CANCEL_GRACE_S = 0.1  # after the robot's answer, wait this long for the cancels' answers to report them
 
 
 @dataclasses.dataclass
@@ -43,7 +44,7 @@ class StopReport:
     robot_acknowledged: bool
     attempts: int  # robot stop calls made
     robot_ms: float | None  # from the first attempt to the acknowledgement
-    cancels: dict[str, str]  # service -> "acknowledged" or the error
+    cancels: dict[str, str]  # service -> "acknowledged", the error, or "pending" (still in flight)
     errors: list[str] = dataclasses.field(default_factory=list)  # failed robot stop attempts
 
     @property
@@ -185,11 +186,12 @@ class RemoteBackends(Backends):
         ]
         for thread in threads:
             thread.start()
-        for thread in threads:
-            thread.join(timeout=max(0.0, STOP_DEADLINE_S + 1.0 - (time.monotonic() - started)))
+        threads[0].join(timeout=STOP_DEADLINE_S + 1.0)  # the robot: acknowledged, or given up
+        for thread in threads[1:]:  # the cancels: whatever answered by now (a dead service answers at once)
+            thread.join(timeout=CANCEL_GRACE_S)
         for name in ("vla_server", "tamp"):
-            cancels.setdefault(name, "no answer")
-        return report
+            cancels.setdefault(name, "pending")
+        return dataclasses.replace(report, cancels=dict(cancels))
 
     def _stop_robot(self, report: StopReport, started: float) -> None:
         """Call robot_bridge ``stop`` until it answers or ``STOP_DEADLINE_S`` passes."""

@@ -82,7 +82,7 @@ GRASP_MAX_POSITION = 0.95
 # looks down and ~17 degrees forward at the middle of the table (TCP ~(0.43, 0, 0.38) m).
 # "look_away": home with the base turned as far as the FR3 allows: it cannot turn a full pi, and
 # a command at the limit itself trips the arm's joint-limit reflex, so stay 0.05 rad inside.
-JOINT_LIMIT_MARGIN_RAD = 0.15  # look_away stays outside the bridge's 0.1 rad safety margin
+JOINT_LIMIT_MARGIN_RAD = 0.12  # look_away stays outside the bridge's 0.1 rad safety margin
 CAPTURE_Q = HOME_Q + np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.3, 0.0])
 LOOK_AWAY_Q = HOME_Q + np.array([FR3_JOINT_UPPER_RAD[0] - JOINT_LIMIT_MARGIN_RAD, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
 NAMED_POSES: dict[str, np.ndarray] = {"home": HOME_Q, "capture": CAPTURE_Q, "look_away": LOOK_AWAY_Q}
