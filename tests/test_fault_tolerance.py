@@ -1,6 +1,8 @@
 """A service that dies mid-episode: the episode ends with a typed status within the RPC timeout, the
-arm is told to stop, the trace keeps everything observed, and after the service is restarted the next
-episode works without restarting anything else. Each backend service is killed in turn."""
+arm is told to stop (robot_bridge counts the stop, within 100 ms of the episode's end; with the bridge
+itself dead the stop is reported ``stop_unconfirmed``), the trace keeps everything observed, and after
+the service is restarted the next episode works without restarting anything else. Each backend
+service is killed in turn. Faults while the arm moves: tests/test_motion_faults.py."""
 
 from __future__ import annotations
 
@@ -24,6 +26,7 @@ from services.orchestrator.reasoners.offline import OfflineReasoner
 
 INSTRUCTION = "Pick up the cup and put it in the basket."
 KILL_WITHIN_S = 30.0  # the episode must end this soon after the kill (RPC calls fail fast on a dead service)
+STOP_WITHIN_S = 0.1  # robot_bridge receives the stop this close to the episode's end
 
 
 @pytest.fixture(scope="module")
@@ -71,8 +74,11 @@ def test_a_killed_service_ends_the_episode_typed_and_a_restart_recovers(
             killed_at.append(time.monotonic())
 
     run, connections = episode(stack, tmp_path, listener, condition)
+    robot = connections.client(robot_bridge.SPEC)
+    stops_before = robot.health()[0].stats["stops_received"]
     try:
         result = run.run()
+        bridge = None if service == "robot_bridge" else robot.health()[0].stats
     finally:
         connections.close()
     assert killed_at, "the kill never happened"
@@ -83,6 +89,13 @@ def test_a_killed_service_ends_the_episode_typed_and_a_restart_recovers(
     events = [json.loads(line) for line in (trace / "events.jsonl").read_text().splitlines()]
     assert events[-1]["kind"] == "episode_end" and events[-1]["final_status"] == "error"
     assert json.loads((trace / "result.json").read_text())["final_status"] == "error"
+    stop = next(e for e in reversed(events) if e["kind"] == "stop")
+    if bridge is None:  # the bridge is dead: the stop was retried, never acknowledged, and said so
+        assert result.stop == "stop_unconfirmed" and not stop["robot_acknowledged"] and stop["attempts"] > 1
+    else:
+        assert result.stop == "stopped" and stop["robot_acknowledged"]
+        assert bridge["stops_received"] == stops_before + 1
+        assert abs(bridge["last_stop_unix_s"] - events[-1]["t"]) < STOP_WITHIN_S, (bridge, events[-1]["t"])
 
     stack.restart(service)
     again, connections = episode(stack, tmp_path)
