@@ -379,6 +379,14 @@ def test_request_stop_from_another_thread_ends_early_and_holds_position(fake):
     np.testing.assert_allclose(hold.args[0], streamed[-1].args[0], atol=1e-12)  # where the arm is now
 
 
+def test_hold_position_commands_the_measured_joints_after_streamed_steps(fake, robot):
+    robot.step_action(np.array([0.5, 0, 0, 0, 0, 0, 0, 0.0]), "joint_velocity")
+    robot.hold_position()  # the lease lapsed: the last step's target must not be chased
+    assert [c.method for c in fake.calls()][-2:] == ["get_joint_positions", "update_joints"]
+    hold = fake.calls("update_joints")[-1]
+    assert hold.args[1:] == (False, False, None) and len(hold.args[0]) == 7
+
+
 def test_should_stop_cancels_the_trajectory_and_holds(fake, robot):
     polls = []
 

@@ -8,13 +8,14 @@ import time
 
 import numpy as np
 import pytest
-from pigey_protocol import Busy, Refused
+from pigey_protocol import Busy, Refused, Unavailable
 from pigey_protocol.messages import robot_bridge as rb
-from pigey_protocol.messages.common import Trajectory
+from pigey_protocol.messages.common import Empty, Trajectory
 from pigey_protocol.services import robot_bridge
 from sim_motion import joint_path
 
 from pigey.task import Placement
+from services.orchestrator.lease import LeaseKeeper
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.lease import LeaseTable
 from services.robot_bridge.sim.mujoco_robot import make_robot
@@ -133,3 +134,53 @@ def test_a_held_lease_makes_other_callers_busy_and_stops_are_counted(serve, pace
     assert health.stats["stops_received"] == 2
     assert before <= health.stats["last_stop_unix_s"] <= time.time()
     assert client.call(robot_bridge.STATUS).lease_lapses == 0
+
+
+class FakeBridge:
+    """A robot_bridge client stand-in for the orchestrator's LeaseKeeper (ttl 0.1 s)."""
+
+    def __init__(self) -> None:
+        self.calls: list[str] = []
+        self.acquired = 0
+        self.refuse_renewal = False
+        self.refuse_acquire = False
+
+    def call(self, method, request=None, timeout_s=None):
+        self.calls.append(method.name)
+        if method.name == "acquire_lease":
+            if self.refuse_acquire:
+                raise Busy("the arm is leased to 'pigey run'")
+            self.acquired += 1
+            return rb.LeaseReply(lease_id=f"lease{self.acquired}", holder=request.holder, ttl_s=0.1, remaining_s=0.1)
+        if method.name == "renew_lease":
+            if self.refuse_renewal:
+                self.refuse_renewal = False
+                raise Refused("the motion lease lapsed 0.12 s ago")
+            return rb.LeaseReply(lease_id=request.lease_id, holder="x", ttl_s=0.1, remaining_s=0.1)
+        return Empty()
+
+
+def _until(condition, timeout_s: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        assert time.monotonic() < deadline
+        time.sleep(0.01)
+
+
+def test_the_keeper_renews_takes_a_lapsed_lease_again_and_gives_up_when_refused():
+    bridge = FakeBridge()
+    keeper = LeaseKeeper(bridge, "orchestrator/e1")
+    with keeper:
+        assert keeper.lease_id == "lease1"
+        _until(lambda: keeper.renewals >= 3)  # every ttl / 5
+        bridge.refuse_renewal = True  # this process stalled past the ttl: the bridge stopped the arm
+        _until(lambda: keeper.relapses == 1)
+        assert keeper.lease_id == "lease2"
+        keeper.check()
+        bridge.refuse_acquire, bridge.refuse_renewal = True, True  # and now someone else holds the arm
+        _until(lambda: keeper.lost is not None)
+        with pytest.raises(Unavailable, match="lost"):
+            keeper.check()
+    assert "release_lease" not in bridge.calls  # a lost lease is not released (it is not ours)
+    with LeaseKeeper(FakeBridge(), "orchestrator/e2"):
+        pass

@@ -3,9 +3,12 @@
 :class:`LeaseKeeper` acquires the lease for one episode, renews it on its own thread every
 ``ttl_s / 5`` while the episode runs (tool calls and reasoner turns alike), and releases it at the
 end. If this process dies, is SIGKILLed, or loses the router, renewals stop and the bridge holds
-the arm ``ttl_s`` (0.5 s) after the last one. A renewal the bridge refuses (the lease lapsed,
-e.g. after a long stall) marks the lease *lost*: :meth:`check` then raises, so the episode ends
-rather than driving the arm under a lease it no longer holds.
+the arm ``ttl_s`` (0.5 s) after the last one. A renewal the bridge refuses because the lease
+lapsed (this process stalled, or the network between them did, for longer than ``ttl_s``) means the
+bridge has stopped the arm: the keeper takes a new lease at once (``relapses`` counts them), so the
+episode goes on from where the arm stopped — the interrupted action reports its failure, and nothing
+moves under the old lease. If a new lease cannot be had (another holder took it), the lease is
+*lost*: :meth:`check` then raises and the episode ends.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ class LeaseKeeper:
         self.lease_id: str | None = None
         self.ttl_s = 0.5
         self.renewals = 0
+        self.relapses = 0  # leases that lapsed and were taken again
         self.lost: str | None = None  # why the lease was lost, once it was
         self._done = threading.Event()
         self._thread: threading.Thread | None = None
@@ -79,8 +83,13 @@ class LeaseKeeper:
                 self.robot.call(robot_bridge.RENEW_LEASE, request, timeout_s=self.ttl_s)
                 self.renewals += 1
             except Refused as exc:
-                self.lost = exc.message
-                log.warning("robot_bridge refused to renew the motion lease: %s", exc.message)
-                return
+                log.warning("robot_bridge refused to renew the motion lease (%s); taking a new one", exc.message)
+                try:
+                    reply = self.robot.call(robot_bridge.ACQUIRE_LEASE, rb.AcquireLeaseRequest(holder=self.holder))
+                except RpcError as again:
+                    self.lost = f"{exc.message}; a new lease was refused: {again}"
+                    return
+                self.lease_id, self.relapses = reply.lease_id, self.relapses + 1
+                request = rb.LeaseRequest(lease_id=reply.lease_id)
             except RpcError as exc:  # unreachable for now: keep trying; the bridge holds the arm meanwhile
                 log.warning("renewing the motion lease failed: %s", exc)

@@ -173,7 +173,10 @@ class RobotBridgeCore:
                     self.leases.ttl_s,
                 )
                 self._stop_requested.set()
-                self.robot.request_stop()
+                try:
+                    self.robot.hold_position()
+                except Exception:  # noqa: BLE001 - the running motion's own poll still stops it
+                    log.exception("holding position after the lease lapsed failed")
 
     # -- motion --------------------------------------------------------------------------------
 

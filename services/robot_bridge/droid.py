@@ -514,6 +514,13 @@ class DroidRobot(Robot):
         """Make a running ``execute_trajectory`` hold position at its next waypoint (any thread)."""
         self._stop.set()
 
+    def hold_position(self) -> None:
+        """Stop a running trajectory and command the measured joints (``update_joints``), so the arm
+        holds even when step actions were streaming (their last target is discarded)."""
+        self._stop.set()
+        held = self._call("get_joint_positions")
+        self._call("update_joints", [float(v) for v in held], False, False, None)
+
     def hold(self, seconds: float, should_stop: StopCheck) -> MotionOutcome:
         """Wait ``seconds`` of wall time; the controller keeps the last commanded pose."""
         self._stop.clear()

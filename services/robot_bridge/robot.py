@@ -118,6 +118,14 @@ class Robot(abc.ABC):
     def request_stop(self) -> None:
         """Stop any motion now (thread-safe). The arm holds its current position."""
 
+    def hold_position(self) -> None:
+        """Hold the measured position now, whatever was commanded last (any thread): the deadman's hold.
+
+        The default stops a running motion; a backend whose controller keeps chasing the last target
+        between commands (streamed step actions on DROID) overrides it with an explicit hold.
+        """
+        self.request_stop()
+
     def reset(self, scene_yaml: str | None, scene_name: str | None, seed: int) -> tuple[str, int]:
         """Reset the world to a scene; returns (scene name, number of objects).
 
