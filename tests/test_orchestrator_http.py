@@ -54,9 +54,10 @@ class SlowBackends(FakeBackends):
         self._wait()
         return super().pick(label, detections)
 
-    def stop(self) -> None:
-        super().stop()
+    def stop(self):
+        report = super().stop()
         self.stop_event.set()
+        return report
 
 
 class Harness:
@@ -337,7 +338,9 @@ def test_cancel_of_a_running_episode_stops_the_arm_and_ends_it_cancelled(harness
     assert response.status_code == 200 and response.json()["cancel_requested"] is True
     ended = h.wait(episode["id"], timeout_s=5.0)
     assert ended["status"] == "cancelled" and time.monotonic() - started < 5.0
-    assert backends.stopped >= 1
+    assert backends.stopped >= 1 and ended["stop"] == "stopped"  # the stop's acknowledgement, in the status
+    stops = [e for _, kind, e in h.events(episode["id"]) if kind == "stop"]
+    assert stops and stops[0]["robot_acknowledged"] and stops[0]["reason"] == "cancel"
     again = h.client.post(f"/v1/episodes/{episode['id']}/cancel")
     assert again.status_code == 409 and "already ended cancelled" in again.json()["detail"]
     assert h.events(episode["id"])[-1][2]["final_status"] == "cancelled"

@@ -24,7 +24,7 @@ from services.vla_server.backends.scripted import ScriptedPolicy
 from services.vla_server.backends.scripted_language import Intent, parse
 from services.vla_server.core import VlaServerCore
 from services.vla_server.policy import Policy
-from services.vla_server.rollout import prepare_action
+from services.vla_server.rollout import IDLE_STEPS, prepare_action
 
 
 def _placed(id: str, kind: str, x: float, y: float, yaw: float = 0.0, colour: str = "red") -> Placement:
@@ -68,7 +68,8 @@ def test_an_abstract_instruction_is_not_solved_by_reasoning(serve, policy):
     reply = client.call(
         vla_server.ROLLOUT, RolloutRequest(subgoal="pick up something you would put in ratatouille", max_steps=60)
     )
-    assert reply.failure == "step_budget_exhausted" and reply.steps == 60
+    assert reply.failure == "step_budget_exhausted" and reply.steps == IDLE_STEPS  # bounded: standing still ends it
+    assert "stood still" in reply.detail
     assert not reply.observation.robot.is_grasped
     assert bridge.sim_state(Empty()).grasped_object is None
     assert np.max(np.abs(reply.observation.robot.joint_positions - before)) < 0.02  # it did not act at all

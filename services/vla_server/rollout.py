@@ -12,9 +12,10 @@ How it ends (``RolloutReply.failure``):
 
 * ``None``: the policy said the instruction is done (reply extra ``pigey/done``); openpi
   policies never say so, so their rollouts end by the budget;
-* ``step_budget_exhausted``: ``max_steps`` actions ran, or the policy commanded no motion for
-  ``IDLE_STEPS`` steps in a row (it has nothing to do with this subgoal: the budget is bounded by
-  the subgoal, not spent standing still);
+* ``step_budget_exhausted``: ``max_steps`` actions ran, or the arm stood still (joints within
+  ``IDLE_TRAVEL_RAD``, the gripper command unchanged) for ``IDLE_STEPS`` steps in a row: the policy
+  has nothing to do with this subgoal, so the budget is bounded by the subgoal, not spent standing
+  still;
 * ``cancelled``: ``should_stop()`` became true (the ``cancel`` RPC, or SIGTERM), or robot_bridge
   refused a step because the caller's motion lease lapsed (the caller is gone: the arm holds);
 * ``limit_violation``: robot_bridge refused an action (the refusal is in ``detail``).
@@ -24,6 +25,7 @@ Other robot_bridge errors (unavailable, timeout) propagate: the rollout did not 
 
 from __future__ import annotations
 
+import collections
 import logging
 import time
 from collections.abc import Callable
@@ -41,8 +43,8 @@ from .policy import DONE_KEY, Policy, check_actions, observation_to_input, resiz
 log = logging.getLogger("pigey.vla_server.rollout")
 
 GRIPPER_THRESHOLD = 0.5
-IDLE_STEPS = 30  # 2 s at 15 Hz of no commanded motion ends the rollout
-IDLE_VELOCITY = 1e-3  # |velocity action| below this is no motion
+IDLE_STEPS = 30  # 2 s at 15 Hz standing still ends the rollout
+IDLE_TRAVEL_RAD = 0.005  # "still": no joint further than this from where the window began
 
 
 def prepare_action(action: np.ndarray) -> np.ndarray:
@@ -74,8 +76,7 @@ def run_rollout(
     steps = 0
     failure: FailureCode | None = FailureCode.STEP_BUDGET_EXHAUSTED
     detail = ""
-    idle = 0
-    last_gripper: float | None = None
+    window: collections.deque = collections.deque(maxlen=IDLE_STEPS + 1)  # (joints, gripper command)
     started = time.monotonic()
     while steps < request.max_steps:
         if should_stop():
@@ -109,10 +110,9 @@ def run_rollout(
             _record(frames, reply.observation)
         index += 1
         steps += 1
-        still = float(np.max(np.abs(action[:7]))) < IDLE_VELOCITY and action[7] == last_gripper
-        idle, last_gripper = (idle + 1 if still else 0), float(action[7])
-        if idle >= IDLE_STEPS:
-            detail = f"the policy commanded no motion for {idle} steps; ended after {steps} steps"
+        window.append((np.asarray(reply.state.joint_positions, dtype=np.float64), float(action[7])))
+        if _standing_still(window):
+            detail = f"the arm stood still for {IDLE_STEPS} steps: the policy has nothing to do; ended after {steps}"
             break
         if realtime:
             delay = started + steps * period_s - time.monotonic()
@@ -130,6 +130,13 @@ def run_rollout(
         observation=final,
         frames={name: np.stack(images) for name, images in frames.items() if images},
     )
+
+
+def _standing_still(window: collections.deque) -> bool:
+    if len(window) < (window.maxlen or 0):
+        return False
+    q0, gripper0 = window[0]
+    return all(g == gripper0 and float(np.max(np.abs(q - q0))) < IDLE_TRAVEL_RAD for q, g in window)
 
 
 def _record(frames: dict[str, list[np.ndarray]], observation: Observation) -> None:

@@ -15,7 +15,7 @@ from pigey_protocol.messages import tamp as tp
 from pigey_protocol.messages import vla_server as vla
 from pigey_protocol.messages.common import CameraFrame, FailureCode, Observation, Pose
 
-from services.orchestrator.backends import Backends
+from services.orchestrator.backends import Backends, StopReport
 
 GRIPPER_AT = (0.4, 0.0, 0.35)  # where the fake robot holds what it grasped
 
@@ -122,5 +122,6 @@ class FakeBackends(Backends):
     def observe(self) -> Observation:
         return _observation(self.held is not None)
 
-    def stop(self) -> None:
+    def stop(self) -> StopReport:
         self.stopped += 1
+        return StopReport(robot_acknowledged=True, attempts=1, robot_ms=0.1, cancels={"tamp": "acknowledged"})
