@@ -80,7 +80,11 @@ def test_an_abstract_instruction_is_not_solved_by_reasoning(serve, policy):
 
 @pytest.mark.parametrize("transport", ["zenoh"], indirect=True)
 def test_cancel_ends_a_running_rollout_and_frames_are_recorded(serve, policy):
-    bridge = _bridge([_placed("doll", "doll", 0.45, 0.0, colour="pink")])
+    # paced at real time: "wave hello" is not understood, so the arm stands still and the rollout would
+    # end by itself after IDLE_STEPS (2 s); the cancel comes before that
+    bridge = SimulatedBridgeCore(
+        make_robot([_placed("doll", "doll", 0.45, 0.0, colour="pink")]), None, realtime_factor=1.0
+    )
     client, _ = _serve_pair(serve, bridge, policy)
     result: dict = {}
     request = RolloutRequest(subgoal="wave hello", max_steps=10_000, record_frames=True, frame_stride=50)

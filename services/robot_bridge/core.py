@@ -83,6 +83,7 @@ class RobotBridgeCore:
         self._moving = threading.Event()
         self._stop_requested = threading.Event()
         self._motion_lease: str | None = None
+        self._pace_start: tuple[float, float] | None = None  # (wall, robot) clock at the motion's start
         self._last_q = np.zeros(7)  # joint positions as of the last control poll (status)
         self.stops_received = 0
         self.last_stop_unix_s: float | None = None
@@ -189,7 +190,12 @@ class RobotBridgeCore:
 
     def _end(self) -> None:
         self._moving.clear()
-        self._last_q = np.asarray(self.robot.state().joint_positions, dtype=np.float64)
+
+    def _state(self):
+        """The robot's state now, remembered for ``status``."""
+        state = self.robot.state()
+        self._last_q = np.asarray(state.joint_positions, dtype=np.float64)
+        return state
 
     def _should_stop(self) -> bool:
         """Polled by the backend during a motion: a stop, or a lapsed lease, ends it."""
@@ -211,8 +217,6 @@ class RobotBridgeCore:
         if delay > 0:
             time.sleep(min(delay, 0.5))
 
-    _pace_start: tuple[float, float] | None = None
-
     def _run_motion(self, times: np.ndarray, positions: np.ndarray, lease_id: str | None) -> MotionOutcome:
         self._begin(lease_id)
         self._pace_start = None
@@ -222,7 +226,7 @@ class RobotBridgeCore:
             self._end()
 
     def _reply(self, outcome: MotionOutcome) -> rb.MotionReply:
-        return _message(rb.MotionReply, outcome, state=self.robot.state())
+        return _message(rb.MotionReply, outcome, state=self._state())
 
     def execute_trajectory(self, request: rb.ExecuteTrajectoryRequest) -> rb.MotionReply:
         traj = request.trajectory
@@ -264,11 +268,11 @@ class RobotBridgeCore:
             if delay > 0:
                 time.sleep(delay)
         observation = self.observe(rb.ObserveRequest(cameras=request.cameras)) if request.observe else None
-        return rb.StepActionReply(applied_action=applied, state=self.robot.state(), observation=observation)
+        return rb.StepActionReply(applied_action=applied, state=self._state(), observation=observation)
 
     def gripper(self, request: rb.GripperRequest) -> rb.GripperReply:
         self._gripper(request.position, request.wait, request.lease_id)
-        return rb.GripperReply(state=self.robot.state())
+        return rb.GripperReply(state=self._state())
 
     def _gripper(self, position: float, wait: bool, lease_id: str | None) -> None:
         self._begin(lease_id)
@@ -317,7 +321,7 @@ class SimulatedBridgeCore(RobotBridgeCore):
     def reset(self, request: rb.ResetRequest) -> rb.ResetReply:
         self.leases.authorize(request.lease_id)
         name, count = self._scene_loader(request)
-        self._last_q = np.asarray(self.robot.state().joint_positions, dtype=np.float64)
+        self._state()
         self.guard = self._make_guard()
         return rb.ResetReply(
             scene=name, seed=request.seed, object_count=count, observation=self.robot.capture(None, True)

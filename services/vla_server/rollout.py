@@ -76,7 +76,7 @@ def run_rollout(
     steps = 0
     failure: FailureCode | None = FailureCode.STEP_BUDGET_EXHAUSTED
     detail = ""
-    window: collections.deque = collections.deque(maxlen=IDLE_STEPS + 1)  # (joints, gripper command)
+    window: collections.deque = collections.deque(maxlen=IDLE_STEPS)  # (joints, gripper command) per step
     started = time.monotonic()
     while steps < request.max_steps:
         if should_stop():
