@@ -4,7 +4,8 @@ Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``dr
 which runs only from ``.venv-libero``).
 
 Settings: :class:`pigey.settings.RobotBridgeSettings` (``PIGEY_ROBOT_BACKEND``, ``PIGEY_ROBOT_SCENE``,
-``PIGEY_SCENE_DIRS``, ``PIGEY_DROID_ADDRESS``; ``pigey config`` lists them).
+``PIGEY_SCENE_DIRS``, ``PIGEY_DROID_ADDRESS``, ``PIGEY_ROBOT_LEASE``, ``PIGEY_ROBOT_LEASE_TTL_S``,
+``PIGEY_ROBOT_REALTIME_FACTOR``; ``pigey config`` lists them).
 
 A reset's ``scene`` is a *name*: a built-in scene or a task file under ``PIGEY_SCENE_DIRS``
 (:func:`pigey.task.resolve_scene_name`); a path anywhere else is "unknown scene", never read.
@@ -51,6 +52,17 @@ def task_for(request: ResetRequest, folders: tuple[Path, ...] = (TASKS_DIR,)):
         raise BadRequest(f"invalid scene: {exc}") from None
 
 
+def core_options(context: ServiceContext) -> dict:
+    """The lease and pacing options of :class:`RobotBridgeCore` from the settings."""
+    settings = context.settings.robot_bridge
+    required = {"auto": None, "required": True, "optional": False}[settings.lease]
+    return {
+        "lease_ttl_s": settings.lease_ttl_s,
+        "lease_required": required,
+        "realtime_factor": settings.realtime_factor,
+    }
+
+
 def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
     # Imported here, not at the top: MuJoCo and its assets cost start-up time a DROID bridge never needs.
     from .sim.mujoco_robot import MujocoRobot
@@ -67,14 +79,14 @@ def build_mujoco(context: ServiceContext) -> RobotBridgeCore:
         robot.replace_world(build_world(placements), placements, perturbations, request.seed)
         return scene.name, len(placements)
 
-    return SimulatedBridgeCore(robot, scene_loader=load)
+    return SimulatedBridgeCore(robot, scene_loader=load, **core_options(context))
 
 
 def build_droid(context: ServiceContext) -> RobotBridgeCore:
     # Imported here: zerorpc/gevent are needed only with a real robot.
     from .droid import DroidRobot
 
-    return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address))
+    return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address), **core_options(context))
 
 
 def build_libero(context: ServiceContext) -> RobotBridgeCore:
@@ -89,9 +101,8 @@ def build_libero(context: ServiceContext) -> RobotBridgeCore:
             "and serve it with .venv-libero/bin/pigey serve robot_bridge (make libero-bridge)"
         ) from None
     settings = context.settings.robot_bridge
-    return LiberoBridgeCore(
-        LiberoRobot(settings.libero_scene, width=settings.libero_image_size, height=settings.libero_image_size)
-    )
+    robot = LiberoRobot(settings.libero_scene, width=settings.libero_image_size, height=settings.libero_image_size)
+    return LiberoBridgeCore(robot, **core_options(context))
 
 
 def build(context: ServiceContext) -> RobotBridgeCore:

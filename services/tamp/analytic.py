@@ -158,7 +158,8 @@ class AnalyticTampCore(TampCore):
         action[:3] = np.clip(linear, -1.0, 1.0)
         action[7] = 1.0 if closed else 0.0
         reply = self.bridge.call(
-            bridge_spec.STEP_ACTION, rb.StepActionRequest(action=action, action_space="cartesian_velocity")
+            bridge_spec.STEP_ACTION,
+            rb.StepActionRequest(action=action, action_space="cartesian_velocity", lease_id=run.lease_id),
         )
         run.state = reply.state
 

@@ -12,8 +12,12 @@ How it ends (``RolloutReply.failure``):
 
 * ``None``: the policy said the instruction is done (reply extra ``pigey/done``); openpi
   policies never say so, so their rollouts end by the budget;
-* ``step_budget_exhausted``: ``max_steps`` actions ran;
-* ``cancelled``: ``should_stop()`` became true (the ``cancel`` RPC, or SIGTERM);
+* ``step_budget_exhausted``: ``max_steps`` actions ran, or the arm stood still (joints within
+  ``IDLE_TRAVEL_RAD``, the gripper command unchanged) for ``IDLE_STEPS`` steps in a row: the policy
+  has nothing to do with this subgoal, so the budget is bounded by the subgoal, not spent standing
+  still;
+* ``cancelled``: ``should_stop()`` became true (the ``cancel`` RPC, or SIGTERM), or robot_bridge
+  refused a step because the caller's motion lease lapsed (the caller is gone: the arm holds);
 * ``limit_violation``: robot_bridge refused an action (the refusal is in ``detail``).
 
 Other robot_bridge errors (unavailable, timeout) propagate: the rollout did not run as asked.
@@ -21,6 +25,7 @@ Other robot_bridge errors (unavailable, timeout) propagate: the rollout did not 
 
 from __future__ import annotations
 
+import collections
 import logging
 import time
 from collections.abc import Callable
@@ -38,6 +43,8 @@ from .policy import DONE_KEY, Policy, check_actions, observation_to_input, resiz
 log = logging.getLogger("pigey.vla_server.rollout")
 
 GRIPPER_THRESHOLD = 0.5
+IDLE_STEPS = 30  # 2 s at 15 Hz standing still ends the rollout
+IDLE_TRAVEL_RAD = 0.005  # "still": no joint further than this from where the window began
 
 
 def prepare_action(action: np.ndarray) -> np.ndarray:
@@ -69,6 +76,7 @@ def run_rollout(
     steps = 0
     failure: FailureCode | None = FailureCode.STEP_BUDGET_EXHAUSTED
     detail = ""
+    window: collections.deque = collections.deque(maxlen=IDLE_STEPS)  # (joints, gripper command) per step
     started = time.monotonic()
     while steps < request.max_steps:
         if should_stop():
@@ -87,16 +95,25 @@ def run_rollout(
             reply = robot.call(
                 robot_bridge.STEP_ACTION,
                 rb.StepActionRequest(
-                    action=action, action_space=action_space, observe=record, cameras=record_cameras if record else None
+                    action=action,
+                    action_space=action_space,
+                    observe=record,
+                    cameras=record_cameras if record else None,
+                    lease_id=request.lease_id,
                 ),
             )
         except Refused as err:
-            failure, detail = FailureCode.LIMIT_VIOLATION, f"robot_bridge refused step {steps + 1}: {err.message}"
+            code = FailureCode.CANCELLED if "lease" in err.message else FailureCode.LIMIT_VIOLATION
+            failure, detail = code, f"robot_bridge refused step {steps + 1}: {err.message}"
             break
         if record and reply.observation is not None:
             _record(frames, reply.observation)
         index += 1
         steps += 1
+        window.append((np.asarray(reply.state.joint_positions, dtype=np.float64), float(action[7])))
+        if _standing_still(window):
+            detail = f"the arm stood still for {IDLE_STEPS} steps: the policy has nothing to do; ended after {steps}"
+            break
         if realtime:
             delay = started + steps * period_s - time.monotonic()
             if delay > 0:
@@ -113,6 +130,13 @@ def run_rollout(
         observation=final,
         frames={name: np.stack(images) for name, images in frames.items() if images},
     )
+
+
+def _standing_still(window: collections.deque) -> bool:
+    if len(window) < (window.maxlen or 0):
+        return False
+    q0, gripper0 = window[0]
+    return all(g == gripper0 and float(np.max(np.abs(q - q0))) < IDLE_TRAVEL_RAD for q, g in window)
 
 
 def _record(frames: dict[str, list[np.ndarray]], observation: Observation) -> None:

@@ -21,6 +21,15 @@ from .scenes import LiberoSceneError
 class LiberoBridgeCore(RobotBridgeCore):
     robot: LiberoRobot
 
+    def _make_guard(self) -> SafetyGuard:
+        """The guard over the Panda's own links and tool rotation (its MuJoCo model, not the FR3's)."""
+        return SafetyGuard(
+            self.robot.limits(),
+            self.robot.tcp_position,
+            link_positions=self.robot.link_positions,
+            tcp_rotation=self.robot.tcp_rotation,
+        )
+
     def reset(self, request: rb.ResetRequest) -> rb.ResetReply:
         if request.scene is None:
             raise BadRequest(
@@ -31,7 +40,8 @@ class LiberoBridgeCore(RobotBridgeCore):
             task = self.robot.load(request.scene, request.seed)
         except LiberoSceneError as exc:
             raise BadRequest(str(exc)) from None
-        self.guard = SafetyGuard(self.robot.limits(), self.robot.tcp_position)
+        self.leases.authorize(request.lease_id)
+        self.guard = self._make_guard()
         return rb.ResetReply(
             scene=task.name,
             seed=request.seed,

@@ -44,6 +44,7 @@ SETTLE_STEPS = 10  # openpi's LIBERO client: wait 10 steps for the objects to se
 KP, KD = 400.0, 40.0  # computed-torque gains (1/s^2, 1/s)
 GRIPPER_SETTLE_MAX_STEPS = 20
 GRASP_MIN_APERTURE_M = 0.004
+LINK_BODIES = ("robot0_link4", "robot0_link6", "robot0_link7", "robot0_right_hand")  # the guard's LINK_FRAMES
 LABELS = yaml.safe_load((pathlib.Path(__file__).with_name("labels.yaml")).read_text(encoding="utf-8"))
 
 
@@ -225,6 +226,23 @@ class LiberoRobot(Robot):
         d.qpos[self._qpos] = q
         self._mujoco.mj_kinematics(m, d)
         return self.to_base(d.site_xpos[self._tcp_site])
+
+    def _fk(self, q: np.ndarray):
+        m, d = self._model, self._fk_data
+        d.qpos[:] = self._data.qpos
+        d.qpos[self._qpos] = q
+        self._mujoco.mj_kinematics(m, d)
+        return d
+
+    def link_positions(self, q: np.ndarray) -> np.ndarray:
+        """(4, 3) base-frame positions of the elbow (link 4), wrist (links 6, 7) and hand at ``q``."""
+        d = self._fk(q)
+        return np.array([self.to_base(d.xpos[self._model.body(name).id]) for name in LINK_BODIES])
+
+    def tcp_rotation(self, q: np.ndarray) -> np.ndarray:
+        """The TCP's rotation matrix (3, 3) in the base frame at ``q``."""
+        d = self._fk(q)
+        return self._base_r.T @ d.site_xmat[self._tcp_site].reshape(3, 3)
 
     def named_pose(self, name: NamedPose) -> np.ndarray:
         q = self._home_q.copy()
