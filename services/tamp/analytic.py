@@ -27,7 +27,7 @@ from pigey_protocol.messages.perception import Detection
 from pigey_protocol.messages.tamp import DropAboveRequest, PickRequest
 from pigey_protocol.services import robot_bridge as bridge_spec
 
-from .core import CAPTURE, TampCore, _Failed, _Run
+from .core import TampCore, _Failed, _Run
 
 APPROACH_ABOVE_M = 0.08  # hover this far above an object's top before descending
 LIFT_M = 0.15  # lift the grasped object's bottom this far above where it stood
@@ -73,10 +73,6 @@ class AnalyticTampCore(TampCore):
         limits = self._limits_reply()
         p = np.asarray(state.ee_pose.position)
         return bool(np.all(p >= limits.workspace_min_m) and np.all(p <= limits.workspace_max_m))
-
-    def _face_the_table(self, run: _Run) -> None:
-        if not self._tcp_in_workspace(run.state):
-            self._move_named(CAPTURE, run)
 
     def _rise_clear(self, run: _Run) -> None:
         if run.state.named_pose is not None or not self._tcp_in_workspace(run.state):
