@@ -321,6 +321,12 @@ class ReasonerSettings(_Group):
 
     title: ClassVar[str] = "reasoners"
 
+    offline_knowledge: str = setting(
+        "tabletop",
+        "the offline reasoner's object knowledge: comma list of tabletop (our simulator's), libero "
+        "(LIBERO-PRO's, added by pigey eval --suite libero-pro) or knowledge YAML files",
+        env="PIGEY_OFFLINE_KNOWLEDGE",
+    )
     anthropic_model: str = setting("claude-sonnet-4-5", "the anthropic reasoner's model", env="PIGEY_ANTHROPIC_MODEL")
     anthropic_max_tokens: int = setting(
         2048, "max tokens of one anthropic reply", env="PIGEY_ANTHROPIC_MAX_TOKENS", unit="tokens"
@@ -507,6 +513,17 @@ def markdown_table() -> str:
         default = "(unset)" if row.default is None else f"`{row.default}`"
         lines.append(f"| `{row.env}` | {row.type} | {default} | {row.unit} | {row.meaning} |")
     return "\n".join(lines) + "\n"
+
+
+def offline_knowledge() -> str:
+    """``PIGEY_OFFLINE_KNOWLEDGE`` (:attr:`ReasonerSettings.offline_knowledge`), read cheaply: the offline
+    reasoner looks its knowledge up many times per instruction."""
+    return os.environ.get("PIGEY_OFFLINE_KNOWLEDGE") or ReasonerSettings.model_fields["offline_knowledge"].default
+
+
+def use_offline_knowledge(value: str) -> None:
+    """Set this process's ``PIGEY_OFFLINE_KNOWLEDGE`` (a harness running the orchestrator in-process)."""
+    os.environ["PIGEY_OFFLINE_KNOWLEDGE"] = value
 
 
 def use_headless_gl() -> str:

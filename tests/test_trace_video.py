@@ -154,7 +154,7 @@ def test_the_viewer_plays_the_episode_video_inline_in_headless_chromium(tmp_path
         duration = float(re.search(r'data-duration="([\d.]+)"', tag).group(1))
         assert ready >= 2 and duration > 0  # HAVE_CURRENT_DATA: a frame is decoded
         # the control: the MPEG-4 Part 2 file OpenCV wrote before does not play, and the viewer says so
-        trace = next((tmp_path / "traces").iterdir())
+        trace = next(p for p in (tmp_path / "traces").iterdir() if p.is_dir())  # beside it: episodes.jsonl
         mp4v = cv2.VideoWriter(str(trace / "video.mp4"), cv2.VideoWriter_fourcc(*"mp4v"), 8.0, (320, 240))
         for i in range(16):
             mp4v.write(_views(i)["exterior_1"])

@@ -37,7 +37,7 @@ from apps.up import LocalStack
 from pigey.errors import ConfigError
 from pigey.runtime.config import RuntimeConfig
 from pigey.runtime.connections import ServiceConnections
-from pigey.settings import AppSettings
+from pigey.settings import AppSettings, use_offline_knowledge
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners.base import build_reasoner
@@ -199,6 +199,7 @@ def run_job(stack_config: RuntimeConfig, job: Job, options: LiberoOptions) -> di
 def run_libero_eval(config: RuntimeConfig, options: LiberoOptions) -> dict[str, Any]:
     """Run what is not yet in ``<out>/runs.jsonl``; write ``results.json`` and ``results.md``."""
     options.validate()
+    use_offline_knowledge("tabletop,libero")  # the offline reasoner knows LIBERO's objects and fixtures
     cases = [LiberoCase(s.removeprefix("libero_"), i) for s in options.suites for i in options.tasks]
     out = Path(options.out)
     out.mkdir(parents=True, exist_ok=True)

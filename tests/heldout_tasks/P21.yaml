@@ -12,5 +12,5 @@ scene:
     - {id: small_bowl, kind: bowl, size: small, colour: green, region: {x: [0.62, 0.68], y: [0.22, 0.30]}}
     - {id: large_bowl, kind: bowl, size: large, colour: blue, region: {x: [0.60, 0.66], y: [-0.10, -0.02]}}
     - {id: basket, kind: basket, region: {x: [0.48, 0.54], y: [-0.36, -0.30], yaw_deg: [-10, 10]}}
-    - {id: tape, kind: tape, region: {x: [0.30, 0.34], y: [-0.06, 0.06]}}
+    - {id: tape, kind: tape, region: {x: [0.35, 0.37], y: [-0.06, 0.06]}}  # was x 0.30-0.34: beyond reach inside the 0.1 rad joint margin
 success: and(in(tape, small_bowl), unmoved(*, except=[tape]))

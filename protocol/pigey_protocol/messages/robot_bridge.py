@@ -231,10 +231,11 @@ class LiberoTaskReply(Message):
     scene: str  # "<suite>/<task index>", e.g. "libero_object_swap/3"
     suite: str
     task_index: int
-    instruction: str  # the task's language instruction, as LIBERO states it
+    instruction: str  # the task's instruction: its BDDL file's `:language`, which its goal checks
     horizon: int  # openpi's standard control-step horizon for the suite (20 Hz)
     init_index: int  # which official initial state the reset used (its seed)
     init_states: int  # how many the task has
+    listed_instruction: str = ""  # the suite's task-list wording (from the file name; stale in *_task suites)
 
 
 class LiberoSuccessReply(Message):

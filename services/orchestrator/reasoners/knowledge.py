@@ -20,11 +20,14 @@ from typing import Any
 import numpy as np
 import yaml
 
+from pigey.settings import offline_knowledge
+
 from .embedding import Embedder
 from .embedding import embedder as process_embedder
 from .lexicon import singular
 
 KNOWLEDGE_FILE = Path(__file__).with_name("knowledge.yaml")
+DOMAINS = {"tabletop": KNOWLEDGE_FILE, "libero": Path(__file__).with_name("knowledge_libero.yaml")}
 STRONG = 0.5  # a property at least this strong makes an object a member
 FOOTPRINTS = ("box", "round")
 # The embedding fallback answers only when the clause is this close (cosine) to the best
@@ -186,9 +189,44 @@ def _words(text: str) -> tuple[str, ...]:
     return tuple(singular(w) for w in re.findall(r"[a-z]+", text.lower()))
 
 
-@functools.lru_cache(maxsize=4)
+def domain_files(setting: str) -> tuple[str, ...]:
+    """The knowledge files a ``PIGEY_OFFLINE_KNOWLEDGE`` value names: built-in domains
+    (:data:`DOMAINS`) or YAML paths, comma-separated."""
+    files = []
+    for item in (part.strip() for part in setting.split(",")):
+        if not item:
+            continue
+        if item in DOMAINS:
+            files.append(str(DOMAINS[item]))
+        elif item.endswith((".yaml", ".yml")) and Path(item).is_file():
+            files.append(item)
+        else:
+            raise ValueError(
+                f"PIGEY_OFFLINE_KNOWLEDGE: unknown knowledge {item!r}; use {', '.join(DOMAINS)} or a YAML file"
+            )
+    return tuple(files) or (str(KNOWLEDGE_FILE),)
+
+
 def load(path: str | None = None) -> Knowledge:
-    data: dict[str, Any] = yaml.safe_load(Path(path or KNOWLEDGE_FILE).read_text())
+    """The knowledge in ``path``, or (None) in the domains ``PIGEY_OFFLINE_KNOWLEDGE`` names (default
+    ``tabletop``: our simulator's objects; ``tabletop,libero`` adds LIBERO-PRO's)."""
+    if path is not None:
+        return _load((path,))
+    return _load(domain_files(offline_knowledge()))
+
+
+@functools.lru_cache(maxsize=8)
+def _load(paths: tuple[str, ...]) -> Knowledge:
+    data: dict[str, Any] = {"kinds": {}, "phrases": [], "predicates": {}}
+    for file in paths:
+        part = yaml.safe_load(Path(file).read_text()) or {}
+        twice = sorted(set(part.get("kinds") or {}) & set(data["kinds"]))
+        if twice:
+            raise ValueError(f"{file}: knowledge kind {twice[0]!r} is already defined by an earlier knowledge file")
+        data["kinds"].update(part.get("kinds") or {})
+        data["phrases"].extend(part.get("phrases") or [])
+        data["predicates"].update(part.get("predicates") or {})
+    path = ", ".join(paths)
     kinds: dict[str, Kind] = {}
     nouns: dict[tuple[str, ...], str] = {}
     categories: dict[str, set[str]] = {}

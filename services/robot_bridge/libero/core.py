@@ -70,6 +70,7 @@ class LiberoBridgeCore(RobotBridgeCore):
             horizon=task.horizon,
             init_index=self.robot.init_index,
             init_states=len(task.init_states),
+            listed_instruction=task.listed_language,
         )
 
     def libero_success(self, request: Empty) -> rb.LiberoSuccessReply:

@@ -31,9 +31,10 @@ class LiberoSceneError(ValueError):
 class LiberoTask:
     suite: str
     index: int
-    language: str  # the task's instruction, as LIBERO states it
+    language: str  # the task's instruction: its BDDL file's ``:language`` (what the goal checks)
     bddl_path: str
     init_states: object  # (N, state_dim) array of official initial states
+    listed_language: str = ""  # the suite's task list wording (from the file name; differs in *_task suites)
 
     @property
     def name(self) -> str:
@@ -70,6 +71,11 @@ def load_task(name: str) -> LiberoTask:
     suite = suites[suite_name]()
     if not 0 <= index < suite.n_tasks:
         raise LiberoSceneError(f"{suite_name} has tasks 0..{suite.n_tasks - 1}, not {index}")
+    from libero.libero.envs.bddl_utils import get_problem_info
+
     task = suite.get_task(index)
     bddl = os.path.join(get_libero_path("bddl_files"), task.problem_folder, task.bddl_file)
-    return LiberoTask(suite_name, index, task.language, bddl, suite.get_task_init_states(index))
+    # LIBERO-PRO's task perturbations change a task's BDDL goal and its `:language` but keep the file
+    # name, from which the suite's task list derives `task.language`: the BDDL's is the instruction.
+    language = get_problem_info(bddl)["language_instruction"]
+    return LiberoTask(suite_name, index, language, bddl, suite.get_task_init_states(index), task.language)
