@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -187,3 +188,46 @@ def test_episodes_are_refused_below_the_free_space_threshold(tmp_path):
         assert response.status_code == 507 and "free" in response.json()["detail"]
     finally:
         h.close()
+
+
+@pytest.fixture
+def tiny_disk(tmp_path):
+    """A 256 KiB tmpfs (root only; skipped elsewhere), unmounted afterwards."""
+    mount = tmp_path / "disk"
+    mount.mkdir()
+    if os.geteuid() != 0 or not shutil.which("mount"):
+        pytest.skip("mounting a small tmpfs needs root")
+    made = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", str(mount)], capture_output=True)
+    if made.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here: {made.stderr.decode().strip()}")
+    try:
+        yield mount
+    finally:
+        subprocess.run(["umount", "-l", str(mount)], check=False)
+
+
+def test_a_really_full_disk_never_gives_a_done_episode_with_missing_files(tiny_disk):
+    """ENOSPC from the kernel, not a stub: episodes run on a 256 KiB disk until it is full."""
+    traces = tiny_disk / "traces"
+    manager = EpisodeManager(FakeBackends, traces, min_free_bytes=0)
+    outcomes = []
+    try:
+        for _ in range(40):
+            try:
+                record = manager.submit(EpisodeRequest(INSTRUCTION))
+            except DiskLow:
+                outcomes.append({"status": "refused"})
+                continue
+            outcomes.append(_wait_ended(manager, record.id))
+    finally:
+        manager.shutdown()
+    statuses = [o["status"] for o in outcomes]
+    assert "done" in statuses and set(statuses) - {"done"}, statuses  # it filled up part-way
+    for episode in outcomes:
+        if episode["status"] != "done":
+            continue
+        folder = Path(episode["trace_dir"])
+        assert json.loads((folder / "result.json").read_text())["final_status"] == "done"
+        for line in (folder / "events.jsonl").read_text().splitlines():
+            for image in json.loads(line).get("images") or []:
+                assert (folder / image).stat().st_size > 0, f"{episode['id']} is done without {image}"
