@@ -23,6 +23,7 @@ TIMEOUT_S = 15.0
 FUZZ = settings(
     max_examples=15,
     deadline=None,
+    derandomize=True,  # the same cases every run: a failure is a finding to fix, not a flake
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
 
