@@ -135,3 +135,8 @@ def test_each_file_starts_with_how_to_run_it_and_the_image_runs_the_readme_setup
         assert "Run with:" in first, path.name
     dockerfile = (COMPOSE / "Dockerfile").read_text()
     assert "bash scripts/setup.sh" in dockerfile and "requirements-torch.lock" in dockerfile
+
+
+def test_the_image_never_contains_the_certificates_or_the_env_file():
+    ignored = (COMPOSE.parent / ".dockerignore").read_text().splitlines()
+    assert "compose/certs/" in ignored and "compose/.env" in ignored
