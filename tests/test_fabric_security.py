@@ -72,12 +72,12 @@ def client_config(endpoint: str, ca: Path | None, name_dir: Path | None) -> zeno
 
 
 class Bridge:
-    """A queryable on robot_bridge's keys that counts the queries reaching it, per method."""
+    """A queryable on a service's keys (robot_bridge's by default) counting the queries reaching it, per method."""
 
-    def __init__(self, session: zenoh.Session, namespace: str) -> None:
+    def __init__(self, session: zenoh.Session, namespace: str, service: str = "robot_bridge") -> None:
         self.received: dict[str, int] = {}
         self._lock = threading.Lock()
-        self.queryable = session.declare_queryable(keys.service_queryable_key(namespace, "robot_bridge"), self._on)
+        self.queryable = session.declare_queryable(keys.service_queryable_key(namespace, service), self._on)
 
     def _on(self, query: zenoh.Query) -> None:
         method = str(query.key_expr).rsplit("/", 1)[-1]
@@ -86,9 +86,9 @@ class Bridge:
         query.reply(query.key_expr, b"accepted")
 
 
-def call(session: zenoh.Session, namespace: str, method: str) -> bytes | None:
+def call(session: zenoh.Session, namespace: str, method: str, service: str = "robot_bridge") -> bytes | None:
     """The first ok reply's payload, or None (refused, no reply, timeout)."""
-    key = keys.method_key(namespace, "robot_bridge", method)
+    key = keys.method_key(namespace, service, method)
     for reply in session.get(key, timeout=CALL_TIMEOUT_S):
         if reply.ok is not None:
             return reply.ok.payload.to_bytes()
@@ -174,3 +174,16 @@ def test_only_robot_bridge_may_declare_robot_bridge_queryables(fabric):
         assert bridge.received.get("move_to_named", 0) >= 3
     finally:
         impostor.queryable.undeclare()
+
+
+def test_only_the_orchestrator_may_call_tamp_and_every_service_may_ask_its_health(fabric):
+    endpoint, namespace, sessions, _ = fabric
+    tamp = Bridge(sessions["tamp"], namespace, "tamp")
+    try:
+        for name in ("perception", "vla_server", "robot_bridge"):
+            assert call(sessions[name], namespace, "pick", "tamp") is None, f"{name} could make tamp pick"
+            assert call(sessions[name], namespace, "health", "tamp") == b"accepted"
+        assert call(sessions["orchestrator"], namespace, "pick", "tamp") == b"accepted"
+        assert tamp.received == {"health": 3, "pick": 1}
+    finally:
+        tamp.queryable.undeclare()
