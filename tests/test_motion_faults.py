@@ -156,6 +156,7 @@ def assert_holds_after(stack: Stack, killed_at: float, lapses_before: int) -> di
     assert not vla_busy, "vla_server still busy 1 s after the kill"
     assert not status.moving
     assert status.lease_lapses == lapses_before + 1, "the bridge did not stop the arm on the lapsed lease"
+    print(f"joint change from kill + 0.5 s to kill + 2 s: {drift:.5f} rad; vla_server busy at kill + 1 s: {vla_busy}")
     return {"drift_rad": drift}
 
 

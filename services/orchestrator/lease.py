@@ -78,6 +78,7 @@ class LeaseKeeper:
         period = self.ttl_s / RENEWALS_PER_TTL
         assert self.lease_id is not None
         request = rb.LeaseRequest(lease_id=self.lease_id)
+        failures = 0
         while not self._done.wait(period):
             try:
                 self.robot.call(robot_bridge.RENEW_LEASE, request, timeout_s=self.ttl_s)
@@ -92,4 +93,8 @@ class LeaseKeeper:
                 self.lease_id, self.relapses = reply.lease_id, self.relapses + 1
                 request = rb.LeaseRequest(lease_id=reply.lease_id)
             except RpcError as exc:  # unreachable for now: keep trying; the bridge holds the arm meanwhile
-                log.warning("renewing the motion lease failed: %s", exc)
+                failures += 1
+                if failures == 1 or failures % 50 == 0:  # once, then every ~5 s
+                    log.warning("renewing the motion lease failed (%d in a row): %s", failures, exc)
+                continue
+            failures = 0
