@@ -15,7 +15,10 @@ from pigey_protocol.services import robot_bridge
 from sim_motion import joint_path
 
 from pigey.task import Placement
+from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.lease import LeaseKeeper
+from services.orchestrator.loop import Episode
+from services.orchestrator.reasoners.offline import OfflineReasoner
 from services.robot_bridge.core import SimulatedBridgeCore
 from services.robot_bridge.lease import LeaseTable
 from services.robot_bridge.sim.mujoco_robot import make_robot
@@ -184,3 +187,15 @@ def test_the_keeper_renews_takes_a_lapsed_lease_again_and_gives_up_when_refused(
     assert "release_lease" not in bridge.calls  # a lost lease is not released (it is not ours)
     with LeaseKeeper(FakeBridge(), "orchestrator/e2"):
         pass
+
+
+def test_an_episode_beside_a_leased_arm_ends_error_without_touching_it(serve, paced_core, tmp_path):
+    """`pigey run` beside a running orchestrator: the second episode cannot take the lease."""
+    robot = serve(robot_bridge.SPEC, paced_core)
+    robot.call(robot_bridge.ACQUIRE_LEASE, rb.AcquireLeaseRequest(holder="orchestrator/first"))
+    nobody = object()  # perception, tamp, vla: never reached
+    episode = Episode("put the block away", OfflineReasoner(), RemoteBackends(robot, nobody, nobody, nobody), tmp_path)
+    result = episode.run()
+    assert result.final_status == "error" and "orchestrator/first" in result.message and result.steps == 0
+    status = robot.call(robot_bridge.STATUS)
+    assert status.stops_received == 0 and status.lease_holder == "orchestrator/first"  # its arm was left alone

@@ -16,7 +16,8 @@ controller would fault:
 * step actions: finite, velocities in [-1, 1], gripper in [0, 1], and the target one control
   period ahead (joint actions: joints, TCP and links; cartesian actions: TCP, the rotation step
   and the tool's tilt from pointing down) inside the limits above, using the backend's meaning
-  of a full-scale action (``RobotLimits``).
+  of a full-scale action (``RobotLimits``). A step action's speed is bounded by that meaning (the
+  backend clips to [-1, 1]), not by the velocity margin: the margin applies to trajectories.
 
 A position already inside a margin (the arm was put there by hand, or a vetted named pose sits
 there) does not trap the arm: the margin is widened to the current position, so motion that
