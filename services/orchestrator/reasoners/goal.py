@@ -40,6 +40,8 @@ class Rel(enum.StrEnum):
     OCCUPIED = "occupied"
     LOCATED_IN = "located_in"  # where the object is when chosen: "the doll in the bowl"
     LOCATED_ON = "located_on"  # "everything on the plate", "the cup from the tray" (on or in)
+    BETWEEN = "between"  # between two references: ``ref`` selects both ("between the plate and the ramekin")
+    NOT_BETWEEN = "not_between"  # of several, the one not between them
 
 
 # the relations that say where an object is now: they hold when it is chosen, not once it has moved

@@ -366,6 +366,24 @@ def _by_distance(rel, cands, detections, subject, ignore, scores) -> list[dict[s
     return ordered if rel.kind is Rel.NEXT_TO else ordered[::-1]
 
 
+def betweenness_m(c: dict[str, Any], a: dict[str, Any], b: dict[str, Any]) -> float:
+    """How far ``c`` lies from the table segment between ``a`` and ``b`` (m, top view): 0 on the segment."""
+    (px, py), (ax, ay), (bx, by) = (d["centroid_m"][:2] for d in (c, a, b))
+    dx, dy = bx - ax, by - ay
+    t = min(1.0, max(0.0, ((px - ax) * dx + (py - ay) * dy) / max(dx * dx + dy * dy, 1e-9)))
+    return math.hypot(px - (ax + t * dx), py - (ay + t * dy))
+
+
+def _between(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
+    refs = _references(rel, cands, detections, subject)
+    if len(refs) < 2:
+        return []
+    a, b = refs[0], refs[1]
+    others = [c for c in cands if c["label"] not in (a["label"], b["label"])]
+    ordered = sorted(others, key=lambda c: betweenness_m(c, a, b))
+    return ordered if rel.kind is Rel.BETWEEN else ordered[::-1]
+
+
 def _by_contents(rel, cands, detections, subject, ignore, scores) -> list[dict[str, Any]]:
     counted = [d for d in detections if d["label"] not in ignore]
     return sorted(cands, key=lambda c: len(contents(c, counted)), reverse=rel.kind is Rel.MOST_ITEMS)
@@ -417,6 +435,8 @@ RELATION_FILTERS = {
     Rel.LOCATED_ON: _located,
     Rel.EMPTY: _emptiness,
     Rel.OCCUPIED: _emptiness,
+    Rel.BETWEEN: _between,
+    Rel.NOT_BETWEEN: _between,
 }
 assert set(RELATION_FILTERS) == set(Rel), "every relation kind needs a filter"
 

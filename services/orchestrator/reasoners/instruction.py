@@ -101,6 +101,20 @@ def _rel(kind: str, ref: Selector | None = None) -> Relation:
     return Relation(Rel(kind), ref)
 
 
+def _pair(ctx: ParseContext, a: str, b: str) -> Selector:
+    """The two references of "between A and B", as one selector naming both (plain objects only)."""
+    first, second = _selector(ctx, a), _selector(ctx, b)
+    for side in (first, second):
+        if side.kinds is None or side.relations or side.predicates or side.any_of or side.exclude:
+            raise _error(ctx, side.text, "'between' needs two plainly named objects ('between the plate and the bowl')")
+    return Selector(
+        text=f"{first.text} and {second.text}",
+        kinds=first.kinds | second.kinds,
+        colours=first.colours | second.colours,
+        quantity=ALL,
+    )
+
+
 def _quantity(q: str | int) -> Quantity:
     return ONE if q == "one" else ALL if q == "all" else Exactly(int(q))
 
@@ -1147,6 +1161,10 @@ SIDE_WORDS = {
     "middlemost": "middle", "central": "middle", "center": "middle", "centre": "middle",
 }  # fmt: skip
 _FAR = re.compile(r"\s*(?:that is |which is )?(?:farthest|furthest|far|farther|further) (?:away )?from\s+(?P<x>.+)$")
+_BETWEEN = re.compile(
+    r"\s*(?:that is |which is |that's |sitting |standing |placed |lying )?(?P<neg>not |that is not |which is not )?"
+    r"(?:right |just )?(?:in )?between\s+(?P<a>.+?)\s+and\s+(?P<b>.+)$"
+)
 _MOST = re.compile(
     r"\s*(?:that |which )?(?:contains|has|holds|with|containing|holding) the (?P<which>most|fewest|least|greatest "
     r"number of|smallest number of)(?: \w+)*$"
@@ -1371,6 +1389,10 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
     m = _SIDE_OF.search(t)
     if m:
         relations.append(_rel(SIDE_TOKENS[m.group("side")], _selector(ctx, m.group("x"))))
+        t = t[: m.start()]
+    m = _BETWEEN.search(t)
+    if m:
+        relations.append(_rel("not_between" if m.group("neg") else "between", _pair(ctx, m.group("a"), m.group("b"))))
         t = t[: m.start()]
     for pattern, kind in ((_NEXT_TO, "next_to"), (_FAR, "far_from")):
         m = pattern.search(t)

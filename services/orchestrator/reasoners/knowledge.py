@@ -217,7 +217,7 @@ def load(path: str | None = None) -> Knowledge:
 
 @functools.lru_cache(maxsize=8)
 def _load(paths: tuple[str, ...]) -> Knowledge:
-    data: dict[str, Any] = {"kinds": {}, "phrases": [], "predicates": {}}
+    data: dict[str, Any] = {"kinds": {}, "phrases": [], "predicates": None}
     for file in paths:
         part = yaml.safe_load(Path(file).read_text()) or {}
         twice = sorted(set(part.get("kinds") or {}) & set(data["kinds"]))
@@ -225,7 +225,8 @@ def _load(paths: tuple[str, ...]) -> Knowledge:
             raise ValueError(f"{file}: knowledge kind {twice[0]!r} is already defined by an earlier knowledge file")
         data["kinds"].update(part.get("kinds") or {})
         data["phrases"].extend(part.get("phrases") or [])
-        data["predicates"].update(part.get("predicates") or {})
+        if isinstance(part.get("predicates"), dict):  # a file without the section leaves it to the others
+            data["predicates"] = {**(data["predicates"] or {}), **part["predicates"]}
     path = ", ".join(paths)
     kinds: dict[str, Kind] = {}
     nouns: dict[tuple[str, ...], str] = {}

@@ -58,7 +58,7 @@ kinds:
     properties: {edible: 0.8, fruit: 0.5}
     size_class: medium
   cookie box:
-    synonyms: [cookies, box of cookies, biscuit box]
+    synonyms: [cookies, cookies box, box of cookies, biscuit box]
     categories: [food, grocery]
     properties: {edible: 0.9, snack: 1.0}
     size_class: small
@@ -107,7 +107,7 @@ kinds:
     graspable: false
     size_class: medium
   cabinet:
-    synonyms: [wooden cabinet, cupboard, drawer unit, white cabinet]
+    synonyms: [wooden cabinet, cupboard, drawer unit, white cabinet, drawer, drawers]
     categories: [furniture, storage]
     properties: {storage: 0.9}
     receptacle: "on"
