@@ -55,7 +55,7 @@ SCENE = [
     "text, chosen",
     [
         ("pick the akita black bowl between the plate and the ramekin and place it on the plate", "right black bowl"),
-        ("pick the akita black bowl not between the plate and the ramekin and place it on the plate", "left black bowl"),
+        ("pick the akita black bowl not between the plate and the ramekin, place it on the plate", "left black bowl"),
     ],
 )
 def test_between_and_not_between_choose_by_the_segment_between_the_references(text, chosen):
