@@ -11,12 +11,13 @@ import yaml
 
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import grounding as g
-from services.orchestrator.reasoners.goal import Place, Rel
+from services.orchestrator.reasoners.goal import Operate, Place, Rel, from_json, to_json
 from services.orchestrator.reasoners.instruction import understand
+from services.orchestrator.reasoners.knowledge import load
+from services.orchestrator.reasoners.planner import Finished, Planner, Rollout
 
 TASKS = yaml.safe_load((Path(__file__).parent / "fixtures" / "libero_pro_instructions.yaml").read_text())["tasks"]
-# articulated-object and compound skills the offline reasoner has no goal for (it refuses them by name)
-NOT_READ = {"open", "turn"}
+OPERATED = {"open", "turn"}  # skills on articulated objects: handed whole to the VLA (Operate)
 
 
 @pytest.fixture(autouse=True)
@@ -28,9 +29,14 @@ def libero_knowledge(monkeypatch):
 @pytest.mark.parametrize("task", TASKS, ids=[t["scene"] for t in TASKS])
 def test_each_libero_instruction_is_read_or_refused_by_name(task):
     text = task["instruction"]
-    if text.split()[0] in NOT_READ:
-        with pytest.raises(ReasonerError, match="expected an action"):
-            understand(text)
+    if text.split()[0] in OPERATED:
+        if " and put " in text:  # a compound of a skill and a place: not read
+            with pytest.raises(ReasonerError, match="expected an action"):
+                understand(text)
+            return
+        goal, _ = understand(text)
+        assert isinstance(goal, Operate) and goal.text == text
+        assert goal.obj.kinds & {"cabinet", "stove"}, goal.obj
         return
     goal, _ = understand(text)
     assert isinstance(goal, Place)
@@ -68,6 +74,21 @@ def test_between_and_not_between_choose_by_the_segment_between_the_references(te
 def test_between_needs_two_plain_objects():
     with pytest.raises(ReasonerError, match="two plainly named objects"):
         understand("pick up the bowl between the plate next to the cup and the ramekin")
+
+
+def test_an_operate_step_is_one_rollout_of_the_whole_clause_then_done():
+    goal, _ = understand("turn on the stove")
+    kinds = frozenset(load().kinds)
+    assert from_json(to_json(goal), kinds=kinds, predicates=frozenset()) == goal  # the JSON round trip
+    with pytest.raises(ReasonerError, match="operate needs a verb"):
+        from_json({**to_json(goal), "verb": "juggle"}, kinds=kinds, predicates=frozenset())
+    planner = Planner(goal)
+    scene = [det("stove", 0.4, -0.15, 0.02, (0.26, 0.2, 0.04)), det("plate", 0.7, 0.2)]
+    first = planner.next(scene, None)
+    assert isinstance(first, Rollout) and first.subgoal == "turn on the stove"
+    assert isinstance(planner.next(scene, None), Finished)
+    with pytest.raises(ReasonerError, match="nothing seen is 'the stove'"):
+        Planner(goal).next([det("plate", 0.7, 0.2)], None)
 
 
 def test_betweenness_is_zero_on_the_segment_and_grows_off_it():

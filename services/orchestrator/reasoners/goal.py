@@ -44,6 +44,9 @@ class Rel(enum.StrEnum):
     NOT_BETWEEN = "not_between"  # of several, the one not between them
 
 
+# skills on an object that are no pick and place (Operate): articulated objects, switches, pushes
+OPERATE_VERBS = ("open", "close", "turn on", "turn off", "switch on", "switch off", "push", "pull", "press")
+
 # the relations that say where an object is now: they hold when it is chosen, not once it has moved
 LOCATORS = frozenset({Rel.LOCATED_IN, Rel.LOCATED_ON})
 
@@ -250,6 +253,16 @@ class InOrder:
 
 
 @dataclasses.dataclass(frozen=True)
+class Operate:
+    """A skill on an object that is no pick and place ("open the drawer", "turn on the stove"): handed whole to
+    the VLA, ``text`` as the subgoal. Perception cannot confirm an articulated state, so it is done once tried."""
+
+    verb: str  # "open", "close", "turn on", "turn off", ...
+    obj: Selector  # the object operated (it must be seen)
+    text: str  # the clause as said, the VLA's subgoal
+
+
+@dataclasses.dataclass(frozen=True)
 class Restore:
     """Put every object back where it was first seen (after a shuffle while the robot looked away)."""
 
@@ -259,7 +272,7 @@ class Imitate:
     """Watch a demonstration, then replay its single-object moves in order."""
 
 
-Step = Place | Hold | Stack | Conditional | InOrder | Restore | Imitate
+Step = Place | Hold | Stack | Operate | Conditional | InOrder | Restore | Imitate
 Goal = Step
 
 
@@ -290,6 +303,8 @@ def to_json(goal: Step | None) -> Any:
         return out
     if isinstance(goal, (Hold, Stack)):
         return {"step": "hold" if isinstance(goal, Hold) else "stack", "obj": _sel_json(goal.obj)}
+    if isinstance(goal, Operate):
+        return {"step": "operate", "verb": goal.verb, "obj": _sel_json(goal.obj), "text": goal.text}
     if isinstance(goal, Conditional):
         return {
             "step": "if",
@@ -366,6 +381,11 @@ def _step(data: Any, where: str, kinds, predicates) -> Step:
     if step in ("hold", "stack"):
         obj = _sel(d.get("obj"), f"{where}.obj", kinds, predicates)
         return Hold(obj) if step == "hold" else Stack(obj)
+    if step == "operate":
+        verb, text = d.get("verb"), d.get("text")
+        if verb not in OPERATE_VERBS or not isinstance(text, str) or not text.strip():
+            raise ReasonerError(f"{where}: operate needs a verb ({', '.join(OPERATE_VERBS)}) and the clause as text")
+        return Operate(verb, _sel(d.get("obj"), f"{where}.obj", kinds, predicates), text)
     if step == "if":
         cond = Condition(
             _enum(Test, d.get("test"), f"{where}.test"), _sel(d.get("subject"), f"{where}.subject", kinds, predicates)
@@ -384,7 +404,9 @@ def _step(data: Any, where: str, kinds, predicates) -> Step:
         return Restore()
     if step == "imitate":
         return Imitate()
-    raise ReasonerError(f"{where}.step: {step!r} is not one of place, hold, stack, if, in_order, restore, imitate")
+    raise ReasonerError(
+        f"{where}.step: {step!r} is not one of place, hold, stack, operate, if, in_order, restore, imitate"
+    )
 
 
 def _sel(data: Any, where: str, kinds: frozenset[str], predicates: frozenset[str]) -> Selector:
@@ -472,6 +494,16 @@ def _schema_step(depth: int) -> dict[str, Any]:
             "type": "object",
             "properties": {"step": {"enum": ["hold", "stack"]}, "obj": sel},
             "required": ["step", "obj"],
+        },
+        {
+            "type": "object",
+            "properties": {
+                "step": {"const": "operate"},
+                "verb": {"enum": list(OPERATE_VERBS)},
+                "obj": sel,
+                "text": {"type": "string", "minLength": 1},
+            },
+            "required": ["step", "verb", "obj", "text"],
         },
         {"type": "object", "properties": {"step": {"enum": ["restore", "imitate"]}}, "required": ["step"]},
     ]

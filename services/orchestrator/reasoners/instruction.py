@@ -56,6 +56,7 @@ from .goal import (
     Hold,
     Imitate,
     InOrder,
+    Operate,
     Place,
     Placement,
     Quantity,
@@ -277,7 +278,7 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             otherwise = _actions(ctx, m.group("rest"), cond.condition.subject)
             steps[-1] = Conditional(cond.condition, cond.then, otherwise)
             continue
-        step = _sentence(ctx, sentence, steps)
+        step = _sentence(ctx, sentence, steps) or _operate(ctx, sentence)
         if step is None:
             if steps and _SEQUENCING.match(sentence):  # "... Then dance.": an order it cannot follow
                 raise _error(ctx, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'")
@@ -297,6 +298,34 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             "or a restore/replay request",
         )
     return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
+
+
+_OPERATE = re.compile(
+    r"^(?:please |can you |could you )?(?P<verb>open|close|shut|turn on|turn off|switch on|switch off|push|pull|press)"
+    r"\s+(?P<x>(?:the|a|an|my)\b.+?)(?:,? please)?\??$"
+)
+_PART_OF = re.compile(
+    r"^(?:the|a|an) (?:[a-z]+ )*?(?:layer|drawer|door|lid|knob|handle|burner|shelf) of (?P<whole>.+)$"
+)
+
+
+def _operate(ctx: ParseContext, sentence: str) -> Step | None:
+    """ "open the top drawer of the cabinet", "turn on the stove": a skill on one seen object, for the VLA
+    (:class:`Operate`). Only a whole clause with a single object; a compound ("open the drawer and put the
+    bowl inside") is not read."""
+    m = _OPERATE.match(sentence.strip())
+    if m is None or re.search(r"\b(?:and|then)\b", m.group("x")):
+        return None
+    part = _PART_OF.match(m.group("x"))
+    verb = {"shut": "close"}.get(m.group("verb"), m.group("verb"))
+    try:
+        obj = _selector(ctx, part.group("whole") if part else m.group("x"))
+    except ReasonerError:
+        return None
+    knowledge = load()
+    if not obj.kinds or not all(verb in knowledge.kinds[k].operations for k in obj.kinds if k in knowledge.kinds):
+        return None  # an object knowledge gives no such skill ("open the box" on our tabletop): not understood
+    return Operate(verb, obj, sentence.strip().rstrip("?.! "))
 
 
 def _requests_merged(steps: list[Step]) -> list[Step]:

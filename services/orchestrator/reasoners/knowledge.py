@@ -24,6 +24,7 @@ from pigey.settings import offline_knowledge
 
 from .embedding import Embedder
 from .embedding import embedder as process_embedder
+from .goal import OPERATE_VERBS
 from .lexicon import singular
 
 KNOWLEDGE_FILE = Path(__file__).with_name("knowledge.yaml")
@@ -52,6 +53,7 @@ class Kind:
     graspable: bool
     size_class: str
     footprint: str = "box"  # "round" (seen from above: a disc or ellipse) or "box"
+    operations: tuple[str, ...] = ()  # skills it affords besides pick and place ("open", "turn on"; goal.Operate)
 
     def has(self, predicate: str) -> float:
         return self.properties.get(predicate, 0.0)
@@ -243,7 +245,11 @@ def _load(paths: tuple[str, ...]) -> Knowledge:
             graspable=bool(entry.get("graspable", True)),
             size_class=entry.get("size_class", "medium"),
             footprint=entry.get("footprint", "box"),
+            operations=tuple(entry.get("operations", ())),
         )
+        unknown = [op for op in kind.operations if op not in OPERATE_VERBS]
+        if unknown:
+            raise ValueError(f"knowledge kind {name!r}: operation {unknown[0]!r}; known: {', '.join(OPERATE_VERBS)}")
         if kind.receptacle not in (None, "in", "on"):
             raise ValueError(f'knowledge kind {name!r}: receptacle {kind.receptacle!r}; known: in, on (quote "on")')
         if kind.footprint not in FOOTPRINTS:

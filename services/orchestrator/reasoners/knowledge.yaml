@@ -11,6 +11,8 @@
 #                (a cup takes one toy; 0 = unlimited)
 #   graspable    TAMP can lift it (a plate cannot)
 #   size_class   small | medium | large (typical, before measuring)
+#   operations   skills it affords besides pick and place, handed to the VLA whole (open, close, turn on,
+#                turn off, ...; none here: knowledge_libero.yaml's cabinet and stove have some)
 #   footprint    round | box (default): its outline seen from above. Perception fits a box to
 #                every object, and a box fitted to a disc has an arbitrary yaw whose corners lie
 #                outside the disc; containment in a round receptacle uses the inscribed ellipse.

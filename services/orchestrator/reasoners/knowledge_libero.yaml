@@ -110,6 +110,7 @@ kinds:
     synonyms: [wooden cabinet, cupboard, drawer unit, white cabinet, drawer, drawers]
     categories: [furniture, storage]
     properties: {storage: 0.9}
+    operations: [open, close]
     receptacle: "on"
     graspable: false
     size_class: large
@@ -117,6 +118,7 @@ kinds:
     synonyms: [cooktop, hob, flat stove, burner]
     categories: [appliance, surface]
     properties: {}
+    operations: [turn on, turn off, switch on, switch off]
     receptacle: "on"
     graspable: false
     size_class: large
@@ -131,6 +133,7 @@ kinds:
     synonyms: [microwave oven]
     categories: [appliance]
     properties: {electronic: 0.8}
+    operations: [open, close, turn on, turn off]
     receptacle: in
     graspable: false
     size_class: large

@@ -43,7 +43,7 @@ from .fallback import GoalFallback
 from .goal import Imitate, Restore, to_json
 from .identity import Identities
 from .instruction import parse, understand
-from .planner import Finished, Move, PickUp, Planner
+from .planner import Finished, Move, PickUp, Planner, Rollout
 
 __all__ = ["OfflineReasoner", "parse"]
 
@@ -189,6 +189,8 @@ class OfflineReasoner(Reasoner):
         holding = self._holding(view)
         if isinstance(action, Finished):
             return Decision(f"{action.why}: done", ToolCall("Done"))
+        if isinstance(action, Rollout):
+            return Decision(action.why, ToolCall("VLARollout", {"subgoal": action.subgoal}))
         if isinstance(action, PickUp):
             if holding and holding != action.obj:
                 return self._put_back(view, holding)

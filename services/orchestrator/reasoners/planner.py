@@ -25,7 +25,7 @@ from typing import Any
 
 from ..errors import ReasonerError
 from . import grounding as g
-from .goal import Conditional, Hold, InOrder, Place, Placement, Rel, Selector, Stack, Test
+from .goal import Conditional, Hold, InOrder, Operate, Place, Placement, Rel, Selector, Stack, Test
 from .knowledge import STRONG
 
 Det = dict[str, Any]
@@ -51,7 +51,15 @@ class Finished:
     why: str
 
 
-Action = Move | PickUp | Finished
+@dataclasses.dataclass(frozen=True)
+class Rollout:
+    """Hand ``subgoal`` to the VLA (an :class:`Operate` step)."""
+
+    subgoal: str
+    why: str = ""
+
+
+Action = Move | PickUp | Finished | Rollout
 
 
 class Planner:
@@ -320,6 +328,18 @@ class Planner:
             return self._uncover(step.obj, dets, holding, avoid=[])
         return PickUp(obj["label"], why=f"the {obj['label']} is {step.obj.text!r}")
 
+    # -- operate -----------------------------------------------------------------------------------
+
+    def _operate(self, step: Operate, dets, holding, held) -> Action:
+        key = (id(step), "operated")
+        if key in self.locks:
+            return Finished(f"the VLA was asked to {step.text!r}; perception cannot confirm it further")
+        objs = g.select(step.obj, self._all(dets, held))
+        if not objs:
+            raise ReasonerError(f"nothing seen is {step.obj.text!r}, so the robot cannot {step.verb} it")
+        self.locks[key] = objs[0]["label"]
+        return Rollout(step.text, why=f"{step.verb} the {objs[0]['label']}: a skill for the VLA, not a pick and place")
+
     # -- stack -------------------------------------------------------------------------------------
 
     def _stack(self, step: Stack, dets, holding, held) -> Action:
@@ -398,6 +418,7 @@ class Planner:
         Place: _place,
         Hold: _hold,
         Stack: _stack,
+        Operate: _operate,
     }
 
 
