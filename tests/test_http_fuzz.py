@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import pytest
 import schemathesis
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from schemathesis.generation.modes import GenerationMode
 from schemathesis.specs.openapi.checks import ignored_auth
 from test_orchestrator_http import TOKEN, Harness
@@ -24,6 +24,9 @@ FUZZ = settings(
     max_examples=15,
     deadline=None,
     derandomize=True,  # the same cases every run: a failure is a finding to fix, not a flake
+    # no "explain" phase: it re-parses library sources with ast, which once failed inside hypothesis itself
+    # (SystemError from ast with a KeyError in hypothesis's cache) and was reported as a flaky finding
+    phases=[Phase.explicit, Phase.reuse, Phase.generate, Phase.target, Phase.shrink],
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow, HealthCheck.filter_too_much],
 )
 
