@@ -11,7 +11,7 @@ import yaml
 
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import grounding as g
-from services.orchestrator.reasoners.goal import Operate, Place, Rel, from_json, to_json
+from services.orchestrator.reasoners.goal import InOrder, Operate, Place, Rel, from_json, to_json
 from services.orchestrator.reasoners.instruction import understand
 from services.orchestrator.reasoners.knowledge import load
 from services.orchestrator.reasoners.planner import Finished, Planner, Rollout
@@ -30,12 +30,12 @@ def libero_knowledge(monkeypatch):
 def test_each_libero_instruction_is_read_or_refused_by_name(task):
     text = task["instruction"]
     if text.split()[0] in OPERATED:
-        if " and put " in text:  # a compound of a skill and a place: not read
-            with pytest.raises(ReasonerError, match="expected an action"):
-                understand(text)
-            return
         goal, _ = understand(text)
-        assert isinstance(goal, Operate) and goal.text == text
+        if " and put " in text:  # the skill, then the place "inside" what was opened
+            assert isinstance(goal, InOrder) and isinstance(goal.steps[1], Place)
+            assert goal.steps[1].dest.kinds == goal.steps[0].obj.kinds == {"cabinet"}
+            goal = goal.steps[0]
+        assert isinstance(goal, Operate) and text.startswith(goal.text)
         assert goal.obj.kinds & {"cabinet", "stove"}, goal.obj
         return
     goal, _ = understand(text)

@@ -309,10 +309,23 @@ _PART_OF = re.compile(
 )
 
 
-def _operate(ctx: ParseContext, sentence: str) -> Step | None:
+_THEN_PLACE = re.compile(r"^(?P<op>.+?),?\s+and (?:then )?(?P<rest>(?:put|place|set|drop|move|store)\b.+)$")
+
+
+def _operate(ctx: ParseContext, sentence: str, steps: list[Step] | None = None) -> Step | None:
     """ "open the top drawer of the cabinet", "turn on the stove": a skill on one seen object, for the VLA
-    (:class:`Operate`). Only a whole clause with a single object; a compound ("open the drawer and put the
-    bowl inside") is not read."""
+    (:class:`Operate`); "open the top drawer and put the bowl inside": that skill, then the place, whose
+    "inside" means the operated object."""
+    compound = _THEN_PLACE.match(sentence.strip())
+    if compound:
+        first = _operate(ctx, compound.group("op"))
+        if first is None:
+            return None
+        rest = compound.group("rest").strip()
+        if re.search(r"\b(?:inside|in|into|on|onto|on top)$", rest):
+            rest += " it"  # "put the bowl inside": inside what was just opened
+        second = _sentence(ctx, rest, [])
+        return None if second is None else InOrder((first, second))
     m = _OPERATE.match(sentence.strip())
     if m is None or re.search(r"\b(?:and|then)\b", m.group("x")):
         return None
@@ -325,6 +338,7 @@ def _operate(ctx: ParseContext, sentence: str) -> Step | None:
     knowledge = load()
     if not obj.kinds or not all(verb in knowledge.kinds[k].operations for k in obj.kinds if k in knowledge.kinds):
         return None  # an object knowledge gives no such skill ("open the box" on our tabletop): not understood
+    ctx.named[:] = [obj]  # "... and put the bowl inside (it)"
     return Operate(verb, obj, sentence.strip().rstrip("?.! "))
 
 
