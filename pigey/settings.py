@@ -194,6 +194,12 @@ class RobotBridgeSettings(_Group):
     libero_image_size: int = setting(
         224, "side of the libero backend's square camera images", env="PIGEY_LIBERO_IMAGE_SIZE", unit="px"
     )
+    libero_render: str = setting(
+        "fast",
+        "libero backend rendering: fast (no MSAA, shadows, reflections; CPU) or faithful (robosuite's quality, "
+        "what a π0.5-LIBERO policy saw in training)",
+        env="PIGEY_LIBERO_RENDER",
+    )
     lease: Literal["auto", "required", "optional"] = setting(
         "auto",
         "motion without a lease: auto = refused on a real robot, allowed in simulation while none is held",

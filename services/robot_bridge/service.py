@@ -101,7 +101,8 @@ def build_libero(context: ServiceContext) -> RobotBridgeCore:
             "and serve it with .venv-libero/bin/pigey serve robot_bridge (make libero-bridge)"
         ) from None
     settings = context.settings.robot_bridge
-    robot = LiberoRobot(settings.libero_scene, width=settings.libero_image_size, height=settings.libero_image_size)
+    size = settings.libero_image_size
+    robot = LiberoRobot(settings.libero_scene, width=size, height=size, render=settings.libero_render)
     return LiberoBridgeCore(robot, **core_options(context))
 
 

@@ -36,6 +36,7 @@ from .scenes import LiberoTask, load_task
 CAMERAS = {"agentview": "agentview", "wrist": "robot0_eye_in_hand"}  # our name -> LIBERO's camera
 WRIST_CAMERA = "wrist"
 CONTROL_HZ = 20.0
+RENDER_MODES = ("fast", "faithful")
 PANDA_VELOCITY_MAX = np.array([2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61])
 WORKSPACE_MIN = (0.1, -0.6, -0.06)  # TCP box in the base frame: the table (or floor) in front of the arm
 WORKSPACE_MAX = (0.95, 0.6, 0.8)
@@ -58,7 +59,12 @@ class LiberoRobot(Robot):
     backend_name = "libero"
     simulated = True
 
-    def __init__(self, scene: str, *, width: int = 224, height: int = 224) -> None:
+    def __init__(self, scene: str, *, width: int = 224, height: int = 224, render: str = "fast") -> None:
+        """``render``: ``fast`` (no multisampling, shadows or reflections: CPU rendering) or ``faithful``
+        (robosuite's own quality, what LIBERO's demonstrations and a π0.5-LIBERO policy were trained on)."""
+        if render not in RENDER_MODES:
+            raise ValueError(f"unknown LIBERO render mode {render!r}; use {' or '.join(RENDER_MODES)}")
+        self._render_mode = render
         import mujoco  # MuJoCo 3, from .venv-libero
 
         self._mujoco = mujoco
@@ -132,6 +138,7 @@ class LiberoRobot(Robot):
             cartesian_step_m_s=OSC_STEP_M * CONTROL_HZ,
         )
         self._index_objects(env)
+        self._make_renderer()
 
     def _index_objects(self, env: Any) -> None:
         """Instances (objects, then fixtures) and which geoms belong to each, through the body tree."""
@@ -275,36 +282,70 @@ class LiberoRobot(Robot):
         rot = self._data.cam_xmat[cam].reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])
         return self._pose(self._data.cam_xpos[cam], rot)
 
-    def _render(self, name: str, *, depth: bool = False, segmentation: bool = False) -> np.ndarray:
+    def _make_renderer(self) -> Any:
+        """The offscreen renderer, made once per built task (in :meth:`_build`: making it holds the GIL
+        for a second or more, which must not happen in the first observation of a leased motion)."""
         mujoco = self._mujoco
         if self._renderer is None:
             width, height = self._size
-            # No multisampling, shadows or reflections: on software GL each costs more than the
-            # rest of the frame, and neither perception nor a 224-pixel policy needs them.
-            self._model.vis.quality.offsamples = 0
+            fast = self._render_mode == "fast"
+            if fast:  # no multisampling: on software GL it costs more than the rest of the frame
+                self._model.vis.quality.offsamples = 0
             self._renderer = mujoco.Renderer(self._model, height=height, width=width)
-            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION):
-                self._renderer.scene.flags[flag] = False
-        r = self._renderer
-        if depth:
-            r.enable_depth_rendering()
-        elif segmentation:
-            r.enable_segmentation_rendering()
+            if fast:
+                for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION):
+                    self._renderer.scene.flags[flag] = False
+        return self._renderer
+
+    def _rgb(self, name: str) -> np.ndarray:
+        r = self._make_renderer()
+        r.update_scene(self._data, camera=CAMERAS[name])
+        return r.render()
+
+    def _depth_and_instances(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """Depth (metres) and instance ids (into :attr:`object_names`, -1 = none) from ONE flat pass.
+
+        mujoco.Renderer draws its depth and its segmentation each in a flat (segment-colour) pass of
+        its own; one pass gives both buffers, so an observation costs two renders per camera, not three.
+        The conversions are mujoco.Renderer's (reverse-Z depth; segment colour -> geom)."""
+        mujoco, m = self._mujoco, self._model
+        r = self._make_renderer()
+        r.update_scene(self._data, camera=CAMERAS[name])
+        scene, context, rect = r._scene, r._mjr_context, r._rect  # mujoco 3.17's classic Renderer
+        saved = scene.flags.copy()
+        scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = True
+        scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = True
+        if r._gl_context:
+            r._gl_context.make_current()
+        height, width = rect.height, rect.width
+        colour = np.empty((height, width, 3), dtype=np.uint8)
+        raw = np.empty((height, width), dtype=np.float32)
         try:
-            r.update_scene(self._data, camera=CAMERAS[name])
-            return r.render()
+            mujoco.mjr_render(rect, scene, context)
+            mujoco.mjr_readPixels(colour, raw, rect, context)
         finally:
-            r.disable_depth_rendering()
-            r.disable_segmentation_rendering()
+            np.copyto(scene.flags, saved)
+        extent = m.stat.extent
+        near, far = np.float32(m.vis.map.znear * extent), np.float32(m.vis.map.zfar * extent)
+        c = np.float32(-0.5) * (-(far + near) / (far - near)) - np.float32(0.5)
+        d = np.float32(-0.5) * (-(np.float32(2) * far * near) / (far - near))
+        depth = (d / (raw.astype(np.float64) + c)).astype(np.float32)
+        segment = (
+            colour[..., 0].astype(np.int64)
+            + (colour[..., 1].astype(np.int64) << 8)
+            + (colour[..., 2].astype(np.int64) << 16)
+        )
+        instance_of_segment = np.full(scene.ngeom + 1, -1, dtype=np.int32)
+        geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
+        for g in scene.geoms[: scene.ngeom]:
+            if g.segid != -1 and g.objtype == geom_type and 0 <= g.objid < len(self.geom_object):
+                instance_of_segment[g.segid + 1] = self.geom_object[g.objid]
+        instances = instance_of_segment[np.clip(segment, 0, scene.ngeom)]
+        return np.flipud(depth).copy(), np.flipud(instances).copy()
 
     def segmentation(self, name: str) -> np.ndarray:
         """(H, W) int32 instance index (into :attr:`object_names`) per pixel, -1 elsewhere."""
-        seg = self._render(name, segmentation=True)
-        geom, kind = seg[..., 0], seg[..., 1]
-        out = np.full(geom.shape, -1, dtype=np.int32)
-        valid = (kind == int(self._mujoco.mjtObj.mjOBJ_GEOM)) & (geom >= 0)
-        out[valid] = self.geom_object[geom[valid]]
-        return out
+        return self._depth_and_instances(name)[1]
 
     def observe(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
         return self.capture(cameras, depth, segmentation)
@@ -313,17 +354,17 @@ class LiberoRobot(Robot):
         names = self._check_cameras(cameras)
         self._mujoco.mj_forward(self._model, self._data)
         now = float(self._data.time)
-        frames = {
-            name: CameraFrame(
-                rgb=self._render(name),
-                depth=self._render(name, depth=True).astype(np.float32) if depth else None,
+        frames = {}
+        for name in names:
+            flat = self._depth_and_instances(name) if depth or segmentation else (None, None)
+            frames[name] = CameraFrame(
+                rgb=self._rgb(name),
+                depth=flat[0] if depth else None,
                 intrinsics=self.intrinsics(name),
                 camera_to_base=self.camera_pose(name),
                 time_s=now,
-                segmentation=self.segmentation(name) if segmentation else None,
+                segmentation=flat[1] if segmentation else None,
             )
-            for name in names
-        }
         segments = [Segment(segment_id=i, label=self.labels[n]) for i, n in enumerate(self.object_names)]
         return Observation(cameras=frames, robot=self.state(), segments=segments if segmentation else [])
 
