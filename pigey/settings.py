@@ -253,7 +253,9 @@ class VlaSettings(_Group):
     title: ClassVar[str] = "vla_server"
 
     backend: str = setting(
-        "scripted", "policy backend (entry points pigey.vla_backends): scripted, openpi, torch", env="PIGEY_VLA_BACKEND"
+        "scripted",
+        "policy backend (entry points pigey.vla_backends): scripted, scripted_libero, openpi, torch",
+        env="PIGEY_VLA_BACKEND",
     )
     openpi_url: str = setting(
         "ws://127.0.0.1:8000", "the openpi policy server (openpi backend)", env="PIGEY_OPENPI_URL"

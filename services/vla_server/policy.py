@@ -23,6 +23,11 @@ name (``exterior_1``, ``exterior_2``, ``wrist``); all at the camera's native res
 * ``pigey/<cam>/camera_to_base``: (4, 4) float64, the OpenCV optical frame in the robot base frame
 * ``pigey/segments``: dict ``str(segment_id) -> label`` naming the segmentation ids
 
+Robot extras (every rollout observation; from the bridge's ``RobotState``, robot base frame):
+
+* ``pigey/tcp_pose``: (4, 4) float64, the tool centre point's pose (m)
+* ``pigey/gripper_aperture_m``: (1,) float64, the distance between the fingers (m)
+
 Reply extras: ``pigey/done`` (bool) says the policy considers the instruction finished (the
 rollout then stops early); ``pigey/phase`` (str, scripted policy) names what it is doing
 (``approach``, ``descend``, ``close``, ``lift``, ``carry``, ``lower``, ``release``, ``retreat``,
@@ -48,8 +53,11 @@ JOINT_KEY = "observation/joint_position"
 GRIPPER_KEY = "observation/gripper_position"
 PROMPT_KEY = "prompt"
 SEGMENTS_KEY = "pigey/segments"
+TCP_POSE_KEY = "pigey/tcp_pose"
+APERTURE_KEY = "pigey/gripper_aperture_m"
 DONE_KEY = "pigey/done"
 EXTRA_PREFIX = "pigey/"
+ACTION_SPACES = {"joint_velocity": 8, "cartesian_velocity": 8, "libero": 7}  # action space -> action_dim
 
 # DROID gripper_position is the closure of a Robotiq 2F-85: 0 at 85 mm between the pads, 1 shut.
 GRIPPER_OPEN_APERTURE_M = 0.085
@@ -82,9 +90,20 @@ class Policy(abc.ABC):
     """A language-conditioned visuomotor policy (the contract every backend meets).
 
     ``infer(obs)`` takes one observation dict (module docstring) and returns a dict with
-    ``"actions"``: a float array ``(metadata.chunk_size, metadata.action_dim)``; for DROID policies
-    7 joint velocities in [-1, 1] (scaled by the robot's joint velocity limits) and a gripper
-    position (0 open ... 1 closed), one row per control period (``metadata.control_hz``). It may
+    ``"actions"``: a float array ``(metadata.chunk_size, metadata.action_dim)``, one row per control
+    period (``metadata.control_hz``), in the action space ``metadata.extra["action_space"]``
+    declares (:data:`ACTION_SPACES`; default ``joint_velocity``):
+
+    * ``joint_velocity`` (DROID, 8 columns): 7 joint velocities in [-1, 1] (scaled by the robot's
+      joint velocity limits) and a gripper position (0 open ... 1 closed);
+    * ``cartesian_velocity`` (8 columns): TCP linear and angular velocity in [-1, 1] (scaled by the
+      bridge's ``cartesian_step_m_s``), a zero pad, the gripper position 0 ... 1;
+    * ``libero`` (7 columns): LIBERO's own delta end-effector action, ``a[:3]`` position and
+      ``a[3:6]`` axis-angle deltas in [-1, 1] (robosuite OSC_POSE: 1.0 = 5 cm / 0.5 rad per 20 Hz
+      step), ``a[6]`` the gripper -1 open ... +1 closed; the rollout sends it as
+      ``cartesian_velocity`` ``[*a[:6], 0, (a[6] + 1) / 2]``.
+
+    It may
     add other keys (``pigey/done``). It never raises for an instruction it does not understand;
     it raises :class:`~services.vla_server.errors.PolicyInputError` for a malformed observation.
 
@@ -226,9 +245,18 @@ def frame_extras(camera: str, frame: CameraFrame) -> dict[str, Any]:
     return extras
 
 
+def robot_extras(observation: Observation) -> dict[str, Any]:
+    """The robot extras of an observation: the TCP pose (4, 4) and the finger aperture (1,), base frame, m."""
+    robot = observation.robot
+    return {
+        TCP_POSE_KEY: pose_matrix(robot.ee_pose.position, robot.ee_pose.quaternion_wxyz),
+        APERTURE_KEY: np.array([robot.gripper_aperture_m], dtype=np.float64),
+    }
+
+
 def observation_extras(observation: Observation, cameras: list[str] | None = None) -> dict[str, Any]:
-    """The pigey extras of an observation: every camera's channels (or ``cameras``'), and segment labels."""
-    extras: dict[str, Any] = {}
+    """The pigey extras of an observation: the robot's, every camera's channels (or ``cameras``'), segment labels."""
+    extras: dict[str, Any] = robot_extras(observation)
     for name, frame in observation.cameras.items():
         if cameras is None or name in cameras:
             extras.update(frame_extras(name, frame))
@@ -253,6 +281,7 @@ def observation_to_input(
     obs[JOINT_KEY] = np.asarray(observation.robot.joint_positions, dtype=np.float64)
     obs[GRIPPER_KEY] = np.array([gripper_position(observation.robot.gripper_aperture_m)], dtype=np.float64)
     obs[PROMPT_KEY] = prompt
+    obs.update(robot_extras(observation))
     if needs.depth or needs.segmentation:
         obs.update(observation_extras(observation, list(needs.extra_cameras) or None))
     return obs

@@ -3,10 +3,12 @@
 For t = 1 .. K (``max_steps``): when the chunk is empty or ``H`` (``open_loop_horizon``) of its
 actions have run, observe (the cameras and channels the policy ``needs``), resize the images to
 the policy's input size and infer a new chunk; take the next action, binarise its gripper value
-at 0.5, clip velocities to [-1, 1] and send it with robot_bridge ``step_action``; record a
-frame if asked. On a real robot the loop is paced to the control rate; in simulation it runs as
-fast as the simulator steps (``realtime=False``). Observations are fetched only when the policy
-is queried: between queries the policy does not look, so a per-step observation would be waste.
+at 0.5, clip velocities to [-1, 1] and send it with robot_bridge ``step_action`` in the action
+space the policy declares (a LIBERO 7-D action becomes ``cartesian_velocity``,
+:func:`libero_to_cartesian`); record a frame if asked. On a real robot the loop is paced to the
+control rate; in simulation it runs as fast as the simulator steps (``realtime=False``).
+Observations are fetched only when the policy is queried: between queries the policy does not
+look, so a per-step observation would be waste.
 
 How it ends (``RolloutReply.failure``):
 
@@ -38,7 +40,8 @@ from pigey_protocol.messages.common import FailureCode, Observation
 from pigey_protocol.messages.vla_server import RolloutReply, RolloutRequest
 from pigey_protocol.services import robot_bridge
 
-from .policy import DONE_KEY, Policy, check_actions, observation_to_input, resize_with_pad
+from .errors import PolicyOutputError
+from .policy import ACTION_SPACES, DONE_KEY, Policy, check_actions, observation_to_input, resize_with_pad
 
 log = logging.getLogger("pigey.vla_server.rollout")
 
@@ -54,6 +57,32 @@ def prepare_action(action: np.ndarray) -> np.ndarray:
     return out
 
 
+def libero_to_cartesian(action: np.ndarray) -> np.ndarray:
+    """A LIBERO 7-D action as our 8-column ``cartesian_velocity`` row: ``[*a[:6], 0, (a[6] + 1) / 2]``.
+
+    ``a[:6]``: the OSC position / axis-angle deltas in [-1, 1]; ``a[6]``: gripper -1 open ... +1
+    closed (LIBERO's), becoming our 0 open ... 1 closed. Not clipped or binarised (``prepare_action``).
+    """
+    a = np.asarray(action, dtype=np.float64).reshape(-1)
+    if a.shape[0] < 7:
+        raise PolicyOutputError(f"a LIBERO action has 7 values (6 deltas, gripper); got {a.shape[0]}")
+    out = np.zeros(8)
+    out[:6] = a[:6]
+    out[7] = (float(np.clip(a[6], -1.0, 1.0)) + 1.0) / 2.0
+    return out
+
+
+def bridge_action(action: np.ndarray, action_space: str) -> tuple[np.ndarray, str]:
+    """(robot_bridge action (8,), robot_bridge action space) of one chunk row in a policy's action space."""
+    if action_space == "libero":
+        return prepare_action(libero_to_cartesian(action)), "cartesian_velocity"
+    if action_space in ("joint_velocity", "cartesian_velocity"):
+        return prepare_action(action), action_space
+    raise PolicyOutputError(
+        f"the policy declares action space {action_space!r}; the rollout drives {', '.join(ACTION_SPACES)}"
+    )
+
+
 def run_rollout(
     policy: Policy,
     robot: ServiceClient,
@@ -66,6 +95,11 @@ def run_rollout(
     metadata = policy.metadata
     needs = policy.needs
     action_space = metadata.extra.get("action_space", "joint_velocity")
+    if action_space not in ACTION_SPACES:
+        raise PolicyOutputError(
+            f"the {metadata.backend} policy declares action space {action_space!r}; "
+            f"the rollout drives {', '.join(ACTION_SPACES)}"
+        )
     period_s = 1.0 / metadata.control_hz
     record_cameras = list(dict.fromkeys(needs.images.values()))
     frames: dict[str, list[np.ndarray]] = {name: [] for name in record_cameras} if request.record_frames else {}
@@ -89,14 +123,14 @@ def run_rollout(
             if bool(result.get(DONE_KEY, False)):
                 failure, detail = None, f"the policy reported the subgoal done after {steps} steps"
                 break
-        action = prepare_action(chunk[index])
+        action, bridge_space = bridge_action(chunk[index], action_space)
         record = request.record_frames and steps % request.frame_stride == 0
         try:
             reply = robot.call(
                 robot_bridge.STEP_ACTION,
                 rb.StepActionRequest(
                     action=action,
-                    action_space=action_space,
+                    action_space=bridge_space,
                     observe=record,
                     cameras=record_cameras if record else None,
                     lease_id=request.lease_id,

@@ -1,10 +1,12 @@
 """Factory the runtime calls to build the vla_server core; policy backends are entry points.
 
-Backends: group ``pigey.vla_backends`` in ``pyproject.toml`` (``scripted``, ``openpi``, ``torch``).
+Backends: group ``pigey.vla_backends`` in ``pyproject.toml`` (``scripted``, ``scripted_libero``, ``openpi``,
+``torch``).
 
 Settings (:class:`pigey.settings.VlaSettings`; ``pigey config`` lists them):
 
-* ``PIGEY_VLA_BACKEND``: ``scripted`` (default, the embedded sim policy), ``openpi`` or ``torch``.
+* ``PIGEY_VLA_BACKEND``: ``scripted`` (default, the embedded sim policy), ``scripted_libero`` (the
+  scripted policy for the robot_bridge ``libero`` backend, LIBERO's 7-D actions), ``openpi`` or ``torch``.
 * ``PIGEY_OPENPI_URL``: the openpi server for the ``openpi`` backend (default ``ws://127.0.0.1:8000``;
   use another port than our own websocket's when both run on one machine), ``PIGEY_OPENPI_API_KEY``
   its key, ``PIGEY_OPENPI_FORMAT`` ``droid`` (default) or ``libero``.
@@ -42,6 +44,12 @@ def build_scripted(context: ServiceContext) -> Policy:
     from .backends.scripted import ScriptedPolicy
 
     return ScriptedPolicy()
+
+
+def build_scripted_libero(context: ServiceContext) -> Policy:
+    from .backends.scripted_libero import ScriptedLiberoPolicy
+
+    return ScriptedLiberoPolicy()
 
 
 def build_openpi(context: ServiceContext) -> Policy:

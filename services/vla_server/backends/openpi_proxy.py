@@ -7,12 +7,19 @@ extras (``pigey/...`` keys) are stripped before sending: openpi servers do not r
 ``observation_format`` adapts our DROID-style observation to what the server's policy expects:
 
 * ``droid`` (default): sent as is; actions (chunk, 8) are DROID joint velocities + gripper.
-* ``libero``: keys ``observation/image``, ``observation/wrist_image`` (rotated 180 degrees, as
-  LIBERO renders them) and ``observation/state`` (8: TCP position 3, axis-angle 3, gripper 2 =
-  finger positions, m); the (chunk, 7) end-effector delta actions (xyz, rotation, gripper -1
-  open ... +1 closed) become 8-column ``cartesian_velocity`` rows (6 velocities, a zero pad,
-  gripper 0 ... 1). The TCP pose comes from the extras ``pigey/tcp_position`` and
-  ``pigey/tcp_axis_angle`` when present, else from forward kinematics of the joints.
+* ``libero`` (pi0.5-LIBERO; the robot_bridge ``libero`` backend's cameras ``agentview`` and
+  ``wrist``): keys ``observation/image`` (agentview RGB), ``observation/wrist_image``,
+  ``observation/state`` and ``prompt``. Images are turned to the training convention: openpi's
+  LIBERO client rotates robosuite's bottom-row-first renders by 180 degrees, which is our
+  top-row-first image mirrored left-right (``img[:, ::-1]``), then resized with padding to 224.
+  The state (8) is the TCP position (3, m) and axis-angle (3, rad, angle in [0, pi]) from the
+  ``pigey/tcp_pose`` extra, and the two finger joints ``(+a/2, -a/2)`` from the aperture ``a``
+  (``pigey/gripper_aperture_m``). The (chunk, 7) actions are LIBERO's own (action space
+  ``libero``, :class:`~services.vla_server.policy.Policy`): passed through, the rollout maps them.
+  Caveat: openpi's client sends robosuite's *world*-frame ``robot0_eef_pos``; ours is in the
+  robot base frame (LIBERO mounts the base off the world origin), so the position part of the
+  state differs from training by the base offset (the orientation is the same: the base is not
+  rotated).
 """
 
 from __future__ import annotations
@@ -27,12 +34,22 @@ from urllib.parse import urlparse
 import numpy as np
 from pigey_protocol.messages.vla_server import PolicyMetadata
 
-from ..errors import PolicyLoadError, PolicyUnavailable, VlaError
-from ..policy import EXTERIOR_KEY, EXTRA_PREFIX, GRIPPER_KEY, JOINT_KEY, PROMPT_KEY, WRIST_KEY, Policy, resize_with_pad
+from ..errors import PolicyInputError, PolicyLoadError, PolicyUnavailable, VlaError
+from ..policy import (
+    APERTURE_KEY,
+    EXTERIOR_KEY,
+    EXTRA_PREFIX,
+    PROMPT_KEY,
+    TCP_POSE_KEY,
+    WRIST_KEY,
+    ObservationNeeds,
+    Policy,
+    resize_with_pad,
+)
 
 log = logging.getLogger("pigey.vla_server.openpi")
 
-LIBERO_FINGER_OPEN_M = 0.04  # one finger's travel, fully open (the LIBERO Panda gripper qpos)
+DROID_CAMERAS = {EXTERIOR_KEY: "exterior_1", WRIST_KEY: "wrist"}  # observation-dict image key -> robot_bridge camera
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,7 +61,9 @@ class ObservationFormat:
     from_server: Callable[[np.ndarray], np.ndarray]
     action_space: str
     chunk_size: int
-    server_action_dim: int
+    action_dim: int  # of the actions infer returns
+    control_hz: float  # unless the server's metadata says
+    cameras: dict[str, str] = dataclasses.field(default_factory=lambda: dict(DROID_CAMERAS))
 
 
 def _droid_in(obs: dict[str, Any]) -> dict[str, Any]:
@@ -68,34 +87,31 @@ def _axis_angle(rotation: np.ndarray) -> np.ndarray:
 
 
 def _libero_in(obs: dict[str, Any]) -> dict[str, Any]:
-    if "pigey/tcp_position" in obs:
-        position = np.asarray(obs["pigey/tcp_position"], dtype=np.float64)
-        axis_angle = np.asarray(obs["pigey/tcp_axis_angle"], dtype=np.float64)
-    else:
-        from pigey.kinematics import fk  # start-up cost: pinocchio only for LIBERO without a TCP pose
-
-        pose = fk(np.asarray(obs[JOINT_KEY], dtype=np.float64))
-        position, axis_angle = pose.position, _axis_angle(pose.rotation)
-    finger = LIBERO_FINGER_OPEN_M * (1.0 - float(np.asarray(obs[GRIPPER_KEY]).reshape(-1)[0]))
-    state = np.concatenate([position, axis_angle, [finger, -finger]]).astype(np.float32)
+    try:
+        pose = np.asarray(obs[TCP_POSE_KEY], dtype=np.float64).reshape(4, 4)
+        aperture = float(np.asarray(obs[APERTURE_KEY], dtype=np.float64).reshape(-1)[0])
+    except KeyError as exc:
+        raise PolicyInputError(
+            f"the LIBERO format needs {exc.args[0]!r} (a rollout sends it; an infer request needs its observation)"
+        ) from None
+    state = np.concatenate([pose[:3, 3], _axis_angle(pose[:3, :3]), [aperture / 2, -aperture / 2]]).astype(np.float32)
     return {
-        "observation/image": resize_with_pad(np.asarray(obs[EXTERIOR_KEY])[::-1, ::-1], 224, 224),
-        "observation/wrist_image": resize_with_pad(np.asarray(obs[WRIST_KEY])[::-1, ::-1], 224, 224),
+        "observation/image": resize_with_pad(np.asarray(obs[EXTERIOR_KEY])[:, ::-1], 224, 224),
+        "observation/wrist_image": resize_with_pad(np.asarray(obs[WRIST_KEY])[:, ::-1], 224, 224),
         "observation/state": state,
         PROMPT_KEY: obs[PROMPT_KEY],
     }
 
 
 def _libero_out(actions: np.ndarray) -> np.ndarray:
-    out = np.zeros((len(actions), 8))
-    out[:, :6] = np.clip(actions[:, :6], -1.0, 1.0)
-    out[:, 7] = (np.clip(actions[:, 6], -1.0, 1.0) + 1.0) / 2.0
-    return out
+    return actions[:, :7]
 
 
 FORMATS: dict[str, ObservationFormat] = {
-    "droid": ObservationFormat("droid", _droid_in, _droid_out, "joint_velocity", 15, 8),
-    "libero": ObservationFormat("libero", _libero_in, _libero_out, "cartesian_velocity", 10, 7),
+    "droid": ObservationFormat("droid", _droid_in, _droid_out, "joint_velocity", 15, 8, 15.0),
+    "libero": ObservationFormat(
+        "libero", _libero_in, _libero_out, "libero", 10, 7, 20.0, {EXTERIOR_KEY: "agentview", WRIST_KEY: "wrist"}
+    ),
 }
 
 
@@ -169,12 +185,16 @@ class OpenpiPolicy(Policy):
         extra.update({f"server/{k}": str(v) for k, v in server.items() if isinstance(v, (str, int, float, bool))})
         return PolicyMetadata(
             backend="openpi",
-            action_dim=8,
+            action_dim=self.format.action_dim,
             chunk_size=int(server.get("chunk_size", server.get("action_horizon", self.format.chunk_size))),
-            control_hz=float(server.get("control_hz", 15.0)),
+            control_hz=float(server.get("control_hz", self.format.control_hz)),
             image_size=(224, 224),
             extra=extra,
         )
+
+    @property
+    def needs(self) -> ObservationNeeds:
+        return ObservationNeeds(images=dict(self.format.cameras))
 
     def infer(self, obs: dict[str, Any]) -> dict[str, Any]:
         request = self.format.to_server(obs)

@@ -1,0 +1,82 @@
+"""The VLA on LIBERO-PRO: a server-side rollout of the ``scripted_libero`` policy (LIBERO's 7-D delta
+end-effector actions) on the robot bridge's ``libero`` backend (served from ``.venv-libero``), over
+real zenoh; LIBERO's own success check judges it (ground truth the policy never sees).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pigey_protocol import ServiceClient
+from pigey_protocol.messages import robot_bridge as rb
+from pigey_protocol.messages.common import Empty
+from pigey_protocol.messages.vla_server import RolloutRequest
+from pigey_protocol.services import robot_bridge, vla_server
+from pigey_protocol.testing import free_port, private_namespace
+from pigey_protocol.transport import ZenohClientTransport
+
+from apps.up import LocalStack
+from pigey.runtime.config import load_config
+
+LIBERO_PYTHON = Path(__file__).resolve().parents[1] / ".venv-libero" / "bin" / "python"
+pytestmark = pytest.mark.skipif(
+    not LIBERO_PYTHON.exists(), reason="no .venv-libero: scripts/setup.sh --libero (make test installs it)"
+)
+HORIZON = 280  # LIBERO's object suites' standard horizon (openpi's LIBERO client)
+
+
+@dataclasses.dataclass
+class Stack:
+    bridge: ServiceClient
+    vla: ServiceClient
+
+
+@pytest.fixture(scope="module")
+def stack():
+    config = dataclasses.replace(load_config(None), namespace=private_namespace("libero-vla"), log_level="warning")
+    env = {
+        "PIGEY_ROBOT_BACKEND": "libero",
+        "PIGEY_LIBERO_SCENE": "libero_object_swap/1",
+        "PIGEY_VLA_BACKEND": "scripted_libero",
+        "PIGEY_VLA_WS_PORT": "0",
+    }
+    with LocalStack(
+        config,
+        ["robot_bridge", "vla_server"],
+        router_listen=f"tcp/127.0.0.1:{free_port()}",
+        extra_env=env,
+        service_python={"robot_bridge": str(LIBERO_PYTHON)},
+    ) as local:
+        local.wait_live(300.0)
+        transport = ZenohClientTransport(local.session, local.config.namespace)
+        yield Stack(ServiceClient(robot_bridge.SPEC, transport), ServiceClient(vla_server.SPEC, transport))
+
+
+def test_scripted_libero_rollout_solves_object_swap_1(stack):
+    meta = stack.vla.call(vla_server.METADATA, Empty())
+    assert (meta.backend, meta.action_dim, meta.extra["action_space"]) == ("scripted_libero", 7, "libero")
+    stack.bridge.call(robot_bridge.RESET, rb.ResetRequest(scene="object_swap/1", seed=1))
+    assert not stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty()).success
+    task = stack.bridge.call(robot_bridge.LIBERO_TASK, Empty())
+    started = time.monotonic()
+    reply = stack.vla.call(vla_server.ROLLOUT, RolloutRequest(subgoal=task.instruction, max_steps=HORIZON))
+    print(f"rollout: {reply.steps} steps, {time.monotonic() - started:.1f} s, {reply.failure}: {reply.detail}")
+    assert reply.failure is None, reply.detail  # the policy said done within LIBERO's horizon
+    assert 0 < reply.steps < HORIZON
+    check = stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty())
+    assert check.success and check.init_index == 1  # LIBERO's own check: the cream cheese is in the basket
+    assert not reply.observation.robot.is_grasped
+
+
+def test_a_prompt_naming_nothing_in_view_holds_still(stack):
+    stack.bridge.call(robot_bridge.RESET, rb.ResetRequest(scene="object_swap/1", seed=1))
+    before = np.asarray(stack.bridge.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=[])).robot.ee_pose.position)
+    reply = stack.vla.call(vla_server.ROLLOUT, RolloutRequest(subgoal="pick up the ketchup", max_steps=HORIZON))
+    assert reply.failure == "step_budget_exhausted" and "stood still" in reply.detail
+    after = np.asarray(reply.observation.robot.ee_pose.position)
+    assert float(np.linalg.norm(after - before)) < 0.01
+    assert not stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty()).success
