@@ -1,6 +1,7 @@
 """The VLA on LIBERO-PRO: a server-side rollout of the ``scripted_libero`` policy (LIBERO's 7-D delta
 end-effector actions) on the robot bridge's ``libero`` backend (served from ``.venv-libero``), over
-real zenoh; LIBERO's own success check judges it (ground truth the policy never sees).
+real zenoh; LIBERO's own success check judges it (ground truth the policy never sees). And the
+openpi proxy in its LIBERO format, against a fake openpi server, in a rollout on the same bridge.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from fakes.fake_openpi_server import FakeOpenpiServer
 from pigey_protocol import ServiceClient
 from pigey_protocol.messages import robot_bridge as rb
 from pigey_protocol.messages.common import Empty
@@ -21,6 +23,8 @@ from pigey_protocol.transport import ZenohClientTransport
 
 from apps.up import LocalStack
 from pigey.runtime.config import load_config
+from services.vla_server.backends.openpi_proxy import OpenpiPolicy
+from services.vla_server.rollout import run_rollout
 
 LIBERO_PYTHON = Path(__file__).resolve().parents[1] / ".venv-libero" / "bin" / "python"
 pytestmark = pytest.mark.skipif(
@@ -80,3 +84,38 @@ def test_a_prompt_naming_nothing_in_view_holds_still(stack):
     after = np.asarray(reply.observation.robot.ee_pose.position)
     assert float(np.linalg.norm(after - before)) < 0.01
     assert not stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty()).success
+
+
+def test_the_openpi_proxy_drives_libero_with_pi05_libero_keys(stack):
+    """A (fake) pi0.5-LIBERO server behind the openpi proxy in a rollout on the LIBERO bridge: it gets
+    agentview and wrist images mirrored left-right and the 8-value state; its 7-D actions move the arm."""
+    stack.bridge.call(robot_bridge.RESET, rb.ResetRequest(scene="object_swap/1", seed=1))
+    seen = stack.bridge.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=["agentview"]))
+    with FakeOpenpiServer(chunk=10, action_dim=7, metadata={"policy": "fake-pi05-libero"}) as fake:
+
+        def forward(obs):
+            actions = np.zeros((10, 7), np.float32)
+            actions[:, 0], actions[:, 6] = 0.4, -1.0  # +x, gripper open
+            return {"actions": actions}
+
+        fake.infer = forward
+        policy = OpenpiPolicy(fake.url, observation_format="libero")
+        try:
+            reply = run_rollout(
+                policy, stack.bridge, RolloutRequest(subgoal="go forward", max_steps=20, open_loop_horizon=5)
+            )
+        finally:
+            policy.close()
+    assert reply.failure == "step_budget_exhausted" and reply.steps == 20  # openpi policies never say done
+    first = fake.observations[0]
+    assert first["prompt"] == "go forward" and len(fake.observations) == 4
+    assert np.array_equal(first["observation/image"], seen.cameras["agentview"].rgb[:, ::-1])
+    assert first["observation/wrist_image"].shape == (224, 224, 3)
+    state = first["observation/state"]
+    np.testing.assert_allclose(state[:3], seen.robot.ee_pose.position, atol=1e-4)
+    np.testing.assert_allclose(
+        state[6:], [seen.robot.gripper_aperture_m / 2, -seen.robot.gripper_aperture_m / 2], atol=1e-4
+    )
+    assert abs(np.linalg.norm(state[3:6]) - np.pi) < 0.2  # the gripper points down: about pi about a horizontal axis
+    moved = np.asarray(reply.observation.robot.ee_pose.position) - np.asarray(seen.robot.ee_pose.position)
+    assert moved[0] > 0.03 and abs(moved[1]) < moved[0] / 3, moved

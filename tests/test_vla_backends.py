@@ -166,8 +166,11 @@ def test_openpi_client_through_our_server_through_the_proxy_to_an_openpi_server(
             client._ws.close()
 
 
-def test_openpi_libero_format_adapts_keys_and_actions():
-    with FakeOpenpiServer(chunk=10, action_dim=7) as fake:
+def test_openpi_libero_format_speaks_pi05_libero_keys():
+    """pi0.5-LIBERO's keys: agentview and wrist images mirrored left-right (openpi's LIBERO client turns
+    robosuite's bottom-row-first renders by 180 degrees; ours are top-row-first), the 8-value state
+    from the TCP pose and the aperture, and its (chunk, 7) actions passed through in action space ``libero``."""
+    with FakeOpenpiServer(chunk=10, action_dim=7, metadata={"policy": "fake-pi05-libero"}) as fake:
         original_infer = fake.infer
 
         def libero_infer(obs):
@@ -179,16 +182,33 @@ def test_openpi_libero_format_adapts_keys_and_actions():
 
         fake.infer = libero_infer
         policy = OpenpiPolicy(fake.url, observation_format="libero")
-        assert policy.metadata.extra["action_space"] == "cartesian_velocity"
-        obs = observation()
-        obs["observation/wrist_image_left"] = np.arange(224 * 224 * 3, dtype=np.uint8).reshape(224, 224, 3)
-        actions = policy.infer(obs)["actions"]
-        assert actions.shape == (10, 8)
-        np.testing.assert_allclose(actions[0], [0.5, 0, 0, 0, 0, 0, 0, 1.0])
-        state = fake.observations[-1]["observation/state"]
-        assert state[6] == pytest.approx(0.03) and state[7] == pytest.approx(-0.03)  # 25 % closed fingers
-        sent_wrist = fake.observations[-1]["observation/wrist_image"]
-        assert np.array_equal(sent_wrist, obs["observation/wrist_image_left"][::-1, ::-1])  # rotated 180 degrees
+        meta = policy.metadata
+        assert (meta.action_dim, meta.chunk_size, meta.control_hz) == (7, 10, 20.0)
+        assert meta.extra["action_space"] == "libero" and meta.extra["observation_format"] == "libero"
+        assert policy.needs.images == {
+            "observation/exterior_image_1_left": "agentview",
+            "observation/wrist_image_left": "wrist",
+        }
+        tcp = np.eye(4)
+        tcp[:3, :3] = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]  # pointing down: pi about x
+        tcp[:3, 3] = [0.45, -0.1, 0.26]
+        agentview = np.arange(224 * 224 * 3, dtype=np.uint8).reshape(224, 224, 3)
+        obs = observation(
+            "pick the cream cheese and place it in the basket",
+            **{"pigey/tcp_pose": tcp, "pigey/gripper_aperture_m": np.array([0.06])},
+        )
+        obs["observation/exterior_image_1_left"] = agentview
+        obs["observation/wrist_image_left"] = agentview[::2, ::2]  # resized with padding to 224
+        actions = check_actions(policy.infer(obs), meta)
+        assert actions.shape == (10, 7)
+        np.testing.assert_allclose(actions[0], [0.5, 0, 0, 0, 0, 0, 1.0])
+        sent = fake.observations[-1]
+        np.testing.assert_allclose(sent["observation/state"], [0.45, -0.1, 0.26, np.pi, 0, 0, 0.03, -0.03], atol=1e-6)
+        assert np.array_equal(sent["observation/image"], agentview[:, ::-1])  # mirrored left-right
+        assert sent["observation/wrist_image"].shape == (224, 224, 3)
+        assert sent["prompt"] == "pick the cream cheese and place it in the basket"
+        with pytest.raises(PolicyInputError, match="pigey/tcp_pose"):
+            policy.infer(observation())  # no TCP pose: a DROID-style observation cannot be sent as LIBERO's
         fake.infer = original_infer
     with pytest.raises(PolicyLoadError, match="unknown openpi observation format"):
         OpenpiPolicy(fake.url, observation_format="aloha")

@@ -23,8 +23,9 @@ from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.vla_server.backends.scripted import ScriptedPolicy
 from services.vla_server.backends.scripted_language import Intent, parse
 from services.vla_server.core import VlaServerCore
-from services.vla_server.policy import Policy
-from services.vla_server.rollout import IDLE_STEPS, prepare_action
+from services.vla_server.errors import PolicyOutputError
+from services.vla_server.policy import APERTURE_KEY, DONE_KEY, TCP_POSE_KEY, Policy
+from services.vla_server.rollout import IDLE_STEPS, bridge_action, libero_to_cartesian, prepare_action
 
 
 def _placed(id: str, kind: str, x: float, y: float, yaw: float = 0.0, colour: str = "red") -> Placement:
@@ -191,3 +192,52 @@ def test_vla_bench_reports_the_documented_keys():
         assert result[key] > 0, key
     assert result["overhead_ratio"] == pytest.approx(result["infer_median_ms"] / result["echo_median_ms"], rel=0.02)
     assert result["scripted_put_success_rate"] in (0.0, 1.0) and result["setup"]["trials"] == 1
+
+
+# --- LIBERO's action space ----------------------------------------------------------------------
+
+
+def test_libero_actions_map_to_cartesian_velocity():
+    row = np.array([0.5, -0.2, 1.5, 0.1, 0.0, -0.1, -1.0])
+    np.testing.assert_allclose(libero_to_cartesian(row), [0.5, -0.2, 1.5, 0.1, 0.0, -0.1, 0.0, 0.0])
+    action, space = bridge_action(row, "libero")
+    assert space == "cartesian_velocity"
+    np.testing.assert_allclose(action, [0.5, -0.2, 1.0, 0.1, 0.0, -0.1, 0.0, 0.0])  # clipped, gripper open
+    for gripper, closed in [(1.0, 1.0), (0.2, 1.0), (-0.2, 0.0), (3.0, 1.0)]:  # LIBERO -1 open ... +1 closed
+        assert bridge_action(np.array([0, 0, 0, 0, 0, 0, gripper]), "libero")[0][7] == closed
+    droid = np.array([0.3, -2.0, 0.0, 0.0, 0.0, 0.0, 0.1, 0.7])
+    action, space = bridge_action(droid, "joint_velocity")  # DROID rows: unchanged behaviour
+    assert space == "joint_velocity" and np.array_equal(action, prepare_action(droid))
+    with pytest.raises(PolicyOutputError, match="action space 'ee_pose'"):
+        bridge_action(droid, "ee_pose")
+
+
+class _ConstantLibero(Policy):
+    """Forward (+x) at 0.3 with the gripper closed, in LIBERO's 7-D action space; done at the third query."""
+
+    def __init__(self) -> None:
+        self.queries = 0
+
+    @property
+    def metadata(self) -> PolicyMetadata:
+        return PolicyMetadata(
+            backend="fake-libero", action_dim=7, chunk_size=10, control_hz=15.0, image_size=(224, 224),
+            extra={"action_space": "libero"},
+        )  # fmt: skip
+
+    def infer(self, obs):
+        self.queries += 1
+        assert obs[TCP_POSE_KEY].shape == (4, 4) and obs[APERTURE_KEY].shape == (1,)
+        return {"actions": np.tile([0.3, 0, 0, 0, 0, 0, 1.0], (10, 1)), DONE_KEY: self.queries > 2}
+
+
+@pytest.mark.parametrize("transport", ["zenoh"], indirect=True)
+def test_a_rollout_drives_libero_actions_as_cartesian_velocity(serve):
+    bridge = _bridge([_placed("doll", "doll", 0.6, 0.3, colour="pink")])
+    client, robot = _serve_pair(serve, bridge, _ConstantLibero())
+    before = np.asarray(robot.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=[])).robot.ee_pose.position)
+    reply = client.call(vla_server.ROLLOUT, RolloutRequest(subgoal="forward", max_steps=100, open_loop_horizon=8))
+    assert reply.failure is None and reply.steps == 16
+    moved = np.asarray(reply.observation.robot.ee_pose.position) - before
+    assert moved[0] > 0.03 and abs(moved[1]) < moved[0] / 3 and abs(moved[2]) < moved[0] / 3, moved
+    assert reply.observation.robot.gripper_closed  # LIBERO's +1 is closed
