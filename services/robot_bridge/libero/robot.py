@@ -132,6 +132,7 @@ class LiberoRobot(Robot):
             cartesian_step_m_s=OSC_STEP_M * CONTROL_HZ,
         )
         self._index_objects(env)
+        self._make_renderer()
 
     def _index_objects(self, env: Any) -> None:
         """Instances (objects, then fixtures) and which geoms belong to each, through the body tree."""
@@ -275,7 +276,13 @@ class LiberoRobot(Robot):
         rot = self._data.cam_xmat[cam].reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])
         return self._pose(self._data.cam_xpos[cam], rot)
 
-    def _render(self, name: str, *, depth: bool = False, segmentation: bool = False) -> np.ndarray:
+    def _make_renderer(self) -> Any:
+        """The offscreen renderer, made once per built task.
+
+        Making it (a GL context, the scene's textures uploaded) holds the GIL for a second or more,
+        which would starve the bridge's lease-renewal and stop threads: so it is made while a task is
+        built (a reset), never in the first observation of a motion (a VLA rollout's, under a lease).
+        """
         mujoco = self._mujoco
         if self._renderer is None:
             width, height = self._size
@@ -285,7 +292,10 @@ class LiberoRobot(Robot):
             self._renderer = mujoco.Renderer(self._model, height=height, width=width)
             for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION):
                 self._renderer.scene.flags[flag] = False
-        r = self._renderer
+        return self._renderer
+
+    def _render(self, name: str, *, depth: bool = False, segmentation: bool = False) -> np.ndarray:
+        r = self._make_renderer()
         if depth:
             r.enable_depth_rendering()
         elif segmentation:
