@@ -60,20 +60,41 @@ def stack():
         yield Stack(ServiceClient(robot_bridge.SPEC, transport), ServiceClient(vla_server.SPEC, transport))
 
 
-def test_scripted_libero_rollout_solves_object_swap_1(stack):
+@pytest.mark.parametrize(
+    "scene, horizon",
+    [
+        ("object_swap/1", 280),  # pick the cream cheese and place it in the basket
+        ("goal_swap/8", 300),  # put the bowl on the plate
+        # pick the akita black bowl between the plate and the ramekin and place it on the plate
+        ("spatial_swap/0", 220),
+    ],
+)
+def test_scripted_libero_rollout_solves_one_task_of_each_family(stack, scene, horizon):
     meta = stack.vla.call(vla_server.METADATA, Empty())
     assert (meta.backend, meta.action_dim, meta.extra["action_space"]) == ("scripted_libero", 7, "libero")
-    stack.bridge.call(robot_bridge.RESET, rb.ResetRequest(scene="object_swap/1", seed=1))
+    stack.bridge.call(robot_bridge.RESET, rb.ResetRequest(scene=scene, seed=1))
     assert not stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty()).success
     task = stack.bridge.call(robot_bridge.LIBERO_TASK, Empty())
+    assert task.horizon == horizon  # the suite's standard horizon (openpi's LIBERO client)
     started = time.monotonic()
-    reply = stack.vla.call(vla_server.ROLLOUT, RolloutRequest(subgoal=task.instruction, max_steps=HORIZON))
-    print(f"rollout: {reply.steps} steps, {time.monotonic() - started:.1f} s, {reply.failure}: {reply.detail}")
+    reply = stack.vla.call(vla_server.ROLLOUT, RolloutRequest(subgoal=task.instruction, max_steps=horizon))
+    print(f"{scene}: {reply.steps} steps, {time.monotonic() - started:.1f} s, {reply.failure}: {reply.detail}")
     assert reply.failure is None, reply.detail  # the policy said done within LIBERO's horizon
-    assert 0 < reply.steps < HORIZON
+    assert 0 < reply.steps < horizon
     check = stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty())
-    assert check.success and check.init_index == 1  # LIBERO's own check: the cream cheese is in the basket
+    assert check.success and check.init_index == 1  # LIBERO's own check of the task's goal
     assert not reply.observation.robot.is_grasped
+
+
+def test_pick_then_place_it_in_the_basket(stack):
+    """Two subgoals, as an agent would send them: the second names only the destination ("it")."""
+    stack.bridge.call(robot_bridge.RESET, rb.ResetRequest(scene="object_swap/1", seed=1))
+    reply = stack.vla.call(vla_server.ROLLOUT, RolloutRequest(subgoal="pick up the cream cheese", max_steps=HORIZON))
+    assert reply.failure is None and reply.observation.robot.is_grasped, reply.detail
+    assert not stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty()).success
+    reply = stack.vla.call(vla_server.ROLLOUT, RolloutRequest(subgoal="place it in the basket", max_steps=HORIZON))
+    assert reply.failure is None and not reply.observation.robot.is_grasped, reply.detail
+    assert stack.bridge.call(robot_bridge.LIBERO_SUCCESS, Empty()).success
 
 
 def test_a_prompt_naming_nothing_in_view_holds_still(stack):

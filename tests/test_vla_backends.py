@@ -318,3 +318,55 @@ def test_torch_backend_over_zenoh_infer(tmp_path, serve):
         ),
     )
     np.testing.assert_allclose(reply.actions, 0.5)
+
+
+# --- scripted_libero ------------------------------------------------------------------------------
+
+
+def _top_down_scene() -> dict:
+    """A synthetic agentview: a pinhole camera 1 m above the floor looking down, and one small box
+    (segment 0, "cream cheese", top 5 cm above the floor) centred at base (0.6, 0.1)."""
+    depth = np.full((224, 224), 1.0, np.float32)
+    seg = np.full((224, 224), -1, np.int32)
+    u, v = 133, 91  # (0.6, 0.1) through fx = fy = 200 px at 0.95 m
+    depth[v - 5 : v + 5, u - 5 : u + 5], seg[v - 5 : v + 5, u - 5 : u + 5] = 0.95, 0
+    camera = np.eye(4)
+    camera[:3, :3] = np.diag([1.0, -1.0, -1.0])  # optical z down, x along base x
+    camera[:3, 3] = [0.5, 0.0, 1.0]
+    tcp = np.eye(4)
+    tcp[:3, :3], tcp[:3, 3] = np.diag([1.0, -1.0, -1.0]), [0.45, 0.0, 0.26]
+    return {
+        "observation/exterior_image_1_left": np.zeros((224, 224, 3), np.uint8),
+        "observation/wrist_image_left": np.zeros((224, 224, 3), np.uint8),
+        "prompt": "pick up the cream cheese",
+        "pigey/tcp_pose": tcp,
+        "pigey/gripper_aperture_m": np.array([0.078]),
+        "pigey/agentview/depth": depth,
+        "pigey/agentview/segmentation": seg,
+        "pigey/agentview/intrinsics": np.array([200.0, 200.0, 112.0, 112.0]),
+        "pigey/agentview/camera_to_base": camera,
+        "pigey/segments": {"0": "cream cheese"},
+    }
+
+
+def test_scripted_libero_reads_the_observation_and_answers_in_libero_actions():
+    from services.vla_server.backends.scripted_libero import ScriptedLiberoPolicy
+
+    policy = ScriptedLiberoPolicy()
+    meta = policy.metadata
+    assert (meta.action_dim, meta.control_hz, meta.extra["action_space"]) == (7, 20.0, "libero")
+    assert set(policy.needs.cameras()) == {"agentview", "wrist"} and policy.needs.segmentation
+    result = policy.infer(_top_down_scene())
+    actions = check_actions(result, meta)
+    assert actions.shape == (meta.chunk_size, 7) and result["pigey/phase"] == "approach" and not result["pigey/done"]
+    first = actions[0]
+    assert first[0] > 0 and first[1] > 0 and first[2] < 0  # towards (0.6, 0.1), down to above its top
+    assert np.all(np.abs(actions[:, :6]) <= 1.0) and np.all(actions[:, 6] == -1.0)  # open while approaching
+    np.testing.assert_allclose(first[1] / first[0], 0.1 / 0.15, rtol=0.15)  # a straight line in xy
+    hidden = _top_down_scene()
+    hidden["pigey/agentview/segmentation"][:] = -1  # the cream cheese out of view: hold still
+    policy.reset()
+    held = check_actions(policy.infer(hidden), meta)
+    assert np.allclose(held[:, :6], 0.0, atol=1e-6) and policy.infer(hidden)["pigey/phase"] == "idle"
+    with pytest.raises(PolicyInputError, match="pigey/tcp_pose"):
+        policy.infer(observation())  # a DROID observation has no TCP pose

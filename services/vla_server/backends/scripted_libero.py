@@ -49,7 +49,7 @@ OSC_STEP_RAD = 0.5  # a rotation action of 1.0: 0.5 rad per step
 GAIN = 1.0  # the OSC goal is put this fraction of the remaining (predicted) error ahead (1: at the target)
 TRACKING = 0.25  # predicted fraction of a commanded delta the TCP covers in one step (measured, OSC_POSE)
 ROTATION_GAIN = 0.3
-FAST_M, CARRY_M, SLOW_M = 0.05, 0.04, 0.02  # largest commanded delta per step, m (x TRACKING: the speed)
+FAST_M, CARRY_M, SLOW_M = 0.05, 0.04, 0.03  # largest commanded delta per step, m (x TRACKING: the speed)
 # The analytic grasp controller's geometry (services.tamp.analytic), base frame, m.
 APPROACH_ABOVE_M = 0.08
 LIFT_M = 0.15
@@ -61,7 +61,7 @@ GRIPPER_OPENING_M = 0.075
 HOLLOW_MAX_HEIGHT_M = 0.08
 TOLERANCE_M = 0.008
 STALL_QUERIES, STALL_M = 3, 0.002  # under 2 mm closer in 3 queries: stopped
-STALL_NEAR_M = 0.03  # stopped this close to the target: arrived (the controller holds short under a load)
+STALL_NEAR_M = 0.05  # stopped this close to the target: arrived (the OSC holds short under a load, or at its reach)
 MAX_QUERIES_PER_PHASE = 40
 APERTURE_SETTLED_M = 0.0005  # change between two queries that counts as settled
 EMPTY_APERTURE_M = 0.004  # fingers this close after closing: nothing between them
