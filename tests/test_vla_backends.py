@@ -166,8 +166,11 @@ def test_openpi_client_through_our_server_through_the_proxy_to_an_openpi_server(
             client._ws.close()
 
 
-def test_openpi_libero_format_adapts_keys_and_actions():
-    with FakeOpenpiServer(chunk=10, action_dim=7) as fake:
+def test_openpi_libero_format_speaks_pi05_libero_keys():
+    """pi0.5-LIBERO's keys: agentview and wrist images mirrored left-right (openpi's LIBERO client turns
+    robosuite's bottom-row-first renders by 180 degrees; ours are top-row-first), the 8-value state
+    from the TCP pose and the aperture, and its (chunk, 7) actions passed through in action space ``libero``."""
+    with FakeOpenpiServer(chunk=10, action_dim=7, metadata={"policy": "fake-pi05-libero"}) as fake:
         original_infer = fake.infer
 
         def libero_infer(obs):
@@ -179,16 +182,33 @@ def test_openpi_libero_format_adapts_keys_and_actions():
 
         fake.infer = libero_infer
         policy = OpenpiPolicy(fake.url, observation_format="libero")
-        assert policy.metadata.extra["action_space"] == "cartesian_velocity"
-        obs = observation()
-        obs["observation/wrist_image_left"] = np.arange(224 * 224 * 3, dtype=np.uint8).reshape(224, 224, 3)
-        actions = policy.infer(obs)["actions"]
-        assert actions.shape == (10, 8)
-        np.testing.assert_allclose(actions[0], [0.5, 0, 0, 0, 0, 0, 0, 1.0])
-        state = fake.observations[-1]["observation/state"]
-        assert state[6] == pytest.approx(0.03) and state[7] == pytest.approx(-0.03)  # 25 % closed fingers
-        sent_wrist = fake.observations[-1]["observation/wrist_image"]
-        assert np.array_equal(sent_wrist, obs["observation/wrist_image_left"][::-1, ::-1])  # rotated 180 degrees
+        meta = policy.metadata
+        assert (meta.action_dim, meta.chunk_size, meta.control_hz) == (7, 10, 20.0)
+        assert meta.extra["action_space"] == "libero" and meta.extra["observation_format"] == "libero"
+        assert policy.needs.images == {
+            "observation/exterior_image_1_left": "agentview",
+            "observation/wrist_image_left": "wrist",
+        }
+        tcp = np.eye(4)
+        tcp[:3, :3] = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]  # pointing down: pi about x
+        tcp[:3, 3] = [0.45, -0.1, 0.26]
+        agentview = np.arange(224 * 224 * 3, dtype=np.uint8).reshape(224, 224, 3)
+        obs = observation(
+            "pick the cream cheese and place it in the basket",
+            **{"pigey/tcp_pose": tcp, "pigey/gripper_aperture_m": np.array([0.06])},
+        )
+        obs["observation/exterior_image_1_left"] = agentview
+        obs["observation/wrist_image_left"] = agentview[::2, ::2]  # resized with padding to 224
+        actions = check_actions(policy.infer(obs), meta)
+        assert actions.shape == (10, 7)
+        np.testing.assert_allclose(actions[0], [0.5, 0, 0, 0, 0, 0, 1.0])
+        sent = fake.observations[-1]
+        np.testing.assert_allclose(sent["observation/state"], [0.45, -0.1, 0.26, np.pi, 0, 0, 0.03, -0.03], atol=1e-6)
+        assert np.array_equal(sent["observation/image"], agentview[:, ::-1])  # mirrored left-right
+        assert sent["observation/wrist_image"].shape == (224, 224, 3)
+        assert sent["prompt"] == "pick the cream cheese and place it in the basket"
+        with pytest.raises(PolicyInputError, match="pigey/tcp_pose"):
+            policy.infer(observation())  # no TCP pose: a DROID-style observation cannot be sent as LIBERO's
         fake.infer = original_infer
     with pytest.raises(PolicyLoadError, match="unknown openpi observation format"):
         OpenpiPolicy(fake.url, observation_format="aloha")
@@ -298,3 +318,55 @@ def test_torch_backend_over_zenoh_infer(tmp_path, serve):
         ),
     )
     np.testing.assert_allclose(reply.actions, 0.5)
+
+
+# --- scripted_libero ------------------------------------------------------------------------------
+
+
+def _top_down_scene() -> dict:
+    """A synthetic agentview: a pinhole camera 1 m above the floor looking down, and one small box
+    (segment 0, "cream cheese", top 5 cm above the floor) centred at base (0.6, 0.1)."""
+    depth = np.full((224, 224), 1.0, np.float32)
+    seg = np.full((224, 224), -1, np.int32)
+    u, v = 133, 91  # (0.6, 0.1) through fx = fy = 200 px at 0.95 m
+    depth[v - 5 : v + 5, u - 5 : u + 5], seg[v - 5 : v + 5, u - 5 : u + 5] = 0.95, 0
+    camera = np.eye(4)
+    camera[:3, :3] = np.diag([1.0, -1.0, -1.0])  # optical z down, x along base x
+    camera[:3, 3] = [0.5, 0.0, 1.0]
+    tcp = np.eye(4)
+    tcp[:3, :3], tcp[:3, 3] = np.diag([1.0, -1.0, -1.0]), [0.45, 0.0, 0.26]
+    return {
+        "observation/exterior_image_1_left": np.zeros((224, 224, 3), np.uint8),
+        "observation/wrist_image_left": np.zeros((224, 224, 3), np.uint8),
+        "prompt": "pick up the cream cheese",
+        "pigey/tcp_pose": tcp,
+        "pigey/gripper_aperture_m": np.array([0.078]),
+        "pigey/agentview/depth": depth,
+        "pigey/agentview/segmentation": seg,
+        "pigey/agentview/intrinsics": np.array([200.0, 200.0, 112.0, 112.0]),
+        "pigey/agentview/camera_to_base": camera,
+        "pigey/segments": {"0": "cream cheese"},
+    }
+
+
+def test_scripted_libero_reads_the_observation_and_answers_in_libero_actions():
+    from services.vla_server.backends.scripted_libero import ScriptedLiberoPolicy
+
+    policy = ScriptedLiberoPolicy()
+    meta = policy.metadata
+    assert (meta.action_dim, meta.control_hz, meta.extra["action_space"]) == (7, 20.0, "libero")
+    assert set(policy.needs.cameras()) == {"agentview", "wrist"} and policy.needs.segmentation
+    result = policy.infer(_top_down_scene())
+    actions = check_actions(result, meta)
+    assert actions.shape == (meta.chunk_size, 7) and result["pigey/phase"] == "approach" and not result["pigey/done"]
+    first = actions[0]
+    assert first[0] > 0 and first[1] > 0 and first[2] < 0  # towards (0.6, 0.1), down to above its top
+    assert np.all(np.abs(actions[:, :6]) <= 1.0) and np.all(actions[:, 6] == -1.0)  # open while approaching
+    np.testing.assert_allclose(first[1] / first[0], 0.1 / 0.15, rtol=0.15)  # a straight line in xy
+    hidden = _top_down_scene()
+    hidden["pigey/agentview/segmentation"][:] = -1  # the cream cheese out of view: hold still
+    policy.reset()
+    held = check_actions(policy.infer(hidden), meta)
+    assert np.allclose(held[:, :6], 0.0, atol=1e-6) and policy.infer(hidden)["pigey/phase"] == "idle"
+    with pytest.raises(PolicyInputError, match="pigey/tcp_pose"):
+        policy.infer(observation())  # a DROID observation has no TCP pose

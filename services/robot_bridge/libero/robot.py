@@ -283,8 +283,12 @@ class LiberoRobot(Robot):
         return self._pose(self._data.cam_xpos[cam], rot)
 
     def _make_renderer(self) -> Any:
-        """The offscreen renderer, made once per built task (in :meth:`_build`: making it holds the GIL
-        for a second or more, which must not happen in the first observation of a leased motion)."""
+        """The offscreen renderer, made once per built task.
+
+        Making it (a GL context, the scene's textures uploaded) holds the GIL for a second or more,
+        which would starve the bridge's lease-renewal and stop threads: so it is made while a task is
+        built (a reset), never in the first observation of a motion (a VLA rollout's, under a lease).
+        """
         mujoco = self._mujoco
         if self._renderer is None:
             width, height = self._size
