@@ -448,7 +448,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--libero-tasks", metavar="INDICES", help="libero-pro: comma list of task indices 0-9 [all]")
     p.add_argument("--libero-python", metavar="PATH", help="libero-pro: the interpreter of .venv-libero [the repo's]")
-    p.add_argument("--vla-backend", default="scripted", help="libero-pro: the VLA server's backend [%(default)s]")
+    p.add_argument(
+        "--vla-backend", default="scripted_libero", help="libero-pro: the VLA server's backend [%(default)s]"
+    )
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_eval)
 

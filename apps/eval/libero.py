@@ -70,7 +70,7 @@ class LiberoOptions:
     trials: int = 1  # initial states 0 .. trials-1 of each task
     out: Path = Path("runs/libero-pro")
     reasoner: str = "offline"
-    vla_backend: str = "scripted"
+    vla_backend: str = "scripted_libero"  # LIBERO's action space offline; openpi + a π0.5-LIBERO server on a GPU
     workers: int = 1
     max_steps: int = 40
     max_episodes: int | None = None
@@ -253,7 +253,7 @@ def run_libero_eval(config: RuntimeConfig, options: LiberoOptions) -> dict[str, 
     selected = [
         r
         for r in runs.selected(cases, options.conditions, options.trials, options.reasoner)
-        if r.get("vla_backend", "scripted") == options.vla_backend
+        if r.get("vla_backend") == options.vla_backend
     ]
     results = summarise(selected, options, wall_s=time.monotonic() - started)
     (out / "results.json").write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
