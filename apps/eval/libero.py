@@ -126,6 +126,7 @@ def libero_stacks(config: RuntimeConfig, options: LiberoOptions) -> Iterator[lis
         "PIGEY_ROBOT_BACKEND": "libero",
         "PIGEY_TAMP_BACKEND": "analytic",
         "PIGEY_VLA_BACKEND": options.vla_backend,
+        "PIGEY_OPENPI_FORMAT": "libero",  # with --vla-backend openpi: π0.5-LIBERO's keys and 7-D actions
         "PIGEY_VLA_WS_PORT": "0",
     }
     child_log = AppSettings.from_env().run_child_log
