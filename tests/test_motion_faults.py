@@ -41,6 +41,7 @@ from pigey.settings import subprocess_env
 ROOT = Path(__file__).resolve().parents[1]
 INSTRUCTION = "Pick up the cup and put it in the basket."
 HELD_RAD = 0.01
+LEASE_TTL_S = 0.35
 ROUTER = (
     "import sys, time\n"
     "from pigey_protocol.transport import ZenohConfig, open_session\n"
@@ -78,7 +79,9 @@ def stack():
         BACKEND_SERVICES,
         router_listen=endpoint,
         start_router=False,
-        extra_env={"PIGEY_ROBOT_REALTIME_FACTOR": "1"},
+        # the lease lapses 0.35 s after the last renewal (default 0.5 s): the arm must hold by kill + 0.5 s,
+        # and with a 0.5 s lease the stop lands right at that mark (0.06 rad seen on a loaded machine)
+        extra_env={"PIGEY_ROBOT_REALTIME_FACTOR": "1", "PIGEY_ROBOT_LEASE_TTL_S": str(LEASE_TTL_S)},
         service_args=args,
     )
     clients = {
