@@ -316,3 +316,16 @@ def metadata_dict(metadata: PolicyMetadata) -> dict[str, Any]:
         "image_size": list(metadata.image_size),
         **({"extra": dict(metadata.extra)} if metadata.extra else {}),
     }
+
+
+def rotation_vector(rotation: np.ndarray) -> np.ndarray:
+    """Axis * angle (rad) of a 3x3 rotation matrix (the axis-angle of LIBERO's state and actions)."""
+    angle = float(np.arccos(np.clip((np.trace(rotation) - 1.0) / 2.0, -1.0, 1.0)))
+    if angle < 1e-9:
+        return np.zeros(3)
+    axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
+    norm = float(np.linalg.norm(axis))
+    if norm < 1e-9:  # angle ~ pi
+        column = (rotation + np.eye(3))[:, int(np.argmax(np.diag(rotation)))]
+        return column / np.linalg.norm(column) * angle
+    return axis / norm * angle

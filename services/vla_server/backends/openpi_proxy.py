@@ -45,6 +45,7 @@ from ..policy import (
     ObservationNeeds,
     Policy,
     resize_with_pad,
+    rotation_vector,
 )
 
 log = logging.getLogger("pigey.vla_server.openpi")
@@ -74,18 +75,6 @@ def _droid_out(actions: np.ndarray) -> np.ndarray:
     return actions[:, :8]
 
 
-def _axis_angle(rotation: np.ndarray) -> np.ndarray:
-    angle = float(np.arccos(np.clip((np.trace(rotation) - 1) / 2, -1.0, 1.0)))
-    if angle < 1e-9:
-        return np.zeros(3)
-    axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
-    norm = np.linalg.norm(axis)
-    if norm < 1e-9:  # angle ~ pi: the axis is the dominant column of (R + I)
-        column = (rotation + np.eye(3))[:, int(np.argmax(np.diag(rotation)))]
-        return column / np.linalg.norm(column) * angle
-    return axis / norm * angle
-
-
 def _libero_in(obs: dict[str, Any]) -> dict[str, Any]:
     try:
         pose = np.asarray(obs[TCP_POSE_KEY], dtype=np.float64).reshape(4, 4)
@@ -94,7 +83,8 @@ def _libero_in(obs: dict[str, Any]) -> dict[str, Any]:
         raise PolicyInputError(
             f"the LIBERO format needs {exc.args[0]!r} (a rollout sends it; an infer request needs its observation)"
         ) from None
-    state = np.concatenate([pose[:3, 3], _axis_angle(pose[:3, :3]), [aperture / 2, -aperture / 2]]).astype(np.float32)
+    fingers = [aperture / 2, -aperture / 2]
+    state = np.concatenate([pose[:3, 3], rotation_vector(pose[:3, :3]), fingers]).astype(np.float32)
     return {
         "observation/image": resize_with_pad(np.asarray(obs[EXTERIOR_KEY])[:, ::-1], 224, 224),
         "observation/wrist_image": resize_with_pad(np.asarray(obs[WRIST_KEY])[:, ::-1], 224, 224),

@@ -37,7 +37,17 @@ import numpy as np
 from pigey_protocol.messages.vla_server import PolicyMetadata
 
 from ..errors import PolicyInputError
-from ..policy import APERTURE_KEY, DONE_KEY, EXTERIOR_KEY, PROMPT_KEY, TCP_POSE_KEY, WRIST_KEY, ObservationNeeds, Policy
+from ..policy import (
+    APERTURE_KEY,
+    DONE_KEY,
+    EXTERIOR_KEY,
+    PROMPT_KEY,
+    TCP_POSE_KEY,
+    WRIST_KEY,
+    ObservationNeeds,
+    Policy,
+    rotation_vector,
+)
 from .scripted_language import Intent, mentioned, parse, words
 from .scripted_perception import MIN_POINTS, segment_labels, segment_points
 
@@ -117,19 +127,6 @@ def locate(obs: dict[str, Any], segment: int) -> Box | None:
         return None
     low, high = np.percentile(points, 2, axis=0), np.percentile(points, 98, axis=0)
     return Box(centre=(low + high) / 2, extents=high - low, points=len(points))
-
-
-def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
-    """Axis * angle (rad) of a rotation matrix."""
-    angle = float(np.arccos(np.clip((np.trace(rotation) - 1.0) / 2.0, -1.0, 1.0)))
-    if angle < 1e-9:
-        return np.zeros(3)
-    axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
-    norm = float(np.linalg.norm(axis))
-    if norm < 1e-9:  # angle ~ pi
-        column = (rotation + np.eye(3))[:, int(np.argmax(np.diag(rotation)))]
-        return column / np.linalg.norm(column) * angle
-    return axis / norm * angle
 
 
 class ScriptedLiberoPolicy(Policy):
@@ -368,7 +365,7 @@ class ScriptedLiberoPolicy(Policy):
             target, closed, step_m = phase.position, phase.closed, phase.step_m
         rotation = np.zeros(3)
         if self._orientation is not None:
-            error_r = _rotation_vector(self._orientation @ tcp[:3, :3].T)
+            error_r = rotation_vector(self._orientation @ tcp[:3, :3].T)
             rotation = np.clip(ROTATION_GAIN * error_r / OSC_STEP_RAD, -0.2, 0.2)
         predicted = position
         for k in range(CHUNK):
