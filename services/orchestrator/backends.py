@@ -103,8 +103,15 @@ class RemoteBackends(Backends):
         perception_client: ServiceClient,
         tamp_client: ServiceClient,
         vla_client: ServiceClient,
+        *,
+        frame_stride: int = 1,
     ) -> None:
+        """``frame_stride``: a VLA rollout records its cameras' frames (for the trace video) every this
+        many control steps; raise it where rendering a frame costs more than a control step (LIBERO on CPU)."""
+        if frame_stride < 1:
+            raise ValueError(f"frame_stride must be at least 1, got {frame_stride}")
         self.robot, self.perception, self.tamp, self.vla = robot, perception_client, tamp_client, vla_client
+        self.frame_stride = frame_stride
         self._lease: LeaseKeeper | None = None
 
     @contextlib.contextmanager
@@ -126,12 +133,13 @@ class RemoteBackends(Backends):
         return self._lease.lease_id
 
     @classmethod
-    def from_connections(cls, connections) -> RemoteBackends:
+    def from_connections(cls, connections, *, frame_stride: int = 1) -> RemoteBackends:
         return cls(
             connections.client(robot_bridge.SPEC),
             connections.client(perception.SPEC),
             connections.client(tamp.SPEC),
             connections.client(vla_server.SPEC),
+            frame_stride=frame_stride,
         )
 
     def perceive(self) -> perc.PerceiveReply:
@@ -144,7 +152,13 @@ class RemoteBackends(Backends):
         return self.tamp.call(tamp.DROP_ABOVE, msgspec.structs.replace(request, lease_id=self.lease_id))
 
     def rollout(self, subgoal: str, max_steps: int) -> vla.RolloutReply:
-        request = vla.RolloutRequest(subgoal=subgoal, max_steps=max_steps, record_frames=True, lease_id=self.lease_id)
+        request = vla.RolloutRequest(
+            subgoal=subgoal,
+            max_steps=max_steps,
+            record_frames=True,
+            frame_stride=self.frame_stride,
+            lease_id=self.lease_id,
+        )
         return self.vla.call(vla_server.ROLLOUT, request)
 
     def release(self) -> tp.ActionResult:
