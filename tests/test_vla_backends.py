@@ -207,6 +207,12 @@ def test_openpi_libero_format_speaks_pi05_libero_keys():
         assert np.array_equal(sent["observation/image"], agentview[:, ::-1])  # mirrored left-right
         assert sent["observation/wrist_image"].shape == (224, 224, 3)
         assert sent["prompt"] == "pick the cream cheese and place it in the basket"
+        base = np.eye(4)
+        base[:3, 3] = [-0.66, 0.0, 0.912]  # LIBERO's table scenes mount the base off the world origin
+        policy.infer({**obs, "pigey/base_in_world": base})
+        world = fake.observations[-1]["observation/state"]
+        np.testing.assert_allclose(world[:3], [-0.21, -0.1, 1.172], atol=1e-6)  # robosuite's robot0_eef_pos
+        np.testing.assert_allclose(world[3:], sent["observation/state"][3:], atol=1e-6)
         with pytest.raises(PolicyInputError, match="pigey/tcp_pose"):
             policy.infer(observation())  # no TCP pose: a DROID-style observation cannot be sent as LIBERO's
         fake.infer = original_infer

@@ -27,6 +27,8 @@ Robot extras (every rollout observation; from the bridge's ``RobotState``, robot
 
 * ``pigey/tcp_pose``: (4, 4) float64, the tool centre point's pose (m)
 * ``pigey/gripper_aperture_m``: (1,) float64, the distance between the fingers (m)
+* ``pigey/base_in_world``: (4, 4) float64, the robot base in a simulated benchmark's world frame
+  (only where the bridge reports one: LIBERO)
 
 Reply extras: ``pigey/done`` (bool) says the policy considers the instruction finished (the
 rollout then stops early); ``pigey/phase`` (str, scripted policy) names what it is doing
@@ -55,6 +57,7 @@ PROMPT_KEY = "prompt"
 SEGMENTS_KEY = "pigey/segments"
 TCP_POSE_KEY = "pigey/tcp_pose"
 APERTURE_KEY = "pigey/gripper_aperture_m"
+BASE_IN_WORLD_KEY = "pigey/base_in_world"
 DONE_KEY = "pigey/done"
 EXTRA_PREFIX = "pigey/"
 ACTION_SPACES = {"joint_velocity": 8, "cartesian_velocity": 8, "libero": 7}  # action space -> action_dim
@@ -246,12 +249,16 @@ def frame_extras(camera: str, frame: CameraFrame) -> dict[str, Any]:
 
 
 def robot_extras(observation: Observation) -> dict[str, Any]:
-    """The robot extras of an observation: the TCP pose (4, 4) and the finger aperture (1,), base frame, m."""
+    """The robot extras of an observation: the TCP pose (4, 4) and the finger aperture (1,), base frame, m;
+    in a simulated benchmark also the base's pose (4, 4) in its world frame."""
     robot = observation.robot
-    return {
+    extras = {
         TCP_POSE_KEY: pose_matrix(robot.ee_pose.position, robot.ee_pose.quaternion_wxyz),
         APERTURE_KEY: np.array([robot.gripper_aperture_m], dtype=np.float64),
     }
+    if robot.base_in_world is not None:
+        extras[BASE_IN_WORLD_KEY] = pose_matrix(robot.base_in_world.position, robot.base_in_world.quaternion_wxyz)
+    return extras
 
 
 def observation_extras(observation: Observation, cameras: list[str] | None = None) -> dict[str, Any]:

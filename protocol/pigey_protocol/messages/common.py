@@ -64,6 +64,9 @@ class RobotState(Message):
     ee_pose: Pose  # tool centre point (between the finger pads)
     named_pose: str | None = None  # "home", "capture", "look_away" when resting at one
     time_s: NonNegative = 0.0  # robot clock
+    # A simulated benchmark's robot base in its world frame (LIBERO mounts the base off the origin, and
+    # policies trained there see world-frame TCP states); None on a real robot and our simulator.
+    base_in_world: Pose | None = None
 
 
 class CameraIntrinsics(Message):

@@ -128,6 +128,9 @@ class LiberoRobot(Robot):
         self._mujoco.mj_forward(m, self._data)
         self._base_t = self._data.xpos[base].copy()
         self._base_r = self._data.xmat[base].reshape(3, 3).copy()
+        base_quat = np.zeros(4)
+        self._mujoco.mju_mat2Quat(base_quat, self._base_r.flatten())
+        self._base_in_world = Pose(position=tuple(self._base_t), quaternion_wxyz=tuple(base_quat))
         self._limits = RobotLimits(
             joint_lower_rad=m.jnt_range[[m.joint(n).id for n in names], 0].copy(),
             joint_upper_rad=m.jnt_range[[m.joint(n).id for n in names], 1].copy(),
@@ -225,6 +228,7 @@ class LiberoRobot(Robot):
             ee_pose=tcp,
             named_pose=named,
             time_s=float(d.time),
+            base_in_world=self._base_in_world,
         )
 
     def tcp_position(self, q: np.ndarray) -> np.ndarray:

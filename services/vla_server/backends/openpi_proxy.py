@@ -14,12 +14,11 @@ extras (``pigey/...`` keys) are stripped before sending: openpi servers do not r
   top-row-first image mirrored left-right (``img[:, ::-1]``), then resized with padding to 224.
   The state (8) is the TCP position (3, m) and axis-angle (3, rad, angle in [0, pi]) from the
   ``pigey/tcp_pose`` extra, and the two finger joints ``(+a/2, -a/2)`` from the aperture ``a``
-  (``pigey/gripper_aperture_m``). The (chunk, 7) actions are LIBERO's own (action space
-  ``libero``, :class:`~services.vla_server.policy.Policy`): passed through, the rollout maps them.
-  Caveat: openpi's client sends robosuite's *world*-frame ``robot0_eef_pos``; ours is in the
-  robot base frame (LIBERO mounts the base off the world origin), so the position part of the
-  state differs from training by the base offset (the orientation is the same: the base is not
-  rotated).
+  (``pigey/gripper_aperture_m``). The TCP pose is taken into the simulator's world frame with
+  ``pigey/base_in_world`` when the bridge reports it (the libero backend does): openpi's client
+  sends robosuite's world-frame ``robot0_eef_pos``, and LIBERO mounts the base off the world
+  origin. The (chunk, 7) actions are LIBERO's own (action space ``libero``,
+  :class:`~services.vla_server.policy.Policy`): passed through, the rollout maps them.
 """
 
 from __future__ import annotations
@@ -37,6 +36,7 @@ from pigey_protocol.messages.vla_server import PolicyMetadata
 from ..errors import PolicyInputError, PolicyLoadError, PolicyUnavailable, VlaError
 from ..policy import (
     APERTURE_KEY,
+    BASE_IN_WORLD_KEY,
     EXTERIOR_KEY,
     EXTRA_PREFIX,
     PROMPT_KEY,
@@ -83,6 +83,8 @@ def _libero_in(obs: dict[str, Any]) -> dict[str, Any]:
         raise PolicyInputError(
             f"the LIBERO format needs {exc.args[0]!r} (a rollout sends it; an infer request needs its observation)"
         ) from None
+    if BASE_IN_WORLD_KEY in obs:
+        pose = np.asarray(obs[BASE_IN_WORLD_KEY], dtype=np.float64).reshape(4, 4) @ pose
     fingers = [aperture / 2, -aperture / 2]
     state = np.concatenate([pose[:3, 3], rotation_vector(pose[:3, :3]), fingers]).astype(np.float32)
     return {
