@@ -63,7 +63,6 @@ cases:
     goal: 'put(block, in, cup)'
   - text: "Hey robot, the knife goes in the box please, it's not safe out."
     goal: 'put(knife, in, box)'
-    bug: "refused: 'the X goes in the Y' followed by an aside (', it's not safe out') is not read"
   - text: "Would you pick up the action figure and put it in the bin?"
     goal: 'put(doll, in, basket)'
   - text: "Put the jar into the bucket, then you're done."

@@ -311,7 +311,6 @@ cases:
     goal: 'restore'
   - text: "I want to teach you how I like the desk set up, so watch carefully what I do and then do exactly the same."
     goal: 'imitate'
-    bug: "first run: refused: the offline reasoner did not understand 'i want to teach you how i like the desk set up, watch carefully what i do and then do exactly the same' in 'I want to teach you how I like the desk set up, so "
   - text: "I think my nephew hid the doll - it's under the box, I believe - could you get it out for me?"
     goal: 'hold(doll)'
     bug: "first run: silently wrong: goal.obj: selects kinds ['container'], expected ['doll']"

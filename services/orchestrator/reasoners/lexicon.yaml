@@ -198,6 +198,13 @@ texting:
   ya'll: you all
   dunno: do not know
   lemme: let me
+  rite: right
+  ryt: right
+  thers: there is
+  ther: there
+  carefull: carefully
+  carefuly: carefully
+  nxt: next
 
 contractions:
   dont: do not
@@ -288,4 +295,12 @@ hedges: [if it is not too much trouble, if it's not too much trouble, if that is
          i'd appreciate it if you, i would appreciate it if you, i'd love it if you could, i would love it if you could,
          i'd like it if you could, i would like it if you could, i'd appreciate it if you could,
          i would appreciate it if you could, i'd love it if you would, i would appreciate it if you would, just,
-         please do]
+         please do, any chance you could, any chance you can, is there any chance you could, could i trouble you to,
+         could i bother you to, might you, would you be good enough to, would you be so good as to,
+         would you be kind enough to, be good enough to, be so good as to, if you would, if you'd, no pressure,
+         only if you can, if it is not too much bother, if it isn't too much bother, if it's not too much bother,
+         if it is no trouble, if it's no trouble, it is fine if not but, it's fine if not but, it's fine if not,
+         it is fine if not, dear robot, dear, it would help if you could, it would help if you,
+         it would really help if you, it'd help if you, i'd be grateful if you could, i would be grateful if you could,
+         i'd be grateful if you would, i would be grateful if you, i'd be grateful if you, when you can,
+         if you get a moment, if you have a moment, carefully, gently, for me please]

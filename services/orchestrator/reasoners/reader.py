@@ -504,12 +504,86 @@ def _requests(sentence: str) -> str:
             r"(?:something|anything|a thing|an item|a tool|an object)\b", obj
         ):
             return f"give me {obj}"
-    return s
+    return _general_wish(s) or s
+
+
+# A wish or statement of where something should be, said in any frame: a cue word (a wish, a modal,
+# a judgement) anywhere before the destination, one object phrase, then a destination.
+_WISH_CUES = frozenset(
+    "would 'd like love prefer rather want wish ideally nice great lovely better best safer happier ideal "
+    "should must belongs belong goes go end stay sit live rest after needs need happy glad".split()
+)
+_PHRASE_STOPS = frozenset(
+    "were was would 'd should must could might can will is are be to go goes end ends ending stay stays sit sits "
+    "live lives belong belongs rest look looks".split()
+)
+_PHRASE_STARTS = frozenset("the a an my your all every each both some any".split())
+_HANDS = re.compile(r"^(?:my|your|the) hands?$")
+
+
+def _general_wish(s: str) -> str | None:
+    """'it would be great if the blocks were all in the basket', 'ideally the cup would be to the left of the
+    bowl', 'the knife would be safer behind the box', 'i'd love to have the bunny in my hand': the request
+    ('put the blocks in the basket', 'give me the bunny'). None when the sentence starts with a verb of its own,
+    names no cue, or its object or destination names no object."""
+    if re.search(r"(?<![a-z'])" + lexicon.load().verb_pattern("hold", "place", "stack", "unsupported") + r"\b", s):
+        return None  # a request with a verb of its own is the grammar's to read
+    stacked = re.match(r"^(?P<head>.+?)\s+(?:all\s+)?stacked(?:\s+up)?(?:\s+neatly)?$", s)
+    if stacked:
+        obj = _object_phrase(stacked.group("head").split())
+        return f"stack {_universal(obj[1])}" if obj and _cued(obj[0], obj[2]) else None
+    for m in reversed(list(re.finditer(rf"\s(?P<prep>{_PREP})\s+(?P<dest>.+)$", s))):
+        dest = m.group("dest").strip()
+        if not (_names_an_object(dest) or re.match(r"(?:it|them|there)\b", dest)):
+            continue
+        obj = _object_phrase(s[: m.start()].split())
+        if obj is None or not _cued(obj[0], obj[2]):
+            continue
+        if _HANDS.match(dest):
+            return f"give me {obj[1]}"
+        return f"put {_universal(obj[1])} {m.group('prep')} {dest}"
+    return None
+
+
+def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
+    """(the words before it, the object phrase, the words after it) of the one phrase in ``words`` that names an
+    object: from a determiner (or a bare object noun) to the first verb or auxiliary after it; None if there is
+    none, or more than one."""
+    start = next(
+        (i for i, w in enumerate(words) if w in _PHRASE_STARTS and _names_an_object(" ".join(words[i:]))),
+        None,
+    )
+    if start is None:
+        start = next((i for i, w in enumerate(words) if _names_an_object(w)), None)
+        if start is None:
+            return None
+    end = start + 1
+    while end < len(words) and words[end] not in _PHRASE_STOPS:
+        end += 1
+    before, phrase, after = words[:start], " ".join(words[start:end]), words[end:]
+    if not _names_an_object(phrase) or _names_an_object(" ".join(before + after)):
+        return None
+    return before, phrase, after
+
+
+def _cued(before: list[str], after: list[str]) -> bool:
+    return any(w in _WISH_CUES for w in before + after)
 
 
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
     (r"\bbehind of\b", "behind"),
+    (r"\bnext 2\b", "next to"),
+    # room in a receptacle is its being empty: "if there's room in the cup"
+    (
+        r"\bif there(?: is|'s| be) (?:enough |some |any )?(?:room|space) (?:left )?(?:in|inside|on) (the [a-z]+)\b",
+        r"if \1 is empty",
+    ),
+    (
+        r"\b(the [a-z]+) (?:has|have|has got|got) (?:nothing|no things?|no objects?|no items?) (?:in|inside|on) "
+        r"(?:it|them)\b",
+        r"\1 is empty",
+    ),
     (r"\bnext of\b", "next to"),
     (r"\bat (?:the )?(left|right)(?: hand)?(?: side)? (?:from|of)\b", r"to the \1 of"),
     (r"\b(?:stand|be|sit) at (?:the )?(left|right) (?:side )?from\b", r"\1 of"),
