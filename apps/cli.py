@@ -277,6 +277,12 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 _HTTP_PORT_HELP = "orchestrator: HTTP API and viewer port (default $PIGEY_HTTP_PORT or 8080; 0 = any free port)"
 
 
+def _cmd_calibrate(args: argparse.Namespace) -> int:
+    from apps.calibrate import run
+
+    return run(args)
+
+
 def _cmd_config(args: argparse.Namespace) -> int:
     """Every setting with its effective value (secrets masked), type, default, unit and meaning."""
     try:
@@ -453,6 +459,36 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_eval)
+
+    p = sub.add_parser(
+        "calibrate", help="hand-eye calibrate a camera's extrinsic with a ChArUco board (docs/cameras.md)"
+    )
+    p.add_argument("--camera", help="the camera's name in PIGEY_CAMERA_CONFIG (e.g. wrist, exterior_1)")
+    p.add_argument(
+        "--mount",
+        choices=("gripper", "base"),
+        default="gripper",
+        help="gripper: a wrist camera, board still on the table; base: an exterior camera, board fixed to the gripper",
+    )
+    p.add_argument("--out", help="the calibration file to write (YAML)")
+    p.add_argument(
+        "--board",
+        default="7x5:0.04:0.03:DICT_5X5_100",
+        help="ChArUco board SQUARESxSQUARES:SQUARE_M:MARKER_M[:DICTIONARY] (metres, as printed and measured)",
+    )
+    p.add_argument("--samples", type=int, default=15, help="captures to collect (at least 3; 10-20 recommended)")
+    p.add_argument(
+        "--method",
+        choices=("park", "tsai", "horaud", "andreff", "daniilidis"),
+        default="park",
+        help="cv2.calibrateHandEye method",
+    )
+    p.add_argument("--intrinsics", action="store_true", help="also solve intrinsics + distortion (opencv cameras)")
+    p.add_argument("--save-samples", metavar="DIR", help="keep the images and poses collected")
+    p.add_argument("--from-samples", metavar="DIR", help="solve from saved samples, without a robot")
+    p.add_argument("--print-board", metavar="PNG", help="write the board image to print, and exit")
+    add_runtime_arguments(p)
+    p.set_defaults(func=_cmd_calibrate)
 
     p = sub.add_parser("bench", help="benchmarks; each prints one JSON object on stdout")
     p.add_argument("target", help=f"one of: {', '.join(BENCHMARKS)}")

@@ -186,6 +186,12 @@ class RobotBridgeSettings(_Group):
     droid_address: str = setting(
         "tcp://127.0.0.1:4242", "the DROID NUC's zerorpc address (droid backend)", env="PIGEY_DROID_ADDRESS"
     )
+    camera_config: str | None = setting(
+        None,
+        "the droid backend's cameras: a YAML/JSON file naming each camera, its kind (opencv, realsense, zed), "
+        "parameters and calibration (docs/cameras.md); unset: observations carry no cameras",
+        env="PIGEY_CAMERA_CONFIG",
+    )
     libero_scene: str = setting(
         "libero_object_swap/0",
         "the LIBERO task the libero backend starts with: '<suite>/<task index>'",

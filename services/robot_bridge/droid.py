@@ -25,14 +25,17 @@ Errors: no answer in time or a lost connection -> :class:`~pigey_protocol.errors
 :class:`~pigey_protocol.errors.Internal` with its message; bad arguments -> ``ValueError``.
 
 Cameras: the NUC has none; DROID reads its ZED cameras on the workstation. Pass a
-:class:`CameraSource` to get frames; without one ``observe`` returns robot state only.
+:class:`CameraSource` (a :class:`~services.robot_bridge.cameras.CameraRig` built from
+``PIGEY_CAMERA_CONFIG``) to get frames; without one ``observe`` returns robot state only. Frames of
+gripper-mounted cameras carry camera-to-gripper from the source; ``observe`` composes it with the
+``ee_pose`` it reads right after, so every frame's ``camera_to_base`` is in the base frame, as the
+simulator's.
 
 Units: radians, metres, seconds, robot base frame; gripper 0 = open ... 1 = closed.
 """
 
 from __future__ import annotations
 
-import abc
 import concurrent.futures
 import threading
 import time
@@ -41,6 +44,7 @@ from typing import Any
 
 import gevent
 import gevent.event
+import msgspec
 import numpy as np
 import zerorpc
 import zmq
@@ -48,6 +52,7 @@ from pigey_protocol.errors import Internal, Unavailable
 from pigey_protocol.frames import quaternion_matrix as quat_wxyz_to_matrix
 from pigey_protocol.messages.common import CameraFrame, CameraIntrinsics, Observation, Pose, RobotState
 
+from .cameras.base import CameraSource, matrix_from_pose, pose_from_matrix
 from .robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
 
 DEFAULT_ADDRESS = "tcp://127.0.0.1:4242"
@@ -142,24 +147,6 @@ def euler_xyz_to_quat_wxyz(euler: np.ndarray) -> np.ndarray:
         ]
     )
     return -quat if quat[0] < 0 else quat
-
-
-# -- cameras ---------------------------------------------------------------------------------
-
-
-class CameraSource(abc.ABC):
-    """Cameras read on the workstation (DROID's ZED cameras are not on the NUC)."""
-
-    @abc.abstractmethod
-    def frames(self, names: list[str] | None, depth: bool) -> dict[str, CameraFrame]:
-        """Frames of the named cameras (all when ``names`` is None), depth when asked.
-
-        Raise ``ValueError`` naming the known cameras for an unknown name.
-        """
-
-    @abc.abstractmethod
-    def info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:
-        """Intrinsics of every camera, and extrinsics (camera in base frame) of the fixed ones."""
 
 
 # -- the NUC connection ----------------------------------------------------------------------
@@ -396,7 +383,9 @@ class DroidRobot(Robot):
         )
 
     def observe(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
-        """Frames from the camera source, then robot state. Without a source: no cameras."""
+        """Frames from the camera source, then robot state (gripper-mounted cameras posed by its ``ee_pose``).
+
+        Without a source: no cameras."""
         if segmentation:
             raise ValueError(
                 "segmentation is a simulator channel and a real robot has none; "
@@ -411,7 +400,14 @@ class DroidRobot(Robot):
             frames: dict[str, CameraFrame] = {}
         else:
             frames = self._cameras.frames(cameras, depth)
-        return Observation(cameras=frames, robot=self.state())
+        robot = self.state()
+        moving = self._cameras.gripper_mounted() if self._cameras is not None else frozenset()
+        if moving & frames.keys():
+            gripper = matrix_from_pose(robot.ee_pose)
+            for name in moving & frames.keys():
+                to_base = pose_from_matrix(gripper @ matrix_from_pose(frames[name].camera_to_base))
+                frames[name] = msgspec.structs.replace(frames[name], camera_to_base=to_base)
+        return Observation(cameras=frames, robot=robot)
 
     def camera_info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:
         return ({}, {}) if self._cameras is None else self._cameras.info()
@@ -534,3 +530,5 @@ class DroidRobot(Robot):
     def close(self) -> None:
         self._stop.set()
         self._connection.close()
+        if self._cameras is not None:
+            self._cameras.close()

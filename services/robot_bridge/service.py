@@ -4,8 +4,8 @@ Backends: group ``pigey.robot_backends`` in ``pyproject.toml`` (``mujoco``, ``dr
 which runs only from ``.venv-libero``).
 
 Settings: :class:`pigey.settings.RobotBridgeSettings` (``PIGEY_ROBOT_BACKEND``, ``PIGEY_ROBOT_SCENE``,
-``PIGEY_SCENE_DIRS``, ``PIGEY_DROID_ADDRESS``, ``PIGEY_ROBOT_LEASE``, ``PIGEY_ROBOT_LEASE_TTL_S``,
-``PIGEY_ROBOT_REALTIME_FACTOR``; ``pigey config`` lists them).
+``PIGEY_SCENE_DIRS``, ``PIGEY_DROID_ADDRESS``, ``PIGEY_CAMERA_CONFIG``, ``PIGEY_ROBOT_LEASE``,
+``PIGEY_ROBOT_LEASE_TTL_S``, ``PIGEY_ROBOT_REALTIME_FACTOR``; ``pigey config`` lists them).
 
 A reset's ``scene`` is a *name*: a built-in scene or a task file under ``PIGEY_SCENE_DIRS``
 (:func:`pigey.task.resolve_scene_name`); a path anywhere else is "unknown scene", never read.
@@ -86,7 +86,19 @@ def build_droid(context: ServiceContext) -> RobotBridgeCore:
     # Imported here: zerorpc/gevent are needed only with a real robot.
     from .droid import DroidRobot
 
-    return RobotBridgeCore(DroidRobot(context.settings.robot_bridge.droid_address), **core_options(context))
+    settings = context.settings.robot_bridge
+    cameras = None
+    if settings.camera_config:
+        from .cameras import CameraRig, load_camera_config
+
+        cameras = CameraRig.from_config(load_camera_config(settings.camera_config))
+    try:
+        robot = DroidRobot(settings.droid_address, cameras=cameras)
+    except BaseException:
+        if cameras is not None:
+            cameras.close()
+        raise
+    return RobotBridgeCore(robot, **core_options(context))
 
 
 def build_libero(context: ServiceContext) -> RobotBridgeCore:
