@@ -13,6 +13,7 @@ import cv2
 import numpy as np
 import pytest
 import yaml
+from fakes import fake_camera_sdks
 from fakes.fake_cameras import FakeDepthCamera
 from fakes.fake_droid_server import FakeDroidServer
 from pigey_protocol.errors import Unavailable
@@ -92,30 +93,84 @@ def rig(tmp_path, video):
 # -- the contract every camera kind passes ---------------------------------------------------------
 
 
-@pytest.mark.parametrize("name", ["exterior_1", "wrist"])
-def test_every_camera_passes_the_camera_source_contract(rig, name):
-    """RGB uint8 matching its intrinsics, depth (float32 metres) only when asked and the camera has
-    one, the calibrated extrinsic, a fresh frame per read (later capture time), unknown names refused."""
+SOURCES = ("opencv_video", "fake_depth_device", "realsense_sdk", "zed_sdk")
+
+
+@pytest.fixture(params=SOURCES)
+def one_camera(request, tmp_path, video, monkeypatch):
+    """(rig, name, has_depth, mount, extrinsic): one camera of each implementation behind the contract.
+
+    realsense_sdk / zed_sdk run our realsense and zed kinds over stand-ins of their SDKs
+    (tests/fakes/fake_camera_sdks.py); fake_depth_device replaces the device itself."""
+    source = request.param
+    devices = {}
+    if source == "opencv_video":
+        entry = {"kind": "opencv", "params": {"source": str(video), "loop": True}}
+        mount, extrinsic, has_depth = "base", EXTERIOR, False
+    else:
+        mount, extrinsic, has_depth = "gripper", WRIST, True
+        if source == "fake_depth_device":
+            entry = {"kind": "realsense"}
+            devices["cam"] = FakeDepthCamera()
+        elif source == "realsense_sdk":
+            fake_camera_sdks.install(monkeypatch, "pyrealsense2")
+            entry = {"kind": "realsense", "params": {"serial": "8421", "width": 32, "height": 24}}
+        else:
+            fake_camera_sdks.install(monkeypatch, "pyzed")
+            entry = {"kind": "zed", "params": {"serial": 24285872, "resolution": "VGA"}}
+    entry["calibration"] = calibration(extrinsic, mount)
+    rig = CameraRig.from_config(load_camera_config(write_config(tmp_path, {"cam": entry})), devices=devices)
+    yield rig, "cam", has_depth, mount, extrinsic
+    rig.close()
+
+
+def test_every_camera_passes_the_camera_source_contract(one_camera):
+    """RGB uint8 matching its intrinsics, depth (float32 metres, 0 = unknown) only when asked and the
+    camera has one, the calibrated extrinsic, a fresh frame per read (later capture time), unknown
+    names refused, info() and the mount."""
+    rig, name, has_depth, mount, extrinsic = one_camera
     first = rig.frames([name], depth=True)[name]
     assert isinstance(first, CameraFrame) and first.rgb.dtype == np.uint8 and first.rgb.ndim == 3
     assert first.rgb.shape[:2] == (first.intrinsics.height, first.intrinsics.width)
-    has_depth = name == "wrist"
     assert (first.depth is not None) == has_depth
     if has_depth:
         assert first.depth.dtype == np.float32 and first.depth.shape == first.rgb.shape[:2]
-        assert first.depth[0, 0] == 0.0  # unknown (NaN from the device) reads 0
+        assert first.depth[0, 0] == 0.0  # unknown (NaN or 0 from the device) reads 0
         assert first.depth[1, 0] == pytest.approx(0.5) and first.depth[1, -1] == pytest.approx(1.5)
+        # the device's own intrinsics (stream profile / SDK calibration), not a guess
+        assert (first.intrinsics.fx, first.intrinsics.fy, first.intrinsics.cx) == (30.0, 31.0, 15.5)
     assert rig.frames([name], depth=False)[name].depth is None
     second = rig.frames([name], depth=False)[name]
     assert second.time_s > first.time_s, "each read returns a frame captured after the request"
-    expected = EXTERIOR if name == "exterior_1" else WRIST
-    np.testing.assert_allclose(matrix_from_pose(first.camera_to_base), expected, atol=1e-9)
+    if has_depth:
+        assert not np.array_equal(second.rgb, first.rgb), "a new capture, not the same image again"
+    np.testing.assert_allclose(matrix_from_pose(first.camera_to_base), extrinsic, atol=1e-9)
     intrinsics, extrinsics = rig.info()
     assert intrinsics[name] == first.intrinsics
-    assert (name in extrinsics) == (name == "exterior_1"), "only fixed cameras have a fixed extrinsic"
-    assert (name in rig.gripper_mounted()) == (name == "wrist")
-    with pytest.raises(ValueError, match="unknown camera 'exterior_9'; cameras: exterior_1, wrist"):
+    assert (name in extrinsics) == (mount == "base"), "only fixed cameras have a fixed extrinsic"
+    assert (name in rig.gripper_mounted()) == (mount == "gripper")
+    with pytest.raises(ValueError, match="unknown camera 'exterior_9'; cameras: cam"):
         rig.frames(["exterior_9"], depth=False)
+
+
+def test_the_sdk_kinds_open_the_configured_device(tmp_path, monkeypatch):
+    rs = fake_camera_sdks.install(monkeypatch, "pyrealsense2")
+    sl = fake_camera_sdks.install(monkeypatch, "pyzed")
+    path = write_config(
+        tmp_path,
+        {
+            "a": {"kind": "realsense", "params": {"serial": "8421", "width": 32, "height": 24, "fps": 15}},
+            "b": {"kind": "zed", "params": {"serial": 77, "resolution": "VGA", "fps": 30, "depth_mode": "NEURAL"}},
+        },
+    )
+    rig = CameraRig.from_config(load_camera_config(path))
+    try:
+        rig.frames(None, depth=True)
+        assert rs.opened[0] == ("8421", [("color", 32, 24, "rgb8", 15), ("depth", 32, 24, "z16", 15)])
+        init = sl.opened[0]
+        assert (init.serial, init.camera_resolution, init.camera_fps, init.depth_mode) == (77, "VGA", 30, "NEURAL")
+    finally:
+        rig.close()
 
 
 def test_all_cameras_at_once(rig):
@@ -365,6 +420,11 @@ def test_the_droid_backend_builds_with_a_camera_config_and_observes_its_cameras(
             assert not np.allclose(gripper @ WRIST, WRIST)
             info = core.camera_info(None)  # type: ignore[arg-type]
             assert set(info.intrinsics) == {"exterior_1", "wrist"} and set(info.camera_to_base) == {"exterior_1"}
+            fake_device.stall.set()  # the wrist camera hangs: the bridge answers `unavailable`, then goes on
+            with pytest.raises(Unavailable, match="camera 'wrist'"):
+                core.observe(ObserveRequest(cameras=["wrist"], depth=False))
+            assert set(core.observe(ObserveRequest(depth=False)).cameras) == {"exterior_1"}
+            fake_device.stall.clear()
         finally:
             core.robot.close()
     assert not fake_device.is_open, "closing the robot closes its cameras"
