@@ -8,6 +8,11 @@ services:
     environment:
       PIGEY_ROBOT_BACKEND: droid
       PIGEY_DROID_ADDRESS: tcp://${DROID_NUC_HOST:?set DROID_NUC_HOST in compose/.env}:4242
+      # The cameras (docs/cameras.md): a camera config inside the container, e.g. mount a folder with
+      # `volumes: ["./cameras:/etc/pigey/cameras:ro"]`, set PIGEY_CAMERA_CONFIG=/etc/pigey/cameras/cameras.yaml
+      # in compose/.env, and pass the devices (`devices: ["/dev/video0"]`, or USB access for RealSense/ZED).
+      # Empty: observations carry robot state only.
+      PIGEY_CAMERA_CONFIG: ${PIGEY_CAMERA_CONFIG:-}
 
   perception:
     environment:

@@ -406,7 +406,7 @@ def test_the_droid_backend_builds_with_a_camera_config_and_observes_its_cameras(
     monkeypatch.setitem(cameras_package.kinds.CAMERA_KINDS, "realsense", FakeRealSense)
     with FakeDroidServer() as nuc:
         monkeypatch.setenv("PIGEY_DROID_ADDRESS", nuc.address)
-        monkeypatch.setenv("PIGEY_CAMERA_CONFIG", str(rig_config(tmp_path, video)))
+        monkeypatch.setenv("PIGEY_CAMERA_CONFIG", str(rig_config(tmp_path, video, read_timeout_s=0.5)))
         core = build_droid(ServiceContext("robot_bridge", RuntimeConfig(), connections=None))  # type: ignore[arg-type]
         try:
             observation = core.observe(ObserveRequest(depth=True))

@@ -42,6 +42,7 @@ from .config import CameraConfig, CameraSpec, load_camera_config
 log = logging.getLogger("pigey.robot_bridge.cameras")
 
 _JOIN_S = 3.0
+_NOT_STARTED = "not opened yet"
 
 
 class Camera:
@@ -72,7 +73,7 @@ class Camera:
         self._latest: tuple[DeviceFrame, float] | None = None
         self._intrinsics: CameraIntrinsics | None = None
         self._undistort: tuple[np.ndarray, np.ndarray] | None = None
-        self._error: str | None = "not started"
+        self._error: str | None = _NOT_STARTED
         self._ended = False
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name=f"camera {self.name}", daemon=True)
@@ -191,6 +192,11 @@ class Camera:
         with self._cond:
             return self._error
 
+    def is_down(self) -> bool:
+        """It failed (opening, reading or ended) and has delivered nothing since; False while it is still starting."""
+        with self._cond:
+            return self._error not in (None, _NOT_STARTED)
+
     def close(self) -> None:
         self._stop.set()
         if self._thread.is_alive():
@@ -250,7 +256,7 @@ class CameraRig(CameraSource):
 
     def frames(self, names: list[str] | None, depth: bool) -> dict[str, CameraFrame]:
         """Fresh frames. Named cameras must all answer (else ``unavailable``); with ``names=None`` the
-        cameras that are down are left out (logged by their thread), and only none answering fails."""
+        cameras that are down are left out at once (logged by their thread), and only none answering fails."""
         strict = names is not None
         wanted = list(self.cameras) if names is None else list(names)
         unknown = [n for n in wanted if n not in self.cameras]
@@ -261,6 +267,9 @@ class CameraRig(CameraSource):
         failures: list[CameraUnavailable] = []
         for name in wanted:
             camera = self.cameras[name]
+            if not strict and camera.is_down():  # known down: do not make every observation wait for it
+                failures.append(CameraUnavailable(f"camera {name!r} is down ({camera.status()})"))
+                continue
             try:
                 out[name] = camera.frame_after(marks[name], depth, camera._clock() + camera.read_timeout_s)
             except CameraUnavailable as exc:
