@@ -67,7 +67,11 @@ def calibration(matrix: np.ndarray, mount: str = "base", **extra) -> dict:
 
 
 def rig_config(tmp_path: Path, video: Path, loop: bool = True, **top) -> Path:
-    """exterior_1: the recording (opencv, base-mounted); wrist: a realsense-kind camera (the fake device)."""
+    """exterior_1: the recording (opencv, base-mounted); wrist: a realsense-kind camera (the fake device).
+
+    Reads that succeed return at the next frame whatever the timeout, so the default is generous (a
+    loaded machine); tests of a failing read set a shorter one."""
+    top.setdefault("read_timeout_s", 3.0)
     (tmp_path / "wrist.calib.yaml").write_text(yaml.safe_dump(calibration(WRIST, "gripper", camera="wrist")))
     return write_config(
         tmp_path,
@@ -204,7 +208,7 @@ def test_opencv_replays_the_recorded_video_in_order_and_loops(rig):
 
 def test_opencv_video_without_loop_ends_as_unavailable_not_a_crash(tmp_path, video):
     rig = CameraRig.from_config(
-        load_camera_config(rig_config(tmp_path, video, loop=False, read_timeout_s=0.5)),
+        load_camera_config(rig_config(tmp_path, video, loop=False, read_timeout_s=1.5)),
         devices={"wrist": FakeDepthCamera()},
     )
     try:
@@ -229,6 +233,7 @@ def test_opencv_uses_calibrated_intrinsics_and_refuses_another_size(tmp_path, vi
                 "calibration": calibration(EXTERIOR, intrinsics=k, distortion=[0.01, 0, 0, 0, 0]),
             }
         },
+        read_timeout_s=3.0,
     )
     rig = CameraRig.from_config(load_camera_config(path))
     try:
@@ -245,7 +250,7 @@ def test_opencv_uses_calibrated_intrinsics_and_refuses_another_size(tmp_path, vi
                 "calibration": calibration(EXTERIOR, intrinsics={**k, "width": 640, "height": 480}),
             }
         },
-        read_timeout_s=0.5,
+        read_timeout_s=1.5,
     )
     rig = CameraRig.from_config(load_camera_config(path))
     try:
@@ -258,7 +263,7 @@ def test_opencv_uses_calibrated_intrinsics_and_refuses_another_size(tmp_path, vi
 # -- timeouts and drops -------------------------------------------------------------------------
 
 
-def fake_rig(tmp_path: Path, device: FakeDepthCamera, read_timeout_s: float = 0.3) -> CameraRig:
+def fake_rig(tmp_path: Path, device: FakeDepthCamera, read_timeout_s: float = 3.0) -> CameraRig:
     path = write_config(
         tmp_path,
         {"wrist": {"kind": "zed", "calibration": calibration(WRIST, "gripper")}},
@@ -270,14 +275,14 @@ def fake_rig(tmp_path: Path, device: FakeDepthCamera, read_timeout_s: float = 0.
 
 def test_a_stalled_camera_fails_the_read_after_its_timeout_instead_of_blocking(tmp_path):
     device = FakeDepthCamera()
-    rig = fake_rig(tmp_path, device)
+    rig = fake_rig(tmp_path, device, read_timeout_s=1.0)
     try:
         rig.frames(["wrist"], depth=True)
         device.stall.set()
         start = time.monotonic()
-        with pytest.raises(CameraUnavailable, match="'wrist' .*gave no frame within 0.3 s") as caught:
+        with pytest.raises(CameraUnavailable, match="'wrist' .*gave no frame within 1 s") as caught:
             rig.frames(["wrist"], depth=True)
-        assert 0.25 <= time.monotonic() - start < 3.0
+        assert 0.95 <= time.monotonic() - start < 5.0
         assert isinstance(caught.value, Unavailable) and caught.value.retryable  # an `unavailable` reply
         device.stall.clear()
         assert rig.frames(["wrist"], depth=True)["wrist"].depth is not None
@@ -288,7 +293,7 @@ def test_a_stalled_camera_fails_the_read_after_its_timeout_instead_of_blocking(t
 
 def test_a_camera_that_drops_is_reopened_and_reported_meanwhile(tmp_path, caplog):
     device = FakeDepthCamera(fail_opens=2, drop_after=3)
-    rig = fake_rig(tmp_path, device, read_timeout_s=2.0)
+    rig = fake_rig(tmp_path, device)
     try:
         deadline = time.monotonic() + 10.0
         while device.frames < 6 and time.monotonic() < deadline:
@@ -406,7 +411,7 @@ def test_the_droid_backend_builds_with_a_camera_config_and_observes_its_cameras(
     monkeypatch.setitem(cameras_package.kinds.CAMERA_KINDS, "realsense", FakeRealSense)
     with FakeDroidServer() as nuc:
         monkeypatch.setenv("PIGEY_DROID_ADDRESS", nuc.address)
-        monkeypatch.setenv("PIGEY_CAMERA_CONFIG", str(rig_config(tmp_path, video, read_timeout_s=0.5)))
+        monkeypatch.setenv("PIGEY_CAMERA_CONFIG", str(rig_config(tmp_path, video, read_timeout_s=1.5)))
         core = build_droid(ServiceContext("robot_bridge", RuntimeConfig(), connections=None))  # type: ignore[arg-type]
         try:
             observation = core.observe(ObserveRequest(depth=True))
