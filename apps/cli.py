@@ -156,6 +156,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         "condition": args.condition,
         "max_steps": args.max_steps,
         "trace_dir": args.trace_dir,
+        "rerun": args.rerun,
     }
     if args.task or args.task_file:
         if args.instruction:
@@ -215,6 +216,7 @@ def _cmd_eval_libero(args: argparse.Namespace) -> int:
         max_episodes=args.max_episodes,
         libero_python=Path(args.libero_python) if args.libero_python else DEFAULT_PYTHON,
         progress=not args.no_progress,
+        rerun=args.rerun,
     )
     results = run_libero_eval(config, options)
     if args.json:
@@ -243,6 +245,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         max_steps=args.max_steps,
         max_episodes=args.max_episodes,
         progress=not args.no_progress,
+        rerun=args.rerun,
     )
     results = run_eval(config, options)
     if args.json:
@@ -274,6 +277,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+_RERUN_HELP = "also write episode.rrd (a Rerun recording) in each trace folder; needs rerun-sdk [$PIGEY_RERUN]"
 _HTTP_PORT_HELP = "orchestrator: HTTP API and viewer port (default $PIGEY_HTTP_PORT or 8080; 0 = any free port)"
 
 
@@ -395,6 +399,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="pose randomisation seed [%(default)s]")
     p.add_argument("--max-steps", type=int, default=40, help="tool-call budget T_max [%(default)s]")
     p.add_argument("--trace-dir", default=defaults.trace_dir, help="where traces go [%(default)s]")
+    p.add_argument("--rerun", action="store_true", default=None, help=_RERUN_HELP)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_run)
@@ -434,6 +439,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-episodes", type=int, metavar="N", help="run at most N new episodes, then stop (resumable)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument("--json", action="store_true", help="print the results object as JSON")
+    p.add_argument("--rerun", action="store_true", default=None, help=_RERUN_HELP)
     p.add_argument(
         "--suite",
         choices=("probes", "libero-pro"),

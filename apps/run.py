@@ -34,6 +34,7 @@ from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.errors import OrchestratorError
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners.base import build_reasoner
+from services.orchestrator.rerun_recorder import require_rerun, rerun_enabled
 
 log = logging.getLogger("pigey.run")
 
@@ -51,6 +52,7 @@ class RunSpec:
     condition: str = "agentic"
     max_steps: int = 40
     trace_dir: str = "traces"
+    rerun: bool | None = None  # also write episode.rrd (a Rerun recording); None: PIGEY_RERUN
 
 
 def task_files() -> dict[str, Path]:
@@ -99,7 +101,8 @@ def check_scene(scene: str) -> None:
 
 def check_spec(spec: RunSpec) -> None:
     """Everything about ``spec`` that can be checked without a stack: the reasoner (name, keys), the scene,
-    seed and budget. Raises ConfigError saying what to change; ``pigey run``/``eval`` call it first."""
+    seed and budget, rerun-sdk when a recording is asked for. Raises ConfigError (RerunUnavailable) saying what
+    to change; ``pigey run``/``eval`` call it first."""
     if spec.seed < 0:
         raise ConfigError(f"--seed must be 0 or more, got {spec.seed}")
     if spec.max_steps < 1:
@@ -107,6 +110,8 @@ def check_spec(spec: RunSpec) -> None:
     if spec.scene is not None:
         check_scene(spec.scene)
     check_reasoner(spec.reasoner)
+    if rerun_enabled(spec.rerun):
+        require_rerun()  # rerun-sdk installed, before a stack boots
 
 
 def scene_spec(scene: str, instruction: str, **options: Any) -> RunSpec:
@@ -195,6 +200,7 @@ def run_episode(config: RuntimeConfig, spec: RunSpec) -> dict[str, Any]:
                 RemoteBackends.from_connections(connections),
                 spec.trace_dir,
                 EpisodeConfig(condition=spec.condition, max_steps=spec.max_steps),
+                rerun=spec.rerun,
             )
             result = episode.run()
             success = _evaluate(robot, spec.success_predicate) if simulated and spec.success_predicate else None

@@ -299,6 +299,12 @@ class OrchestratorSettings(_Group):
         None, "bearer token every /v1 route then requires", env="PIGEY_API_TOKEN", secret=True
     )
     trace_dir: str = setting("./traces", "where episode traces are written", env="PIGEY_TRACE_DIR")
+    rerun: bool = setting(
+        False,
+        "also write a Rerun recording, episode.rrd, in each episode's trace folder (needs rerun-sdk; "
+        "pigey run/eval --rerun sets it for one command)",
+        env="PIGEY_RERUN",
+    )
     reasoner: str = setting("offline", "reasoner for episodes that name none", env="PIGEY_REASONER")
     max_queued: int = setting(
         16, "episodes that may wait behind the running one (more get 429)", env="PIGEY_MAX_QUEUED", unit="episodes"

@@ -41,6 +41,7 @@ from pigey.settings import AppSettings, use_offline_knowledge
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners.base import build_reasoner
+from services.orchestrator.rerun_recorder import require_rerun, rerun_enabled
 
 from .runner import Progress, RunLog
 
@@ -76,6 +77,7 @@ class LiberoOptions:
     max_episodes: int | None = None
     libero_python: Path = DEFAULT_PYTHON
     progress: bool = True
+    rerun: bool | None = None  # an episode.rrd per episode; None: PIGEY_RERUN
 
     def validate(self) -> None:
         unknown = [s for s in self.suites if s.removeprefix("libero_") not in SUITES]
@@ -93,6 +95,8 @@ class LiberoOptions:
                 f"no LIBERO-PRO environment at {self.libero_python}: run scripts/setup.sh --libero "
                 "(or pass --libero-python)"
             )
+        if rerun_enabled(self.rerun):
+            require_rerun()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -174,6 +178,7 @@ def run_job(stack_config: RuntimeConfig, job: Job, options: LiberoOptions) -> di
             RemoteBackends.from_connections(connections),
             str(trace_dir),
             EpisodeConfig(condition=job.condition, max_steps=options.max_steps, rollout_steps=rollout_steps),
+            rerun=options.rerun,
         )
         result = episode.run().to_json()
         check = robot.call(robot_bridge.LIBERO_SUCCESS, Empty()).success

@@ -43,6 +43,7 @@ from pigey.runtime.config import RuntimeConfig
 from pigey.runtime.connections import ServiceConnections
 from pigey.settings import AppSettings
 from pigey.task.predicates import And, parse
+from services.orchestrator.rerun_recorder import require_rerun, rerun_enabled
 
 from .report import summarise, write_results
 from .scoring import SYSTEM, classify_failure, is_success, read_tool_results
@@ -69,6 +70,7 @@ class EvalOptions:
     max_steps: int = 40
     max_episodes: int | None = None
     progress: bool = True
+    rerun: bool | None = None  # an episode.rrd per episode; None: PIGEY_RERUN
 
     def validate(self) -> None:
         unknown = [c for c in self.conditions if c not in CONDITIONS]
@@ -83,6 +85,8 @@ class EvalOptions:
         if self.max_episodes is not None and self.max_episodes < 0:
             raise ConfigError(f"--max-episodes must be 0 or more, got {self.max_episodes}")
         check_reasoner(self.reasoner)  # names and API keys: before any stack starts (run_eval selects tasks next)
+        if rerun_enabled(self.rerun):
+            require_rerun()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -237,6 +241,7 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
         condition=job.condition,
         max_steps=options.max_steps,
         trace_dir=str(Path(options.out) / "traces" / task.id / job.condition),
+        rerun=options.rerun,
     )
     started = time.monotonic()
     try:

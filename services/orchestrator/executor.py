@@ -19,6 +19,7 @@ from .backends import Backends
 from .errors import OrchestratorError
 from .memory import EpisodeMemory
 from .tools import ToolCall, ToolResult
+from .trace import StepMessages
 
 DEFAULT_ROLLOUT_STEPS = 300
 HELD_NEAR_GRIPPER_M = 0.12  # a detection this close to the tool centre point while grasped is the held object
@@ -62,9 +63,11 @@ class ToolExecutor:
         self.rollout_steps = rollout_steps
         self.latest_detections: list = []  # Detection messages of the newest Perceive
         self.rollout_frames: dict[str, np.ndarray] = {}  # frames of the newest VLARollout (for the video)
+        self.messages = StepMessages()  # the typed replies of the newest call (for trace sinks)
 
     def run(self, call: ToolCall, step: int) -> ToolResult:
         t0 = time.monotonic()
+        self.messages = StepMessages()
         handler = getattr(self, f"_{call.name.lower()}")
         try:
             result = handler(call, step)
@@ -82,6 +85,7 @@ class ToolExecutor:
     def _perceive(self, call: ToolCall, step: int) -> ToolResult:
         reply = self.backends.perceive()
         self.latest_detections = list(reply.detections)
+        self.messages = StepMessages(observation=reply.observation, detections=self.latest_detections)
         detections = [detection_json(d) for d in reply.detections]
         self.memory.record_detections(detections, step)
         state = robot_state_json(reply.observation)
@@ -117,6 +121,7 @@ class ToolExecutor:
     def _vlarollout(self, call: ToolCall, step: int) -> ToolResult:
         reply = self.backends.rollout(call.args["subgoal"], self.rollout_steps)
         self.rollout_frames = dict(reply.frames)
+        self.messages = StepMessages(observation=reply.observation)
         state = robot_state_json(reply.observation)
         self._sense(state["is_grasped"])
         self.memory.pick_failures.clear()  # bidirectional fallback: TAMP may try again on a fresh scene
@@ -188,6 +193,7 @@ class ToolExecutor:
 
     def _action(self, reply: tp.ActionResult) -> ToolResult:
         self._sense(reply.is_grasped)
+        self.messages = StepMessages(trajectory=reply.trajectory)
         failure = reply.failure.value if reply.failure is not None else None
         return ToolResult(
             ok=reply.success,

@@ -35,6 +35,7 @@ from .errors import ReasonerError, ToolArgumentError
 from .executor import BackendDown, ToolExecutor
 from .memory import EpisodeMemory
 from .reasoners.base import Decision, Reasoner, TurnView
+from .rerun_recorder import RRD_NAME, RerunRecorder, rerun_enabled
 from .rules import apply_grasp_sensor, check
 from .tools import TOOLS, ToolCall, ToolResult, validate
 from .trace import TraceWriteError, TraceWriter
@@ -91,7 +92,10 @@ class Episode:
         *,
         episode_id: str | None = None,
         listener: Listener | None = None,
+        rerun: bool | None = None,
     ) -> None:
+        """``rerun``: also write ``episode.rrd`` in the trace folder (:mod:`.rerun_recorder`); None: ``PIGEY_RERUN``.
+        Raises :class:`~.rerun_recorder.RerunUnavailable` when it is asked for and ``rerun-sdk`` is missing."""
         self.instruction = instruction
         self.reasoner = reasoner
         self.backends = backends
@@ -100,6 +104,12 @@ class Episode:
             raise ValueError(f"unknown condition {self.config.condition!r}; use one of {', '.join(CONDITIONS)}")
         self.id = episode_id or time.strftime("%Y%m%d-%H%M%S-") + uuid.uuid4().hex[:6]
         self.trace = TraceWriter(trace_root, self.id)
+        if rerun_enabled(rerun):
+            try:
+                self.trace.add_sink(RerunRecorder(self.trace.dir / RRD_NAME, self.id))
+            except BaseException:
+                self.trace.close()
+                raise
         self.memory = EpisodeMemory(instruction)
         self.executor = ToolExecutor(backends, self.memory, self.config.rollout_steps)
         self.listener = listener
@@ -243,6 +253,7 @@ class Episode:
         """Validate, check the rules, run, record. Raises _Stop when the episode ends."""
         self._check_cancel()
         t0 = time.monotonic()
+        ran = False  # the executor ran the call (not refused)
         try:
             call = validate(call)
             violation = check(call, self.memory) if enforce_rules else None
@@ -254,9 +265,12 @@ class Episode:
                 result = ToolResult(ok=False, rule_violated=violation.rule, message=violation.message)
             else:
                 result = apply_grasp_sensor(call, self.executor.run(call, self.step + 1))
+                ran = True
         self.step += 1
         self.memory.record_action(self.step, call.name, call.args, result.ok, result.failure or result.rule_violated)
         files = self.trace.images(self.step, result.images) if result.images else []
+        if ran:
+            self.trace.messages(self.step, self.executor.messages)
         if result.images:
             self.images = {**self.images, **result.images} if call.name != "Perceive" else dict(result.images)
             self.trace.video_frame(self.images)

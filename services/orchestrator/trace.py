@@ -16,11 +16,19 @@
 A write that fails (disk full, folder removed) raises :class:`TraceWriteError` naming the file: an
 image OpenCV could not write is an error, never a silently missing file. :meth:`TraceWriter.close`
 releases every handle and is safe to call on any path, any number of times.
+
+Sinks (:class:`TraceSink`, attached with :meth:`TraceWriter.add_sink`) see what the writer sees, as
+it sees it: every event record, each step's images and rollout frames, and the typed messages of a
+tool call (:meth:`TraceWriter.messages`: observation, detections, trajectory, which the trace files
+keep only as JSON summaries). A sink is a recording beside the trace (the Rerun ``episode.rrd`` of
+:mod:`.rerun_recorder`): one that raises is logged and detached, and the episode goes on.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import logging
 import os
 import threading
 import time
@@ -30,6 +38,8 @@ from typing import Any
 import numpy as np
 
 from .errors import OrchestratorError
+
+log = logging.getLogger("pigey.orchestrator.trace")
 
 VIDEO_HEIGHT = 240
 VIDEO_FPS = 15.0  # DROID's control rate: a rollout's frames play in real time
@@ -51,6 +61,45 @@ def json_default(value: Any) -> Any:
     return str(value)
 
 
+class TraceSink:
+    """Something that records an episode beside its trace, fed by :class:`TraceWriter` as it writes.
+
+    Every method is optional (the defaults do nothing) and is called on the episode's thread, after
+    the writer's own file for it is written. ``step`` is the tool call's number (1 = the first
+    call). Arrays are the caller's: a sink copies what it keeps. :meth:`close` comes once, last.
+    """
+
+    def on_event(self, record: dict[str, Any]) -> None:
+        """An ``events.jsonl`` record as written: ``t`` (Unix seconds), ``kind`` and its fields."""
+
+    def on_images(self, step: int, images: dict[str, np.ndarray]) -> None:
+        """The images step ``step`` returned, name -> (H, W, 3) uint8 RGB (2-D arrays are skipped)."""
+
+    def on_rollout_frames(self, frames: dict[str, np.ndarray]) -> None:
+        """The frames of the VLA rollout that just ended, camera -> (T, H, W, 3) uint8 RGB."""
+
+    def on_messages(self, step: int, messages: StepMessages) -> None:
+        """The typed replies of step ``step`` (see :meth:`TraceWriter.messages`)."""
+
+    def close(self) -> None:
+        """The episode's trace is complete (or abandoned): flush and release everything."""
+
+
+@dataclasses.dataclass
+class StepMessages:
+    """The typed messages one tool call produced, for sinks: each None (or empty) when the call had none.
+
+    ``observation``: a ``pigey_protocol`` ``Observation`` (cameras with intrinsics and extrinsics,
+    robot state: joint positions in radians); ``detections``: perception ``Detection`` messages
+    (base frame, metres; per-camera pixel boxes; surface points); ``trajectory``: the TAMP
+    ``Trajectory`` the arm executed (times in s, (N, 7) joint positions in rad).
+    """
+
+    observation: Any = None
+    detections: list[Any] = dataclasses.field(default_factory=list)
+    trajectory: Any = None
+
+
 class TraceWriter:
     def __init__(self, root: Path | str, episode_id: str) -> None:
         self.dir = Path(root) / episode_id
@@ -60,6 +109,45 @@ class TraceWriter:
         self._video_size: tuple[int, int] | None = None
         self._lock = threading.Lock()
         self.frames_written = 0
+        self._sinks: list[TraceSink] = []
+
+    # -- sinks --------------------------------------------------------------------------------------
+
+    def add_sink(self, sink: TraceSink) -> None:
+        """Feed ``sink`` everything written from now on; it is closed with the writer."""
+        self._sinks.append(sink)
+
+    @property
+    def sinks(self) -> tuple[TraceSink, ...]:
+        """The attached sinks (a failed one is detached)."""
+        return tuple(self._sinks)
+
+    def _notify(self, method: str, *args: Any) -> None:
+        for sink in list(self._sinks):
+            try:
+                getattr(sink, method)(*args)
+            except Exception as exc:  # noqa: BLE001 - a recording beside the trace must not end the episode
+                log.warning("trace sink %s failed in %s and is detached: %s", type(sink).__name__, method, exc)
+                self._detach(sink)
+
+    def _detach(self, sink: TraceSink) -> None:
+        if sink in self._sinks:
+            self._sinks.remove(sink)
+        try:
+            sink.close()
+        except Exception as exc:  # noqa: BLE001 - closing a failed sink may fail too
+            log.warning("trace sink %s failed to close: %s", type(sink).__name__, exc)
+
+    def _close_sinks(self) -> None:
+        for sink in list(self._sinks):
+            self._detach(sink)
+
+    def messages(self, step: int, messages: StepMessages) -> None:
+        """Hand step ``step``'s typed replies to the sinks; nothing is written to the trace folder."""
+        if self._sinks:
+            self._notify("on_messages", step, messages)
+
+    # -- files --------------------------------------------------------------------------------------
 
     def event(self, kind: str, **fields: Any) -> dict[str, Any]:
         record = {"t": round(time.time(), 3), "kind": kind, **fields}
@@ -69,9 +157,17 @@ class TraceWriter:
                 self._events.flush()
             except (OSError, ValueError) as exc:  # ValueError: the file is closed
                 raise TraceWriteError(f"could not append to {self.dir / 'events.jsonl'}: {exc}") from None
+        if self._sinks:
+            self._notify("on_event", record)
         return record
 
     def images(self, step: int, images: dict[str, np.ndarray]) -> list[str]:
+        paths = self._write_images(step, images)
+        if self._sinks:
+            self._notify("on_images", step, images)
+        return paths
+
+    def _write_images(self, step: int, images: dict[str, np.ndarray]) -> list[str]:
         import cv2  # start-up cost: OpenCV loads only when a trace writes images
 
         paths = []
@@ -104,6 +200,8 @@ class TraceWriter:
             frames[n] for n in ("exterior_1", "exterior_image_1_left", "wrist", "wrist_image_left") if n in frames
         ]
         streams = streams or list(frames.values())
+        if self._sinks and streams:
+            self._notify("on_rollout_frames", frames)
         if not streams:
             return
         for t in range(0, min(len(s) for s in streams), every):
@@ -131,7 +229,8 @@ class TraceWriter:
         self._atomic_json("result.json", result)
 
     def close(self) -> None:
-        """Release the events file and the video, whatever happened before (idempotent)."""
+        """Release the events file, the video and the sinks, whatever happened before (idempotent)."""
+        self._close_sinks()
         with self._lock:
             if self._video is not None:
                 self._video.close()
@@ -142,6 +241,7 @@ class TraceWriter:
         """Write ``result.json`` (unless None: already written by :meth:`result`) and release the files."""
         if result is not None:
             self._atomic_json("result.json", result)
+        self._close_sinks()
         with self._lock:
             if self._video is not None:
                 self._video.close()
