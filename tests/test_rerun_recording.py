@@ -14,15 +14,18 @@ from collections import defaultdict
 from importlib.util import find_spec
 from pathlib import Path
 
+import msgspec
 import numpy as np
 import pytest
 import zenoh
 from fakes.fake_backends import GRIPPER_AT, FakeBackends
 
 from apps.cli import build_parser, main
+from pigey.errors import ConfigError
 from services.orchestrator import rerun_recorder
 from services.orchestrator.loop import Episode
 from services.orchestrator.reasoners.scripted import ScriptedReasoner
+from services.orchestrator.service import HttpSettings
 from services.orchestrator.trace import TraceSink
 
 needs_rerun = pytest.mark.skipif(
@@ -147,6 +150,27 @@ def test_pigey_rerun_records_an_episode_on_fake_backends(tmp_path, monkeypatch):
     assert not recorded.trace.sinks  # closed with the trace
 
 
+class FilmingBackends(FakeBackends):
+    def rollout(self, subgoal, max_steps):
+        reply = super().rollout(subgoal, max_steps)
+        frames = {
+            "exterior_image_1_left": np.zeros((7, 24, 32, 3), np.uint8),
+            "wrist_image_left": np.zeros((7, 24, 32, 3), np.uint8),
+        }
+        return msgspec.structs.replace(reply, frames=frames, steps=7)
+
+
+@needs_rerun
+def test_every_vla_rollout_frame_is_recorded_on_its_own_timeline(tmp_path, monkeypatch):
+    script = ["Perceive", ("VLARollout", {"subgoal": "put the cup in the basket"}), "Perceive", "Done"]
+    ep = Episode("put the cup in the basket", ScriptedReasoner(script), FilmingBackends(), tmp_path, rerun=True)
+    assert ep.run().final_status == "done"
+    data = read_rrd(ep.trace.dir / "episode.rrd")
+    for camera in ("exterior_image_1_left", "wrist_image_left"):
+        assert [r["step"] for r in data[f"/vla/{camera}"]["EncodedImage"]] == [2] * 7
+    assert [r["step"] for r in data["/robot/joints/joint3"]["Scalars"]] == [1, 2, 3]  # the rollout's observation too
+
+
 @needs_rerun
 def test_a_process_killed_mid_episode_leaves_every_finished_call_in_the_rrd(tmp_path):
     child = textwrap.dedent(
@@ -217,6 +241,9 @@ def test_rerun_flag_on_run_and_eval_and_one_line_when_rerun_sdk_is_missing(monke
     monkeypatch.setenv("PIGEY_RERUN", "1")
     with pytest.raises(rerun_recorder.RerunUnavailable):
         episode(tmp_path / "episode")
+    with pytest.raises(ConfigError, match="needs the rerun-sdk package"):  # the orchestrator service, at start-up
+        HttpSettings.load({"PIGEY_RERUN": "1"})
+    assert HttpSettings.load({"PIGEY_RERUN": "0"}).port == 8080
     monkeypatch.setenv("PIGEY_RERUN", "maybe")
-    with pytest.raises(Exception, match="PIGEY_RERUN='maybe': use 1 or 0"):
+    with pytest.raises(ConfigError, match="PIGEY_RERUN='maybe': use 1 or 0"):
         rerun_recorder.rerun_enabled()

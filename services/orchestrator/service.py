@@ -35,6 +35,7 @@ from .episodes import EpisodeManager, EpisodeRequest
 from .errors import OrchestratorError
 from .http_api import HttpServer, check_bind, create_app
 from .reasoners.base import REASONERS
+from .rerun_recorder import RerunUnavailable, require_rerun
 
 log = logging.getLogger("pigey.orchestrator")
 
@@ -76,6 +77,11 @@ class HttpSettings:
             raise ConfigError(f"PIGEY_REASONER={reasoner!r} is not a reasoner.{hint} Known: {', '.join(REASONERS)}")
         if env.max_queued < 1:
             raise ConfigError("PIGEY_MAX_QUEUED must be at least 1")
+        if env.rerun:
+            try:
+                require_rerun()  # at start-up, not at the first episode
+            except RerunUnavailable as exc:
+                raise ConfigError(str(exc)) from None
         if env.http_max_connections < 1 or env.http_header_timeout_s <= 0 or env.http_keepalive_s < 1:
             raise ConfigError(
                 "PIGEY_HTTP_MAX_CONNECTIONS, PIGEY_HTTP_HEADER_TIMEOUT_S and PIGEY_HTTP_KEEPALIVE_S must be positive"
