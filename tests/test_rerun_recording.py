@@ -117,7 +117,11 @@ def test_pigey_run_rerun_records_images_boxes_joints_plans_and_sentences_on_one_
     assert ends[0].startswith("episode start") and ends[-1].startswith("episode end: done")
     # Rerun's own checker loads and interprets the file
     verify = subprocess.run(
-        [sys.executable, "-m", "rerun", "rrd", "verify", str(rrd)], capture_output=True, text=True, timeout=120
+        [sys.executable, "-m", "rerun", "rrd", "verify", str(rrd)],
+        env={**os.environ, "CI": "1"},  # the rerun CLI keeps its usage analytics off in CI
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert verify.returncode == 0, verify.stderr[-2000:]
 
