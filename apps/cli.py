@@ -16,7 +16,7 @@ import sys
 import threading
 from collections.abc import Callable
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 from pigey_protocol.errors import PigeyProtocolError
 from pigey_protocol.services import SERVICES
@@ -26,6 +26,9 @@ from pigey.errors import ConfigError, PigeyError
 from pigey.runtime.config import DEFAULT_ROUTER_ENDPOINT, add_runtime_arguments, load_config
 from pigey.runtime.logs import setup_logging
 from pigey.runtime.registry import choose
+
+if TYPE_CHECKING:
+    from .eval.executors import Executor
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
@@ -230,6 +233,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     from .eval import EvalOptions, run_eval
     from .eval.report import CONDITION_TITLES, column_order
 
+    executor = _eval_executor(args)
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="eval")
     options = EvalOptions(
@@ -243,6 +247,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         max_steps=args.max_steps,
         max_episodes=args.max_episodes,
         progress=not args.no_progress,
+        executor=executor,
     )
     results = run_eval(config, options)
     if args.json:
@@ -257,6 +262,33 @@ def _cmd_eval(args: argparse.Namespace) -> int:
             )
         print(f"results: {Path(args.out) / 'results.md'}  {Path(args.out) / 'results.json'}")
     return EXIT_OK if results["complete"] else EXIT_FAILED
+
+
+def _eval_executor(args: argparse.Namespace) -> Executor:
+    """``--ray`` and its options as an executor (``local`` without ``--ray``)."""
+    from .eval.executors import EXECUTORS
+
+    ray_flags = {
+        "--ray-cpus-per-worker": args.ray_cpus_per_worker,
+        "--ray-gpus-per-worker": args.ray_gpus_per_worker,
+        "--ray-router": args.ray_router,
+        "--ray-router-listen": args.ray_router_listen,
+    }
+    if args.ray is None:
+        given = [flag for flag, value in ray_flags.items() if value is not None]
+        if given:
+            raise ConfigError(f"{', '.join(given)} needs --ray ADDRESS (auto for a local cluster)")
+        return EXECUTORS["local"]()
+    if args.suite != "probes":
+        raise ConfigError(f"--ray runs the probe suite only for now; --suite {args.suite} runs with --workers")
+    fields = {
+        "address": args.ray,
+        "cpus_per_worker": args.ray_cpus_per_worker,
+        "gpus_per_worker": args.ray_gpus_per_worker,
+        "router": args.ray_router,
+        "router_listen": args.ray_router_listen,
+    }
+    return EXECUTORS["ray"](**{k: v for k, v in fields.items() if v is not None})
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
@@ -430,6 +462,32 @@ def build_parser() -> argparse.ArgumentParser:
         help="offline, anthropic, openai [%(default)s]",
     )
     p.add_argument("--workers", type=int, default=1, help="parallel simulated stacks, one namespace each [%(default)s]")
+    p.add_argument(
+        "--ray",
+        metavar="ADDRESS",
+        help="run each worker's stack as a Ray actor: auto (ray.init(): RAY_ADDRESS, a `ray start` cluster "
+        "here, else a new local one), local, HOST:PORT or ray://HOST:PORT (docs/eval.md)",
+    )
+    p.add_argument(
+        "--ray-cpus-per-worker", type=float, metavar="N", help="--ray: CPUs each worker's actor reserves [1]"
+    )
+    p.add_argument(
+        "--ray-gpus-per-worker",
+        type=float,
+        metavar="N",
+        help="--ray: GPUs each worker's actor reserves; 1 = one VLA server per GPU [0]",
+    )
+    p.add_argument(
+        "--ray-router",
+        choices=("per-worker", "shared"),
+        help="--ray: a zenoh router per worker on its node's loopback, or one shared router in this process "
+        "[per-worker]",
+    )
+    p.add_argument(
+        "--ray-router-listen",
+        metavar="ENDPOINT",
+        help="--ray-router shared: where the router listens, reachable from every node [tcp/0.0.0.0:<free port>]",
+    )
     p.add_argument("--max-steps", type=int, default=40, help="tool-call budget T_max [%(default)s]")
     p.add_argument("--max-episodes", type=int, metavar="N", help="run at most N new episodes, then stop (resumable)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")

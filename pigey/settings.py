@@ -541,6 +541,23 @@ def use_headless_gl() -> str:
     return os.environ.setdefault("MUJOCO_GL", "egl")
 
 
+def forwarded_env(env: Mapping[str, str] | None = None) -> dict[str, str]:
+    """The settings variables set in ``env`` (None: this process) that a worker on another machine
+    takes from its driver (``pigey eval --ray``): every group but ``runtime`` (a worker's
+    namespace, router and endpoints are its own) and no secret (API keys stay in each node's own
+    environment rather than travel in the cluster's job description)."""
+    env = os.environ if env is None else env
+    out = {}
+    for group_name, cls in GROUPS.items():
+        if group_name == "runtime":
+            continue
+        for info in cls.model_fields.values():
+            var = str(info.validation_alias)
+            if var in env and not (info.json_schema_extra or {}).get("secret"):
+                out[var] = env[var]
+    return out
+
+
 def subprocess_env(**overrides: str) -> dict[str, str]:
     """The process environment plus ``overrides``, for a child process."""
     return {**os.environ, **overrides}

@@ -12,9 +12,10 @@ there for the same reasoner and the same task file contents (a changed file is r
 cut off by an interrupt is not written, so it runs again.
 
 Workers: ``workers=1`` uses the running stack when one is live in the configured namespace, else
-starts an embedded one (as ``pigey run`` does). ``workers=N>1`` starts one zenoh router and N
-full backend stacks, each in its own ``PIGEY_NAMESPACE``; each worker runs its episodes one after
-another.
+starts an embedded one (as ``pigey run`` does). ``workers=N>1`` starts N full backend stacks, each
+in its own ``PIGEY_NAMESPACE``; each worker runs its episodes one after another. Where the stacks
+run is ``options.executor`` (:mod:`.executors`): child processes behind one local router, or Ray
+actors across a cluster (``--ray``); the records and results files are the same either way.
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ from typing import Any, TextIO
 
 from pigey_protocol.messages.robot_bridge import EvaluateRequest
 from pigey_protocol.services import robot_bridge
-from pigey_protocol.testing import free_port, private_namespace
+from pigey_protocol.testing import private_namespace
 
 from apps.run import BACKEND_SERVICES, RunSpec, backend_stack, check_reasoner, run_episode
 from apps.up import LocalStack
@@ -44,6 +45,7 @@ from pigey.runtime.connections import ServiceConnections
 from pigey.settings import AppSettings
 from pigey.task.predicates import And, parse
 
+from .executors import Executor, LocalExecutor, Recipe, Worker
 from .report import summarise, write_results
 from .scoring import SYSTEM, classify_failure, is_success, read_tool_results
 from .suite import EvalTask, select_tasks
@@ -51,7 +53,6 @@ from .suite import EvalTask, select_tasks
 log = logging.getLogger("apps.eval")
 
 CONDITIONS = ("agentic", "direct", "open_loop")
-STACK_START_TIMEOUT_S = 300.0
 
 
 @dataclasses.dataclass
@@ -69,6 +70,7 @@ class EvalOptions:
     max_steps: int = 40
     max_episodes: int | None = None
     progress: bool = True
+    executor: Executor = LocalExecutor()  # where the workers run (executors.EXECUTORS)
 
     def validate(self) -> None:
         unknown = [c for c in self.conditions if c not in CONDITIONS]
@@ -83,6 +85,7 @@ class EvalOptions:
         if self.max_episodes is not None and self.max_episodes < 0:
             raise ConfigError(f"--max-episodes must be 0 or more, got {self.max_episodes}")
         check_reasoner(self.reasoner)  # names and API keys: before any stack starts (run_eval selects tasks next)
+        self.executor.check()  # e.g. --ray without Ray installed
 
 
 @dataclasses.dataclass(frozen=True)
@@ -182,35 +185,32 @@ class Progress:
             self.stream.flush()
 
 
-@contextlib.contextmanager
-def worker_stacks(config: RuntimeConfig, workers: int) -> Iterator[list[RuntimeConfig]]:
-    """One stack configuration per worker (see the module docstring)."""
-    if workers == 1:
-        with backend_stack(config) as stack_config, _quiet("pigey.run"):
-            yield [stack_config]
-        return
-    router = f"tcp/127.0.0.1:{free_port()}"
-    child_log = AppSettings.from_env().run_child_log
-    log.info("starting a router on %s and %d stacks", router, workers)
-    with contextlib.ExitStack() as stacks:  # exits in reverse: the router-owning stack 0 stops last
-        started = []
-        for i in range(workers):
-            cfg = dataclasses.replace(config, namespace=private_namespace(f"eval{i}"), log_level=child_log)
-            started.append(
-                stacks.enter_context(
-                    LocalStack(
-                        cfg,
-                        BACKEND_SERVICES,
-                        router_listen=router,
-                        start_router=i == 0,
-                        extra_env={"PIGEY_VLA_WS_PORT": "0"},  # no openpi websocket: N stacks would share a port
-                    )
-                )
-            )
-        for stack in started:
-            stack.wait_live(STACK_START_TIMEOUT_S)
-        with _quiet("pigey.run"):
-            yield [stack.config for stack in started]
+@dataclasses.dataclass(frozen=True)
+class ProbeRecipe(Recipe):
+    """A probe-suite worker: the simulated backend stack in its own namespace, episodes by :func:`run_job`."""
+
+    options: EvalOptions
+
+    def stack(self, config: RuntimeConfig, index: int, router: str, *, start_router: bool) -> LocalStack:
+        cfg = dataclasses.replace(
+            config, namespace=private_namespace(f"eval{index}"), log_level=AppSettings.from_env().run_child_log
+        )
+        return LocalStack(
+            cfg,
+            BACKEND_SERVICES,
+            router_listen=router,
+            start_router=start_router,
+            extra_env={"PIGEY_VLA_WS_PORT": "0"},  # no openpi websocket: N stacks would share a port
+        )
+
+    def run(self, stack_config: RuntimeConfig, connections: ServiceConnections, job: Any) -> dict[str, Any]:
+        return run_job(stack_config, connections.client(robot_bridge.SPEC), job, self.options)
+
+    def check_worker(self) -> None:
+        check_reasoner(self.options.reasoner)
+
+    def solo(self, config: RuntimeConfig) -> contextlib.AbstractContextManager[RuntimeConfig]:
+        return backend_stack(config)  # the running stack when one is live, else an embedded one
 
 
 @contextlib.contextmanager
@@ -330,19 +330,15 @@ class _Budget:
 
 
 def _work(
-    stack_config: RuntimeConfig,
+    worker: Worker,
     jobs: queue.Queue[Job],
     runs: RunLog,
     progress: Progress,
     budget: _Budget,
     stop: threading.Event,
-    options: EvalOptions,
     errors: list[BaseException],
 ) -> None:
-
-    connections = ServiceConnections(stack_config)
     try:
-        robot = connections.client(robot_bridge.SPEC)
         while not stop.is_set():
             try:
                 job = jobs.get_nowait()
@@ -350,7 +346,7 @@ def _work(
                 return
             if not budget.take():
                 return
-            record = run_job(stack_config, robot, job, options)
+            record = worker.run(job)
             if stop.is_set() and record["failure_mode"] == SYSTEM:
                 return  # cut off by the interrupt: not recorded, so a rerun runs it again
             runs.append(record)
@@ -358,8 +354,6 @@ def _work(
     except BaseException as exc:  # noqa: BLE001 - reported by the main thread
         errors.append(exc)
         stop.set()
-    finally:
-        connections.close()
 
 
 def run_eval(config: RuntimeConfig, options: EvalOptions) -> dict[str, Any]:
@@ -393,15 +387,15 @@ def run_eval(config: RuntimeConfig, options: EvalOptions) -> dict[str, Any]:
         errors: list[BaseException] = []
         budget = _Budget(options.max_episodes)
         workers = min(options.workers, total)
-        with worker_stacks(config, workers) as configs:
+        with options.executor.workers(config, ProbeRecipe(options), workers) as live, _quiet("pigey.run"):
             threads = [
                 threading.Thread(
                     target=_work,
-                    args=(cfg, jobs, runs, progress, budget, stop, options, errors),
-                    name=f"eval-worker-{i}",
+                    args=(worker, jobs, runs, progress, budget, stop, errors),
+                    name=f"eval-{worker.name}",
                     daemon=True,
                 )
-                for i, cfg in enumerate(configs)
+                for worker in live
             ]
             for t in threads:
                 t.start()
