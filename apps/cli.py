@@ -228,12 +228,12 @@ def _cmd_eval_libero(args: argparse.Namespace) -> int:
 
 
 def _cmd_eval(args: argparse.Namespace) -> int:
+    executor = _eval_executor(args)
     if args.suite == "libero-pro":
         return _cmd_eval_libero(args)
     from .eval import EvalOptions, run_eval
     from .eval.report import CONDITION_TITLES, column_order
 
-    executor = _eval_executor(args)
     config = load_config(args)
     setup_logging(config.log_level, config.log_format, service="eval")
     options = EvalOptions(
@@ -466,7 +466,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--ray",
         metavar="ADDRESS",
         help="run each worker's stack as a Ray actor: auto (ray.init(): RAY_ADDRESS, a `ray start` cluster "
-        "here, else a new local one), local, HOST:PORT or ray://HOST:PORT (docs/eval.md)",
+        "here, else a new local one), local, or a head's HOST:PORT (docs/ray.md)",
     )
     p.add_argument(
         "--ray-cpus-per-worker", type=float, metavar="N", help="--ray: CPUs each worker's actor reserves [1]"

@@ -198,12 +198,11 @@ class _RayWorker(Worker):
 
 @dataclasses.dataclass(frozen=True)
 class RayExecutor(Executor):
-    """One Ray actor per worker; each starts its worker's stack on its node (see docs/eval.md,
-    "Ray").
+    """One Ray actor per worker; each starts its worker's stack on its node (docs/ray.md).
 
     ``address``: ``auto`` (``ray.init()``: ``RAY_ADDRESS``, else a cluster ``ray start`` runs on
     this machine, else a new local one), ``local`` (always a new local cluster), or a cluster's
-    ``HOST:PORT`` / ``ray://HOST:PORT``. When Ray is already initialised in this process (a test,
+    ``HOST:PORT`` (the head's GCS address). When Ray is already initialised in this process (a test,
     a notebook) that connection is used and left open. ``cpus_per_worker`` / ``gpus_per_worker``:
     each actor's resource request (``gpus_per_worker=1``: one VLA server per GPU; Ray sets
     ``CUDA_VISIBLE_DEVICES`` and the stack's services inherit it). ``router``: ``per-worker``
@@ -227,7 +226,12 @@ class RayExecutor(Executor):
         if self.cpus_per_worker < 0 or self.gpus_per_worker < 0:
             raise ConfigError("--ray-cpus-per-worker and --ray-gpus-per-worker must be 0 or more")
         if not self.address.strip():
-            raise ConfigError("--ray needs an address: auto, local, HOST:PORT or ray://HOST:PORT")
+            raise ConfigError("--ray needs an address: auto, local or the head's HOST:PORT")
+        if self.address.startswith("ray://"):
+            raise ConfigError(
+                "--ray ray://…: Ray Client needs ray[client], which is not installed; give the head's HOST:PORT "
+                "(run pigey eval on a cluster node)"
+            )
         _import_ray()
 
     @contextlib.contextmanager
@@ -259,9 +263,10 @@ class RayExecutor(Executor):
                     f"{count} Ray worker stacks did not start within {STACK_START_TIMEOUT_S + 60:.0f} s: does the "
                     "cluster have the resources (ray status) and this repository and its .venv on every node?"
                 ) from None
-            except ray.exceptions.RayTaskError as exc:
+            except ray.exceptions.RayError as exc:  # a stack that raised, or an actor that died starting
+                cause = exc.cause if isinstance(exc, ray.exceptions.RayTaskError) and exc.cause else exc
                 raise PigeyError(
-                    f"a Ray worker's stack did not start: {one_line(exc.cause or exc)} (a worker reads secrets such as "
+                    f"a Ray worker's stack did not start: {one_line(cause)} (a worker reads secrets such as "
                     "API keys from its node's environment: set them where `ray start` runs)"
                 ) from None
             for i, w in enumerate(where):
