@@ -23,6 +23,7 @@ from apps.cli import main
 from apps.eval import EvalOptions, run_eval
 from apps.eval.executors import EXECUTORS, LocalExecutor, RayExecutor
 from pigey.runtime.config import load_config
+from pigey.settings import forwarded_env
 
 REPO = Path(__file__).resolve().parents[1]
 OUTCOME = ("success", "final_status", "predicate_holds", "failure_mode", "perturbations_fired")
@@ -86,6 +87,24 @@ def test_bad_ray_flags_are_one_line_and_exit_2(argv, message, capsys, tmp_path):
     assert not (tmp_path / "eval").exists()
 
 
+def test_the_driver_forwards_its_settings_but_no_secret_and_no_connection_setting():
+    env = {
+        "PIGEY_VLA_BACKEND": "torch",
+        "PIGEY_ROBOT_LEASE_TTL_S": "5",
+        "PIGEY_RUN_CHILD_LOG": "info",
+        "ANTHROPIC_API_KEY": "sk-secret",
+        "PIGEY_OPENPI_API_KEY": "k",
+        "PIGEY_NAMESPACE": "driver-ns",
+        "PIGEY_ZENOH_CONNECT": "tcp/127.0.0.1:7447",
+        "HOME": "/root",
+    }
+    assert forwarded_env(env) == {
+        "PIGEY_VLA_BACKEND": "torch",
+        "PIGEY_ROBOT_LEASE_TTL_S": "5",
+        "PIGEY_RUN_CHILD_LOG": "info",
+    }
+
+
 def test_a_gpu_request_the_cluster_cannot_meet_is_refused_before_any_actor(ray_cluster, tmp_path):
     options = EvalOptions(
         tasks="PP3",
@@ -102,7 +121,13 @@ def test_a_gpu_request_the_cluster_cannot_meet_is_refused_before_any_actor(ray_c
 
 
 @pytest.mark.timeout(360)  # 91 s measured on a 2-core machine at load 11: two local and one Ray stack rounds
-def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(ray_cluster, tmp_path, caplog):
+def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
+    ray_cluster, tmp_path, caplog, monkeypatch
+):
+    # A motion lease that cannot lapse between two renewals on a loaded machine (the default 0.5 s can,
+    # which cancels a motion and changes an outcome): the driver's setting reaches every stack, local
+    # children through their environment and Ray actors through the forwarded settings.
+    monkeypatch.setenv("PIGEY_ROBOT_LEASE_TTL_S", "5")
     config = dataclasses.replace(load_config(None), log_level="warning")
     common = dict(tasks="PP3", conditions=["agentic"], trials=3, workers=2, progress=False)
 
@@ -129,7 +154,7 @@ def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(r
     ray_records = _records(ray_out)
     assert [r["trial"] for r in ray_records][0] == 0 and ray_records[0] == first  # kept, not rerun
     assert sorted(r["trial"] for r in ray_records) == [0, 1, 2]
-    assert _outcomes(ray_records) == _outcomes(local_records)
+    assert _outcomes(ray_records) == _outcomes(local_records), [r.get("message") for r in local_records + ray_records]
     assert [sorted(r) for r in ray_records] == [sorted(r) for r in local_records]  # the same record fields
     for r in ray_records[1:]:
         assert Path(r["trace_dir"]).is_relative_to(ray_out) and Path(r["trace_dir"], "events.jsonl").is_file()
@@ -150,6 +175,7 @@ def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(r
 @pytest.mark.timeout(1800)
 def test_cli_ray_auto_on_the_pick_and_place_tasks_matches_two_local_workers(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "RAY_ADDRESS"}  # auto: a new local cluster here
+    env["PIGEY_ROBOT_LEASE_TTL_S"] = "5"  # no lease lapse under load (see the test above)
     outs = {}
     for name, flags in (("local", ["--workers", "2"]), ("ray", ["--ray", "auto", "--workers", "2"])):
         outs[name] = tmp_path / name
