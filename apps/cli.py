@@ -195,7 +195,7 @@ def _cmd_tasks(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _cmd_eval_libero(args: argparse.Namespace) -> int:
+def _cmd_eval_libero(args: argparse.Namespace, executor: Executor) -> int:
     from .eval.libero import CONDITIONS, DEFAULT_PYTHON, SUITES, LiberoOptions, run_libero_eval
 
     config = load_config(args)
@@ -218,6 +218,7 @@ def _cmd_eval_libero(args: argparse.Namespace) -> int:
         max_episodes=args.max_episodes,
         libero_python=Path(args.libero_python) if args.libero_python else DEFAULT_PYTHON,
         progress=not args.no_progress,
+        executor=executor,
     )
     results = run_libero_eval(config, options)
     if args.json:
@@ -230,7 +231,7 @@ def _cmd_eval_libero(args: argparse.Namespace) -> int:
 def _cmd_eval(args: argparse.Namespace) -> int:
     executor = _eval_executor(args)
     if args.suite == "libero-pro":
-        return _cmd_eval_libero(args)
+        return _cmd_eval_libero(args, executor)
     from .eval import EvalOptions, run_eval
     from .eval.report import CONDITION_TITLES, column_order
 
@@ -279,8 +280,6 @@ def _eval_executor(args: argparse.Namespace) -> Executor:
         if given:
             raise ConfigError(f"{', '.join(given)} needs --ray ADDRESS (auto for a local cluster)")
         return EXECUTORS["local"]()
-    if args.suite != "probes":
-        raise ConfigError(f"--ray runs the probe suite only for now; --suite {args.suite} runs with --workers")
     fields = {
         "address": args.ray,
         "cpus_per_worker": args.ray_cpus_per_worker,

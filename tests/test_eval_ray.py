@@ -75,7 +75,6 @@ def test_ray_without_ray_installed_is_one_line_and_exit_2(monkeypatch, capsys, t
     "argv, message",
     [
         (["--ray-gpus-per-worker", "1"], "--ray-gpus-per-worker needs --ray ADDRESS"),
-        (["--ray", "auto", "--suite", "libero-pro"], "--ray runs the probe suite only"),
         (["--ray", "auto", "--ray-router-listen", "tcp/0.0.0.0:7447"], "--ray-router-listen needs --ray-router shared"),
         (["--ray", "auto", "--ray-gpus-per-worker", "-1"], "must be 0 or more"),
     ],
@@ -120,7 +119,7 @@ def test_a_gpu_request_the_cluster_cannot_meet_is_refused_before_any_actor(ray_c
     assert not (tmp_path / "eval" / "runs.jsonl").exists()
 
 
-@pytest.mark.timeout(360)  # 91 s measured on a 2-core machine at load 11: two local and one Ray stack rounds
+@pytest.mark.timeout(600)  # two local and one Ray stack rounds: 91 s at load 11 on 2 cores, 356 s at load 29
 def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
     ray_cluster, tmp_path, caplog, monkeypatch
 ):

@@ -331,7 +331,7 @@ class _Budget:
 
 def _work(
     worker: Worker,
-    jobs: queue.Queue[Job],
+    jobs: queue.Queue[Any],
     runs: RunLog,
     progress: Progress,
     budget: _Budget,
@@ -347,13 +347,60 @@ def _work(
             if not budget.take():
                 return
             record = worker.run(job)
-            if stop.is_set() and record["failure_mode"] == SYSTEM:
+            if stop.is_set() and record.get("failure_mode") == SYSTEM:
                 return  # cut off by the interrupt: not recorded, so a rerun runs it again
             runs.append(record)
             progress.update(record)
     except BaseException as exc:  # noqa: BLE001 - reported by the main thread
         errors.append(exc)
         stop.set()
+
+
+def dispatch(
+    executor: Executor,
+    config: RuntimeConfig,
+    recipe: Recipe,
+    pending: Sequence[Any],
+    runs: RunLog,
+    progress: Progress,
+    *,
+    workers: int,
+    max_episodes: int | None = None,
+) -> None:
+    """Run the ``pending`` jobs on ``workers`` workers of ``executor`` (one driver thread each, one
+    job at a time), appending each record to ``runs`` as it comes back; at most ``max_episodes``
+    (None: all). Ctrl-C stops handing out jobs (an episode it cut off is not recorded); the first
+    error of a worker stops the others and is raised here. Both suites run through this."""
+    jobs: queue.Queue[Any] = queue.Queue()
+    for job in pending:
+        jobs.put(job)
+    stop = threading.Event()
+    errors: list[BaseException] = []
+    budget = _Budget(max_episodes)
+    with executor.workers(config, recipe, workers) as live, _quiet("pigey.run"):
+        threads = [
+            threading.Thread(
+                target=_work,
+                args=(worker, jobs, runs, progress, budget, stop, errors),
+                name=f"eval-{worker.name}",
+                daemon=True,
+            )
+            for worker in live
+        ]
+        for t in threads:
+            t.start()
+        try:
+            while any(t.is_alive() for t in threads):
+                for t in threads:
+                    t.join(timeout=0.5)
+        except KeyboardInterrupt:
+            stop.set()
+            sys.stderr.write("\npigey eval: interrupted; finished episodes are kept, rerun to continue\n")
+            raise
+        finally:
+            stop.set()
+    if errors:
+        raise errors[0]
 
 
 def run_eval(config: RuntimeConfig, options: EvalOptions) -> dict[str, Any]:
@@ -380,37 +427,16 @@ def run_eval(config: RuntimeConfig, options: EvalOptions) -> dict[str, Any]:
     started = time.monotonic()
     ran_before = len(runs.records)
     if total:
-        jobs: queue.Queue[Job] = queue.Queue()
-        for job in pending:
-            jobs.put(job)
-        stop = threading.Event()
-        errors: list[BaseException] = []
-        budget = _Budget(options.max_episodes)
-        workers = min(options.workers, total)
-        with options.executor.workers(config, ProbeRecipe(options), workers) as live, _quiet("pigey.run"):
-            threads = [
-                threading.Thread(
-                    target=_work,
-                    args=(worker, jobs, runs, progress, budget, stop, errors),
-                    name=f"eval-{worker.name}",
-                    daemon=True,
-                )
-                for worker in live
-            ]
-            for t in threads:
-                t.start()
-            try:
-                while any(t.is_alive() for t in threads):
-                    for t in threads:
-                        t.join(timeout=0.5)
-            except KeyboardInterrupt:
-                stop.set()
-                sys.stderr.write("\npigey eval: interrupted; finished episodes are kept, rerun to continue\n")
-                raise
-            finally:
-                stop.set()
-        if errors:
-            raise errors[0]
+        dispatch(
+            options.executor,
+            config,
+            ProbeRecipe(options),
+            pending,
+            runs,
+            progress,
+            workers=min(options.workers, total),
+            max_episodes=options.max_episodes,
+        )
     selected = runs.selected(tasks, options.conditions, options.trials, options.reasoner)
     results = summarise(
         selected,
