@@ -4,7 +4,8 @@ router), skip what ``runs.jsonl`` already has, and write the same files; without
 resource request the cluster cannot meet, the command stops with one line before any stack starts.
 
 The full comparison (``pigey eval --ray auto --tasks PP --trials 2`` against ``--workers 2``,
-every condition, through the CLI) is marked slow."""
+every condition, through the CLI) and one LIBERO-PRO episode on an actor against a local worker
+are marked slow."""
 
 from __future__ import annotations
 
@@ -22,6 +23,7 @@ import pytest
 from apps.cli import main
 from apps.eval import EvalOptions, run_eval
 from apps.eval.executors import EXECUTORS, LocalExecutor, RayExecutor
+from apps.eval.libero import DEFAULT_PYTHON, LiberoOptions, run_libero_eval
 from pigey.runtime.config import load_config
 from pigey.settings import forwarded_env
 
@@ -188,3 +190,23 @@ def test_cli_ray_auto_on_the_pick_and_place_tasks_matches_two_local_workers(tmp_
     assert _outcomes(ray) == _outcomes(local)
     per_task = [json.loads((outs[n] / "results.json").read_text())["conditions"] for n in ("local", "ray")]
     assert per_task[0] == per_task[1]
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(1800)
+def test_libero_pro_on_a_ray_actor_matches_the_local_worker(ray_cluster, tmp_path, monkeypatch):
+    if not DEFAULT_PYTHON.exists():
+        pytest.skip("needs .venv-libero (scripts/setup.sh --libero)")
+    monkeypatch.setenv("PIGEY_OFFLINE_KNOWLEDGE", "tabletop")  # run_libero_eval sets it; restored afterwards
+    monkeypatch.setenv("PIGEY_ROBOT_LEASE_TTL_S", "5")
+    config = dataclasses.replace(load_config(None), log_level="warning")
+    common = dict(suites=["object_swap"], tasks=[0], conditions=["direct"], trials=1, workers=1, progress=False)
+    local = run_libero_eval(config, LiberoOptions(**common, out=tmp_path / "local"))
+    remote = run_libero_eval(
+        config, LiberoOptions(**common, out=tmp_path / "ray", executor=RayExecutor(address="local"))
+    )
+    assert local["complete"] and remote["complete"]
+    keys = ("task", "condition", "trial", "final_status", "libero_success", "success")
+    (a,), (b,) = _records(tmp_path / "local"), _records(tmp_path / "ray")
+    assert {k: a[k] for k in keys} == {k: b[k] for k in keys}
+    assert [c["name"] for c in a["tool_calls"]] == [c["name"] for c in b["tool_calls"]]
