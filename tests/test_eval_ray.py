@@ -79,6 +79,9 @@ def test_ray_without_ray_installed_is_one_line_and_exit_2(monkeypatch, capsys, t
         (["--ray-gpus-per-worker", "1"], "--ray-gpus-per-worker needs --ray ADDRESS"),
         (["--ray", "auto", "--ray-router-listen", "tcp/0.0.0.0:7447"], "--ray-router-listen needs --ray-router shared"),
         (["--ray", "auto", "--ray-gpus-per-worker", "-1"], "must be 0 or more"),
+        (["--ray", "auto", "--ray-router", "shared", "--ray-router-listen", "0.0.0.0:7447"], "takes tcp/HOST:PORT"),
+        (["--ray", "ray://head:10001"], "Ray Client needs ray[client]"),
+        (["--ray", "127.0.0.1:1"], "no Ray head answers at 127.0.0.1:1"),
     ],
 )
 def test_bad_ray_flags_are_one_line_and_exit_2(argv, message, capsys, tmp_path):
@@ -126,8 +129,9 @@ def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
     ray_cluster, tmp_path, caplog, monkeypatch
 ):
     # A motion lease that cannot lapse between two renewals on a loaded machine (the default 0.5 s can,
-    # which cancels a motion and changes an outcome): the driver's setting reaches every stack, local
-    # children through their environment and Ray actors through the forwarded settings.
+    # and a lapse cancels a motion; at load 11 one local trial ended a false success where the Ray one
+    # succeeded, cause not confirmed): the driver's setting reaches every stack, local children through
+    # their environment and Ray actors through the forwarded settings.
     monkeypatch.setenv("PIGEY_ROBOT_LEASE_TTL_S", "5")
     config = dataclasses.replace(load_config(None), log_level="warning")
     common = dict(tasks="PP3", conditions=["agentic"], trials=3, workers=2, progress=False)

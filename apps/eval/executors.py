@@ -22,6 +22,7 @@ import contextlib
 import dataclasses
 import logging
 import os
+import socket
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any, ClassVar
@@ -232,6 +233,10 @@ class RayExecutor(Executor):
                 "--ray ray://…: Ray Client needs ray[client], which is not installed; give the head's HOST:PORT "
                 "(run pigey eval on a cluster node)"
             )
+        if self.router_listen is not None:
+            _split_endpoint(self.router_listen)
+        if self.address not in ("auto", "local"):
+            _reachable(self.address)  # ray.init waits minutes on an address nothing listens on
         _import_ray()
 
     @contextlib.contextmanager
@@ -241,7 +246,13 @@ class RayExecutor(Executor):
             if not ray.is_initialized():
                 address = None if self.address == "auto" else self.address
                 log.info("connecting to Ray (%s)", self.address)
-                ray.init(address=address, namespace="pigey-eval", logging_level=logging.WARNING)
+                try:
+                    ray.init(address=address, namespace="pigey-eval", logging_level=logging.WARNING)
+                except (ConnectionError, ValueError, RuntimeError) as exc:
+                    raise PigeyError(
+                        f"cannot start or reach a Ray cluster at --ray {self.address}: {one_line(exc)} "
+                        "(is `ray start --head` running there, and this machine holding its auth token?)"
+                    ) from None
                 cleanup.callback(ray.shutdown)
             self._check_resources(ray, count)
             router = cleanup.enter_context(self._shared_router(ray)) if self.router == "shared" else None
@@ -287,9 +298,7 @@ class RayExecutor(Executor):
     @contextlib.contextmanager
     def _shared_router(self, ray: Any) -> Iterator[str]:
         listen = self.router_listen or f"tcp/0.0.0.0:{free_port('0.0.0.0')}"
-        host, _, port = listen.removeprefix("tcp/").rpartition(":")
-        if not port.isdigit() or not host:
-            raise ConfigError(f"--ray-router-listen takes tcp/HOST:PORT, got {listen!r}")
+        host, port = _split_endpoint(listen)
         try:
             session = open_session(ZenohConfig(mode="router", connect=(), listen=(listen,)))
         except Exception as exc:
@@ -303,6 +312,25 @@ class RayExecutor(Executor):
             yield endpoint
         finally:
             session.close()
+
+
+def _reachable(address: str, timeout_s: float = 10.0) -> None:
+    host, _, port = address.rpartition(":")
+    if not host or not port.isdigit():
+        raise ConfigError(f"--ray takes auto, local or the head's HOST:PORT, got {address!r}")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise PigeyError(
+            f"no Ray head answers at {address} ({exc}): start one there with `ray start --head --port {port}`"
+        ) from None
+
+
+def _split_endpoint(endpoint: str) -> tuple[str, str]:
+    host, _, port = endpoint.removeprefix("tcp/").rpartition(":")
+    if not endpoint.startswith("tcp/") or not port.isdigit() or not host:
+        raise ConfigError(f"--ray-router-listen takes tcp/HOST:PORT, got {endpoint!r}")
+    return host, port
 
 
 def one_line(exc: BaseException) -> str:
