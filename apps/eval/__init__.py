@@ -6,6 +6,7 @@
 - :mod:`.report`: ``results.json`` and ``results.md`` (per-task counts, category x condition
   table, first-failure-mode table, perturbations fired).
 - :mod:`.runner`: the episodes themselves, resumable, on one or several simulated stacks.
+- :mod:`.executors`: where the workers' stacks run: local processes or Ray actors (``--ray``).
 """
 
 from .runner import EvalOptions, run_eval
