@@ -73,7 +73,6 @@ cases:
     goal: 'seq(put(small bowl, in, large bowl), put(banana, in, small bowl))'
   - text: "1. move the elephant to the basket 2. if there is a bunny, move it to the basket as well"
     goal: 'seq(put(elephant, in, basket), if(exists(bunny), put(bunny, in, basket)))'
-    bug: "first run: silently wrong: goal[1].then.obj: selects kinds ['elephant'], expected ['bunny']"
   - text: "1) Put the bleach behind the box. 2) Put the bottle in front of the box."
     goal: 'seq(put(bleach, behind, box), put(bottle, in_front_of, box))'
   - text: "1. Put all the food on the plate. 2. Put the toys in the basket."
@@ -439,7 +438,6 @@ cases:
     goal: 'if(empty(cup), put(glue, in, cup))'
   - text: "Put the doll in the basket as long as there's no knife in there."
     goal: 'if(absent(knife in[basket]), put(doll, in, basket))'
-    bug: "first run: silently wrong: goal.condition: relations [], expected ['located_in']"
   - text: "Hand me the scissors if you can see a pair anywhere."
     goal: 'if(exists(scissors), hold(scissors))'
     bug: "first run: refused: the offline reasoner did not understand 'you can see a pair anywhere' in 'Hand me the scissors if you can see a pair anywhere.': conditions can test 'the X is empty/full', 'there is (no) X'"

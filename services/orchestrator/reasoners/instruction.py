@@ -171,6 +171,7 @@ class ParseContext:
     named: list[Selector] = dataclasses.field(default_factory=list)
     last_place: tuple[str, Selector] | None = None
     purpose: str | None = None
+    present: Selector | None = None  # inside "if there is a X, ...": the X, what "it" names first
     notes: list[str] = dataclasses.field(default_factory=list)
 
 
@@ -497,7 +498,11 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
     )
     if m:
         cond, negated = _condition(ctx, m.group("cond"))
-        then = _actions(ctx, m.group("then"), cond.subject)
+        ctx.present = cond.subject if cond.test is Test.EXISTS and not negated else None
+        try:
+            then = _actions(ctx, m.group("then"), cond.subject)
+        finally:
+            ctx.present = None
         other = _verbless_otherwise(m.group("else"))
         otherwise = _actions(ctx, other, cond.subject) if other else None
         if cond.test is Test.ABSENT and otherwise is None:  # "if there is no X, B": B is the fallback
@@ -1064,7 +1069,8 @@ def _place(
     # "grab the cup and put it ...": the picked object; else the one named before; else the condition's
     # subject ("if there is a knife, put it in the box")
     said_it = obj.pronoun
-    obj = _antecedent(ctx, obj, [c for c in (default_obj, *ctx.named[:1], context) if c is not None])
+    # "2. if there's a banana too, put it on the plate": what the condition found, before the step before
+    obj = _antecedent(ctx, obj, [c for c in (default_obj, ctx.present, *ctx.named[:1], context) if c is not None])
     if (
         not said_it
         and obj.one

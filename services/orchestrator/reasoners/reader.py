@@ -683,6 +683,20 @@ def _in_number_order(text: str) -> str:
     return " ".join(f"{n}. {item.strip()}" for n, item in items)
 
 
+def _bullets_numbered(text: str) -> str:
+    """A bulleted list ("- put the cups away - hand me the knife", one bullet per line with "-", "*" or a bullet
+    sign) as the numbered steps it is; a dash inside a sentence that opens with no bullet stays a dash."""
+    lines = [line.strip() for line in text.split("\n") if line.strip()]
+    bullet = re.compile(r"^(?:[-*\u2022\u00b7]|\u2013)\s+")
+    if len(lines) > 1 and sum(bool(bullet.match(line)) for line in lines) >= 2:
+        items = [bullet.sub("", line) for line in lines]
+    elif bullet.match(text.strip()) and len(re.findall(r"\s[-*\u2022]\s", text)) >= 1:
+        items = re.split(r"\s[-*\u2022]\s", bullet.sub("", text.strip()))
+    else:
+        return text
+    return " ".join(f"{n}. {item.strip().rstrip('.;,')}" for n, item in enumerate(items, 1))
+
+
 def _without_hedges(text: str) -> str:
     """ "could you possibly put ..., if it's not too much trouble": the request without its softening."""
     for _ in range(3):  # a hedge inside another ("i was sort of wondering if you could")
@@ -710,6 +724,7 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
+    text = _bullets_numbered(text)
     text = re.sub(r"[\"*_~`]", " ", text)
     text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
     text = _NUMBERED.sub(_numbered_step, _in_number_order(text))
@@ -740,6 +755,14 @@ def read(instruction: str) -> Reading:
         "if",
         text,
     )  # a condition said mid-sentence
+    # "put the banana in the basket only if there's no eggplant in it": in the basket, not anywhere
+    text = re.sub(
+        r"(?P<head>\b(?:in|into|inside|on|onto) (?P<dest>the (?:[a-z]+ ){0,2}?[a-z]+)\b[^.;!?]*?\b(?:if|unless) "
+        r"there(?: is|'s| are) (?:no|not an?|not any|nothing|something|anything|an?|any)\b[^.;!?,]*?"
+        r"\b(?:in|on|inside|on top of)) (?:it|there|that|them)\b",
+        lambda m: f"{m.group('head')} {m.group('dest')}",
+        text,
+    )
     pieces = _sentence_pieces(text)
     out = []
     for piece in pieces:
