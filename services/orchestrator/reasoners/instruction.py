@@ -803,7 +803,7 @@ def _actions(ctx: ParseContext, text: str, context: Selector | None) -> Step:
             r"put \1 there too",  # "put the knife in the box and the scissors too"
             re.sub(r"^((?:the|a|an) [a-z ]+?) (?:goes |go )?(in|into|inside|on|onto) ", r"put \1 \2 ", p),
         )
-        if i and not re.match(rf"^{_VERB}", p)
+        if (i or ctx.last_place is not None) and not re.match(rf"^{_VERB}", p)
         else p
         for i, p in enumerate(parts)
     ]
