@@ -5,6 +5,10 @@ with RPC clients (any transport, any machine). RPC errors propagate as
 :class:`~pigey_protocol.errors.RpcError`; the executor decides which end a tool call and which end
 the episode.
 
+Every motion asks to record its steps (:attr:`Backends.record`, default :data:`DEFAULT_RECORD`:
+the exterior and wrist cameras at half resolution, 15 Hz), so tool results carry per-step states,
+actions and images for the trace (``steps.jsonl``, the video) and datasets (``pigey export lerobot``).
+
 Motion runs under robot_bridge's motion lease (:meth:`Backends.motion_lease`, held for the whole
 episode and renewed by :class:`~.lease.LeaseKeeper`); every TAMP action and rollout carries its id.
 :meth:`Backends.stop` is the verified stop: the robot stop first, retried until robot_bridge
@@ -25,7 +29,7 @@ from pigey_protocol import ServiceClient
 from pigey_protocol.messages import perception as perc
 from pigey_protocol.messages import tamp as tp
 from pigey_protocol.messages import vla_server as vla
-from pigey_protocol.messages.common import Empty, Observation
+from pigey_protocol.messages.common import Empty, Observation, RecordRequest
 from pigey_protocol.messages.robot_bridge import ObserveRequest
 from pigey_protocol.services import perception, robot_bridge, tamp, vla_server
 
@@ -35,6 +39,8 @@ STOP_ATTEMPT_TIMEOUT_S = 0.5  # one robot stop call
 STOP_DEADLINE_S = 3.0  # keep retrying the robot stop this long
 CANCEL_TIMEOUT_S = 2.0
 CANCEL_GRACE_S = 0.1  # after the robot's answer, wait this long for the cancels' answers to report them
+# What every motion records: 15 Hz is DROID's control rate (a rollout's rows come at its policy's rate).
+DEFAULT_RECORD = RecordRequest(cameras=["exterior_1", "wrist"], hz=15.0, downscale=2)
 
 
 @dataclasses.dataclass
@@ -56,6 +62,8 @@ class StopReport:
 
 
 class Backends(abc.ABC):
+    record: RecordRequest | None = None  # what motions record into their replies' ``recorded`` (None: nothing)
+
     @abc.abstractmethod
     def perceive(self) -> perc.PerceiveReply: ...
 
@@ -103,8 +111,10 @@ class RemoteBackends(Backends):
         perception_client: ServiceClient,
         tamp_client: ServiceClient,
         vla_client: ServiceClient,
+        record: RecordRequest | None = DEFAULT_RECORD,
     ) -> None:
         self.robot, self.perception, self.tamp, self.vla = robot, perception_client, tamp_client, vla_client
+        self.record = record
         self._lease: LeaseKeeper | None = None
 
     @contextlib.contextmanager
@@ -126,38 +136,50 @@ class RemoteBackends(Backends):
         return self._lease.lease_id
 
     @classmethod
-    def from_connections(cls, connections) -> RemoteBackends:
+    def from_connections(cls, connections, record: RecordRequest | None = DEFAULT_RECORD) -> RemoteBackends:
         return cls(
             connections.client(robot_bridge.SPEC),
             connections.client(perception.SPEC),
             connections.client(tamp.SPEC),
             connections.client(vla_server.SPEC),
+            record,
         )
 
     def perceive(self) -> perc.PerceiveReply:
         return self.perception.call(perception.PERCEIVE, perc.PerceiveRequest())
 
     def pick(self, label: str, detections: list[perc.Detection] | None) -> tp.ActionResult:
-        return self.tamp.call(tamp.PICK, tp.PickRequest(label=label, detections=detections, lease_id=self.lease_id))
+        request = tp.PickRequest(label=label, detections=detections, lease_id=self.lease_id, record=self.record)
+        return self.tamp.call(tamp.PICK, request)
 
     def drop_above(self, request: tp.DropAboveRequest) -> tp.ActionResult:
-        return self.tamp.call(tamp.DROP_ABOVE, msgspec.structs.replace(request, lease_id=self.lease_id))
+        return self.tamp.call(
+            tamp.DROP_ABOVE, msgspec.structs.replace(request, lease_id=self.lease_id, record=self.record)
+        )
 
     def rollout(self, subgoal: str, max_steps: int) -> vla.RolloutReply:
-        request = vla.RolloutRequest(subgoal=subgoal, max_steps=max_steps, record_frames=True, lease_id=self.lease_id)
+        """A rollout; with :attr:`record` its steps (whose images also make the video), else its frames."""
+        request = vla.RolloutRequest(
+            subgoal=subgoal,
+            max_steps=max_steps,
+            record_frames=self.record is None,
+            lease_id=self.lease_id,
+            record=self.record,
+        )
         return self.vla.call(vla_server.ROLLOUT, request)
 
     def release(self) -> tp.ActionResult:
-        return self.tamp.call(tamp.RELEASE, tp.MotionRequest(lease_id=self.lease_id))
+        return self.tamp.call(tamp.RELEASE, tp.MotionRequest(lease_id=self.lease_id, record=self.record))
 
     def go_home(self) -> tp.ActionResult:
-        return self.tamp.call(tamp.GO_HOME, tp.MotionRequest(lease_id=self.lease_id))
+        return self.tamp.call(tamp.GO_HOME, tp.MotionRequest(lease_id=self.lease_id, record=self.record))
 
     def look_away(self, wait_s: float) -> tp.ActionResult:
-        return self.tamp.call(tamp.LOOK_AWAY, tp.LookAwayRequest(wait_s=wait_s, lease_id=self.lease_id))
+        request = tp.LookAwayRequest(wait_s=wait_s, lease_id=self.lease_id, record=self.record)
+        return self.tamp.call(tamp.LOOK_AWAY, request)
 
     def look_back(self, verify_only: bool, wait_s: float) -> tp.ActionResult:
-        request = tp.LookBackRequest(verify_only=verify_only, wait_s=wait_s, lease_id=self.lease_id)
+        request = tp.LookBackRequest(verify_only=verify_only, wait_s=wait_s, lease_id=self.lease_id, record=self.record)
         return self.tamp.call(tamp.LOOK_BACK, request)
 
     def verify_candidate(self, label: str, query: str) -> perc.VerifyCandidateReply:

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 from pigey_protocol.errors import BadRequest, Cancelled, NotFound, Refused, RpcError
 from pigey_protocol.messages import tamp as tp
-from pigey_protocol.messages.common import Observation
+from pigey_protocol.messages.common import Observation, StepLog
 
 from .backends import Backends
 from .errors import OrchestratorError
@@ -62,9 +62,11 @@ class ToolExecutor:
         self.rollout_steps = rollout_steps
         self.latest_detections: list = []  # Detection messages of the newest Perceive
         self.rollout_frames: dict[str, np.ndarray] = {}  # frames of the newest VLARollout (for the video)
+        self.last_steps: StepLog | None = None  # the steps the newest tool call's motion recorded (None: none)
 
     def run(self, call: ToolCall, step: int) -> ToolResult:
         t0 = time.monotonic()
+        self.last_steps = None
         handler = getattr(self, f"_{call.name.lower()}")
         try:
             result = handler(call, step)
@@ -117,6 +119,7 @@ class ToolExecutor:
     def _vlarollout(self, call: ToolCall, step: int) -> ToolResult:
         reply = self.backends.rollout(call.args["subgoal"], self.rollout_steps)
         self.rollout_frames = dict(reply.frames)
+        self.last_steps = reply.recorded
         state = robot_state_json(reply.observation)
         self._sense(state["is_grasped"])
         self.memory.pick_failures.clear()  # bidirectional fallback: TAMP may try again on a fresh scene
@@ -187,6 +190,7 @@ class ToolExecutor:
             self.memory.holding = None
 
     def _action(self, reply: tp.ActionResult) -> ToolResult:
+        self.last_steps = reply.recorded
         self._sense(reply.is_grasped)
         failure = reply.failure.value if reply.failure is not None else None
         return ToolResult(

@@ -243,6 +243,7 @@ class Episode:
         """Validate, check the rules, run, record. Raises _Stop when the episode ends."""
         self._check_cancel()
         t0 = time.monotonic()
+        self.executor.last_steps = None  # a refused call records no motion
         try:
             call = validate(call)
             violation = check(call, self.memory) if enforce_rules else None
@@ -256,11 +257,14 @@ class Episode:
                 result = apply_grasp_sensor(call, self.executor.run(call, self.step + 1))
         self.step += 1
         self.memory.record_action(self.step, call.name, call.args, result.ok, result.failure or result.rule_violated)
+        motion = self.executor.last_steps
+        if motion is not None and len(motion):
+            self.trace.steps(self.step, call.name, motion)  # steps.jsonl, and the motion into the video
         files = self.trace.images(self.step, result.images) if result.images else []
         if result.images:
             self.images = {**self.images, **result.images} if call.name != "Perceive" else dict(result.images)
             self.trace.video_frame(self.images)
-        if call.name == "VLARollout" and self.executor.rollout_frames:
+        if call.name == "VLARollout" and self.executor.rollout_frames and motion is None:
             self.trace.rollout_frames(self.executor.rollout_frames)
         self.trace.memory(self.memory.to_json())
         self.calls.append(

@@ -4,13 +4,20 @@
   each ``reasoner_turn`` (thought, call), ``tool_result`` (ok, failure, rule, message, data, image
   files, timing), ``episode_end``.
 - ``images/step_NNN_<camera>.png``: the images each step returned.
+- ``steps.jsonl`` + ``steps/NNNNNN_<camera>.png``: every recorded motion step (TAMP motions at
+  15 Hz of robot time, every VLA rollout control step), appended after each tool call: one JSON
+  object per row, ``index`` (the episode's row number), ``step`` (the tool call), ``tool``,
+  ``t`` (robot clock, s), ``state`` (7 joint positions in rad + gripper position 0 open ... 1
+  closed), ``action`` (8 values in ``action_space``: ``joint_position`` targets + gripper command
+  for TAMP, the applied ``joint_velocity`` / ``cartesian_velocity`` action for a rollout) and
+  ``images`` (camera -> PNG path, half resolution). A row's images are on disk before its line,
+  so whatever a crash leaves is consistent. ``pigey export lerobot`` reads these.
 - ``memory.json``: the episode memory after the newest step (replaced atomically).
 - ``result.json``: the final result; ``video.mp4``: the exterior and wrist views side by side at a
-  constant :data:`VIDEO_FPS`: each step's images held for :data:`STEP_HOLD_S`, then every frame of
-  each VLA rollout (one per control step: 15 Hz policies play in real time). H.264 in fragmented MP4
-  (:mod:`.video`): browsers play it inline, and a crash leaves every finished second decodable.
-  TAMP motion shows as the step's before/after images: the robot bridge executes a trajectory in one
-  call, so there is no frame to record mid-motion.
+  constant :data:`VIDEO_FPS`: each step's recorded motion in real time (the rows' images, paced by
+  their robot-clock times), then the step's images held for :data:`STEP_HOLD_S`; without recorded
+  steps, a VLA rollout's frames (one per control step). H.264 in fragmented MP4 (:mod:`.video`):
+  browsers play it inline, and a crash leaves every finished second decodable.
 - ``result.json`` is written (and synced) before the ``episode_end`` event.
 
 A write that fails (disk full, folder removed) raises :class:`TraceWriteError` naming the file: an
@@ -35,6 +42,7 @@ VIDEO_HEIGHT = 240
 VIDEO_FPS = 15.0  # DROID's control rate: a rollout's frames play in real time
 STEP_HOLD_S = 0.5  # a step's images stay on screen this long
 STEP_FRAME_REPEAT = round(VIDEO_FPS * STEP_HOLD_S)
+MAX_MOTION_HOLD = round(VIDEO_FPS)  # a motion frame is held at most 1 s (a gap in the rows is not replayed)
 PNG_COMPRESSION = 1  # zlib level: fast to write while the episode runs, ~20 % larger than the default
 
 
@@ -60,6 +68,8 @@ class TraceWriter:
         self._video_size: tuple[int, int] | None = None
         self._lock = threading.Lock()
         self.frames_written = 0
+        self.steps_written = 0  # rows in steps.jsonl
+        self._steps_file = None
 
     def event(self, kind: str, **fields: Any) -> dict[str, Any]:
         record = {"t": round(time.time(), 3), "kind": kind, **fields}
@@ -109,6 +119,69 @@ class TraceWriter:
         for t in range(0, min(len(s) for s in streams), every):
             self._write_frame(np.concatenate([_resize_to_height(s[t], VIDEO_HEIGHT) for s in streams[:2]], axis=1), 1)
 
+    def steps(self, step: int, tool: str, log: Any) -> list[str]:
+        """Append a tool call's recorded motion (a :class:`~pigey_protocol.messages.common.StepLog`) to
+        ``steps.jsonl`` (its images first, under ``steps/``) and its frames to the video, in real time.
+        Returns the image files written."""
+        import cv2
+
+        n = len(log)
+        if n == 0:
+            return []
+        (self.dir / "steps").mkdir(exist_ok=True)
+        files: list[str] = []
+        lines = []
+        for row in range(n):
+            index = self.steps_written + row
+            images = {}
+            for name, frames in log.images.items():
+                rel = f"steps/{index:06d}_{name}.png"
+                bgr = cv2.cvtColor(np.ascontiguousarray(frames[row]), cv2.COLOR_RGB2BGR)
+                try:
+                    written = cv2.imwrite(str(self.dir / rel), bgr, [cv2.IMWRITE_PNG_COMPRESSION, PNG_COMPRESSION])
+                except cv2.error as exc:
+                    raise TraceWriteError(f"could not write {self.dir / rel}: {exc}") from None
+                if not written:
+                    raise TraceWriteError(f"could not write {self.dir / rel} (disk full or the folder not writable?)")
+                images[name] = rel
+                files.append(rel)
+            record = {
+                "index": index,
+                "step": step,
+                "tool": tool,
+                "row": row,
+                "t": round(float(log.times_s[row]), 4),
+                "state": [round(float(v), 6) for v in log.state[row]],
+                "action": [round(float(v), 6) for v in log.action[row]],
+                "action_space": log.action_space,
+                "images": images,
+            }
+            lines.append(json.dumps(record) + "\n")
+        with self._lock:
+            try:
+                if self._steps_file is None:
+                    self._steps_file = open(self.dir / "steps.jsonl", "a", encoding="utf-8")  # noqa: SIM115
+                self._steps_file.write("".join(lines))
+                self._steps_file.flush()
+            except (OSError, ValueError) as exc:
+                raise TraceWriteError(f"could not append to {self.dir / 'steps.jsonl'}: {exc}") from None
+            self.steps_written += n
+        if log.images:
+            self.motion_frames(log.images, log.times_s)
+        return files
+
+    def motion_frames(self, frames: dict[str, np.ndarray], times_s: np.ndarray) -> None:
+        """Frames of a motion, (T, H, W, 3) per camera, each held until the next one's time (robot
+        clock, s): the motion plays in real time at :data:`VIDEO_FPS`, whatever rate it was sampled at."""
+        streams = [frames[n] for n in ("exterior_1", "wrist") if n in frames] or list(frames.values())[:2]
+        if not streams:
+            return
+        t = np.asarray(times_s, dtype=np.float64)
+        slots = np.round((t - t[0]) * VIDEO_FPS).astype(int)
+        for i in range(min(len(s) for s in streams)):
+            repeat = int(np.clip(slots[i + 1] - slots[i], 1, MAX_MOTION_HOLD)) if i + 1 < len(slots) else 1
+            self._write_frame(np.concatenate([_resize_to_height(s[i], VIDEO_HEIGHT) for s in streams], axis=1), repeat)
+
     def _write_frame(self, frame: np.ndarray, repeat: int) -> None:
         import cv2
 
@@ -136,6 +209,9 @@ class TraceWriter:
             if self._video is not None:
                 self._video.close()
                 self._video = None
+            if self._steps_file is not None:
+                self._steps_file.close()
+                self._steps_file = None
             self._events.close()
 
     def finish(self, result: dict[str, Any] | None) -> None:
@@ -146,6 +222,9 @@ class TraceWriter:
             if self._video is not None:
                 self._video.close()
                 self._video = None
+            if self._steps_file is not None:
+                self._steps_file.close()
+                self._steps_file = None
             self._events.close()
 
     def _atomic_json(self, name: str, value: dict[str, Any]) -> None:

@@ -26,6 +26,7 @@ from pigey_protocol.messages.common import CancelReply, Empty, Observation
 from pigey.task.predicates import PredicateError, check_ids, parse
 
 from .lease import LeaseTable
+from .recorder import StepRecorder
 from .robot import MotionOutcome, Robot
 from .safety import LINK_FRAMES, SafetyGuard
 
@@ -82,6 +83,7 @@ class RobotBridgeCore:
         self._moving = threading.Event()
         self._stop_requested = threading.Event()
         self._motion_lease: str | None = None
+        self._recorder: StepRecorder | None = None  # the running motion's, when its request asked to record
         self._pace_start: tuple[float, float] | None = None  # (wall, robot) clock at the motion's start
         self._last_q = np.zeros(7)  # joint positions as of the last control poll (status)
         self.stops_received = 0
@@ -209,7 +211,10 @@ class RobotBridgeCore:
             self._last_q = np.asarray(state.joint_positions, dtype=np.float64)
             if self.realtime_factor > 0:
                 self._pace(state.time_s)
-        return self._stop_requested.is_set() or not self.leases.valid(self._motion_lease)
+        stop = self._stop_requested.is_set() or not self.leases.valid(self._motion_lease)
+        if self._recorder is not None and not stop:
+            self._recorder.poll()
+        return stop
 
     def _pace(self, robot_time_s: float) -> None:
         """Sleep until wall time has caught up with robot time (``realtime_factor``)."""
@@ -222,25 +227,36 @@ class RobotBridgeCore:
         if delay > 0:
             time.sleep(min(delay, 0.5))
 
-    def _run_motion(self, times: np.ndarray, positions: np.ndarray, lease_id: str | None) -> MotionOutcome:
+    def _run_motion(
+        self, times: np.ndarray, positions: np.ndarray, lease_id: str | None, recorder: StepRecorder | None = None
+    ) -> MotionOutcome:
         self._begin(lease_id)
         self._pace_start = None
+        self._recorder = recorder
         try:
             return self.robot.execute_trajectory(times, positions, self._should_stop)
         finally:
+            self._recorder = None
             self._end()
 
-    def _reply(self, outcome: MotionOutcome) -> rb.MotionReply:
-        return _message(rb.MotionReply, outcome, state=self._state())
+    def _reply(self, outcome: MotionOutcome, recorder: StepRecorder | None = None) -> rb.MotionReply:
+        steps = recorder.log() if recorder is not None else None
+        return _message(rb.MotionReply, outcome, state=self._state(), recorded=steps)
 
     def execute_trajectory(self, request: rb.ExecuteTrajectoryRequest) -> rb.MotionReply:
+        """Follow the trajectory, then command the gripper if asked. With ``record``, the steps are
+        sampled during the motion, and one more row (the gripper command) ends them when the gripper moves."""
         traj = request.trajectory
         self.leases.authorize(request.lease_id)
         self.guard.check_trajectory(traj.times_s, traj.positions_rad, self.robot.state().joint_positions)
-        outcome = self._run_motion(traj.times_s, traj.positions_rad, request.lease_id)
+        recorder = self._recorder_for(request.record, traj.times_s, traj.positions_rad)
+        outcome = self._run_motion(traj.times_s, traj.positions_rad, request.lease_id, recorder)
         if outcome.completed and request.gripper is not None:
-            self._gripper(1.0 if request.gripper == "close" else 0.0, True, request.lease_id)
-        return self._reply(outcome)
+            position = 1.0 if request.gripper == "close" else 0.0
+            if recorder is not None:
+                recorder.sample(gripper=position)
+            self._gripper(position, True, request.lease_id)
+        return self._reply(outcome, recorder)
 
     def move_to_named(self, request: rb.MoveToNamedRequest) -> rb.MotionReply:
         self.leases.authorize(request.lease_id)
@@ -249,15 +265,31 @@ class RobotBridgeCore:
         times, positions = eased_joint_path(current, target, NAMED_MOVE_SPEED_RAD_S)
         positions[0] = current
         self.guard.check_trajectory(times, positions, current, workspace=False, vetted=target)
-        return self._reply(self._run_motion(times, positions, request.lease_id))
+        recorder = self._recorder_for(request.record, times, positions)
+        return self._reply(self._run_motion(times, positions, request.lease_id, recorder), recorder)
 
     def hold(self, request: rb.HoldRequest) -> rb.MotionReply:
         self._begin(request.lease_id)
         self._pace_start = None
+        recorder = self._recorder = self._recorder_for(request.record)
         try:
-            return self._reply(self.robot.hold(request.seconds, self._should_stop))
+            return self._reply(self.robot.hold(request.seconds, self._should_stop), recorder)
         finally:
+            self._recorder = None
             self._end()
+
+    def _recorder_for(
+        self, record: rb.RecordRequest | None, times: np.ndarray | None = None, positions: np.ndarray | None = None
+    ) -> StepRecorder | None:
+        """A recorder for a motion that asked for one (its cameras checked now: an unknown one is a bad request)."""
+        if record is None:
+            return None
+        if record.cameras is not None:
+            known = set(self.robot.camera_info()[0])
+            unknown = [c for c in record.cameras if c not in known]
+            if unknown:
+                raise BadRequest(f"record: unknown camera {unknown[0]!r}; cameras: {', '.join(sorted(known))}")
+        return StepRecorder(self.robot, record, times, positions)
 
     def step_action(self, request: rb.StepActionRequest) -> rb.StepActionReply:
         self.leases.authorize(request.lease_id)
@@ -276,8 +308,13 @@ class RobotBridgeCore:
         return rb.StepActionReply(applied_action=applied, state=self._state(), observation=observation)
 
     def gripper(self, request: rb.GripperRequest) -> rb.GripperReply:
+        """Command the gripper. With ``record``: one row, the state before and the command."""
+        recorder = self._recorder_for(request.record)
+        if recorder is not None:
+            self.leases.authorize(request.lease_id)
+            recorder.sample(gripper=float(request.position))
         self._gripper(request.position, request.wait, request.lease_id)
-        return rb.GripperReply(state=self._state())
+        return rb.GripperReply(state=self._state(), recorded=recorder.log() if recorder is not None else None)
 
     def _gripper(self, position: float, wait: bool, lease_id: str | None) -> None:
         self._begin(lease_id)

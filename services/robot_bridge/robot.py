@@ -56,6 +56,15 @@ class MotionOutcome:
     elapsed_s: float  # robot time the motion took
 
 
+def downscale_rgb(rgb: np.ndarray, factor: int) -> np.ndarray:
+    """(H // factor, W // factor, 3) uint8: the mean of each ``factor`` x ``factor`` block of ``rgb``."""
+    if factor <= 1:
+        return rgb
+    h, w = rgb.shape[0] // factor * factor, rgb.shape[1] // factor * factor
+    blocks = rgb[:h, :w].reshape(h // factor, factor, w // factor, factor, rgb.shape[2])
+    return blocks.mean(axis=(1, 3)).round().astype(np.uint8)
+
+
 class Robot(abc.ABC):
     """A 7-DoF arm with a parallel gripper and cameras.
 
@@ -80,6 +89,16 @@ class Robot(abc.ABC):
         ``segmentation`` asks for the simulator's instance-segmentation channel; a robot without
         one raises ``ValueError`` saying so.
         """
+
+    def record_frame(self, cameras: list[str] | None, downscale: int) -> tuple[RobotState, dict[str, np.ndarray]]:
+        """The state and RGB images (``1 / downscale`` of each camera's resolution) for a recorded step.
+
+        Called mid-motion at up to the control rate, so it should be cheap. The default observes
+        (without depth) and averages ``downscale`` x ``downscale`` pixel blocks; a simulator
+        overrides it to render small and to leave its observation-driven events alone.
+        """
+        observation = self.observe(cameras, depth=False)
+        return observation.robot, {name: downscale_rgb(f.rgb, downscale) for name, f in observation.cameras.items()}
 
     @abc.abstractmethod
     def camera_info(self) -> tuple[dict[str, CameraIntrinsics], dict[str, Pose]]:

@@ -27,7 +27,16 @@ from typing import Any
 import numpy as np
 from pigey_protocol.errors import BadRequest, Cancelled, Refused, RpcTimeout
 from pigey_protocol.messages import robot_bridge as rb
-from pigey_protocol.messages.common import CancelReply, Empty, FailureCode, Observation, RobotState, Trajectory
+from pigey_protocol.messages.common import (
+    CancelReply,
+    Empty,
+    FailureCode,
+    Observation,
+    RecordRequest,
+    RobotState,
+    StepLog,
+    Trajectory,
+)
 from pigey_protocol.messages.perception import Detection, PerceiveRequest
 from pigey_protocol.messages.tamp import (
     ActionResult,
@@ -75,19 +84,28 @@ class _Failed(Exception):
 
 
 class _Run:
-    """Bookkeeping of one action: the executed trajectory and the latest robot state."""
+    """Bookkeeping of one action: the executed trajectory, the recorded steps and the latest robot state."""
 
-    def __init__(self, state: RobotState, lease_id: str | None = None) -> None:
+    def __init__(self, state: RobotState, lease_id: str | None = None, record: RecordRequest | None = None) -> None:
         self.state = state
         self.lease_id = lease_id  # robot_bridge's motion lease, passed with every motion
+        self.record = record  # passed with every motion: each reply's steps are kept, in order
+        self.logs: list[StepLog] = []
         self.times: list[np.ndarray] = []
         self.positions: list[np.ndarray] = []
         self._t = 0.0
 
-    def record(self, times: np.ndarray, positions: np.ndarray, elapsed_s: float) -> None:
+    def record_trajectory(self, times: np.ndarray, positions: np.ndarray, elapsed_s: float) -> None:
         self.times.append(times + self._t)
         self.positions.append(positions)
         self._t += max(float(times[-1]), elapsed_s) + 1e-3
+
+    def keep(self, steps: StepLog | None) -> None:
+        if steps is not None:
+            self.logs.append(steps)
+
+    def recorded(self) -> StepLog | None:
+        return StepLog.concatenate(self.logs) if self.record is not None else None
 
     def trajectory(self) -> Trajectory | None:
         if not self.times:
@@ -158,20 +176,24 @@ class TampCore:
     # -- RPC methods ---------------------------------------------------------------------------
 
     def pick(self, request: PickRequest) -> ActionResult:
-        return self._action(lambda run: self._pick(request, run), lease_id=request.lease_id)
+        return self._action(lambda run: self._pick(request, run), lease_id=request.lease_id, record=request.record)
 
     def drop_above(self, request: DropAboveRequest) -> ActionResult:
-        return self._action(lambda run: self._drop_above(request, run), lease_id=request.lease_id)
+        return self._action(
+            lambda run: self._drop_above(request, run), lease_id=request.lease_id, record=request.record
+        )
 
     def release(self, request: MotionRequest) -> ActionResult:
         def body(run: _Run) -> str:
-            run.state = self.bridge.call(
-                bridge_spec.GRIPPER, rb.GripperRequest(position=0.0, lease_id=run.lease_id)
-            ).state
+            reply = self.bridge.call(
+                bridge_spec.GRIPPER, rb.GripperRequest(position=0.0, lease_id=run.lease_id, record=run.record)
+            )
+            run.state = reply.state
+            run.keep(reply.recorded)
             self._held = None
             return "gripper opened"
 
-        return self._action(body, lease_id=request.lease_id)
+        return self._action(body, lease_id=request.lease_id, record=request.record)
 
     def go_home(self, request: MotionRequest) -> ActionResult:
         def body(run: _Run) -> str:
@@ -179,7 +201,7 @@ class TampCore:
             self._move_named("home", run)
             return "at home"
 
-        return self._action(body, lease_id=request.lease_id)
+        return self._action(body, lease_id=request.lease_id, record=request.record)
 
     def look_away(self, request: LookAwayRequest) -> ActionResult:
         def body(run: _Run) -> str:
@@ -189,7 +211,7 @@ class TampCore:
                 self._hold(request.wait_s, run)
             return f"looking away (held {request.wait_s:.1f} s)"
 
-        return self._action(body, after_cameras=[WRIST_CAMERA], lease_id=request.lease_id)
+        return self._action(body, after_cameras=[WRIST_CAMERA], lease_id=request.lease_id, record=request.record)
 
     def look_back(self, request: LookBackRequest) -> ActionResult:
         def body(run: _Run) -> str:
@@ -200,7 +222,13 @@ class TampCore:
             self._move_named(CAPTURE, run)
             return "back at the capture pose"
 
-        return self._action(body, before_cameras=[WRIST_CAMERA], after_cameras=ALL_CAMERAS, lease_id=request.lease_id)
+        return self._action(
+            body,
+            before_cameras=[WRIST_CAMERA],
+            after_cameras=ALL_CAMERAS,
+            lease_id=request.lease_id,
+            record=request.record,
+        )
 
     def cancel(self, request: Empty) -> CancelReply:
         """Concurrent: abort the running action at its next step and stop the arm now."""
@@ -279,11 +307,13 @@ class TampCore:
         before_cameras: list[str] | None = None,
         after_cameras: list[str] | None = None,
         lease_id: str | None = None,
+        record: RecordRequest | None = None,
     ):
         """Run ``body(run) -> message`` under ``lease_id`` and turn its outcome into an ActionResult.
 
         A motion the bridge refuses because the lease lapsed (the caller stopped renewing it) ends
-        the action at once with ``cancelled``: no further segment is sent.
+        the action at once with ``cancelled``: no further segment is sent. With ``record``, every
+        motion records its steps and the result carries them, joined in order (``recorded``).
 
         Images: ``before_cameras`` (None = all), ``after_cameras`` (None = all but only the wrist
         while turned away, :data:`ALL_CAMERAS` = all, even then).
@@ -293,7 +323,7 @@ class TampCore:
         t0 = time.perf_counter()
         try:
             observation = self._observe(before_cameras)
-            run = _Run(observation.robot, lease_id)
+            run = _Run(observation.robot, lease_id, record)
             images_before = _images(observation) if self.settings.images else {}
             try:
                 message = body(run)
@@ -326,6 +356,7 @@ class TampCore:
                 images_before=images_before,
                 images_after=_images(after) if self.settings.images else {},
                 trajectory=run.trajectory(),
+                recorded=run.recorded(),
             )
         finally:
             self._busy.clear()
@@ -386,9 +417,11 @@ class TampCore:
                     trajectory=Trajectory(times_s=times, positions_rad=positions),
                     gripper=segment.gripper,
                     lease_id=run.lease_id,
+                    record=run.record,
                 ),
             )
-            run.record(times, positions, reply.elapsed_s)
+            run.record_trajectory(times, positions, reply.elapsed_s)
+            run.keep(reply.recorded)
             run.state = reply.state
             if not reply.completed:
                 self._check_cancel()
@@ -399,17 +432,23 @@ class TampCore:
 
     def _move_named(self, pose: str, run: _Run) -> None:
         self._check_cancel()
-        reply = self.bridge.call(bridge_spec.MOVE_TO_NAMED, rb.MoveToNamedRequest(pose=pose, lease_id=run.lease_id))
+        reply = self.bridge.call(
+            bridge_spec.MOVE_TO_NAMED, rb.MoveToNamedRequest(pose=pose, lease_id=run.lease_id, record=run.record)
+        )
         run.state = reply.state
+        run.keep(reply.recorded)
         if not reply.completed:
             self._check_cancel()
             raise _Failed(FailureCode.COLLISION, f"the move to {pose} was halted ({reply.stopped_reason})")
 
     def _hold(self, seconds: float, run: _Run) -> None:
         reply = self.bridge.call(
-            bridge_spec.HOLD, rb.HoldRequest(seconds=seconds, lease_id=run.lease_id), timeout_s=seconds + 30.0
+            bridge_spec.HOLD,
+            rb.HoldRequest(seconds=seconds, lease_id=run.lease_id, record=run.record),
+            timeout_s=seconds + 30.0,
         )
         run.state = reply.state
+        run.keep(reply.recorded)
         if not reply.completed:
             self._check_cancel()
 

@@ -8,7 +8,12 @@ space the policy declares (a LIBERO 7-D action becomes ``cartesian_velocity``,
 :func:`libero_to_cartesian`); record a frame if asked. On a real robot the loop is paced to the
 control rate; in simulation it runs as fast as the simulator steps (``realtime=False``).
 Observations are fetched only when the policy is queried: between queries the policy does not
-look, so a per-step observation would be waste.
+look, so a per-step observation would be waste — unless the request asks to ``record`` the steps
+(for datasets): then every step's reply carries the observation (the ``record`` cameras, at
+``1 / record.downscale`` resolution) that the next row starts from, and ``RolloutReply.recorded``
+has one row per action (the first :data:`MAX_RECORDED_STEPS`, so the reply stays under the
+transport's payload limit): the state and images observed before it, and the action robot_bridge
+applied (in its action space).
 
 How it ends (``RolloutReply.failure``):
 
@@ -36,7 +41,7 @@ import numpy as np
 from pigey_protocol import ServiceClient
 from pigey_protocol.errors import Refused
 from pigey_protocol.messages import robot_bridge as rb
-from pigey_protocol.messages.common import FailureCode, Observation
+from pigey_protocol.messages.common import FailureCode, Observation, StepLog
 from pigey_protocol.messages.vla_server import RolloutReply, RolloutRequest
 from pigey_protocol.services import robot_bridge
 
@@ -47,6 +52,7 @@ log = logging.getLogger("pigey.vla_server.rollout")
 
 GRIPPER_THRESHOLD = 0.5
 IDLE_STEPS = 30  # 2 s at 15 Hz standing still ends the rollout
+MAX_RECORDED_STEPS = 450  # a recording keeps the first 450 steps (30 s at 15 Hz; ~52 MB of 2 x 160x120 images)
 IDLE_TRAVEL_RAD = 0.005  # "still": no joint further than this from where the window began
 
 
@@ -103,6 +109,7 @@ def run_rollout(
     period_s = 1.0 / metadata.control_hz
     record_cameras = list(dict.fromkeys(needs.images.values()))
     frames: dict[str, list[np.ndarray]] = {name: [] for name in record_cameras} if request.record_frames else {}
+    rows = _StepRows(request.record.cameras or record_cameras, request.record.downscale) if request.record else None
     observe_request = rb.ObserveRequest(cameras=needs.cameras(), depth=needs.depth, segmentation=needs.segmentation)
 
     chunk: np.ndarray | None = None
@@ -118,6 +125,8 @@ def run_rollout(
             break
         if chunk is None or index >= request.open_loop_horizon or index >= len(chunk):
             observation = robot.call(robot_bridge.OBSERVE, observe_request)
+            if rows is not None and rows.before is None:
+                rows.start(robot, observation)
             result = policy.infer(observation_to_input(observation, request.subgoal, needs, metadata.image_size))
             chunk, index = check_actions(result, metadata), 0
             if bool(result.get(DONE_KEY, False)):
@@ -125,14 +134,15 @@ def run_rollout(
                 break
         action, bridge_space = bridge_action(chunk[index], action_space)
         record = request.record_frames and steps % request.frame_stride == 0
+        cameras = list(dict.fromkeys((record_cameras if record else []) + (rows.cameras if rows else [])))
         try:
             reply = robot.call(
                 robot_bridge.STEP_ACTION,
                 rb.StepActionRequest(
                     action=action,
                     action_space=bridge_space,
-                    observe=record,
-                    cameras=record_cameras if record else None,
+                    observe=bool(cameras),
+                    cameras=cameras or None,
                     lease_id=request.lease_id,
                 ),
             )
@@ -142,6 +152,8 @@ def run_rollout(
             break
         if record and reply.observation is not None:
             _record(frames, reply.observation)
+        if rows is not None:
+            rows.step(reply, bridge_space)
         index += 1
         steps += 1
         window.append((np.asarray(reply.state.joint_positions, dtype=np.float64), float(action[7])))
@@ -163,6 +175,7 @@ def run_rollout(
         elapsed_s=time.monotonic() - started,
         observation=final,
         frames={name: np.stack(images) for name, images in frames.items() if images},
+        recorded=rows.log() if rows is not None else None,
     )
 
 
@@ -171,6 +184,52 @@ def _standing_still(window: collections.deque) -> bool:
         return False
     q0, gripper0 = window[0]
     return all(g == gripper0 and float(np.max(np.abs(q - q0))) < IDLE_TRAVEL_RAD for q, g in window)
+
+
+class _StepRows:
+    """A rollout's recorded steps: each row is the observation before an action and that action."""
+
+    def __init__(self, cameras: list[str], downscale: int) -> None:
+        self.cameras = cameras
+        self.downscale = downscale
+        self.before: Observation | None = None  # what the next action is taken from
+        self._times: list[float] = []
+        self._states: list[np.ndarray] = []
+        self._actions: list[np.ndarray] = []
+        self._images: dict[str, list[np.ndarray]] = {name: [] for name in cameras}
+        self._space = "joint_velocity"
+
+    def start(self, robot: ServiceClient, observation: Observation) -> None:
+        """The first row's observation: the policy's own when it has the cameras, else a fresh one."""
+        if not all(name in observation.cameras for name in self.cameras):
+            observation = robot.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=self.cameras, depth=False))
+        self.before = observation
+
+    def step(self, reply: rb.StepActionReply, action_space: str) -> None:
+        """One row: the observation before this step's action, and the action robot_bridge applied."""
+        before = self.before
+        assert before is not None
+        if len(self._times) >= MAX_RECORDED_STEPS:
+            return
+        self._times.append(float(before.robot.time_s))
+        self._states.append(before.robot.step_state())
+        self._actions.append(np.asarray(reply.applied_action, dtype=np.float64))
+        self._space = action_space
+        for name, images in self._images.items():
+            frame = before.cameras[name].rgb
+            h, w = frame.shape[:2]
+            images.append(resize_with_pad(frame, max(1, h // self.downscale), max(1, w // self.downscale)))
+        self.before = reply.observation if reply.observation is not None else before
+
+    def log(self) -> StepLog:
+        n = len(self._times)
+        return StepLog(
+            times_s=np.array(self._times, dtype=np.float64),
+            state=np.array(self._states, dtype=np.float64).reshape(n, 8),
+            action=np.array(self._actions, dtype=np.float64).reshape(n, 8),
+            action_space=self._space,
+            images={name: np.stack(images) for name, images in self._images.items() if n},
+        )
 
 
 def _record(frames: dict[str, list[np.ndarray]], observation: Observation) -> None:

@@ -9,7 +9,7 @@ the OpenCV convention (x right, y down, z forward). Images are (H, W, 3) uint8 R
 from __future__ import annotations
 
 import enum
-from typing import Annotated
+from typing import Annotated, Literal
 
 import msgspec
 import numpy as np
@@ -23,6 +23,8 @@ Fraction = Annotated[float, msgspec.Meta(ge=0, le=1)]
 Label = Annotated[str, msgspec.Meta(min_length=1, max_length=200)]
 
 FR3_DOF = 7
+STATE_DIM = FR3_DOF + 1  # a recorded step's state and action: 7 joints + the gripper
+GRIPPER_OPEN_APERTURE_M = 0.085  # a Robotiq 2F-85 fully open: gripper position 0
 
 
 class FailureCode(enum.StrEnum):
@@ -64,6 +66,15 @@ class RobotState(Message):
     ee_pose: Pose  # tool centre point (between the finger pads)
     named_pose: str | None = None  # "home", "capture", "look_away" when resting at one
     time_s: NonNegative = 0.0  # robot clock
+
+    @property
+    def gripper_position(self) -> float:
+        """DROID's gripper position: the closure of a 2F-85, 0 open (85 mm between the pads) ... 1 shut."""
+        return float(np.clip(1.0 - self.gripper_aperture_m / GRIPPER_OPEN_APERTURE_M, 0.0, 1.0))
+
+    def step_state(self) -> np.ndarray:
+        """(8,) float64: the 7 joint positions (rad) and :attr:`gripper_position`, a recorded step's state."""
+        return np.append(np.asarray(self.joint_positions, dtype=np.float64), self.gripper_position)
 
 
 class CameraIntrinsics(Message):
@@ -148,6 +159,70 @@ class Trajectory(Message):
         super().__post_init__()
         if len(self.times_s) != len(self.positions_rad):
             raise ValueError(f"times_s has {len(self.times_s)} entries, positions_rad has {len(self.positions_rad)}")
+
+
+StepActionSpace = Literal["joint_position", "joint_velocity", "cartesian_velocity"]
+
+
+class RecordRequest(Message):
+    """Ask a motion to record its steps (a :class:`StepLog`), for datasets and the trace video.
+
+    Continuous motions (trajectories, named moves, holds) are sampled every ``1 / hz`` s of robot
+    time; VLA rollouts record every control step (their own rate). Images are ``cameras``
+    (None = every camera) at ``1 / downscale`` of their resolution, without depth.
+    """
+
+    cameras: list[str] | None = None
+    hz: Annotated[float, msgspec.Meta(gt=0, le=100)] = 15.0
+    downscale: Annotated[int, msgspec.Meta(ge=1, le=8)] = 2
+
+
+class StepLog(Message):
+    """Per-step observations of one motion and the command that followed each.
+
+    Row ``t``: the robot state and images observed at ``times_s[t]`` (robot clock, s) and the
+    command sent right after that observation. ``action_space``: ``joint_position`` (a TAMP
+    motion: the 7 target joint positions in rad, and the gripper command 0 open / 1 closed),
+    ``joint_velocity`` or ``cartesian_velocity`` (a VLA rollout: the (8,) action robot_bridge
+    applied, velocities in [-1, 1] and the gripper position 0 ... 1; cartesian: 6 + a pad).
+    """
+
+    times_s: Array((None,), "float64")  # (T,) seconds, robot clock
+    state: Array((None, STATE_DIM), "float64")  # (T, 8): joint positions (rad) + gripper position (0 open ... 1 closed)
+    action: Array((None, STATE_DIM), "float64")  # (T, 8): the command after each observation (see action_space)
+    action_space: StepActionSpace
+    images: dict[str, Array((None, None, None, 3), "uint8")] = {}  # camera -> (T, H, W, 3) RGB
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        n = len(self.times_s)
+        if len(self.state) != n or len(self.action) != n:
+            raise ValueError(f"a step log has {n} times, {len(self.state)} states and {len(self.action)} actions")
+        for name, frames in self.images.items():
+            if len(frames) != n:
+                raise ValueError(f"a step log has {n} steps but {len(frames)} {name!r} images")
+
+    def __len__(self) -> int:
+        return len(self.times_s)
+
+    @staticmethod
+    def concatenate(logs: list[StepLog]) -> StepLog | None:
+        """One log of ``logs`` in order (None when empty); the action spaces must agree, images keep
+        the cameras every log has (each camera's frames must share one size)."""
+        logs = [log for log in logs if len(log)]
+        if not logs:
+            return None
+        spaces = {log.action_space for log in logs}
+        if len(spaces) > 1:
+            raise ValueError(f"cannot join step logs of different action spaces: {sorted(spaces)}")
+        cameras = set.intersection(*(set(log.images) for log in logs))
+        return StepLog(
+            times_s=np.concatenate([log.times_s for log in logs]),
+            state=np.concatenate([log.state for log in logs]),
+            action=np.concatenate([log.action for log in logs]),
+            action_space=logs[0].action_space,
+            images={name: np.concatenate([log.images[name] for log in logs]) for name in sorted(cameras)},
+        )
 
 
 class Empty(Message):

@@ -16,7 +16,17 @@ from typing import Annotated, Literal
 import msgspec
 
 from ..message import Array, Message
-from .common import FR3_DOF, CameraIntrinsics, NonNegative, Observation, Pose, RobotState, Trajectory
+from .common import (
+    FR3_DOF,
+    CameraIntrinsics,
+    NonNegative,
+    Observation,
+    Pose,
+    RecordRequest,
+    RobotState,
+    StepLog,
+    Trajectory,
+)
 
 NamedPose = Literal["home", "capture", "look_away"]
 ActionSpace = Literal["joint_velocity", "cartesian_velocity"]
@@ -60,6 +70,7 @@ class ExecuteTrajectoryRequest(Message):
     trajectory: Trajectory
     gripper: Literal["open", "close"] | None = None  # gripper command at the end, if any
     lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
+    record: RecordRequest | None = None  # record the motion's steps (states, commands, images) into the reply
 
 
 class MotionReply(Message):
@@ -69,6 +80,7 @@ class MotionReply(Message):
     stopped_reason: str | None = None
     elapsed_s: NonNegative
     state: RobotState
+    recorded: StepLog | None = None  # with the request's ``record``: the motion's recorded steps
 
 
 class StepActionRequest(Message):
@@ -91,15 +103,18 @@ class GripperRequest(Message):
     position: Annotated[float, msgspec.Meta(ge=0, le=1)]  # 0 = fully open ... 1 = fully closed
     wait: bool = True  # return once the fingers have settled
     lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
+    record: RecordRequest | None = None  # record the step that commands the gripper (one row)
 
 
 class GripperReply(Message):
     state: RobotState
+    recorded: StepLog | None = None  # with the request's ``record``
 
 
 class MoveToNamedRequest(Message):
     pose: NamedPose
     lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
+    record: RecordRequest | None = None  # record the motion's steps (states, commands, images) into the reply
 
 
 class HoldRequest(Message):
@@ -107,6 +122,7 @@ class HoldRequest(Message):
 
     seconds: Annotated[float, msgspec.Meta(ge=0, le=600)]
     lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
+    record: RecordRequest | None = None  # record the motion's steps (states, commands, images) into the reply
 
 
 class CameraInfoReply(Message):

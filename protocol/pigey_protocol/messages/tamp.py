@@ -11,7 +11,7 @@ from typing import Annotated
 import msgspec
 
 from ..message import Array, Message
-from .common import FailureCode, Label, NonNegative, Trajectory
+from .common import FailureCode, Label, NonNegative, RecordRequest, StepLog, Trajectory
 from .perception import Detection
 
 WaitSeconds = Annotated[float, msgspec.Meta(ge=0, le=600)]
@@ -22,6 +22,7 @@ class MotionRequest(Message):
     """An action with no arguments (Release, GoHome), run under the caller's motion lease."""
 
     lease_id: LeaseId | None = None
+    record: RecordRequest | None = None  # record every motion's steps into ActionResult.recorded
 
 
 class PickRequest(Message):
@@ -30,6 +31,7 @@ class PickRequest(Message):
     label: Label
     detections: list[Detection] | None = None  # the scene to plan against; None = perceive now
     lease_id: LeaseId | None = None  # robot_bridge's motion lease: passed on with every motion
+    record: RecordRequest | None = None  # record every motion's steps into ActionResult.recorded
 
 
 class DropAboveRequest(Message):
@@ -48,6 +50,7 @@ class DropAboveRequest(Message):
     abs_z: float | None = None
     detections: list[Detection] | None = None
     lease_id: LeaseId | None = None  # robot_bridge's motion lease: passed on with every motion
+    record: RecordRequest | None = None  # record every motion's steps into ActionResult.recorded
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -65,12 +68,14 @@ class DropAboveRequest(Message):
 class LookAwayRequest(Message):
     wait_s: WaitSeconds = 0.0
     lease_id: LeaseId | None = None
+    record: RecordRequest | None = None  # record every motion's steps into ActionResult.recorded
 
 
 class LookBackRequest(Message):
     verify_only: bool = False  # True: stay turned away, return an exterior image after wait_s
     wait_s: WaitSeconds = 0.0
     lease_id: LeaseId | None = None
+    record: RecordRequest | None = None  # record every motion's steps into ActionResult.recorded
 
 
 class ActionResult(Message):
@@ -85,6 +90,7 @@ class ActionResult(Message):
     images_before: dict[str, Array((None, None, 3), "uint8")] = {}
     images_after: dict[str, Array((None, None, 3), "uint8")] = {}
     trajectory: Trajectory | None = None
+    recorded: StepLog | None = None  # with the request's ``record``: every motion's recorded steps, in order
 
     def __post_init__(self) -> None:
         super().__post_init__()

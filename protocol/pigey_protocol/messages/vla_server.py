@@ -11,7 +11,7 @@ from typing import Annotated
 import msgspec
 
 from ..message import Array, Message
-from .common import FailureCode, NonNegative, Observation
+from .common import FailureCode, NonNegative, Observation, RecordRequest, StepLog
 
 Prompt = Annotated[str, msgspec.Meta(min_length=1, max_length=2000)]
 
@@ -42,6 +42,9 @@ class RolloutRequest(Message):
     record_frames: bool = False  # frames of the policy's cameras, half resolution, every frame_stride steps
     frame_stride: Annotated[int, msgspec.Meta(ge=1, le=1000)] = 1
     lease_id: Annotated[str, msgspec.Meta(min_length=1, max_length=64)] | None = None  # robot_bridge's motion lease
+    # Record every control step (the observation before each action, and the action) into
+    # RolloutReply.recorded; ``record.hz`` is ignored (a rollout records at its control rate).
+    record: RecordRequest | None = None
 
 
 class RolloutReply(Message):
@@ -51,6 +54,7 @@ class RolloutReply(Message):
     elapsed_s: NonNegative  # wall-clock seconds (simulated time is steps / control_hz)
     observation: Observation  # after the rollout (depth, no segmentation channel)
     frames: dict[str, Array((None, None, None, 3), "uint8")] = {}  # camera -> (T, H, W, 3)
+    recorded: StepLog | None = None  # with the request's ``record``: one row per control step
 
 
 class PolicyMetadata(Message):

@@ -55,6 +55,7 @@ FR3_VELOCITY_MAX = np.array([2.62, 2.62, 2.62, 2.62, 5.26, 4.18, 5.26])
 WORKSPACE_MIN = (0.15, -0.6, -0.005)
 WORKSPACE_MAX = (0.9, 0.6, 0.75)
 CONTROL_HZ = 15.0
+POLL_EVERY_STEPS = 25  # a motion checks its stop condition at least every 25 physics steps (50 ms)
 # Named poses (radians). "capture" looks down at the middle of the table from above; "look_away"
 # turns the base as far as the FR3 allows (2.74 rad; it cannot turn a full pi) so the wrist
 # camera faces away from the table.
@@ -291,8 +292,9 @@ class MujocoRobot(Robot):
         mujoco.mju_mat2Quat(quat, rot.flatten())
         return Pose(position=tuple(d.cam_xpos[cam]), quaternion_wxyz=tuple(quat))
 
-    def render(self, name: str, *, depth: bool = False, segmentation: bool = False) -> np.ndarray:
+    def render(self, name: str, *, depth: bool = False, segmentation: bool = False, downscale: int = 1) -> np.ndarray:
         width, height = self._camera_size(name)
+        width, height = max(1, width // downscale), max(1, height // downscale)
         renderer = self._renderer(width, height)
         option = self._scene_option
         if depth:
@@ -313,6 +315,12 @@ class MujocoRobot(Robot):
         names = self._check_cameras(cameras)
         self.episode.on_observe(self)
         return self.capture(names, depth, segmentation)
+
+    def record_frame(self, cameras: list[str] | None, downscale: int) -> tuple[RobotState, dict[str, np.ndarray]]:
+        """Small renders for a recorded step, mid-motion: no episode events, no ``mj_forward`` (the
+        kinematics of the last physics step, as :meth:`state` reads them)."""
+        names = self._check_cameras(cameras)
+        return self.state(), {name: self.render(name, downscale=downscale) for name in names}
 
     def capture(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
         """The cameras and robot state now, without advancing the episode (e.g. the reset's own frame)."""
@@ -363,7 +371,7 @@ class MujocoRobot(Robot):
         duration = float(times[-1])
         steps = int(np.ceil(duration / m.opt.timestep))
         for i in range(steps + 1):
-            if self._stop.is_set() or (i % 25 == 0 and should_stop()):
+            if self._stop.is_set() or (_poll_due(i, m.opt.timestep) and should_stop()):
                 self._hold()
                 return MotionOutcome(False, "stopped", float(d.time - start))
             t = min(i * m.opt.timestep, duration)
@@ -432,9 +440,9 @@ class MujocoRobot(Robot):
     def hold(self, seconds: float, should_stop: StopCheck) -> MotionOutcome:
         self._stop.clear()
         self._hold()
-        d, start = self.world.data, self.world.data.time
-        for i in range(int(round(seconds / self.world.model.opt.timestep))):
-            if self._stop.is_set() or (i % 25 == 0 and should_stop()):
+        m, d, start = self.world.model, self.world.data, self.world.data.time
+        for i in range(int(round(seconds / m.opt.timestep))):
+            if self._stop.is_set() or (_poll_due(i, m.opt.timestep) and should_stop()):
                 return MotionOutcome(False, "stopped", float(d.time - start))
             self._physics_step()
         return MotionOutcome(True, None, float(d.time - start))
@@ -534,6 +542,16 @@ class MujocoRobot(Robot):
         """Let moved objects come to rest, the arm holding still."""
         self._hold()
         self._step_for(seconds)
+
+
+def _poll_due(i: int, timestep: float) -> bool:
+    """Whether a motion checks ``should_stop`` before its physics step ``i``: every
+    :data:`POLL_EVERY_STEPS` steps, and on the first step of each control period (1 / CONTROL_HZ s),
+    so that a recording at the control rate (the bridge samples from the stop check) lands on its ticks."""
+    if i % POLL_EVERY_STEPS == 0:
+        return True
+    per_tick = 1.0 / (CONTROL_HZ * timestep)
+    return math.floor(i / per_tick + 1e-9) != math.floor((i - 1) / per_tick + 1e-9)
 
 
 def release_gl_context() -> None:
