@@ -277,6 +277,15 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 _HTTP_PORT_HELP = "orchestrator: HTTP API and viewer port (default $PIGEY_HTTP_PORT or 8080; 0 = any free port)"
 
 
+def _cmd_export_lerobot(args: argparse.Namespace) -> int:
+    """Traces as a LeRobotDataset; one JSON summary on stdout. Errors (no lerobot, no steps) exit 2."""
+    from apps.export import export_lerobot
+
+    summary = export_lerobot(args.traces, args.out, repo_id=args.repo_id, fps=args.fps)
+    print(json.dumps(summary))
+    return EXIT_OK
+
+
 def _cmd_config(args: argparse.Namespace) -> int:
     """Every setting with its effective value (secrets masked), type, default, unit and meaning."""
     try:
@@ -453,6 +462,15 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_runtime_arguments(p)
     p.set_defaults(func=_cmd_eval)
+
+    p = sub.add_parser("export", help="export episode traces (lerobot: a LeRobotDataset)")
+    formats = p.add_subparsers(dest="format", required=True, metavar="FORMAT")
+    q = formats.add_parser("lerobot", help="recorded steps of episode traces as a LeRobotDataset (lerobot 0.4.4, v3.0)")
+    q.add_argument("traces", nargs="+", metavar="TRACE_DIR", help="episode trace folders, one episode each")
+    q.add_argument("--out", required=True, help="the dataset folder to create (must not exist)")
+    q.add_argument("--repo-id", default="pigey/traces", help="the dataset's repo id (default pigey/traces)")
+    q.add_argument("--fps", type=int, default=15, help="the dataset's frame rate (default 15, the rows' rate)")
+    q.set_defaults(func=_cmd_export_lerobot)
 
     p = sub.add_parser("bench", help="benchmarks; each prints one JSON object on stdout")
     p.add_argument("target", help=f"one of: {', '.join(BENCHMARKS)}")

@@ -11,7 +11,9 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import difflib
+import json
 import logging
+import os
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -201,6 +203,7 @@ def run_episode(config: RuntimeConfig, spec: RunSpec) -> dict[str, Any]:
         finally:
             connections.close()
     out = result.to_json()
+    write_evaluation(Path(result.trace_dir), success, spec.success_predicate if simulated else None)
     video = Path(result.trace_dir) / "video.mp4"
     return {
         "episode_id": out["episode_id"],
@@ -216,6 +219,18 @@ def run_episode(config: RuntimeConfig, spec: RunSpec) -> dict[str, Any]:
         "message": out["message"],
         "video": str(video) if video.exists() else None,
     }
+
+
+def write_evaluation(trace_dir: Path, success: bool | None, predicate: str | None) -> None:
+    """``evaluation.json`` in the trace: the harness's judgement (``success``: the predicate on the
+    simulator's ground truth, None when none was evaluated), which the orchestrator never sees;
+    ``pigey export lerobot`` puts it in the dataset's episode metadata. A trace folder that is gone
+    is left alone."""
+    if not trace_dir.is_dir():
+        return
+    tmp = trace_dir / ".evaluation.json.tmp"
+    tmp.write_text(json.dumps({"success": success, "predicate": predicate}, indent=2), encoding="utf-8")
+    os.replace(tmp, trace_dir / "evaluation.json")
 
 
 def _evaluate(robot: ServiceClient, predicate: str) -> bool:

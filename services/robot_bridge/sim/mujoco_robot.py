@@ -27,7 +27,7 @@ from pigey.task import Perturbation, Placement
 from pigey.task.objects import object_kind
 from pigey.task.predicates import GRIPPER_ID, TABLE_ID
 
-from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck
+from ..robot import HOME_Q, ActionSpace, MotionOutcome, NamedPose, Robot, RobotLimits, StopCheck, downscale_rgb
 from .episode import SimEpisode
 from .geom_bounds import geom_world_aabb
 from .world import (
@@ -292,9 +292,8 @@ class MujocoRobot(Robot):
         mujoco.mju_mat2Quat(quat, rot.flatten())
         return Pose(position=tuple(d.cam_xpos[cam]), quaternion_wxyz=tuple(quat))
 
-    def render(self, name: str, *, depth: bool = False, segmentation: bool = False, downscale: int = 1) -> np.ndarray:
+    def render(self, name: str, *, depth: bool = False, segmentation: bool = False) -> np.ndarray:
         width, height = self._camera_size(name)
-        width, height = max(1, width // downscale), max(1, height // downscale)
         renderer = self._renderer(width, height)
         option = self._scene_option
         if depth:
@@ -317,10 +316,12 @@ class MujocoRobot(Robot):
         return self.capture(names, depth, segmentation)
 
     def record_frame(self, cameras: list[str] | None, downscale: int) -> tuple[RobotState, dict[str, np.ndarray]]:
-        """Small renders for a recorded step, mid-motion: no episode events, no ``mj_forward`` (the
-        kinematics of the last physics step, as :meth:`state` reads them)."""
+        """Renders for a recorded step, mid-motion: no episode events, no ``mj_forward`` (the
+        kinematics of the last physics step, as :meth:`state` reads them). Rendered at the cameras'
+        own size and averaged down: the observations' renderer exists already, and creating another
+        (a GL context, ~0.5 s holding the GIL) mid-motion would starve the lease and stop answers."""
         names = self._check_cameras(cameras)
-        return self.state(), {name: self.render(name, downscale=downscale) for name in names}
+        return self.state(), {name: downscale_rgb(self.render(name), downscale) for name in names}
 
     def capture(self, cameras: list[str] | None, depth: bool, segmentation: bool = False) -> Observation:
         """The cameras and robot state now, without advancing the episode (e.g. the reset's own frame)."""
