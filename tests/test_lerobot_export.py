@@ -73,6 +73,7 @@ def _rows(trace: Path) -> list[dict]:
     return [json.loads(line) for line in (trace / "steps.jsonl").read_text().splitlines()]
 
 
+@pytest.mark.timeout(360)  # the stack, the episode, lerobot's import and the export: ~60 s on a loaded machine
 def test_an_exported_episode_loads_in_lerobot_with_the_traces_frames_actions_task_and_success(trace, tmp_path):
     rows = _rows(trace)
     tools = [r["tool"] for r in rows]
