@@ -9,7 +9,7 @@ import json
 import av
 import numpy as np
 import pytest
-from pigey_protocol import JSON, MSGPACK, BadRequest
+from pigey_protocol import JSON, MSGPACK
 from pigey_protocol.messages import robot_bridge as rb
 from pigey_protocol.messages.common import RecordRequest, StepLog, Trajectory
 from pigey_protocol.messages.vla_server import RolloutRequest
@@ -85,8 +85,9 @@ def test_a_named_move_records_rows_at_15_hz_of_robot_time_with_the_commanded_tar
     assert set(log.images) == {"exterior_1", "wrist"}
     assert log.images["wrist"].shape == (n, 120, 160, 3)
     assert len({frame.tobytes() for frame in log.images["exterior_1"]}) > n // 2  # the arm moves in view
-    with pytest.raises(BadRequest, match="unknown camera 'top'"):
-        core.move_to_named(rb.MoveToNamedRequest(pose="capture", record=RecordRequest(cameras=["top"])))
+    # cameras the robot does not have are skipped (one request serves the simulator, LIBERO, a real arm)
+    other = core.move_to_named(rb.MoveToNamedRequest(pose="capture", record=RecordRequest(cameras=["top", "wrist"])))
+    assert other.recorded is not None and set(other.recorded.images) == {"wrist"} and len(other.recorded) > 3
 
 
 def test_a_gripper_command_is_recorded_as_a_row_commanding_it():

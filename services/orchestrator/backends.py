@@ -39,8 +39,9 @@ STOP_ATTEMPT_TIMEOUT_S = 0.5  # one robot stop call
 STOP_DEADLINE_S = 3.0  # keep retrying the robot stop this long
 CANCEL_TIMEOUT_S = 2.0
 CANCEL_GRACE_S = 0.1  # after the robot's answer, wait this long for the cancels' answers to report them
-# What every motion records: 15 Hz is DROID's control rate (a rollout's rows come at its policy's rate).
-DEFAULT_RECORD = RecordRequest(cameras=["exterior_1", "wrist"], hz=15.0, downscale=2)
+# What every motion records: an exterior view (the simulator's exterior_1, LIBERO's agentview: each robot
+# records those it has) and the wrist, at 15 Hz, DROID's control rate (a rollout's rows come at its policy's rate).
+DEFAULT_RECORD = RecordRequest(cameras=["exterior_1", "agentview", "wrist"], hz=15.0, downscale=2)
 
 
 @dataclasses.dataclass

@@ -173,7 +173,8 @@ class TraceWriter:
     def motion_frames(self, frames: dict[str, np.ndarray], times_s: np.ndarray) -> None:
         """Frames of a motion, (T, H, W, 3) per camera, each held until the next one's time (robot
         clock, s): the motion plays in real time at :data:`VIDEO_FPS`, whatever rate it was sampled at."""
-        streams = [frames[n] for n in ("exterior_1", "wrist") if n in frames] or list(frames.values())[:2]
+        preferred = [frames[n] for n in ("exterior_1", "agentview", "wrist") if n in frames]
+        streams = (preferred or list(frames.values()))[:2]
         if not streams:
             return
         t = np.asarray(times_s, dtype=np.float64)

@@ -18,6 +18,7 @@ import time
 from collections.abc import Callable
 from typing import Any, TypeVar
 
+import msgspec
 import numpy as np
 from pigey_protocol.errors import BadRequest, NotFound
 from pigey_protocol.messages import robot_bridge as rb
@@ -281,14 +282,13 @@ class RobotBridgeCore:
     def _recorder_for(
         self, record: rb.RecordRequest | None, times: np.ndarray | None = None, positions: np.ndarray | None = None
     ) -> StepRecorder | None:
-        """A recorder for a motion that asked for one (its cameras checked now: an unknown one is a bad request)."""
+        """A recorder for a motion that asked for one, of the asked cameras this robot has (a real arm
+        may have none: its rows then carry states and commands only)."""
         if record is None:
             return None
         if record.cameras is not None:
             known = set(self.robot.camera_info()[0])
-            unknown = [c for c in record.cameras if c not in known]
-            if unknown:
-                raise BadRequest(f"record: unknown camera {unknown[0]!r}; cameras: {', '.join(sorted(known))}")
+            record = msgspec.structs.replace(record, cameras=[c for c in record.cameras if c in known])
         return StepRecorder(self.robot, record, times, positions)
 
     def step_action(self, request: rb.StepActionRequest) -> rb.StepActionReply:

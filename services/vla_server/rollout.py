@@ -41,7 +41,7 @@ import numpy as np
 from pigey_protocol import ServiceClient
 from pigey_protocol.errors import Refused
 from pigey_protocol.messages import robot_bridge as rb
-from pigey_protocol.messages.common import FailureCode, Observation, StepLog
+from pigey_protocol.messages.common import Empty, FailureCode, Observation, StepLog
 from pigey_protocol.messages.vla_server import RolloutReply, RolloutRequest
 from pigey_protocol.services import robot_bridge
 
@@ -200,7 +200,11 @@ class _StepRows:
         self._space = "joint_velocity"
 
     def start(self, robot: ServiceClient, observation: Observation) -> None:
-        """The first row's observation: the policy's own when it has the cameras, else a fresh one."""
+        """The first row's observation: the policy's own when it has the cameras, else a fresh one.
+        Cameras the robot does not have are dropped (as robot_bridge's own recordings do)."""
+        known = robot.call(robot_bridge.CAMERA_INFO, Empty()).intrinsics
+        self.cameras = [name for name in self.cameras if name in known]
+        self._images = {name: [] for name in self.cameras}
         if not all(name in observation.cameras for name in self.cameras):
             observation = robot.call(robot_bridge.OBSERVE, rb.ObserveRequest(cameras=self.cameras, depth=False))
         self.before = observation

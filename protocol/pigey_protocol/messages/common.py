@@ -168,8 +168,9 @@ class RecordRequest(Message):
     """Ask a motion to record its steps (a :class:`StepLog`), for datasets and the trace video.
 
     Continuous motions (trajectories, named moves, holds) are sampled every ``1 / hz`` s of robot
-    time; VLA rollouts record every control step (their own rate). Images are ``cameras``
-    (None = every camera) at ``1 / downscale`` of their resolution, without depth.
+    time; VLA rollouts record every control step (their own rate). Images are those of ``cameras``
+    the robot has (None = every camera; others are skipped, so one request fits the simulator,
+    LIBERO and a real arm) at ``1 / downscale`` of their resolution, without depth.
     """
 
     cameras: list[str] | None = None
