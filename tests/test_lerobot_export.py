@@ -80,6 +80,10 @@ def test_an_exported_episode_loads_in_lerobot_with_the_traces_frames_actions_tas
     assert tools.count("VLARollout") == ROLLOUT_STEPS  # one row per rollout control step
     assert tools.count("Pick") > 15 and tools.count("DropAbove") > 15  # TAMP motions at 15 Hz
     evaluation = json.loads((trace / "evaluation.json").read_text())
+    events = [json.loads(line) for line in (trace / "events.jsonl").read_text().splitlines()]
+    named = {e["call"]["name"]: e["motion_rows"] for e in events if e["kind"] == "tool_result" and e["motion_rows"]}
+    assert named["VLARollout"]["count"] == ROLLOUT_STEPS and named["VLARollout"]["action_space"] == "joint_velocity"
+    assert rows[named["Pick"]["first"]]["tool"] == "Pick"
 
     summary = export_lerobot([trace], tmp_path / "dataset")
     assert summary["episodes"] == 1 and summary["frames"] == len(rows)

@@ -258,7 +258,9 @@ class Episode:
         self.step += 1
         self.memory.record_action(self.step, call.name, call.args, result.ok, result.failure or result.rule_violated)
         motion = self.executor.last_steps
+        rows = None
         if motion is not None and len(motion):
+            rows = {"first": self.trace.steps_written, "count": len(motion), "action_space": motion.action_space}
             self.trace.steps(self.step, call.name, motion)  # steps.jsonl, and the motion into the video
         files = self.trace.images(self.step, result.images) if result.images else []
         if result.images:
@@ -278,6 +280,7 @@ class Episode:
             call=call.to_json(),
             result=result.to_json(),
             images=files,
+            motion_rows=rows,  # this call's rows in steps.jsonl (index first .. first + count - 1), or None
             elapsed_s=result.elapsed_s,
             overhead_ms=round(overhead_ms, 3),
         )

@@ -11,7 +11,8 @@
   closed), ``action`` (8 values in ``action_space``: ``joint_position`` targets + gripper command
   for TAMP, the applied ``joint_velocity`` / ``cartesian_velocity`` action for a rollout) and
   ``images`` (camera -> PNG path, half resolution). A row's images are on disk before its line,
-  so whatever a crash leaves is consistent. ``pigey export lerobot`` reads these.
+  so whatever a crash leaves is consistent; the call's ``tool_result`` event names its rows
+  (``motion_rows``: ``first``, ``count``). ``pigey export lerobot`` reads these.
 - ``memory.json``: the episode memory after the newest step (replaced atomically).
 - ``result.json``: the final result; ``video.mp4``: the exterior and wrist views side by side at a
   constant :data:`VIDEO_FPS`: each step's recorded motion in real time (the rows' images, paced by

@@ -304,7 +304,8 @@ class RobotBridgeCore:
             delay = started + 1.0 / (self.robot.limits().control_hz * self.realtime_factor) - time.monotonic()
             if delay > 0:
                 time.sleep(delay)
-        observation = self.observe(rb.ObserveRequest(cameras=request.cameras)) if request.observe else None
+        observe = rb.ObserveRequest(cameras=request.cameras, depth=request.depth)
+        observation = self.observe(observe) if request.observe else None
         return rb.StepActionReply(applied_action=applied, state=self._state(), observation=observation)
 
     def gripper(self, request: rb.GripperRequest) -> rb.GripperReply:

@@ -143,6 +143,7 @@ def run_rollout(
                     action_space=bridge_space,
                     observe=bool(cameras),
                     cameras=cameras or None,
+                    depth=False,  # frames and recorded rows are RGB
                     lease_id=request.lease_id,
                 ),
             )

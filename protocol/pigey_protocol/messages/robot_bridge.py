@@ -90,6 +90,7 @@ class StepActionRequest(Message):
     action_space: ActionSpace = "joint_velocity"
     observe: bool = False  # include a fresh observation in the reply
     cameras: list[str] | None = None  # with observe: which cameras (None = all)
+    depth: bool = True  # with observe: include depth images (a rollout recording frames needs none)
     lease_id: LeaseId | None = None  # the motion lease this runs under (acquire_lease)
 
 
