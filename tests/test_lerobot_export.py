@@ -13,11 +13,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from pigey_protocol.messages.common import StepLog
 from pigey_protocol.messages.robot_bridge import EvaluateRequest, ResetRequest
 from pigey_protocol.services import robot_bridge
 from pigey_protocol.testing import free_port, private_namespace
 
-from apps.export import DEFAULT_REPO_ID, export_lerobot, import_lerobot
+from apps.export import DEFAULT_REPO_ID, export_lerobot, import_lerobot, read_trace
 from apps.run import BACKEND_SERVICES, task_files, write_evaluation
 from apps.up import LocalStack
 from pigey.runtime.config import load_config
@@ -25,6 +26,7 @@ from pigey.runtime.connections import ServiceConnections
 from services.orchestrator.backends import RemoteBackends
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners.scripted import ScriptedReasoner
+from services.orchestrator.trace import TraceWriter
 
 ROOT = Path(__file__).resolve().parents[1]
 INSTRUCTION = "Pick up the cup and put it in the basket."
@@ -131,3 +133,22 @@ def test_without_lerobot_the_export_is_one_line_and_exit_2(trace, tmp_path):
     assert done.returncode == 2, done.stderr
     assert done.stderr.count("\n") == 1 and "needs lerobot==0.4.4" in done.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_a_trace_cut_short_by_a_crash_reads_up_to_its_last_whole_row(tmp_path):
+    log = StepLog(
+        times_s=np.arange(3) / 15,
+        state=np.zeros((3, 8)),
+        action=np.ones((3, 8)),
+        action_space="joint_velocity",
+        images={"wrist": np.zeros((3, 4, 4, 3), np.uint8)},
+    )
+    trace = TraceWriter(tmp_path, "ep")
+    trace.event("episode_start", instruction="put the cup in the basket")
+    trace.steps(1, "VLARollout", log)
+    trace.close()  # no result.json, no evaluation.json: the process died here, mid-line
+    with open(tmp_path / "ep" / "steps.jsonl", "a") as f:
+        f.write('{"index": 3, "step": 1, "to')
+    episode = read_trace(tmp_path / "ep")
+    assert len(episode.rows) == 3 and episode.instruction == "put the cup in the basket"
+    assert episode.success is None and episode.final_status is None and episode.cameras == {"wrist"}
