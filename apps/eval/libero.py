@@ -191,7 +191,9 @@ def run_job(stack_config: RuntimeConfig, job: Job, options: LiberoOptions) -> di
         episode = Episode(
             task.instruction,
             build_reasoner(options.reasoner),
-            RemoteBackends.from_connections(connections, frame_stride=FRAME_STRIDE),
+            RemoteBackends.from_connections(
+                connections, frame_stride=FRAME_STRIDE, record=None
+            ),  # no per-step rows: each would be a CPU render of both cameras (~10 control steps' time)
             str(trace_dir),
             EpisodeConfig(condition=job.condition, max_steps=options.max_steps, rollout_steps=rollout_steps),
             rerun=options.rerun,

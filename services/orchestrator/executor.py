@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 from pigey_protocol.errors import BadRequest, Cancelled, NotFound, Refused, RpcError
 from pigey_protocol.messages import tamp as tp
-from pigey_protocol.messages.common import Observation
+from pigey_protocol.messages.common import Observation, StepLog
 
 from .backends import Backends
 from .errors import OrchestratorError
@@ -68,6 +68,11 @@ class ToolExecutor:
     def run(self, call: ToolCall, step: int) -> ToolResult:
         t0 = time.monotonic()
         self.messages = StepMessages()
+        self.last_steps: StepLog | None = None  # the steps the newest tool call's motion recorded (None: none)
+
+    def run(self, call: ToolCall, step: int) -> ToolResult:
+        t0 = time.monotonic()
+        self.last_steps = None
         handler = getattr(self, f"_{call.name.lower()}")
         try:
             result = handler(call, step)
@@ -122,6 +127,7 @@ class ToolExecutor:
         reply = self.backends.rollout(call.args["subgoal"], self.rollout_steps)
         self.rollout_frames = dict(reply.frames)
         self.messages = StepMessages(observation=reply.observation)
+        self.last_steps = reply.recorded
         state = robot_state_json(reply.observation)
         self._sense(state["is_grasped"])
         self.memory.pick_failures.clear()  # bidirectional fallback: TAMP may try again on a fresh scene
@@ -192,6 +198,7 @@ class ToolExecutor:
             self.memory.holding = None
 
     def _action(self, reply: tp.ActionResult) -> ToolResult:
+        self.last_steps = reply.recorded
         self._sense(reply.is_grasped)
         self.messages = StepMessages(trajectory=reply.trajectory)
         failure = reply.failure.value if reply.failure is not None else None

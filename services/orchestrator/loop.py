@@ -254,6 +254,7 @@ class Episode:
         self._check_cancel()
         t0 = time.monotonic()
         ran = False  # the executor ran the call (not refused)
+        self.executor.last_steps = None  # a refused call records no motion
         try:
             call = validate(call)
             violation = check(call, self.memory) if enforce_rules else None
@@ -268,13 +269,18 @@ class Episode:
                 ran = True
         self.step += 1
         self.memory.record_action(self.step, call.name, call.args, result.ok, result.failure or result.rule_violated)
+        motion = self.executor.last_steps
+        rows = None
+        if motion is not None and len(motion):
+            rows = {"first": self.trace.steps_written, "count": len(motion), "action_space": motion.action_space}
+            self.trace.steps(self.step, call.name, motion)  # steps.jsonl, and the motion into the video
         files = self.trace.images(self.step, result.images) if result.images else []
         if ran:
             self.trace.messages(self.step, self.executor.messages)
         if result.images:
             self.images = {**self.images, **result.images} if call.name != "Perceive" else dict(result.images)
             self.trace.video_frame(self.images)
-        if call.name == "VLARollout" and self.executor.rollout_frames:
+        if call.name == "VLARollout" and self.executor.rollout_frames and motion is None:
             self.trace.rollout_frames(self.executor.rollout_frames)
         self.trace.memory(self.memory.to_json())
         self.calls.append(
@@ -288,6 +294,7 @@ class Episode:
             call=call.to_json(),
             result=result.to_json(),
             images=files,
+            motion_rows=rows,  # this call's rows in steps.jsonl (index first .. first + count - 1), or None
             elapsed_s=result.elapsed_s,
             overhead_ms=round(overhead_ms, 3),
         )
