@@ -64,14 +64,11 @@ class ToolExecutor:
         self.latest_detections: list = []  # Detection messages of the newest Perceive
         self.rollout_frames: dict[str, np.ndarray] = {}  # frames of the newest VLARollout (for the video)
         self.messages = StepMessages()  # the typed replies of the newest call (for trace sinks)
-
-    def run(self, call: ToolCall, step: int) -> ToolResult:
-        t0 = time.monotonic()
-        self.messages = StepMessages()
         self.last_steps: StepLog | None = None  # the steps the newest tool call's motion recorded (None: none)
 
     def run(self, call: ToolCall, step: int) -> ToolResult:
         t0 = time.monotonic()
+        self.messages = StepMessages()
         self.last_steps = None
         handler = getattr(self, f"_{call.name.lower()}")
         try:

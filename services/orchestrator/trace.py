@@ -156,7 +156,7 @@ class TraceWriter:
         if self._sinks:
             self._notify("on_messages", step, messages)
 
-    # -- files --------------------------------------------------------------------------------------
+        # -- files --------------------------------------------------------------------------------------
         self.steps_written = 0  # rows in steps.jsonl
         self._steps_file = None
 
