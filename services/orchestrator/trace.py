@@ -119,6 +119,8 @@ class TraceWriter:
         self._lock = threading.Lock()
         self.frames_written = 0
         self._sinks: list[TraceSink] = []
+        self.steps_written = 0  # rows in steps.jsonl
+        self._steps_file = None
 
     # -- sinks --------------------------------------------------------------------------------------
 
@@ -156,9 +158,7 @@ class TraceWriter:
         if self._sinks:
             self._notify("on_messages", step, messages)
 
-        # -- files --------------------------------------------------------------------------------------
-        self.steps_written = 0  # rows in steps.jsonl
-        self._steps_file = None
+    # -- files --------------------------------------------------------------------------------------
 
     def event(self, kind: str, **fields: Any) -> dict[str, Any]:
         record = {"t": round(time.time(), 3), "kind": kind, **fields}
