@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -38,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from pigey.errors import PigeyError
+from pigey.torch_compat import tolerate_cpu_torch
 
 ACTION_SPACES = ("joint_position", "joint_velocity", "cartesian_velocity")
 STATE_NAMES = [f"joint_{i}" for i in range(1, 8)] + ["gripper"]
@@ -172,18 +172,16 @@ def export_lerobot(
 def import_lerobot():
     """``lerobot.datasets.lerobot_dataset.LeRobotDataset``, or :class:`ExportError` saying how to install it.
 
-    torchvision from PyPI is a CUDA build: beside our CPU torch its C ops do not load, and its
-    import then fails registering fake kernels for ``torchvision::nms``/``qnms``, ops it never
-    defined. lerobot's datasets need only torchvision's Python transforms, so the two op schemas are
-    defined first when the C ops are missing (calling them still fails, as without the workaround).
+    lerobot's datasets import torchvision's Python transforms: :func:`pigey.torch_compat.tolerate_cpu_torch`
+    first (PyPI's torchvision is a CUDA build beside our CPU torch).
     """
     try:
-        import torch
+        import torch  # noqa: F401 - lerobot needs it; missing, say so before anything else
     except ImportError as exc:
         raise ExportError(
             f"`pigey export lerobot` needs lerobot (and torch): run scripts/setup.sh --test ({exc})"
         ) from None
-    _define_missing_torchvision_ops(torch)
+    tolerate_cpu_torch()
     try:
         from lerobot.datasets.lerobot_dataset import LeRobotDataset
     except ImportError as exc:
@@ -195,29 +193,6 @@ def import_lerobot():
 
     datasets.disable_progress_bars()  # the CLI prints one JSON summary; no progress bars on stderr
     return LeRobotDataset
-
-
-_TORCHVISION_LIBRARY: list[Any] = []  # keeps the fallback op definitions alive
-
-
-def _define_missing_torchvision_ops(torch) -> None:
-    if _TORCHVISION_LIBRARY or "torchvision" in sys.modules:
-        return
-    import importlib.util
-
-    spec = importlib.util.find_spec("torchvision")
-    if spec is None or not spec.submodule_search_locations:
-        return
-    try:
-        torch.ops.load_library(str(Path(next(iter(spec.submodule_search_locations))) / "_C.so"))
-        return  # a torchvision that matches this torch: nothing to do
-    except (OSError, RuntimeError):
-        pass
-    library = torch.library.Library("torchvision", "DEF")
-    for schema in ("nms(Tensor dets, Tensor scores, float iou_threshold) -> Tensor",
-                   "qnms(Tensor dets, Tensor scores, float iou_threshold) -> Tensor"):  # fmt: skip
-        library.define(schema)
-    _TORCHVISION_LIBRARY.append(library)
 
 
 def _image(trace_dir: Path, rel: str, shape: tuple[int, ...] | None = None) -> np.ndarray:

@@ -263,6 +263,12 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             r"^(?:then|next|and then|after that|and|also|now)\b,? (?P<x>(?:the|a|an|my|your|all|every|both)\b[a-z ]*)$",
             sentence,
         )
+        if (
+            m
+            and not sentence.startswith(("do ", "then do", "next do", "and do"))
+            and re.search(r"\s(?:in|into|inside|on|onto|on top of)\s+(?:the|a|an|my|your)\b", m.group("x"))
+        ):  # "1. put the banana on the plate 2. then the eggplant in the bowl": a placement of its own
+            sentence, m = f"put {m.group('x')}", None
         last = steps[-1].steps[-1] if steps and isinstance(steps[-1], InOrder) else (steps[-1] if steps else None)
         if m and isinstance(last, (Place, Hold)):  # "Put the knife in the box. Then do the same with the scissors."
             obj = _selector(ctx, m.group("x"))

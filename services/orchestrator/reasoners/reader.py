@@ -403,7 +403,7 @@ _STATEMENT_FORMS = tuple(
     re.compile(p)
     for p in (
         rf"^(?:what i (?:want|need|would like|'d like)|what i'd like|my wish|all i (?:want|ask)|the plan|the idea) is "
-        rf"(?:for |to have |to get |that )?{_OBJ} (?:to be |to go |to end up |to sit |be |is |are )?"
+        rf"(?:for |to have |to get |that )?{_OBJ} (?:to be |to go |to end up |to sit |end up |ends up |be |is |are )?"
         rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^i wish {_OBJ} (?:were|was|would be|could be|would go) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^it(?: would|'d| will) be (?:nice|great|good|lovely|better|best|ideal|perfect|cool) (?:if {_OBJ} "
@@ -416,7 +416,19 @@ _STATEMENT_FORMS = tuple(
         rf"^(?:i|we) (?:want|need) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^{_OBJ} would (?:look|be|fit|sit) (?:nice|nicer|better|good|great|best|happier) (?P<prep>{_PREP}) "
         rf"(?P<dest>.+)$",
+        rf"^{_OBJ} (?P<prep>{_PREP}) (?P<dest>.+?),? (?:is|would be) (?:what|all) (?:i am|i'm|we are|we're|i|we) "
+        r"(?:after|looking for|hoping for|want|need|would like|'d like|ask)$",
     )
+)
+# where something should be, said of the destination: "the bowl on the left is where the banana should end up",
+# "the biggest box is for the bunny"
+_DESTINATION_FIRST = (
+    re.compile(
+        rf"^(?P<dest>(?:{_DETERMINER}) [a-z' ]+?) is (?:where|the place where|the spot where) {_OBJ} "
+        r"(?:should|must|needs to|has to|ought to|is to|is going to|will|can)?\s*"
+        r"(?:go|goes|end up|ends up|belongs?|be|live|lives|sit|sits|stay|stays)$"
+    ),
+    re.compile(rf"^(?P<dest>(?:{_DETERMINER}) [a-z' ]+?) is (?:for|meant for|reserved for) {_OBJ}$"),
 )
 _STACK_WISH = tuple(
     re.compile(p)
@@ -481,7 +493,17 @@ def _universal(obj: str) -> str:
 
 def _requests(sentence: str) -> str:
     """A statement or wish of where something should be, as the request it is (only when its destination
-    names an object: "every container must be in the stack" restates a goal, it asks for no placement)."""
+    names an object: "every container must be in the stack" restates a goal, it asks for no placement); a
+    placement into the speaker's hand is handing it over. A condition before it stays before it."""
+    cond = re.match(r"^(?P<cond>(?:if|when|once|unless) [^,]+,\s*)(?P<rest>.+)$", sentence)
+    if cond and not re.match(lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", cond.group("rest")):
+        return cond.group("cond") + _requests(cond.group("rest"))
+    request = _request(sentence)
+    hands = re.match(r"^put (?P<obj>.+?) (?:in|into|inside|on) (?:my|your|the|his|her) hands?$", request)
+    return f"give me {hands.group('obj')}" if hands else request
+
+
+def _request(sentence: str) -> str:
     s = sentence
     for pattern in _STACK_WISH:
         m = pattern.match(s)
@@ -497,6 +519,13 @@ def _requests(sentence: str) -> str:
                 or re.match(r"(?:everything|something|anything|it|they|them)\b", obj or "")
             ):
                 return f"put {_universal(obj)} {m.group('prep')} {m.group('dest')}"
+    for pattern in _DESTINATION_FIRST:
+        m = pattern.match(s)
+        if m and _names_an_object(m.group("dest")) and _names_an_object(m.group("obj")):
+            dest = m.group("dest")
+            heads = [c for w in dest.split() if (c := _is_container(lexicon.singular(w))) is not None]
+            prep = "in" if heads and heads[0] else "on"
+            return f"put {_universal(m.group('obj'))} {prep} {dest}"
     m = _NEED.match(s)
     if m and not re.search(rf"\s{_PREP}\s", m.group("obj")):
         obj = m.group("obj")  # "i need the scissors", "i need something to make a salad": hand it over
@@ -534,7 +563,7 @@ def _general_wish(s: str) -> str | None:
         return f"stack {_universal(obj[1])}" if obj and _cued(obj[0], obj[2]) else None
     for m in reversed(list(re.finditer(rf"\s(?P<prep>{_PREP})\s+(?P<dest>.+)$", s))):
         dest = m.group("dest").strip()
-        if not (_names_an_object(dest) or re.match(r"(?:it|them|there)\b", dest)):
+        if not (_names_an_object(dest) or _HANDS.match(dest) or re.match(r"(?:it|them|there)\b", dest)):
             continue
         obj = _object_phrase(s[: m.start()].split())
         if obj is None or not _cued(obj[0], obj[2]):
@@ -550,7 +579,7 @@ def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
     object: from a determiner (or a bare object noun) to the first verb or auxiliary after it; None if there is
     none, or more than one."""
     start = next(
-        (i for i, w in enumerate(words) if w in _PHRASE_STARTS and _names_an_object(" ".join(words[i:]))),
+        (i for i, w in enumerate(words) if w in _PHRASE_STARTS and _names_a_thing(" ".join(words[i:]))),
         None,
     )
     if start is None:
@@ -561,9 +590,15 @@ def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
     while end < len(words) and words[end] not in _PHRASE_STOPS:
         end += 1
     before, phrase, after = words[:start], " ".join(words[start:end]), words[end:]
-    if not _names_an_object(phrase) or _names_an_object(" ".join(before + after)):
+    if not _names_a_thing(phrase) or _names_an_object(" ".join(before + after)):
         return None
     return before, phrase, after
+
+
+def _names_a_thing(phrase: str) -> bool:
+    """``phrase`` names an object: a kind or category word, or a generic noun ("the dangerous things")."""
+    generic = set(lexicon.load().generic) - {"one", "ones"}
+    return _names_an_object(phrase) or any(lexicon.singular(w) in generic for w in re.findall(r"[a-z]+", phrase))
 
 
 def _cued(before: list[str], after: list[str]) -> bool:
@@ -683,6 +718,42 @@ def _in_number_order(text: str) -> str:
     return " ".join(f"{n}. {item.strip()}" for n, item in items)
 
 
+_ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
+_LIST_HEADER = re.compile(
+    r"^(?:(?:the )?steps|(?:do |please do )?(?:these|this|the following)(?: things| steps)?(?: in (?:this )?order)?|"
+    r"(?:here is|here's) (?:the|my) (?:plan|list|order)|(?:the )?plan|(?:the )?order|to do|todo)\s*:\s*"
+)
+
+
+def _lettered_numbered(text: str) -> str:
+    """Other list markers as numbered steps: letters ("(a) ... (b) ...", "a) ... b) ..."), ordinal labels
+    ("first: ...; second: ..."), bare numbers before a step ("1 stack the cups 2 hand me the knife"); a list's
+    header ("steps:", "do these in order:") is dropped."""
+    text = _LIST_HEADER.sub("", text.strip())
+    letters = list(re.finditer(r"(?:^|(?<=[\s,;:]))\(?([a-f])\)\s+", text))
+    in_order = [m.group(1) for m in letters] == list("abcdef"[: len(letters)])
+    if len(letters) >= 2 and in_order and letters[0].start() == 0:
+        for n, m in reversed(list(enumerate(letters, 1))):
+            text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
+        return re.sub(r"[,;]\s+(?=\d\. )", " ", text)
+    labels = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_ORDINALS)})\s*:\s+", text))
+    if len(labels) >= 2 and [m.group(1) for m in labels] == list(_ORDINALS[: len(labels)]) and labels[0].start() == 0:
+        for n, m in reversed(list(enumerate(labels, 1))):
+            text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
+        return re.sub(r"[,;]\s+(?=\d\. )", " ", text)
+    bare = list(re.finditer(r"(?:^|(?<=[\s,;]))(\d)\s+(?=[a-z])", text))
+    if (
+        len(bare) >= 2
+        and [int(m.group(1)) for m in bare] == list(range(1, len(bare) + 1))
+        and bare[0].start() == 0
+        and all(not re.match(r"(?:blocks?|cups?|bowls?|things?|items?|objects?|of)\b", text[m.end() :]) for m in bare)
+    ):
+        for n, m in reversed(list(enumerate(bare, 1))):
+            text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
+        return re.sub(r"[,;]\s+(?=\d\. )", " ", text)
+    return text
+
+
 def _bullets_numbered(text: str) -> str:
     """A bulleted list ("- put the cups away - hand me the knife", one bullet per line with "-", "*" or a bullet
     sign) as the numbered steps it is; a dash inside a sentence that opens with no bullet stays a dash."""
@@ -724,7 +795,7 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
-    text = _bullets_numbered(text)
+    text = _lettered_numbered(_bullets_numbered(text))
     text = re.sub(r"[\"*_~`]", " ", text)
     text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
     text = _NUMBERED.sub(_numbered_step, _in_number_order(text))
