@@ -1086,6 +1086,8 @@ def _place(
         obj = dataclasses.replace(obj, quantity=ALL)  # "put anything sharp in the box": every sharp thing
     if dest.pronoun:  # "put the banana in it": the condition's subject, else the object named before
         candidates = [c for c in (context, *ctx.named[:1]) if c is not None and not c.pronoun and c != obj]
+        if ctx.last_place is not None and ctx.last_place[1] != obj:
+            candidates.append(ctx.last_place[1])  # "Put the bunny in the basket. Then put the elephant in it (too)."
         # "unless there's a knife on the plate, put the banana on it": the plate the knife is on, not the knife
         candidates = [r.ref for c in candidates for r in c.relations if r.kind in LOCATORS and r.ref] + candidates
         if not candidates:

@@ -820,6 +820,15 @@ def read(instruction: str) -> Reading:
         ", then ",
         text,
     )
+    # "Put all the toys in the box. Actually, not the doll.": an exclusion said after the placement
+    text = re.sub(
+        r"\b(?P<verb>put|place|move|set|drop) (?P<obj>(?:all|every|everything|each)\b[^.;!?]*?) "
+        r"(?P<dest>(?:in|into|inside|on|onto|on top of) [^.;!?]+?)\s*[.;!]\s*(?:(?:actually|oh|wait|but|um+|hmm+|sorry)"
+        r",?\s*)*(?:not|except(?: for)?|but not|apart from) (?P<x>(?:the|a|an|my|any)\b[a-z ]+?)"
+        r"(?:,? (?:though|please|thanks|of course))?\s*(?=[.!]|$)",
+        lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
+        text,
+    )
     text = _apply_corrections(text)
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
