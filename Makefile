@@ -5,7 +5,7 @@
 
 VENV := .venv
 PY := $(VENV)/bin/python
-PYTEST_FLAGS ?=
+PYTEST_FLAGS ?= --durations=25
 # both cores: one worker per core, a test file's cases on one worker (its module fixtures, such as a started
 # stack, start once); TEST_WORKERS=0 runs in one process
 TEST_WORKERS ?= 2

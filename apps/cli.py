@@ -251,6 +251,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         max_episodes=args.max_episodes,
         progress=not args.no_progress,
         rerun=args.rerun,
+        record_steps=args.record_steps,
         executor=executor,
     )
     results = run_eval(config, options)
@@ -512,6 +513,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument("--json", action="store_true", help="print the results object as JSON")
     p.add_argument("--rerun", action="store_true", default=None, help=_RERUN_HELP)
+    p.add_argument(
+        "--record-steps",
+        action="store_true",
+        help="probes: record per-step states, actions and motion frames in each trace (for pigey export lerobot; "
+        "~2-3x slower episodes on a CPU)",
+    )
     p.add_argument(
         "--suite",
         choices=("probes", "libero-pro"),

@@ -32,7 +32,7 @@ from pigey.runtime.config import RuntimeConfig
 from pigey.runtime.connections import ServiceConnections
 from pigey.settings import AppSettings
 from pigey.task import BUILTIN_SCENES, TASKS_DIR, SceneError, load_scene, load_task, scene_names
-from services.orchestrator.backends import RemoteBackends
+from services.orchestrator.backends import DEFAULT_RECORD, RemoteBackends
 from services.orchestrator.errors import OrchestratorError
 from services.orchestrator.loop import Episode, EpisodeConfig
 from services.orchestrator.reasoners.base import build_reasoner
@@ -55,6 +55,7 @@ class RunSpec:
     max_steps: int = 40
     trace_dir: str = "traces"
     rerun: bool | None = None  # also write episode.rrd (a Rerun recording); None: PIGEY_RERUN
+    record_steps: bool = True  # motions record per-step states, actions and frames (steps.jsonl, the video)
 
 
 def task_files() -> dict[str, Path]:
@@ -199,7 +200,7 @@ def run_episode(config: RuntimeConfig, spec: RunSpec) -> dict[str, Any]:
             episode = Episode(
                 spec.instruction,
                 build_reasoner(spec.reasoner),
-                RemoteBackends.from_connections(connections),
+                RemoteBackends.from_connections(connections, record=DEFAULT_RECORD if spec.record_steps else None),
                 spec.trace_dir,
                 EpisodeConfig(condition=spec.condition, max_steps=spec.max_steps),
                 rerun=spec.rerun,

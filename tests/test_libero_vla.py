@@ -24,6 +24,7 @@ from pigey_protocol.transport import ZenohClientTransport
 from apps.up import LocalStack
 from pigey.runtime.config import load_config
 from services.vla_server.backends.openpi_proxy import OpenpiPolicy
+from services.vla_server.policy import pose_matrix
 from services.vla_server.rollout import run_rollout
 
 LIBERO_PYTHON = Path(__file__).resolve().parents[1] / ".venv-libero" / "bin" / "python"
@@ -133,7 +134,12 @@ def test_the_openpi_proxy_drives_libero_with_pi05_libero_keys(stack):
     assert np.array_equal(first["observation/image"], seen.cameras["agentview"].rgb[:, ::-1])
     assert first["observation/wrist_image"].shape == (224, 224, 3)
     state = first["observation/state"]
-    np.testing.assert_allclose(state[:3], seen.robot.ee_pose.position, atol=1e-4)
+    base = seen.robot.base_in_world  # openpi's client sends robosuite's world-frame robot0_eef_pos
+    assert base is not None and abs(base.position[0]) > 0.1  # LIBERO mounts the base off the world origin
+    world = pose_matrix(base.position, base.quaternion_wxyz) @ pose_matrix(
+        seen.robot.ee_pose.position, seen.robot.ee_pose.quaternion_wxyz
+    )
+    np.testing.assert_allclose(state[:3], world[:3, 3], atol=1e-4)
     np.testing.assert_allclose(
         state[6:], [seen.robot.gripper_aperture_m / 2, -seen.robot.gripper_aperture_m / 2], atol=1e-4
     )

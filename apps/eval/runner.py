@@ -72,6 +72,9 @@ class EvalOptions:
     max_episodes: int | None = None
     progress: bool = True
     rerun: bool | None = None  # an episode.rrd per episode; None: PIGEY_RERUN
+    # per-step rows and motion frames in each trace (pigey export lerobot): off by default here, since
+    # rendering both cameras at 15 Hz during every motion makes an episode ~2-3x slower on a CPU
+    record_steps: bool = False
     executor: Executor = LocalExecutor()  # where the workers run (executors.EXECUTORS)
 
     def validate(self) -> None:
@@ -242,6 +245,7 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
         max_steps=options.max_steps,
         trace_dir=str(Path(options.out) / "traces" / task.id / job.condition),
         rerun=options.rerun,
+        record_steps=options.record_steps,
     )
     started = time.monotonic()
     try:
