@@ -65,9 +65,10 @@ def stack():
     "scene, horizon",
     [
         ("object_swap/1", 280),  # pick the cream cheese and place it in the basket
-        ("goal_swap/8", 300),  # put the bowl on the plate
+        # put the bowl on the plate; the other two families run with `make test-slow` (~20 s each here)
+        pytest.param("goal_swap/8", 300, marks=pytest.mark.slow),
         # pick the akita black bowl between the plate and the ramekin and place it on the plate
-        ("spatial_swap/0", 220),
+        pytest.param("spatial_swap/0", 220, marks=pytest.mark.slow),
     ],
 )
 def test_scripted_libero_rollout_solves_one_task_of_each_family(stack, scene, horizon):
@@ -87,6 +88,7 @@ def test_scripted_libero_rollout_solves_one_task_of_each_family(stack, scene, ho
     assert not reply.observation.robot.is_grasped
 
 
+@pytest.mark.slow
 def test_pick_then_place_it_in_the_basket(stack):
     """Two subgoals, as an agent would send them: the second names only the destination ("it")."""
     stack.bridge.call(robot_bridge.RESET, rb.ResetRequest(scene="object_swap/1", seed=1))

@@ -748,8 +748,11 @@ def words_apart(a: list[str], b: list[str]) -> int:
 def near(t: str, s: str) -> bool:
     """``t`` and ``s`` (normalised) differ by at most one word, or are 92 % alike by characters."""
     tw, sw = t.split(), s.split()
-    if abs(len(tw) - len(sw)) <= 1 and words_apart(tw, sw) <= 1:
+    # one word inserted, deleted or replaced changes the two word sets by at most two words
+    if abs(len(tw) - len(sw)) <= 1 and len(set(tw) ^ set(sw)) <= 2 and words_apart(tw, sw) <= 1:
         return True
+    if 2 * min(len(t), len(s)) < 0.92 * (len(t) + len(s)):
+        return False  # the lengths alone bound the character ratio below 0.92 (difflib's real_quick_ratio)
     m = difflib.SequenceMatcher(None, t, s, autojunk=False)
     return m.real_quick_ratio() >= 0.92 and m.quick_ratio() >= 0.92 and m.ratio() >= 0.92
 
