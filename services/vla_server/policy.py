@@ -261,6 +261,23 @@ def robot_extras(observation: Observation) -> dict[str, Any]:
     return extras
 
 
+def tcp_and_aperture(obs: dict[str, Any], reader: str) -> tuple[np.ndarray, float]:
+    """The TCP pose (4, 4; base frame, m) and finger aperture (m) of a policy input's robot extras, as a
+    rollout sends them; :class:`PolicyInputError` naming what is missing, malformed or not finite."""
+    try:
+        tcp = np.asarray(obs[TCP_POSE_KEY], dtype=np.float64).reshape(4, 4)
+        aperture = float(np.asarray(obs[APERTURE_KEY], dtype=np.float64).reshape(-1)[0])
+    except KeyError as exc:
+        raise PolicyInputError(
+            f"{reader} needs {exc.args[0]!r} (a rollout sends it; an infer request must carry its observation)"
+        ) from None
+    except (ValueError, TypeError, IndexError) as exc:
+        raise PolicyInputError(f"{TCP_POSE_KEY} must be (4, 4) and {APERTURE_KEY} (1,): {exc}") from None
+    if not np.all(np.isfinite(tcp)) or not np.isfinite(aperture):
+        raise PolicyInputError("the TCP pose or the gripper aperture contains NaN or infinite values")
+    return tcp, aperture
+
+
 def observation_extras(observation: Observation, cameras: list[str] | None = None) -> dict[str, Any]:
     """The pigey extras of an observation: the robot's, every camera's channels (or ``cameras``'), segment labels."""
     extras: dict[str, Any] = robot_extras(observation)

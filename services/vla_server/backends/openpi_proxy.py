@@ -33,19 +33,18 @@ from urllib.parse import urlparse
 import numpy as np
 from pigey_protocol.messages.vla_server import PolicyMetadata
 
-from ..errors import PolicyInputError, PolicyLoadError, PolicyUnavailable, VlaError
+from ..errors import PolicyLoadError, PolicyUnavailable, VlaError
 from ..policy import (
-    APERTURE_KEY,
     BASE_IN_WORLD_KEY,
     EXTERIOR_KEY,
     EXTRA_PREFIX,
     PROMPT_KEY,
-    TCP_POSE_KEY,
     WRIST_KEY,
     ObservationNeeds,
     Policy,
     resize_with_pad,
     rotation_vector,
+    tcp_and_aperture,
 )
 
 log = logging.getLogger("pigey.vla_server.openpi")
@@ -76,13 +75,7 @@ def _droid_out(actions: np.ndarray) -> np.ndarray:
 
 
 def _libero_in(obs: dict[str, Any]) -> dict[str, Any]:
-    try:
-        pose = np.asarray(obs[TCP_POSE_KEY], dtype=np.float64).reshape(4, 4)
-        aperture = float(np.asarray(obs[APERTURE_KEY], dtype=np.float64).reshape(-1)[0])
-    except KeyError as exc:
-        raise PolicyInputError(
-            f"the LIBERO format needs {exc.args[0]!r} (a rollout sends it; an infer request needs its observation)"
-        ) from None
+    pose, aperture = tcp_and_aperture(obs, "the LIBERO format")
     if BASE_IN_WORLD_KEY in obs:
         pose = np.asarray(obs[BASE_IN_WORLD_KEY], dtype=np.float64).reshape(4, 4) @ pose
     fingers = [aperture / 2, -aperture / 2]

@@ -36,17 +36,15 @@ from typing import Any, Literal
 import numpy as np
 from pigey_protocol.messages.vla_server import PolicyMetadata
 
-from ..errors import PolicyInputError
 from ..policy import (
-    APERTURE_KEY,
     DONE_KEY,
     EXTERIOR_KEY,
     PROMPT_KEY,
-    TCP_POSE_KEY,
     WRIST_KEY,
     ObservationNeeds,
     Policy,
     rotation_vector,
+    tcp_and_aperture,
 )
 from .scripted_language import Intent, mentioned, parse, words
 from .scripted_perception import MIN_POINTS, segment_labels, segment_points
@@ -183,18 +181,7 @@ class ScriptedLiberoPolicy(Policy):
         return {"actions": actions, DONE_KEY: self._done, "pigey/phase": phase}
 
     def _read(self, obs: dict[str, Any]) -> tuple[np.ndarray, float, str]:
-        try:
-            tcp = np.asarray(obs[TCP_POSE_KEY], dtype=np.float64).reshape(4, 4)
-            aperture = float(np.asarray(obs[APERTURE_KEY], dtype=np.float64).reshape(-1)[0])
-        except KeyError as exc:
-            raise PolicyInputError(
-                f"the observation lacks {exc.args[0]!r}: the scripted LIBERO policy reads the TCP pose and "
-                "gripper aperture a rollout sends (an infer request must carry its observation)"
-            ) from None
-        except (ValueError, TypeError) as exc:
-            raise PolicyInputError(f"{TCP_POSE_KEY} must be (4, 4) and {APERTURE_KEY} (1,): {exc}") from None
-        if not np.all(np.isfinite(tcp)) or not np.isfinite(aperture):
-            raise PolicyInputError("the TCP pose or the gripper aperture contains NaN or infinite values")
+        tcp, aperture = tcp_and_aperture(obs, "the scripted LIBERO policy")
         return tcp, aperture, str(obs.get(PROMPT_KEY, ""))
 
     # -- planning ------------------------------------------------------------------------------
