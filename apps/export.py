@@ -38,6 +38,7 @@ import numpy as np
 
 from pigey.errors import PigeyError
 from pigey.torch_compat import tolerate_cpu_torch
+from services.orchestrator.trace import read_jsonl
 
 ACTION_SPACES = ("joint_position", "joint_velocity", "cartesian_velocity")
 STATE_NAMES = [f"joint_{i}" for i in range(1, 8)] + ["gripper"]
@@ -92,7 +93,7 @@ def read_trace(trace_dir: Path | str) -> TraceEpisode:
             "(TAMP actions or VLA rollouts, with Backends.record set) can be exported"
         )
     result = _json(path / "result.json")
-    start = next((e for e in _events(path / "events.jsonl") if e.get("kind") == "episode_start"), {})
+    start = next((e for e in read_jsonl(path / "events.jsonl") if e.get("kind") == "episode_start"), {})
     instruction = result.get("instruction") or start.get("instruction")
     if not instruction:
         raise ExportError(f"{path} names no instruction (result.json or an episode_start event)")
@@ -213,17 +214,3 @@ def _json(path: Path) -> dict[str, Any]:
     except (OSError, json.JSONDecodeError):
         return {}
     return value if isinstance(value, dict) else {}
-
-
-def _events(path: Path) -> list[dict[str, Any]]:
-    events = []
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except OSError:
-        return []
-    for line in lines:
-        try:
-            events.append(json.loads(line))
-        except json.JSONDecodeError:
-            continue
-    return events

@@ -31,12 +31,12 @@ classified and rules 2 and 4 look at what was never recovered.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 from pigey.task.predicates import And, Unmoved, parse
+from services.orchestrator.trace import read_jsonl
 
 GROUNDING = "grounding"
 REASONING = "reasoning/planning"
@@ -82,17 +82,8 @@ def read_tool_results(trace_dir: str | Path | None) -> list[dict[str, Any]]:
     """The ``tool_result`` events of an episode's ``events.jsonl``: name, args, ok, failure, message."""
     if not trace_dir:
         return []
-    path = Path(trace_dir) / "events.jsonl"
     out = []
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except OSError:
-        return []
-    for line in lines:
-        try:
-            event = json.loads(line)
-        except json.JSONDecodeError:
-            continue  # a line cut short by a crash
+    for event in read_jsonl(Path(trace_dir) / "events.jsonl"):  # a line cut short by a crash is skipped
         if event.get("kind") != "tool_result":
             continue
         call, result = event.get("call") or {}, event.get("result") or {}

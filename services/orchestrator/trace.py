@@ -342,6 +342,22 @@ class TraceWriter:
             raise TraceWriteError(f"could not write {self.dir / name}: {exc.strerror or exc}") from None
 
 
+def read_jsonl(path: Path | str) -> list[dict[str, Any]]:
+    """The records of a trace's JSON-lines file (``events.jsonl``, ``steps.jsonl``), in order; a line a crash
+    cut short is skipped, a missing file has none."""
+    try:
+        lines = Path(path).read_text(encoding="utf-8").splitlines()
+    except OSError:
+        return []
+    records = []
+    for line in lines:
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError:
+            continue
+    return records
+
+
 def _resize_to_height(rgb: np.ndarray, height: int) -> np.ndarray:
     import cv2
 
