@@ -597,8 +597,13 @@ def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
 
 def _names_a_thing(phrase: str) -> bool:
     """``phrase`` names an object: a kind or category word, or a generic noun ("the dangerous things")."""
-    generic = set(lexicon.load().generic) - {"one", "ones"}
+    generic = _generic_nouns()
     return _names_an_object(phrase) or any(lexicon.singular(w) in generic for w in re.findall(r"[a-z]+", phrase))
+
+
+@functools.lru_cache(maxsize=1)
+def _generic_nouns() -> frozenset[str]:
+    return frozenset(lexicon.load().generic) - {"one", "ones"}  # "one" is a pronoun here, not a thing
 
 
 def _cued(before: list[str], after: list[str]) -> bool:
@@ -728,29 +733,20 @@ _LIST_HEADER = re.compile(
 def _lettered_numbered(text: str) -> str:
     """Other list markers as numbered steps: letters ("(a) ... (b) ...", "a) ... b) ..."), ordinal labels
     ("first: ...; second: ..."), bare numbers before a step ("1 stack the cups 2 hand me the knife"); a list's
-    header ("steps:", "do these in order:") is dropped."""
+    header ("steps:", "do these in order:") is dropped. A list counts only from its first word, in order."""
     text = _LIST_HEADER.sub("", text.strip())
     letters = list(re.finditer(r"(?:^|(?<=[\s,;:]))\(?([a-f])\)\s+", text))
-    in_order = [m.group(1) for m in letters] == list("abcdef"[: len(letters)])
-    if len(letters) >= 2 and in_order and letters[0].start() == 0:
-        for n, m in reversed(list(enumerate(letters, 1))):
-            text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
-        return re.sub(r"[,;]\s+(?=\d\. )", " ", text)
     labels = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_ORDINALS)})\s*:\s+", text))
-    if len(labels) >= 2 and [m.group(1) for m in labels] == list(_ORDINALS[: len(labels)]) and labels[0].start() == 0:
-        for n, m in reversed(list(enumerate(labels, 1))):
-            text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
-        return re.sub(r"[,;]\s+(?=\d\. )", " ", text)
-    bare = list(re.finditer(r"(?:^|(?<=[\s,;]))(\d)\s+(?=[a-z])", text))
-    if (
-        len(bare) >= 2
-        and [int(m.group(1)) for m in bare] == list(range(1, len(bare) + 1))
-        and bare[0].start() == 0
-        and all(not re.match(r"(?:blocks?|cups?|bowls?|things?|items?|objects?|of)\b", text[m.end() :]) for m in bare)
-    ):
-        for n, m in reversed(list(enumerate(bare, 1))):
-            text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
-        return re.sub(r"[,;]\s+(?=\d\. )", " ", text)
+    bare = [
+        m
+        for m in re.finditer(r"(?:^|(?<=[\s,;]))(\d)\s+(?=[a-z])", text)
+        if not re.match(r"(?:blocks?|cups?|bowls?|things?|items?|objects?|of)\b", text[m.end() :])  # "2 blocks"
+    ]
+    for marks, sequence in ((letters, "abcdef"), (labels, _ORDINALS), (bare, "123456")):
+        if len(marks) >= 2 and marks[0].start() == 0 and [m.group(1) for m in marks] == list(sequence[: len(marks)]):
+            for n, m in reversed(list(enumerate(marks, 1))):
+                text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
+            return re.sub(r"[,;]\s+(?=\d\. )", " ", text)
     return text
 
 
