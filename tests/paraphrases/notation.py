@@ -590,6 +590,9 @@ def check(goal: Any, expected: XStep | str | None, where: str = "goal") -> list[
             return [f"{where}: expected {want.__name__}, got {goal!r}"]
         return check_selector(goal.obj, expected.obj, f"{where}.obj")
     if isinstance(expected, XSeq):
+        joint = _joint_placement(expected)
+        if joint is not None and isinstance(goal, g.Place):  # "put the X, the Y and the Z in the box"
+            return check(goal, joint, where)
         if not isinstance(goal, g.InOrder):
             return [f"{where}: expected steps in order, got {goal!r}"]
         if len(goal.steps) != len(expected.steps):
@@ -614,6 +617,26 @@ def check(goal: Any, expected: XStep | str | None, where: str = "goal") -> list[
         return bad + check(goal.otherwise, otherwise, f"{where}.otherwise")
     want = g.Restore if isinstance(expected, XRestore) else g.Imitate
     return [] if isinstance(goal, want) else [f"{where}: expected {want.__name__}, got {goal!r}"]
+
+
+def _joint_placement(seq: XSeq) -> XPut | None:
+    """A sequence that puts different single plain kinds, one each, the same way onto the same destination ("put
+    the mouse, the glue and the tape in the box") means what one placement of all of them means: the same end
+    state, whatever the order (the notation has no other way to write a list of objects). None otherwise."""
+    steps = seq.steps
+    if len(steps) < 2 or not all(isinstance(s, XPut) and not s.keep_out for s in steps):
+        return None
+    first = steps[0]
+    plain = XSel(kinds=None)
+    kinds: set[str] = set()
+    for s in steps:
+        o = s.obj
+        if s.relation != first.relation or s.dest != first.dest or o.kinds is None or len(o.kinds) != 1:
+            return None
+        if dataclasses.replace(o, kinds=None, text="") != plain or o.kinds & kinds:
+            return None
+        kinds |= o.kinds
+    return XPut(XSel(kinds=frozenset(kinds), quantity=frozenset({"all"})), first.relation, first.dest)
 
 
 # -- the battery files ------------------------------------------------------------------------------
