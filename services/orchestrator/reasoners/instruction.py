@@ -250,6 +250,12 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             if not isinstance(last, InOrder) and len(steps) > 1:
                 steps[-2:] = steps[-2:][::-1]
             continue
+        m = re.fullmatch(r"do (?P<x>(?:the |a |an |my )?[a-z]+) first", sentence)
+        if m and steps:  # "A, then B - no, B goes first" (the reader's "do B first")
+            moved = _first_done(ctx, steps, m.group("x"))
+            if moved is not None:
+                steps[:] = moved
+                continue
         m = re.match(
             r"^(?:but )?(?:before (?:that|this|doing that|you do that|you do)|first of all|but first),? (?P<rest>.+)$",
             sentence,
@@ -349,6 +355,23 @@ def _operate(ctx: ParseContext, sentence: str, steps: list[Step] | None = None) 
     return Operate(verb, obj, sentence.strip().rstrip("?.! "))
 
 
+def _first_done(ctx: ParseContext, steps: list[Step], said: str) -> list[Step] | None:
+    """The steps with the one on ``said`` ("the banana") moved first; None when no single step is on it."""
+    flat = [s for step in steps for s in (step.steps if isinstance(step, InOrder) else (step,))]
+    try:
+        wanted = _selector(ctx, said if said.startswith(("the ", "a ", "an ", "my ")) else f"the {said}")
+    except ReasonerError:
+        return None
+    on = [
+        i
+        for i, s in enumerate(flat)
+        if isinstance(s, (Place, Hold, Stack)) and s.obj.kinds and wanted.kinds and s.obj.kinds <= wanted.kinds
+    ]
+    if len(on) != 1:
+        return None
+    return [flat[on[0]], *flat[: on[0]], *flat[on[0] + 1 :]]
+
+
 def _requests_merged(steps: list[Step]) -> list[Step]:
     """A Hold followed by a step on the same object says one thing twice ("I need the detergent. Could you hand
     it over?", "I want my elephant! Put him on the plate!"): the later step alone."""
@@ -356,6 +379,8 @@ def _requests_merged(steps: list[Step]) -> list[Step]:
     for step in steps:
         if out and isinstance(out[-1], Hold) and isinstance(step, (Hold, Place)) and step.obj == out[-1].obj:
             out.pop()
+        if out and step == out[-1]:
+            continue  # said twice ("put the bunny on the plate. the bunny on the plate")
         out.append(step)
     return out
 

@@ -252,11 +252,26 @@ _DETERMINER = (
     r"two|three|four|five)"
 )
 _NUMBER_WORDS = r"(?:\d+|one|two|three|four|five|six|a couple(?: of)?|a pair of)"
+# the relation words a correction may replace, longest first (so "on the left of" is one, not "on" then "left of")
+_CORRECTED_PREP = (
+    r"(?:(?:on|to|at) the (?:left|right)(?: hand)?(?: side)? of|(?:left|right) of|in front of|on top of|next to|"
+    r"to the (?:front|back) of|at the (?:front|back) of|behind|beside|near|by|under|underneath|beneath|below|"
+    r"inside|into|onto|in|on)"
+)
+_ALL_OF_THEM = re.compile(
+    r"^(?:all|every one|each one|each|both|the lot|the whole lot)(?: of (?:them|it|those|these))?"
+    r"(?P<x> (?:except|but|apart from|other than|besides|save)\b.+)?$"
+)
+_SIDE_ONLY = re.compile(r"^(?:(?:on|to) )?(?:the )?(?P<side>left|right)(?: one| side| hand side)?$")
 
 
 def _correction_kind(right: str, verbs: str) -> str | None:
-    if re.match(rf"^(?:{_PREP}|(?:on|to) the (?:left|right))\b", right):
+    if re.match(rf"^(?:{_CORRECTED_PREP}|(?:on|to) the (?:left|right))\b", right):
         return "destination"
+    if _SIDE_ONLY.match(right.strip()):
+        return "side"
+    if _ALL_OF_THEM.match(right.strip()):
+        return "all"
     if re.match(rf"^{_NUMBER_WORDS}\b", right):
         return "count"
     if re.match(rf"^{verbs}\b", right):
@@ -269,7 +284,7 @@ def _correction_kind(right: str, verbs: str) -> str | None:
 def _apply_corrections(text: str) -> str:
     """ "put the cup in the bowl, no wait, on the plate" -> "put the cup on the plate"."""
     lex = lexicon.load()
-    verbs = lex.verb_pattern("hold", "place", "stack")
+    verbs = f"(?:{lex.verb_pattern('hold', 'place', 'stack')}|give|hand|pass|bring)"
     for _ in range(4):  # a few corrections in one instruction
         changed = False
         for m in _CORRECTION.finditer(text):
@@ -284,11 +299,25 @@ def _apply_corrections(text: str) -> str:
             cut = re.search(r"\s*(?:[,;.!?]|\band then\b|\bthen\b|\band\b(?=\s+(?:" + verbs + r")\b))", rest)
             right, after = (rest[: cut.start()], rest[cut.start() :]) if cut else (rest, "")
             kind = _correction_kind(right, verbs)
+            said = re.match(rf"^(?P<reason>[^,;.!?]+),\s*(?P<clause>{verbs}\b[^.;!?]*)(?P<after>.*)$", rest)
+            if said and (kind is None or re.search(r"\b(?:is|are|was|would|will)\b|'s\b", said.group("reason"))):
+                # "..., wait, no, that's dangerous, put it in the box": a reason, then the clause it corrects to
+                if not re.search(rf"\b{verbs}\b", said.group("reason")):
+                    right, after, kind = said.group("clause"), said.group("after"), "clause"
+                    there = re.search(
+                        r"\b(?P<np>(?:the|a|an|my) [a-z]+) (?:is|are|would be|'s) (?:safer|better)",
+                        said.group("reason"),
+                    )
+                    prep = re.findall(rf"\b({_CORRECTED_PREP}) (?:the|a|an|my) ", before)
+                    if there and prep and re.search(r"\bthere\b", right):  # "the box is safer, put it there"
+                        right = re.sub(r"\bthere\b", f"{prep[-1]} {there.group('np')}", right, count=1)
             if kind is None or not right.strip():
                 continue
             new_before = _replace_last(before, right, kind, verbs)
             if new_before is None:
                 continue
+            if kind == "object":  # "put the blue bowl, i mean the purple bowl, next to the bottle"
+                after = re.sub(rf"^\s*,\s*(?={_CORRECTED_PREP}\b)", " ", after)
             text = new_before + after
             changed = True
             break
@@ -298,8 +327,26 @@ def _apply_corrections(text: str) -> str:
 
 
 def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
+    if kind == "side":  # "to the left of the box - i mean the right", "in the bowl on the left, no, the right one"
+        sides = list(re.finditer(r"\b(?:left|right)(?=most\b|\b)", before))
+        if not sides:
+            return None
+        last = sides[-1]
+        return before[: last.start()] + _SIDE_ONLY.match(right.strip()).group("side") + before[last.end() :]
+    if kind == "all":  # "one banana, no, make that all of them": every one of that kind
+        counted = list(re.finditer(rf"\b(?:{_NUMBER_WORDS}|the|a|an) (?P<noun>[a-z]+)\b", before))
+        counted = [m for m in counted if _names_an_object(m.group("noun"))]
+        if not counted:
+            return None
+        last = counted[0]
+        every = re.match(r"\b(?:all|every|each)\b", before[max(0, last.start() - 4) : last.start() + 4])
+        phrase = last.group(0) if every else f"all the {lexicon_plural(lexicon.singular(last.group('noun')))}"
+        if before[max(0, last.start() - 4) : last.start()].endswith("all "):
+            phrase = last.group(0)  # "all the toys ..., no wait, all of them except the blocks"
+        exception = _ALL_OF_THEM.match(right.strip()).group("x") or ""
+        return before[: last.start()] + phrase + exception + before[last.end() :]
     if kind == "destination":
-        spots = list(re.finditer(rf"\b{_PREP}\b", before))
+        spots = list(re.finditer(rf"\b{_CORRECTED_PREP}\b", before))
         if not spots:
             return None
         replaced = before[spots[-1].start() :]
@@ -315,7 +362,7 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         if not spots:
             return None
         last = spots[-1]
-        if re.fullmatch(rf"{_NUMBER_WORDS} [a-z]+", right.strip()) and last.group("noun"):
+        if re.match(rf"{_NUMBER_WORDS} [a-z]+\b", right.strip()) and last.group("noun"):
             return before[: last.start()] + right + before[last.end() :]  # "three blocks, no, one block"
         return (
             before[: last.start()] + right + before[last.start() + len(last.group(0)) - len(last.group("noun") or "") :]
@@ -356,6 +403,12 @@ def _attribute_types(phrase: str) -> set[str]:
     }
 
 
+@functools.lru_cache(maxsize=1)
+def _attribute_words() -> frozenset[str]:
+    lex = lexicon.load()
+    return frozenset(w for kind in ("colours", "sizes") for w in getattr(lex, kind))
+
+
 def _is_container(word: str) -> bool | None:
     k = load_knowledge()
     name = k.noun([word])
@@ -367,6 +420,13 @@ def _corrected_span(before: str, spans: list[tuple[int, int]], right: str) -> tu
     the doll in the basket, no wait, the bunny" corrects the doll), or, for "the X one", the last with an
     attribute like X ("the leftmost cup ..., sorry, the rightmost one")."""
     noun = right.split()[-1]
+    same_head = [sp for sp in spans if lexicon.singular(before[sp[0] : sp[1]].split()[-1]) == lexicon.singular(noun)]
+    if same_head and _names_an_object(noun):  # "the blue bowl, i mean the purple bowl"
+        return same_head[-1]
+    said = set(right.split()[:-1])
+    alike = [sp for sp in spans if said & _attribute_words() & set(before[sp[0] : sp[1]].split())]
+    if alike and _names_an_object(noun):  # "the yellow cup ..., sorry, i meant the yellow bottle"
+        return alike[-1]
     if noun in ("one", "ones") or _attribute_types(noun):
         wanted = _attribute_types(right)
         alike = [sp for sp in spans if wanted & _attribute_types(before[sp[0] : sp[1]])]
@@ -684,12 +744,57 @@ _NORMALISE = (
         r"put \g<obj> \g<prep> ",
     ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
+    (  # "the red block in the blue bowl, no, the other way round: the blue block in the red bowl"
+        r"[,;.-]?\s*(?:no,?\s*)?(?:the )?other way (?:a)?round\s*[:,-]\s*(?:(?:put|place|move) )?(?=(?:the|a|an)\b)",
+        ", no, put ",
+    ),
     (
         r"[,;.-]?\s*(?:no,?\s*)?(?:reverse that|the other way (?:a)?round|other way (?:a)?round|in the opposite order|"
         r"in reverse order|reverse the order)\b[:,.]?",
         ". reverse the order. ",
     ),
 )
+
+
+_MARKS = r"(?:(?:hmm+|oh|um+|uh+|er+|wait|no|nope|sorry|actually|oops|scratch that|my bad)\s*[,.!-]*\s*)+"
+_NP = r"(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+"
+_NEXT_SENTENCE_CORRECTION = re.compile(
+    rf"(?P<prev>[^.!?]+)[.!?]+\s+{_MARKS}(?:not (?P<x>{_NP}),\s*)?(?P<y>{_NP})"
+    r"(?:,?\s*(?:after all|instead|then|please|i mean|i meant))?\s*(?=[.!?]|$)"
+)
+_TRAILING_I_MEAN = re.compile(
+    rf"\s*[,-]+\s*(?P<q>(?:{_CORRECTED_PREP}) [^,.!?]+?),?\s*(?:i mean|i meant)\s*(?=[.!?]|$)"
+)
+_ORDER_CORRECTION = re.compile(
+    rf"\s*[,;.!-]+\s*{_MARKS}(?:(?:do|put|move|place) )?(?P<x>(?:the )?[a-z]+)"
+    r"(?: (?:goes|should go|needs to go|comes|has to go|must go))? first\s*(?=[.!?]|$)"
+)
+_APPOSED_NOT = re.compile(
+    rf"\b(?P<np>(?:the|a|an|my) (?:[a-z]+ ){{0,2}}?(?P<head>[a-z]+)), not {_NP},\s*"
+    r"(?=(?:in|into|on|onto|inside|next to|beside|behind|in front of|to the|under|near|on top of)\b)"
+)
+_DESTINATION_NOT = re.compile(
+    rf"(?P<dest>\b(?:in|into|on|onto|inside) {_NP}),? (?:and )?(?:not|rather than|instead of) "
+    rf"(?:(?:in|on|into|onto) )?(?:the|a|an|my) (?:[a-z]+ ){{0,2}}?(?P<x>[a-z]+)\b(?=\s*(?:$|[.!?;,]))"
+)
+
+
+def _corrections_said_apart(text: str) -> str:
+    """Corrections the phrase-level pass cannot see, as the phrase-level corrections they are: one said in the
+    next sentence ("stack the cups. wait, not the cups, the bowls", "... hmm, no, the bunny after all"), an
+    "i mean" after the corrected phrase ("behind the bowl - in front of it, i mean"), a change of order ("...,
+    then the banana - no, the banana goes first": a sentence "do the banana first"), an object named and then
+    one it is not ("the elephant, not the bunny, in the box") and a destination and one it is not ("in the box
+    not the basket", "in the bowl instead of the basket")."""
+    text = _NEXT_SENTENCE_CORRECTION.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
+    text = _TRAILING_I_MEAN.sub(lambda m: f", i mean {m.group('q')}", text)
+    text = _ORDER_CORRECTION.sub(lambda m: f". do {m.group('x')} first", text)
+    text = _APPOSED_NOT.sub(
+        lambda m: m.group(0) if lexicon.singular(m.group("head")) != m.group("head") else f"{m.group('np')} ", text
+    )
+    return _DESTINATION_NOT.sub(
+        lambda m: m.group("dest") if _is_container(lexicon.singular(m.group("x"))) else m.group(0), text
+    )
 
 
 def _sentence_pieces(text: str) -> list[str]:
@@ -825,7 +930,7 @@ def read(instruction: str) -> Reading:
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
         text,
     )
-    text = _apply_corrections(text)
+    text = _apply_corrections(_corrections_said_apart(text))
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
         "if",
