@@ -475,6 +475,11 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
     if m and _PURPOSE.match(m.group("context")):  # the purpose first, for "something for that" in the action
         ctx.purpose = _PURPOSE.match(m.group("context")).group("purpose")
     s = _with_purpose(ctx, s)
+    # "the doll is under the box; fetch it": a statement, then the action
+    m = re.match(rf"^(?P<said>[^;]+); (?P<rest>{_VERB}.+)$", s)
+    if m and not re.match(r"^(?:if|unless|when|once)\b", m.group("said")):
+        _note_subject(ctx, m.group("said"))
+        s = m.group("rest")
     # "unless C, A" / "A unless C[, in which case B]": A when C does not hold
     m = re.match(r"^unless (?P<cond>.+?), (?P<then>.+)$", s) or re.match(
         r"^(?P<then>.+?),? unless (?P<cond>.+?)(?:,? (?:in which case|otherwise|or else|else|if so),? (?P<else>.+))?$",
@@ -518,11 +523,6 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
             excluded = tuple(_selector(ctx, x) for x in re.split(r"\s+(?:and|or|nor)\s+|,\s*", m.group("x")))
             return dataclasses.replace(step, obj=dataclasses.replace(step.obj, exclude=(*step.obj.exclude, *excluded)))
         return step
-    # "the doll is under the box; fetch it": a statement, then the action
-    m = re.match(rf"^(?P<said>[^;]+); (?P<rest>{_VERB}.+)$", s)
-    if m:
-        _note_subject(ctx, m.group("said"))
-        s = m.group("rest")
     m = re.match(
         rf"^if (?P<cond>.+?)(?:, | (?={_VERB}))(?:then )?(?P<then>.+?)(?:(?:,|;)? {_ELSE},? (?P<else>.+))?$",
         s,
@@ -698,6 +698,32 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
     m = _STATEMENT.match(clause)
     if m and not re.search(r"\b(?:that|which|who)$", m.group("x")):  # not "the bowl that | is the smallest"
         texts.append(m.group("x"))
+    m = re.match(r"^(?P<x>(?:the|my|our|your|this|that) (?:[a-z]+ ){0,2}?[a-z]+?)(?:'s)? (?P<verb>[a-z']+)\b", clause)
+    not_verbs = {
+        "and",
+        "or",
+        "of",
+        "with",
+        "that",
+        "which",
+        "who",
+        "whose",
+        "on",
+        "in",
+        "at",
+        "by",
+        "under",
+        "near",
+        "next",
+        "beside",
+        "behind",
+        "from",
+        "inside",
+        "to",
+        "for",
+    }
+    if m and _is_head(load(), m.group("x").split()[-1]) and m.group("verb") not in not_verbs:
+        texts.append(m.group("x"))  # the clause's subject: "the bleach smells awful and ... near the banana"
     m = re.match(
         r"^(?:i|we) (?:need|want|would like|am looking for|are looking for) (?P<x>(?:the|a|an|some|my|our) .+)$", clause
     )

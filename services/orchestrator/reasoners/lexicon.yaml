@@ -167,6 +167,27 @@ texting:
   prpl: purple
   pnk: pink
   whatevs: whatever
+  whateva: whatever
+  smol: small
+  lil: little
+  rght: right
+  infront: in front
+  bck: back
+  nein: "no"
+  nee: "no"
+  perdon: sorry
+  pardon: sorry
+  scusa: sorry
+  entschuldigung: sorry
+  aehm: um
+  ahm: um
+  ehm: um
+  emm: um
+  bitte: please
+  por favor: please
+  merci: thanks
+  gracias: thanks
+  danke: thanks
   cn: can
   cld: could
   cud: could
@@ -271,7 +292,7 @@ clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz,
 
 # hedges       phrases that soften a request without changing it, removed wherever they stand
 #              (whole words only; longest first).
-hedges: [if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
+hedges: [excuse me, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
          if you don't mind, if you dont mind, if you would not mind, if that is okay, if that is ok, if that's ok,
          if that's okay, if possible, when you have a moment,
          when you get a chance, when you get a sec, by any chance, i guess, i think, i suppose, i reckon, i believe,

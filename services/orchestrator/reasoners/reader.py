@@ -235,8 +235,11 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
 
 # -- phrases ----------------------------------------------------------------------------------------
 
-_NUMBERED = re.compile(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*[.)]\s+(?=[a-z(])")
-_PREP = r"(?:in|into|inside|on|onto|on top of|next to|beside|near|by|behind|in front of|to the left of|to the right of)"
+_NUMBERED = re.compile(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*(?:[.):]|-(?!\d))\s*(?=[a-z(])")
+_PREP = (
+    r"(?:in|into|inside|on|onto|on top of|next to|beside|near|by|behind|in front of|to the left of|to the right of|"
+    r"(?:on the )?(?:left|right)(?: side| hand side)? of)"
+)
 _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
     r"rather\b))|"
@@ -252,6 +255,7 @@ _DETERMINER = (
     r"two|three|four|five)"
 )
 _NUMBER_WORDS = r"(?:\d+|one|two|three|four|five|six|a couple(?: of)?|a pair of)"
+_NP = r"(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+"  # a noun phrase of up to four words
 # the relation words a correction may replace, longest first (so "on the left of" is one, not "on" then "left of")
 _CORRECTED_PREP = (
     r"(?:(?:on|to|at) the (?:left|right)(?: hand)?(?: side)? of|(?:left|right) of|in front of|on top of|next to|"
@@ -451,9 +455,9 @@ _SHOULD_BE = re.compile(
     r"(?:should|must|ought to|"
     r"needs? to|has to|have to|wants? to|is supposed to|are supposed to|is meant to|are meant to|is to|are to|"
     r"can|could|might|may|would)\s+(?:all\s+|both\s+)?"
-    r"(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept)"
+    r"(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept|stand|lie|sleep|hide|wait|be set)"
     r"(?:\s+back)?|"
-    r"belongs?(?:\s+back)?|goes(?:\s+back)?|go|"
+    r"belongs?(?:\s+back)?|goes(?:\s+back)?|go|sits|stands|lives|"
     r"lives?|go back|should be sitting|should be kept|should be put|needs to be put|has to be put)\s+(?P<prep>"
     + _PREP
     + r")\s+(?P<dest>.+)$"
@@ -533,6 +537,7 @@ def _names_an_object(phrase: str) -> bool:
 
 _NEED = re.compile(
     r"^(?:(?:i|we)\s+(?:really\s+)?(?:need|want|would like|'d like|would love)|can i have|could i have|can i get|"
+    r"may i have|may i get|might i have|"
     rf"could i get|i'll take|i will take)\s+(?P<obj>(?:{_DETERMINER}|something|anything)\b.*)$"
 )
 
@@ -563,8 +568,34 @@ def _requests(sentence: str) -> str:
     return f"give me {hands.group('obj')}" if hands else request
 
 
+_HELD = re.compile(
+    rf"^.*\bif (?P<dest>{_NP}) (?:held|had|contained|got|could hold|would hold|were holding|was holding) "
+    rf"(?P<obj>{_NP})$"
+)
+_HANDED = re.compile(
+    rf"^(?P<obj>{_NP}) (?:is|are|needs to be|need to be|should be|must be|has to be|have to be|is to be|are to be) "
+    r"(?:handed|given|passed|brought)(?: over)? to me$"
+)
+
+
+_NEGATED = re.compile(
+    r"\b(?:doesn't|does not|don't|do not|shouldn't|should not|mustn't|must not|never|isn't|is not|aren't|are not|"
+    r"can't|cannot|can not|won't|will not|wouldn't|would not)\b"
+)
+
+
 def _request(sentence: str) -> str:
     s = sentence
+    negated = [m for m in _NEGATED.finditer(s) if not re.search(r"\b(?:that|which|who)\s*$", s[: m.start()])]
+    if negated and not re.match(lexicon.load().verb_pattern("hold", "place", "stack"), s):
+        return s  # "the bleach doesn't belong near the food": where something is not to be asks for nothing
+    m = _HELD.match(s)  # "it would be nice if the smallest bowl held the banana"
+    if m and _cued(s.split(), []) and _names_an_object(m.group("dest")) and _names_an_object(m.group("obj")):
+        prep = "in" if _is_container(lexicon.singular(m.group("dest").split()[-1])) else "on"
+        return f"put {m.group('obj')} {prep} {m.group('dest')}"
+    m = _HANDED.match(s)  # "the knife is to be handed to me"
+    if m and _names_an_object(m.group("obj")):
+        return f"give me {m.group('obj')}"
     for pattern in _STACK_WISH:
         m = pattern.match(s)
         if m and _names_an_object(m.group("obj")):
@@ -587,6 +618,8 @@ def _request(sentence: str) -> str:
             prep = "in" if heads and heads[0] else "on"
             return f"put {_universal(m.group('obj'))} {prep} {dest}"
     m = _NEED.match(s)
+    if m and re.search(r"\s(?:stacked|piled)(?: up)?$", m.group("obj")):
+        m = None  # "i want the cups stacked": a wish of a stack, not of the cups in hand
     if m and not re.search(rf"\s{_PREP}\s", m.group("obj")):
         obj = m.group("obj")  # "i need the scissors", "i need something to make a salad": hand it over
         if not re.search(r"\b(?:to|so|and|but)\b", obj) or re.match(
@@ -600,11 +633,12 @@ def _request(sentence: str) -> str:
 # a judgement) anywhere before the destination, one object phrase, then a destination.
 _WISH_CUES = frozenset(
     "would 'd like love prefer rather want wish ideally nice great lovely better best safer happier ideal "
-    "should must belongs belong goes go end stay sit live rest after needs need happy glad".split()
+    "should must belongs belong goes go end stay sit live rest after needs need happy glad grateful appreciate "
+    "obliged thankful".split()
 )
 _PHRASE_STOPS = frozenset(
     "were was would 'd should must could might can will is are be to go goes end ends ending stay stays sit sits "
-    "live lives belong belongs rest look looks".split()
+    "live lives belong belongs rest look looks went being stood lay".split()
 )
 _PHRASE_STARTS = frozenset("the a an my your all every each both some any".split())
 _HANDS = re.compile(r"^(?:my|your|the) hands?$")
@@ -673,6 +707,31 @@ def _cued(before: list[str], after: list[str]) -> bool:
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
     (r"\bbehind of\b", "behind"),
+    (r"\binside of\b", "inside"),
+    (r"\b(?:a|one) pair of (scissors)\b", r"the \1"),  # one pair of scissors is one object
+    # an adverb inside a modal: "should really be", "must definitely go"
+    (
+        r"\b(should|must|would|could|ought to|needs to|has to|have to|is to|are to) (?:really|actually|definitely|"
+        r"ideally|probably|honestly|totally|absolutely|always|ideally|preferably|also|now) ",
+        r"\1 ",
+    ),
+    # a time the speaker gives ("by the time i come back", "before my wife gets home"): no part of the goal
+    (
+        r",?\s*(?:by the time|before|until|till) (?:i|we|you|they|he|she|my [a-z]+|the [a-z]+) (?:come|comes|get|gets|"
+        r"arrive|arrives|return|returns|wake|wakes|am|are|is|'m|'re) (?:back|home|here|up|in)\b[^.!?;,]*",
+        "",
+    ),
+    # what is in a receptacle, said of the receptacle: "the box already has something in it"
+    (
+        r"\b(the [a-z]+|it) (?:already )?(?:has|contains|holds|has got|got) "
+        r"(?:something|anything|stuff|things|an object|objects|items?|an item)(?: already)? "
+        r"(?:in|inside|on) (?:it|them)\b",
+        r"\1 is not empty",
+    ),
+    (r"\b(?:something|anything|stuff)(?: is|'s) (?:already )?(?:in|inside) (the [a-z]+)\b", r"\1 is not empty"),
+    (r"\bnothing(?: is|'s) (?:in|inside) (it|the [a-z]+)\b", r"\1 is empty"),
+    (r"\bits (place|spot|home|proper place|right place|rightful place) is\b", r"it's \1 is"),
+    (r",?\s*and (?:keep|keep on|go on) (?:holding|hold) (?:it|them|onto it|on to it)\b", ""),
     (r"\bnext 2\b", "next to"),
     # room in a receptacle is its being empty: "if there's room in the cup"
     (
@@ -757,7 +816,6 @@ _NORMALISE = (
 
 
 _MARKS = r"(?:(?:hmm+|oh|um+|uh+|er+|wait|no|nope|sorry|actually|oops|scratch that|my bad)\s*[,.!-]*\s*)+"
-_NP = r"(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+"
 _NEXT_SENTENCE_CORRECTION = re.compile(
     rf"(?P<prev>[^.!?]+)[.!?]+\s+{_MARKS}(?:not (?P<x>{_NP}),\s*)?(?P<y>{_NP})"
     r"(?:,?\s*(?:after all|instead|then|please|i mean|i meant))?\s*(?=[.!?]|$)"
@@ -869,6 +927,37 @@ def _bullets_numbered(text: str) -> str:
     return " ".join(f"{n}. {item.strip().rstrip('.;,')}" for n, item in enumerate(items, 1))
 
 
+_PREAMBLE_END = (
+    r"(?:^|(?<=[\s,]))(?P<end>as to|to|you (?:could|would|can|might|will|may)|(?:could|would|can|will|might|may) you|"
+    r"but|please|help me(?: to)?)\s*,?\s*(?:please\s+|just\s+|kindly\s+)*"
+)
+
+
+def _without_preamble(body: str) -> str:
+    """A softening said before the request, in words no list of hedges holds ("i wonder if you might be so kind
+    as to put ...", "might i trouble you to put ...", "i hate to ask, but could you put ...", "please, you can put
+    ...", "you help me take ..."): the request from its verb. Only when the words before name no object and
+    carry no condition or order of their own ("before you put the cup away, ..." keeps its words)."""
+    verbs = f"(?:{lexicon.load().verb_pattern('hold', 'place', 'stack')}|give|hand|pass|bring)"
+    if re.match(verbs + r"\b", body):
+        return body
+    m = re.search(_PREAMBLE_END + rf"(?={verbs}\b)", body)
+    if m is None or m.start() == 0 and m.group("end") in ("to", "but", "please"):
+        return body
+    before = body[: m.start()]
+    if m.group("end") == "to" and not re.search(r"\byou\b", before):
+        return body  # "i want to take a picture of it", "i need to stick this label on": a purpose, not a softening
+    if re.search(r"\bif\b", before) and re.match(r"(?:find|see|spot|locate|notice)\b", body[m.end() :]):
+        return body  # "if you can find a doll, ...": a condition
+    if _names_an_object(before) or re.search(r"\b(?:unless|when|once|before|after|until|then|first)\b", before):
+        return body
+    if re.search(
+        r"\bif\b(?! (?:you|it is not|it isn't|that is|that's|it's not|possible))", f"{before}{m.group('end')}"
+    ):
+        return body
+    return body[m.end() :]
+
+
 def _without_hedges(text: str) -> str:
     """ "could you possibly put ..., if it's not too much trouble": the request without its softening."""
     for _ in range(3):  # a hedge inside another ("i was sort of wondering if you could")
@@ -957,9 +1046,15 @@ def read(instruction: str) -> Reading:
             p,
         ).group(0)
         body = p[len(lead) :]
+        body = re.sub(  # a list item "bunny: in the bowl"
+            r"^(?P<x>(?:the |a |my )?[a-z ]+?)\s*:\s*"
+            r"(?=(?:in|into|on|onto|inside|next to|beside|behind|in front of)\b)",
+            r"\g<x> ",
+            body,
+        )
         if re.match(_LETS.pattern + lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", body):
             body = _LETS.sub("", body)
-        body = _BACK.sub(lambda m: f"{m.group('verb')} {m.group('obj')} {m.group('prep')} ", body)
+        body = _BACK.sub(lambda m: f"{m.group('verb')} {m.group('obj')} {m.group('prep')} ", _without_preamble(body))
         out.append(" " + lead + _requests(body))
     reading.text = re.sub(r"\s+", " ", "".join(out)).strip()
     return reading
