@@ -1398,7 +1398,13 @@ def _phrase_end(ctx: ParseContext, k, words: list[str]) -> list[str]:
     Never a rest that names an object: that says something the phrase needs ("the cup | or the bowl if ...")."""
     for i, w in enumerate(words):
         if i and w in LEXICON.clause_openers and any(_is_head(k, x) for x in words[:i]):
-            if _names_object(k, words[i:]):
+            said = (
+                w in ("it", "its", "they", "theyre", "she", "he")
+                and i + 1 < len(words)
+                and words[i + 1]
+                in ("is", "are", "was", "were", "keeps", "keep", "will", "can", "might", "looks", "seems", "too", "has")
+            )
+            if _names_object(k, words[i:]) and not said:  # "the box | it is too close to the banana" is an aside
                 return words
             ctx.notes.append(f"skipped {' '.join(words[i:])!r} after {' '.join(words[:i])!r}")
             return words[:i]

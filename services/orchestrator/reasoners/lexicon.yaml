@@ -22,7 +22,7 @@
 verbs:
   hold: [grab hold of, take hold of, get hold of, catch hold of, pick up, pick out, spot, identify, rescue, pick, grab,
          take, lift up, lift, grasp, fetch, get, hold, retrieve, collect, hand me, give me, remove, find, locate, uncover]
-  place: [put, place, set, drop, move, leave, lay, transfer, stick, toss, throw, store, deposit, bring, carry, relocate,
+  place: [put, place, set, drop, move, leave, lay, tuck, transfer, stick, toss, throw, store, deposit, bring, carry, relocate,
           shift, pop, chuck, lower, slide, plop, stash, park, return]
   stack: [stack, nest, pile]
   unsupported: [wipe, pour, open, close, fold, cut, chop, slice, sing, dance, wash, clean, cook, boil, fry, eat, drink,
@@ -64,7 +64,7 @@ sides:
   back: [back, backmost, rear]
   middle: [middle, middlemost, central, center, centre]
 
-generic: [object, item, thing, something, anything, everything, stuff, one, ones]
+generic: [object, item, thing, something, anything, everything, stuff, one, ones, supply]
 universal: [all, every, each, everything]
 existential: [a, an, any, some, something, anything, one]
 numbers: {one: 1, two: 2, three: 3, four: 4, five: 5, six: 6}
@@ -103,6 +103,7 @@ texting:
   an': and
   "&": and
   w/: with
+  w: with
   w/o: without
   wit: with
   b4: before

@@ -197,8 +197,20 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
     for i, t in enumerate(tokens):
         nxt = tokens[i + 1] if i + 1 < len(tokens) else ""
         start = not out or out[-1] in ".!?;:"
-        if t == "2" and nxt in ("the", "da", "teh", "a", "my", "your") and out and out[-1] not in ("exactly", "the"):
-            out.append("to")  # "move the cup 2 the basket"
+        if (
+            t == "2"
+            and nxt in ("the", "da", "teh", "a", "my", "your", "me", "us")
+            and out
+            and out[-1]
+            not in (
+                "exactly",
+                "the",
+            )
+        ):
+            out.append("to")  # "move the cup 2 the basket", "hand it 2 me"
+            continue
+        if t == "2" and nxt in ("close", "near", "far", "big", "small", "full", "heavy", "much", "many", "messy"):
+            out.append("too")  # "its 2 close to the banana"
             continue
         if t == "4" and nxt in ("me", "u", "you", "us") and out and not out[-1].isdigit():
             out.append("for")  # "get it 4 me"
@@ -303,6 +315,10 @@ def _apply_corrections(text: str) -> str:
             cut = re.search(r"\s*(?:[,;.!?]|\band then\b|\bthen\b|\band\b(?=\s+(?:" + verbs + r")\b))", rest)
             right, after = (rest[: cut.start()], rest[cut.start() :]) if cut else (rest, "")
             kind = _correction_kind(right, verbs)
+            if kind in ("object", None):  # "..., sorry, i mean the doll goes in the bowl": a clause said as a statement
+                stated = _request(right)
+                if stated != right and re.match(rf"{verbs}\b", stated):
+                    right, kind = stated, "clause"
             said = re.match(rf"^(?P<reason>[^,;.!?]+),\s*(?P<clause>{verbs}\b[^.;!?]*)(?P<after>.*)$", rest)
             if said and (kind is None or re.search(r"\b(?:is|are|was|would|will)\b|'s\b", said.group("reason"))):
                 # "..., wait, no, that's dangerous, put it in the box": a reason, then the clause it corrects to
@@ -323,6 +339,8 @@ def _apply_corrections(text: str) -> str:
             if kind == "object":  # "put the blue bowl, i mean the purple bowl, next to the bottle"
                 after = re.sub(rf"^\s*,\s*(?={_CORRECTED_PREP}\b)", " ", after)
             text = new_before + after
+            # "beside the bowl, i meant the basket, beside the basket": the destination said twice
+            text = re.sub(rf"(\b{_CORRECTED_PREP} {_NP}),\s*\1\b", r"\1", text)
             changed = True
             break
         if not changed:
@@ -439,6 +457,9 @@ def _corrected_span(before: str, spans: list[tuple[int, int]], right: str) -> tu
     if sort is None:
         return spans[-1]
     same = [sp for sp in spans if _is_container(before[sp[0] : sp[1]].split()[-1]) == sort]
+    if not sort:  # a thing that holds nothing corrects the object moved, not where it goes
+        moved = [sp for sp in spans if not re.search(rf"\b{_CORRECTED_PREP}\s*$", before[: sp[0]])]
+        return (same or moved or spans)[-1]
     return (same or spans)[-1]
 
 
@@ -528,7 +549,19 @@ def _object_words() -> frozenset[str]:
     for kind in k.kinds.values():
         for phrase in (kind.name, *kind.synonyms, *kind.categories):
             words.update(re.findall(r"[a-z]+", phrase))
-    return frozenset(words)
+    return frozenset(words) - {
+        "of",
+        "the",
+        "a",
+        "an",
+        "for",
+        "with",
+        "and",
+        "to",
+        "in",
+        "on",
+        "up",
+    }  # "bottle of bleach"
 
 
 def _names_an_object(phrase: str) -> bool:
@@ -586,7 +619,11 @@ _NEGATED = re.compile(
 
 def _request(sentence: str) -> str:
     s = sentence
-    negated = [m for m in _NEGATED.finditer(s) if not re.search(r"\b(?:that|which|who)\s*$", s[: m.start()])]
+    negated = [
+        m
+        for m in _NEGATED.finditer(s)
+        if not re.search(r"\b(?:that|which|who)\s*$", s[: m.start()]) and re.search(rf"\b{_PREP}\b", s[m.end() :])
+    ]
     if negated and not re.match(lexicon.load().verb_pattern("hold", "place", "stack"), s):
         return s  # "the bleach doesn't belong near the food": where something is not to be asks for nothing
     m = _HELD.match(s)  # "it would be nice if the smallest bowl held the banana"
@@ -602,7 +639,7 @@ def _request(sentence: str) -> str:
             return f"stack {_universal(m.group('obj'))}"
     for pattern in (_WISH, _SHOULD_BE, _MAKE, *_STATEMENT_FORMS):
         m = pattern.match(s)
-        if m and _names_an_object(m.group("dest")):
+        if m and (_names_an_object(m.group("dest")) or re.search(r"\bthe [a-z]+ ones?$", m.group("dest"))):
             obj = m.groupdict().get("obj") or m.groupdict().get("obj2")
             if (
                 obj
@@ -638,7 +675,7 @@ _WISH_CUES = frozenset(
 )
 _PHRASE_STOPS = frozenset(
     "were was would 'd should must could might can will is are be to go goes end ends ending stay stays sit sits "
-    "live lives belong belongs rest look looks went being stood lay".split()
+    "live lives belong belongs rest look looks went being stood lay wants want needs".split()
 )
 _PHRASE_STARTS = frozenset("the a an my your all every each both some any".split())
 _HANDS = re.compile(r"^(?:my|your|the) hands?$")
@@ -676,14 +713,23 @@ def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
         (i for i, w in enumerate(words) if w in _PHRASE_STARTS and _names_a_thing(" ".join(words[i:]))),
         None,
     )
-    if start is None:
-        start = next((i for i, w in enumerate(words) if _names_an_object(w)), None)
-        if start is None:
-            return None
+    noun = next((i for i, w in enumerate(words) if _names_a_thing(w)), None)
+    if noun is None:
+        return None
+    if start is None or start > noun or any(w in _WISH_CUES or w in ("and", "or") for w in words[start:noun]):
+        start = noun  # back over its modifiers to its determiner: "a calibration and need | the red block"
+        while start > 0 and noun - start < 3 and words[start - 1] not in _PHRASE_STOPS | _PHRASE_STARTS | {"and", "or"}:
+            start -= 1
+        if start > 0 and words[start - 1] in _PHRASE_STARTS:
+            start -= 1
+        elif not any(words[i] in _PHRASE_STARTS for i in range(start, noun)):
+            start = noun
     end = start + 1
     while end < len(words) and words[end] not in _PHRASE_STOPS:
         end += 1
     before, phrase, after = words[:start], " ".join(words[start:end]), words[end:]
+    if "," in phrase:
+        return None  # two phrases ("all the bowls, the largest one")
     if not _names_a_thing(phrase) or _names_an_object(" ".join(before + after)):
         return None
     return before, phrase, after
@@ -708,6 +754,62 @@ def _cued(before: list[str], after: list[str]) -> bool:
 _NORMALISE = (
     (r"\bbehind of\b", "behind"),
     (r"\binside of\b", "inside"),
+    (r"\bwh?at ever\b", "whatever"),
+    (r"\b(?:i am|i'm) wanting\b", "i want"),
+    (r"\bfare?st\b", "farthest"),
+    (r",\s*(?:no|right|ok|okay|yes|yeah|eh|huh|yes or no)\s*(?=\?)", ""),  # a tag question: "..., no?"
+    (r",\s*or no,", ", no,"),
+    (r",\s*well,\s*(?=(?:all|every|only|just)\b)", ", i mean, "),
+    (r"\s*[.,;]?\s*\bgo\s*[.!]*\s*$", ""),  # "... . go."
+    # a place a thing has, said on the way to it: "goes where it belongs: on the plate"
+    (
+        r"\b(?:where (?:it|they) belongs?|where (?:it|they) should (?:be|go)|"
+        r"to (?:its|their) (?:place|spot|home))\s*:\s*",
+        "",
+    ),
+    (
+        r",?\s*(?:which|that|who) (?:stays?|remains?|can stay|should stay) "
+        r"(?:where (?:it|they) (?:is|are)|put|there)\b",
+        "",
+    ),
+    (r",?\s*and nothing else,?(?=\s+(?:in|into|on|onto)\b)", ""),
+    (r",\s*(?:the |a )?[a-z]+ included\b", ""),  # "every office thing ..., the mouse included"
+    (r",\s*(?:away|far) from (?:the|a|an|any|all the|my) [a-z ]+?(?=\s*(?:$|[.!?;]))", ""),
+    (r"[;,]?\s*(?:if not|otherwise|else),? (?:skip (?:this|that|it)(?: step)?|do nothing|never mind|forget it)\b", ""),
+    (r"\bif there(?: is|'s| are) (.+?) (?:around|about|nearby|anywhere|somewhere)\b", r"if there is \1"),
+    (r"\bif there(?: is|'s) nothing (?:already )?(?:in|inside|on) (it|the [a-z]+)(?: already)?\b", r"if \1 is empty"),
+    (r"\b(hand|pass|bring|give) (that|this|those) (?:over )?to me\b", r"\1 me \2"),
+    (
+        r"\b(put|place|move|set) (?:the )?([a-z]+) and (?:the )?([a-z]+) (?:next to|beside) "
+        r"(?:each other|one another)\b",
+        r"\1 the \2 next to the \3",
+    ),
+    (r"\bpick (?:up )?(the [a-z ]+?|them|those|these) and (?:then )?(stack|pile) (?:them|'em)(?: up)?\b", r"\2 \1"),
+    # "the bowl at the back", "the cup that's on the right behind the bottle": the backmost bowl, the right cup
+    (r"\bthe ([a-z]+) (?:that is |that's |which is )?(?:at|in) the (back|front)\b(?! of)", r"the \2most \1"),
+    (
+        r"\bthe ([a-z]+) (?:that is |that's |which is )?(?:on|at|to) the (left|right)(?: side| hand side)?"
+        r"(?= (?:behind|in front of|next to|beside|near|in|into|on|onto|inside|to the|under)\b)",
+        r"the \2 \1",
+    ),
+    (
+        r"\b(in|into|inside|on|onto|beside|next to|behind|in front of) the ([a-z]+) (?:on|at|to) the (left|right)"
+        r"(?:(?: hand|-hand)? side)?(?=\s*(?:$|[,.;!?]|and\b|then\b))",
+        r"\1 the \3 \2",
+    ),
+    # "the knife, the large one": the large knife
+    (r"(?<!\bof )(?<!\ball )\bthe ([a-z]*[a-rt-z]),\s*the ((?!other\b)[a-z]+) one\b", r"the \2 \1"),
+    (
+        r"\b(?:(?:do not|don't|dont|never) (?:put|place|move) )(?P<obj>(?:the|a|an|my) [a-z ]+?) "
+        r"(?:anywhere|down|away)\b,?\s*"
+        r"(?:just |instead |but )?(?P<verb>hand|give|pass|bring) (?:it|them)(?: to me| over)?\b",
+        r"\g<verb> me \g<obj>",
+    ),
+    (
+        r"\bpick (?:up )?(?P<x>[a-z ]+?), (?:and )?(?:then )?(?:place|put|drop|set) (?:it )?"
+        r"(?=(?:in|on|into|onto|right of|left of|to the|next to|beside|behind|in front of)\b)",
+        r"put \g<x> ",
+    ),
     (r"\b(?:a|one) pair of (scissors)\b", r"the \1"),  # one pair of scissors is one object
     # an adverb inside a modal: "should really be", "must definitely go"
     (
@@ -837,6 +939,13 @@ _DESTINATION_NOT = re.compile(
 )
 
 
+_NOT_THIS_BUT = re.compile(
+    rf",\s*(?:(?:no|sorry|wait|i mean),?\s*)?not (?P<x>(?:{_CORRECTED_PREP} )?{_NP}),\s*"
+    rf"(?P<y>(?:{_CORRECTED_PREP} )?{_NP})"
+    r"(?=\s*(?:$|[.!?;,]))"
+)
+
+
 def _corrections_said_apart(text: str) -> str:
     """Corrections the phrase-level pass cannot see, as the phrase-level corrections they are: one said in the
     next sentence ("stack the cups. wait, not the cups, the bowls", "... hmm, no, the bunny after all"), an
@@ -845,6 +954,8 @@ def _corrections_said_apart(text: str) -> str:
     one it is not ("the elephant, not the bunny, in the box") and a destination and one it is not ("in the box
     not the basket", "in the bowl instead of the basket")."""
     text = _NEXT_SENTENCE_CORRECTION.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
+    # "hand me the tape, not the glue, the tape", "in the box, eh, not in the box, on the box": what it is
+    text = _NOT_THIS_BUT.sub(lambda m: f", no, {m.group('y')}", text)
     text = _TRAILING_I_MEAN.sub(lambda m: f", i mean {m.group('q')}", text)
     text = _ORDER_CORRECTION.sub(lambda m: f". do {m.group('x')} first", text)
     text = _APPOSED_NOT.sub(
@@ -945,6 +1056,8 @@ def _without_preamble(body: str) -> str:
     if m is None or m.start() == 0 and m.group("end") in ("to", "but", "please"):
         return body
     before = body[: m.start()]
+    if re.search(r"\s-\s|[;:]", before):
+        return body  # a statement of its own before it ("one of these doesn't belong - could you hand it to me")
     if m.group("end") == "to" and not re.search(r"\byou\b", before):
         return body  # "i want to take a picture of it", "i need to stick this label on": a purpose, not a softening
     if re.search(r"\bif\b", before) and re.match(r"(?:find|see|spot|locate|notice)\b", body[m.end() :]):
@@ -959,7 +1072,14 @@ def _without_preamble(body: str) -> str:
 
 
 def _without_hedges(text: str) -> str:
-    """ "could you possibly put ..., if it's not too much trouble": the request without its softening."""
+    """ "could you possibly put ..., if it's not too much trouble": the request without its softening (a
+    hesitation between two phrases, "behind the box, uh, in front of it", marks a correction and stays one)."""
+    text = re.sub(
+        r"[,-]\s*(?:uh+|um+|erm+|hmm+|er+|eh+|ah+)\s*[,-]+\s*(?=(?:not |in|into|on|onto|behind|beside|next to|"
+        r"in front of|to the|left of|right of|the|a|an|one|two|three|all)\b)",
+        ", sorry, ",
+        text,
+    )
     for _ in range(3):  # a hedge inside another ("i was sort of wondering if you could")
         before = text
         for hedge in lexicon.load().hedges:
@@ -980,7 +1100,7 @@ def read(instruction: str) -> Reading:
     reading = Reading("")
     text = instruction.strip().lower()
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
-    text = re.sub(r"[\u2014\u2013]", " - ", text).replace("\u2026", "...")
+    text = re.sub(r"[\u2014\u2013]|--+", " - ", text).replace("\u2026", "...")
     text = re.sub(r"\bw/e\b", " whatever ", text)
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
