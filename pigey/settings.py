@@ -266,7 +266,7 @@ class VlaSettings(_Group):
 
     backend: str = setting(
         "scripted",
-        "policy backend (entry points pigey.vla_backends): scripted, scripted_libero, openpi, torch",
+        "policy backend (entry points pigey.vla_backends): scripted, scripted_libero, openpi, torch, lerobot",
         env="PIGEY_VLA_BACKEND",
     )
     openpi_url: str = setting(
@@ -282,7 +282,27 @@ class VlaSettings(_Group):
     torch_config: str | None = setting(
         None, "the torch policy's JSON config (unset: next to the file)", env="PIGEY_VLA_TORCH_CONFIG"
     )
-    torch_device: str = setting("cpu", "torch device: cpu or cuda", env="PIGEY_VLA_TORCH_DEVICE")
+    torch_device: str = setting(
+        "cpu", "torch device of the torch and lerobot backends: cpu or cuda", env="PIGEY_VLA_TORCH_DEVICE"
+    )
+    lerobot_path: str | None = setting(
+        None,
+        "the LeRobot checkpoint folder of the lerobot backend (pretrained_model: config.json, model.safetensors)",
+        env="PIGEY_VLA_LEROBOT_PATH",
+    )
+    lerobot_images: str = setting(
+        "",
+        "lerobot backend cameras, FEATURE=KEY,... (e.g. front=exterior_image_1_left); unset: by name",
+        env="PIGEY_VLA_LEROBOT_IMAGES",
+    )
+    lerobot_action_space: str = setting(
+        "joint_velocity",
+        "what the LeRobot checkpoint's actions are: joint_velocity, cartesian_velocity or libero",
+        env="PIGEY_VLA_LEROBOT_ACTION_SPACE",
+    )
+    lerobot_control_hz: float = setting(
+        15.0, "the lerobot backend's action rate (its training dataset's fps)", env="PIGEY_VLA_LEROBOT_CONTROL_HZ", unit="Hz"
+    )
     ws_port: int | None = setting(
         None, "the openpi websocket port we serve on, 0 = none (unset: 8000)", env="PIGEY_VLA_WS_PORT", unit="port"
     )

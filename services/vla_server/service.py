@@ -1,17 +1,22 @@
 """Factory the runtime calls to build the vla_server core; policy backends are entry points.
 
 Backends: group ``pigey.vla_backends`` in ``pyproject.toml`` (``scripted``, ``scripted_libero``, ``openpi``,
-``torch``).
+``torch``, ``lerobot``).
 
 Settings (:class:`pigey.settings.VlaSettings`; ``pigey config`` lists them):
 
 * ``PIGEY_VLA_BACKEND``: ``scripted`` (default, the embedded sim policy), ``scripted_libero`` (the
-  scripted policy for the robot_bridge ``libero`` backend, LIBERO's 7-D actions), ``openpi`` or ``torch``.
+  scripted policy for the robot_bridge ``libero`` backend, LIBERO's 7-D actions), ``openpi``, ``torch`` or
+  ``lerobot``.
 * ``PIGEY_OPENPI_URL``: the openpi server for the ``openpi`` backend (default ``ws://127.0.0.1:8000``;
   use another port than our own websocket's when both run on one machine), ``PIGEY_OPENPI_API_KEY``
   its key, ``PIGEY_OPENPI_FORMAT`` ``droid`` (default) or ``libero``.
 * ``PIGEY_VLA_TORCH_PATH``: the policy file for the ``torch`` backend; ``PIGEY_VLA_TORCH_CONFIG``
-  its JSON config (default: next to the file); ``PIGEY_VLA_TORCH_DEVICE`` (default ``cpu``).
+  its JSON config (default: next to the file); ``PIGEY_VLA_TORCH_DEVICE`` (default ``cpu``; also the
+  ``lerobot`` backend's).
+* ``PIGEY_VLA_LEROBOT_PATH``: the LeRobot checkpoint folder (``pretrained_model``) of the ``lerobot``
+  backend; ``PIGEY_VLA_LEROBOT_IMAGES`` its camera mapping, ``PIGEY_VLA_LEROBOT_ACTION_SPACE`` and
+  ``PIGEY_VLA_LEROBOT_CONTROL_HZ`` what its actions are (:mod:`.backends.lerobot_policy`).
 * ``PIGEY_VLA_WS_PORT``: the openpi websocket port we serve on (default 8000; 0 = none);
   ``pigey serve vla_server --ws-port N`` overrides it. ``PIGEY_VLA_WS_HOST`` (default ``0.0.0.0``).
   ``PIGEY_VLA_API_KEY``: when set, websocket clients must send ``Authorization: Api-Key <key>``.
@@ -70,6 +75,23 @@ def build_torch(context: ServiceContext) -> Policy:
         path,
         config_path=settings.torch_config or None,
         device=settings.torch_device,
+    )
+
+
+def build_lerobot(context: ServiceContext) -> Policy:
+    from .backends.lerobot_policy import LerobotPolicy
+
+    settings = context.settings.vla_server
+    if not settings.lerobot_path:
+        raise ConfigError(
+            "the lerobot backend needs PIGEY_VLA_LEROBOT_PATH: a LeRobot checkpoint folder (pretrained_model)"
+        )
+    return LerobotPolicy(
+        settings.lerobot_path,
+        device=settings.torch_device,
+        image_keys=settings.lerobot_images,
+        action_space=settings.lerobot_action_space,
+        control_hz=settings.lerobot_control_hz,
     )
 
 
