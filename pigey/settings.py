@@ -301,7 +301,10 @@ class VlaSettings(_Group):
         env="PIGEY_VLA_LEROBOT_ACTION_SPACE",
     )
     lerobot_control_hz: float = setting(
-        15.0, "the lerobot backend's action rate (its training dataset's fps)", env="PIGEY_VLA_LEROBOT_CONTROL_HZ", unit="Hz"
+        15.0,
+        "the lerobot backend's action rate (its training dataset's fps)",
+        env="PIGEY_VLA_LEROBOT_CONTROL_HZ",
+        unit="Hz",
     )
     ws_port: int | None = setting(
         None, "the openpi websocket port we serve on, 0 = none (unset: 8000)", env="PIGEY_VLA_WS_PORT", unit="port"

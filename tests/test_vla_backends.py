@@ -1,5 +1,6 @@
-"""The openpi proxy against a fake openpi server (real websockets, openpi's own codec), and the torch
-backend with tiny models written by the test (TorchScript, safetensors + JSON config).
+"""The openpi proxy against a fake openpi server (real websockets, openpi's own codec), the torch
+backend with tiny models written by the test (TorchScript, safetensors + JSON config), and the lerobot
+backend with a tiny ACT checkpoint (tests/test_lerobot_vla_backend.py tests it further).
 
 Every backend meets the Policy contract: ``infer`` returns ``actions`` of (chunk_size, action_dim)
 as its metadata declares, also when served by our websocket server to a PyPI openpi client.
@@ -57,9 +58,10 @@ def _tiny_torchscript(path) -> None:
     torch.jit.script(Tiny()).save(str(path))
 
 
-@pytest.fixture(params=["scripted", "openpi", "torch"])
+@pytest.fixture(params=["scripted", "openpi", "torch", "lerobot"])
 def backend(request, tmp_path):
-    """Each backend behind the Policy interface (openpi against the fake server, torch with a tiny file)."""
+    """Each backend behind the Policy interface (openpi against the fake server, torch with a tiny file,
+    lerobot with a tiny ACT checkpoint: one 224 x 224 exterior camera, 8-D state)."""
     if request.param == "scripted":
         from services.vla_server.backends.scripted import ScriptedPolicy
 
@@ -69,11 +71,18 @@ def backend(request, tmp_path):
             policy = OpenpiPolicy(fake.url)
             yield policy
             policy.close()
-    else:
+    elif request.param == "torch":
         from services.vla_server.backends.torch_file import TorchPolicy
 
         _tiny_torchscript(tmp_path / "tiny.pt")
         yield TorchPolicy(tmp_path / "tiny.pt")
+    else:
+        from lerobot_checkpoints import tiny_act
+
+        tiny_act(tmp_path / "act", cameras={"exterior_1": (224, 224)}, chunk_size=6)
+        from services.vla_server.backends.lerobot_policy import LerobotPolicy
+
+        yield LerobotPolicy(tmp_path / "act")
 
 
 def test_every_backend_meets_the_policy_contract(backend):

@@ -271,7 +271,9 @@ def test_service_serves_the_websocket_beside_zenoh(monkeypatch):
 def test_importing_the_service_does_not_import_torch_or_openpi_client():
     code = (
         "import sys; import services.vla_server.service, services.vla_server.core; "
-        "assert 'torch' not in sys.modules and 'openpi_client' not in sys.modules, 'eager import'"
+        "import services.vla_server.backends.torch_file, services.vla_server.backends.lerobot_policy; "
+        "eager = [m for m in ('torch', 'openpi_client', 'lerobot') if m in sys.modules]; "
+        "assert not eager, f'eager import of {eager}'"
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=os.getcwd(), timeout=60)
     assert result.returncode == 0, result.stderr

@@ -160,7 +160,9 @@ def import_lerobot_policy(policy_type: str) -> tuple[Any, Any]:
     classes = [
         value
         for value in vars(modeling).values()
-        if isinstance(value, type) and issubclass(value, PreTrainedPolicy) and getattr(value, "name", None) == policy_type
+        if isinstance(value, type)
+        and issubclass(value, PreTrainedPolicy)
+        and getattr(value, "name", None) == policy_type
     ]
     if not classes:
         raise PolicyLoadError(f"lerobot.policies.{policy_type} defines no policy class named {policy_type!r}")
@@ -208,15 +210,15 @@ class LerobotPolicy(Policy):
             raw_config = json.loads((self.path / CONFIG_FILE).read_text())
             policy_type = str(raw_config["type"])
         except (ValueError, KeyError, TypeError) as exc:
-            raise PolicyLoadError(f"{self.path / CONFIG_FILE} is not a LeRobot policy config (no 'type'): {exc}") from None
+            raise PolicyLoadError(
+                f"{self.path / CONFIG_FILE} is not a LeRobot policy config (no 'type'): {exc}"
+            ) from None
         self.policy_type = policy_type
         self.image_keys = parse_image_keys(image_keys)
         self.torch, policy_class = import_lerobot_policy(policy_type)
         self.device = device
-        self.policy = self._load_policy(policy_class)
-        config = self.policy.config
-        self.preprocessor, self.postprocessor = self._load_processors(config)
-        self.images, self.state_size = self._map_inputs(config.input_features)
+        config = self._load_config()
+        self.images, self.state_size = self._map_inputs(config.input_features)  # refused before the weights load
         action = config.output_features.get(ACTION_FEATURE)
         action_dim = int(action.shape[0]) if action is not None else -1
         if action_dim != ACTION_SPACES[action_space]:
@@ -225,6 +227,8 @@ class LerobotPolicy(Policy):
                 f"{action_space} action space has {ACTION_SPACES[action_space]} values "
                 "(set PIGEY_VLA_LEROBOT_ACTION_SPACE to what the checkpoint was trained on)"
             )
+        self.policy = self._load_policy(policy_class, config)
+        self.preprocessor, self.postprocessor = self._load_processors(config)
         self.n_action_steps = getattr(config, "n_action_steps", None)
         first = next(iter(self.images.values()), None)
         self.image_size = (int(first[1][1]), int(first[1][2])) if first else (224, 224)
@@ -251,15 +255,24 @@ class LerobotPolicy(Policy):
 
     # -- loading -------------------------------------------------------------------------------
 
-    def _load_policy(self, policy_class: Any) -> Any:
+    def _load_config(self) -> Any:
         from lerobot.configs.policies import PreTrainedConfig
 
         try:
-            with contextlib.redirect_stdout(io.StringIO()):  # lerobot prints "Loading weights from ..."
+            with contextlib.redirect_stdout(io.StringIO()):
                 config = PreTrainedConfig.from_pretrained(self.path)
-                config.device = self.device
+        except Exception as exc:  # noqa: BLE001 - draccus raises many kinds for a config it cannot parse
+            raise PolicyLoadError(
+                f"{self.path / CONFIG_FILE} is not a LeRobot {self.policy_type} config: {exc}"
+            ) from None
+        config.device = self.device
+        return config
+
+    def _load_policy(self, policy_class: Any, config: Any) -> Any:
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):  # lerobot prints "Loading weights from ..."
                 policy = policy_class.from_pretrained(self.path, config=config, strict=True)
-        except Exception as exc:  # noqa: BLE001 - draccus, safetensors and torch raise many kinds
+        except Exception as exc:  # noqa: BLE001 - safetensors and torch raise many kinds
             raise PolicyLoadError(f"{self.path} does not load as a LeRobot {self.policy_type} policy: {exc}") from None
         policy.eval()
         return policy
@@ -355,13 +368,16 @@ class LerobotPolicy(Policy):
                 joints = np.asarray(obs[JOINT_KEY], dtype=np.float32).reshape(-1)
                 gripper = np.asarray(obs.get(GRIPPER_KEY, np.zeros(1)), dtype=np.float32).reshape(-1)
             except KeyError:
-                raise PolicyInputError(f"{self.path.name} wants {STATE_FEATURE} from {JOINT_KEY}, which is missing") from None
+                raise PolicyInputError(
+                    f"{self.path.name} wants {STATE_FEATURE} from {JOINT_KEY}, which is missing"
+                ) from None
             except (TypeError, ValueError) as exc:
                 raise PolicyInputError(f"{JOINT_KEY} and {GRIPPER_KEY} must be numbers: {exc}") from None
             state = joints if self.state_size == 7 else np.concatenate([joints, gripper[:1]])
             if state.shape != (self.state_size,):
                 raise PolicyInputError(
-                    f"{self.path.name} wants {STATE_FEATURE} ({self.state_size},); {JOINT_KEY} has {joints.shape[0]} values"
+                    f"{self.path.name} wants {STATE_FEATURE} ({self.state_size},); "
+                    f"{JOINT_KEY} has {joints.shape[0]} values"
                 )
             batch[STATE_FEATURE] = torch.from_numpy(state)
         batch["task"] = str(obs.get(PROMPT_KEY, ""))
