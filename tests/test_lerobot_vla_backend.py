@@ -131,6 +131,22 @@ def test_a_checkpoint_without_saved_processors_runs_unnormalised(act, tmp_path):
     np.testing.assert_allclose(served.infer(observation(image))["actions"], raw, atol=1e-5)
 
 
+def test_a_checkpoint_trained_on_a_gpu_serves_on_the_configured_device(act, tmp_path):
+    checkpoint, policy, preprocessor, postprocessor = act
+    trained = shutil.copytree(checkpoint, tmp_path / "trained")
+    for name in ("config.json", "policy_preprocessor.json"):  # as lerobot-train on a GPU saves them
+        text = (trained / name).read_text()
+        assert '"device": "cpu"' in text
+        (trained / name).write_text(text.replace('"device": "cpu"', '"device": "cuda"'))
+    served = LerobotPolicy(trained, device="cpu")
+    image = np.full((64, 64, 3), 90, np.uint8)
+    np.testing.assert_allclose(
+        served.infer(observation(image))["actions"],
+        direct_actions(policy, preprocessor, postprocessor, image, Q, 0.25),
+        atol=1e-5,
+    )
+
+
 def test_cameras_map_by_name_or_by_the_setting_and_a_missing_image_is_named(tmp_path):
     tiny_act(tmp_path / "ckpt", cameras={"front": (32, 48), "wrist": (32, 48)}, chunk_size=3)
     with pytest.raises(PolicyLoadError, match=r"observation\.images\.front \(3, 32, 48\)") as raised:

@@ -34,7 +34,8 @@ config's ``n_action_steps`` when it has one (the actions ``select_action`` would
 one), each un-normalised by the post-processor as lerobot's own policy server does; the reply's
 ``actions`` is (chunk, action_dim) float32 in ``PIGEY_VLA_LEROBOT_ACTION_SPACE`` (default
 ``joint_velocity``; its width must be that space's, :data:`~services.vla_server.policy.ACTION_SPACES`),
-at ``PIGEY_VLA_LEROBOT_CONTROL_HZ`` (default 15). At load the policy runs once on a zero
+at ``PIGEY_VLA_LEROBOT_CONTROL_HZ`` (default 15). The metadata's ``image_size`` is the first
+camera's (H, W), so a rollout resizes its frames once. At load the policy runs once on a zero
 observation, so a checkpoint that does not run is refused then, not at the first query.
 
 lerobot is optional (``requirements-torch.lock``, installed by ``scripts/setup.sh --test``) and
@@ -223,7 +224,7 @@ class LerobotPolicy(Policy):
         action_dim = int(action.shape[0]) if action is not None else -1
         if action_dim != ACTION_SPACES[action_space]:
             raise PolicyLoadError(
-                f"{self.path.name} outputs {ACTION_FEATURE} {tuple(action.shape) if action else 'none'}; the "
+                f"{self.path} outputs {ACTION_FEATURE} {tuple(action.shape) if action else 'none'}; the "
                 f"{action_space} action space has {ACTION_SPACES[action_space]} values "
                 "(set PIGEY_VLA_LEROBOT_ACTION_SPACE to what the checkpoint was trained on)"
             )
@@ -235,7 +236,7 @@ class LerobotPolicy(Policy):
         try:
             probe = self._run(self._zero_observation())
         except (PolicyInputError, PolicyOutputError) as exc:
-            raise PolicyLoadError(f"{self.path.name} does not run on a zero observation: {exc}") from None
+            raise PolicyLoadError(f"{self.path} does not run on a zero observation: {exc}") from None
         self._metadata = PolicyMetadata(
             backend="lerobot",
             action_dim=action_dim,
@@ -305,7 +306,9 @@ class LerobotPolicy(Policy):
         for file, (to_transition, to_output) in zip(files, converters, strict=True):
             try:
                 steps = {step.get("registry_name") for step in json.loads(file.read_text()).get("steps", [])}
-                overrides = {"device_processor": {"device": self.device}} if "device_processor" in steps else {}
+                # inputs go to our device (lerobot-train saves its own, often cuda); actions come back to the CPU
+                moves = file.name == PREPROCESSOR_FILE and "device_processor" in steps
+                overrides = {"device_processor": {"device": self.device}} if moves else {}
                 pipelines.append(
                     PolicyProcessorPipeline.from_pretrained(
                         self.path,
@@ -333,7 +336,7 @@ class LerobotPolicy(Policy):
                 unmapped.append(f"{name} {shape}")
         if unmapped:
             raise PolicyLoadError(
-                f"{self.path.name} wants inputs our observation cannot give: {', '.join(unmapped)}. The checkpoint "
+                f"{self.path} wants inputs our observation cannot give: {', '.join(unmapped)}. The checkpoint "
                 f"wants {_features_text(features)}; the observation has {EXTERIOR_KEY}, {EXTERIOR_2_KEY}, {WRIST_KEY} "
                 f"(images), {JOINT_KEY} (7) + {GRIPPER_KEY} (1) as {STATE_FEATURE} (7 or 8) and {PROMPT_KEY}. Map "
                 "cameras with PIGEY_VLA_LEROBOT_IMAGES=FEATURE=KEY,... (e.g. front=exterior_image_1_left)"
@@ -357,7 +360,7 @@ class LerobotPolicy(Policy):
         for name, (key, (_, height, width)) in self.images.items():
             if key not in obs:
                 present = sorted(k for k in obs if k.startswith("observation/"))
-                raise PolicyInputError(f"{self.path.name} wants {name} from {key}; the observation has {present}")
+                raise PolicyInputError(f"{self.path} wants {name} from {key}; the observation has {present}")
             image = np.asarray(obs[key])
             if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
                 raise PolicyInputError(f"{key} must be (H, W, 3) uint8; got {image.shape} {image.dtype}")
@@ -369,15 +372,14 @@ class LerobotPolicy(Policy):
                 gripper = np.asarray(obs.get(GRIPPER_KEY, np.zeros(1)), dtype=np.float32).reshape(-1)
             except KeyError:
                 raise PolicyInputError(
-                    f"{self.path.name} wants {STATE_FEATURE} from {JOINT_KEY}, which is missing"
+                    f"{self.path} wants {STATE_FEATURE} from {JOINT_KEY}, which is missing"
                 ) from None
             except (TypeError, ValueError) as exc:
                 raise PolicyInputError(f"{JOINT_KEY} and {GRIPPER_KEY} must be numbers: {exc}") from None
             state = joints if self.state_size == 7 else np.concatenate([joints, gripper[:1]])
             if state.shape != (self.state_size,):
                 raise PolicyInputError(
-                    f"{self.path.name} wants {STATE_FEATURE} ({self.state_size},); "
-                    f"{JOINT_KEY} has {joints.shape[0]} values"
+                    f"{self.path} wants {STATE_FEATURE} ({self.state_size},); {JOINT_KEY} has {joints.shape[0]} values"
                 )
             batch[STATE_FEATURE] = torch.from_numpy(state)
         batch["task"] = str(obs.get(PROMPT_KEY, ""))
@@ -395,10 +397,10 @@ class LerobotPolicy(Policy):
                     chunk = chunk[:, : self.n_action_steps]
                 steps = [self.postprocessor(chunk[:, i]) for i in range(chunk.shape[1])]
             except Exception as exc:  # noqa: BLE001 - the checkpoint failed
-                raise PolicyOutputError(f"{self.path.name} failed: {type(exc).__name__}: {exc}") from None
+                raise PolicyOutputError(f"{self.path} failed: {type(exc).__name__}: {exc}") from None
         actions = torch.stack(steps, dim=1)[0].detach().to("cpu", torch.float32).numpy()
         if actions.ndim != 2:
-            raise PolicyOutputError(f"{self.path.name} returned shape {actions.shape}; expected (chunk, action_dim)")
+            raise PolicyOutputError(f"{self.path} returned shape {actions.shape}; expected (chunk, action_dim)")
         return actions
 
     def infer(self, obs: dict[str, Any]) -> dict[str, Any]:
