@@ -69,8 +69,7 @@ class Lexicon:
 
     def verb_pattern(self, *frames: str) -> str:
         """A regex alternation of the verb phrases of ``frames`` (longest first, spaces as ``\\s+``)."""
-        phrases = sorted({v for f in frames for v in self.verbs[f]}, key=lambda v: (-len(v), v))
-        return "(?:" + "|".join(r"\s+".join(map(re.escape, v.split())) for v in phrases) + ")"
+        return _verb_pattern(tuple(tuple(self.verbs[f]) for f in frames))
 
     def words(self) -> frozenset[str]:
         """Every single word the lexicon names (for the spelling tolerance's vocabulary)."""
@@ -149,6 +148,12 @@ def _mapping(section: Any, where: str) -> dict[str, str]:
     if not isinstance(section, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in section.items()):
         raise LexiconError(f"{where}: expected a mapping of word -> replacement")
     return {k.lower(): v.lower() for k, v in section.items()}
+
+
+@functools.lru_cache(maxsize=64)
+def _verb_pattern(groups: tuple[tuple[str, ...], ...]) -> str:
+    phrases = sorted({v for group in groups for v in group}, key=lambda v: (-len(v), v))
+    return "(?:" + "|".join(r"\s+".join(map(re.escape, v.split())) for v in phrases) + ")"
 
 
 @functools.lru_cache(maxsize=4)

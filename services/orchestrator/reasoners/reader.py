@@ -966,6 +966,10 @@ def _corrections_said_apart(text: str) -> str:
     )
 
 
+# compiled once (more patterns than the `re` module caches: a call per pattern would recompile them every time)
+_COMPILED_NORMALISE = tuple((re.compile(pattern), repl) for pattern, repl in _NORMALISE)
+
+
 def _sentence_pieces(text: str) -> list[str]:
     return re.split(r"((?<!\d)[.!?;]+(?!\d))", text)
 
@@ -1071,6 +1075,14 @@ def _without_preamble(body: str) -> str:
     return body[m.end() :]
 
 
+@functools.lru_cache(maxsize=1)
+def _hedge_pattern() -> re.Pattern[str]:
+    """Any hedge as a whole phrase, with a comma either side; alternatives in the lexicon's order (longest first),
+    so at each position the longest hedge there is the one removed."""
+    hedges = "|".join(re.escape(hedge) for hedge in lexicon.load().hedges)
+    return re.compile(rf"(?:,\s*)?(?<![a-z'])(?:{hedges})(?![a-z'])(?:\s*,)?")
+
+
 def _without_hedges(text: str) -> str:
     """ "could you possibly put ..., if it's not too much trouble": the request without its softening (a
     hesitation between two phrases, "behind the box, uh, in front of it", marks a correction and stays one)."""
@@ -1082,13 +1094,8 @@ def _without_hedges(text: str) -> str:
     )
     for _ in range(3):  # a hedge inside another ("i was sort of wondering if you could")
         before = text
-        for hedge in lexicon.load().hedges:
-            text = re.sub(
-                rf"(?:,\s*)?(?<![a-z']){re.escape(hedge)}(?![a-z'])(?:\s*,)?",
-                lambda m: ", " if "," in m.group(0) else " ",  # a pause around it stays a pause
-                text,
-            )
-            text = re.sub(r"\s+", " ", text)
+        text = _hedge_pattern().sub(lambda m: ", " if "," in m.group(0) else " ", text)  # a pause stays a pause
+        text = re.sub(r"\s+", " ", text)
         if text == before:
             break
     text = re.sub(r"^[\s,;:]+", "", text)  # a hedge that opened the sentence leaves no pause before it
@@ -1122,8 +1129,8 @@ def read(instruction: str) -> Reading:
             rf"\1 \2 \3 {fell.group(1)}",
             text,
         )
-    for pattern, repl in _NORMALISE:
-        text = re.sub(pattern, repl, text)
+    for pattern, repl in _COMPILED_NORMALISE:
+        text = pattern.sub(repl, text)
     text = re.sub(
         r",?\s*(?:and\s+)?(?:when|once|after|as soon as)\s+(?:you have|you've|you are|you're|that is|that's|it is|it's)"
         r"\s+(?:done|finished|through)(?:\s+(?:with\s+)?(?:that|this|it))?\s*,?\s*",

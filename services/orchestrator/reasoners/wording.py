@@ -322,6 +322,11 @@ REPLACEMENTS = (
 )
 
 
+# compiled once: the replacements outnumber the `re` module's cache of compiled patterns (512), which a call per
+# pattern would evict and recompile at every instruction
+_COMPILED_REPLACEMENTS = tuple((re.compile(pattern), repl) for pattern, repl in REPLACEMENTS)
+
+
 def normalise(text: str) -> str:
     """One spelling for the many ways of saying a thing, sentence by sentence (so ``^`` and ``$`` in the
     replacements mean the start and end of a sentence)."""
@@ -331,8 +336,8 @@ def normalise(text: str) -> str:
         if re.fullmatch(r"[.!?]+", piece):
             out.append(piece)
             continue
-        for pattern, repl in REPLACEMENTS:
-            piece = re.sub(pattern, repl, piece)
+        for pattern, repl in _COMPILED_REPLACEMENTS:
+            piece = pattern.sub(repl, piece)
         out.append(" " + piece.strip())
     return "".join(out).strip()
 
