@@ -49,8 +49,6 @@ cases:
     goal: 'hold(scissors)'
   - text: "Put the aubergine on the platter."
     goal: 'put(eggplant, on, plate)'
-  - text: "Place the cube onto the saucer."
-    goal: 'put(block, on, plate)'
   - text: "Set the figurine inside the bowl."
     goal: 'put(doll, in, bowl)'
   - text: "Put the glue stick in the mug"
@@ -420,6 +418,10 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
+  # replaced): cases that read it as the plate until 2026-12-20
+  - text: "Place the cube onto the saucer."
+    names: saucer
   - text: "Sing a song."
     names: "sing a song"
   - text: "Wipe the table."

@@ -9,8 +9,6 @@ cases:
     goal: 'put(banana, on, plate)'
   - text: "Could you kindly place the rabbit into the bin?"
     goal: 'put(bunny, in, basket)'
-  - text: "Put the beaker on the saucer."
-    goal: 'put(cup, on, plate)'
   - text: "Shift the tumbler onto the platter."
     goal: 'put(cup, on, plate)'
   - text: "Pop the shears in the tub."
@@ -224,8 +222,6 @@ cases:
     goal: 'put(all cup, in, basket)'
   - text: "Put any two objects on the plate."
     goal: 'put(2 *, on, plate)'
-  - text: "Put the three mugs onto the saucer."
-    goal: 'put(all|3 cup, on, plate)'
   - text: "Put all four blocks in the basket."
     goal: 'put(all|4 block, in, basket)'
   - text: "Place one of the dolls in the bowl."
@@ -434,6 +430,12 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
+  # replaced): cases that read it as the plate until 2026-12-20
+  - text: "Put the beaker on the saucer."
+    names: saucer
+  - text: "Put the three mugs onto the saucer."
+    names: saucer
   - text: "Dance for me."
     names: "dance"
   - text: "Stick the banana in the fridge."

@@ -3,8 +3,6 @@ written: "2026-12-14 (10cac8b): blind, 200 instructions in the voices of differe
 at_least: {cases: 200, refuse: 15}
 cases:
   # ---- pick and place ----
-  - text: "Place the rabbit on the saucer."
-    goal: 'put(bunny, on, plate)'
   - text: "Could you drop the glass into the hamper?"
     goal: 'put(cup, in, basket)'
   - text: "Put the water bottle in the crate."
@@ -55,8 +53,6 @@ cases:
     goal: 'put(mouse, in, basket)'
   - text: "Move the jar onto the plate."
     goal: 'put(bottle, on, plate)'
-  - text: "Could you set the detergent down on the saucer?"
-    goal: 'put(bleach, on, plate)'
   - text: "Would you mind dropping the brick into the bucket?"
     goal: 'put(block, in, box)'
   - text: "Retrieve the cleaner and place it in the crate."
@@ -433,6 +429,12 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
+  # replaced): cases that read it as the plate until 2026-12-20
+  - text: "Place the rabbit on the saucer."
+    names: saucer
+  - text: "Could you set the detergent down on the saucer?"
+    names: saucer
   - text: "Water the plants."
     names: "water"
   - text: "Wave at me."

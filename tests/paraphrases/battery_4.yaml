@@ -25,8 +25,6 @@ cases:
     goal: 'put(banana, on, plate)'
   - text: "Pick up the tape roll and put it in the mug, thanks!"
     goal: 'put(tape, in, cup)'
-  - text: "Lay the kitchen knife on the saucer."
-    goal: 'put(knife, on, plate)'
   - text: "Please could you pop the computer mouse in the bin?"
     goal: 'put(mouse, in, basket)'
   - text: "put the aubergine in the basin pls"
@@ -57,8 +55,6 @@ cases:
     goal: 'put(doll, in, bowl)'
   - text: "Place the cleaning product into the bucket, carefully."
     goal: 'put(bleach, in, box)'
-  - text: "Right, the plantain goes on the saucer."
-    goal: 'put(banana, on, plate)'
   - text: "Put the mug and the glue stick in the crate."
     goal: 'put(all glue|cup, in, basket)'
   - text: "Gently lower the eggplant into the bowl."
@@ -101,8 +97,6 @@ cases:
     goal: 'hold(drinkware)'
   - text: "Put the soft toys in the hamper."
     goal: 'put(all soft, in, basket)'
-  - text: "Put every animal on the saucer."
-    goal: 'put(all animal, on, plate)'
   - text: "Could you get the edible things into the bowl?"
     goal: 'put(all food, in, bowl)'
   - text: "I want to fix my daughter's broken doll. Pass me something for the job."
@@ -145,8 +139,6 @@ cases:
   # ---- superlatives ----
   - text: "Hand me the biggest block, please."
     goal: 'hold(largest block)'
-  - text: "Which toy is the smallest? Put it on the saucer."
-    goal: 'put(smallest toy, on, plate)'
   - text: "Find the teeniest mug and drop it into the hamper."
     goal: 'put(smallest cup, in, basket)'
   - text: "Put the elephant into the largest of the baskets."
@@ -384,8 +376,6 @@ cases:
     goal: 'hold(tape)'
   - text: "Somebody hid the banana under the cover. Please put it in the bowl."
     goal: 'put(banana, in, bowl)'
-  - text: "You won't see it at first, but the glue is under the tub. Put it on the saucer."
-    goal: 'put(glue, on, plate)'
 
   # ---- stacking ----
   - text: "Can you stack the mugs one on top of the other?"
@@ -436,6 +426,18 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
+  # replaced): cases that read it as the plate until 2026-12-20
+  - text: "Lay the kitchen knife on the saucer."
+    names: saucer
+  - text: "Right, the plantain goes on the saucer."
+    names: saucer
+  - text: "Put every animal on the saucer."
+    names: saucer
+  - text: "Which toy is the smallest? Put it on the saucer."
+    names: saucer
+  - text: "You won't see it at first, but the glue is under the tub. Put it on the saucer."
+    names: saucer
   - text: "Could you vacuum the table?"
     names: "vacuum"
   - text: "Pass me the stapler."

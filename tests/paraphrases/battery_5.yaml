@@ -29,8 +29,6 @@ cases:
     goal: 'put(mouse, in, basket)'
   - text: "I think the banana should probably go in the basin."
     goal: 'put(banana, in, bowl)'
-  - text: "Is it possible to move the doll onto the saucer?"
-    goal: 'put(doll, on, plate)'
   - text: "Hand me the roll of tape."
     goal: 'hold(tape)'
   - text: "Give me the bleach bottle, carefully."
@@ -101,8 +99,6 @@ cases:
     goal: 'put(all dangerous, in, box)'
   - text: "I need to stick this label back on. Pass me something sticky."
     goal: 'hold(sticky)'
-  - text: "Put something a vegan could eat on the saucer."
-    goal: 'put(food, on, plate)'
   - text: "Please put the electronic gadget in the crate."
     goal: 'put(mouse, in, basket)'
   - text: "Hand me the fruit, I'm peckish."
@@ -155,8 +151,6 @@ cases:
     goal: 'put(doll, in, largest cup)'
   - text: "We're calibrating the gripper on big objects today, so take the biggest thing you can see and set it on the plate."
     goal: 'put(largest *, on, plate)'
-  - text: "Set the tallest of the mugs on the saucer."
-    goal: 'put(largest cup, on, plate)'
   - text: "Drop the smallest block into the largest bowl."
     goal: 'put(smallest block, in, largest bowl)'
   - text: "Out of the blocks, which is the littlest? Put that one in the cup."
@@ -445,6 +439,14 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
+  # replaced): cases that read it as the plate until 2026-12-20
+  - text: "Is it possible to move the doll onto the saucer?"
+    names: saucer
+  - text: "Put something a vegan could eat on the saucer."
+    names: saucer
+  - text: "Set the tallest of the mugs on the saucer."
+    names: saucer
   - text: "Drop the pen into the glass."
     names: "pen"
   - text: "Hand me the hammer, please."

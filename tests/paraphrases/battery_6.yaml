@@ -27,8 +27,6 @@ cases:
     goal: 'put(doll, on, plate)'
   - text: "Let's get the eggplant into the bowl."
     goal: 'put(eggplant, in, bowl)'
-  - text: "Please move the adhesive onto the saucer."
-    goal: 'put(glue, on, plate)'
   - text: "trial 3: mouse into crate"
     goal: 'put(mouse, in, basket)'
     bug: "refused: the label 'trial 3:' before a verbless 'X into Y' is not read"
@@ -82,8 +80,6 @@ cases:
     goal: 'put(one|all dangerous, in, box)'
   - text: "Grab me something I can wash the counter with."
     goal: 'hold(bleach)'
-  - text: "Put a piece of fruit on the saucer."
-    goal: 'put(banana, on, plate)'
   - text: "Put what I'd need for a vegetable soup in the bowl."
     goal: 'put(eggplant, in, bowl)'
   - text: "I broke a vase. Can you pass me something to fix it?"
@@ -456,6 +452,12 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
+  # replaced): cases that read it as the plate until 2026-12-20
+  - text: "Please move the adhesive onto the saucer."
+    names: saucer
+  - text: "Put a piece of fruit on the saucer."
+    names: saucer
   - text: "Toss the carrot into the hamper."
     names: "carrot"
   - text: "Put the tomato next to the banana."

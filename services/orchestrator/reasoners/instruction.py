@@ -208,6 +208,15 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
     text = normalise(reading.text)
     if not text:
         raise _error(ctx, instruction, "the instruction is empty")
+    thrown = re.search(
+        r"\b(?P<verb>throw|toss|chuck|fling|lob)\b[^.!?;]*?\b(?:to|at|over to) (?:me|us|him|her|them)\b", text
+    )
+    if thrown:  # "throw the bunny to me": no skill throws to a person
+        raise _error(
+            ctx,
+            thrown.group(0),
+            f"the robot cannot {thrown.group('verb')} things to people; it can hand an object over ('give me the X')",
+        )
     if _RESTORE.search(text):
         return Restore()
     if _IMITATE.search(text):
@@ -658,6 +667,14 @@ def _note_subject(ctx: ParseContext, sentence: str) -> None:
     biggest bowl?", "one of these is not like the others", or a fronted noun phrase ("the mouse, put it
     ..."). The last clause that names something wins."""
     clauses = [c for c in re.split(r",? but |, |; |: ", sentence) if c.strip()]
+    # a clause about "they"/"it" speaks of what an earlier clause named: "i always lose the scissors, so from now on
+    # they live in the cup next to the mouse"
+    said = [
+        c
+        for c in clauses
+        if not re.match(r"^(?:so |and |then )?(?:from now on |now )?(?:they|she|he|it(?! is| was| must))\b", c.strip())
+    ]
+    clauses = said or clauses
     for clause in clauses:
         m = _PURPOSE.match(clause.strip())
         if m:
@@ -1440,6 +1457,26 @@ def _without_aside(ctx: ParseContext, text: str) -> str:
     return head
 
 
+def _unknown_noun(word: str) -> bool:
+    """``word`` can only be the noun of a phrase, and names nothing the reasoner knows: no kind, category,
+    description, attribute or word of the grammar."""
+    k = load()
+    lex = LEXICON
+    return not (
+        _is_head(k, word)
+        or word in FILLER
+        or k.predicates_for(word)
+        or word in _STRUCTURAL
+        or word in lex.colours
+        or word in lex.sizes
+        or word in lex.superlatives
+        or word in lex.sides
+        or word in lex.skippable
+        or word in NUMBERS
+        or not word.isalpha()
+    )
+
+
 def _unknown_object(ctx: ParseContext, phrase: str, words: list[str]) -> ReasonerError:
     """The phrase names an object the reasoner does not know: refuse it by name, never a related kind."""
     k = load()
@@ -1477,6 +1514,17 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
     located = _located(ctx, t)
     if located is not None:
         return located
+    placed = _LOCATED.match(t)
+    noun = placed and re.fullmatch(
+        r"(?:the|a|an|my|your|this|that|some) (?:[a-z]+ )?(?P<w>[a-z]+)", placed.group("head")
+    )
+    if (
+        noun
+        and not re.search(r"(?:est|most|ly)$|^(?:apart|aside|away|close|far|near|other|different)$", noun.group("w"))
+        and _unknown_noun(noun.group("w"))
+    ):
+        words = placed.group("head").split()  # "the carrot on the plate": a carrot, not the plate
+        raise _unknown_object(ctx, placed.group("head"), words)
     both = _both(ctx, original)
     if both is not None:
         return both

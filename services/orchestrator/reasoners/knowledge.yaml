@@ -85,7 +85,7 @@ kinds:
     size_class: small
     footprint: round
   plate:
-    synonyms: [platter, saucer, dish plate]
+    synonyms: [platter, dish plate]
     categories: [dish, kitchenware, surface]
     properties: {kitchenware: 1.0, serving: 1.0}
     receptacle: "on"

@@ -970,6 +970,79 @@ def _corrections_said_apart(text: str) -> str:
 _COMPILED_NORMALISE = tuple((re.compile(pattern), repl) for pattern, repl in _NORMALISE)
 
 
+_THERE = re.compile(
+    r"\b(?P<head>(?:put|move|place|set|drop|stick|pop|leave|tuck|store|keep|bring) (?:it|them|her|him|this|that|"
+    r"(?:the|a|an|my) [a-z ]+?)) (?:(?P<prep>in|into|on|onto|inside) )?there\b(?! (?:is|are|was|were)\b)(?!')"
+)
+_PLACE_SAID = re.compile(
+    rf"\b(?P<prep>{_CORRECTED_PREP}|out of|off of|off|from) (?P<np>{_NP}(?: (?:next to|beside|near|by) the [a-z]+)?)"
+)
+
+
+def _there_named(text: str) -> str:
+    """ "the tape belongs in the basket, so put it there", "clear the knife out of the bowl and put the banana in
+    there": "there" is the last place named before it (the inside of what something was taken out of)."""
+
+    def named(m: re.Match) -> str:
+        places = [p for p in _PLACE_SAID.finditer(text, 0, m.start()) if _names_an_object(p.group("np"))]
+        if not places:
+            return m.group(0)
+        last = places[-1]
+        prep = m.group("prep") or {"out of": "in", "from": "in", "off": "on", "off of": "on"}.get(
+            last.group("prep"), last.group("prep")
+        )
+        return f"{m.group('head')} {prep} {last.group('np')}"
+
+    return _THERE.sub(named, text)
+
+
+_PUT_INTO = r"(?P<put>(?:put|place|move|set|drop|stick|pop) [a-z ]+? (?:in|into|on|onto|inside) (?P<y>the [a-z]+))"
+_TAKE_OUT = r"(?:take|clear|remove|get|lift|empty)"
+_OUT_OF = r"(?:out of|off of|off|from|away from)"
+_KEEP_OUT_SAID = (
+    # "take the knife from the bowl and put the banana in the bowl": the banana in the bowl, the knife out of it
+    re.compile(
+        rf"\b{_TAKE_OUT} (?P<x>[a-z ]+?) {_OUT_OF} (?P<from>the [a-z]+),? (?:and |then |and then )+"
+        r"(?P<put>(?:put|place|move|set|drop|stick|pop) [a-z ]+? (?:in|into|on|onto|inside) (?P<y>the [a-z]+))\b"
+    ),
+    # "put the scissors in the box, but take the knife out of the box first", "..., and clear any food out of it first"
+    re.compile(
+        rf"{_PUT_INTO},? (?:but |and )?(?:first )?{_TAKE_OUT} (?P<x>[a-z ]+?) (?:out|{_OUT_OF}) "
+        r"(?P<from>it|there|the [a-z]+)"
+        r"(?: first| beforehand| before that)?\b"
+    ),
+    # "put the cup on the plate, and make sure nothing sharp is left on the plate"
+    re.compile(
+        rf"{_PUT_INTO},? (?:and |but )?make sure (?:that )?(?:there is )?(?:nothing|no) (?P<x>[a-z]+)"
+        r"(?: things?| stuff)? (?:is |are )?(?:left |stays? |remains? )?(?:in|on|inside|on top of) "
+        r"(?P<from>it|there|the [a-z]+)(?: with it)?\b"
+    ),
+    # "put the doll in the cup; if the cup is not empty, take it out first"
+    re.compile(
+        rf"{_PUT_INTO}\s*[;,.]?\s*if (?P<from>it|the [a-z]+) is not empty,? {_TAKE_OUT} (?:it|them|that|whatever is "
+        r"(?:in|on) it) (?:out|off)(?: first)?(?P<x>)\b"
+    ),
+)
+
+
+def _keep_out_said(text: str) -> str:
+    """What must not stay where something goes, said as a clearing ("take the knife out of the box first", "make
+    sure nothing sharp is left on the plate", "if something's in the cup, take it out first"): the placement with
+    a keep-out the grammar reads ("put X in Y, keep Z out of it")."""
+    for pattern in _KEEP_OUT_SAID:
+        m = pattern.search(text)
+        if m is None or m.group("from") not in ("it", "there", m.group("y")):
+            continue
+        x = m.group("x").strip()
+        if not x:
+            x = "everything"  # whatever is in it
+        elif not re.match(r"(?:the|a|an|any|all|every|everything|my)\b", x):
+            x = f"everything {x}"  # "nothing sharp": everything sharp
+        x = re.sub(r"^any\b", "all the", x)
+        return text[: m.start()] + f"{m.group('put')}, keep {x} out of it" + text[m.end() :]
+    return text
+
+
 def _sentence_pieces(text: str) -> list[str]:
     return re.split(r"((?<!\d)[.!?;]+(?!\d))", text)
 
@@ -1120,6 +1193,7 @@ def read(instruction: str) -> Reading:
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
     text = _without_hedges(text)
+    text = _there_named(text)
     fell = re.search(
         r"\b(?:fell|fallen|rolled|slid|dropped|came|tipped|tumbled) (?:out of|off|off of|from) (the [a-z]+)", text
     )
@@ -1146,7 +1220,7 @@ def read(instruction: str) -> Reading:
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
         text,
     )
-    text = _apply_corrections(_corrections_said_apart(text))
+    text = _keep_out_said(_apply_corrections(_corrections_said_apart(text)))
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
         "if",
