@@ -147,7 +147,9 @@ _RESTORE = re.compile(
     r"back where (?:it was|they were|you found)\b)"
 )
 _IMITATE = re.compile(
-    r"\b(?:demo|demos|demonstrat\w*|replay|imitate|mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
+    r"\b(?:(?:watch|see|follow|copy|repeat|after|from|observe) (?:my|the|this|a) demo\w*|"
+    r"(?:i will|let me|i am going to) (?:give you |do |show you )?(?:a )?demo\w*|demonstrat\w*|replay|imitate|"
+    r"mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
     r"do what i (?:did|do|showed)|same moves|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
     r"(?:i will|let me) show you|"
     r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
@@ -218,7 +220,19 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             f"the robot cannot {thrown.group('verb')} things to people; it can hand an object over ('give me the X')",
         )
     if _RESTORE.search(text):
-        return Restore()
+        said = sentences(text)
+        restoring = [i for i, sentence in enumerate(said) if _RESTORE.search(sentence)]
+        if len(said) == 1 or len(restoring) != 1:
+            return Restore()
+        # "1. put everything back where it started 2. then pass me the mouse": the restore is one of the steps
+        before = ". ".join(said[: restoring[0]])
+        after = ". ".join(_SEQUENCING.sub("", s) for s in said[restoring[0] + 1 :])
+        try:
+            parts = [_parse_sentences(dataclasses.replace(ctx, instruction=p)) for p in (before, after) if p]
+        except ReasonerError:
+            return Restore()  # the other sentences are the setting ("remember the scene. ...")
+        steps = [*([parts.pop(0)] if before else []), Restore(), *parts]
+        return InOrder(tuple(s for step in steps for s in (step.steps if isinstance(step, InOrder) else (step,))))
     if _IMITATE.search(text):
         return Imitate()
     steps: list[Step] = []
@@ -295,6 +309,12 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             r"(?:empty|full|occupied|there))\b,?\s*(?P<rest>.+)$",
             sentence,
         )
+        if m and steps and isinstance(steps[-1], Conditional) and steps[-1].then is None:
+            cond = steps[-1]  # "1. If there's no X, A. 2. Otherwise B.": B when there is an X
+            steps[-1] = Conditional(
+                cond.condition, _actions(ctx, m.group("rest"), cond.condition.subject), cond.otherwise
+            )
+            continue
         if m and steps and isinstance(steps[-1], Conditional) and steps[-1].otherwise is None:
             cond = steps[-1]  # "If X, A. Otherwise, B."
             otherwise = _actions(ctx, m.group("rest"), cond.condition.subject)
@@ -306,7 +326,12 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
                 raise _error(ctx, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'")
             unused.append(sentence)
             continue
-        if isinstance(step, Conditional) and step.then is None and steps and not _SEQUENCING.match(sentence):
+        if (
+            isinstance(step, Conditional)
+            and step.then is None
+            and steps
+            and (not _SEQUENCING.match(sentence) or _falls_back_on(step, steps[-1], sentence))
+        ):
             # "A. If there is no X, B": A else B (not "1. A 2. if there is no X, B": two steps of a list)
             step = Conditional(step.condition, steps.pop(), step.otherwise)
         steps.append(step)
@@ -362,6 +387,16 @@ def _operate(ctx: ParseContext, sentence: str, steps: list[Step] | None = None) 
         return None  # an object knowledge gives no such skill ("open the box" on our tabletop): not understood
     ctx.named[:] = [obj]  # "... and put the bowl inside (it)"
     return Operate(verb, obj, sentence.strip().rstrip("?.! "))
+
+
+def _falls_back_on(step: Conditional, previous: Step, sentence: str) -> bool:
+    """ "1. the blue block in the cup 2. if there's no cup, put it in the bowl instead": a numbered "if there is
+    no X" is the fallback of the step before it when it says "instead" or tests what that step uses."""
+    if re.search(r"\binstead\b", sentence):
+        return True
+    kinds = step.condition.subject.kinds or frozenset()
+    used = [s for s in (getattr(previous, "obj", None), getattr(previous, "dest", None)) if s is not None]
+    return bool(kinds) and any(s.kinds and kinds & s.kinds for s in used)
 
 
 def _first_done(ctx: ParseContext, steps: list[Step], said: str) -> list[Step] | None:

@@ -880,7 +880,17 @@ _NORMALISE = (
     (r"\bthe odd (?!one\b)([a-z]+) out\b", r"the \1 that does not belong"),
     (r",?\s*and (?:then )?leave (?:it|them)(?: there| alone| be| where (?:it is|they are))?\s*(?=$|[.!?])", ""),
     (r"^should there be (.+?),", r"if there is \1,"),
-    (r"\bwhatever (?:is|are|sits|lies) (in|on|inside|on top of)\b", r"everything \1"),
+    # what is handed over, or called "it" after, is one thing whichever it is; what is moved, all of it
+    (
+        r"\b(hand me|give me|pass me|bring me|grab|get me|fetch) whatever (?:is|sits|lies) (in|on|inside|on top of)\b",
+        r"\1 the thing \2",
+    ),
+    (
+        r"^whatever (?:is|sits|lies) (in|on|inside|on top of) ([a-z ]+), (put|move|place|set) it\b",
+        r"\3 the thing \1 \2",
+    ),
+    (r"\bwhatever (?:is|sits|lies) (in|on|inside|on top of)\b", r"everything \1"),
+    (r"\bwhatever (?:are) (in|on|inside|on top of)\b", r"everything \1"),
     (r"^make (.+?) on top of each other\b", r"stack \1"),
     (
         r"\b(stack|pile) (them|'em|em|it) (?:all )?(?:up )?(?:again |once more )?"
@@ -1041,6 +1051,86 @@ def _keep_out_said(text: str) -> str:
         x = re.sub(r"^any\b", "all the", x)
         return text[: m.start()] + f"{m.group('put')}, keep {x} out of it" + text[m.end() :]
     return text
+
+
+_ONE = re.compile(r"\bthe (?P<adj>[a-z]+) one\b(?! of)")
+_PLACING_PREP = frozenset("in into inside on onto under underneath to".split())  # "next to the green one": a peer
+_NP_WORDS = frozenset("the a an my your two both all every each some any".split())
+
+
+def _noun_at(words: list[str], i: int) -> tuple[str, str] | None:
+    """(kind word as written, its role) of ``words[i]`` when it names a known kind: "destination" after a
+    placing preposition ("in the red bowl"), else "object"."""
+    k = load_knowledge()
+    w = words[i]
+    if k.noun([lexicon.singular(w)]) is None and k.noun([w]) is None:
+        return None
+    j = i - 1
+    while j >= 0 and (words[j] in _NP_WORDS or _attribute_types(words[j]) or words[j] in _attribute_words()):
+        j -= 1
+    peer = j >= 1 and words[j] == "to" and words[j - 1] in ("next", "close", "left", "right")
+    return w, ("destination" if j >= 0 and words[j] in _PLACING_PREP and not peer else "object")
+
+
+def _one_score(item: tuple[int, tuple[str, str]], role: str, counts: dict[str, int]) -> tuple[int, int]:
+    """How likely a kind named before (``item``: its position and (word, role)) is what "the X one" stands for:
+    the same role first, then named as several, then the latest."""
+    at, (word, said_as) = item
+    several = lexicon.singular(word) != word or counts[lexicon.singular(word)] > 1
+    return (2 * (said_as == role) + several, at)
+
+
+def _ones_named(text: str) -> str:
+    """ "the red one", "the small one", "the other one": the kind they stand for. Of the kinds named before,
+    the one in the same role (a destination for "in the left one", a moved object for "the green one on the
+    plate" or "except the orange one"), then the one named as several ("the two bowls", "the blocks", "a red
+    bowl and a green bowl"), then the latest. "The other one" after "the left one" is the right one; after "the
+    red one", of "a red X and a green X", the green one; else the X except the first."""
+    out, last_one = text, None
+    for _ in range(4):
+        m = next(
+            (
+                m
+                for m in _ONE.finditer(out)
+                if m.group("adj") not in ("that", "this", "same", "only", "next", "each", "every", "any")
+                and "superlatives" not in _attribute_types(m.group("adj"))  # "of all the bowls, the largest one"
+            ),
+            None,
+        )
+        if m is None:
+            break
+        words = re.findall(r"[a-z]+", out[: m.start()])
+        after = out[m.end() :].lstrip()
+        before_word = words[-1] if words else ""
+        peer = before_word == "to" and len(words) > 1 and words[-2] in ("next", "close", "left", "right")
+        role = "destination" if before_word in _PLACING_PREP and not peer else "object"
+        if role == "object" and not re.match(r"(?:in|into|inside|on|onto|beside|behind|next|near|to|under)\b", after):
+            role = "object" if before_word in ("except", "but", "not", "and", "put", "move", "grab", "take") else role
+        found = [n for i in range(len(words)) if (n := _noun_at(words, i))]
+        if not found:
+            break
+        counts: dict[str, int] = {}
+        for w, _ in found:
+            counts[lexicon.singular(w)] = counts.get(lexicon.singular(w), 0) + 1
+
+        noun = lexicon.singular(max(enumerate(found), key=lambda item: _one_score(item, role, counts))[1][0])
+        adj = m.group("adj")
+        if adj == "other":
+            phrase = f"the other {noun}"
+            if last_one and last_one[0] == noun:
+                said = last_one[1]
+                pair = re.search(rf"\b(?:a|the) (?P<a>[a-z]+) {noun} and (?:a|the) (?P<b>[a-z]+) {noun}\b", out)
+                if said in ("left", "right", "leftmost", "rightmost"):
+                    phrase = f"the {'right' if said.startswith('left') else 'left'} {noun}"
+                elif pair and said in (pair.group("a"), pair.group("b")):
+                    phrase = f"the {pair.group('b') if said == pair.group('a') else pair.group('a')} {noun}"
+                else:
+                    phrase = f"the {noun} except the {said} {noun}"
+        else:
+            phrase = f"the {adj} {noun}"
+            last_one = (noun, adj)
+        out = out[: m.start()] + phrase + out[m.end() :]
+    return out
 
 
 def _sentence_pieces(text: str) -> list[str]:
@@ -1220,7 +1310,7 @@ def read(instruction: str) -> Reading:
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
         text,
     )
-    text = _keep_out_said(_apply_corrections(_corrections_said_apart(text)))
+    text = _ones_named(_keep_out_said(_apply_corrections(_corrections_said_apart(text))))
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
         "if",
