@@ -170,6 +170,8 @@ texting:
   whatevs: whatever
   whateva: whatever
   smol: small
+  farest: farthest
+  furtherst: farthest
   lil: little
   rght: right
   infront: in front
@@ -293,7 +295,7 @@ clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz,
 
 # hedges       phrases that soften a request without changing it, removed wherever they stand
 #              (whole words only; longest first).
-hedges: [excuse me, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
+hedges: [excuse me, if it isn't any bother, if it is not any bother, if it's not any bother, if it is not a bother, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
          if you don't mind, if you dont mind, if you would not mind, if that is okay, if that is ok, if that's ok,
          if that's okay, if possible, when you have a moment,
          when you get a chance, when you get a sec, by any chance, i guess, i think, i suppose, i reckon, i believe,

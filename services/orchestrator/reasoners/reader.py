@@ -340,7 +340,7 @@ def _apply_corrections(text: str) -> str:
                 after = re.sub(rf"^\s*,\s*(?={_CORRECTED_PREP}\b)", " ", after)
             text = new_before + after
             # "beside the bowl, i meant the basket, beside the basket": the destination said twice
-            text = re.sub(rf"(\b{_CORRECTED_PREP} {_NP}),\s*\1\b", r"\1", text)
+            text = re.sub(rf"(\b{_CORRECTED_PREP} {_NP}),?\s*\1\b", r"\1", text)
             changed = True
             break
         if not changed:
@@ -405,6 +405,7 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         spans.append((m.start(), m.start() + 1 + end.start()))
     if not spans:
         return None
+    right = re.sub(r"^the ([a-z]+) (?:on|at|to) the (left|right)$", r"the \2 \1", right.strip())
     start, stop = _corrected_span(before, spans, right)
     words = before[start:stop].split()
     if re.search(r"\bones?$", right) and len(words) > 1:  # "the small one": the small basket
@@ -499,6 +500,8 @@ _STATEMENT_FORMS = tuple(
         rf"^(?:i'd|i would|we'd|we would) (?:love|like|prefer) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) "
         rf"(?P<dest>.+)$",
         rf"^(?:i|we) (?:want|need) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^(?:i'd|i would|we'd|we would|i|we) (?:love|like|prefer|want|need) {_OBJ} (?:put|placed|moved|kept|set|left|"
+        rf"stored) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^{_OBJ} would (?:look|be|fit|sit) (?:nice|nicer|better|good|great|best|happier) (?P<prep>{_PREP}) "
         rf"(?P<dest>.+)$",
         rf"^{_OBJ} (?P<prep>{_PREP}) (?P<dest>.+?),? (?:is|would be) (?:what|all) (?:i am|i'm|we are|we're|i|we) "
@@ -756,7 +759,15 @@ _NORMALISE = (
     (r"\binside of\b", "inside"),
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
-    (r"\bfare?st\b", "farthest"),
+    (r"\bto the front of\b", "in front of"),
+    (r"\bto the back of\b", "behind"),
+    (r"(?<!\bbut )(?<!,)\bonly if\b", "if"),
+    # "toys in the basket, all of them": all the toys
+    (
+        r"^(?:(?P<verb>put|place|move|set) )?(?:the )?(?P<x>[a-z]+) (?P<where>(?:in|into|on|onto|inside) the [a-z]+),? "
+        r"all of (?:them|it)\s*$",
+        lambda m: f"{m.group('verb') or 'put'} all the {m.group('x')} {m.group('where')}",
+    ),
     (r",\s*(?:no|right|ok|okay|yes|yeah|eh|huh|yes or no)\s*(?=\?)", ""),  # a tag question: "..., no?"
     (r",\s*or no,", ", no,"),
     (r",\s*well,\s*(?=(?:all|every|only|just)\b)", ", i mean, "),
@@ -965,7 +976,14 @@ def _corrections_said_apart(text: str) -> str:
     not the basket", "in the bowl instead of the basket")."""
     text = _NEXT_SENTENCE_CORRECTION.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     # "hand me the tape, not the glue, the tape", "in the box, eh, not in the box, on the box": what it is
-    text = _NOT_THIS_BUT.sub(lambda m: f", no, {m.group('y')}", text)
+    text = _NOT_THIS_BUT.sub(
+        lambda m: (
+            f", no, {m.group('y')}"
+            if bool(re.match(_CORRECTED_PREP, m.group("x"))) == bool(re.match(_CORRECTED_PREP, m.group("y")))
+            else m.group(0)
+        ),
+        text,
+    )
     text = _TRAILING_I_MEAN.sub(lambda m: f", i mean {m.group('q')}", text)
     text = _ORDER_CORRECTION.sub(lambda m: f". do {m.group('x')} first", text)
     text = _APPOSED_NOT.sub(
@@ -1131,6 +1149,22 @@ def _ones_named(text: str) -> str:
             last_one = (noun, adj)
         out = out[: m.start()] + phrase + out[m.end() :]
     return out
+
+
+def _reason_then_request(body: str) -> str:
+    """ "the elephant is my grandson's favourite, so i would like it put in the basket": the reason, a ";", then
+    the request it leads to, when what follows "so" is a request (said as one, or as a wish or statement); the
+    grammar reads the reason for what "it" names. A sentence that starts with its own verb is left alone."""
+    verbs = lexicon.load().verb_pattern("hold", "place", "stack")
+    if re.match(rf"(?:{verbs}|give|hand|pass)\b", body):
+        return body
+    m = re.match(r"^(?P<reason>.+?),? so (?:that )?(?:please,? |just |now,? )*(?P<request>.+)$", body)
+    if m is None:
+        return body
+    request = _requests(_without_preamble(m.group("request")))
+    if not re.match(rf"(?:{verbs}|give|hand|pass)\b", request) or re.search(r"\bones?\b|\bfor (?:that|it)\b", request):
+        return body  # "the smallest one", "something for that" need the reason's words: the grammar's to read
+    return f"{m.group('reason')}; {request}"
 
 
 def _sentence_pieces(text: str) -> list[str]:
@@ -1346,6 +1380,7 @@ def read(instruction: str) -> Reading:
         if re.match(_LETS.pattern + lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", body):
             body = _LETS.sub("", body)
         body = _BACK.sub(lambda m: f"{m.group('verb')} {m.group('obj')} {m.group('prep')} ", _without_preamble(body))
+        body = _reason_then_request(body)
         out.append(" " + lead + _requests(body))
     reading.text = re.sub(r"\s+", " ", "".join(out)).strip()
     return reading
