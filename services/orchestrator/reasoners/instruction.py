@@ -152,7 +152,7 @@ _IMITATE = re.compile(
     r"\b(?:(?:watch|see|follow|copy|repeat|after|from|observe) (?:my|the|this|a) demo\w*|"
     r"(?:i will|let me|i am going to) (?:give you |do |show you )?(?:a )?demo\w*|demonstrat\w*|replay|imitate|"
     r"mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
-    r"do what i (?:did|do|showed)|same moves|do what i am (?:about to|going to) (?:show|do)|"
+    r"do what i (?:did|do|showed)|same moves|watching me|doing the same|do what i am (?:about to|going to) (?:show|do)|"
     r"repeat exactly what|do exactly (?:the same|what i)|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
     r"(?:i will|let me) show you|"
     r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
@@ -283,7 +283,8 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
                 steps[:] = moved
                 continue
         m = re.match(
-            r"^(?:but )?(?:before (?:that|this|doing that|you do that|you do)|first of all|but first),? (?P<rest>.+)$",
+            r"^(?:then |and |oh |also )*(?:but )?(?:before (?:that|this|doing that|you do that|you do)|first of all|"
+            r"but first),? (?P<rest>.+)$",
             sentence,
         )
         if m and steps:  # "Put the knife in the box. Before that, put the scissors in the box."
@@ -424,7 +425,12 @@ def _requests_merged(steps: list[Step]) -> list[Step]:
     it over?", "I want my elephant! Put him on the plate!"): the later step alone."""
     out: list[Step] = []
     for step in steps:
-        if out and isinstance(out[-1], Hold) and isinstance(step, (Hold, Place)) and step.obj == out[-1].obj:
+        if (
+            out
+            and isinstance(out[-1], Hold)
+            and isinstance(step, (Hold, Place))
+            and dataclasses.replace(step.obj, text="") == dataclasses.replace(out[-1].obj, text="")
+        ):
             out.pop()
         if out and step == out[-1]:
             continue  # said twice ("put the bunny on the plate. the bunny on the plate")
@@ -442,7 +448,8 @@ _MODAL = re.compile(r"\b(?:must|should|make sure|ensure|needs? to|has to|have to
 
 
 _SEQUENCING = re.compile(
-    r"^(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|then|next|after that|afterwards|finally|lastly|and then|and)\b[,\s]*"
+    r"^(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|then|next|after that|afterwards|finally|lastly|last|and then|and)"
+    r"\b[,\s]*"
 )
 _VERB = rf"(?:{PICK}|{PLACE}|{STACK})\b"
 _LEADING_EXCLUSION = re.compile(
@@ -1139,7 +1146,11 @@ def _antecedent(ctx: ParseContext, obj: Selector, named: list[Selector]) -> Sele
         return obj
     for candidate in named:
         if not candidate.pronoun:
-            return dataclasses.replace(candidate, quantity=ALL) if obj.universal else candidate
+            head = (re.findall(r"[a-z]+", candidate.text) or [""])[-1]
+            plural = obj.text.strip() in ("them", "they", "those", "these") and singular(head) != head
+            if obj.universal or (plural and candidate.quantity == ONE):  # "some bananas ... put them": all of them
+                return dataclasses.replace(candidate, quantity=ALL)
+            return candidate
     raise _error(ctx, obj.text, "'it' refers to nothing named before; name the object")
 
 
@@ -1452,14 +1463,17 @@ def _phrase_end(ctx: ParseContext, k, words: list[str]) -> list[str]:
     belongs", "the box | so nobody trips", "the basket | before bedtime"); the rest is skipped (noted).
     Never a rest that names an object: that says something the phrase needs ("the cup | or the bowl if ...")."""
     for i, w in enumerate(words):
-        if i and w in LEXICON.clause_openers and any(_is_head(k, x) for x in words[:i]):
+        negated = w in ("do", "dont") and i + 1 < len(words) and words[i + 1] == "not"  # "the box | don't want ..."
+        if i and (w in LEXICON.clause_openers or negated) and any(_is_head(k, x) for x in words[:i]):
             said = (
                 w in ("it", "its", "they", "theyre", "she", "he")
                 and i + 1 < len(words)
                 and words[i + 1]
                 in ("is", "are", "was", "were", "keeps", "keep", "will", "can", "might", "looks", "seems", "too", "has")
             )
-            if _names_object(k, words[i:]) and not said:  # "the box | it is too close to the banana" is an aside
+            if (
+                _names_object(k, words[i:]) and not said and not negated
+            ):  # "the box | it is too close to the banana" is an aside
                 return words
             ctx.notes.append(f"skipped {' '.join(words[i:])!r} after {' '.join(words[:i])!r}")
             return words[:i]

@@ -73,7 +73,7 @@ kinds:
     size_class: small
   mouse:
     synonyms: [computer mouse]
-    categories: [electronics, computer accessory, device]
+    categories: [electronics, computer accessory, device, office supply]
     properties: {computer_input: 1.0, electronic: 1.0, office: 0.6}
     size_class: small
   cup:

@@ -170,6 +170,7 @@ texting:
   whatevs: whatever
   whateva: whatever
   smol: small
+  wats: what is
   farest: farthest
   furtherst: farthest
   lil: little
@@ -249,7 +250,6 @@ contractions:
   mustnt: must not
   theres: there is
   thats: that is
-  whats: what is
   wheres: where is
   heres: here is
   im: i am
@@ -285,7 +285,7 @@ known_words: [jug, pan, pot, kettle, spoon, fork, chopsticks, ladle, spatula, wh
 #              ("the plate again", "the basket too"): skipped, with a note in the trace.
 # clause_openers words that start a clause after a noun phrase ("the basket where it belongs",
 #              "the box so nobody trips"): the phrase ends before them.
-skippable: [again, too, also, now, please, thanks, there, here, back, away, already, anymore, today, right, quickly,
+skippable: [again, too, also, now, please, carefully, gently, thanks, there, here, back, away, already, anymore, today, right, quickly,
             carefully, gently, slowly, soon, asap, properly, nicely, neatly, safely, instead, then, first, later, ok,
             okay, pronto, real, quick, thx, thank, cheers, anywhere, somewhere, over, together, all, both, yet,
             again, mate, buddy, robot, bot, dude, sir, kindly, hey, hi, lol, haha, pal]

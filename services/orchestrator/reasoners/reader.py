@@ -583,7 +583,7 @@ def _universal(obj: str) -> str:
     bananas); "anything X" likewise ("anything sharp goes in the box")."""
     obj = obj.strip()
     if obj in ("it", "they", "them", "this", "that"):
-        return obj
+        return "them" if obj == "they" else obj
     if re.match(r"^(?:anything|any)\b", obj):
         return re.sub(r"^(?:anything|any)\b", "everything" if obj.startswith("anything") else "all the", obj, count=1)
     if re.match(rf"^{_DETERMINER}\b|^(?:everything|something)\b", obj):
@@ -760,6 +760,44 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (r"\b(?:fetch|bring|get|grab|pass|find) me\b(?! (?:to|a minute|a sec))", "give me"),
+    (r"\b(give|hand|pass) (her|him) to me\b", r"\1 me \2"),
+    (
+        r"\b((?:grab|take|get|pick up|fetch) (?:the|a|an|my) [a-z ]+?) and (?:hold|keep) "
+        r"(?:it|them|onto it|on to it)\b",
+        r"\1",
+    ),
+    (r"\b(?:take|grab|pick up) (?P<x>(?:the|a|an|my) [a-z ]+?) and make (?:it|them) (?:go|be|sit)\b", r"put \g<x>"),
+    (
+        r",?\s*(?:otherwise|or else) (?:i|you|we|they|it|he|she) "
+        r"(?:can't|cannot|can not|won't|will not|might|could)\b[^.;!?]*",
+        "",
+    ),
+    (
+        r",?\s*(?:rather than|instead of) "
+        r"(?:sit|sitting|stay|staying|be|being|go|going|lie|lying|leave|leaving)\b[^.;!?]*",
+        "",
+    ),
+    (r"(?:^|(?<=, )|(?<=so ))rather than (?:putting|placing|moving|leaving|setting) [^,.;!?]+,\s*", ""),
+    (r"\b(belongs?|goes|go|lives?) with (?:the|my|all the) [a-z ]+?,\s*(?=(?:in|on|into|onto|inside)\b)", r"\1 "),
+    (r"\bkeep (?:it|them) (?:away from|out of|clear of) [a-z ]+? and (?=put|place|move|set)", ""),
+    (r"\bleave (?:it|them) alone,? and (?=put|place|move|set)", ""),
+    (r",\s*which (?:is|are) (?:mine|yours|his|hers|ours|theirs|my [a-z]+)\b", ""),
+    (r",\s*(?:they|it|she|he)(?:'re| are|'s| is| was| were| keeps?| might)\b(?! the\b)[^.;!?,]*(?=$|[.!?;])", ""),
+    (
+        r"(?:^|(?<=, )|(?<=so ))(?:for now|for the moment|right now|as a first example|as a first step|"
+        r"to start(?: with)?|"
+        r"to begin(?: with)?|for starters|for a start),?\s+",
+        "",
+    ),
+    (r"[,;]\s*but if (?:it|they) (?:is|are|'s) (?:occupied|full|not empty|taken|in use)\b,?", ", otherwise,"),
+    (  # "put the eggplant and then the banana in the basket": each in the basket, in that order
+        r"\b(put|place|move|set) (?P<a>(?:the|a|an|my) [a-z]+) and then (?P<b>(?:the|a|an|my) [a-z]+) "
+        r"(?P<dest>(?:in|into|on|onto|inside|next to|beside|behind) (?:the|a|an|my) [a-z]+)\b",
+        lambda m: (
+            f"{m.group(1)} {m.group('a')} {m.group('dest')} and then {m.group(1)} {m.group('b')} {m.group('dest')}"
+        ),
+    ),
     (r"\bto the back of\b", "behind"),
     (r"(?<!\bbut )(?<!,)\bonly if\b", "if"),
     # "toys in the basket, all of them": all the toys
@@ -1013,8 +1051,10 @@ def _there_named(text: str) -> str:
 
     def named(m: re.Match) -> str:
         places = [p for p in _PLACE_SAID.finditer(text, 0, m.start()) if _names_an_object(p.group("np"))]
-        if not places:
-            return m.group(0)
+        if not places or re.search(
+            r"\b(?:actually|sorry|no|wait|scratch that|i mean)\b", text[places[-1].end() : m.start()]
+        ):
+            return m.group(0)  # a correction between them says where "there" is
         last = places[-1]
         prep = m.group("prep") or {"out of": "in", "from": "in", "off": "on", "off of": "on"}.get(
             last.group("prep"), last.group("prep")
@@ -1095,7 +1135,8 @@ def _one_score(item: tuple[int, tuple[str, str]], role: str, counts: dict[str, i
     the same role first, then named as several, then the latest."""
     at, (word, said_as) = item
     several = lexicon.singular(word) != word or counts[lexicon.singular(word)] > 1
-    return (2 * (said_as == role) + several, at)
+    holds = role == "destination" and bool(_is_container(lexicon.singular(word)))
+    return (2 * (said_as == role) + several + holds, at)
 
 
 def _ones_named(text: str) -> str:
@@ -1158,9 +1199,13 @@ def _reason_then_request(body: str) -> str:
     verbs = lexicon.load().verb_pattern("hold", "place", "stack")
     if re.match(rf"(?:{verbs}|give|hand|pass)\b", body):
         return body
-    m = re.match(r"^(?P<reason>.+?),? so (?:that )?(?:please,? |just |now,? )*(?P<request>.+)$", body)
+    m = re.match(r"^(?P<reason>.+?),? so (?:that )?(?:please,? |just |now,? )*(?P<request>.+)$", body) or re.match(
+        r"^(?P<reason>(?:for|because|since|given|now that|seeing as|to (?!the\b)[a-z]+) [^,]+), (?P<request>.+)$", body
+    )
     if m is None:
         return body
+    if re.match(r"(?:if|unless|when|once)\b", m.group("request")):
+        return f"{m.group('reason')}. {m.group('request')}"  # a condition of its own: a sentence of its own
     request = _requests(_without_preamble(m.group("request")))
     if not re.match(rf"(?:{verbs}|give|hand|pass)\b", request) or re.search(r"\bones?\b|\bfor (?:that|it)\b", request):
         return body  # "the smallest one", "something for that" need the reason's words: the grammar's to read
@@ -1317,6 +1362,22 @@ def read(instruction: str) -> Reading:
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
     text = _without_hedges(text)
+    text = re.sub(
+        r"\b(?:start|begin) (?:off )?(?:by|with) "
+        r"(putting|placing|moving|handing|giving|stacking|grabbing|taking|setting)\b",
+        lambda m: {
+            "putting": "put",
+            "placing": "place",
+            "moving": "move",
+            "handing": "hand",
+            "giving": "give",
+            "stacking": "stack",
+            "grabbing": "grab",
+            "taking": "take",
+            "setting": "set",
+        }[m.group(1)],
+        text,
+    )
     text = _there_named(text)
     fell = re.search(
         r"\b(?:fell|fallen|rolled|slid|dropped|came|tipped|tumbled) (?:out of|off|off of|from) (the [a-z]+)", text
