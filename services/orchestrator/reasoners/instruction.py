@@ -725,6 +725,8 @@ def _note_subject(ctx: ParseContext, sentence: str) -> None:
         if m:
             ctx.purpose = m.group("purpose")
     for clause in reversed(clauses):
+        if ctx.named and re.match(r"^(?:it|they|she|he) (?:is|are|was|were)\b", clause.strip()):
+            continue  # "where's my doll? it's under the box": still the doll
         subject = _subject_of(ctx, clause.strip())
         if subject is not None:
             ctx.named[:] = [subject]
@@ -741,7 +743,7 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
         m = pattern.match(clause)
         if m:
             texts.append(m.group("x"))
-    m = re.match(r"^(?:which|what) (?:is|are) (?P<x>the .+)$", clause) or re.match(
+    m = re.match(r"^(?:which|what|where) (?:is|are) (?P<x>(?:the|my|your) .+)$", clause) or re.match(
         r"^(?:it|that|this) (?:is|was|must be) (?P<x>(?:the|a|an) .+)$", clause
     )
     if m:  # "which is the biggest bowl", "(something is under the box:) it is the elephant"

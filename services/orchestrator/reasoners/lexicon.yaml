@@ -285,7 +285,7 @@ known_words: [jug, pan, pot, kettle, spoon, fork, chopsticks, ladle, spatula, wh
 #              ("the plate again", "the basket too"): skipped, with a note in the trace.
 # clause_openers words that start a clause after a noun phrase ("the basket where it belongs",
 #              "the box so nobody trips"): the phrase ends before them.
-skippable: [again, too, also, now, please, carefully, gently, thanks, there, here, back, away, already, anymore, today, right, quickly,
+skippable: [again, too, also, now, please, carefully, gently, tonight, tomorrow, later, meanwhile, thanks, there, here, back, away, already, anymore, today, right, quickly,
             carefully, gently, slowly, soon, asap, properly, nicely, neatly, safely, instead, then, first, later, ok,
             okay, pronto, real, quick, thx, thank, cheers, anywhere, somewhere, over, together, all, both, yet,
             again, mate, buddy, robot, bot, dude, sir, kindly, hey, hi, lol, haha, pal]
@@ -295,7 +295,7 @@ clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz,
 
 # hedges       phrases that soften a request without changing it, removed wherever they stand
 #              (whole words only; longest first).
-hedges: [excuse me, if it isn't any bother, if it is not any bother, if it's not any bother, if it is not a bother, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
+hedges: [excuse me, for the record, if it isn't a bother, if it isn't any bother, if it is not any bother, if it's not any bother, if it is not a bother, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
          if you don't mind, if you dont mind, if you would not mind, if that is okay, if that is ok, if that's ok,
          if that's okay, if possible, when you have a moment,
          when you get a chance, when you get a sec, by any chance, i guess, i think, i suppose, i reckon, i believe,

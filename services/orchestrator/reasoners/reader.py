@@ -400,8 +400,10 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         return before[: spots[-1].end()] + right
     # an object: the noun phrase before the mark it corrects (from its determiner to a preposition or the end)
     spans = []
+    located = re.search(r"\b(?:next to|beside|near|by|behind|in front of|left of|right of)\b", right)
     for m in re.finditer(r"\b(?:the|a|an|my|your|that|this|those|these|all|every)\b", before):
-        end = re.search(rf"\s+(?:{_PREP}|to|from|onto|into)\s|,|$", before[m.start() + 1 :])
+        stop = r",|$" if located else rf"\s+(?:{_PREP}|to|from|onto|into)\s|,|$"  # "the bowl next to the bottle"
+        end = re.search(stop, before[m.start() + 1 :])
         spans.append((m.start(), m.start() + 1 + end.start()))
     if not spans:
         return None
@@ -596,17 +598,24 @@ def _requests(sentence: str) -> str:
     """A statement or wish of where something should be, as the request it is (only when its destination
     names an object: "every container must be in the stack" restates a goal, it asks for no placement); a
     placement into the speaker's hand is handing it over. A condition before it stays before it."""
-    cond = re.match(r"^(?P<cond>(?:if|when|once|unless) [^,]+,\s*)(?P<rest>.+)$", sentence)
+    cond = re.match(r"^(?P<cond>(?:if|when|once|unless) [^,]+,\s*)(?P<rest>.+)$", sentence) or re.match(
+        r"^(?P<cond>(?:if|when|once|unless) .+?)\s+(?P<rest>(?:i|we) (?:would |'d )?(?:like|love|want|need)\b.+)$",
+        sentence,
+    )
     if cond and not re.match(lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", cond.group("rest")):
-        return cond.group("cond") + _requests(cond.group("rest"))
+        head = cond.group("cond") if cond.group("cond").rstrip().endswith(",") else cond.group("cond") + ", "
+        return head + _requests(cond.group("rest"))
     request = _request(sentence)
     hands = re.match(r"^put (?P<obj>.+?) (?:in|into|inside|on) (?:my|your|the|his|her) hands?$", request)
     return f"give me {hands.group('obj')}" if hands else request
 
 
 _HELD = re.compile(
-    rf"^.*\bif (?P<dest>{_NP}) (?:held|had|contained|got|could hold|would hold|were holding|was holding) "
-    rf"(?P<obj>{_NP})$"
+    rf"^.*\b(?:if (?P<dest>{_NP}) (?:held|had|contained|got|could hold|would hold|were holding|was holding)|"
+    rf"(?:i|we) (?:want|would like|'d like|need) (?P<dest2>{_NP}) to (?:hold|have|contain)) (?P<obj>{_NP})$"
+)
+_WHAT_I_NEED = re.compile(
+    rf"^(?P<obj>{_NP}) is (?:what|the thing|the one) (?:i|we) (?:need|want|meant|mean|asked for)$"
 )
 _HANDED = re.compile(
     rf"^(?P<obj>{_NP}) (?:is|are|needs to be|need to be|should be|must be|has to be|have to be|is to be|are to be) "
@@ -629,10 +638,14 @@ def _request(sentence: str) -> str:
     ]
     if negated and not re.match(lexicon.load().verb_pattern("hold", "place", "stack"), s):
         return s  # "the bleach doesn't belong near the food": where something is not to be asks for nothing
-    m = _HELD.match(s)  # "it would be nice if the smallest bowl held the banana"
-    if m and _cued(s.split(), []) and _names_an_object(m.group("dest")) and _names_an_object(m.group("obj")):
-        prep = "in" if _is_container(lexicon.singular(m.group("dest").split()[-1])) else "on"
-        return f"put {m.group('obj')} {prep} {m.group('dest')}"
+    m = _HELD.match(s)  # "it would be nice if the smallest bowl held the banana", "i want the bowl to hold the x"
+    dest = m and (m.group("dest") or m.group("dest2"))
+    if m and _cued(s.split(), []) and _names_an_object(dest) and _names_an_object(m.group("obj")):
+        prep = "in" if _is_container(lexicon.singular(dest.split()[-1])) else "on"
+        return f"put {m.group('obj')} {prep} {dest}"
+    m = _WHAT_I_NEED.match(s)  # "the knife is what i need"
+    if m and _names_an_object(m.group("obj")):
+        return f"give me {m.group('obj')}"
     m = _HANDED.match(s)  # "the knife is to be handed to me"
     if m and _names_an_object(m.group("obj")):
         return f"give me {m.group('obj')}"
@@ -680,7 +693,9 @@ _PHRASE_STOPS = frozenset(
     "were was would 'd should must could might can will is are be to go goes end ends ending stay stays sit sits "
     "live lives belong belongs rest look looks went being stood lay wants want needs".split()
 )
-_PHRASE_STARTS = frozenset("the a an my your all every each both some any".split())
+_PHRASE_STARTS = frozenset(
+    "the a an my your all every each both some any exactly only just two three four five".split()
+)
 _HANDS = re.compile(r"^(?:my|your|the) hands?$")
 
 
@@ -760,6 +775,62 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (r"^(?:my (?:wish|request|preference)|what i want|the goal|goal)\s*(?:is)?\s*:\s*", ""),
+    (r"\bright (next to|beside|behind|in front of|on top of)\b", r"\1"),
+    (r"\b(be|go|sit|stand) over (?=beside|next to|by|near|behind|in front of|to the)", r"\1 "),
+    (r"^(?:wouldn't|would not) it be (nice|great|lovely|good|better) if\b", r"it would be \1 if"),
+    (
+        r"\b(?:i would|i'd|i) (?:like|love|want) to (?:be )?hold(?:ing)? (?P<x>(?:the|a|an|my|some) .+)$",
+        r"give me \g<x>",
+    ),
+    (
+        r"\s+where (?:the|a|my|our|your|he|she|they|you|i|it|nobody|no one|someone|[a-z]+) [a-z ]*?"
+        r"(?:can't|cannot|can not|won't|will not|can|could|will|would|might)\b[^.;!?]*",
+        "",
+    ),
+    (
+        r"\s+(?:to|so as to|in order to) (?:clear|make|free|save|keep|get|give|leave) "
+        r"(?:some |up )?(?:space|room)\b[^.;!?]*",
+        "",
+    ),
+    (r",?\s*every (?:single )?one(?: of them)?\s*(?=$|[.!?])", ""),
+    (
+        r"\b(?:carefully|gently|slowly|quickly|neatly|nicely|properly|flawlessly|perfectly|safely|quietly|softly|firmly|"
+        r"precisely)\b,?",
+        "",
+    ),
+    (r",\s*which (?:is|are|was) [^,.;!?]+,\s*", " "),
+    (
+        r"\b(everything|anything|all the things|things|something) (?:that|which)(?: is|'s| are) ([a-z]+) or ([a-z]+)\b",
+        r"\1 \2 or \3",
+    ),
+    (
+        r"\b(?:find|locate|spot|look for|search for) (?P<x>(?:the|a|an|my) [a-z ]+?) and "
+        r"(?P<v>grab|pick up|take|get|fetch|"
+        r"hand me|give me|bring me|put|place|move|stack) (?:it|them)\b",
+        r"\g<v> \g<x>",
+    ),
+    (
+        r"\b(?:grab|take|get|collect|gather) (the [a-z ]+?|them|those|these) and (?:then )?(stack|pile) "
+        r"(?:them|'em)(?: up)?\b",
+        r"\2 \1",
+    ),
+    (
+        r"^(?P<x>(?:hand|give|pass|bring) me (?:the|a|an|my) [a-z]+),? not (?:the|a|an|my) [a-z]+\s*(?=$|[.!?;])",
+        r"\g<x>",
+    ),
+    # verbless steps sharing a destination: "the tape and then the glue in the box", "the knife in the box, then the
+    # scissors"
+    (
+        r"^(?:first )?(?P<a>(?:the|a|an|my) [a-z]+),? (?:and )?then (?P<b>(?:the|a|an|my) [a-z]+) "
+        r"(?P<dest>(?:in|into|on|onto|inside) (?:the|a|an|my) [a-z]+)\b",
+        lambda m: f"put {m.group('a')} {m.group('dest')}, then put {m.group('b')} {m.group('dest')}",
+    ),
+    (
+        r"^(?:first )?(?P<a>(?:the|a|an|my) [a-z]+) (?P<dest>(?:in|into|on|onto|inside) (?:the|a|an|my) [a-z]+),? "
+        r"(?:and )?then (?P<b>(?:the|a|an|my) [a-z]+)(?=\s*(?:$|[.;!?,]))",
+        lambda m: f"put {m.group('a')} {m.group('dest')}, then put {m.group('b')} {m.group('dest')}",
+    ),
     (r"\b(?:fetch|bring|get|grab|pass|find) me\b(?! (?:to|a minute|a sec))", "give me"),
     (r"\b(give|hand|pass) (her|him) to me\b", r"\1 me \2"),
     (
@@ -986,7 +1057,7 @@ _TRAILING_I_MEAN = re.compile(
 )
 _ORDER_CORRECTION = re.compile(
     rf"\s*[,;.!-]+\s*{_MARKS}(?:(?:do|put|move|place) )?(?P<x>(?:the )?[a-z]+)"
-    r"(?: (?:goes|should go|needs to go|comes|has to go|must go))? first\s*(?=[.!?]|$)"
+    r"(?: (?:goes|should go|needs to go|comes|has to go|must go))? first(?:,? then (?:the )?[a-z]+)?\s*(?=[.!?]|$)"
 )
 _APPOSED_NOT = re.compile(
     rf"\b(?P<np>(?:the|a|an|my) (?:[a-z]+ ){{0,2}}?(?P<head>[a-z]+)), not {_NP},\s*"
@@ -1071,7 +1142,13 @@ _KEEP_OUT_SAID = (
     # "take the knife from the bowl and put the banana in the bowl": the banana in the bowl, the knife out of it
     re.compile(
         rf"\b{_TAKE_OUT} (?P<x>[a-z ]+?) {_OUT_OF} (?P<from>the [a-z]+),? (?:and |then |and then )+"
-        r"(?P<put>(?:put|place|move|set|drop|stick|pop) [a-z ]+? (?:in|into|on|onto|inside) (?P<y>the [a-z]+))\b"
+        r"(?P<put>(?:put|place|move|set|drop|stick|pop) [a-z ]+? (?:in|into|on|onto|inside) "
+        r"(?P<y>the [a-z]+|it|there))\b"
+    ),
+    # "put the banana in the bowl, but first take out anything sharp that's in there"
+    re.compile(
+        rf"{_PUT_INTO},? (?:but |and )?(?:first )?{_TAKE_OUT} out (?P<x>[a-z ]+?) (?:that is |that's |which is )?"
+        r"(?:in|inside|on) (?P<from>it|there|the [a-z]+)(?: first)?\b"
     ),
     # "put the scissors in the box, but take the knife out of the box first", "..., and clear any food out of it first"
     re.compile(
@@ -1099,7 +1176,7 @@ def _keep_out_said(text: str) -> str:
     a keep-out the grammar reads ("put X in Y, keep Z out of it")."""
     for pattern in _KEEP_OUT_SAID:
         m = pattern.search(text)
-        if m is None or m.group("from") not in ("it", "there", m.group("y")):
+        if m is None or m.group("from") not in ("it", "there", m.group("y")) and m.group("y") not in ("it", "there"):
             continue
         x = m.group("x").strip()
         if not x:
@@ -1107,7 +1184,10 @@ def _keep_out_said(text: str) -> str:
         elif not re.match(r"(?:the|a|an|any|all|every|everything|my)\b", x):
             x = f"everything {x}"  # "nothing sharp": everything sharp
         x = re.sub(r"^any\b", "all the", x)
-        return text[: m.start()] + f"{m.group('put')}, keep {x} out of it" + text[m.end() :]
+        put = m.group("put")
+        if m.group("y") in ("it", "there"):  # "clear the toys off the plate and put the eggplant on it"
+            put = put[: m.start("y") - m.start("put")] + m.group("from")
+        return text[: m.start()] + f"{put}, keep {x} out of it" + text[m.end() :]
     return text
 
 
@@ -1176,6 +1256,16 @@ def _ones_named(text: str) -> str:
         adj = m.group("adj")
         if adj == "other":
             phrase = f"the other {noun}"
+            pair = re.search(r"\b(?:a|an|the) (?P<a>[a-z]+) and (?:a|an|the) (?P<b>[a-z]+)\b", out[: m.start()])
+            if last_one is None and pair and all(_is_container(lexicon.singular(w)) is not None for w in pair.groups()):
+                said = out[
+                    pair.end() : m.start()
+                ]  # "there's a doll and a bunny. put the doll in the box and the other one"
+                a, b = pair.group("a"), pair.group("b")
+                if re.search(rf"\b{a}\b", said) and not re.search(rf"\b{b}\b", said):
+                    phrase = f"the {b}"
+                elif re.search(rf"\b{b}\b", said) and not re.search(rf"\b{a}\b", said):
+                    phrase = f"the {a}"
             if last_one and last_one[0] == noun:
                 said = last_one[1]
                 pair = re.search(rf"\b(?:a|the) (?P<a>[a-z]+) {noun} and (?:a|the) (?P<b>[a-z]+) {noun}\b", out)
@@ -1190,6 +1280,19 @@ def _ones_named(text: str) -> str:
             last_one = (noun, adj)
         out = out[: m.start()] + phrase + out[m.end() :]
     return out
+
+
+def _statements_in_order(body: str) -> str:
+    """ "the mouse should be on the plate, and after that the tape should be in the cup": each statement as the
+    request it is, in order (only when each part reads as a request of its own)."""
+    parts = re.split(r",?\s*(?:and\s+)?(?:after that|afterwards|then|next)\s+", body)
+    if len(parts) < 2:
+        return body
+    asked = [_requests(p) for p in parts]
+    verbs = lexicon.load().verb_pattern("hold", "place", "stack")
+    if asked == parts or not all(re.match(rf"(?:{verbs}|give|hand|pass)\b", a) for a in asked):
+        return body
+    return ", then ".join(asked)
 
 
 def _reason_then_request(body: str) -> str:
@@ -1357,6 +1460,11 @@ def read(instruction: str) -> Reading:
     text = _lettered_numbered(_bullets_numbered(text))
     text = re.sub(r"[\"*_~`]", " ", text)
     text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
+    text = re.sub(
+        r"(?<![a-z])step (one|two|three|four|five|six)\s*[:.,;)-]\s*",
+        lambda m: f"{('one', 'two', 'three', 'four', 'five', 'six').index(m.group(1)) + 1}. ",
+        text,
+    )
     text = _NUMBERED.sub(_numbered_step, _in_number_order(text))
     tokens = _words_of_tokens(_tokens(text), reading)
     text = _join(tokens)
@@ -1441,7 +1549,7 @@ def read(instruction: str) -> Reading:
         if re.match(_LETS.pattern + lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", body):
             body = _LETS.sub("", body)
         body = _BACK.sub(lambda m: f"{m.group('verb')} {m.group('obj')} {m.group('prep')} ", _without_preamble(body))
-        body = _reason_then_request(body)
+        body = _reason_then_request(_statements_in_order(body))
         out.append(" " + lead + _requests(body))
     reading.text = re.sub(r"\s+", " ", "".join(out)).strip()
     return reading
