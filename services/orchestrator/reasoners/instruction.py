@@ -152,7 +152,8 @@ _IMITATE = re.compile(
     r"\b(?:(?:watch|see|follow|copy|repeat|after|from|observe) (?:my|the|this|a) demo\w*|"
     r"(?:i will|let me|i am going to) (?:give you |do |show you )?(?:a )?demo\w*|demonstrat\w*|replay|imitate|"
     r"mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
-    r"do what i (?:did|do|showed)|same moves|watching me|doing the same|do what i am (?:about to|going to) (?:show|do)|"
+    r"do what i (?:did|do|showed)|same moves|watching me|doing the same|show you what to do|watch and (?:copy|repeat)|"
+    r"do what i am (?:about to|going to) (?:show|do)|"
     r"repeat exactly what|do exactly (?:the same|what i)|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
     r"(?:i will|let me) show you|"
     r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
@@ -250,7 +251,8 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
         if asked is not None:  # "2. if there is, ...": the list's order word before the answer to the question
             sentence = re.sub(r"^(?:then|next|and then)\s+(?=if\b)", "", sentence)
         m = re.match(
-            r"^(?:if so|if yes|if it is|if they are|if there is|if there are|if it does|then)\b,?\s*(?P<rest>.+)$",
+            r"^(?:if so|if yes|if there is one|if there are some|if there are any|if it is|if they are|if there is|"
+            r"if there are|if it does|then)\b,?\s*(?P<rest>.+)$",
             sentence,
         )
         if m and asked is not None:
@@ -1038,7 +1040,8 @@ def _reordered(steps: list[Step], markers: list[str]) -> list[Step]:
 
 
 _SECOND_PLACEMENT = re.compile(
-    r"(?:,? and |, )(?=(?:the|a|an) [a-z ]+? (?:(?:goes |go )?(?:in|into|inside|on|onto) |(?:too|as well)$))"
+    r"(?:,? and |, )(?=(?:the|a|an) [a-z ]+? (?:(?:goes |go )?(?:in|into|inside|on|onto|beside|next to|behind_of|"
+    r"in_front_of|left_of|right_of) |(?:too|as well)$))"
 )
 
 
@@ -1047,7 +1050,10 @@ def _split_second_placements(text: str) -> list[str]:
     the plate"), but only once the clause before it has its own destination (not "the knife and the scissors")."""
     out, start = [], 0
     for m in _SECOND_PLACEMENT.finditer(text):
-        if re.search(r"\b(?:in|into|inside|on|onto)\b", text[start : m.start()]):
+        if re.search(
+            r"\b(?:in|into|inside|on|onto|beside|next to|behind_of|in_front_of|left_of|right_of)\b",
+            text[start : m.start()],
+        ):
             out.append(text[start : m.start()])
             start = m.end()
     return [*out, text[start:]]

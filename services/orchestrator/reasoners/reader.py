@@ -255,7 +255,7 @@ _PREP = (
 _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
     r"rather\b))|"
-    r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|"
+    r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
 )
 _CORRECTION = re.compile(
@@ -288,7 +288,7 @@ def _correction_kind(right: str, verbs: str) -> str | None:
         return "side"
     if _ALL_OF_THEM.match(right.strip()):
         return "all"
-    if re.match(rf"^{_NUMBER_WORDS}\b", right):
+    if re.match(rf"^{_NUMBER_WORDS}\b|^(?:both|all|all the|every) [a-z]+$", right.strip()):
         return "count"
     if re.match(rf"^{verbs}\b", right):
         return "clause"
@@ -331,6 +331,13 @@ def _apply_corrections(text: str) -> str:
                     prep = re.findall(rf"\b({_CORRECTED_PREP}) (?:the|a|an|my) ", before)
                     if there and prep and re.search(r"\bthere\b", right):  # "the box is safer, put it there"
                         right = re.sub(r"\bthere\b", f"{prep[-1]} {there.group('np')}", right, count=1)
+            fragment = re.match(
+                rf"^(?P<reason>(?:it|they|that|this) [^,;.!?]+),\s*(?P<np>{_NP})(?: then| instead| please)?\s*"
+                r"(?P<after>[.!?;].*|$)",
+                rest,
+            )
+            if kind is None and fragment:  # "in the cup, wait, it won't go in, the bowl then"
+                right, after, kind = fragment.group("np"), fragment.group("after"), "object"
             if kind is None or not right.strip():
                 continue
             new_before = _replace_last(before, right, kind, verbs)
@@ -384,7 +391,7 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         if not spots:
             return None
         last = spots[-1]
-        if re.match(rf"{_NUMBER_WORDS} [a-z]+\b", right.strip()) and last.group("noun"):
+        if re.match(rf"(?:{_NUMBER_WORDS}|both|all|all the|every) [a-z]+\b", right.strip()) and last.group("noun"):
             return before[: last.start()] + right + before[last.end() :]  # "three blocks, no, one block"
         return (
             before[: last.start()] + right + before[last.start() + len(last.group(0)) - len(last.group("noun") or "") :]
@@ -478,8 +485,10 @@ _SHOULD_BE = re.compile(
     r"(?:(?:all\s+|both\s+|each\s+)?"
     r"(?:should|must|ought to|"
     r"needs? to|has to|have to|wants? to|is supposed to|are supposed to|is meant to|are meant to|is to|are to|"
+    r"will have to|will need to|is going to|are going to|has got to|have got to|"
     r"can|could|might|may|would)\s+(?:all\s+|both\s+)?"
-    r"(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept|stand|lie|sleep|hide|wait|be set)"
+    r"(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept|stand|lie|sleep|hide|wait|be set|"
+    r"take a nap|have a nap|nap)"
     r"(?:\s+back)?|"
     r"belongs?(?:\s+back)?|goes(?:\s+back)?|go|sits|stands|lives|"
     r"lives?|go back|should be sitting|should be kept|should be put|needs to be put|has to be put)\s+(?P<prep>"
@@ -523,6 +532,8 @@ _DESTINATION_FIRST = (
 _STACK_WISH = tuple(
     re.compile(p)
     for p in (
+        rf"^i wish {_OBJ} (?:were|was) (?:all )?(?:in|into) (?:one|a|a single|one single|the same|one big|a big) "
+        r"(?:stack|pile|tower)$",
         rf"^(?:(?:i|we) (?:want|need|would like|'d like)|what i want is|i'd like|i'd love|i would love|make) {_OBJ} "
         r"(?:all )?(?:in|into) (?:one|a|a single|one single|the same|one big|a big|one tall|a tall) "
         r"(?:stack|pile|tower)$",
@@ -775,6 +786,20 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (r"\b(is|are) (empty|full) (?:after that|by then|afterwards|then)\b", r"\1 \2"),
+    (r"\b(?:apparently|basically|honestly|obviously|seriously|literally)\b,?\s*", ""),
+    (r"^(?:please,? )?(?:if possible,? )?you (?=(?:give|hand|put|place|move|stack|pick|grab|take|bring|set)\b)", ""),
+    (  # "the largest, i mean the smallest, cup": the smallest cup
+        r"\bthe (\w+), (?:i mean|i meant|sorry|no|wait)[, ]+(?:the )?(\w+), (\w+)\b",
+        lambda m: (
+            f"the {m.group(2)} {m.group(3)}"
+            if _attribute_types(m.group(1)) and _attribute_types(m.group(2))
+            else m.group(0)
+        ),
+    ),
+    (r",?\s*and leave (?:the|a|an|my) [a-z]+ (?:alone|be|where (?:it|they) (?:is|are))\b", ""),
+    (r"\bif there(?: is|'s) (?:enough )?(?:room|space)(?: left)?\b(?! in| on| inside)", "if it is empty"),
+    (r"\bthe ([a-z]+) from the (back|front)\b(?! of)", r"the \2most \1"),
     (r"^(?:my (?:wish|request|preference)|what i want|the goal|goal)\s*(?:is)?\s*:\s*", ""),
     (r"\bright (next to|beside|behind|in front of|on top of)\b", r"\1"),
     (r"\b(be|go|sit|stand) over (?=beside|next to|by|near|behind|in front of|to the)", r"\1 "),
@@ -1048,6 +1073,11 @@ _NORMALISE = (
 
 
 _MARKS = r"(?:(?:hmm+|oh|um+|uh+|er+|wait|no|nope|sorry|actually|oops|scratch that|my bad)\s*[,.!-]*\s*)+"
+# "put the elephant on the plate. oh wait, it won't fit. put it in the basket": the later request replaces it
+_NEXT_SENTENCE_REDO = re.compile(
+    r"(?P<prev>[^.!?]+)[.!?]+\s+(?:oh,? |hmm,? |um,? )?(?:wait|no|sorry|actually|oops|scratch that)\b[^.!?]*[.!?]+\s+"
+    r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
+)
 _NEXT_SENTENCE_CORRECTION = re.compile(
     rf"(?P<prev>[^.!?]+)[.!?]+\s+{_MARKS}(?:not (?P<x>{_NP}),\s*)?(?P<y>{_NP})"
     r"(?:,?\s*(?:after all|instead|then|please|i mean|i meant))?\s*(?=[.!?]|$)"
@@ -1083,6 +1113,7 @@ def _corrections_said_apart(text: str) -> str:
     then the banana - no, the banana goes first": a sentence "do the banana first"), an object named and then
     one it is not ("the elephant, not the bunny, in the box") and a destination and one it is not ("in the box
     not the basket", "in the bowl instead of the basket")."""
+    text = _NEXT_SENTENCE_REDO.sub(lambda m: f"{m.group('prev')}, no, {m.group('next')}", text)
     text = _NEXT_SENTENCE_CORRECTION.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     # "hand me the tape, not the glue, the tape", "in the box, eh, not in the box, on the box": what it is
     text = _NOT_THIS_BUT.sub(
@@ -1219,6 +1250,29 @@ def _one_score(item: tuple[int, tuple[str, str]], role: str, counts: dict[str, i
     return (2 * (said_as == role) + several + holds, at)
 
 
+def _other_named(text: str) -> str:
+    """ "the red cup on the plate and the other cup in the basket": the other of a left/right or colour pair, else
+    the cup except the red cup."""
+    for m in reversed(list(re.finditer(r"\bthe other ([a-z]+)\b(?! of)", text))):
+        noun = lexicon.singular(m.group(1))
+        if _is_container(noun) is None:
+            continue
+        said = re.findall(rf"\bthe ([a-z]+) {m.group(1)}\b", text[: m.start()])
+        said = [a for a in said if a not in ("other", "same") and _attribute_types(a) | ({a} & _attribute_words())]
+        if not said:
+            continue
+        adj = said[-1]
+        pair = re.search(rf"\b(?:a|the) (?P<a>[a-z]+) {noun} and (?:a|the) (?P<b>[a-z]+) {noun}\b", text)
+        if adj in ("left", "right", "leftmost", "rightmost"):
+            phrase = f"the {'right' if adj.startswith('left') else 'left'} {noun}"
+        elif pair and adj in (pair.group("a"), pair.group("b")):
+            phrase = f"the {pair.group('b') if adj == pair.group('a') else pair.group('a')} {noun}"
+        else:
+            phrase = f"the {noun} except the {adj} {noun}"
+        text = text[: m.start()] + phrase + text[m.end() :]
+    return text
+
+
 def _ones_named(text: str) -> str:
     """ "the red one", "the small one", "the other one": the kind they stand for. Of the kinds named before,
     the one in the same role (a destination for "in the left one", a moved object for "the green one on the
@@ -1286,6 +1340,8 @@ def _statements_in_order(body: str) -> str:
     """ "the mouse should be on the plate, and after that the tape should be in the cup": each statement as the
     request it is, in order (only when each part reads as a request of its own)."""
     parts = re.split(r",?\s*(?:and\s+)?(?:after that|afterwards|then|next)\s+", body)
+    if len(parts) < 2:
+        parts = re.split(r",\s*(?:and\s+)?(?=[a-z]+ (?:goes|go|belongs|should|must|needs)\b)", body)
     if len(parts) < 2:
         return body
     asked = [_requests(p) for p in parts]
@@ -1358,6 +1414,7 @@ def _lettered_numbered(text: str) -> str:
     ("first: ...; second: ..."), bare numbers before a step ("1 stack the cups 2 hand me the knife"); a list's
     header ("steps:", "do these in order:") is dropped. A list counts only from its first word, in order."""
     text = _LIST_HEADER.sub("", text.strip())
+    text = re.sub(r"^[^:.!?]{0,80}:\s*(?=1\s+[a-z])", "", text)  # "ok steps bc my brain is fried: 1 mouse in ..."
     letters = list(re.finditer(r"(?:^|(?<=[\s,;:]))\(?([a-f])\)\s+", text))
     labels = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_ORDINALS)})\s*:\s+", text))
     bare = [
@@ -1513,7 +1570,7 @@ def read(instruction: str) -> Reading:
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
         text,
     )
-    text = _ones_named(_keep_out_said(_apply_corrections(_corrections_said_apart(text))))
+    text = _other_named(_ones_named(_keep_out_said(_apply_corrections(_corrections_said_apart(text)))))
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
         "if",
