@@ -301,7 +301,11 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
         if (
             m
             and not sentence.startswith(("do ", "then do", "next do", "and do"))
-            and re.search(r"\s(?:in|into|inside|on|onto|on top of)\s+(?:the|a|an|my|your)\b", m.group("x"))
+            and re.search(
+                r"\s(?:in|into|inside|on|onto|on top of|beside|next to|near|behind_of|in_front_of|left_of|right_of)\s+"
+                r"(?:the|a|an|my|your)\b",
+                m.group("x"),
+            )
         ):  # "1. put the banana on the plate 2. then the eggplant in the bowl": a placement of its own
             sentence, m = f"put {m.group('x')}", None
         last = steps[-1].steps[-1] if steps and isinstance(steps[-1], InOrder) else (steps[-1] if steps else None)
@@ -764,32 +768,7 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
     m = _STATEMENT.match(clause)
     if m and not re.search(r"\b(?:that|which|who)$", m.group("x")):  # not "the bowl that | is the smallest"
         texts.append(m.group("x"))
-    m = re.match(r"^(?P<x>(?:the|my|our|your|this|that) (?:[a-z]+ ){0,2}?[a-z]+?)(?:'s)? (?P<verb>[a-z']+)\b", clause)
-    not_verbs = {
-        "and",
-        "or",
-        "of",
-        "with",
-        "that",
-        "which",
-        "who",
-        "whose",
-        "on",
-        "in",
-        "at",
-        "by",
-        "under",
-        "near",
-        "next",
-        "beside",
-        "behind",
-        "from",
-        "inside",
-        "to",
-        "for",
-    }
-    if m and _is_head(load(), m.group("x").split()[-1]) and m.group("verb") not in not_verbs:
-        texts.append(m.group("x"))  # the clause's subject: "the bleach smells awful and ... near the banana"
+    texts.extend(_fronted_subject(clause))  # the clause's subject: "the bleach smells awful and ... near the banana"
     m = re.match(
         r"^(?:i|we) (?:need|want|would like|am looking for|are looking for) (?P<x>(?:the|a|an|some|my|our) .+)$", clause
     )
@@ -816,6 +795,25 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
         if not subject.pronoun and (not subject.generic or useful):
             return subject
     return None
+
+
+_NOT_VERBS = frozenset(
+    "and or of with that which who whose on in at by under near next beside behind from inside to for".split()
+)
+
+
+def _fronted_subject(clause: str) -> list[str]:
+    """The noun phrase a clause opens with, when a verb follows it ("the grey cup | has coffee stains ..."): its
+    determiner, up to two modifiers and a known noun (possessive "'s" dropped)."""
+    words = clause.split()
+    if not words or words[0] not in ("the", "my", "our", "your", "this", "that"):
+        return []
+    k = load()
+    for n in range(2, min(5, len(words))):
+        head = words[n - 1].removesuffix("'s")
+        if _is_head(k, head) and words[n] not in _NOT_VERBS:
+            return [" ".join([*words[: n - 1], head])]
+    return []
 
 
 def _named_phrases(clause: str) -> list[str]:

@@ -451,8 +451,13 @@ def _corrected_span(before: str, spans: list[tuple[int, int]], right: str) -> tu
     """Which noun phrase a correction replaces: the last of the same sort (a container for a container: "put
     the doll in the basket, no wait, the bunny" corrects the doll), or, for "the X one", the last with an
     attribute like X ("the leftmost cup ..., sorry, the rightmost one")."""
-    noun = right.split()[-1]
-    same_head = [sp for sp in spans if lexicon.singular(before[sp[0] : sp[1]].split()[-1]) == lexicon.singular(noun)]
+
+    def head(phrase: str) -> str:  # "the bowl next to the mug": bowl
+        said = re.split(r"\s+(?:next to|beside|near|by|behind|in front of|left of|right of)\s+", phrase)[0]
+        return said.split()[-1]
+
+    noun = head(right)
+    same_head = [sp for sp in spans if lexicon.singular(head(before[sp[0] : sp[1]])) == lexicon.singular(noun)]
     if same_head and _names_an_object(noun):  # "the blue bowl, i mean the purple bowl"
         return same_head[-1]
     said = set(right.split()[:-1])
@@ -499,7 +504,8 @@ _OBJ = r"(?P<obj>[a-z][a-z' ]*?)"
 _STATEMENT_FORMS = tuple(
     re.compile(p)
     for p in (
-        rf"^(?:what i (?:want|need|would like|'d like)|what i'd like|my wish|all i (?:want|ask)|the plan|the idea) is "
+        rf"^(?:what i (?:want|need|would like|'d like)|what i'd like|my wish|my preference|my request|"
+        r"all i (?:want|ask)|the plan|the idea),? is "
         rf"(?:for |to have |to get |that )?{_OBJ} (?:to be |to go |to end up |to sit |end up |ends up |be |is |are )?"
         rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^i wish {_OBJ} (?:were|was|would be|could be|would go) (?P<prep>{_PREP}) (?P<dest>.+)$",
@@ -610,7 +616,7 @@ def _requests(sentence: str) -> str:
     names an object: "every container must be in the stack" restates a goal, it asks for no placement); a
     placement into the speaker's hand is handing it over. A condition before it stays before it."""
     cond = re.match(r"^(?P<cond>(?:if|when|once|unless) [^,]+,\s*)(?P<rest>.+)$", sentence) or re.match(
-        r"^(?P<cond>(?:if|when|once|unless) .+?)\s+(?P<rest>(?:i|we) (?:would |'d )?(?:like|love|want|need)\b.+)$",
+        r"^(?P<cond>(?:if|when|once|unless) .+?)\s+(?P<rest>(?:i|we)(?:'d| would)? (?:like|love|want|need)\b.+)$",
         sentence,
     )
     if cond and not re.match(lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", cond.group("rest")):
@@ -786,7 +792,12 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
-    (r"\b(is|are) (empty|full) (?:after that|by then|afterwards|then)\b", r"\1 \2"),
+    (r"\b(is|are|'s) (empty|full) (?:after that|by then|afterwards|then)\b", r"\1 \2"),
+    (  # "the cup that's on the plate should be beside the bottle": the cup from the plate
+        r"^(?P<x>(?:the|a|an|my) [a-z ]+?) (?:that's|that is|which is) (?:on|in|inside) (?P<y>(?:the|a|an|my) [a-z]+) "
+        r"(?=(?:should|must|needs to|has to|ought to|goes|belongs|would)\b)",
+        r"\g<x> from \g<y> ",
+    ),
     (r"\b(?:apparently|basically|honestly|obviously|seriously|literally)\b,?\s*", ""),
     (r"^(?:please,? )?(?:if possible,? )?you (?=(?:give|hand|put|place|move|stack|pick|grab|take|bring|set)\b)", ""),
     (  # "the largest, i mean the smallest, cup": the smallest cup
