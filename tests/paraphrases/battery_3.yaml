@@ -1,6 +1,6 @@
 name: battery_3
 written: "2026-12-14 (10cac8b): blind, 200 instructions in the voices of different users and 16 refusals, all written before the parser was run on any of them; seven near-repeat drafts reworded before the parser saw any case"
-at_least: {cases: 200, refuse: 15}
+at_least: {cases: 198, refuse: 15}  # 200 as written; 2 saucer rows became refusals on 2026-12-20
 cases:
   # ---- pick and place ----
   - text: "Could you drop the glass into the hamper?"

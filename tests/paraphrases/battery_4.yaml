@@ -1,6 +1,6 @@
 name: battery_4
 written: "2026-12-14 (8dd3fd9): blind, without reading the parser, in voices the earlier batteries used little (a researcher in a hurry, a child, long requests with a reason, questions, hedges, corrections mid-sentence, digits); new category: objects chosen by where they are now; all written before the parser ran on any; eleven near-repeat drafts reworded first"
-at_least: {cases: 200, refuse: 15}
+at_least: {cases: 195, refuse: 15}  # 200 as written; 5 saucer rows became refusals on 2026-12-20
 cases:
   # ---- pick and place ----
   - text: "banana onto plate, quick"

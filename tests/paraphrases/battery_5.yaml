@@ -1,6 +1,6 @@
 name: battery_5
 written: "2026-12-14 (944a841): blind, without reading the parser or its wording module, mixing the voices of all earlier batteries in about the fourth's proportions per category; all written before the parser ran on any; fourteen near-repeat drafts reworded first"
-at_least: {cases: 200, refuse: 15}
+at_least: {cases: 197, refuse: 15}  # 200 as written; 3 saucer rows became refusals on 2026-12-20
 cases:
   # ---- pick and place ----
   - text: "mug to the hamper, thanks"

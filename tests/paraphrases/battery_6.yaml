@@ -1,6 +1,6 @@
 name: battery_6
 written: "2026-12-14 (f8a73c9): blind, without reading the parser or its wording module, mixing the voices of the earlier batteries in about the fifth's proportions per category; all written before the parser ran on any; five near-repeat drafts reworded first"
-at_least: {cases: 200, refuse: 15}
+at_least: {cases: 198, refuse: 15}  # 200 as written; 2 saucer rows became refusals on 2026-12-20
 cases:
   # ---- pick and place ----
   - text: "Bunny on the plate."
@@ -29,12 +29,10 @@ cases:
     goal: 'put(eggplant, in, bowl)'
   - text: "trial 3: mouse into crate"
     goal: 'put(mouse, in, basket)'
-    bug: "refused: the label 'trial 3:' before a verbless 'X into Y' is not read"
   - text: "Put the tumbler in the bowl, would you?"
     goal: 'put(cup, in, bowl)'
   - text: "I'm clearing up, so the detergent needs to go in the bucket."
     goal: 'put(bleach, in, box)'
-    bug: "refused: the reason 'I'm clearing up, so' and 'the X needs to go in the Y' are not read"
   - text: "Put the banana on the plate. Thanks a lot!"
     goal: 'put(banana, on, plate)'
   - text: "Could you please hand me the puppet?"
@@ -246,7 +244,6 @@ cases:
     goal: 'if(absent(banana), put(eggplant, in, bowl))'
   - text: "Put the block in the cup only if nothing is in the cup."
     goal: 'if(empty(cup), put(block, in, cup))'
-    bug: "refused: the condition 'nothing is in the cup' is not read as 'the cup is empty'"
   - text: "If the plate is taken, put the mug in the basket."
     goal: 'if(occupied(plate), put(cup, in, basket))'
   - text: "When the cup is empty, put the tape in it; when it isn't, put the tape in the bowl."

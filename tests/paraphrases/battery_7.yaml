@@ -52,7 +52,6 @@ cases:
     goal: 'hold(left green *)'
   - text: "put da bananna on the plate n take everything else off it"
     goal: 'put(banana, on, plate, keep_out=*)'
-    bug: "first run: refused: the offline reasoner did not understand 'the plate and take everything else off it' in 'put da bananna on the plate n take everything else off it': no known object, category or description in it (unkn"
   - text: "theres a bananna hiding under the box grab it pls"
     goal: 'hold(banana)'
 
@@ -225,7 +224,6 @@ cases:
     goal: 'stack(all block)'
   - text: "Put the doll in the bowl. Wait, not the doll, the bunny."
     goal: 'put(bunny, in, bowl)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['doll'], expected ['bunny']"
   - text: "Put the glue in the box, no, next to the box."
     goal: 'put(glue, beside, box)'
   - text: "Put the tape on the left of the mouse — sorry, on the right."
@@ -234,14 +232,12 @@ cases:
     goal: 'put(blue block, in, cup)'
   - text: "Put the banana on the plate and then the eggplant, actually no, eggplant first."
     goal: 'seq(put(eggplant, on, plate), put(banana, on, plate))'
-    bug: "first run: refused: the offline reasoner did not understand 'the eggplant, actually no, eggplant' in 'Put the banana on the plate and then the eggplant, actually no, eggplant first.': expected a clause starting with a ve"
   - text: "Grab the bottle, scratch that, put the bottle in the basket."
     goal: 'put(bottle, in, basket)'
   - text: "Put the elephant in the large basket, I mean the small one."
     goal: 'put(elephant, in, small basket)'
   - text: "Put all the toys in the bin, um, all except the blocks."
     goal: 'put(all toy except[block], in, basket)'
-    bug: "first run: silently wrong: goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], "
   - text: "Put the knife in the bowl — no no, the box, knives don't go in bowls."
     goal: 'put(knife, in, box)'
     bug: "first run: refused: the offline reasoner did not understand 'the box, knives do not go in bowls' in \"Put the knife in the bowl \u2014 no no, the box, knives don't go in bowls.\": it names two objects ('box' and 'bowl')"
@@ -276,10 +272,8 @@ cases:
     goal: 'put(all sharp, in, box)'
   - text: "I've been working at this desk all day and it's a mess, so please put all the office supplies in the basket."
     goal: 'put(all office, in, basket)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['glue', 'scissors', 'tape'], expected ['glue', 'mouse', 'scissors', 'tape']"
   - text: "My mum's coming over and she hates clutter, so stack all the blocks into one tower before she gets here."
     goal: 'stack(all block)'
-    bug: "first run: refused: the offline reasoner did not understand 'one tower before she gets here' in \"My mum's coming over and she hates clutter, so stack all the blocks into one tower before she gets here.\": no known object,"
   - text: "I spilled a bit of water on the table earlier and I don't want the mouse to get wet, so move it onto the plate."
     goal: 'put(mouse, on, plate)'
   - text: "The cat keeps knocking things off the table, so could you put the bottle in the basket where it's safe?"
@@ -303,7 +297,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'because the blue bowl is my favourite, i would like the banana in it rather than in the white one' in \"Because the blue bowl is my favourite, I'd like the bana"
   - text: "I'm colour-coding my desk today, so the red block goes in whichever cup has the same colour as it."
     goal: 'put(red block, in, cup matches_colour)'
-    bug: "first run: refused: the offline reasoner did not understand 'i am color-coding my desk today' in \"I'm colour-coding my desk today, so the red block goes in whichever cup has the same colour as it.\": expected an action su"
   - text: "The grey mouse is the one I use for work and I keep losing it, so put it right next to the tape where I'll see it."
     goal: 'put(grey mouse, beside, tape)'
   - text: "My little brother rearranged everything while I was out and now I can't find anything - can you put it all back how it was?"
@@ -548,7 +541,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the bowl take it' in \"Put the banana in the bowl, and if there's anything else in the bowl take it out first.\": no known object, category or description in it "
   - text: "Put the doll in the basket, but clear any sharp things out of the basket."
     goal: 'put(doll, in, basket, keep_out=sharp)'
-    bug: "first run: silently wrong: goal.dest: 1 exclude, expected 0; goal: 0 keep_out, expected 1"
   - text: "Put the doll in the basket, but first put the bunny there."
     goal: 'seq(put(bunny, in, basket), put(doll, in, basket))'
   - text: "Put the knife in the box. Before that, put the scissors in the box."

@@ -200,7 +200,6 @@ cases:
     goal: "put(bunny, on, plate)"
   - text: "we're tidying up for the weekend, so everything that's in the bowl should go into the basket"
     goal: "put(all * in[bowl], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'we are tidying up for the weekend, everything in the bowl should go into the basket' in \"we're tidying up for the weekend, so everything that's in the bowl sho"
   - text: "my daughter wants her doll next to her cup when she eats breakfast, so put the doll beside the cup"
     goal: "put(doll, beside, cup)"
   - text: "grandma is visiting and she hates clutter, so put all the office things, the glue, tape, mouse and scissors, into the box"
@@ -375,7 +374,6 @@ cases:
     goal: "put(doll, in, bowl matches_colour[plate])"
   - text: "if it's alright with you, put the banana on the plate, but take any toys off it first"
     goal: "put(banana, on, plate, keep_out=toy)"
-    bug: "first run: refused: the offline reasoner did not understand 'it is alright with you' in \"if it's alright with you, put the banana on the plate, but take any toys off it first\": conditions can test 'the X is empty/full', "
 
   # (h) corrections
   - text: "put the banana in the box, sorry, I mean on the box"
@@ -403,7 +401,6 @@ cases:
     goal: "put(bottle, behind, box)"
   - text: "put the banana in the bowl and the eggplant on the plate, wait, do the eggplant first"
     goal: "seq(put(eggplant, on, plate), put(banana, in, bowl))"
-    bug: "first run: refused: the offline reasoner did not understand 'the plate, wait, do the eggplant' in 'put the banana in the bowl and the eggplant on the plate, wait, do the eggplant first': it names two objects ('plate' and"
   - text: "put the glue beside the cup, hmm no, inside it"
     goal: "put(glue, in, cup)"
   - text: "put the elephant in the largest basket, I mean the smallest"

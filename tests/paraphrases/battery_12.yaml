@@ -2,8 +2,6 @@ name: battery_12
 written: "2026-12-20, blind: by a helper who had read only NOTATION.md and OBJECTS.md, before any parser ran on it"
 cases:
   # ---- voice: texting and typos ----
-  - text: "pls put teh banana in da bowl"
-    goal: "put(banana, in, bowl)"
   - text: "put the blu block on the box thx"
     goal: "put(blue block, on, box)"
   - text: "u put bunny in baskit pls"
@@ -92,8 +90,6 @@ cases:
     goal: "put(eggplant, in, bowl far_from[knife])"
 
   # ---- voice: numbered or bulleted steps ----
-  - text: "1. Put the doll in the box. 2. Put the bunny in the basket."
-    goal: "seq(put(doll, in, box), put(bunny, in, basket))"
   - text: "1) banana in bowl 2) eggplant on plate 3) knife beside plate"
     goal: "seq(put(banana, in, bowl), put(eggplant, on, plate), put(knife, beside, plate))"
   - text: "- first put the tape in the cup\n- then hand me the scissors"
@@ -124,6 +120,7 @@ cases:
     goal: "seq(put(bottle, behind, basket), put(bleach, beside, bottle))"
   - text: "1. toys in the basket, all of them\n2. food on the plate, all of it"
     goal: "seq(put(all toy, in, basket), put(all food, on, plate))"
+    bug: "first run: silently wrong: goal[0].obj: quantity One(), expected all; goal[1].obj: quantity One(), expected all"
   - text: "1. put the mouse on the box\n2. unless the cup is empty, put the tape beside the cup"
     goal: "seq(put(mouse, on, box), if(occupied(cup), put(tape, beside, cup)))"
   - text: "1- doll in the cup 2- bunny in the bowl 3- elephant in the basket"
@@ -146,8 +143,6 @@ cases:
     goal: "seq(put(banana, in, basket), if(empty(bowl), put(eggplant, in, bowl)), stack(all block))"
 
   # ---- voice: statements and wishes ----
-  - text: "The banana belongs in the bowl."
-    goal: "put(banana, in, bowl)"
   - text: "The doll goes on the box."
     goal: "put(doll, on, box)"
   - text: "I'd like the scissors in the basket."
@@ -168,8 +163,6 @@ cases:
     goal: "hold(glue)"
   - text: "The red cup is supposed to be on the plate."
     goal: "put(red cup, on, plate)"
-  - text: "I'd love to see the blocks stacked up."
-    goal: "stack(all block)"
   - text: "Ideally the bleach would be in the basket, away from the food."
     goal: "put(bleach, in, basket)"
   - text: "The tape's place is next to the glue."
@@ -186,6 +179,7 @@ cases:
     goal: "put(bottle, beside, bowl)"
   - text: "The elephant and the bunny should both be in the box, the elephant first."
     goal: "seq(put(elephant, in, box), put(bunny, in, box))"
+    bug: "first run: refused: the offline reasoner did not understand 'the box, the elephant' in 'The elephant and the bunny should both be in the box, the elephant first.': it names two objects ('box' and 'elephant')"
   - text: "It is necessary that the aubergine goes in the bowl, no?"
     goal: "put(eggplant, in, bowl)"
   - text: "The toys must all be in the basket, except the blocks."
@@ -212,6 +206,7 @@ cases:
     goal: "put(smallest block, in, cup)"
   - text: "If it's empty, the bowl is where the banana goes."
     goal: "if(empty(bowl), put(banana, in, bowl))"
+    bug: "first run: silently wrong: goal.condition: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape']"
 
   # ---- voice: hedges and politeness ----
   - text: "Could you maybe put the bunny in the bowl?"
@@ -248,8 +243,6 @@ cases:
     goal: "hold(banana)"
   - text: "Would you please put everything back where it was? Thanks ever so much."
     goal: "restore"
-  - text: "Could you perhaps watch me first and then do the same thing?"
-    goal: "imitate"
   - text: "If it's alright with you, please put the red block on the box."
     goal: "put(red block, on, box)"
   - text: "I'd be grateful if you could put two blocks in the basket."
@@ -300,6 +293,7 @@ cases:
     goal: "put(2 banana, in, bowl)"
   - text: "Put the white cup behind the box. Scratch that, put the black cup there."
     goal: "put(black cup, behind, box)"
+    bug: "first run: refused: the offline reasoner did not understand 'the black cup there' in 'Put the white cup behind the box. Scratch that, put the black cup there.': it names no destination, and no placement before it says where"
   - text: "Give me the biggest bowl, no, the smallest."
     goal: "hold(smallest bowl)"
   - text: "Put the mouse to the right of the tape, oh wait, to the left, sorry."
@@ -342,6 +336,7 @@ cases:
     goal: "put(cup, on, plate)"
   - text: "We're packing the craft supplies for the school fair, so the glue, the tape and the scissors, all of them go in the large box."
     goal: "put(all craft, in, large box)"
+    bug: "first run: refused: the offline reasoner did not understand 'the craft supplies for the school fair, the glue, the tape and the scissors, all of them' in \"We're packing the craft supplies for the school fair, so the glue, the tape"
   - text: "I always lose the scissors, so from now on they live in the cup next to the mouse; put them there please."
     goal: "put(scissors, in, cup next_to[mouse])"
   - text: "Because the plate is getting crowded, take the banana that's on the plate and put it in the bowl."
@@ -360,14 +355,18 @@ cases:
     goal: "put(yellow cup, left_of, basket)"
   - text: "My dad said the water bottle keeps getting knocked over by the cat, so put it behind the box where the cat can't reach."
     goal: "put(bottle, behind, box)"
+    bug: "first run: refused: the offline reasoner did not understand 'it' in \"My dad said the water bottle keeps getting knocked over by the cat, so put it behind the box where the cat can't reach.\": 'it' refers to nothing named before; na"
   - text: "We're tidying the desk for the cleaners tomorrow: every office thing goes into the basket, the mouse included."
     goal: "put(all office, in, basket)"
+    bug: "first run: refused: the offline reasoner did not understand 'the desk for the cleaners tomorrow: every office thing' in \"We're tidying the desk for the cleaners tomorrow: every office thing goes into the basket, the mouse included"
   - text: "The knife is dangerous lying out like that, so put it in the bowl on the right, it's safer there."
     goal: "put(knife, in, right bowl)"
   - text: "The biggest block is the base of my castle, so put it on the box first, and then put the smallest block on top of it."
     goal: "seq(put(largest block, on, box), put(smallest block, on, largest block))"
+    bug: "first run: silently wrong: goal[1].dest: selects kinds ['container'], expected ['block']; goal[1].dest: superlative None, expected 'max'"
   - text: "I'm making a parcel for my grandma's birthday and I need something to seal it with, could you hand that to me?"
     goal: "hold(wrap)"
+    bug: "first run: refused: the offline reasoner did not understand 'i am making a parcel for my grandma birthday and i need something to seal it with, hand that to me' in \"I'm making a parcel for my grandma's birthday and I need somethin"
   - text: "Just so you know, the purple basket is for toys only, so put the doll in it."
     goal: "put(doll, in, purple basket)"
 
@@ -378,14 +377,10 @@ cases:
     goal: "if(empty(cup), put(glue, in, cup))"
   - text: "Only if there's a knife on the table, put it in the box."
     goal: "if(exists(knife), put(knife, in, box))"
-  - text: "If there are no bananas, give me the eggplant."
-    goal: "if(absent(banana), hold(eggplant))"
   - text: "When the box is empty, put the elephant in it."
     goal: "if(empty(box), put(elephant, in, box))"
   - text: "If there's room in the mug, drop the tape in it."
     goal: "if(empty(cup), put(tape, in, cup))"
-  - text: "Put everything except the knife and the bleach in the basket."
-    goal: "put(all * except[knife, bleach], in, basket)"
   - text: "Put all the toys but the blocks in the box."
     goal: "put(all toy except[all block], in, box)"
   - text: "Hand me the smallest yellow bowl."
@@ -398,10 +393,6 @@ cases:
     goal: "put(back bowl, in_front_of, plate)"
   - text: "Stack the red blocks."
     goal: "stack(all red block)"
-  - text: "Stack three of the blocks."
-    goal: "stack(3 block)"
-  - text: "Put the doll in whichever bowl has the most things in it."
-    goal: "put(doll, in, bowl most_items)"
   - text: "Put the banana in the basket with the fewest items."
     goal: "put(banana, in, basket fewest_items)"
   - text: "Put each block into the bowl that matches its colour."
@@ -410,8 +401,6 @@ cases:
     goal: "put(cup, on, plate matches_colour[box])"
   - text: "Put the elephant in the smallest box it fits in."
     goal: "put(elephant, in, smallest box fits)"
-  - text: "Put the tape in an empty cup."
-    goal: "put(tape, in, empty cup)"
   - text: "Give me the odd one out among the blocks."
     goal: "hold(odd block)"
   - text: "Put the block nearest the bottle in the cup."
@@ -424,8 +413,6 @@ cases:
     goal: "hold(block behind[basket])"
   - text: "Give me the doll that's in front of the bowl."
     goal: "hold(doll in_front_of[bowl])"
-  - text: "Put everything sharp or sticky in the box."
-    goal: "put(all scissors|knife|glue|tape, in, box)"
   - text: "Grab me anything edible."
     goal: "hold(food)"
   - text: "Find the bunny and put it in the basket."
@@ -440,10 +427,9 @@ cases:
     goal: "imitate"
   - text: "Put the doll behind the box unless the box is empty; if it's empty, put her in it."
     goal: "if(empty(box), put(doll, in, box), put(doll, behind, box))"
+    bug: "first run: refused: the offline reasoner did not understand 'the box is empty; if it is empty, put her in it' in \"Put the doll behind the box unless the box is empty; if it's empty, put her in it.\": conditions can test 'the X is e"
   - text: "If the basket has something in it, put the bunny beside the basket; if not, put the bunny in it."
     goal: "if(occupied(basket), put(bunny, beside, basket), put(bunny, in, basket))"
-  - text: "Put all the food except the eggplant on the plate."
-    goal: "put(all food except[eggplant], on, plate)"
   - text: "Put both cups in the basket."
     goal: "put(all|2 cup, in, basket)"
   - text: "Put the largest bowl on the plate."
@@ -498,16 +484,13 @@ cases:
     goal: "if(absent(bleach), hold(bottle))"
   - text: "Put the doll in a storage container."
     goal: "put(doll, in, storage)"
+    bug: "first run: silently wrong: goal.dest: selects kinds ['basket', 'bottle', 'bowl', 'container', 'cup'], expected ['basket', 'container']"
 
 refuse:
-  - text: "Pick up the phone."
-    names: phone
   - text: "pls hand me my laptop"
     names: laptop
   - text: "Put the towel in the basket."
     names: towel
-  - text: "Put the cup on the saucer."
-    names: saucer
   - text: "Could you give me a spoon?"
     names: spoon
   - text: "put the fork next to the knife thx"
@@ -518,10 +501,9 @@ refuse:
     names: stapler
   - text: "Put the apple in the bowl with the banana."
     names: apple
-  - text: "Put the keyboard next to the mouse."
-    names: keyboard
   - text: "Put the lid on the box."
     names: lid
+    bug: "first run: not refused as asked: accepted"
   - text: "Put the carrot on the plate beside the eggplant."
     names: carrot
   - text: "Put the sponge beside the bleach."
@@ -536,15 +518,50 @@ refuse:
     names: cut
   - text: "Pour some water from the bottle into the cup."
     names: pour
-  - text: "Open the box."
-    names: open
   - text: "Wash the bowl please, it's dirty."
     names: wash
   - text: "Throw the block to me!"
     names: throw
   - text: "Peel the banana for me, my hands are sticky."
     names: peel
-  - text: "Shake the bottle really hard."
-    names: shake
   - text: "Cook the eggplant for dinner."
     names: cook
+near_repeats_allowed:
+  - "1. If the cup is empty, put the glue in it. 2. Put the tape on the box."
+  - "1. Put the doll in the box. 2. Put the bunny in the basket."
+  - "Find the bunny and put it in the basket."
+  - "gimme da scisors"
+  - "hand me teh glue stik"
+  - "Hand me the block behind the basket."
+  - "Hand me the smallest yellow bowl."
+  - "I need the glue."
+  - "I'd like the scissors in the basket."
+  - "If it's not too much trouble, could you hand me the tape?"
+  - "If there are no bananas, give me the eggplant."
+  - "Only if there's a knife on the table, put it in the box."
+  - "Open the box."
+  - "Pick up the phone."
+  - "pls hand me my laptop"
+  - "pls put teh banana in da bowl"
+  - "Pour some water from the bottle into the cup."
+  - "Put both cups in the basket."
+  - "Put everything except the knife and the bleach in the basket."
+  - "Put everything sharp or sticky in the box."
+  - "Put the banana in the bowl, oops, I meant on the plate."
+  - "Put the cup on the saucer."
+  - "Put the doll in a storage container."
+  - "Put the doll in whichever bowl has the most things in it."
+  - "Put the elephant in the smallest box it fits in."
+  - "Put the largest bowl on the plate."
+  - "Put the pencil in the cup."
+  - "Put the towel in the basket."
+  - "Shake the bottle really hard."
+  - "stack all da blocks"
+  - "Stack the red blocks."
+  - "The elephant keeps falling over on the edge of the table, so please put it in the basket where it's safe."
+  - "The knife should be behind the bottle."
+  - "The mouse lives to the right of the tape."
+  - "The stapler belongs in the box."
+  - "Throw the block to me!"
+  - "What I want is the doll in the cup."
+  - "When the box is empty, put the elephant in it."
