@@ -134,7 +134,11 @@ _RESTORE = re.compile(
     r"\b(?:restore|put (?:everything|all|them|it|things|the objects)(?: \w+)? back|how (?:it|they|things|everything) "
     r"(?:was|were|looked)|original (?:position|place|arrangement|layout|state|spot)s?|where (?:they|it) (?:was|were) "
     r"(?:at|in) the (?:start|beginning)|undo the shuffle|reset (?:the|everything) to|"
-    r"(?:starting|initial|start|first) (?:position|place|spot|location|arrangement|layout)s?|the way (?:it|they|things|"
+    r"(?:starting|initial|(?:the|its|their|original) (?:start|first)) (?:position|place|spot|location|arrangement|"
+    r"layout)s?|"
+    r"(?:position|place|spot) (?:it|they) (?:started|began|was|were) (?:in|at|from)|how (?:it|they|everything) started|"
+    r"(?:put|set|move) every(?: last| single)? (?:thing|object|item) back|"
+    r"reset (?:the table|the scene|everything|things)(?: back)? to|the way (?:it|they|things|"
     r"everything) (?:was|were)|back (?:the way|as) (?:it|they) (?:was|were)|undo (?:whatever|what|the|my|any|all)\b|"
     r"where (?:it|they|each one|everything) (?:started|began)|how it (?:looks|is) (?:right )?now|take note of where|"
     r"look(?:s)? (?:like|the way|as) (?:it|they) (?:does|do|is|are|looks?) (?:right )?now|"
@@ -154,7 +158,8 @@ _IMITATE = re.compile(
     r"mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
     r"do what i (?:did|do|showed)|same moves|watching me|doing the same|show you what to do|watch and (?:copy|repeat)|"
     r"do what i am (?:about to|going to) (?:show|do)|"
-    r"repeat exactly what|do exactly (?:the same|what i)|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
+    r"repeat exactly what|do exactly (?:the same|what i)|(?:copy|repeat|do) (?:exactly )?what i am (?:about to|"
+    r"going to)|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
     r"(?:i will|let me) show you|"
     r"watch what i do|copy (?:it|that|me)|do exactly that|see how i move|"
     r"follow my (?:example|lead)|repeat the same|same steps|copy me|do it the same way|"
@@ -315,7 +320,8 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             steps.append(dataclasses.replace(last, obj=obj))
             continue
         m = re.match(
-            r"^(?:otherwise|else|if not|if (?:it|they|that) (?:is|are|does|do) not|if (?:it|they) (?:is|are) not "
+            r"^(?:otherwise|else|if not|if there (?:is|are) not|if there is none|if there are none|"
+            r"if (?:it|they|that) (?:is|are|does|do) not|if (?:it|they) (?:is|are) not "
             r"(?:empty|full|occupied|there))\b,?\s*(?P<rest>.+)$",
             sentence,
         )

@@ -254,7 +254,7 @@ _PREP = (
 )
 _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
-    r"rather\b))|"
+    r"rather\b))|(?<=\bwait )no\b|(?<=\bsorry )no\b|(?<=\boh )no\b|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
 )
@@ -490,10 +490,10 @@ _SHOULD_BE = re.compile(
     r"(?:(?:all\s+|both\s+|each\s+)?"
     r"(?:should|must|ought to|"
     r"needs? to|has to|have to|wants? to|is supposed to|are supposed to|is meant to|are meant to|is to|are to|"
-    r"will have to|will need to|is going to|are going to|has got to|have got to|"
+    r"will have to|will need to|is going to|are going to|has got to|have got to|deserves? to|"
     r"can|could|might|may|would)\s+(?:all\s+|both\s+)?"
     r"(?:be|go|sit|stay|end up|live|belong|rest|be put|be placed|be moved|be kept|stand|lie|sleep|hide|wait|be set|"
-    r"take a nap|have a nap|nap)"
+    r"take a nap|have a nap|nap|be displayed|be shown|be stored|be left)"
     r"(?:\s+back)?|"
     r"belongs?(?:\s+back)?|goes(?:\s+back)?|go|sits|stands|lives|"
     r"lives?|go back|should be sitting|should be kept|should be put|needs to be put|has to be put)\s+(?P<prep>"
@@ -518,7 +518,7 @@ _STATEMENT_FORMS = tuple(
         rf"(?P<dest>.+)$",
         rf"^(?:i|we) (?:want|need) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^(?:i'd|i would|we'd|we would|i|we) (?:love|like|prefer|want|need) {_OBJ} (?:put|placed|moved|kept|set|left|"
-        rf"stored) (?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"stored|shut away|put away|tucked away|locked away) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^{_OBJ} would (?:look|be|fit|sit) (?:nice|nicer|better|good|great|best|happier) (?P<prep>{_PREP}) "
         rf"(?P<dest>.+)$",
         rf"^{_OBJ} (?P<prep>{_PREP}) (?P<dest>.+?),? (?:is|would be) (?:what|all) (?:i am|i'm|we are|we're|i|we) "
@@ -541,10 +541,10 @@ _STACK_WISH = tuple(
         rf"^i wish {_OBJ} (?:were|was) (?:all )?(?:in|into) (?:one|a|a single|one single|the same|one big|a big) "
         r"(?:stack|pile|tower)$",
         rf"^(?:(?:i|we) (?:want|need|would like|'d like)|what i want is|i'd like|i'd love|i would love|make) {_OBJ} "
-        r"(?:all )?(?:in|into) (?:one|a|a single|one single|the same|one big|a big|one tall|a tall) "
+        r"(?:all )?(?:in|into) (?:one|a|a single|one single|the same|one big|a big|one tall|a tall)(?: [a-z]+)? "
         r"(?:stack|pile|tower)$",
-        rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?(?:be |go )?"
-        r"(?:in|into) (?:one|a|a single|one single|the same|one big|a big) (?:stack|pile|tower)$",
+        rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?(?:be |go |end up )?"
+        r"(?:in|into) (?:one|a|a single|one single|the same|one big|a big)(?: [a-z]+)? (?:stack|pile|tower)$",
         rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?be stacked(?: up)?$",
     )
 )
@@ -782,16 +782,86 @@ def _generic_nouns() -> frozenset[str]:
 
 
 def _cued(before: list[str], after: list[str]) -> bool:
-    return any(w in _WISH_CUES for w in before + after)
+    return any(w.strip(",;:") in _WISH_CUES for w in before + after)
 
 
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
     (r"\bbehind of\b", "behind"),
     (r"\binside of\b", "inside"),
+    (r"\s*\((?P<aside>[^)]*)\)", lambda m: m.group(0) if _names_an_object(m.group("aside")) else ""),  # an aside
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (r",?\s*or (?:whatever|something|wtv|so)\s*(?=$|[.!?])", ""),
+    (r"\b(?:obvs|idk|tbh|ngl|lol|lmao|omg|ugh+|argh+|meh)\b,?", ""),
+    (r"\b(?:that|the|this) 1\b", "that one"),
+    (r"\byour (?:going to|gonna|gon na) (?=put|place|move|stack|grab|hand|give)", ""),
+    (r"\blift ((?:the|a|an|my) (?:[a-z]+ )?[a-z]+) (into|onto|on to|in|on) (?=(?:the|a|an|my)\b)", r"put \1 \2 "),
+    (r"\b(place|spot|home) is (the [a-z]+)\b", r"\1 is in \2"),
+    (r"^what (?:i|we) (?:need|want) is ((?:the|a|an|my|some) [a-z ]+)$", r"give me \1"),
+    (r"\b(?:i want|i'd like|i would like) you (?:to hold|holding|to be holding) ", "pick up "),
+    (r"\b(?:can you |could you )?help (?:me )?(?:to )?(?=(?:put|place|move|stack|grab|get|hand|give)\b)", ""),
+    (r"^(?:sorry|excuse me|pardon)(?: ya| ka| lah)?,\s*", ""),
+    (r"\b(the|a|an|in|on|put|into)\s*,?\s+\1\b", r"\1"),  # a stutter: "in the, the bowl"
+    (r"\.\.\.\s*(?:you|it|sorry|the line|the call|the connection)[^.]*?\.\.\.\s*", " ... "),
+    (r"\s*\.\.\.\s*(?=(?:the|a|an)\b)", ", i mean, "),
+    (r",\s*well,\s*not\b", ", but not"),
+    (
+        r",?\s*(?:leave|forget|skip|never mind) (?:the|a|an|my) [a-z]+,\s*(?=(?:put|place|move|set|hand|give|grab)\b)",
+        ", ",
+    ),
+    (r",\s*which (?!is\b|are\b|was\b)[a-z ]+?,\s*", " "),
+    (
+        r"^(?:before|by the time|until) (?:my|the|our|your|his|her) [a-z]+ (?:arrive|arrives|come|comes|get|gets|"
+        r"wake|wakes|"
+        r"return|returns)\b[^,]*,\s*(?:and [^,]+,\s*)?",
+        "",
+    ),
+    (r",\s*and (?:it|they) (?:should|must|will|might) be\b[^,]*,\s*", ", "),
+    (
+        r"\b(?:put|place|set) ((?:the|a) [a-z]+) and ((?:the|a) [a-z]+) side by side,\s*(?=(?:the|"
+        r"a) [a-z]+ (?:to the left of|"
+        r"to the right of|left of|right of|next to|beside))",
+        "put ",
+    ),
+    (r"\bthe odd ([a-z]+)\b(?! one| out)", r"the \1 that does not belong"),
+    (r",\s*out of (?:reach|the way|sight)\b", ""),
+    (r"\b(?:really|definitely|actually) (should|must|needs to|has to)\b", r"\1"),
+    (r",\s*not (?:out )?(?:here|there|lying around) [^.;!?]*", ""),
+    (r"^(?P<x>[a-z ]+?)\s*->\s*(?P<v>stack|pile) (?:em|them)\b", r"\g<v> \g<x>"),
+    (r"\b(is|are) already (on|in|inside)\b", r"\1 \2"),
+    (
+        r"\b(?P<det>every|all the|all) (?P<n>[a-z]+) that (?:is not|isn't|are not|aren't) (?P<c>[a-z]+)\b",
+        lambda m: (
+            f"{m.group('det')} {m.group('n')} except the {m.group('c')} {lexicon.singular(m.group('n'))}"
+            if m.group("c") in _attribute_words()
+            else m.group(0)
+        ),
+    ),
+    (r",?\s*before then\b", ""),
+    (r"^(?P<x>(?:the |my )?[a-z]+) to me$", r"give me \g<x>"),
+    # a destination said first: "on the plate, the purple eggplant i wish to see", "upon the box the bunny sits"
+    (
+        r"^(?P<prep>on|onto|in|into|inside|upon|beside|next to|behind|in front of) (?P<dest>(?:the|a|an|"
+        r"my) (?:[a-z]+ ){0,2}?"
+        r"[a-z]+),? (?:let )?(?P<obj>(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+?) (?:i wish to see|sits|sit|lay|lies|"
+        r"rest|rests|"
+        r"goes|belongs|should be|stands|i want|please)\b[^.;!?]*$",
+        lambda m: f"put {m.group('obj')} {'on' if m.group('prep') == 'upon' else m.group('prep')} {m.group('dest')}",
+    ),
+    # verbless steps joined by "and" or "then": "scisors in the basket n knife in the box"
+    (
+        r"^(?P<a>(?:the |a |my )?[a-z]+ (?:in|into|on|onto|inside|next to|beside|behind) (?:the |a |my )?[a-z]+),? "
+        r"(?:and |and then |then )(?P<b>(?:the |a |my )?[a-z]+ (?:in|into|on|onto|inside|next to|beside|behind) "
+        r"(?:the |a |my )?[a-z]+)$",
+        lambda m: (
+            m.group(0)
+            if re.match(lexicon.load().verb_pattern("hold", "place", "stack"), m.group("a"))
+            else f"put {m.group('a')}, then put {m.group('b')}"
+        ),
+    ),
+    (r",?\s*if there (?:is|are) (?:any|one|some)(?: of them)?\s*(?=$|[.!?;])", " if there is one"),
     (r"\b(is|are|'s) (empty|full) (?:after that|by then|afterwards|then)\b", r"\1 \2"),
     (  # "the cup that's on the plate should be beside the bottle": the cup from the plate
         r"^(?P<x>(?:the|a|an|my) [a-z ]+?) (?:that's|that is|which is) (?:on|in|inside) (?P<y>(?:the|a|an|my) [a-z]+) "
@@ -900,7 +970,7 @@ _NORMALISE = (
     (r"[,;]\s*but if (?:it|they) (?:is|are|'s) (?:occupied|full|not empty|taken|in use)\b,?", ", otherwise,"),
     (  # "put the eggplant and then the banana in the basket": each in the basket, in that order
         r"\b(put|place|move|set) (?P<a>(?:the|a|an|my) [a-z]+) and then (?P<b>(?:the|a|an|my) [a-z]+) "
-        r"(?P<dest>(?:in|into|on|onto|inside|next to|beside|behind) (?:the|a|an|my) [a-z]+)\b",
+        r"(?P<dest>(?:in|into|on|onto|inside|next to|beside|behind) (?:(?:the|a|an|my) [a-z]+|it|them))\b",
         lambda m: (
             f"{m.group(1)} {m.group('a')} {m.group('dest')} and then {m.group(1)} {m.group('b')} {m.group('dest')}"
         ),
@@ -1090,7 +1160,7 @@ _NEXT_SENTENCE_REDO = re.compile(
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
 _NEXT_SENTENCE_CORRECTION = re.compile(
-    rf"(?P<prev>[^.!?]+)[.!?]+\s+{_MARKS}(?:not (?P<x>{_NP}),\s*)?(?P<y>{_NP})"
+    rf"(?P<prev>[^.!?]+)[.!?]+\s+{_MARKS}(?:not (?P<x>{_NP}),\s*)?(?P<y>(?:{_CORRECTED_PREP} )?(?:{_NP}|it|them))"
     r"(?:,?\s*(?:after all|instead|then|please|i mean|i meant))?\s*(?=[.!?]|$)"
 )
 _TRAILING_I_MEAN = re.compile(
@@ -1204,6 +1274,11 @@ _KEEP_OUT_SAID = (
         r"(?: things?| stuff)? (?:is |are )?(?:left |stays? |remains? )?(?:in|on|inside|on top of) "
         r"(?P<from>it|there|the [a-z]+)(?: with it)?\b"
     ),
+    # "put the banana in the bowl; if the knife is in there, take it out first"
+    re.compile(
+        rf"{_PUT_INTO}\s*[;,.]?\s*if (?P<x>{_NP}) is (?:in|on|inside) (?P<from>there|it|the [a-z]+),? {_TAKE_OUT} "
+        r"(?:it|them) (?:out|off)(?: first)?\b"
+    ),
     # "put the doll in the cup; if the cup is not empty, take it out first"
     re.compile(
         rf"{_PUT_INTO}\s*[;,.]?\s*if (?P<from>it|the [a-z]+) is not empty,? {_TAKE_OUT} (?:it|them|that|whatever is "
@@ -1233,7 +1308,7 @@ def _keep_out_said(text: str) -> str:
     return text
 
 
-_ONE = re.compile(r"\bthe (?P<adj>[a-z]+) one\b(?! of)")
+_ONE = re.compile(r"\bthe (?P<adj>[a-z]+) (?P<ones>ones?)\b(?! of)")
 _PLACING_PREP = frozenset("in into inside on onto under underneath to".split())  # "next to the green one": a peer
 _NP_WORDS = frozenset("the a an my your two both all every each some any".split())
 
@@ -1268,7 +1343,7 @@ def _other_named(text: str) -> str:
         noun = lexicon.singular(m.group(1))
         if _is_container(noun) is None:
             continue
-        said = re.findall(rf"\bthe ([a-z]+) {m.group(1)}\b", text[: m.start()])
+        said = re.findall(rf"\bthe ([a-z]+) (?:{noun}|{lexicon_plural(noun)})\b", text[: m.start()])
         said = [a for a in said if a not in ("other", "same") and _attribute_types(a) | ({a} & _attribute_words())]
         if not said:
             continue
@@ -1279,7 +1354,10 @@ def _other_named(text: str) -> str:
         elif pair and adj in (pair.group("a"), pair.group("b")):
             phrase = f"the {pair.group('b') if adj == pair.group('a') else pair.group('a')} {noun}"
         else:
-            phrase = f"the {noun} except the {adj} {noun}"
+            plural = m.group(1) != noun
+            phrase = (
+                f"all the {m.group(1)} except the {adj} {noun}" if plural else f"the {noun} except the {adj} {noun}"
+            )
         text = text[: m.start()] + phrase + text[m.end() :]
     return text
 
@@ -1341,7 +1419,7 @@ def _ones_named(text: str) -> str:
                 else:
                     phrase = f"the {noun} except the {said} {noun}"
         else:
-            phrase = f"the {adj} {noun}"
+            phrase = f"the {adj} {lexicon_plural(noun) if m.group('ones') == 'ones' else noun}"
             last_one = (noun, adj)
         out = out[: m.start()] + phrase + out[m.end() :]
     return out
