@@ -799,7 +799,12 @@ _NORMALISE = (
     (r"\byour (?:going to|gonna|gon na) (?=put|place|move|stack|grab|hand|give)", ""),
     (r"\blift ((?:the|a|an|my) (?:[a-z]+ )?[a-z]+) (into|onto|on to|in|on) (?=(?:the|a|an|my)\b)", r"put \1 \2 "),
     (r"\b(place|spot|home) is (the [a-z]+)\b", r"\1 is in \2"),
-    (r"^what (?:i|we) (?:need|want) is ((?:the|a|an|my|some) [a-z ]+)$", r"give me \1"),
+    (
+        r"^what (?:i|we) (?:need|want) is ((?:the|a|an|my|some) (?![a-z ]*\b(?:in|on|into|onto|inside|next to|beside|"
+        r"behind|near)\b)[a-z ]+?)(?=\s*[.!?]*\s*$)",
+        r"give me \1",
+    ),
+    (r"^(?P<x>(?:the|my|a) [a-z ]+?), (?:its|their) (place|spot|home) is\b", r"\g<x>'s \2 is"),
     (r"\b(?:i want|i'd like|i would like) you (?:to hold|holding|to be holding) ", "pick up "),
     (r"\b(?:can you |could you )?help (?:me )?(?:to )?(?=(?:put|place|move|stack|grab|get|hand|give)\b)", ""),
     (r"^(?:sorry|excuse me|pardon)(?: ya| ka| lah)?,\s*", ""),
@@ -840,21 +845,21 @@ _NORMALISE = (
         ),
     ),
     (r",?\s*before then\b", ""),
-    (r"^(?P<x>(?:the |my )?[a-z]+) to me$", r"give me \g<x>"),
+    (r"(?:^|(?<=\. ))(?P<x>(?:the |my )?[a-z]+) to me(?=\s*[.!?]*\s*$)", r"give me \g<x>"),
     # a destination said first: "on the plate, the purple eggplant i wish to see", "upon the box the bunny sits"
     (
         r"^(?P<prep>on|onto|in|into|inside|upon|beside|next to|behind|in front of) (?P<dest>(?:the|a|an|"
         r"my) (?:[a-z]+ ){0,2}?"
         r"[a-z]+),? (?:let )?(?P<obj>(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+?) (?:i wish to see|sits|sit|lay|lies|"
         r"rest|rests|"
-        r"goes|belongs|should be|stands|i want|please)\b[^.;!?]*$",
+        r"goes|belongs|should be|stands|i want|please)\b[^.;!?]*(?=\s*[.!?]*\s*$)",
         lambda m: f"put {m.group('obj')} {'on' if m.group('prep') == 'upon' else m.group('prep')} {m.group('dest')}",
     ),
     # verbless steps joined by "and" or "then": "scisors in the basket n knife in the box"
     (
         r"^(?P<a>(?:the |a |my )?[a-z]+ (?:in|into|on|onto|inside|next to|beside|behind) (?:the |a |my )?[a-z]+),? "
         r"(?:and |and then |then )(?P<b>(?:the |a |my )?[a-z]+ (?:in|into|on|onto|inside|next to|beside|behind) "
-        r"(?:the |a |my )?[a-z]+)$",
+        r"(?:the |a |my )?[a-z]+)(?=\s*[.!?]*\s*$)",
         lambda m: (
             m.group(0)
             if re.match(lexicon.load().verb_pattern("hold", "place", "stack"), m.group("a"))
