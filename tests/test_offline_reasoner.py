@@ -243,7 +243,7 @@ def test_a_noun_phrase_is_read_whole_not_from_its_last_known_word():
         parse("Put the flurble doll cup on the plate.")
     with pytest.raises(ReasonerError, match="did not understand 'put the cup'"):
         parse("Take the doll in the cup and put the cup.")
-    assert parse("Put the three mugs onto the saucer.").obj.universal
+    assert parse("Put the three mugs onto the platter.").obj.universal
     assert parse("Stack up all the cups.").obj.kinds == {"cup"}
     assert parse("Grab hold of the computer mouse.").obj.kinds == {"mouse"}
 

@@ -18,7 +18,7 @@ from .detector import Detector, InstanceMask
 SYNONYMS: dict[str, tuple[str, ...]] = {
     "cup": ("mug", "beaker"),
     "bowl": ("dish", "basin"),
-    "plate": ("platter", "saucer"),
+    "plate": ("platter", "dish plate"),
     "doll": ("toy figure", "figurine"),
     "block": ("cube", "brick"),
     "basket": ("bin", "hamper"),

@@ -1017,7 +1017,11 @@ _NORMALISE = (
     ),
     (r"\bpick (?:up )?(the [a-z ]+?|them|those|these) and (?:then )?(stack|pile) (?:them|'em)(?: up)?\b", r"\2 \1"),
     # "the bowl at the back", "the cup that's on the right behind the bottle": the backmost bowl, the right cup
-    (r"\bthe ([a-z]+) (?:that is |that's |which is )?(?:at|in) the (back|front)\b(?! of)", r"the \2most \1"),
+    (
+        r"\bthe ([a-z]+) (?:that is |that's |which is )?(?:at|in) the (back|front)\b(?! of)"
+        r"(?=\s*(?:$|[,.;!?]|(?:in|into|on|onto|to|behind|next|beside|near|and|then|please)\b))",
+        r"the \2most \1",
+    ),
     (
         r"\bthe ([a-z]+) (?:that is |that's |which is )?(?:on|at|to) the (left|right)(?: side| hand side)?"
         r"(?= (?:behind|in front of|next to|beside|near|in|into|on|onto|inside|to the|under)\b)",
