@@ -388,6 +388,12 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         return before[: spots[-1].start()] + right
     if kind == "count":
         spots = list(re.finditer(rf"\b{_NUMBER_WORDS}\b(?P<noun> [a-z]+)?", before))
+        every = re.search(r"\ball (?:the )?(?P<noun>[a-z]+)", before)
+        of_them = re.match(rf"^(?:just |only )?(?P<n>{_NUMBER_WORDS}) of them$", right.strip())
+        if of_them and every:  # "all the blocks in the bowl, no, just one of them": one block
+            n = of_them.group("n")
+            noun = lexicon.singular(every.group("noun")) if n in ("one", "1") else every.group("noun")
+            return before[: every.start()] + f"{n} {noun}" + before[every.end() :]
         if not spots:
             return None
         last = spots[-1]
@@ -648,6 +654,9 @@ _NEGATED = re.compile(
 
 def _request(sentence: str) -> str:
     s = sentence
+    stacked = re.match(r"^(?:the |all the |all )?(?P<x>[a-z ]+?) (?:stacked|piled)(?: up)?$", s)
+    if stacked and _names_an_object(stacked.group("x")) and not re.search(r"\s", stacked.group("x").strip()):
+        return f"stack the {stacked.group('x')}"  # "1. blocks stacked"
     negated = [
         m
         for m in _NEGATED.finditer(s)
@@ -793,6 +802,27 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (
+        r"(?P<head>(?:(?:put|place|move|set|drop) )?(?:the |a |my )?(?P<n>[a-z]+) (?:in|into|on|onto|inside) "
+        r"(?:the |a |my )?[a-z]+),? if there (?:is|are) (?:any|some)(?: of them)?\b",
+        lambda m: f"{m.group('head')}, if there is a {lexicon.singular(m.group('n'))}",
+    ),
+    (
+        r"\s+so (?:that )?(?:they|it|everything)(?:'re| are|'s| is) (?:all )?(?:in one place|together|tidy|safe|"
+        r"out of the way)\b",
+        "",
+    ),
+    (
+        r"\b(the (?:[a-z]+ )?[a-z]+), the one (?=(?:in front of|behind|next to|beside|near|by|to the left of|"
+        r"to the right of|"
+        r"left of|right of)\b)",
+        r"\1 ",
+    ),
+    (
+        r",\s*(?:the )?(?:kids|children|guests|people|someone|they|we|he|she) (?:are|r|'re|is|'s|will be) [^,.;!?]*"
+        r"(?=\s*(?:$|[.!?]))",
+        "",
+    ),
     (r",?\s*or (?:whatever|something|wtv|so)\s*(?=$|[.!?])", ""),
     (r"\b(?:obvs|idk|tbh|ngl|lol|lmao|omg|ugh+|argh+|meh)\b,?", ""),
     (r"\b(?:that|the|this) 1\b", "that one"),
@@ -1168,6 +1198,9 @@ _NEXT_SENTENCE_REDO = re.compile(
     r"(?P<prev>[^.!?]+)[.!?]+\s+(?:oh,? |hmm,? |um,? )?(?:wait|no|sorry|actually|oops|scratch that)\b[^.!?]*[.!?]+\s+"
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
+_NEXT_SENTENCE_I_MEANT = re.compile(  # "grab the bunny. the elephant, i meant the elephant."
+    rf"(?P<prev>[^.!?]+)[.!?]+\s+(?:no,? )?(?P<y>{_NP}),\s*(?:i mean|i meant|sorry)(?: (?P=y))?\s*(?=[.!?]|$)"
+)
 _NEXT_SENTENCE_CORRECTION = re.compile(
     rf"(?P<prev>[^.!?]+)[.!?]+\s+{_MARKS}(?:not (?P<x>{_NP}),\s*)?(?P<y>(?:{_CORRECTED_PREP} )?(?:{_NP}|it|them))"
     r"(?:,?\s*(?:after all|instead|then|please|i mean|i meant))?\s*(?=[.!?]|$)"
@@ -1204,6 +1237,7 @@ def _corrections_said_apart(text: str) -> str:
     one it is not ("the elephant, not the bunny, in the box") and a destination and one it is not ("in the box
     not the basket", "in the bowl instead of the basket")."""
     text = _NEXT_SENTENCE_REDO.sub(lambda m: f"{m.group('prev')}, no, {m.group('next')}", text)
+    text = _NEXT_SENTENCE_I_MEANT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     text = _NEXT_SENTENCE_CORRECTION.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     # "hand me the tape, not the glue, the tape", "in the box, eh, not in the box, on the box": what it is
     text = _NOT_THIS_BUT.sub(
@@ -1502,7 +1536,8 @@ def _in_number_order(text: str) -> str:
 
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
 _LIST_HEADER = re.compile(
-    r"^(?:(?:the )?steps|(?:do |please do )?(?:these|this|the following)(?: things| steps)?(?: in (?:this )?order)?|"
+    r"^(?:(?:(?:two|three|four|five|the|my|some) )?steps|[a-z]+ plan|(?:do |please do )?(?:these|this|"
+    r"the following)(?: things| steps)?(?: in (?:this )?order)?|"
     r"(?:here is|here's) (?:the|my) (?:plan|list|order)|(?:the )?plan|(?:the )?order|to do|todo)\s*:\s*"
 )
 
@@ -1514,7 +1549,7 @@ def _lettered_numbered(text: str) -> str:
     text = _LIST_HEADER.sub("", text.strip())
     text = re.sub(r"^[^:.!?]{0,80}:\s*(?=1\s+[a-z])", "", text)  # "ok steps bc my brain is fried: 1 mouse in ..."
     letters = list(re.finditer(r"(?:^|(?<=[\s,;:]))\(?([a-f])\)\s+", text))
-    labels = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_ORDINALS)})\s*:\s+", text))
+    labels = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_ORDINALS)})\s*[:,]\s+", text))
     bare = [
         m
         for m in re.finditer(r"(?:^|(?<=[\s,;]))(\d)\s+(?=[a-z])", text)
@@ -1554,6 +1589,7 @@ def _without_preamble(body: str) -> str:
     ...", "you help me take ..."): the request from its verb. Only when the words before name no object and
     carry no condition or order of their own ("before you put the cup away, ..." keeps its words)."""
     verbs = f"(?:{lexicon.load().verb_pattern('hold', 'place', 'stack')}|give|hand|pass|bring)"
+    body = re.sub(rf"^you (?={verbs}\b)", "", body)  # "1. you put the elephant inside the basket"
     if re.match(verbs + r"\b", body):
         return body
     m = re.search(_PREAMBLE_END + rf"(?={verbs}\b)", body)
@@ -1690,7 +1726,7 @@ def read(instruction: str) -> Reading:
             continue
         p = piece.strip()
         lead = re.match(
-            r"^(?:(?:first|then|next|and then|after that|finally|lastly)\s+)?"
+            r"^(?:(?:first|then|next|and then|after that|finally|lastly)\s+)?(?:(?:after|afterwards),\s+)?"
             r"(?:(?:last|lastly|finally|at the end),?\s+)?",
             p,
         ).group(0)
