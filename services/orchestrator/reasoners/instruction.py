@@ -243,6 +243,14 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
         steps = [*([parts.pop(0)] if before else []), Restore(), *parts]
         return InOrder(tuple(s for step in steps for s in (step.steps if isinstance(step, InOrder) else (step,))))
     if _IMITATE.search(text):
+        said = sentences(text)
+        copying = [i for i, sentence in enumerate(said) if _IMITATE.search(sentence)]
+        if len(said) > 1 and copying == [len(said) - 1]:  # "1. put the mouse in front of the box 2. then copy me"
+            try:
+                first = _parse_sentences(dataclasses.replace(ctx, instruction=". ".join(said[:-1])))
+            except ReasonerError:
+                return Imitate()
+            return InOrder((*(first.steps if isinstance(first, InOrder) else (first,)), Imitate()))
         return Imitate()
     steps: list[Step] = []
     unused: list[str] = []

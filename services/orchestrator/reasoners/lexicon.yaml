@@ -22,10 +22,10 @@
 verbs:
   hold: [grab hold of, take hold of, get hold of, catch hold of, pick up, pick out, spot, identify, rescue, pick, grab,
          take, lift up, lift, grasp, fetch, get, hold, retrieve, collect, hand me, give me, remove, find, locate, uncover]
-  place: [put, place, set, drop, move, leave, lay, tuck, transfer, stick, toss, throw, store, deposit, bring, carry, relocate,
+  place: [put, place, set, drop, move, leave, lay, tuck, transfer, stick, toss, store, deposit, bring, carry, relocate,
           shift, pop, chuck, lower, slide, plop, stash, park, return]
   stack: [stack, nest, pile]
-  unsupported: [spray, squirt, splash, sprinkle, wipe, pour, open, close, fold, cut, chop, slice, sing, dance, wash, clean, cook, boil, fry, eat, drink,
+  unsupported: [throw, spray, squirt, splash, sprinkle, wipe, pour, open, close, fold, cut, chop, slice, sing, dance, wash, clean, cook, boil, fry, eat, drink,
                 throw away, turn on, turn off, switch on, switch off, unlock, lock, write, draw, paint, peel, squeeze,
                 shake, spin, kick, sweep, mop, iron, charge, plug in, tie, untie, sew, knit, type, call, weigh, measure,
                 smash, break, tear, rip, light, burn, heat, microwave, freeze, melt, feed, pet, wrap, unwrap]
@@ -170,6 +170,9 @@ texting:
   whatevs: whatever
   whateva: whatever
   smol: small
+  waterbottle: water bottle
+  gluestick: glue stick
+  sellotape: tape
   pik: pick
   pikc: pick
   wats: what is
@@ -297,7 +300,7 @@ clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz,
 
 # hedges       phrases that soften a request without changing it, removed wherever they stand
 #              (whole words only; longest first).
-hedges: [excuse me, when you are ready, when you're ready, whenever you are ready, whenever you're ready, if you are not busy, if you're not busy, krub, krap, for the record, if it isn't a bother, if it isn't any bother, if it is not any bother, if it's not any bother, if it is not a bother, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
+hedges: [excuse me, 'if you could,', 'if you can,', 'if you are able,', "if you're able,", if it is possible for you, if it's possible for you, if you'd be so kind, if you would be so kind, and i mean only if you can, if it's not a bother, if it is not a bother, po, when you are ready, when you're ready, whenever you are ready, whenever you're ready, if you are not busy, if you're not busy, krub, krap, for the record, if it isn't a bother, if it isn't any bother, if it is not any bother, if it's not any bother, if it is not a bother, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
          if you don't mind, if you dont mind, if you would not mind, if that is okay, if that is ok, if that's ok,
          if that's okay, if possible, when you have a moment,
          when you get a chance, when you get a sec, by any chance, i guess, i think, i suppose, i reckon, i believe,

@@ -720,7 +720,7 @@ _PHRASE_STOPS = frozenset(
     "live lives belong belongs rest look looks went being stood lay wants want needs".split()
 )
 _PHRASE_STARTS = frozenset(
-    "the a an my your all every each both some any exactly only just two three four five".split()
+    "the a an my your her his their our all every each both some any exactly only just two three four five".split()
 )
 _HANDS = re.compile(r"^(?:my|your|the) hands?$")
 
@@ -798,10 +798,54 @@ def _cued(before: list[str], after: list[str]) -> bool:
 _NORMALISE = (
     (r"\bbehind of\b", "behind"),
     (r"\binside of\b", "inside"),
-    (r"\s*\((?P<aside>[^)]*)\)", lambda m: m.group(0) if _names_an_object(m.group("aside")) else ""),  # an aside
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (
+        r"[;,.]?\s*(?:the|a|an|my|all the) [a-z -]+? (?:can|should|may|will) (?:stay|remain|be left) (?:where (?:it|"
+        r"they) "
+        r"(?:is|are)|put|there|alone)\b",
+        "",
+    ),
+    (r",?\s*(?:and )?leave (?:the|a|an|my) [a-z]+ where (?:it|they) (?:is|are)\b(?=\s*(?:$|[.!?;]))", ""),
+    (
+        r"\bif (?P<c>[^,;]+), (?:leave it alone|leave it|do nothing|skip it|never mind)[;,] (?:if not|otherwise|"
+        r"else),? ",
+        r"unless \g<c>, ",
+    ),
+    (r"\b((?:the|a|an|my) [a-z ]+?) i mean(?=\s*(?:$|[.!?]))", r"\1"),
+    (
+        r"\b((?:the|a|an|my) [a-z ]+?) (?:i|we) (?:want|need|meant|mean)(?: (?:in|on|inside) (?:there|it|here))?"
+        r"(?=\s*(?:$|[.!?,;]))",
+        r"\1",
+    ),
+    (
+        r"\ball but (?:the )?(?P<adj>[a-z]+) (?P<n>[a-z]+)\b",
+        lambda m: (
+            f"all the {lexicon_plural(lexicon.singular(m.group('n')))} except the {m.group('adj')} "
+            f"{lexicon.singular(m.group('n'))}"
+            if _attribute_types(m.group("adj"))
+            else m.group(0)
+        ),
+    ),
+    (
+        r"\bif the ([a-z]+?)s (empty|full)\b",
+        lambda m: f"if the {m.group(1)} is {m.group(2)}" if _names_an_object(m.group(1)) else m.group(0),
+    ),
+    (r"\bidc(?: which)?\b", ""),
+    (r"\bput back (everything|all|it all|things|all of it)\b", r"put \1 back"),
+    (r"\bto (?:the )?(left|right) side of\b", r"to the \1 of"),
+    (r",\s*and yes,? [^.;!?]*", ""),
+    (r"\s+before (?:it|they|he|she) [a-z]+s?(?: again)?\b[^.;!?]*", ""),
+    (r"\b(?:i'd|i would) rather you (?=put|place|move|hand|give|stack)", ""),
+    (r"(?:,\s*not (?:one|two|three|four|five|six|\d+))+\s*(?=$|[.!?])", ""),
+    (r"\bif (?:something|anything) is (?:already )?(?:on|in|inside) (the [a-z]+)\b", r"if \1 is not empty"),
+    (r",\s*(?:because|since|cause|cuz|coz) [^.;!?]*(?=$|[.!?])", ""),
+    (
+        r"\bput (?:the )?(?P<n>[a-z]+s) (?P<dest>(?:in|into|on|onto) the [a-z]+),? all of them (?P<x>(?:except|"
+        r"but) [^.;!?]+)",
+        r"put all the \g<n> \g<x> \g<dest>",
+    ),
     (
         r"(?P<head>(?:(?:put|place|move|set|drop) )?(?:the |a |my )?(?P<n>[a-z]+) (?:in|into|on|onto|inside) "
         r"(?:the |a |my )?[a-z]+),? if there (?:is|are) (?:any|some)(?: of them)?\b",
@@ -843,7 +887,8 @@ _NORMALISE = (
     (r"\s*\.\.\.\s*(?=(?:the|a|an)\b)", ", i mean, "),
     (r",\s*well,\s*not\b", ", but not"),
     (
-        r",?\s*(?:leave|forget|skip|never mind) (?:the|a|an|my) [a-z]+,\s*(?=(?:put|place|move|set|hand|give|grab)\b)",
+        r",?\s*(?:leave|forget|skip|never mind) (?:the|a|an|my) [a-z]+,\s*(?:just )?(?=(?:put|place|move|set|hand|"
+        r"give|grab)\b)",
         ", ",
     ),
     (r",\s*which (?!is\b|are\b|was\b)[a-z ]+?,\s*", " "),
@@ -926,7 +971,7 @@ _NORMALISE = (
     ),
     (
         r"\s+where (?:the|a|my|our|your|he|she|they|you|i|it|nobody|no one|someone|[a-z]+) [a-z ]*?"
-        r"(?:can't|cannot|can not|won't|will not|can|could|will|would|might)\b[^.;!?]*",
+        r"(?:can't|cannot|can not|won't|will not|can|could|will|would|might)\b[^.;!?,]*",
         "",
     ),
     (
@@ -1021,7 +1066,7 @@ _NORMALISE = (
     (r",\s*(?:no|right|ok|okay|yes|yeah|eh|huh|yes or no)\s*(?=\?)", ""),  # a tag question: "..., no?"
     (r",\s*or no,", ", no,"),
     (r",\s*well,\s*(?=(?:all|every|only|just)\b)", ", i mean, "),
-    (r"\s*[.,;]?\s*\bgo\s*[.!]*\s*$", ""),  # "... . go."
+    (r"(?<=[.!?])\s*go\s*[.!]*\s*$", ""),  # "... . go."
     # a place a thing has, said on the way to it: "goes where it belongs: on the plate"
     (
         r"\b(?:where (?:it|they) belongs?|where (?:it|they) should (?:be|go)|"
@@ -1067,7 +1112,7 @@ _NORMALISE = (
     (
         r"\b(?:(?:do not|don't|dont|never) (?:put|place|move) )(?P<obj>(?:the|a|an|my) [a-z ]+?) "
         r"(?:anywhere|down|away)\b,?\s*"
-        r"(?:just |instead |but )?(?P<verb>hand|give|pass|bring) (?:it|them)(?: to me| over)?\b",
+        r"(?:just |instead |but )?(?P<verb>hand|give|pass|bring) (?:me )?(?:it|them)(?: to me| over)?\b",
         r"\g<verb> me \g<obj>",
     ),
     (
@@ -1138,6 +1183,7 @@ _NORMALISE = (
     (r"\bif (the )?([a-z]+) (empty|full)\b", r"if the \2 is \3"),
     (r"\b(?:a|one) (?:single )?(?:stack|pile|tower) of\b", "stack of"),
     (r"\bhide\b", "put"),
+    (r"\bgather(?: up)?\b(?=[^.;!?]*\band (?:then )?(?:put|place|move|drop)\b)", "take"),
     (r"\bgather\b", "put"),
     (r"\bstand (it|them|the [a-z]+) (?:back )?(?:up )?(?=next|beside|in|on|behind|near)", r"put \1 "),
     (r",?\s*(?:whichever|i do not care which|i don't care which|either one|any one|either is fine)\s*$", ""),
@@ -1198,6 +1244,13 @@ _NEXT_SENTENCE_REDO = re.compile(
     r"(?P<prev>[^.!?]+)[.!?]+\s+(?:oh,? |hmm,? |um,? )?(?:wait|no|sorry|actually|oops|scratch that)\b[^.!?]*[.!?]+\s+"
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
+_NEXT_SENTENCE_NOT = re.compile(  # "stack the bowls. (oh,) not the bowls, the cups."
+    rf"(?P<prev>[^.!?]+)[.!?]+\s+not (?P<x>{_NP}),\s*(?P<y>{_NP})\s*(?=[.!?]|$)"
+)
+_NEXT_SENTENCE_TYPO = re.compile(  # "put the knife in the basket. sorry, typo, box."
+    r"(?P<prev>[^.!?]+)[.!?]+\s+(?:sorry|oops|typo|my bad)[, ]+(?:typo[, ]+)?(?:i meant |"
+    r"i mean )?(?P<y>[a-z]+)\s*(?=[.!?]|$)"
+)
 _NEXT_SENTENCE_I_MEANT = re.compile(  # "grab the bunny. the elephant, i meant the elephant."
     rf"(?P<prev>[^.!?]+)[.!?]+\s+(?:no,? )?(?P<y>{_NP}),\s*(?:i mean|i meant|sorry)(?: (?P=y))?\s*(?=[.!?]|$)"
 )
@@ -1210,7 +1263,8 @@ _TRAILING_I_MEAN = re.compile(
 )
 _ORDER_CORRECTION = re.compile(
     rf"\s*[,;.!-]+\s*{_MARKS}(?:(?:do|put|move|place) )?(?P<x>(?:the )?[a-z]+)"
-    r"(?: (?:goes|should go|needs to go|comes|has to go|must go))? first(?:,? then (?:the )?[a-z]+)?\s*(?=[.!?]|$)"
+    r"(?: one)?(?: (?:goes|should go|needs to go|comes|has to go|"
+    r"must go))? first(?:,? then (?:the )?[a-z]+)?\s*(?=[.!?]|$)"
 )
 _APPOSED_NOT = re.compile(
     rf"\b(?P<np>(?:the|a|an|my) (?:[a-z]+ ){{0,2}}?(?P<head>[a-z]+)), not {_NP},\s*"
@@ -1238,6 +1292,10 @@ def _corrections_said_apart(text: str) -> str:
     not the basket", "in the bowl instead of the basket")."""
     text = _NEXT_SENTENCE_REDO.sub(lambda m: f"{m.group('prev')}, no, {m.group('next')}", text)
     text = _NEXT_SENTENCE_I_MEANT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
+    text = _NEXT_SENTENCE_NOT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
+    text = _NEXT_SENTENCE_TYPO.sub(
+        lambda m: f"{m.group('prev')}, no, the {m.group('y')}" if _names_an_object(m.group("y")) else m.group(0), text
+    )
     text = _NEXT_SENTENCE_CORRECTION.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     # "hand me the tape, not the glue, the tape", "in the box, eh, not in the box, on the box": what it is
     text = _NOT_THIS_BUT.sub(
@@ -1313,7 +1371,7 @@ _KEEP_OUT_SAID = (
     ),
     # "put the cup on the plate, and make sure nothing sharp is left on the plate"
     re.compile(
-        rf"{_PUT_INTO},? (?:and |but )?make sure (?:that )?(?:there is )?(?:nothing|no) (?P<x>[a-z]+)"
+        rf"{_PUT_INTO},? (?:and |but )?make sure (?:that )?(?:there (?:is|are) )?(?:nothing|no) (?P<x>[a-z]+)"
         r"(?: things?| stuff)? (?:is |are )?(?:left |stays? |remains? )?(?:in|on|inside|on top of) "
         r"(?P<from>it|there|the [a-z]+)(?: with it)?\b"
     ),
@@ -1535,6 +1593,7 @@ def _in_number_order(text: str) -> str:
 
 
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
+_COUNTED = ("one", "two", "three", "four", "five", "six")
 _LIST_HEADER = re.compile(
     r"^(?:(?:(?:two|three|four|five|the|my|some) )?steps|[a-z]+ plan|(?:do |please do )?(?:these|this|"
     r"the following)(?: things| steps)?(?: in (?:this )?order)?|"
@@ -1555,7 +1614,8 @@ def _lettered_numbered(text: str) -> str:
         for m in re.finditer(r"(?:^|(?<=[\s,;]))(\d)\s+(?=[a-z])", text)
         if not re.match(r"(?:blocks?|cups?|bowls?|things?|items?|objects?|of)\b", text[m.end() :])  # "2 blocks"
     ]
-    for marks, sequence in ((letters, "abcdef"), (labels, _ORDINALS), (bare, "123456")):
+    counted = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_COUNTED)})\s*:\s+", text))
+    for marks, sequence in ((letters, "abcdef"), (labels, _ORDINALS), (counted, _COUNTED), (bare, "123456")):
         if len(marks) >= 2 and marks[0].start() == 0 and [m.group(1) for m in marks] == list(sequence[: len(marks)]):
             for n, m in reversed(list(enumerate(marks, 1))):
                 text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
@@ -1579,7 +1639,7 @@ def _bullets_numbered(text: str) -> str:
 
 _PREAMBLE_END = (
     r"(?:^|(?<=[\s,]))(?P<end>as to|to|you (?:could|would|can|might|will|may)|(?:could|would|can|will|might|may) you|"
-    r"but|please|help me(?: to)?)\s*,?\s*(?:please\s+|just\s+|kindly\s+)*"
+    r"but|please|rather you|help me(?: to)?)\s*,?\s*(?:please\s+|just\s+|kindly\s+)*"
 )
 
 
@@ -1598,7 +1658,7 @@ def _without_preamble(body: str) -> str:
     before = body[: m.start()]
     if re.search(r"\s-\s|[;:]", before):
         return body  # a statement of its own before it ("one of these doesn't belong - could you hand it to me")
-    if m.group("end") == "to" and not re.search(r"\byou\b", before):
+    if m.group("end") == "to" and not re.search(r"\byou\b|\bpossible\b|\bable\b", before):
         return body  # "i want to take a picture of it", "i need to stick this label on": a purpose, not a softening
     if re.search(r"\bif\b", before) and re.match(r"(?:find|see|spot|locate|notice)\b", body[m.end() :]):
         return body  # "if you can find a doll, ...": a condition
@@ -1648,11 +1708,16 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
+    text = re.sub(  # an aside in brackets that names nothing ("(in that order)"), not a list mark ("(1)", "(a)")
+        r"\s*\((?![a-f0-9]\))(?P<aside>[^)]*)\)",
+        lambda m: m.group(0) if _names_an_object(m.group("aside")) else "",
+        text,
+    )
     text = _lettered_numbered(_bullets_numbered(text))
     text = re.sub(r"[\"*_~`]", " ", text)
     text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
     text = re.sub(
-        r"(?<![a-z])step (one|two|three|four|five|six)\s*[:.,;)-]\s*",
+        r"(?<![a-z])step (one|two|three|four|five|six)\s*[:.,;)-]?\s*",
         lambda m: f"{('one', 'two', 'three', 'four', 'five', 'six').index(m.group(1)) + 1}. ",
         text,
     )
