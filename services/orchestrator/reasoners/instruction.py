@@ -820,9 +820,13 @@ def _fronted_subject(clause: str) -> list[str]:
     """The noun phrase a clause opens with, when a verb follows it ("the grey cup | has coffee stains ..."): its
     determiner, up to two modifiers and a known noun (possessive "'s" dropped)."""
     words = clause.split()
+    k = load()
+    auxiliaries = {"is", "are", "should", "must", "belongs", "goes", "needs", "has", "was", "were", "can", "will",
+                   "would", "keeps", "sits", "smells", "looks"}  # fmt: skip
+    if words and _is_head(k, words[0]) and len(words) > 1 and words[1] in auxiliaries:
+        return [words[0]]  # "bleach should never sit out in the open"
     if not words or words[0] not in ("the", "my", "our", "your", "this", "that"):
         return []
-    k = load()
     for n in range(2, min(5, len(words))):
         head = words[n - 1].removesuffix("'s")
         if _is_head(k, head) and words[n] not in _NOT_VERBS:
@@ -1718,6 +1722,11 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
     if quantity == "one" and ws and (ws[0].isdigit() or (ws[0] in NUMBERS and ws[0] != "one")):
         quantity = int(ws[0]) if ws[0].isdigit() else NUMBERS[ws[0]]
         ws = ws[1:]
+    determined = {"the", "a", "an", "my", "your", "his", "her", "our", "their", "this", "that", "these", "those",
+                  "some", "any", "one", "each", "either", "which", "whichever"}  # fmt: skip
+    bare = ws and ws[0] not in determined and not odd and not {"among", "of", "from", "between"} & set(ws)
+    if quantity == "one" and bare and singular(ws[-1]) != ws[-1] and _is_head(load(), ws[-1]):
+        quantity = "all"  # a bare plural: "put bananas in the bowl", "stuffed animals in the box"
     leftover: list[str] = []
     noun_words: list[str] = []
     for j, w in enumerate(ws):

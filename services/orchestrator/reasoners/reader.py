@@ -512,7 +512,9 @@ _STATEMENT_FORMS = tuple(
     for p in (
         rf"^(?:what i (?:want|need|would like|'d like)|what i'd like|my wish|my preference|my request|"
         r"all i (?:want|ask)|the plan|the idea),? is "
-        rf"(?:for |to have |to get |that )?{_OBJ} (?:to be |to go |to end up |to sit |end up |ends up |be |is |are )?"
+        rf"(?:for |to have |to get |that )?{_OBJ} (?:to be |to go |to end up |to sit |to stand |to lie |to rest |"
+        rf"to stay |"
+        r"end up |ends up |be |is |are )?"
         rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^i wish {_OBJ} (?:were|was|would be|could be|would go) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^it(?: would|'d| will) be (?:nice|great|good|lovely|better|best|ideal|perfect|cool) (?:if {_OBJ} "
@@ -713,7 +715,7 @@ def _request(sentence: str) -> str:
 _WISH_CUES = frozenset(
     "would 'd like love prefer rather want wish ideally nice great lovely better best safer happier ideal "
     "should must belongs belong goes go end stay sit live rest after needs need happy glad grateful appreciate "
-    "obliged thankful".split()
+    "obliged thankful wants wanted needs".split()
 )
 _PHRASE_STOPS = frozenset(
     "were was would 'd should must could might can will is are be to go goes end ends ending stay stays sit sits "
@@ -801,6 +803,22 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (
+        r"^(?:please,? )?(?P<x>(?:the|a|an|my) [a-z ]+?) (?:put|placed|moved|set) (?P<p>on top of|onto|on|in|into|"
+        r"inside|"
+        r"next to|beside|behind)\b",
+        r"put \g<x> \g<p>",
+    ),
+    (
+        r"(?P<x>(?:the|a|an|my) [a-z]+),? (?P<d>(?:on|in|into|onto) (?:the|a|an|my) [a-z]+),? you put\b",
+        r"put \g<x> \g<d>",
+    ),
+    (
+        r",\s*not (?:in|on|into|onto|inside|near|next to|beside|behind|in front of) (?:the|a|an|my) [a-z]+"
+        r" with (?:the|my) [a-z]+\s*(?=$|[.!?;])",
+        "",
+    ),
+    (r"^[a-z ]{1,25}:\s*(?=\(?1\s*[.):])", ""),  # a list's header: "procedure: (1) ..."
     (
         r"[;,.]?\s*(?:the|a|an|my|all the) [a-z -]+? (?:can|should|may|will) (?:stay|remain|be left) (?:where (?:it|"
         r"they) "
@@ -1476,6 +1494,10 @@ def _ones_named(text: str) -> str:
                 m
                 for m in _ONE.finditer(out)
                 if m.group("adj") not in ("that", "this", "same", "only", "next", "each", "every", "any")
+                and not re.search(  # "the small bowl, no, the large one": the correction's to read
+                    r"\b(?:no|nope|sorry|oops|wait|actually|i mean|i meant|rather|make that|make it)\b[\s,!.-]*$",
+                    out[: m.start()],
+                )
                 and "superlatives" not in _attribute_types(m.group("adj"))  # "of all the bowls, the largest one"
             ),
             None,
@@ -1769,7 +1791,7 @@ def read(instruction: str) -> Reading:
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
         text,
     )
-    text = _other_named(_ones_named(_keep_out_said(_apply_corrections(_corrections_said_apart(text)))))
+    text = _other_named(_keep_out_said(_apply_corrections(_ones_named(_corrections_said_apart(text)))))
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
         "if",
