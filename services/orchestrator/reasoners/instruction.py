@@ -328,7 +328,7 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             steps.append(dataclasses.replace(last, obj=obj))
             continue
         m = re.match(
-            r"^(?:otherwise|else|if not|if there (?:is|are) not|if there is none|if there are none|"
+            r"^(?:(?:then|and) )?(?:otherwise|else|if not|if there (?:is|are) not|if there is none|if there are none|"
             r"if (?:it|they|that) (?:is|are|does|do) not|if (?:it|they) (?:is|are) not "
             r"(?:empty|full|occupied|there))\b,?\s*(?P<rest>.+)$",
             sentence,
@@ -838,12 +838,15 @@ def _named_phrases(clause: str) -> list[str]:
     """The noun phrases "the <words> <known noun>" inside a clause, when it names exactly one object ("oops,
     the red cup fell over": the red cup)."""
     k = load()
-    found = [
-        m.group(0)
-        for m in re.finditer(
-            r"\b(?:the|a|an|my|your|his|her|their|our|that|this)\s+(?:[a-z]+\s+){0,2}?[a-z]+\b", clause
-        )
-    ]
+    words = clause.split()
+    found = []
+    for i, w in enumerate(words):  # each determiner, with the shortest run of up to three words ending on a noun
+        if w in ("the", "a", "an", "my", "your", "his", "her", "their", "our", "that", "this"):
+            for n in range(i + 1, min(i + 4, len(words))):
+                head = re.sub(r"[^a-z]", "", words[n])
+                if _is_head(k, head):
+                    found.append(" ".join([*words[i:n], head]))
+                    break
     named = [p for p in found if _is_head(k, p.split()[-1]) and singular(p.split()[-1]) not in GENERIC]
     if len({singular(p.split()[-1]) for p in named}) > 1:  # "the cat knocked the elephant into the bowl"
         named = [p for p in named if not (k.noun([p.split()[-1]]) and k.kinds[k.noun([p.split()[-1]])].receptacle)]

@@ -256,6 +256,7 @@ _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
     r"rather\b))|(?<=\bwait )no\b|(?<=\bsorry )no\b|(?<=\boh )no\b|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
+    r"just kidding|kidding|jk|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
 )
 _CORRECTION = re.compile(
@@ -553,7 +554,10 @@ _STACK_WISH = tuple(
         r"(?:stack|pile|tower)$",
         rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?(?:be |go |end up )?"
         r"(?:in|into) (?:one|a|a single|one single|the same|one big|a big)(?: [a-z]+)? (?:stack|pile|tower)$",
-        rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?be stacked(?: up)?$",
+        rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?be stacked(?: up)?"
+        r"(?:,? (?:in|into) (?:one|a|a single)(?: [a-z]+)? (?:stack|pile|tower))?$",
+        rf"^(?:i'd|i would|we'd|we would) (?:love|like) (?:a|one) (?:tower|stack|pile) (?:made )?(?:of|from|"
+        rf"out of) {_OBJ}$",
     )
 )
 _MAKE = re.compile(
@@ -656,6 +660,11 @@ _NEGATED = re.compile(
 
 def _request(sentence: str) -> str:
     s = sentence
+    header = re.match(r"^[^:]{3,60}:\s+(?P<rest>.+)$", s)
+    if header:  # "my accountant brain needs order: the blocks must be stacked"
+        asked = _request(header.group("rest"))
+        if asked != header.group("rest") and re.match(lexicon.load().verb_pattern("hold", "place", "stack"), asked):
+            return asked
     stacked = re.match(r"^(?:the |all the |all )?(?P<x>[a-z ]+?) (?:stacked|piled)(?: up)?$", s)
     if stacked and _names_an_object(stacked.group("x")) and not re.search(r"\s", stacked.group("x").strip()):
         return f"stack the {stacked.group('x')}"  # "1. blocks stacked"
@@ -739,7 +748,7 @@ def _general_wish(s: str) -> str | None:
         obj = _object_phrase(stacked.group("head").split())
         return f"stack {_universal(obj[1])}" if obj and _cued(obj[0], obj[2]) else None
     for m in reversed(list(re.finditer(rf"\s(?P<prep>{_PREP})\s+(?P<dest>.+)$", s))):
-        dest = m.group("dest").strip()
+        dest = re.split(r"\s+(?:would|will|is|are|could|should|might)\b", m.group("dest").strip())[0]
         if not (_names_an_object(dest) or _HANDS.match(dest) or re.match(r"(?:it|them|there)\b", dest)):
             continue
         obj = _object_phrase(s[: m.start()].split())
@@ -803,6 +812,26 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (r"\bglue ?stick\b", "glue"),
+    (r"\b(one|two|three|four|five|six) \(\d\)", r"\1"),
+    (
+        r"(?P<x>(?:the|a|an|my|one|two|three|four|five|\d+) [a-z ]+?),? to be (?:placed|put|set|moved|stored) "
+        r"(?P<p>on|in|into|onto|inside|next to|beside|behind)\b",
+        r"put \g<x> \g<p>",
+    ),
+    (r"^(?:hey |ok |okay |hi |dear )?robot(?:-[a-z]+)?[,!:]\s*", ""),
+    (r"^(?:please,? )?(?P<x>(?:the|a|an|my|all the) [a-z ]+?) you (?P<v>stack|put|grab|take)\b", r"\g<v> \g<x>"),
+    (r"\bon (?:the )?(left|right)(?: hand)? side of\b", r"to the \1 of"),
+    (r",\s*(?:definitely|certainly|yes|yeah|really) (?:the|in the|on the) [a-z]+\s*(?=$|[.!?])", ""),
+    (r"\b(hand|pass|give|bring) (it|them|that|those|this) over\b", r"give me \2"),
+    (r",\s*(?:and|but) (if not|otherwise|if it is not|if it isn't)\b", r", \1"),
+    (r"(?<!\bis )(?<!\bare )(?<!\blooks )(?<!\blook )\bright (?:now|away|this minute|this second)\b", ""),
+    (
+        r"\bso (?:that )?(?:it|they)(?:'s| is| are|'re) (?=(?:in front of|behind|next to|beside|on|in|inside|"
+        r"to the left of|to the right of|left of|right of)\b)",
+        "",
+    ),
+    (r"(?P<prev>[^.!?]+)[.!?]+\s+only if (?P<c>[^.!?]+?)(?:,? though)?\s*(?=[.!?]|$)", r"\g<prev> if \g<c>"),
     (
         r"^(?:please,? )?(?P<x>(?:the|a|an|my) [a-z ]+?) (?:put|placed|moved|set) (?P<p>on top of|onto|on|in|into|"
         r"inside|"
@@ -997,7 +1026,7 @@ _NORMALISE = (
         r"(?:some |up )?(?:space|room)\b[^.;!?]*",
         "",
     ),
-    (r",?\s*every (?:single )?one(?: of them)?\s*(?=$|[.!?])", ""),
+    (r",?\s*every (?:single )?one(?: of them)?\s*(?=$|[.!?,])", ""),
     (
         r"\b(?:carefully|gently|slowly|quickly|neatly|nicely|properly|flawlessly|perfectly|safely|quietly|softly|firmly|"
         r"precisely)\b,?",
@@ -1112,7 +1141,7 @@ _NORMALISE = (
     # "the bowl at the back", "the cup that's on the right behind the bottle": the backmost bowl, the right cup
     (
         r"\bthe ([a-z]+) (?:that is |that's |which is )?(?:at|in) the (back|front)\b(?! of)"
-        r"(?=\s*(?:$|[,.;!?]|(?:in|into|on|onto|to|behind|next|beside|near|and|then|please)\b))",
+        r"(?=\s*(?:$|[,.;!?]|(?:in|into|on|onto|to|behind|next|beside|near|and|then|please|so)\b))",
         r"the \2most \1",
     ),
     (
@@ -1737,7 +1766,7 @@ def read(instruction: str) -> Reading:
     )
     text = _lettered_numbered(_bullets_numbered(text))
     text = re.sub(r"[\"*_~`]", " ", text)
-    text = re.sub(r"(?<![a-z])step\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." as a numbered step
+    text = re.sub(r"(?<![a-z])(?:step|item)\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." a numbered step
     text = re.sub(
         r"(?<![a-z])step (one|two|three|four|five|six)\s*[:.,;)-]?\s*",
         lambda m: f"{('one', 'two', 'three', 'four', 'five', 'six').index(m.group(1)) + 1}. ",
