@@ -157,6 +157,7 @@ _IMITATE = re.compile(
     r"(?:i will|let me|i am going to) (?:give you |do |show you )?(?:a )?demo\w*|demonstrat\w*|replay|imitate|"
     r"mimic|copy (?:what|my|the moves)|repeat (?:what|my|the moves)|"
     r"do what i (?:did|do|showed)|same moves|watching me|doing the same|show you what to do|watch and (?:copy|repeat)|"
+    r"do exactly the same|"
     r"do what i am (?:about to|going to) (?:show|do)|"
     r"repeat exactly what|do exactly (?:the same|what i)|(?:copy|repeat|do) (?:exactly )?what i am (?:about to|"
     r"going to)|what i showed|watch me|do the same(?! (?:with|for|to)\b)|"
@@ -308,7 +309,8 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
                 steps.insert(len(steps) - 1, earlier)
                 continue
         m = re.match(r"^(?:then |next |and )?do the same (?:with|for|to) (?P<x>.+)$", sentence) or re.match(
-            r"^(?:then|next|and then|after that|and|also|now)\b,? (?P<x>(?:the|a|an|my|your|all|every|both)\b[a-z ]*)$",
+            r"^(?:then|next|and then|after that|and|also|now)\b,? (?P<x>(?:the|a|an|my|your|all|every|"
+            r"both)\b[a-z_ ]*)$",
             sentence,
         )
         if (
@@ -680,7 +682,7 @@ def _inner_action(ctx: ParseContext, s: str) -> str | None:
 _STATEMENT = re.compile(
     r"^(?:(?:i think|i believe|note that|remember that|by the way|fyi)\s*,?\s*)?(?P<x>.+?)\s+"
     r"(?:is|are|was|were|has been|have been|got|lies|lie|sits|sit|"
-    r"(?:might|may|should|could|must) (?:not |never )?(?:already )?be)\b"
+    r"(?:might|may|should|could|must|needs to|has to|wants to|ought to) (?:not |never )?(?:already )?be)\b"
 )
 
 

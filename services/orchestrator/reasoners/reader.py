@@ -287,6 +287,8 @@ def _correction_kind(right: str, verbs: str) -> str | None:
         return "destination"
     if _SIDE_ONLY.match(right.strip()):
         return "side"
+    if re.fullmatch(r"[a-z]+", right.strip()) and _attribute_types(right.strip()):
+        return "object"  # "the largest bowl, sorry, smallest": the smallest bowl
     if _ALL_OF_THEM.match(right.strip()):
         return "all"
     if re.match(rf"^{_NUMBER_WORDS}\b|^(?:both|all|all the|every) [a-z]+$", right.strip()):
@@ -422,6 +424,8 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
     if not spans:
         return None
     right = re.sub(r"^the ([a-z]+) (?:on|at|to) the (left|right)$", r"the \2 \1", right.strip())
+    if re.fullmatch(r"[a-z]+", right) and _attribute_types(right):
+        right = f"the {right}"
     start, stop = _corrected_span(before, spans, right)
     words = before[start:stop].split()
     if re.search(r"\bones?$", right) and len(words) > 1:  # "the small one": the small basket
@@ -489,7 +493,7 @@ _POLITE = r"(?:(?:please|can you|could you|would you|will you|can u|could u|pls)
 _WISH = re.compile(
     r"^(?:(?:i|we)\s+(?:would|'d)?\s*(?:really\s+)?(?:like|love|prefer|want|need)|i'd (?:like|love|prefer)|"
     r"(?:can|could|may)\s+(?:we|i)\s+(?:have|get)|let'?s\s+have|let us have|how about|what about)\s+"
-    rf"(?P<obj>{_DETERMINER}\b.+?)\s+(?P<prep>{_PREP})\s+(?P<dest>.+)$"
+    rf"(?P<obj>(?:it|them)|{_DETERMINER}\b.+?)\s+(?P<prep>{_PREP})\s+(?P<dest>.+)$"
 )
 _SHOULD_BE = re.compile(
     rf"^(?P<obj>(?:{_DETERMINER}\b|everything\b|something\b|anything\b|[a-z]+s\b|[a-z]+ things\b|my\b|it\b|they\b)"
@@ -728,12 +732,15 @@ _WISH_CUES = frozenset(
 )
 _PHRASE_STOPS = frozenset(
     "were was would 'd should must could might can will is are be to go goes end ends ending stay stays sit sits "
-    "live lives belong belongs rest look looks went being stood lay wants want needs".split()
+    "live lives belong belongs rest look looks went being stood lay wants want needs standing sitting lying".split()
 )
 _PHRASE_STARTS = frozenset(
     "the a an my your her his their our all every each both some any exactly only just two three four five".split()
 )
 _HANDS = re.compile(r"^(?:my|your|the) hands?$")
+
+
+_LOCATIVE = frozenset("live lives belong belongs go goes sit sits stay stays rest rests end ends".split())
 
 
 def _general_wish(s: str) -> str | None:
@@ -747,13 +754,15 @@ def _general_wish(s: str) -> str | None:
     if stacked:
         obj = _object_phrase(stacked.group("head").split())
         return f"stack {_universal(obj[1])}" if obj and _cued(obj[0], obj[2]) else None
-    for m in reversed(list(re.finditer(rf"\s(?P<prep>{_PREP})\s+(?P<dest>.+)$", s))):
+    for m in reversed(list(re.finditer(rf"\s(?P<prep>{_PREP})\s+(?=(?P<dest>.+)$)", s))):
         dest = re.split(r"\s+(?:would|will|is|are|could|should|might)\b", m.group("dest").strip())[0]
         if not (_names_an_object(dest) or _HANDS.match(dest) or re.match(r"(?:it|them|there)\b", dest)):
             continue
         obj = _object_phrase(s[: m.start()].split())
         if obj is None or not _cued(obj[0], obj[2]):
             continue
+        if _LOCATIVE & {w.strip(",;:") for w in obj[0]}:
+            continue  # "they live in | the cup | next to the mouse": the cup is where they live, not what moves
         if _HANDS.match(dest):
             return f"give me {obj[1]}"
         return f"put {_universal(obj[1])} {m.group('prep')} {dest}"
@@ -812,6 +821,50 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (r"\b(the|that|this) ([a-z]+) 1\b", r"\1 \2 one"),
+    (r"(?<=\d\. )(?:first|second|third|fourth|fifth|then|next|finally|last)\s*:\s*", ""),
+    (r"^(?:\d|one|two|three|four|five) steps\s*[.:]\s*", ""),
+    (r"\b(should|must|needs to|has to) be (?:one|a|a single)(?: [a-z]+)? (stack|pile|tower)\b", r"\1 be in one \2"),
+    (
+        r"\blet (?P<x>(?:the|a|an|my) [a-z ]+?) (?:come to rest|rest|sit|stay|go|lie) (?=(?:in|on|into|onto|beside|"
+        r"next|behind)\b)",
+        r"put \g<x> ",
+    ),
+    (
+        r"^(?:i hope this is(?:n't| not) a bother|i don't want to be pushy|i do not want to be pushy|no pressure|"
+        r"i hate to be a bother),? but (?:maybe |perhaps )?",
+        "",
+    ),
+    (
+        r"\bkeep (?P<x>(?:the|a|an|my) [a-z ]+?) (?=(?:in|on|into|onto|inside|beside|next to|behind|in front of|"
+        r"left|right|to the)\b)",
+        r"put \g<x> ",
+    ),
+    (r"\b(left|right) side of\b", r"\1 of"),
+    (
+        r"^(?P<x>(?:the |a |my )?[a-z]+),\s*(?P<p>(?:to the )?(?:left|right) of|in front of|behind|next to|beside|"
+        r"in|into|on|onto|"
+        r"inside) (?=(?:the|a|an|my)\b)",
+        r"put \g<x> \g<p> ",
+    ),
+    (r",\s*(?:the|a|an|my) [a-z]+ too\s*(?=$|[.!?])", ""),
+    (
+        r",?\s*(?:\b[a-z]{3,}ly\b,?\s*(?:and\s+)?)+(?=\s*(?:$|[.!?]))",
+        lambda m: m.group(0) if re.search(r"\b(?:only|early|family|jelly|belly|holy)\b", m.group(0)) else "",
+    ),
+    (r",?\s*but (?:the|a|an|my) [a-z]+ (?:stays?|remains?) (?:out|where (?:it|they) (?:is|are)|put)\b[^.;!?]*", ""),
+    (r",\s*which (?:i|we) (?:still )?(?:need|want|use)\b[^.;!?]*", ""),
+    (
+        r"\b(?:something|anything|stuff)(?: is|'s) (?:already )?(?:sitting |lying |placed )(?:in|inside|on) (it|"
+        r"the [a-z]+)\b",
+        r"\1 is not empty",
+    ),
+    (
+        r"^only if (?P<c>[^,]+?),? should (?P<x>(?:the|a|an|my) [a-z ]+?) go (?P<rest>.+)$",
+        r"if \g<c>, put \g<x> \g<rest>",
+    ),
+    (r"\b(?:find|locate|spot) and (?=grab|get|take|pick|fetch|bring|hand|give)", ""),
+    (r"\bdo (?:it|that|this) (?:exactly )?(?:the same way|like me|like i do|like i did)\b", "do exactly the same"),
     (r"\bglue ?stick\b", "glue"),
     (r"\b(one|two|three|four|five|six) \(\d\)", r"\1"),
     (
@@ -821,7 +874,7 @@ _NORMALISE = (
     ),
     (r"^(?:hey |ok |okay |hi |dear )?robot(?:-[a-z]+)?[,!:]\s*", ""),
     (r"^(?:please,? )?(?P<x>(?:the|a|an|my|all the) [a-z ]+?) you (?P<v>stack|put|grab|take)\b", r"\g<v> \g<x>"),
-    (r"\bon (?:the )?(left|right)(?: hand)? side of\b", r"to the \1 of"),
+    (r"\bon (?:the )?(left|right)(?: hand)?(?: side)? of\b", r"to the \1 of"),
     (r",\s*(?:definitely|certainly|yes|yeah|really) (?:the|in the|on the) [a-z]+\s*(?=$|[.!?])", ""),
     (r"\b(hand|pass|give|bring) (it|them|that|those|this) over\b", r"give me \2"),
     (r",\s*(?:and|but) (if not|otherwise|if it is not|if it isn't)\b", r", \1"),
@@ -1292,7 +1345,8 @@ _NEXT_SENTENCE_REDO = re.compile(
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
 _NEXT_SENTENCE_NOT = re.compile(  # "stack the bowls. (oh,) not the bowls, the cups."
-    rf"(?P<prev>[^.!?]+)[.!?]+\s+not (?P<x>{_NP}),\s*(?P<y>{_NP})\s*(?=[.!?]|$)"
+    rf"(?P<prev>[^.!?]+)[.!?]+\s+not (?P<x>{_NP}),\s*(?P<y>{_NP}(?: (?:next to|beside|near|behind|in front of) {_NP})?)"
+    r"\s*(?=[.!?]|$)"
 )
 _NEXT_SENTENCE_TYPO = re.compile(  # "put the knife in the basket. sorry, typo, box."
     r"(?P<prev>[^.!?]+)[.!?]+\s+(?:sorry|oops|typo|my bad)[, ]+(?:typo[, ]+)?(?:i meant |"
@@ -1427,6 +1481,11 @@ _KEEP_OUT_SAID = (
         rf"{_PUT_INTO}\s*[;,.]?\s*if (?P<x>{_NP}) is (?:in|on|inside) (?P<from>there|it|the [a-z]+),? {_TAKE_OUT} "
         r"(?:it|them) (?:out|off)(?: first)?\b"
     ),
+    # "put the banana in the bowl, and if there's anything toxic in it, take that out first"
+    re.compile(
+        rf"{_PUT_INTO},? (?:and |but )?if there(?:'s| is) (?:anything|something) (?P<x>[a-z]+) (?:in|on|inside) "
+        rf"(?P<from>it|there|the [a-z]+),? {_TAKE_OUT} (?:it|that|them) (?:out|off)(?: first)?\b"
+    ),
     # "put the doll in the cup; if the cup is not empty, take it out first"
     re.compile(
         rf"{_PUT_INTO}\s*[;,.]?\s*if (?P<from>it|the [a-z]+) is not empty,? {_TAKE_OUT} (?:it|them|that|whatever is "
@@ -1456,7 +1515,7 @@ def _keep_out_said(text: str) -> str:
     return text
 
 
-_ONE = re.compile(r"\bthe (?P<adj>[a-z]+) (?P<ones>ones?)\b(?! of)")
+_ONE = re.compile(r"\b(?P<det>the|a|an) (?P<adj>[a-z]+) (?P<ones>ones?)\b(?! of)")
 _PLACING_PREP = frozenset("in into inside on onto under underneath to".split())  # "next to the green one": a peer
 _NP_WORDS = frozenset("the a an my your two both all every each some any".split())
 
@@ -1524,7 +1583,9 @@ def _ones_named(text: str) -> str:
                 for m in _ONE.finditer(out)
                 if m.group("adj") not in ("that", "this", "same", "only", "next", "each", "every", "any")
                 and not re.search(  # "the small bowl, no, the large one": the correction's to read
-                    r"\b(?:no|nope|sorry|oops|wait|actually|i mean|i meant|rather|make that|make it)\b[\s,!.-]*$",
+                    r"\b(?:no|nope|sorry|oops|wait|actually|i mean|i meant|rather|make that|make it|correction|"
+                    r"scratch that|"
+                    r"my bad|my mistake)\b[\s,!.;:-]*$",
                     out[: m.start()],
                 )
                 and "superlatives" not in _attribute_types(m.group("adj"))  # "of all the bowls, the largest one"
@@ -1571,7 +1632,8 @@ def _ones_named(text: str) -> str:
                 else:
                     phrase = f"the {noun} except the {said} {noun}"
         else:
-            phrase = f"the {adj} {lexicon_plural(noun) if m.group('ones') == 'ones' else noun}"
+            det = "a" if m.group("det") in ("a", "an") else "the"
+            phrase = f"{det} {adj} {lexicon_plural(noun) if m.group('ones') == 'ones' else noun}"
             last_one = (noun, adj)
         out = out[: m.start()] + phrase + out[m.end() :]
     return out
@@ -1814,7 +1876,8 @@ def read(instruction: str) -> Reading:
     # "Put all the toys in the box. Actually, not the doll.": an exclusion said after the placement
     text = re.sub(
         r"\b(?P<verb>put|place|move|set|drop) (?P<obj>(?:all|every|everything|each)\b[^.;!?]*?) "
-        r"(?P<dest>(?:in|into|inside|on|onto|on top of) [^.;!?]+?)\s*[.;!]\s*(?:(?:actually|oh|wait|but|um+|hmm+|sorry)"
+        r"(?P<dest>(?:in|into|inside|on|onto|on top of) [^.;!?]+?)\s*[.;!]\s*(?:(?:actually|oh|wait|but|um+|hmm+|"
+        r"sorry|well)"
         r",?\s*)*(?:not|except(?: for)?|but not|apart from) (?P<x>(?:the|a|an|my|any)\b[a-z ]+?)"
         r"(?:,? (?:though|please|thanks|of course))?\s*(?=[.!]|$)",
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
