@@ -791,6 +791,13 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
     if m:  # "I need the detergent. Could you hand it over?"
         texts.append(m.group("x"))
     texts.append(clause)  # a noun phrase alone
+    for m in re.finditer(
+        r"\b(?P<x>(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+) (?:needs to|should|must|has to|goes|belongs|wants to)\b",
+        clause,
+    ):  # the subject of a clause inside: "... and for the shot the bunny needs to be left of the elephant"
+        if _is_head(load(), m.group("x").split()[-1]):
+            texts.append(m.group("x"))
+            break
     words = clause.split()
     # else the noun phrase the clause ends with: "the toddler keeps grabbing dangerous things"
     ending = [" ".join(words[i:]) for i in range(1, len(words)) if words[i - 1] not in ("the", "a", "an")]
@@ -945,7 +952,12 @@ def _actions(ctx: ParseContext, text: str, context: Selector | None) -> Step:
         re.sub(
             r"^((?:the|a|an) [a-z ]+?) (?:too|as well)$",
             r"put \1 there too",  # "put the knife in the box and the scissors too"
-            re.sub(r"^((?:the|a|an) [a-z ]+?) (?:goes |go )?(in|into|inside|on|onto) ", r"put \1 \2 ", p),
+            re.sub(
+                r"^((?:the|a|an) [a-z ]+?) (?:goes |go )?(in|into|inside|on|onto|beside|next to|near|behind_of|"
+                r"in_front_of|left_of|right_of) ",
+                r"put \1 \2 ",
+                p,
+            ),
         )
         if (i or ctx.last_place is not None) and not re.match(rf"^{_VERB}", p)
         else p

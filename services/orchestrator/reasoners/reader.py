@@ -720,7 +720,19 @@ def _request(sentence: str) -> str:
             r"(?:something|anything|a thing|an item|a tool|an object)\b", obj
         ):
             return f"give me {obj}"
-    return _general_wish(s) or s
+    wished = _general_wish(s)
+    if wished:
+        return wished
+    lead = re.match(r"^(?P<said>[^,]{3,60}),\s*(?P<rest>.+)$", s)
+    if (
+        lead
+        and not _names_an_object(lead.group("said"))
+        and not re.search(r"\b(?:if|unless|when|not)\b", lead.group("said"))
+    ):
+        asked = _request(lead.group("rest"))  # "okay, warm-up's done, i want the blocks in one tidy stack"
+        if asked != lead.group("rest") and re.match(lexicon.load().verb_pattern("hold", "place", "stack"), asked):
+            return asked
+    return s
 
 
 # A wish or statement of where something should be, said in any frame: a cue word (a wish, a modal,
@@ -1345,7 +1357,8 @@ _NEXT_SENTENCE_REDO = re.compile(
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
 _NEXT_SENTENCE_NOT = re.compile(  # "stack the bowls. (oh,) not the bowls, the cups."
-    rf"(?P<prev>[^.!?]+)[.!?]+\s+not (?P<x>{_NP}),\s*(?P<y>{_NP}(?: (?:next to|beside|near|behind|in front of) {_NP})?)"
+    rf"(?P<prev>[^.!?]+)[.!?]+\s+(?:{_MARKS})?not (?P<x>{_NP}),\s*(?P<y>{_NP}(?: (?:next to|beside|near|behind|"
+    rf"in front of) {_NP})?)"
     r"\s*(?=[.!?]|$)"
 )
 _NEXT_SENTENCE_TYPO = re.compile(  # "put the knife in the basket. sorry, typo, box."
@@ -1747,6 +1760,9 @@ def _bullets_numbered(text: str) -> str:
         items = re.split(r"\s[-*\u2022]\s", bullet.sub("", text.strip()))
     else:
         return text
+    items = [
+        re.sub(r"^(?:first|second|third|fourth|fifth|then|next|finally|last)\s*[:,]\s*", "", i.strip()) for i in items
+    ]
     return " ".join(f"{n}. {item.strip().rstrip('.;,')}" for n, item in enumerate(items, 1))
 
 
