@@ -20,7 +20,17 @@ then phrase by phrase:
    kind before the correction mark: a destination, a count, an object, a verb or a whole clause;
 5. statements and wishes become requests ("the banana belongs on the plate", "the knife should be
    in the box", "make the cup go on the plate", "I'd love the mug on the plate", "let's put ...");
-   a recovery "put it back in/on Y" names its destination (only "put everything back" is a restore).
+   a recovery "put it back in/on Y" names its destination (only "put everything back" is a restore);
+6. what a sentence says around its request is set apart: a reason before "so" (kept for what "it"
+   names), a softening in any words before the verb ("might I trouble you to ..."), asides after a
+   destination ("where the baby can't get at it", "they're my good ones", brackets naming nothing);
+7. references are resolved in the text: "there" is the last place named, "the red one" / "the other
+   one" the kind they stand for (same role, named as several, then latest), a clearing said as a
+   keep-out ("take the knife out of the box first": keep the knife out of it).
+
+Every rule here is a pattern of English, not of a battery's sentence: each was added for a class of
+failures seen on blind batteries (``tests/paraphrases/RESULTS.md``), and checked against all earlier
+batteries, the probes and the held-out task files, whose goals it must not change.
 
 What it cannot place it leaves alone: the clause grammar (:mod:`.instruction`) decides, and skips
 words a noun phrase does not need.
