@@ -552,8 +552,16 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
         ctx.purpose = _PURPOSE.match(m.group("context")).group("purpose")
     s = _with_purpose(ctx, s)
     # "the doll is under the box; fetch it": a statement, then the action
-    m = re.match(rf"^(?P<said>[^;]+); (?P<rest>{_VERB}.+)$", s)
-    if m and not re.match(r"^(?:if|unless|when|once)\b", m.group("said")):
+    m = re.match(rf"^(?P<said>[^;]+); (?P<rest>{_VERB}.+)$", s) or re.match(
+        r"^(?P<said>[^;]+); (?P<rest>(?:if|unless)\b.+)$", s
+    )
+    if (
+        m
+        and not re.match(r"^(?:if|unless|when|once)\b", m.group("said"))
+        and not (
+            m.group("rest").startswith(("if", "unless")) and re.search(rf"^{_VERB}|\b(?:if|unless)\b", m.group("said"))
+        )
+    ):
         _note_subject(ctx, m.group("said"))
         s = m.group("rest")
     # "unless C, A" / "A unless C[, in which case B]": A when C does not hold

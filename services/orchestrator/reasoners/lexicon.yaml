@@ -170,6 +170,11 @@ texting:
   whatevs: whatever
   whateva: whatever
   smol: small
+  bsides: beside
+  blk: black
+  orng: orange
+  gry: grey
+  brwn: brown
   hav: have
   xcept: except
   exept: except
@@ -293,7 +298,7 @@ known_words: [jug, pan, pot, kettle, spoon, fork, chopsticks, ladle, spatula, wh
 #              ("the plate again", "the basket too"): skipped, with a note in the trace.
 # clause_openers words that start a clause after a noun phrase ("the basket where it belongs",
 #              "the box so nobody trips"): the phrase ends before them.
-skippable: [bro, bruh, fam, ja, yah, again, too, also, now, please, carefully, gently, tonight, tomorrow, later, meanwhile, thanks, there, here, back, away, already, anymore, today, right, quickly,
+skippable: [sometime, someday, bro, bruh, fam, ja, yah, again, too, also, now, please, carefully, gently, tonight, tomorrow, later, meanwhile, thanks, there, here, back, away, already, anymore, today, right, quickly,
             carefully, gently, slowly, soon, asap, properly, nicely, neatly, safely, instead, then, first, later, ok,
             okay, pronto, real, quick, thx, thank, cheers, anywhere, somewhere, over, together, all, both, yet,
             again, mate, buddy, robot, bot, dude, sir, kindly, hey, hi, lol, haha, pal]

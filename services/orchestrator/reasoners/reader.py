@@ -266,7 +266,7 @@ _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
     r"rather\b))|(?<=\bwait )no\b|(?<=\bsorry )no\b|(?<=\boh )no\b|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
-    r"just kidding|kidding|jk|"
+    r"just kidding|kidding|jk|never mind|nvm|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
 )
 _CORRECTION = re.compile(
@@ -679,7 +679,9 @@ def _request(sentence: str) -> str:
         asked = _request(header.group("rest"))
         if asked != header.group("rest") and re.match(lexicon.load().verb_pattern("hold", "place", "stack"), asked):
             return asked
-    stacked = re.match(r"^(?:the |all the |all )?(?P<x>[a-z ]+?) (?:stacked|piled)(?: up)?$", s)
+    stacked = re.match(r"^(?:the |all the |all )?(?P<x>[a-z ]+?) (?:stacked|piled)(?: up)?$", s) or re.match(
+        r"^(?:the |all the |all )?(?P<x>[a-z]+) (?:in|into) (?:one|a|a single)(?: [a-z]+)? (?:stack|pile|tower)$", s
+    )
     if stacked and _names_an_object(stacked.group("x")) and not re.search(r"\s", stacked.group("x").strip()):
         return f"stack the {stacked.group('x')}"  # "1. blocks stacked"
     negated = [
@@ -843,6 +845,45 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (
+        r"\b(?:you're|you are|your|ur) (?:going to|gonna) (?:want to |wanna )?(?=(?:put|place|move|stack|grab|hand|"
+        r"give)\b)",
+        "",
+    ),
+    (r"\b(give|hand|pass|bring) (it|them) (?:over )?here\b", r"give me \2"),
+    (
+        r"^(?P<x>(?:the )?[a-z]+)\s*:\s*(?P<y>(?:the )?[a-z]+)$",
+        lambda m: (
+            f"put the {m.group('x').removeprefix('the ')} to the {m.group('y').removeprefix('the ')}"
+            if _names_an_object(m.group("x")) and _names_an_object(m.group("y"))
+            else m.group(0)
+        ),
+    ),
+    (
+        r"\b(?:get|keep|move) (?P<x>(?:the|a|an|my) [a-z ]+?) away from [a-z ]+? by (?:putting|placing) (?:it|them) "
+        r"(?P<d>(?:in|into|on|onto|inside) [a-z ]+)",
+        r"put \g<x> \g<d>",
+    ),
+    (r"\band (put|place|set) (?=(?:on|in|into|onto|inside|next to|beside|behind)\b)", r"and \1 it "),
+    (
+        r"\b(?P<x>it|them|(?:the|a|an|my) [a-z ]+?) should (?:come|go|be brought|be given|be handed) to me\b",
+        r"give me \g<x>",
+    ),
+    (r"\b(?:over )?here with me\b|\bwith me over here\b", "in my hand"),
+    (r"\b(?:i'd|i would) appreciate (?:it if )?you (?=(?:put|place|move|stack|hand|give|grab)\b)", ""),
+    (r"[;,]?\s*(?:please )?see to it\b", ""),
+    (r"\binstead(?=,)", ""),
+    (r",?\s*and let (?:her|him|them|me|us) [^.;!?]*", ""),
+    (r"\b(?:that|which) (?:has|have) (?:the )?(most|fewest|least)\b", r"with the \1"),
+    (
+        r"\b(?P<det>all the|the|every|all) (?P<n>[a-z]+) that (?:are not|aren't|is not|isn't) (?:a |"
+        r"an )?(?P<x>[a-z]+)\b",
+        lambda m: (
+            f"{m.group('det')} {m.group('n')} except the {m.group('x')}"
+            if _names_an_object(m.group("x")) and m.group("x") not in _attribute_words()
+            else m.group(0)
+        ),
+    ),
     (r"\b(the|that|this) ([a-z]+) 1\b", r"\1 \2 one"),
     (r"(?<=\d\. )(?:first|second|third|fourth|fifth|then|next|finally|last)\s*:\s*", ""),
     (r"^(?:\d|one|two|three|four|five) steps\s*[.:]\s*", ""),
@@ -990,7 +1031,7 @@ _NORMALISE = (
         "",
     ),
     (r",?\s*or (?:whatever|something|wtv|so)\s*(?=$|[.!?])", ""),
-    (r"\b(?:obvs|idk|tbh|ngl|lol|lmao|omg|ugh+|argh+|meh)\b,?", ""),
+    (r"\b(?:obvs|idk|tbh|ngl|lol|lmao|omg|ugh+|argh+|meh|fr)\b,?", ""),
     (r"\b(?:that|the|this) 1\b", "that one"),
     (r"\byour (?:going to|gonna|gon na) (?=put|place|move|stack|grab|hand|give)", ""),
     (r"\blift ((?:the|a|an|my) (?:[a-z]+ )?[a-z]+) (into|onto|on to|in|on) (?=(?:the|a|an|my)\b)", r"put \1 \2 "),
@@ -1109,7 +1150,8 @@ _NORMALISE = (
     ),
     (r",\s*which (?:is|are|was) [^,.;!?]+,\s*", " "),
     (
-        r"\b(everything|anything|all the things|things|something) (?:that|which)(?: is|'s| are) ([a-z]+) or ([a-z]+)\b",
+        r"\b(everything|anything|all the things|things|something) (?:that|which)(?: is|'s| are) (?:a |an )?([a-z]+) or "
+        r"(?:a |an )?([a-z]+)\b",
         r"\1 \2 or \3",
     ),
     (
@@ -1367,7 +1409,7 @@ _NEXT_SENTENCE_REDO = re.compile(
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
 _NEXT_SENTENCE_NOT = re.compile(  # "stack the bowls. (oh,) not the bowls, the cups."
-    rf"(?P<prev>[^.!?]+)[.!?]+\s+(?:{_MARKS})?not (?P<x>{_NP}),\s*(?P<y>{_NP}(?: (?:next to|beside|near|behind|"
+    rf"(?P<prev>[^.!?]+)[.!?]+\s+(?:{_MARKS})?not (?P<x>{_NP}|[a-z]+),\s*(?P<y>{_NP}(?: (?:next to|beside|near|behind|"
     rf"in front of) {_NP})?)"
     r"\s*(?=[.!?]|$)"
 )
@@ -1490,7 +1532,7 @@ _KEEP_OUT_SAID = (
     # "put the scissors in the box, but take the knife out of the box first", "..., and clear any food out of it first"
     re.compile(
         rf"{_PUT_INTO},? (?:but |and )?(?:first )?{_TAKE_OUT} (?P<x>[a-z ]+?) (?:out|{_OUT_OF}) "
-        r"(?P<from>it|there|the [a-z]+)"
+        r"(?P<from>it|there|the [a-z]+|that [a-z]+)"
         r"(?: first| beforehand| before that)?\b"
     ),
     # "put the cup on the plate, and make sure nothing sharp is left on the plate"
@@ -1507,7 +1549,8 @@ _KEEP_OUT_SAID = (
     # "put the banana in the bowl, and if there's anything toxic in it, take that out first"
     re.compile(
         rf"{_PUT_INTO},? (?:and |but )?if there(?:'s| is) (?:anything|something) (?P<x>[a-z]+) (?:in|on|inside) "
-        rf"(?P<from>it|there|the [a-z]+),? {_TAKE_OUT} (?:it|that|them) (?:out|off)(?: first)?\b"
+        rf"(?P<from>it|there|the [a-z]+),? {_TAKE_OUT} (?:it|that|them) (?:out|off)(?: of (?:it|there|the [a-z]+))?"
+        r"(?: first)?\b"
     ),
     # "put the doll in the cup; if the cup is not empty, take it out first"
     re.compile(
@@ -1523,7 +1566,10 @@ def _keep_out_said(text: str) -> str:
     a keep-out the grammar reads ("put X in Y, keep Z out of it")."""
     for pattern in _KEEP_OUT_SAID:
         m = pattern.search(text)
-        if m is None or m.group("from") not in ("it", "there", m.group("y")) and m.group("y") not in ("it", "there"):
+        if m is None:
+            continue
+        said_from = re.sub(r"^that ", "the ", m.group("from"))
+        if said_from not in ("it", "there", m.group("y")) and m.group("y") not in ("it", "there"):
             continue
         x = m.group("x").strip()
         if not x:
@@ -1690,7 +1736,7 @@ def _reason_then_request(body: str) -> str:
     if m is None:
         return body
     if re.match(r"(?:if|unless|when|once)\b", m.group("request")):
-        return f"{m.group('reason')}. {m.group('request')}"  # a condition of its own: a sentence of its own
+        return f"{m.group('reason')}; {m.group('request')}"  # the reason, then a condition of its own
     request = _requests(_without_preamble(m.group("request")))
     if not re.match(rf"(?:{verbs}|give|hand|pass)\b", request) or re.search(r"\bones?\b|\bfor (?:that|it)\b", request):
         return body  # "the smallest one", "something for that" need the reason's words: the grammar's to read
@@ -1729,6 +1775,7 @@ def _in_number_order(text: str) -> str:
 
 
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
+_ROMAN = ("i", "ii", "iii", "iv", "v", "vi")
 _COUNTED = ("one", "two", "three", "four", "five", "six")
 _LIST_HEADER = re.compile(
     r"^(?:(?:(?:two|three|four|five|the|my|some) )?steps|[a-z]+ plan|(?:do |please do )?(?:these|this|"
@@ -1742,16 +1789,23 @@ def _lettered_numbered(text: str) -> str:
     ("first: ...; second: ..."), bare numbers before a step ("1 stack the cups 2 hand me the knife"); a list's
     header ("steps:", "do these in order:") is dropped. A list counts only from its first word, in order."""
     text = _LIST_HEADER.sub("", text.strip())
-    text = re.sub(r"^[^:.!?]{0,80}:\s*(?=1\s+[a-z])", "", text)  # "ok steps bc my brain is fried: 1 mouse in ..."
+    text = re.sub(r"^[^:.!?]{0,80}:\s*(?=1\s*[.)]?\s+[a-z])", "", text)  # "ok steps bc my brain is fried: 1 mouse ..."
     letters = list(re.finditer(r"(?:^|(?<=[\s,;:]))\(?([a-f])\)\s+", text))
-    labels = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_ORDINALS)})\s*[:,]\s+", text))
+    labels = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_ORDINALS)})(?: thing| step)?\s*[:,]\s+", text))
     bare = [
         m
         for m in re.finditer(r"(?:^|(?<=[\s,;]))(\d)\s+(?=[a-z])", text)
         if not re.match(r"(?:blocks?|cups?|bowls?|things?|items?|objects?|of)\b", text[m.end() :])  # "2 blocks"
     ]
     counted = list(re.finditer(rf"(?:^|(?<=[\s,;.]))({'|'.join(_COUNTED)})\s*:\s+", text))
-    for marks, sequence in ((letters, "abcdef"), (labels, _ORDINALS), (counted, _COUNTED), (bare, "123456")):
+    roman = list(re.finditer(r"(?:^|(?<=[\s,;]))(i{1,3}|iv|vi?)[.)]\s+", text))
+    for marks, sequence in (
+        (letters, "abcdef"),
+        (labels, _ORDINALS),
+        (counted, _COUNTED),
+        (roman, _ROMAN),
+        (bare, "123456"),
+    ):
         if len(marks) >= 2 and marks[0].start() == 0 and [m.group(1) for m in marks] == list(sequence[: len(marks)]):
             for n, m in reversed(list(enumerate(marks, 1))):
                 text = f"{text[: m.start()]}{n}. {text[m.end() :]}"
