@@ -858,7 +858,7 @@ def _named_phrases(clause: str) -> list[str]:
     words = clause.split()
     found = []
     for i, w in enumerate(words):  # each determiner, with the shortest run of up to three words ending on a noun
-        if w in ("the", "a", "an", "my", "your", "his", "her", "their", "our", "that", "this"):
+        if w in ("the", "a", "an", "my", "your", "his", "her", "their", "our", "that", "this", "those", "these"):
             for n in range(i + 1, min(i + 4, len(words))):
                 head = re.sub(r"[^a-z]", "", words[n])
                 if _is_head(k, head):

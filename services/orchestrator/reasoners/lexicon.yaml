@@ -170,6 +170,10 @@ texting:
   whatevs: whatever
   whateva: whatever
   smol: small
+  lrg: large
+  sml: small
+  in2: into
+  on2: onto
   bsides: beside
   blk: black
   orng: orange

@@ -257,7 +257,7 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
 
 # -- phrases ----------------------------------------------------------------------------------------
 
-_NUMBERED = re.compile(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*(?:[.):]|-(?!\d))\s*(?=[a-z(])")
+_NUMBERED = re.compile(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*(?:[.):/]|-(?!\d))\s*(?=[a-z(])")
 _PREP = (
     r"(?:in|into|inside|on|onto|on top of|next to|beside|near|by|behind|in front of|to the left of|to the right of|"
     r"(?:on the )?(?:left|right)(?: side| hand side)? of)"
@@ -293,6 +293,8 @@ _SIDE_ONLY = re.compile(r"^(?:(?:on|to) )?(?:the )?(?P<side>left|right)(?: one| 
 
 
 def _correction_kind(right: str, verbs: str) -> str | None:
+    if re.match(r"^the (?:left|right) of\b", right.strip()):
+        return "destination"  # "to the left of the bottle, er, the right of it"
     if re.match(rf"^(?:{_CORRECTED_PREP}|(?:on|to) the (?:left|right))\b", right):
         return "destination"
     if _SIDE_ONLY.match(right.strip()):
@@ -335,7 +337,9 @@ def _apply_corrections(text: str) -> str:
             said = re.match(rf"^(?P<reason>[^,;.!?]+),\s*(?P<clause>{verbs}\b[^.;!?]*)(?P<after>.*)$", rest)
             if said and (kind is None or re.search(r"\b(?:is|are|was|would|will)\b|'s\b", said.group("reason"))):
                 # "..., wait, no, that's dangerous, put it in the box": a reason, then the clause it corrects to
-                if not re.search(rf"\b{verbs}\b", said.group("reason")):
+                if not re.search(rf"\b{verbs}\b", said.group("reason")) or re.match(
+                    r"(?:do not|don't|dont)\b", said.group("reason")
+                ):
                     right, after, kind = said.group("clause"), said.group("after"), "clause"
                     there = re.search(
                         r"\b(?P<np>(?:the|a|an|my) [a-z]+) (?:is|are|would be|'s) (?:safer|better)",
@@ -398,6 +402,8 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         ref = re.search(r"\b(?P<np>(?:the|a|an|my|your) [a-z ]+)$", replaced)
         if ref and re.search(r"\b(?:it|that one)$", right.strip()):
             right = re.sub(r"\b(?:it|that one)$", ref.group("np"), right.strip())  # "beside the cup, no, inside it"
+        if re.match(r"^the (?:left|right) of\b", right.strip()):
+            right = f"to {right.strip()}"
         return before[: spots[-1].start()] + right
     if kind == "count":
         spots = list(re.finditer(rf"\b{_NUMBER_WORDS}\b(?P<noun> [a-z]+)?", before))
@@ -674,6 +680,13 @@ _NEGATED = re.compile(
 
 def _request(sentence: str) -> str:
     s = sentence
+    said = re.match(
+        r"^(?:he|she|it|they) (?:goes|go|belongs?|should go|needs to go|has to go|must go|lives|sits) "
+        r"(?P<rest>(?:in|into|on|onto|inside|beside|next to|behind|in front of)\b.+)$",
+        s,
+    )
+    if said:  # "no no no, he goes in the basket"
+        return f"put it {said.group('rest')}"
     header = re.match(r"^[^:]{3,60}:\s+(?P<rest>.+)$", s)
     if header:  # "my accountant brain needs order: the blocks must be stacked"
         asked = _request(header.group("rest"))
@@ -810,8 +823,8 @@ def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
             start -= 1
         if start > 0 and words[start - 1] in _PHRASE_STARTS:
             start -= 1
-        elif not any(words[i] in _PHRASE_STARTS for i in range(start, noun)):
-            start = noun
+        elif any(not (_attribute_types(words[i]) or words[i] in _attribute_words()) for i in range(start, noun)):
+            start = noun  # no determiner, and a word before the noun that is no attribute of it
     end = start + 1
     while end < len(words) and words[end] not in _PHRASE_STOPS:
         end += 1
@@ -845,6 +858,34 @@ _NORMALISE = (
     (r"\bwh?at ever\b", "whatever"),
     (r"\b(?:i am|i'm) wanting\b", "i want"),
     (r"\bto the front of\b", "in front of"),
+    (r"\bthe ([a-z]+) (?:on|at|to) the (left|right)(?=,)", r"the \2 \1"),
+    (r"\bto the (?:back|front),\s*(?=(?:behind|in front of)\b)", ""),
+    (
+        r"\bnumber (one|two|three|four|five|six)[,:]\s*",
+        lambda m: f"{('one', 'two', 'three', 'four', 'five', 'six').index(m.group(1)) + 1}. ",
+    ),
+    (
+        r"\b(?:i would|i'd) be (?:so |very |really )?(?:grateful|thankful|happy|glad|obliged)\s+"
+        r"(?=(?:put|place|move|stack|hand|give)\b)",
+        "",
+    ),
+    (r"\s+(?:instead of|rather than|not) (?:on|in|inside) (?:it|them|there)\b", ""),
+    (r"\s+rather than (?:make|making|have|having|let|letting) me\b[^.;!?]*", ""),
+    (r",?\s*and call it a day\b", ""),
+    (r"\bbefore anything else(?: happens| is done)?\b", ""),
+    (r"\b(?:so )?do the same here and ", ""),
+    (r"(?<=, )use (?:the|a) ([a-z]+)(?: instead)?\b", r"put it in the \1"),
+    (
+        r"\bthe same ([a-z]+)\b",
+        lambda m: f"the {m.group(1)}" if _is_container(lexicon.singular(m.group(1))) else m.group(0),
+    ),
+    (r"^(?P<x>(?:the )?[a-z]+) in my hands?\b", r"give me the \g<x>"),
+    (r"^(?P<x>[a-z]+)\.\s+(?:now|please|quick|quickly|asap)\s*[.!]*$", r"give me the \g<x>"),
+    (
+        r"^(?P<x>[a-z]+)\.\s+(?P<p>(?:to the )?(?:left|right) of|in front of|behind|next to|beside|in|into|on|onto) ",
+        r"put the \g<x> \g<p> ",
+    ),
+    (r",\s*the [a-z]+ is (?:scary|dirty|wet|broken|cracked|too [a-z]+)\s*(?=$|[.!?])", ""),
     (
         r"\b(?:you're|you are|your|ur) (?:going to|gonna) (?:want to |wanna )?(?=(?:put|place|move|stack|grab|hand|"
         r"give)\b)",
@@ -876,7 +917,7 @@ _NORMALISE = (
     (r",?\s*and let (?:her|him|them|me|us) [^.;!?]*", ""),
     (r"\b(?:that|which) (?:has|have) (?:the )?(most|fewest|least)\b", r"with the \1"),
     (
-        r"\b(?P<det>all the|the|every|all) (?P<n>[a-z]+) that (?:are not|aren't|is not|isn't) (?:a |"
+        r"\b(?P<det>all the|the|every|all|a|an) (?P<n>[a-z]+) that (?:are not|aren't|is not|isn't) (?:a |"
         r"an )?(?P<x>[a-z]+)\b",
         lambda m: (
             f"{m.group('det')} {m.group('n')} except the {m.group('x')}"
@@ -1083,7 +1124,10 @@ _NORMALISE = (
         ),
     ),
     (r",?\s*before then\b", ""),
-    (r"(?:^|(?<=\. ))(?P<x>(?:the |my )?[a-z]+) to me(?=\s*[.!?]*\s*$)", r"give me \g<x>"),
+    (
+        r"(?:^|(?<=\. )|(?<=first )|(?<=then ))(?P<x>(?:the |my )?[a-z]+) to me(?=\s*[.!?]*\s*(?:$|\.))",
+        r"give me \g<x>",
+    ),
     # a destination said first: "on the plate, the purple eggplant i wish to see", "upon the box the bunny sits"
     (
         r"^(?P<prep>on|onto|in|into|inside|upon|beside|next to|behind|in front of) (?P<dest>(?:the|a|an|"
@@ -1150,7 +1194,8 @@ _NORMALISE = (
     ),
     (r",\s*which (?:is|are|was) [^,.;!?]+,\s*", " "),
     (
-        r"\b(everything|anything|all the things|things|something) (?:that|which)(?: is|'s| are) (?:a |an )?([a-z]+) or "
+        r"\b(everything|anything|all the things|things|something) (?:that|which)(?: is|'s| are) (?:either )?(?:a |"
+        r"an )?([a-z]+) or "
         r"(?:a |an )?([a-z]+)\b",
         r"\1 \2 or \3",
     ),
@@ -1206,7 +1251,7 @@ _NORMALISE = (
     (r",\s*which (?:is|are) (?:mine|yours|his|hers|ours|theirs|my [a-z]+)\b", ""),
     (r",\s*(?:they|it|she|he)(?:'re| are|'s| is| was| were| keeps?| might)\b(?! the\b)[^.;!?,]*(?=$|[.!?;])", ""),
     (
-        r"(?:^|(?<=, )|(?<=so ))(?:for now|for the moment|right now|as a first example|as a first step|"
+        r"(?:^|(?<=, )|(?<=so )|(?<=but ))(?:for now|for the moment|right now|as a first example|as a first step|"
         r"to start(?: with)?|"
         r"to begin(?: with)?|for starters|for a start),?\s+",
         "",
@@ -1230,6 +1275,7 @@ _NORMALISE = (
     (r",\s*(?:no|right|ok|okay|yes|yeah|eh|huh|yes or no)\s*(?=\?)", ""),  # a tag question: "..., no?"
     (r",\s*or no,", ", no,"),
     (r",\s*well,\s*(?=(?:all|every|only|just)\b)", ", i mean, "),
+    (r",\s*well,\s*(?=except\b)", ", "),
     (r"(?<=[.!?])\s*go\s*[.!]*\s*$", ""),  # "... . go."
     # a place a thing has, said on the way to it: "goes where it belongs: on the plate"
     (
@@ -1304,7 +1350,7 @@ _NORMALISE = (
         r"(?:in|inside|on) (?:it|them)\b",
         r"\1 is not empty",
     ),
-    (r"\b(?:something|anything|stuff)(?: is|'s) (?:already )?(?:in|inside) (the [a-z]+)\b", r"\1 is not empty"),
+    (r"\b(?:something|anything|stuff)(?: is|'s) (?:already )?(?:in|inside|on) (the [a-z]+|it)\b", r"\1 is not empty"),
     (r"\bnothing(?: is|'s) (?:in|inside) (it|the [a-z]+)\b", r"\1 is empty"),
     (r"\bits (place|spot|home|proper place|right place|rightful place) is\b", r"it's \1 is"),
     (r",?\s*and (?:keep|keep on|go on) (?:holding|hold) (?:it|them|onto it|on to it)\b", ""),
@@ -1413,6 +1459,11 @@ _NEXT_SENTENCE_NOT = re.compile(  # "stack the bowls. (oh,) not the bowls, the c
     rf"in front of) {_NP})?)"
     r"\s*(?=[.!?]|$)"
 )
+_NEXT_SENTENCE_NOT_THAT = re.compile(  # "knife to the left of the plate. correction: scissors, not knife."
+    r"(?P<prev>[^.!?]+)[.!?]+\s+(?:correction|sorry|oops|"
+    r"wait)[:,]?\s*(?P<y>[a-z]+),? not (?:the )?(?P<x>[a-z]+)\s*(?=[.!?]|$)"
+)
+_SED = re.compile(r"(?P<prev>[^.!?]+)[.!?]*\s+s/(?P<x>[a-z ]+)/(?P<y>[a-z ]+)/?\s*(?=[.!?]|$)")  # "... s/box/basket/"
 _NEXT_SENTENCE_TYPO = re.compile(  # "put the knife in the basket. sorry, typo, box."
     r"(?P<prev>[^.!?]+)[.!?]+\s+(?:sorry|oops|typo|my bad)[, ]+(?:typo[, ]+)?(?:i meant |"
     r"i mean )?(?P<y>[a-z]+)\s*(?=[.!?]|$)"
@@ -1443,7 +1494,7 @@ _DESTINATION_NOT = re.compile(
 
 
 _NOT_THIS_BUT = re.compile(
-    rf",\s*(?:(?:no|sorry|wait|i mean),?\s*)?not (?P<x>(?:{_CORRECTED_PREP} )?{_NP}),\s*"
+    rf",\s*(?:(?:no|sorry|wait|i mean),?\s*)?not (?P<x>(?:{_CORRECTED_PREP} )?{_NP}|[a-z]+),\s*"
     rf"(?P<y>(?:{_CORRECTED_PREP} )?{_NP})"
     r"(?=\s*(?:$|[.!?;,]))"
 )
@@ -1459,6 +1510,15 @@ def _corrections_said_apart(text: str) -> str:
     text = _NEXT_SENTENCE_REDO.sub(lambda m: f"{m.group('prev')}, no, {m.group('next')}", text)
     text = _NEXT_SENTENCE_I_MEANT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     text = _NEXT_SENTENCE_NOT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
+    text = _NEXT_SENTENCE_NOT_THAT.sub(
+        lambda m: f"{m.group('prev')}, no, the {m.group('y')}" if _names_an_object(m.group("y")) else m.group(0), text
+    )
+    text = _SED.sub(
+        lambda m: re.sub(
+            rf"\b{re.escape(m.group('x'))}\b(?!.*\b{re.escape(m.group('x'))}\b)", m.group("y"), m.group("prev")
+        ),
+        text,
+    )
     text = _NEXT_SENTENCE_TYPO.sub(
         lambda m: f"{m.group('prev')}, no, the {m.group('y')}" if _names_an_object(m.group("y")) else m.group(0), text
     )
@@ -1539,6 +1599,11 @@ _KEEP_OUT_SAID = (
     re.compile(
         rf"{_PUT_INTO},? (?:and |but )?make sure (?:that )?(?:there (?:is|are) )?(?:nothing|no) (?P<x>[a-z]+)"
         r"(?: things?| stuff)? (?:is |are )?(?:left |stays? |remains? )?(?:in|on|inside|on top of) "
+        r"(?P<from>it|there|the [a-z]+)(?: with it)?\b"
+    ),
+    # "move the knife into the box and make sure the bleach isn't in there with it"
+    re.compile(
+        rf"{_PUT_INTO},? (?:and |but )?make sure (?P<x>{_NP}) (?:is not|isn't|are not|aren't) (?:in|on|inside) "
         r"(?P<from>it|there|the [a-z]+)(?: with it)?\b"
     ),
     # "put the banana in the bowl; if the knife is in there, take it out first"
@@ -1730,7 +1795,14 @@ def _reason_then_request(body: str) -> str:
     verbs = lexicon.load().verb_pattern("hold", "place", "stack")
     if re.match(rf"(?:{verbs}|give|hand|pass)\b", body):
         return body
-    m = re.match(r"^(?P<reason>.+?),? so (?:that )?(?:please,? |just |now,? )*(?P<request>.+)$", body) or re.match(
+    m = re.match(r"^(?P<reason>.+?),? (?P<so>so|but) (?:that )?(?:please,? |just |now,? )*(?P<request>.+)$", body)
+    if (
+        m
+        and m.group("so") == "but"
+        and not re.match(rf"(?:{verbs}|give|hand|pass)\b", _without_preamble(m.group("request")))
+    ):
+        m = None  # "everything but the mouse goes on the plate": an exception, not a reason
+    m = m or re.match(
         r"^(?P<reason>(?:for|because|since|given|now that|seeing as|to (?!the\b)[a-z]+) [^,]+), (?P<request>.+)$", body
     )
     if m is None:
@@ -1903,7 +1975,12 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
     text = re.sub(  # an aside in brackets that names nothing ("(in that order)"), not a list mark ("(1)", "(a)")
         r"\s*\((?![a-f0-9]\))(?P<aside>[^)]*)\)",
-        lambda m: m.group(0) if _names_an_object(m.group("aside")) else "",
+        lambda m: (
+            m.group(0)
+            if _names_an_object(m.group("aside"))
+            or re.search(r"\b(?:first|before|after|then|if|unless|not|except|step)\b", m.group("aside"))
+            else ""
+        ),
         text,
     )
     text = _lettered_numbered(_bullets_numbered(text))
