@@ -359,7 +359,6 @@ cases:
     goal: "put(doll, on, plate)"
   - text: "Just so you know, the blue block is the one my daughter is saving for her tower, so please leave it alone and put all the other blocks in the box."
     goal: "put(all block except[blue block], in, box)"
-    bug: "first run: silently wrong: goal.obj: 0 exclude, expected 1"
   - text: "I've got a video call in five minutes and I don't want clutter on camera, so put everything except the mouse in the basket."
     goal: "put(all * except[mouse], in, basket)"
   - text: "The bottle is half full and might leak, so rather than putting it in the box, set it beside the box."

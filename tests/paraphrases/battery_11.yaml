@@ -326,7 +326,6 @@ cases:
     goal: "put(all toy, in, box)"
   - text: "I'm making ratatouille tonight and I need the eggplant, so hand it over please."
     goal: "hold(eggplant)"
-    bug: "first run: refused: the offline reasoner did not understand 'i am making ratatouille tonight and i need the eggplant, hand it over' in \"I'm making ratatouille tonight and I need the eggplant, so hand it over please.\": expected an "
   - text: "For the next trial we need a clean setup, so put everything back the way it was at the start."
     goal: "restore"
   - text: "The bleach is right next to the banana, which is gross, so move the bleach into the basket."

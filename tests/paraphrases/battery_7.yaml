@@ -472,7 +472,6 @@ cases:
     goal: 'if(exists(doll in[cup]), put(doll in[cup], on, plate))'
   - text: "If there's a yellow block, stack the yellow blocks; if not, stack the red ones."
     goal: 'if(exists(yellow block), stack(all yellow block), stack(all red block))'
-    bug: "first run: silently wrong: goal.otherwise.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', "
   - text: "Put the tape in the small box, provided the small box is empty."
     goal: 'if(empty(small box), put(tape, in, small box))'
   - text: "If there are no toys in the basket, put the elephant in it, or on the plate if there are."
@@ -494,7 +493,6 @@ cases:
     goal: 'put(banana, in, bowl)'
   - text: "Put everything that's a toy or food in the basket."
     goal: 'put(all toy|food, in, basket)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['block', 'bunny', 'doll', 'elephant'], expected ['banana', 'block', 'bunny', 'doll', 'eggplant', 'elephant']"
   - text: "Put anything sticky in the basket."
     goal: 'put(all sticky, in, basket)'
   - text: "I messed up the whole table, put everything back the way it was before I messed it up."
@@ -538,7 +536,6 @@ cases:
   # ---- extra coverage: keep_out, order words, relations ----
   - text: "Put the banana in the bowl, and if there's anything else in the bowl take it out first."
     goal: 'put(banana, in, bowl, keep_out=*)'
-    bug: "first run: refused: the offline reasoner did not understand 'the bowl take it' in \"Put the banana in the bowl, and if there's anything else in the bowl take it out first.\": no known object, category or description in it "
   - text: "Put the doll in the basket, but clear any sharp things out of the basket."
     goal: 'put(doll, in, basket, keep_out=sharp)'
   - text: "Put the doll in the basket, but first put the bunny there."

@@ -115,7 +115,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'have banana on the plate' in 'if no have banana on the plate, put one there': the word 'have' is not an attribute the reasoner knows"
   - text: "the bottle put behind of the bowl please"
     goal: "put(bottle, behind, bowl)"
-    bug: "first run: refused: the offline reasoner did not understand 'the bottle put behind_of of the bowl' in 'the bottle put behind of the bowl please': expected an action such as 'put the X in the Y', 'pick up the X', 'stack t"
   - text: "put the bunny in bowl what has the same colour like him"
     goal: "put(bunny, in, bowl matches_colour)"
   - text: "put the block different from the others into the cup"

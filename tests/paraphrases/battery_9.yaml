@@ -474,7 +474,6 @@ cases:
     goal: "put(elephant, behind, bunny)"
   - text: "There are some bananas on the plate. Put them in the basket."
     goal: "put(all banana on[plate], in, basket)"
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "Put the scissors in the box and then put the knife in there too."
     goal: "seq(put(scissors, in, box), put(knife, in, box))"
   - text: "Put a toy other than a block in the basket."
