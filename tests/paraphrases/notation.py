@@ -18,6 +18,8 @@ open: they are not compared.
 
 from __future__ import annotations
 
+import bisect
+import collections
 import dataclasses
 import difflib
 import functools
@@ -781,9 +783,36 @@ def near(t: str, s: str) -> bool:
 
 
 def near_repeats(texts: Iterable[str], seen: Iterable[str]) -> list[tuple[str, str]]:
-    """The pairs (one of ``texts``, one of ``seen``), normalised, that are equal or near."""
-    earlier = {norm(s) for s in seen if s}
-    return [(t, s) for t in map(norm, texts) for s in earlier if near(t, s)]
+    """The pairs (one of ``texts``, one of ``seen``), normalised, that are equal or near: the same pairs as
+    ``near`` over every pair, with only the candidates either of its tests can accept compared (a word count
+    within one, for the word test; a length within the character test's bound, 2 min >= 0.92 sum)."""
+    earlier = sorted({norm(s) for s in seen if s}, key=len)
+    lengths = [len(s) for s in earlier]
+    words = {s: (s.split(), frozenset(s.split())) for s in earlier}
+    letters = {s: collections.Counter(s) for s in earlier}
+    by_count: dict[int, list[str]] = {}
+    for s in earlier:
+        by_count.setdefault(len(words[s][0]), []).append(s)
+    pairs = []
+    for t in map(norm, texts):
+        tw = t.split()
+        ts = frozenset(tw)
+        found = set()
+        for k in (len(tw) - 1, len(tw), len(tw) + 1):  # the word test
+            for s in by_count.get(k, ()):
+                sw, ss = words[s]
+                if len(ts ^ ss) <= 2 and words_apart(tw, sw) <= 1:
+                    found.add(s)
+        low = bisect.bisect_left(lengths, 0.92 * len(t) / 1.08)
+        high = bisect.bisect_right(lengths, 1.08 * len(t) / 0.92)
+        tc = letters.get(t) or collections.Counter(t)
+        for s in earlier[low:high]:  # the character test; difflib's quick_ratio (shared letters) bounds its ratio
+            if s in found or 2 * sum((tc & letters[s]).values()) < 0.92 * (len(t) + len(s)):
+                continue
+            if near(t, s):
+                found.add(s)
+        pairs += [(t, s) for s in found]
+    return pairs
 
 
 def task_instructions(root: Path = HERE.parents[1]) -> set[str]:
