@@ -1773,6 +1773,16 @@ def _ones_named(text: str) -> str:
     return out
 
 
+@functools.lru_cache(maxsize=1)
+def _request_start() -> re.Pattern[str]:
+    return re.compile(rf"(?:{lexicon.load().verb_pattern('hold', 'place', 'stack')}|give|hand|pass)\b")
+
+
+def _is_request(text: str) -> bool:
+    """``text`` opens with a verb of a request (the grammar's, or a bare give/hand/pass)."""
+    return _request_start().match(text) is not None
+
+
 def _statements_in_order(body: str) -> str:
     """ "the mouse should be on the plate, and after that the tape should be in the cup": each statement as the
     request it is, in order (only when each part reads as a request of its own)."""
@@ -1782,8 +1792,7 @@ def _statements_in_order(body: str) -> str:
     if len(parts) < 2:
         return body
     asked = [_requests(p) for p in parts]
-    verbs = lexicon.load().verb_pattern("hold", "place", "stack")
-    if asked == parts or not all(re.match(rf"(?:{verbs}|give|hand|pass)\b", a) for a in asked):
+    if asked == parts or not all(_is_request(a) for a in asked):
         return body
     return ", then ".join(asked)
 
@@ -1792,15 +1801,10 @@ def _reason_then_request(body: str) -> str:
     """ "the elephant is my grandson's favourite, so i would like it put in the basket": the reason, a ";", then
     the request it leads to, when what follows "so" is a request (said as one, or as a wish or statement); the
     grammar reads the reason for what "it" names. A sentence that starts with its own verb is left alone."""
-    verbs = lexicon.load().verb_pattern("hold", "place", "stack")
-    if re.match(rf"(?:{verbs}|give|hand|pass)\b", body):
+    if _is_request(body):
         return body
     m = re.match(r"^(?P<reason>.+?),? (?P<so>so|but) (?:that )?(?:please,? |just |now,? )*(?P<request>.+)$", body)
-    if (
-        m
-        and m.group("so") == "but"
-        and not re.match(rf"(?:{verbs}|give|hand|pass)\b", _without_preamble(m.group("request")))
-    ):
+    if m and m.group("so") == "but" and not _is_request(_without_preamble(m.group("request"))):
         m = None  # "everything but the mouse goes on the plate": an exception, not a reason
     m = m or re.match(
         r"^(?P<reason>(?:for|because|since|given|now that|seeing as|to (?!the\b)[a-z]+) [^,]+), (?P<request>.+)$", body
@@ -1810,7 +1814,7 @@ def _reason_then_request(body: str) -> str:
     if re.match(r"(?:if|unless|when|once)\b", m.group("request")):
         return f"{m.group('reason')}; {m.group('request')}"  # the reason, then a condition of its own
     request = _requests(_without_preamble(m.group("request")))
-    if not re.match(rf"(?:{verbs}|give|hand|pass)\b", request) or re.search(r"\bones?\b|\bfor (?:that|it)\b", request):
+    if not _is_request(request) or re.search(r"\bones?\b|\bfor (?:that|it)\b", request):
         return body  # "the smallest one", "something for that" need the reason's words: the grammar's to read
     return f"{m.group('reason')}; {request}"
 
