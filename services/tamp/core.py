@@ -410,7 +410,13 @@ class TampCore:
                 path = np.vstack([q_now, path])
             else:
                 path[0] = q_now
-            times, positions = time_parameterize(path, self.velocity_max, speed_fraction=segment.speed_fraction)
+            times, positions = time_parameterize(
+                path,
+                self.velocity_max,
+                speed_fraction=segment.speed_fraction,
+                acceleration_max=self._limits.joint_acceleration_max_rad_s2,
+                jerk_max=self._limits.joint_jerk_max_rad_s3,
+            )
             reply = self.bridge.call(
                 bridge_spec.EXECUTE_TRAJECTORY,
                 rb.ExecuteTrajectoryRequest(

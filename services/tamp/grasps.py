@@ -66,6 +66,14 @@ TIP_CLEARANCE_M = 0.002  # closed tips stay this far above the table
 CLEARANCE_BAND_ABOVE_M = 0.08  # neighbours up to this far above the TCP crowd the fingers and palm
 FACE_DEPTH_M = 0.005  # points this close to a pad's extreme make up the face it presses on
 ANGLED_TILT_RAD = 0.35
+# Close to the base the elbow folds against its limit (less the bridge's 0.1 rad safety margin):
+# a top-down grasp there is out of reach once the wrist's horizontal distance from the base axis
+# falls below about 0.33 m (measured with the FR3 model, TCP heights 0.02-0.12 m). Grasps whose
+# wrist would sit nearer than NEAR_WRIST_M rank lower; an angled grasp leaning towards the base
+# puts the wrist further out, so it comes first for such objects.
+TCP_TO_WRIST_M = 0.263  # from the TCP back along the approach axis to link7's origin (FR3 + 2F-85)
+NEAR_WRIST_M = 0.36
+FOLD_PENALTY_PER_M = 8.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -102,6 +110,7 @@ def synthesize(target: ObjectModel, others: list[ObjectModel], settings: GraspSe
     top_down = _top_down_grasps(target, neighbours, settings, centre_only=hollow)
     candidates += top_down
     candidates += _angled(sorted(top_down, key=lambda g: -g.score)[:6])
+    candidates = [dataclasses.replace(g, score=g.score - _fold_penalty(g)) for g in candidates]
     candidates.sort(key=lambda g: -g.score)
     return _distinct(candidates, settings.max_candidates)
 
@@ -266,6 +275,12 @@ def _clearance(neighbours: np.ndarray, position: np.ndarray, p: np.ndarray, c: n
     return float(np.min(np.hypot(np.maximum(dp, 0), np.maximum(dc, 0))))
 
 
+def _fold_penalty(grasp: Grasp) -> float:
+    """Score lost by a grasp whose wrist would sit within NEAR_WRIST_M of the base axis (elbow folded)."""
+    wrist = grasp.position - TCP_TO_WRIST_M * grasp.approach
+    return FOLD_PENALTY_PER_M * max(0.0, NEAR_WRIST_M - float(np.hypot(wrist[0], wrist[1])))
+
+
 def _reach_penalty(position: np.ndarray) -> float:
     reach = float(np.hypot(position[0], position[1]))
     return 0.5 * max(0.0, reach - 0.6) + 0.5 * max(0.0, 0.3 - reach)
@@ -281,7 +296,8 @@ def _rotation_about(axis: np.ndarray, angle: float) -> np.ndarray:
 
 
 def _angled(top_down: list[Grasp]) -> list[Grasp]:
-    """Top-down grasps tilted about their closing axis; leaning away from the robot scores better."""
+    """Top-down grasps tilted about their closing axis; leaning away from the robot scores better
+    (near the base, :func:`_fold_penalty` reverses that)."""
     out = []
     for g in top_down:
         closing = g.rotation[:, 1]

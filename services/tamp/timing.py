@@ -4,6 +4,11 @@ The path (N, 7) is followed at a trapezoidal speed profile along its length, mea
 full speed moves each joint at most ``speed_fraction * velocity_max`` (7,) rad/s; speeding up
 and slowing down take ``ramp_s`` seconds. Samples come at ``rate_hz``; the bridge interpolates
 linearly between them, so every joint velocity between samples is within the limits.
+
+With ``acceleration_max`` / ``jerk_max`` (7,), the finite-difference accelerations and jerks over the
+samples (what the bridge's safety guard checks: at the path's corners the direction of motion
+changes between two samples) are kept within them too, by slowing the whole trajectory down
+uniformly (velocity scales with 1/k, acceleration 1/k^2, jerk 1/k^3 when time is stretched by k).
 """
 
 from __future__ import annotations
@@ -18,8 +23,47 @@ def time_parameterize(
     speed_fraction: float = 0.5,
     ramp_s: float = 0.4,
     rate_hz: float = 50.0,
+    acceleration_max: np.ndarray | None = None,
+    jerk_max: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(times (M,), positions (M, 7)) following ``path`` from rest to rest."""
+    times, positions = _trapezoid(path, velocity_max, speed_fraction, ramp_s, rate_hz)
+    for _ in range(3):  # the stretch is exact for a uniform scaling; repeat only for rounding
+        k = max(
+            1.0,
+            np.sqrt(_excess(_derivative(times, positions, 2), acceleration_max)) * SAFETY,
+            np.cbrt(_excess(_derivative(times, positions, 3), jerk_max)) * SAFETY,
+        )
+        if k <= 1.0:
+            break
+        times = times * k
+    return times, positions
+
+
+SAFETY = 1.02  # stretch a little past the limit, for numerical noise
+
+
+def _derivative(times: np.ndarray, q: np.ndarray, order: int) -> np.ndarray:
+    """Finite differences of ``q`` (N, 7) over ``times`` (N,), each taken at the midpoints of the last."""
+    t, values = np.asarray(times, dtype=float), np.asarray(q, dtype=float)
+    for _ in range(order):
+        if len(values) < 2:
+            return np.zeros((0, values.shape[1]))
+        values = np.diff(values, axis=0) / np.diff(t)[:, None]
+        t = (t[:-1] + t[1:]) / 2
+    return values
+
+
+def _excess(values: np.ndarray, limit: np.ndarray | None) -> float:
+    """The largest |value| / limit (0 when there is no limit or no value)."""
+    if limit is None or len(values) == 0:
+        return 0.0
+    return float(np.max(np.abs(values) / np.asarray(limit, dtype=float)))
+
+
+def _trapezoid(
+    path: np.ndarray, velocity_max: np.ndarray, speed_fraction: float, ramp_s: float, rate_hz: float
+) -> tuple[np.ndarray, np.ndarray]:
     path = np.asarray(path, dtype=float)
     if len(path) == 1:
         return np.array([0.0, 0.1]), np.array([path[0], path[0]])

@@ -141,6 +141,9 @@ class LimitsReply(Message):
     workspace_max_m: tuple[float, float, float]
     control_hz: float
     cartesian_step_m_s: float = 0.2  # TCP speed a linear cartesian step action of 1.0 commands
+    # (7,) finite-difference limits over a trajectory's waypoints (rad/s^2, rad/s^3); None: not enforced
+    joint_acceleration_max_rad_s2: Array((FR3_DOF,), "float64") | None = None
+    joint_jerk_max_rad_s3: Array((FR3_DOF,), "float64") | None = None
 
 
 class AcquireLeaseRequest(Message):
