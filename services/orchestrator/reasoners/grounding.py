@@ -166,6 +166,10 @@ def odd_one_out(candidates: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return []
 
 
+REACH_MIN_M = 0.38
+REACH_MAX_M = 0.7
+
+
 def free_spot(
     detections: list[dict[str, Any]],
     obj: dict[str, Any] | None,
@@ -175,7 +179,10 @@ def free_spot(
     y_range=(-0.38, 0.38),
     step=0.02,
 ) -> tuple[float, float]:
-    """A table point far from every detection (and from ``avoid`` more so), reachable, for setting ``obj`` down."""
+    """A table point far from every detection (and from ``avoid`` more so), reachable, for setting ``obj`` down.
+
+    Reachable: between REACH_MIN_M and REACH_MAX_M from the base axis (metres, robot base frame); nearer,
+    the elbow folds against its limit once the bridge's safety margin is taken off it."""
     radius = 0.5 * math.hypot(*obj["extents_m"][:2]) if obj else 0.05
     others = [d for d in detections if obj is None or d["label"] != obj["label"]]
     best, best_score = (sum(x_range) / 2, sum(y_range) / 2), -math.inf
@@ -196,6 +203,8 @@ def free_spot(
                 (math.hypot(x - d["centroid_m"][0], y - d["centroid_m"][1]) for d in avoid), default=0.0
             )
             score -= 0.05 * math.hypot(x - 0.45, y)  # prefer the middle of the workspace
+            if not REACH_MIN_M <= math.hypot(x, y) <= REACH_MAX_M:
+                score = -math.inf
             if clear > 0.01 and score > best_score:
                 best, best_score = (round(x, 3), round(y, 3)), score
             y += step
