@@ -23,10 +23,10 @@ MIN_PER_CATEGORY = 2
 EPISODE_TIMEOUT_S = 90
 
 # first run of H01-H12 (blind, 36 episodes over seeds 0-2): 18/36, H01, H03, H06, H08 and these two 0/3 each;
-# H01, H03, H06 and H08 were fixed afterwards (the reader's texting, asides, 'from you', 'last, ...')
+# H01, H03, H06 and H08 were fixed afterwards (the reader's texting, asides, 'from you', 'last, ...'), H10 later
+# (its "it" after "it ended up under the box" was read as the box: now the tape)
 KNOWN_FAILURES = {
     "H07": "refused: the frame 'I only want one thing sitting in the green bowl, if ...' is not read",
-    "H10": "the offline reasoner calls Done before the tape is uncovered and placed (the planner's goal check)",
 }
 
 

@@ -44,6 +44,7 @@ import re
 
 from ..errors import ReasonerError
 from . import lexicon
+from .coverage import unaccounted
 from .goal import (
     ALL,
     LOCATORS,
@@ -202,15 +203,32 @@ def understand(instruction: str) -> tuple[Goal, list[str]]:
     """
     ctx = ParseContext(instruction)
     try:
-        return _parse_sentences(ctx), ctx.notes
+        return _accounted(ctx, _parse_sentences(ctx)), ctx.notes
     except ReasonerError as first:
         if _NO_RULE not in str(first):
             raise
         ctx = ParseContext(instruction, by_meaning=True)
         try:
-            return _parse_sentences(ctx), ctx.notes
+            return _accounted(ctx, _parse_sentences(ctx)), ctx.notes
         except ReasonerError:
             raise first from None
+
+
+def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
+    """``goal``, unless the instruction names something it does not carry (:mod:`.coverage`): then refuse
+    rather than act on part of the request."""
+    reading = read(ctx.instruction)
+    guessed = frozenset(m.group(1) for note in reading.notes if (m := re.fullmatch(r"read '.+' as '(.+)'", note)))
+    left = unaccounted(normalise(reading.text), goal, guessed)
+    if left:
+        words = ", ".join(repr(w) for w in left)
+        raise _error(
+            ctx,
+            left[0],
+            f"the only reading found leaves out {words}, so the robot would do only part of what was asked; "
+            "say each request in full, e.g. 'put the glue on the box, then put the tape on the box'",
+        )
+    return goal
 
 
 def _parse_sentences(ctx: ParseContext) -> Goal:
@@ -318,7 +336,7 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             and not sentence.startswith(("do ", "then do", "next do", "and do"))
             and re.search(
                 r"\s(?:in|into|inside|on|onto|on top of|beside|next to|near|behind_of|in_front_of|left_of|right_of)\s+"
-                r"(?:the|a|an|my|your)\b",
+                r"(?:the|a|an|my|your|that|this|those|these)\b",
                 m.group("x"),
             )
         ):  # "1. put the banana on the plate 2. then the eggplant in the bowl": a placement of its own
@@ -520,9 +538,17 @@ def _subject_from(cond: Condition, then: Step) -> Condition:
     destination (the object, for "if it is there")."""
     if not cond.subject.pronoun or not isinstance(then, Place):
         return cond
-    one = re.fullmatch(r"(?:one|any|some)", cond.subject.text.strip())  # "put X in the red bowl if there is one"
+    # "put X in the red bowl if there is one": the phrase that describes more than a kind (the brown block,
+    # the red bowl)
+    one = re.fullmatch(r"(?:one|any|some)", cond.subject.text.strip())
+    if one and _described(then.obj) and not _described(then.dest):
+        return Condition(cond.test, then.obj)
     subject = then.dest if cond.test in (Test.EMPTY, Test.OCCUPIED) or one else then.obj
     return Condition(cond.test, subject)
+
+
+def _described(sel: Selector) -> bool:
+    return bool(sel.colours or sel.size or sel.superlative or sel.relations or sel.predicates)
 
 
 def _verbless_otherwise(other: str | None) -> str | None:
@@ -1551,6 +1577,9 @@ def _without_aside(ctx: ParseContext, text: str) -> str:
     ):
         ctx.notes.append(f"read {tail.strip()!r} as the destination it is not")  # "on the plate, not in the bowl"
         return head
+    if re.match(r"^\s*(?:that|this|which) is (?:where|what|how|why)\b", tail):  # ", that's where veg goes"
+        ctx.notes.append(f"skipped {tail.strip()!r} after {head.strip()!r}")
+        return head
     checked = re.sub(r"^\s*not\s+(?!(?:the|a|an|any|this|that|these|those|my|your|one|ones)\b)", "", tail)
     if not words or _CONDITION_WORDS.search(checked) or _names_object(k, words) or not re.search(r"[a-z]", head):
         return text
@@ -1852,8 +1881,12 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         predicates = []
     if plural and quantity == "one" and re.match(r"^(?:the|all|these|those|my|your|his|her|our|their)\b", t):
         quantity = "all"
-    if quantity == "one" and re.match(r"^(?:the|all)\b", t) and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t):
-        quantity = "all"  # "the food": all of it
+    if (
+        quantity == "one"
+        and not re.match(r"^(?:a|an|one|some|any|this|that)\b", t)
+        and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t)
+    ):
+        quantity = "all"  # "the food", "food on the plate": all of it
     if superlative and quantity == "all" and not re.match(r"^(?:all|every|each)\b", t):
         quantity = "one"  # "the largest of the toys": one of them
     if generic and reference is not None and reference.kinds and re.search(r"\bones?$", t):

@@ -53,7 +53,7 @@ kinds:
     size_class: small
   eggplant:
     synonyms: [aubergine]
-    categories: [vegetable, food, produce]
+    categories: [vegetable, veg, veggie, food, produce]
     properties: {edible: 1.0, vegetable: 1.0, vegetarian: 1.0, cooking_ingredient: 1.0, ratatouille: 1.0}
     size_class: medium
   banana:

@@ -22,13 +22,13 @@ from ..errors import ReasonerError
 LEXICON_FILE = Path(__file__).with_name("lexicon.yaml")
 FRAMES = ("hold", "place", "stack", "unsupported")
 # words whose plural and singular are the same, or that end in -s without being plural
-_INVARIANT = frozenset({"scissors", "glass", "shears", "ratatouille", "bus", "lens", "species", "series", "tongs"})
+INVARIANT = frozenset({"scissors", "glass", "shears", "ratatouille", "bus", "lens", "species", "series", "tongs"})
 
 
 def singular(word: str) -> str:
     """The singular of an English noun, by rule (``bowls`` -> ``bowl``, ``knives`` -> ``knife``)."""
     word = word.lower()
-    if word in _INVARIANT:
+    if word in INVARIANT:
         return word
     if word.endswith("ies") and len(word) > 4:
         return word[:-3] + "y"

@@ -109,6 +109,8 @@ def _vocabulary() -> tuple[frozenset[str], tuple[str, ...]]:
 
 
 def lexicon_plural(noun: str) -> str:
+    if noun in lexicon.INVARIANT:  # "scissors": the same word
+        return noun
     if noun.endswith(("s", "x", "ch", "sh")):
         return noun + "es"
     if noun.endswith("y") and noun[-2:-1] not in "aeiou":
@@ -357,7 +359,11 @@ def _apply_corrections(text: str) -> str:
                 right, after, kind = fragment.group("np"), fragment.group("after"), "object"
             if kind is None or not right.strip():
                 continue
-            new_before = _replace_last(before, right, kind, verbs)
+            # a correction mends the sentence it is said in (or, said as a sentence of its own, the one before)
+            boundary = [b.end() for b in re.finditer(r"[.!?]\s+", before.rstrip())]
+            head, last = (before[: boundary[-1]], before[boundary[-1] :]) if boundary else ("", before)
+            mended = _replace_last(last, right, kind, verbs)
+            new_before = None if mended is None else head + mended
             if new_before is None:
                 continue
             if kind == "object":  # "put the blue bowl, i mean the purple bowl, next to the bottle"
@@ -1475,6 +1481,42 @@ _NEXT_SENTENCE_CORRECTION = re.compile(
     rf"(?P<prev>[^.!?]+)[.!?]+\s+{_MARKS}(?:not (?P<x>{_NP}),\s*)?(?P<y>(?:{_CORRECTED_PREP} )?(?:{_NP}|it|them))"
     r"(?:,?\s*(?:after all|instead|then|please|i mean|i meant))?\s*(?=[.!?]|$)"
 )
+# "grab the bottle. sorry, wrong thing: grab the cup", "put the glue behind the tape. wait, i said it wrong: the tape
+# behind the glue", "put the yellow block on the plate. sorry, typo, the yellow doll": the sentence redone
+_REDO_MARKS = (
+    r"(?:(?:oh|hmm+|um+|uh+|er+|wait|no|nope|sorry|actually|oops|typo|scratch that|my bad|my mistake|correction|"
+    r"wrong (?:thing|one|object|way round|way around)|i said (?:it|that) wrong|i got (?:it|that) wrong|"
+    r"(?:that is|that was|that's) wrong|let me (?:rephrase|try again|say (?:it|that) again)|i meant to say)"
+    r"\s*[,.!:;-]*\s*)+"
+)
+_NEXT_SENTENCE_REDONE = re.compile(rf"(?P<prev>[^.!?]+)[.!?]+\s+{_REDO_MARKS}(?P<y>[^.!?]+?)\s*(?=[.!?]|$)")
+
+
+def _redone(m: re.Match) -> str:
+    prev, y = m.group("prev"), m.group("y").strip()
+    lex = lexicon.load()
+    verbs = f"(?:{lex.verb_pattern('hold', 'place', 'stack')}|give|hand|pass|bring)"
+    if re.match(rf"(?:please |just )?{verbs}\b", y) and not re.search(r"\b(?:it|them|that|this)\b", y):
+        return y  # a whole request: it replaces the one before (with "it" it also names what it corrects)
+    verb = re.match(rf"\s*(?:please |just )?(?P<v>{verbs})\b", prev)
+    if verb and re.fullmatch(rf"{_NP} {_CORRECTED_PREP} {_NP}", y):
+        return f"{verb.group('v')} {y}"  # the object and the place said again
+    if re.fullmatch(_NP, y) and _names_an_object(y):
+        return f"{prev}, no, {y}"  # one phrase: the phrase-level correction
+    return m.group(0)
+
+
+# "the yellow cup, the big yellow cup, ...": the second phrase says the first again, more exactly
+_REFINED = re.compile(
+    r"\b(?P<a>the (?:[a-z]+ ){0,2}(?P<n>[a-z]+)),\s*(?P<b>the (?:[a-z]+ ){1,3}(?P=n))\b(?!,? (?:and|or)\b|, the\b)"
+)
+
+
+def _refined(m: re.Match) -> str:
+    a, b = m.group("a").split(), m.group("b").split()
+    return m.group("b") if set(a) < set(b) else m.group(0)
+
+
 _TRAILING_I_MEAN = re.compile(
     rf"\s*[,-]+\s*(?P<q>(?:{_CORRECTED_PREP}) [^,.!?]+?),?\s*(?:i mean|i meant)\s*(?=[.!?]|$)"
 )
@@ -1532,6 +1574,8 @@ def _corrections_said_apart(text: str) -> str:
         ),
         text,
     )
+    text = _NEXT_SENTENCE_REDONE.sub(_redone, text)
+    text = _REFINED.sub(_refined, text)
     text = _TRAILING_I_MEAN.sub(lambda m: f", i mean {m.group('q')}", text)
     text = _ORDER_CORRECTION.sub(lambda m: f". do {m.group('x')} first", text)
     text = _APPOSED_NOT.sub(
@@ -1967,6 +2011,48 @@ def _without_hedges(text: str) -> str:
     return re.sub(r"([.!?;:])\s*,\s*", r"\1 ", text)
 
 
+_HIDDEN_IT = re.compile(
+    r"\b(?:it|they)(?:'s| is| are| was| were| ended up| has ended up| got| went| rolled| fell| must be| might be|"
+    r" may be| should be| has gone)?(?: hidden| stuck| somewhere)? (?:under|underneath|beneath|below) "
+    r"(?:the|a|an) [a-z]+"
+)
+_FETCH_IT = re.compile(
+    r"\b(?P<v>find|get|take|fetch|grab|give|hand|pick up|lift|retrieve|bring|dig)(?P<me> me)? (?:it|them)\b"
+)
+
+
+def _that_named(text: str) -> str:
+    """ "1. the smallest bowl on the plate 2. the banana in that bowl": "that bowl" is the bowl described before."""
+
+    def named(m: re.Match) -> str:
+        noun = m.group("noun")
+        if not _names_an_object(noun):
+            return m.group(0)
+        said = re.findall(rf"\bthe ((?:[a-z]+ ){{1,2}}){noun}\b", text[: m.start()])
+        return f"the {said[-1]}{noun}" if said else m.group(0)
+
+    return re.sub(r"\b(?:that|this|the same) (?P<noun>[a-z]+)\b(?! (?:is|are|was|were|has|goes|should)\b)", named, text)
+
+
+def _hidden_one_named(text: str) -> str:
+    """ "she lost her doll, it's under the box, can you find it": the "it" fetched is the doll, not the box
+    that hides it (a cover named only as where something lies is not what a later "it" means)."""
+    m = _HIDDEN_IT.search(text)
+    if m is None:
+        return text
+    named = [
+        n
+        for n in re.finditer(r"\b(?:the|her|his|my|your|our) (?P<noun>[a-z]+)\b", text[: m.start()])
+        if _names_an_object(n.group("noun"))
+    ]
+    if not named:
+        return text
+    noun = named[-1].group("noun")
+    return text[: m.end()] + _FETCH_IT.sub(
+        lambda f: f"{f.group('v')}{f.group('me') or ''} the {noun}", text[m.end() :], count=1
+    )
+
+
 def read(instruction: str) -> Reading:
     """The instruction with texting, typos, numbered steps, corrections and wishes read (see the module)."""
     reading = Reading("")
@@ -2016,7 +2102,13 @@ def read(instruction: str) -> Reading:
         }[m.group(1)],
         text,
     )
-    text = _there_named(text)
+    text = _that_named(_there_named(text))
+    # "put the glue on the box. the tape too.": the same again for the tape
+    text = re.sub(
+        r"(?<=[.!?;] )(?:and |oh,? )?(?P<np>(?:the|a|an|my) [a-z ]+?),? (?:too|as well|also)\s*(?=[.!?]|$)",
+        r"also \g<np>",
+        text,
+    )
     fell = re.search(
         r"\b(?:fell|fallen|rolled|slid|dropped|came|tipped|tumbled) (?:out of|off|off of|from) (the [a-z]+)", text
     )
@@ -2026,6 +2118,7 @@ def read(instruction: str) -> Reading:
             rf"\1 \2 \3 {fell.group(1)}",
             text,
         )
+    text = _hidden_one_named(text)
     for pattern, repl in _COMPILED_NORMALISE:
         text = pattern.sub(repl, text)
     text = re.sub(

@@ -115,14 +115,21 @@ REPLACEMENTS = (
         r",?\s+(?:so (?:that )?(?:it|they|we|i|you|he|she|the \w+) (?!(?:is|are|sits?|rests?|ends? up|stands?|"
         r"lies?) (?:next|beside|near|in|on|to|at|by|inside|onto|behind|alongside)\b)[a-z' ]+|before (?:we|i|"
         r"you) (?:start|begin|go|leave|eat|arrive)\b[a-z ]*|for a (?:moment|second|bit|while|minute)|carefully|"
-        r"gently|slowly|quickly|quick|asap|at once|immediately|if you can|if possible|when you can|"
+        r"gently|slowly|quickly|quick|asap|at once|after all|immediately|if you can|if possible|when you can|"
         r"when you get a chance)\s*$",
         "",
     ),
     (r",\s*(?:i am|we are|i'm) (?:starving|hungry|peckish|tired|bored|busy|late|in a hurry|in a rush)\s*$", ""),
     (r",\s*not the [a-z ]+?(?: one)?\s*$", ""),  # "grab the grey bottle, not the black one"
     (r"(except (the [a-z ]+?))\s*,\s*\2 (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r"\1"),
-    (r",\s*(the [a-z ]+?) (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r" except \1"),
+    # "put everything in the box, the knife stays where it is": all but the knife; after one object, nothing to add
+    (
+        r"^(?=.*\b(?:all|every|everything|each|both|anything|things|stuff)\b)(.*?),\s*(the [a-z ]+?) "
+        r"(?:stays?|remains?|"
+        r"is staying) (?:put|where it is|there|in place)\s*$",
+        r"\1 except \2",
+    ),
+    (r",\s*the [a-z ]+? (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", ""),
     # corrections: "in the basket, no, sorry, in the bowl", "the blue block, no wait, the orange block"
     (
         r"\b(?:in|into|on|onto|inside) the [a-z ]+?\s*,?\s*(?:no|sorry|wait|i mean|actually|or rather)(?:\s*,?\s*(?:no|"
@@ -204,7 +211,10 @@ REPLACEMENTS = (
     (r"\bpick\s+out\b", "pick up"),
     (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b", r"\1 \2"),
     (r"^\s*(?:in the event that|in case|if ever|supposing|suppose|assuming|assume|given that)\s+", "if "),
-    (r"^\s*(?:in case|when|whenever|provided that|as long as)\s+", "if "),
+    (
+        r"^\s*(?:in case|when|whenever|provided that|as long as|once|as soon as)\s+(?!you\b|i\b|we\b|more\b|again\b)",
+        "if ",
+    ),
     (
         r"^\s*should\s+(.+?)\s+(?:be|turn out to be|prove to be|end up)\s+(empty|full|occupied|clear|free)\b",
         r"if \1 is \2",

@@ -1,0 +1,272 @@
+"""Whether a reading accounts for everything the instruction asks about.
+
+A reading that drops part of a request acts on the wrong thing without a word: "put the glue on the
+box. the tape too." read as the glue alone, "hand me the mouse, it's the black one" read as any
+mouse, "once the small bowl is empty, put the block in it" read without its condition. So after the
+parser, :func:`unaccounted` lists the words of the read text that name something no part of the goal
+carries:
+
+* object nouns (a kind, "the box") and category nouns ("food") with no selector of that kind;
+* colours and sizes said of a noun ("the black one", "the big box") with no selector of that colour
+  or with no size;
+* words of number ("all", "both", "every", "two blocks") when every selector is of one object and
+  there is one step;
+* words of condition ("if", "unless", "once", "provided") when the goal has no condition;
+* words of exclusion ("except", "other than") when nothing is excluded or kept out.
+
+Not checked, because they are not requests: statements around the request (clauses with a verb of
+their own and no request verb: the setting and the reasons, "the banana is going brown; put it on the
+plate"), reasons after "because"/"since", where a hidden object lies ("under the box"), what stays
+where it is, what is said not to be meant ("not the basket"), the cover lifted to uncover something
+("lift the box, take the doll"), and politeness conditions ("if you can", "if it is possible").
+Restore, imitate and operate goals are not checked (they name no objects, or hand the clause whole
+to the VLA).
+
+The parser refuses a reading with words left over, naming them, so the user rephrases (or the model
+fallback, when one is configured, reads it).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import re
+from collections.abc import Iterator
+
+from . import knowledge as knowledge_mod
+from . import lexicon as lexicon_mod
+from .goal import Conditional, Hold, Imitate, InOrder, Operate, Place, Restore, Selector, Stack
+
+_COUNT_WORDS = frozenset({"all", "every", "everything", "both", "each"})
+_NUMBER_WORDS = frozenset({"two", "three", "four", "five", "2", "3", "4", "5"})
+_CONDITION_WORDS = frozenset({"if", "unless", "once", "provided", "whenever"})
+# a phrase read as an object whose head is a relation word: the relation was not read
+_RELATION_AS_NOUN = re.compile(
+    r"^(?:the |a |an )?(?P<rel>left_of|right_of|behind_of|in_front_of|next to|on top of|left|right|side)\b(?! one\b)"
+)
+_EXCLUSION = re.compile(r"\b(?:except|but not|other than|apart from|excluding|save for)\b")
+# "all" that counts nothing: "all day", "that is all", "all over", "all at once"
+_IDLE_ALL = re.compile(
+    r"\ball (?=day|night|week|weekend|morning|afternoon|evening|year|the time|over|around|along|right|set|good|"
+    r"done|in all|at once|is\b|i\b|you\b|we\b)|\b(?:is|that is|this is|that's|thats|and) all\b|\ball$|"
+    r"\beverything(?= (?:a|an|is|was|looks|seems|has)\b)"
+)
+_IDLE_CONDITION = re.compile(
+    r"\bonce (?:more|again)\b|\bat once\b|\bif (?:it is|that is|you|possible|poss|ok|okay|alright|so|not|any|"
+    r"needed|necessary)\b(?: (?:possible|ok|okay|alright|fine|can|could|would|want|like|please|mind|agree|"
+    r"fit|do not mind|have time|get a chance))?"
+)
+_REASON = re.compile(r"\b(?:because|since|cause|cos|coz|as)\b[^,]*")
+_HIDDEN = re.compile(
+    r"\b(?:under|underneath|beneath|below|covered (?:up )?(?:by|with)|hidden by|hiding)\b"
+    r"(?: (?:the|a|an|one of the|that|this|my|some))?(?: [a-z-]+){0,2}"
+)
+_STAYS = re.compile(r"[^,]*\b(?:stays?|remains?|stay put|where it is|where they are|alone)\b[^,]*")
+_NOT_MEANT = re.compile(r"\bnot (?:the|a|an|in|on|into|onto|in the|on the|into the|onto the) (?:[a-z]+ ){0,2}[a-z]+")
+_UNCOVER = re.compile(
+    r"\b(?:lift|raise|take|remove|move)(?: up| away| off)? (?:the|a|an|that) (?:[a-z]+ ){0,2}[a-z]+"
+    r"(?= off\b|,| and\b|$)|"
+    r"\b(?:off|from under|out from under|out of|from)(?: of)? (?:the|a|an|it)(?: [a-z-]+){0,2}"
+)
+_FINITE = re.compile(
+    r"\b(?:is|are|was|were|am|has|have|had|keep|keeps|kept|want|wants|wanted|need|needs|like|likes|hate|hates|"
+    r"love|loves|got|gets|think|know|knows|knew|believe|guess|saw|seems?|looks?|came|comes|went|goes|fell|falls|"
+    r"broke|made|makes|lost|hid|hides|slid|must|should|could|would|can|will|shall|may|might|do|does|did|"
+    r"[a-z]{2,}ed)\b"
+)
+# a purpose said as a relative clause: "something i could seal a box with", "a thing to stick paper together"
+_PURPOSE = re.compile(
+    r"\b(?:something|anything|a thing|things?|stuff|an item|an object)\b (?:i|you|we|to|that|which|for)\b.*"
+)
+_FILLERS = r"(?:(?:please|pls|just|now|then|and|also|so|ok|okay|first|next|finally|kindly|oh|but|again|quickly)\s+)*"
+_ASKING = r"(?:(?:can|could|would|will) you\s+(?:please\s+)?)?"
+
+
+@dataclasses.dataclass(frozen=True)
+class _Said:
+    """What a goal carries, as sets to look words up in."""
+
+    kinds: frozenset[str]
+    by_property: tuple[Selector, ...]  # selectors chosen by predicates (any kind that has them)
+    any_kind: bool
+    colours: frozenset[str]
+    by_colour_rule: bool  # a predicate or colour relation chooses colours
+    sized: bool
+    many: bool
+    conditional: bool
+    excluding: bool
+
+
+def unaccounted(text: str, goal, guessed: frozenset[str] = frozenset()) -> list[str]:
+    """Words of ``text`` (the reader's normalised text) that name something the goal does not carry.
+
+    ``guessed``: words the reader's spelling tolerance produced; outside a request's own clause they
+    are not counted ("tack så mycket" is no bucket)."""
+    nodes = list(_walk(goal))
+    if any(isinstance(n, (Restore, Imitate, Operate)) for n in nodes):
+        return []
+    said = _said(nodes)
+    lex, know = _lexicon(), _knowledge()
+    missing: list[str] = [
+        m.group("rel")
+        for n in nodes
+        if isinstance(n, Selector) and n.kinds is None and not n.pronoun and (m := _RELATION_AS_NOUN.match(n.text))
+        # "put mouse to left_of box": the destination read as "anything left of the box"
+    ]
+    for clause, asking in _requests(text):
+        if _EXCLUSION.search(clause) and not said.excluding:
+            missing.append(_EXCLUSION.search(clause).group(0))
+        clause = _IDLE_ALL.sub(" ", _IDLE_CONDITION.sub(" ", clause))
+        words = re.findall(r"[a-z0-9]+", clause)
+        for i, word in enumerate(words):
+            if word in guessed and not asking:
+                continue
+            span = know.noun_span(words[max(0, i - 2) : i + 1])
+            if span is not None:
+                if not _inside_longer_noun(words, i, know) and not _kind_said(span[0], said, know):
+                    missing.append(word)
+                continue
+            members = know.category_members(word)
+            if members and not said.any_kind and not (set(members) & said.kinds):
+                missing.append(word)
+            elif word in lex.colours and _attributive(words, i, know, lex):
+                if lex.colours[word] not in said.colours and not said.by_colour_rule:
+                    missing.append(word)
+            elif word in lex.sizes and _attributive(words, i, know, lex) and not said.sized:
+                missing.append(word)
+            elif word in _COUNT_WORDS and not said.many:
+                missing.append(word)
+            elif word in _NUMBER_WORDS and _counts_a_noun(words, i, know) and not said.many:
+                missing.append(word)
+            elif word in _CONDITION_WORDS and not said.conditional:
+                missing.append(word)
+    return list(dict.fromkeys(missing))
+
+
+def _requests(text: str) -> Iterator[tuple[str, bool]]:
+    """The clauses of ``text`` that may ask for something, without the parts that are not requests, and
+    whether a request verb opens one of their pieces."""
+    request = _request_start()
+    for clause in re.split(r"[.;!?:]+", text):
+        pieces = [p.strip() for p in clause.split(",")]
+        asks = [bool(request.match(p)) for p in pieces]
+        if not any(asks) and (_FINITE.search(clause) or _noun_then_verb(clause)):
+            continue  # a statement: the setting or a reason
+        kept = []
+        for piece, asking in zip(pieces, asks, strict=True):
+            if (
+                not asking
+                and _FINITE.search(piece)
+                and not re.match(
+                    r"(?:it|they|that) (?:is|are) (?:the|a|an|my)\b|i mean\b|(?:if|unless|once|provided|whenever)\b",
+                    piece,
+                )
+            ):
+                continue  # "..., which is mine", "..., she can't reach it"
+            for pattern in (_REASON, _STAYS, _HIDDEN, _NOT_MEANT, _UNCOVER, _PURPOSE):
+                piece = pattern.sub(" ", piece)
+            kept.append(piece)
+        yield " , ".join(kept), any(asks)
+
+
+_MOTION_PARTICLES = frozenset({"off", "over", "away", "around", "out", "down", "into", "onto", "about"})
+
+
+def _noun_then_verb(clause: str) -> bool:
+    """A noun followed by a verb in -s ("the glue rolls off everything"): a statement."""
+    know = _knowledge()
+    words = re.findall(r"[a-z]+", clause)
+    for a, b, c in zip(words, words[1:], [*words[2:], ""], strict=False):
+        if (
+            know.noun_span([a])
+            and b.endswith("s")
+            and (not (know.noun_span([b]) or know.category_members(b)) or c in _MOTION_PARTICLES)
+            and b not in ("is", "as", "please", "pls", "thanks", "plus", "its", "this", "us")
+        ):
+            return True
+    return False
+
+
+@functools.cache
+def _request_start() -> re.Pattern[str]:
+    lex = _lexicon()
+    verbs = sorted(
+        {v for frame in ("hold", "place", "stack") for v in lex.verbs[frame]} | {"give", "hand", "pass"},
+        key=len,
+        reverse=True,
+    )
+    return re.compile(rf"{_FILLERS}{_ASKING}{_FILLERS}(?:{'|'.join(re.escape(v) for v in verbs)})\b")
+
+
+def _kind_said(kind: str, said: _Said, know) -> bool:
+    if kind in said.kinds:
+        return True
+    record = know.kinds.get(kind)
+    return record is not None and any(
+        all(record.has(p) > 0 for p in s.predicates) and (not s.any_of or any(record.has(p) > 0 for p in s.any_of))
+        for s in said.by_property
+    )
+
+
+def _inside_longer_noun(words: list[str], i: int, know) -> bool:
+    """Word ``i`` begins a longer noun ("glue" of "glue stick")."""
+    longer = know.noun_span(words[max(0, i - 1) : i + 2]) if i + 1 < len(words) else None
+    return longer is not None and longer[1] >= 2
+
+
+def _attributive(words: list[str], i: int, know, lex) -> bool:
+    """A colour or size word said of a noun ("the black one", "the big red box"), not "going brown"."""
+    for word in words[i + 1 : i + 4]:
+        if word in ("one", "ones", "thing", "things", "object", "objects", "item", "items") or know.noun_span([word]):
+            return True
+        if know.category_members(word):
+            return True
+        if word not in lex.colours and word not in lex.sizes:
+            return False
+    return False
+
+
+def _counts_a_noun(words: list[str], i: int, know) -> bool:
+    follow = words[i + 1 : i + 3]
+    return bool(follow) and (follow[0] == "of" or any(know.noun_span([w]) or know.category_members(w) for w in follow))
+
+
+def _said(nodes: list) -> _Said:
+    selectors = [n for n in nodes if isinstance(n, Selector)]
+    steps = [n for n in nodes if isinstance(n, (Place, Hold, Stack))]
+    return _Said(
+        kinds=frozenset(k for s in selectors if s.kinds for k in s.kinds),
+        by_property=tuple(s for s in selectors if s.kinds is None and (s.predicates or s.any_of)),
+        any_kind=any(s.kinds is None for s in selectors),
+        colours=frozenset(c for s in selectors for c in s.colours),
+        by_colour_rule=any(
+            s.predicates or s.any_of or any(r.kind == "matches_colour" for r in s.relations) for s in selectors
+        ),
+        sized=any(s.size is not None or s.superlative is not None for s in selectors),
+        many=len(steps) > 1 or any(isinstance(n, Stack) for n in nodes) or any(not s.one for s in selectors),
+        conditional=any(isinstance(n, Conditional) for n in nodes),
+        excluding=any(s.exclude for s in selectors) or any(isinstance(n, Place) and n.keep_out for n in nodes),
+    )
+
+
+def _walk(node) -> Iterator:
+    yield node
+    if isinstance(node, (Selector, Place, Hold, Stack, Conditional, InOrder, Operate)) or dataclasses.is_dataclass(
+        node
+    ):
+        if isinstance(node, type):
+            return
+        for field in dataclasses.fields(node):
+            yield from _walk(getattr(node, field.name))
+    elif isinstance(node, (list, tuple, frozenset, set)):
+        for item in node:
+            yield from _walk(item)
+
+
+@functools.cache
+def _lexicon():
+    return lexicon_mod.load()
+
+
+def _knowledge():
+    return knowledge_mod.load()  # cached by its files; PIGEY_OFFLINE_KNOWLEDGE chooses them
