@@ -120,7 +120,6 @@ cases:
     goal: "seq(put(bottle, behind, basket), put(bleach, beside, bottle))"
   - text: "1. toys in the basket, all of them\n2. food on the plate, all of it"
     goal: "seq(put(all toy, in, basket), put(all food, on, plate))"
-    bug: "first run: silently wrong: goal[0].obj: quantity One(), expected all; goal[1].obj: quantity One(), expected all"
   - text: "1. put the mouse on the box\n2. unless the cup is empty, put the tape beside the cup"
     goal: "seq(put(mouse, on, box), if(occupied(cup), put(tape, beside, cup)))"
   - text: "1- doll in the cup 2- bunny in the bowl 3- elephant in the basket"

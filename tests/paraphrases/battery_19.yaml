@@ -269,7 +269,6 @@ cases:
     goal: "put(bottle, behind, bowl)"
   - text: "First hand me the glue, then... no, forget the glue, just put the tape in the cup."
     goal: "put(tape, in, cup)"
-    bug: "first run: silently wrong: goal: expected a placement, got InOrder(steps=(Hold(obj=Selector(text='the glue, then', kinds=frozenset({'glue'}), colours=frozenset(), size=None, superlative=None, predicates=(), any_of=(), exclude=(), "
   - text: "Put the banana on the plate and the knife in the box, no, the knife first, then the banana."
     goal: "seq(put(knife, in, box), put(banana, on, plate))"
   - text: "Put the doll in the largest bowl. No, the smallest bowl."

@@ -456,7 +456,6 @@ cases:
     goal: "if(exists(knife in[basket]), none, put(banana, in, basket))"
   - text: "Put the brown block on the plate if there is one."
     goal: "if(exists(brown block), put(brown block, on, plate))"
-    bug: "first run: silently wrong: goal.condition: selects kinds ['plate'], expected ['block']; goal.condition: colours [], expected ['brown']"
   - text: "Put all the purple things in the basket."
     goal: "put(all purple, in, basket)"
   - text: "find and grab the green block"

@@ -69,7 +69,6 @@ cases:
   # ---- world knowledge ----
   - text: "I'm making ratatouille tonight — put the veg for it on the plate."
     goal: 'put(eggplant, on, plate)'
-    bug: "refused: 'the veg for it' is not read ('veg' unknown, 'it' does not reach the ratatouille named before)"
   - text: "Something I could munch on, in the bowl please."
     goal: 'put(banana, in, bowl)'
   - text: "Hand me something to snip this thread with."
