@@ -92,7 +92,6 @@ cases:
     goal: "seq(put(bunny, beside, doll), put(elephant, beside, doll))"
   - text: "okay robot put the mug next to the plate period thank you"
     goal: "put(cup, beside, plate)"
-    bug: "first run: refused: the offline reasoner did not understand 'the plate period' in 'okay robot put the mug next to the plate period thank you': no known object, category or description in it (unknown word 'period' known objects: ba"
   - text: "pull the blue box and set it left of the basket"
     goal: "put(blue box, left_of, basket)"
     bug: "first run: refused: the offline reasoner did not understand 'pull the blue box and set it left_of the basket' in 'pull the blue box and set it left of the basket': expected an action such as 'put the X in the Y', 'pick up the X', "

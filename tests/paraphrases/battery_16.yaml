@@ -23,7 +23,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the cuo' in 'put the cuo on the plat': no known object, category or description in it (unknown word 'cuo'; did you mean 'cup'? known objects: banana, basket, bleach, blo"
   - text: "eggplnt in the bowel pls"
     goal: "put(eggplant, in, bowl)"
-    bug: "first run: refused: the offline reasoner did not understand 'eggplant in the bowel' in 'eggplnt in the bowel pls': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/replay request"
   - text: "mouse nxt to the tape"
     goal: "put(mouse, beside, tape)"
   - text: "put all da toys in the bin exept the doll"

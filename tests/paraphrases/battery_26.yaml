@@ -89,13 +89,10 @@ cases:
 
   - text: "put the bowel on the plate period"
     goal: "put(bowl, on, plate)"
-    bug: "first run: refused: the offline reasoner did not understand 'the bowel' in 'put the bowel on the plate period': no known object, category or description in it (unknown word 'bowel'; did you mean 'bowl'? known objects: banana, bask"
   - text: "hand me the seizures please"
     goal: "hold(scissors)"
-    bug: "first run: refused: the offline reasoner did not understand 'the seizures' in 'hand me the seizures please': no known object, category or description in it (unknown word 'seizures' known objects: banana, basket, bleach, block, bot"
   - text: "put the egg plant in the basket and then put the blew block on the plate"
     goal: "seq(put(eggplant, in, basket), put(blue block, on, plate))"
-    bug: "first run: refused: the offline reasoner did not understand 'the egg plant' in 'put the egg plant in the basket and then put the blew block on the plate': no known object, category or description in it (unknown word 'plant'; did y"
   - text: "put the bunny too the right of the box"
     goal: "put(bunny, right_of, box)"
   # --- voice: numbered or bulleted steps ---
@@ -269,7 +266,6 @@ cases:
 
   - text: "I wonder, dear, if you might place the eggplant in the blue basket when you are free."
     goal: "put(eggplant, in, blue basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'the blue basket when you are free' in 'I wonder, dear, if you might place the eggplant in the blue basket when you are free.': no known object, category or description i"
   - text: "no pressure but could u maybe hand me the pink cup"
     goal: "hold(pink cup)"
   # --- voice: corrections mid-sentence ---
@@ -492,10 +488,8 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the cup more small' in 'Put the cup more small in the basket.': no known object, category or description in it (unknown word 'small' known objects: banana, basket, bleac"
   - text: "give me the yellow banana comma the one on the plate"
     goal: "hold(yellow banana on[plate])"
-    bug: "first run: silently wrong: goal.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], expe"
   - text: "if theres a bottle put it behind the bowl new line then give me the tape"
     goal: "seq(if(exists(bottle), put(bottle, behind, bowl)), hold(tape))"
-    bug: "first run: refused: the offline reasoner did not understand 'the bowl new line' in 'if theres a bottle put it behind the bowl new line then give me the tape': no known object, category or description in it (unknown word 'line'; di"
 
 refuse:
   - text: "Could you hand me my laptop?"

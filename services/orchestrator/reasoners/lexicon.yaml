@@ -121,6 +121,14 @@ texting:
   wht: what
   sumthing: something
   smth: something
+  somethings: something is
+  anythings: anything is
+  # speech-to-text slips of object words (a dictated "blue" written "blew")
+  blew: blue
+  bowel: bowl
+  bowels: bowls
+  seizures: scissors
+  sizzors: scissors
   sth: something
   evrything: everything
   everythin: everything
@@ -336,6 +344,8 @@ hedges: [excuse me, is it alright if you, is it all right if you, is it ok if yo
          i'd appreciate it if you, i would appreciate it if you, i'd love it if you could, i would love it if you could,
          i'd like it if you could, i would like it if you could, i'd appreciate it if you could,
          i would appreciate it if you could, i'd love it if you would, i would appreciate it if you would, just,
+         if you wouldn't mind, if you would not mind, if it is not too much to ask, if it's not too much to ask,
+         when you are free, when you're free, when you have time, no exceptions, and let's go, let's go,
          please do, any chance you could, any chance you can, is there any chance you could, could i trouble you to,
          could i bother you to, might you, would you be good enough to, would you be so good as to,
          would you be kind enough to, be good enough to, be so good as to, if you would, if you'd, no pressure,

@@ -603,6 +603,22 @@ _BACK = re.compile(
 
 
 @functools.lru_cache(maxsize=1)
+def _split_nouns_joined(text: str) -> str:
+    """ "the egg plant": two words that are one object noun written apart (dictation, autocorrect) are joined;
+    neither word may be an object word on its own."""
+    words = _object_words()
+    # a word followed by a space and the next word: joined (the space dropped) when together they are a noun
+    return re.sub(
+        r"\b([a-z]{2,}) (?=([a-z]{2,})\b)",
+        lambda m: (
+            m.group(1)
+            if {m.group(1) + m.group(2)} <= words - {m.group(1), m.group(2)} and not ({m.group(1), m.group(2)} & words)
+            else m.group(0)
+        ),
+        text,
+    )
+
+
 def _object_words() -> frozenset[str]:
     k = load_knowledge()
     words: set[str] = set()
@@ -2059,6 +2075,11 @@ def read(instruction: str) -> Reading:
     text = instruction.strip().lower()
     text = text.replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
     text = re.sub(r"[\u2014\u2013]|--+", " - ", text).replace("\u2026", "...")
+    # dictated punctuation: "put the bowl on the plate period", "... comma the one on the plate"
+    text = re.sub(r"\s*\b(?:period|full stop)\b(?=\s*(?:$|[a-z]))", ".", text)
+    text = re.sub(r"\s*\b(?:new line|newline|next line)\b\s*", ". ", text)
+    text = re.sub(r"\s*\bcomma\b", ",", text)
+    text = _split_nouns_joined(text)
     text = re.sub(r"\bw/e\b", " whatever ", text)
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
