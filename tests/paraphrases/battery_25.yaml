@@ -177,7 +177,6 @@ cases:
     goal: "put(tape, in, cup)"
   - text: "I'd like the banana, please."
     goal: "hold(banana)"
-    bug: "first run: refused: the offline reasoner did not understand 'i would like the banana' in \"I'd like the banana, please.\": expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/replay request"
   - text: "The smallest doll should be in the smallest box."
     goal: "put(smallest doll, in, smallest box)"
   - text: "The doll in the bowl really belongs in the basket."

@@ -875,6 +875,43 @@ def _cued(before: list[str], after: list[str]) -> bool:
 
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
+    # a position said as a state the object is to be in: "the bottle shall stand behind the bowl", "the white
+    # block is belonging on top of the yellow block", "mouse is to be put on the box top"
+    (
+        r"\b(?:shall|should|must|will|has to|have to|needs? to|is to|are to) (?:stand|sit|lie|rest|be standing|"
+        r"be sitting|be lying)\b(?= (?:in|on|behind|beside|next|near|left|right|to|in front|on top)\b)",
+        "goes",
+    ),
+    (r"\b(?:is|are) belonging\b", "belongs"),
+    (r"\b(?:is|are) to be (?:put|placed|set|moved|kept|stored|left)\b", "goes"),
+    (r"\bon (?:the )?([a-z]+) top\b(?! of)", r"on the \1"),
+    # "i want the blocks all put in the blue bowl", "i'd like the cup moved onto the plate": the wish of a place
+    (
+        r"^((?:i|we) (?:would like|'d like|want|need|would love)|i'd like|i'd love) (.+?)(?: all| both)? (?:to be )?"
+        r"(?:put|placed|moved|set|brought|carried|transferred|stored|kept)\b(?= (?:in|into|on|onto|inside|behind|"
+        r"beside|next to|near|in front of|on top of|to the)\b)",
+        r"\1 \2",
+    ),
+    # "i need the baskets stacked, all of them", "put the bowls in a stack", "make the blocks to a tower"
+    (
+        r"^(?:(?:i|we) (?:would like|'d like|want|need)|i'd like) ((?:the|all|all the|my) [a-z ]+?) (?:all )?"
+        r"(?:stacked|piled)(?: up)?(?:,? (?:all of them|both of them|please|for me))*[\s.!?,]*$",
+        r"stack \1",
+    ),
+    (
+        r"^(?:put|place|set|arrange) ((?:the|all|all the|my) [a-z ]+?) (?:in|into) (?:a|one) (?:stack|pile|tower)"
+        r"(?:,? (?:please|for me))*[\s.!?,]*$",
+        r"stack \1",
+    ),
+    (r"^make ((?:the|all|all the|my) [a-z ]+?) (?:to|into) (?:a|one) (?:stack|pile|tower)[\s.!?,]*$", r"stack \1"),
+    # "i'd like the banana, please": the thing wished for, handed over
+    (
+        r"^(?:i'd like|i would like|i'd love|i would love|i'll have|i will have) "
+        r"(?!.*\b(?:in|on|into|onto|to|at|behind|beside|next|near|under|with|made|sitting|of|that|which)\b)"
+        r"((?:the|a|an|my|some) (?:[a-z]+ ){0,2}[a-z]+)"
+        r"(?:,? (?:please|for me))*[\s.!?,]*$",
+        r"give me \1",
+    ),
     (r"\bbehind of\b", "behind"),
     (r"\binside of\b", "inside"),
     (r"\bwh?at ever\b", "whatever"),
