@@ -268,7 +268,7 @@ _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
     r"rather\b))|(?<=\bwait )no\b|(?<=\bsorry )no\b|(?<=\boh )no\b|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
-    r"just kidding|kidding|jk|never mind|nvm|"
+    r"just kidding|kidding|jk|never mind|nvm|false(?=\s*[,!.:;-])|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
 )
 _CORRECTION = re.compile(
@@ -912,6 +912,24 @@ _NORMALISE = (
         r"(?:,? (?:please|for me))*[\s.!?,]*$",
         r"give me \1",
     ),
+    (r"\b(?:really|actually|definitely|usually|always|normally|properly|truly) (?=(?:belongs?|goes|go|lives?)\b)", ""),
+    (r"^(?:(?:i|we) )?(?:want|would like|'d like|i'd like|wanna) (?:to )?(?:see|watch) you (?=[a-z])", ""),
+    (r",?\s+rather\s*(?=[.!?]*$)", ""),  # "put it in the cup rather"
+    (r"\b(one|two|three|four|\d) (?:is|are|will be|would be) (?:enough|plenty|fine|ok|okay)\b", r"\1"),
+    (r"\b(?:itself|themselves)\b", ""),
+    (r"\bat the side of\b", "beside"),
+    # a comparison word before or after the noun, said by a learner: "the bunny most big", "the cup more small"
+    (r"\bthe ([a-z]+) (?:most|more) (?:big|large)\b", r"the largest \1"),
+    (r"\bthe ([a-z]+) (?:most|more) (?:small|little)\b", r"the smallest \1"),
+    (r"\bthe (?:most|more) (?:big|large) ([a-z]+)\b", r"the largest \1"),
+    (r"\bthe (?:most|more) (?:small|little) ([a-z]+)\b", r"the smallest \1"),
+    # "keep all the toys in the basket": put them there (not "keep X out of / away from Y")
+    (r"^(?:please )?keep (?!.*\b(?:out|away|off|clear|apart)\b)(?=(?:the|all|every|my|both) [a-z ]+? (?:in|on|inside|"
+     r"on top of|behind|beside|next to|in front of)\b)", "put "),
+    # the place first and the verb last (a learner's word order): "basket inside put the elephant"
+    (r"^(?:the )?([a-z]+) (?:inside|in) put ((?:the|a|an) [a-z ]+?)[.!]*$", r"put \2 in the \1"),
+    (r"^(?:the )?([a-z]+) (?:on top|on|top) put ((?:the|a|an) [a-z ]+?)[.!]*$", r"put \2 on the \1"),
+    (r"^(?:the )?([a-z]+) (left|right) side put ((?:the|a|an) [a-z ]+?)[.!]*$", r"put \3 \2 of the \1"),
     (r"\bbehind of\b", "behind"),
     (r"\binside of\b", "inside"),
     (r"\bwh?at ever\b", "whatever"),
