@@ -145,7 +145,9 @@ class OfflineReasoner(Reasoner):
             return Decision("look at the scene first", ToolCall("Perceive"))
         if not result.ok and "starts in collision" in (result.message or ""):
             # the arm rests against something (a cancelled motion, a release in contact): back off first
-            return Decision(f"{last.name} failed: the arm starts in collision, so move it clear first", ToolCall("GoHome"))
+            return Decision(
+                f"{last.name} failed: the arm starts in collision, so move it clear first", ToolCall("GoHome")
+            )
         if not result.ok:
             why = result.failure or result.rule_violated
             return Decision(f"{last.name} failed ({why}): perceive again before anything else", ToolCall("Perceive"))

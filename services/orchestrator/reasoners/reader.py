@@ -924,8 +924,11 @@ _NORMALISE = (
     (r"\bthe (?:most|more) (?:big|large) ([a-z]+)\b", r"the largest \1"),
     (r"\bthe (?:most|more) (?:small|little) ([a-z]+)\b", r"the smallest \1"),
     # "keep all the toys in the basket": put them there (not "keep X out of / away from Y")
-    (r"^(?:please )?keep (?!.*\b(?:out|away|off|clear|apart)\b)(?=(?:the|all|every|my|both) [a-z ]+? (?:in|on|inside|"
-     r"on top of|behind|beside|next to|in front of)\b)", "put "),
+    (
+        r"^(?:please )?keep (?!.*\b(?:out|away|off|clear|apart)\b)(?=(?:the|all|every|my|both) [a-z ]+? "
+        r"(?:in|on|inside|on top of|behind|beside|next to|in front of)\b)",
+        "put ",
+    ),
     # the place first and the verb last (a learner's word order): "basket inside put the elephant"
     (r"^(?:the )?([a-z]+) (?:inside|in) put ((?:the|a|an) [a-z ]+?)[.!]*$", r"put \2 in the \1"),
     (r"^(?:the )?([a-z]+) (?:on top|on|top) put ((?:the|a|an) [a-z ]+?)[.!]*$", r"put \2 on the \1"),
