@@ -29,9 +29,12 @@ BATTERIES = notation.batteries()
 _EXPECTED_FAILURE = (AssertionError, pytest.fail.Exception)
 
 
-@pytest.fixture(autouse=True)
-def _no_embeddings(monkeypatch):
-    monkeypatch.setenv("PIGEY_EMBEDDINGS", "none")
+@pytest.fixture(autouse=True, scope="module")
+def _no_embeddings():
+    # once for the module's ~5,800 cases (a function-scoped monkeypatch cost a setup and teardown each)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("PIGEY_EMBEDDINGS", "none")
+        yield
 
 
 def _params(rows: str) -> list:
@@ -50,7 +53,9 @@ def test_paraphrase(battery, case):
     try:
         goal = parse(case.text)
     except ReasonerError as exc:
-        pytest.fail(f"{case.text!r}: {exc}")
+        # a known bug's refusal is reported by its message alone: formatting the parser's traceback for each
+        # of the xfails took ~0.1 s apiece; any other case keeps the traceback
+        pytest.fail(f"{case.text!r}: {exc}", pytrace=not case.bug)
     bad = notation.check(goal, expected)
     assert not bad, f"{case.text!r} parsed as {goal!r}, expected {case.goal}:\n  " + "\n  ".join(bad)
 
@@ -87,7 +92,7 @@ def test_no_instruction_repeats_a_probe_or_an_earlier_battery(battery):
     """None identical or near-identical (``notation.near``) to a probe, a held-out task or an
     instruction of an earlier battery (by number), except the near ones the battery lists as known
     (``near_repeats_allowed``, never identical)."""
-    seen = notation.task_instructions()
+    seen = set(notation.task_instructions())
     for earlier in BATTERIES:
         if earlier.number < battery.number:
             seen |= set(earlier.texts())

@@ -18,8 +18,6 @@ open: they are not compared.
 
 from __future__ import annotations
 
-import bisect
-import collections
 import dataclasses
 import difflib
 import functools
@@ -29,7 +27,10 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
+from rapidfuzz import fuzz, process
+from rapidfuzz.distance import Levenshtein
 
 from services.orchestrator.reasoners import goal as g
 from services.orchestrator.reasoners.knowledge import load
@@ -678,13 +679,20 @@ class Battery:
         return parse(case.goal, line=case.line, where=self.path.name)
 
 
+# libyaml's parser where PyYAML has it (the same safe constructor and resolver as yaml.safe_load, ~10x faster)
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 TOP_KEYS = {"name", "written", "cases", "refuse", "first_run", "at_least", "near_repeats_allowed"}
 
 
 def load_battery(path: Path) -> Battery:
     """A battery file, checked for its shape (the goals are parsed by :meth:`Battery.expected`)."""
     path = Path(path)
-    root = yaml.compose(path.read_text())
+    loader = _YAML_LOADER(path.read_text())  # one parse for both the nodes (their lines) and the data
+    try:
+        root = loader.get_single_node()
+        data = loader.construct_document(root) if root is not None else None
+    finally:
+        loader.dispose()
 
     def fail(node: Any, msg: str) -> None:
         raise NotationError(f"{path.name}: line {node.start_mark.line + 1}: {msg}")
@@ -695,7 +703,6 @@ def load_battery(path: Path) -> Battery:
     for k, _ in root.value:
         if k.value not in TOP_KEYS:
             fail(k, f"unknown key {k.value!r}; known: {', '.join(sorted(TOP_KEYS))}")
-    data = yaml.safe_load(path.read_text())
     m = re.fullmatch(r"battery_(\d+)", str(data.get("name", "")))
     if not m or path.stem != data["name"]:
         fail(root, f"name must be the file's stem battery_N, not {data.get('name')!r}")
@@ -753,7 +760,7 @@ def batteries(folder: Path = HERE) -> list[Battery]:
 # A battery measures wordings the parser was not fixed on only if none of its instructions repeats,
 # or nearly repeats, a probe, a held-out task or an instruction of an earlier battery. Near means,
 # after normalising case and punctuation, at most one word changed, added or dropped, or 92 % of the
-# characters alike; the cheap bounds come first, so comparing every pair takes seconds.
+# characters alike; rapidfuzz finds the candidates of all pairs at once, so the check takes a fraction of a second.
 
 
 def norm(text: str) -> str:
@@ -784,38 +791,34 @@ def near(t: str, s: str) -> bool:
 
 def near_repeats(texts: Iterable[str], seen: Iterable[str]) -> list[tuple[str, str]]:
     """The pairs (one of ``texts``, one of ``seen``), normalised, that are equal or near: the same pairs as
-    ``near`` over every pair, with only the candidates either of its tests can accept compared (a word count
-    within one, for the word test; a length within the character test's bound, 2 min >= 0.92 sum)."""
-    earlier = sorted({norm(s) for s in seen if s}, key=len)
-    lengths = [len(s) for s in earlier]
-    words = {s: (s.split(), frozenset(s.split())) for s in earlier}
-    letters = {s: collections.Counter(s) for s in earlier}
-    by_count: dict[int, list[str]] = {}
-    for s in earlier:
-        by_count.setdefault(len(words[s][0]), []).append(s)
+    ``near`` over every pair. Only the candidates either of its tests can accept reach ``near``, found for
+    all pairs at once by rapidfuzz: its word test is a word edit distance of at most one (that bounds the
+    other two conditions), so the candidates are the pairs one edit apart with each word as one letter; its
+    character test needs difflib's ratio >= 0.92, and difflib's matching blocks are a common subsequence, so
+    that ratio is at most rapidfuzz's ``fuzz.ratio`` (twice the longest common subsequence over the summed
+    lengths), and the candidates are the pairs with ``fuzz.ratio`` >= 91 (a point below, for rounding)."""
+    ts = [norm(t) for t in texts]
+    earlier = sorted({norm(s) for s in seen if s})
+    if not ts or not earlier:
+        return []
+    letter: dict[str, str] = {}  # each word as one letter (from U+0100, clear of ASCII)
+
+    def spelt(text: str) -> str:
+        return "".join(letter.setdefault(w, chr(0x100 + len(letter))) for w in text.split())
+
+    by_word = process.cdist(
+        [spelt(t) for t in ts], [spelt(s) for s in earlier], scorer=Levenshtein.distance, score_cutoff=1, workers=1
+    )
+    by_char = process.cdist(ts, earlier, scorer=fuzz.ratio, score_cutoff=91, workers=1)
     pairs = []
-    for t in map(norm, texts):
-        tw = t.split()
-        ts = frozenset(tw)
-        found = set()
-        for k in (len(tw) - 1, len(tw), len(tw) + 1):  # the word test
-            for s in by_count.get(k, ()):
-                sw, ss = words[s]
-                if len(ts ^ ss) <= 2 and words_apart(tw, sw) <= 1:
-                    found.add(s)
-        low = bisect.bisect_left(lengths, 0.92 * len(t) / 1.08)
-        high = bisect.bisect_right(lengths, 1.08 * len(t) / 0.92)
-        tc = letters.get(t) or collections.Counter(t)
-        for s in earlier[low:high]:  # the character test; difflib's quick_ratio (shared letters) bounds its ratio
-            if s in found or 2 * sum((tc & letters[s]).values()) < 0.92 * (len(t) + len(s)):
-                continue
-            if near(t, s):
-                found.add(s)
-        pairs += [(t, s) for s in found]
+    for i, t in enumerate(ts):
+        candidates = np.flatnonzero((by_word[i] <= 1) | (by_char[i] >= 91))
+        pairs += [(t, earlier[j]) for j in candidates if near(t, earlier[j])]
     return pairs
 
 
-def task_instructions(root: Path = HERE.parents[1]) -> set[str]:
-    """The probes' instructions (``tasks/*/*.yaml``) and the held-out task files'."""
+@functools.cache
+def task_instructions(root: Path = HERE.parents[1]) -> frozenset[str]:
+    """The probes' instructions (``tasks/*/*.yaml``) and the held-out task files', read once per process."""
     files = [*root.glob("tasks/*/*.yaml"), *root.glob("tests/heldout_tasks/*.yaml")]
-    return {str(yaml.safe_load(p.read_text()).get("instruction", "")) for p in files}
+    return frozenset(str(yaml.load(p.read_text(), Loader=_YAML_LOADER).get("instruction", "")) for p in files)
