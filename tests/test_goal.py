@@ -1,41 +1,36 @@
 """The typed goal (``reasoners/goal.py``): enums and quantities checked on construction, a JSON round trip
-that keeps every parsed goal of the batteries, and the checks that a goal from outside (a model) must pass."""
+(of one goal of each step here; of every parsed goal of the batteries in tests/test_paraphrases.py), and
+the checks that a goal from outside (a model) must pass."""
 
 from __future__ import annotations
 
 import json
 
 import pytest
-from paraphrases import notation
 
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import goal as g
-from services.orchestrator.reasoners.instruction import parse
 from services.orchestrator.reasoners.knowledge import load
 
 KINDS = frozenset(load().kinds)
 PREDICATES = frozenset(load().descriptions)
 
 
-@pytest.fixture(autouse=True)
-def _no_embeddings(monkeypatch):
-    monkeypatch.setenv("PIGEY_EMBEDDINGS", "none")
+# That every goal the parser gives for the paraphrase batteries survives a JSON round trip is checked
+# per instruction by tests/test_paraphrases.py (test_paraphrase), where each instruction is parsed anyway.
 
 
-def _parsed_goals() -> list[g.Step]:
-    goals = []
-    for battery in notation.batteries():
-        for case in battery.cases:
-            try:
-                goals.append(parse(case.text))
-            except ReasonerError:
-                continue
-    return goals
-
-
-def test_every_parsed_battery_goal_survives_a_json_round_trip():
-    goals = _parsed_goals()
-    assert len(goals) > 1000
+def test_a_goal_of_each_step_survives_a_json_round_trip():
+    cup, bowl = g.Selector("the cup", kinds=frozenset({"cup"})), g.Selector("the bowl", kinds=frozenset({"bowl"}))
+    toys = g.Selector("the toys", predicates=("toy",), quantity=g.ALL, exclude=(cup,))
+    place = g.Place(toys, bowl, g.Placement.IN)
+    goals = [
+        place,
+        g.Hold(cup),
+        g.Stack(g.Selector("two cups", kinds=frozenset({"cup"}), quantity=g.Exactly(2))),
+        g.Conditional(g.Condition(g.Test.EMPTY, bowl), place, None),
+        g.InOrder((g.Hold(cup), g.Restore(), g.Imitate())),
+    ]
     for goal in goals:
         data = json.loads(json.dumps(g.to_json(goal)))
         assert g.from_json(data, kinds=KINDS, predicates=PREDICATES) == goal, data

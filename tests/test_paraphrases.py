@@ -14,6 +14,7 @@ no model loads (``PIGEY_EMBEDDINGS=none``).
 
 from __future__ import annotations
 
+import json
 import re
 
 import pytest
@@ -23,6 +24,7 @@ from paraphrases.notation import NotationError
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import goal as g
 from services.orchestrator.reasoners.instruction import parse
+from services.orchestrator.reasoners.knowledge import load
 
 BATTERIES = notation.batteries()
 # a case's bug makes its test xfail only for a failed expectation, never for a goal not in the notation
@@ -46,9 +48,30 @@ def _params(rows: str) -> list:
     return out
 
 
+class GoalLostInJson(Exception):
+    """A parsed goal that ``goal.to_json`` and ``goal.from_json`` do not give back: not an expected failure
+    of a case's known bug, so it fails the case even where the case is marked xfail."""
+
+
+KINDS, PREDICATES = frozenset(load().kinds), frozenset(load().descriptions)
+
+
+def _round_trip(goal: g.Step) -> None:
+    """The parsed goal survives a JSON round trip (the typed goal's contract, ``reasoners/goal.py``; checked
+    here on every goal the batteries parse, so each instruction is parsed once in the test run)."""
+    data = json.loads(json.dumps(g.to_json(goal)))
+    try:
+        back = g.from_json(data, kinds=KINDS, predicates=PREDICATES)
+    except ReasonerError as exc:
+        raise GoalLostInJson(f"{data}: {exc}") from exc
+    if back != goal:
+        raise GoalLostInJson(f"{goal!r} came back from JSON as {back!r}: {data}")
+
+
 @pytest.mark.parametrize("battery, case", _params("cases"))
 def test_paraphrase(battery, case):
-    """The instruction parses into the goal its notation describes (compared by meaning)."""
+    """The instruction parses into the goal its notation describes (compared by meaning), and that goal
+    survives a JSON round trip."""
     expected = battery.expected(case)
     try:
         goal = parse(case.text)
@@ -56,6 +79,7 @@ def test_paraphrase(battery, case):
         # a known bug's refusal is reported by its message alone: formatting the parser's traceback for each
         # of the xfails took ~0.1 s apiece; any other case keeps the traceback
         pytest.fail(f"{case.text!r}: {exc}", pytrace=not case.bug)
+    _round_trip(goal)
     bad = notation.check(goal, expected)
     assert not bad, f"{case.text!r} parsed as {goal!r}, expected {case.goal}:\n  " + "\n  ".join(bad)
 
