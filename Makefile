@@ -7,9 +7,11 @@ VENV := .venv
 PY := $(VENV)/bin/python
 PYTEST_FLAGS ?= --durations=25
 # both cores: one worker per core, a test file's cases on one worker (its module fixtures, such as a started
-# stack, start once); TEST_WORKERS=0 runs in one process
+# stack, start once), the longest files first (tests/conftest.py LONGEST_FIRST; xdist's own reordering by
+# test count would leave the long integration files, which have few tests, to the end); TEST_WORKERS=0 runs
+# in one process
 TEST_WORKERS ?= 2
-XDIST := $(if $(filter 0,$(TEST_WORKERS)),,-n $(TEST_WORKERS) --dist loadfile)
+XDIST := $(if $(filter 0,$(TEST_WORKERS)),,-n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder)
 
 setup:
 	@bash scripts/setup.sh
@@ -39,6 +41,12 @@ bench-libero: setup-libero
 test: setup-test
 	$(PY) -m pytest -m "not slow" $(XDIST) $(PYTEST_FLAGS)
 
+# marked slow, each beside the faster test in `make test` that keeps its contract covered:
+#   test_eval_ray: the CLI --ray auto vs --workers 2 comparison over PP (the 2-trial PP3 run on actors stays),
+#     a LIBERO-PRO episode on an actor
+#   test_libero: goal_swap/8 and spatial_swap/0 solved by the analytic tools (object_swap/1 stays)
+#   test_libero_vla: goal_swap/8 and spatial_swap/0 scripted rollouts, the two-subgoal case (object_swap/1 stays)
+#   test_tamp_sim: the 95 % pick-and-place rate over 100 seeded trials (the file's single-episode tests stay)
 test-slow: setup-test
 	$(PY) -m pytest -m slow $(XDIST) $(PYTEST_FLAGS)
 

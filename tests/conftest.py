@@ -2,6 +2,10 @@
 
 ``serve(spec, core)`` starts the core on a private namespace over the transport the test is
 parametrised with (``transport`` fixture: zenoh and jsonl), and returns a client.
+
+The test files run longest first (``LONGEST_FIRST``), so that ``make test``'s two xdist workers
+(``--dist loadfile --no-loadscope-reorder``: whole files, in this order) end close together instead
+of one running a long integration file alone at the end.
 """
 
 from __future__ import annotations
@@ -14,6 +18,30 @@ import pytest
 from pigey_protocol import ServiceClient
 from pigey_protocol.services import ServiceSpec
 from pigey_protocol.testing import TRANSPORT_KINDS, local_router, served_service
+
+# measured with `make test` on 2 cores (seconds per file, roughly): the files above ~25 s, longest first;
+# every other file follows in collection order. Only the order changes, never what runs.
+LONGEST_FIRST = (
+    "tests/test_heldout_tasks.py",
+    "tests/test_eval_ray.py",
+    "tests/test_libero.py",
+    "tests/test_eval.py",
+    "tests/test_paraphrases.py",
+    "tests/test_fault_tolerance.py",
+    "tests/test_pigey_run.py",
+    "tests/test_libero_vla.py",
+    "tests/test_orchestrator_sim.py",
+    "tests/test_rerun_recording.py",
+    "tests/test_split_deployment.py",
+    "tests/test_lerobot_export.py",
+    "tests/test_lerobot_vla_backend.py",
+    "tests/test_offline_reasoner.py",
+)
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    rank = {path: i for i, path in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(rank)))  # stable: ties keep their order
 
 
 @pytest.fixture(scope="session")

@@ -1,7 +1,8 @@
 """LIBERO-PRO through our services: the robot bridge's ``libero`` backend (served from ``.venv-libero``),
 perception on its observations and the ``analytic`` TAMP backend, on real zenoh and JSON lines.
 
-One task of each suite family resets to an official initial state, is observed with both cameras and
+One task of each suite family (object_swap in ``make test``, goal_swap and spatial_swap with
+``make test-slow``) resets to an official initial state, is observed with both cameras and
 the instance channel, has an object grasped and placed by the analytic tools from what perception
 reports, and LIBERO's own success check is read (false before, true after).
 """
@@ -133,8 +134,10 @@ def _between(detections, label: str, a: str, b: str):
     "scene, obj, target",
     [
         ("libero_object_swap/1", "cream cheese", "basket"),  # pick up the cream cheese and place it in the basket
-        ("libero_goal_swap/8", "black bowl", "plate"),  # put the bowl on the plate
-        ("libero_spatial_swap/0", None, "plate"),  # the akita black bowl between the plate and the ramekin
+        # the other two families run with `make test-slow` (~15 s each on 2 cores): the same tools and checks
+        pytest.param("libero_goal_swap/8", "black bowl", "plate", marks=pytest.mark.slow),  # the bowl on the plate
+        # the akita black bowl between the plate and the ramekin
+        pytest.param("libero_spatial_swap/0", None, "plate", marks=pytest.mark.slow),
     ],
 )
 def test_one_task_of_each_family_is_solved_with_the_analytic_tools(stack, scene, obj, target):
