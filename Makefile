@@ -44,6 +44,8 @@ test: setup-test
 # marked slow, each beside the faster test in `make test` that keeps its contract covered:
 #   test_eval_ray: the CLI --ray auto vs --workers 2 comparison over PP (the 2-trial PP3 run on actors stays),
 #     a LIBERO-PRO episode on an actor
+#   test_heldout_tasks: the episodes of 41 of the 49 held-out files (the first file of each category that is
+#     not a known failure runs its episode, eight in all, and every file's instruction is read by the reader)
 #   test_libero: goal_swap/8 and spatial_swap/0 solved by the analytic tools (object_swap/1 stays)
 #   test_libero_vla: goal_swap/8 and spatial_swap/0 scripted rollouts, the two-subgoal case (object_swap/1 stays)
 #   test_tamp_sim: the 95 % pick-and-place rate over 100 seeded trials (the file's single-episode tests stay)

@@ -5,7 +5,10 @@ held-out files. Files that failed on their first run and are not fixed yet are s
 what goes wrong (``KNOWN_FAILURES``), so a fix shows up as an XPASS; their first-run figures are in
 ``tests/heldout_tasks/README.md``.
 
-One episode takes 3-15 s here (2 cores); the per-case timeout leaves well over 3x that."""
+One episode takes 3-15 s here (2 cores); the per-case timeout leaves well over 3x that. ``make test``
+runs the episode of the first file of each category that is not a known failure (``IN_MAKE_TEST``, eight
+episodes) and reads every file's instruction with the offline reasoner's reader (a refusal or a crash of
+the reader fails there in milliseconds); ``make test-slow`` runs the other files' episodes."""
 
 from __future__ import annotations
 
@@ -17,6 +20,8 @@ from local_stacks import backend_stack
 from apps.eval import EvalOptions, run_eval
 from apps.eval.suite import CATEGORIES
 from pigey.task import load_task
+from services.orchestrator.errors import ReasonerError
+from services.orchestrator.reasoners.instruction import understand
 
 HELDOUT = sorted((Path(__file__).parent / "heldout_tasks").glob("*.yaml"), key=lambda p: (p.stem[0], int(p.stem[1:])))
 MIN_PER_CATEGORY = 2
@@ -49,12 +54,41 @@ def test_every_known_failure_names_a_file():
     assert set(KNOWN_FAILURES) <= {p.stem for p in HELDOUT}
 
 
+def _first_of_each_category() -> set[str]:
+    """The first file of each category that is expected to succeed (not a known failure)."""
+    first: dict[str, str] = {}
+    for path in HELDOUT:
+        if path.stem not in KNOWN_FAILURES:
+            first.setdefault(load_task(path).category, path.stem)
+    return set(first.values())
+
+
+IN_MAKE_TEST = _first_of_each_category()  # the other files' episodes are marked slow
+
+
 def _case(path: Path):
     reason = KNOWN_FAILURES.get(path.stem)
     marks = [pytest.mark.timeout(EPISODE_TIMEOUT_S)]
     if reason:
         marks.append(pytest.mark.xfail(strict=True, reason=reason))
+    if path.stem not in IN_MAKE_TEST:
+        marks.append(pytest.mark.slow)
     return pytest.param(path, id=path.stem, marks=marks)
+
+
+def _reading(path: Path):
+    reason = KNOWN_FAILURES.get(path.stem, "")
+    refused = reason.startswith("refused")  # a known failure of the reader itself; the others fail later
+    marks = [pytest.mark.xfail(strict=True, reason=reason, raises=ReasonerError)] if refused else []
+    return pytest.param(path, id=path.stem, marks=marks)
+
+
+@pytest.mark.parametrize("path", [_reading(p) for p in HELDOUT])
+def test_heldout_instruction_is_read_into_a_goal(path):
+    """What the offline reasoner does first in an episode (``OfflineReasoner.begin``): the instruction is
+    read into a goal, not refused."""
+    goal, _ = understand(load_task(path).instruction)
+    assert goal is not None
 
 
 @pytest.mark.parametrize("path", [_case(p) for p in HELDOUT])
