@@ -124,7 +124,7 @@ def test_a_gpu_request_the_cluster_cannot_meet_is_refused_before_any_actor(ray_c
     assert not (tmp_path / "eval" / "runs.jsonl").exists()
 
 
-@pytest.mark.timeout(600)  # two local and one Ray stack rounds: 91 s at load 11 on 2 cores, 356 s at load 29
+@pytest.mark.timeout(600)  # one local and one Ray stack round: ~45 s here; was 91 s for two local rounds at load 11
 def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
     ray_cluster, tmp_path, caplog, monkeypatch
 ):
@@ -134,19 +134,17 @@ def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
     # their environment and Ray actors through the forwarded settings.
     monkeypatch.setenv("PIGEY_ROBOT_LEASE_TTL_S", "5")
     config = dataclasses.replace(load_config(None), log_level="warning")
-    common = dict(tasks="PP3", conditions=["agentic"], trials=3, workers=2, progress=False)
+    # two trials on two workers: one round each (resuming a partly finished runs.jsonl is the executor-
+    # independent part of run_eval, tested on local workers by test_eval.py; here: a finished one runs nothing)
+    common = dict(tasks="PP3", conditions=["agentic"], trials=2, workers=2, progress=False)
 
     local_out = tmp_path / "local"
     local = run_eval(config, EvalOptions(**common, out=local_out))
-    assert local["complete"] and local["ran"] == 3
+    assert local["complete"] and local["ran"] == 2
     local_records = _records(local_out)
 
-    # The Ray run starts from a runs.jsonl that has trial 0 already: it runs trials 1 and 2 only,
-    # on two actors that share one zenoh router opened by this process.
+    # The Ray run: two actors that share one zenoh router opened by this process.
     ray_out = tmp_path / "ray"
-    ray_out.mkdir()
-    (first,) = [r for r in local_records if r["trial"] == 0]
-    (ray_out / "runs.jsonl").write_text(json.dumps(first) + "\n")
     caplog.set_level(logging.INFO, logger="apps.eval.executors")
     executor = RayExecutor(address="local", router="shared")
     remote = run_eval(config, EvalOptions(**common, out=ray_out, executor=executor))
@@ -157,11 +155,10 @@ def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
     assert any("shared zenoh router listening on tcp/0.0.0.0:" in r.getMessage() for r in caplog.records)
 
     ray_records = _records(ray_out)
-    assert [r["trial"] for r in ray_records][0] == 0 and ray_records[0] == first  # kept, not rerun
-    assert sorted(r["trial"] for r in ray_records) == [0, 1, 2]
+    assert sorted(r["trial"] for r in ray_records) == [0, 1]
     assert _outcomes(ray_records) == _outcomes(local_records), [r.get("message") for r in local_records + ray_records]
     assert [sorted(r) for r in ray_records] == [sorted(r) for r in local_records]  # the same record fields
-    for r in ray_records[1:]:
+    for r in ray_records:
         assert Path(r["trace_dir"]).is_relative_to(ray_out) and Path(r["trace_dir"], "events.jsonl").is_file()
 
     # The same results files, the same scores (wall time aside).
@@ -172,8 +169,11 @@ def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
     expected = json.loads((local_out / "results.json").read_text())
     assert {k: v for k, v in on_disk.items() if k not in clock} == {k: v for k, v in expected.items() if k not in clock}
 
+    caplog.clear()
     again = run_eval(config, EvalOptions(**common, out=ray_out, executor=executor))
     assert again["ran"] == 0 and again["complete"]  # everything done: no actor starts
+    assert not [r for r in caplog.records if r.getMessage().startswith("ray worker ")]
+    assert _records(ray_out) == ray_records  # kept, not rerun
 
 
 @pytest.mark.slow
