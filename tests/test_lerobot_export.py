@@ -98,12 +98,15 @@ def test_an_exported_episode_loads_in_lerobot_with_the_traces_frames_actions_tas
     assert episode["tasks"] == [INSTRUCTION] and list(dataset.meta.tasks.index) == [INSTRUCTION]
     assert episode["success"] is evaluation["success"] and episode["evaluated"] is True
     assert episode["final_status"] == "done" and episode["pigey_episode_id"] == trace.name
-    actions = np.stack([dataset.hf_dataset[i]["action"].numpy() for i in range(len(dataset))])
-    states = np.stack([dataset.hf_dataset[i]["observation.state"].numpy() for i in range(len(dataset))])
+    # the non-image columns only: a whole row decodes both cameras' PNGs (3 x 2 per row took ~60 s at load 8)
+    columns = dataset.hf_dataset.select_columns(["action", "observation.state", "action_space"])
+    actions = np.stack([np.asarray(a) for a in columns["action"]])
+    states = np.stack([np.asarray(s) for s in columns["observation.state"]])
     assert actions.shape == (len(rows), 8)
     assert np.allclose(actions, [r["action"] for r in rows], atol=1e-5)
     assert np.allclose(states, [r["state"] for r in rows], atol=1e-5)
-    spaces = [dataset.hf_dataset[i]["action_space"] for i in range(len(dataset))]
+    assert np.allclose(dataset.hf_dataset[len(rows) - 1]["action"].numpy(), rows[-1]["action"], atol=1e-5)  # a row
+    spaces = list(columns["action_space"])
     assert spaces == [r["action_space"] for r in rows]
     assert set(spaces) == {"joint_velocity", "joint_position"}
     frame = dataset[len(rows) - 1]
