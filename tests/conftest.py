@@ -19,23 +19,29 @@ from pigey_protocol import ServiceClient
 from pigey_protocol.services import ServiceSpec
 from pigey_protocol.testing import TRANSPORT_KINDS, local_router, served_service
 
-# measured with `make test` on 2 cores (seconds per file, roughly): the files above ~25 s, longest first;
-# every other file follows in collection order. Only the order changes, never what runs.
+# measured with `make test` on 2 cores (a full run at load ~8, seconds per file): the files above ~25 s,
+# longest first; every other file follows in collection order. Only the order changes, never what runs.
 LONGEST_FIRST = (
-    "tests/test_heldout_tasks.py",
-    "tests/test_eval_ray.py",
-    "tests/test_libero.py",
-    "tests/test_eval.py",
-    "tests/test_paraphrases.py",
-    "tests/test_fault_tolerance.py",
-    "tests/test_pigey_run.py",
-    "tests/test_libero_vla.py",
-    "tests/test_orchestrator_sim.py",
-    "tests/test_rerun_recording.py",
-    "tests/test_split_deployment.py",
-    "tests/test_lerobot_export.py",
-    "tests/test_lerobot_vla_backend.py",
-    "tests/test_offline_reasoner.py",
+    "tests/test_fault_tolerance.py",  # ~90
+    "tests/test_libero.py",  # ~75 (clean clone, with .venv-libero)
+    "tests/test_lerobot_vla_backend.py",  # ~75
+    "tests/test_eval.py",  # ~70
+    "tests/test_eval_ray.py",  # ~65
+    "tests/test_pigey_run.py",  # ~60
+    "tests/test_heldout_tasks.py",  # ~60
+    "tests/test_libero_vla.py",  # ~60 (clean clone)
+    "tests/test_paraphrases.py",  # ~55
+    "tests/test_bringup.py",  # ~50
+    "tests/test_orchestrator_sim.py",  # ~50
+    "tests/test_vla_rollout.py",  # ~45
+    "tests/test_tamp_core.py",  # ~45
+    "tests/test_lerobot_export.py",  # ~40
+    "tests/test_http_fuzz.py",  # ~35
+    "tests/test_tamp_sim.py",  # ~35
+    "tests/test_motion_faults.py",  # ~35
+    "tests/test_split_deployment.py",  # ~33
+    "tests/test_rpc_fuzz.py",  # ~30
+    "tests/test_rerun_recording.py",  # ~25
 )
 
 
