@@ -2,6 +2,10 @@
 
 ``serve(spec, core)`` starts the core on a private namespace over the transport the test is
 parametrised with (``transport`` fixture: zenoh and jsonl), and returns a client.
+
+The test files run longest first (``LONGEST_FIRST``), so that ``make test``'s two xdist workers
+(``--dist loadfile --no-loadscope-reorder``: whole files, in this order) end close together instead
+of one running a long integration file alone at the end.
 """
 
 from __future__ import annotations
@@ -14,6 +18,36 @@ import pytest
 from pigey_protocol import ServiceClient
 from pigey_protocol.services import ServiceSpec
 from pigey_protocol.testing import TRANSPORT_KINDS, local_router, served_service
+
+# measured with `make test` on 2 cores (a full run at load ~8, seconds per file): the files above ~25 s,
+# longest first; every other file follows in collection order. Only the order changes, never what runs.
+LONGEST_FIRST = (
+    "tests/test_fault_tolerance.py",  # ~90
+    "tests/test_libero.py",  # ~75 (clean clone, with .venv-libero)
+    "tests/test_lerobot_vla_backend.py",  # ~75
+    "tests/test_eval.py",  # ~70
+    "tests/test_eval_ray.py",  # ~65
+    "tests/test_pigey_run.py",  # ~60
+    "tests/test_heldout_tasks.py",  # ~60
+    "tests/test_libero_vla.py",  # ~60 (clean clone)
+    "tests/test_paraphrases.py",  # ~55
+    "tests/test_bringup.py",  # ~50
+    "tests/test_orchestrator_sim.py",  # ~50
+    "tests/test_vla_rollout.py",  # ~45
+    "tests/test_tamp_core.py",  # ~45
+    "tests/test_lerobot_export.py",  # ~40
+    "tests/test_http_fuzz.py",  # ~35
+    "tests/test_tamp_sim.py",  # ~35
+    "tests/test_motion_faults.py",  # ~35
+    "tests/test_split_deployment.py",  # ~33
+    "tests/test_rpc_fuzz.py",  # ~30
+    "tests/test_rerun_recording.py",  # ~25
+)
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    rank = {path: i for i, path in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::", 1)[0], len(rank)))  # stable: ties keep their order
 
 
 @pytest.fixture(scope="session")
