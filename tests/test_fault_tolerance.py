@@ -26,7 +26,9 @@ from services.orchestrator.reasoners.offline import OfflineReasoner
 
 INSTRUCTION = "Pick up the cup and put it in the basket."
 KILL_WITHIN_S = 30.0  # the episode must end this soon after the kill (RPC calls fail fast on a dead service)
-STOP_WITHIN_S = 0.1  # robot_bridge receives the stop this close to the episode's end
+# robot_bridge receives the stop this close to the episode's end: it came from the episode's own end (not a later
+# call); not a latency figure (0.28 s was seen on a loaded 2-core clean-clone run, so 0.1 s flaked)
+STOP_WITHIN_S = 1.0
 
 
 @pytest.fixture(scope="module")

@@ -5,16 +5,20 @@ lies, what stays put) are not requests and are not checked."""
 
 from __future__ import annotations
 
-import os
-
 import pytest
 
-os.environ.setdefault("PIGEY_EMBEDDINGS", "none")
+from services.orchestrator.errors import ReasonerError
+from services.orchestrator.reasoners import grounding
+from services.orchestrator.reasoners.coverage import unaccounted
+from services.orchestrator.reasoners.instruction import parse
 
-from services.orchestrator.errors import ReasonerError  # noqa: E402
-from services.orchestrator.reasoners import grounding  # noqa: E402
-from services.orchestrator.reasoners.coverage import unaccounted  # noqa: E402
-from services.orchestrator.reasoners.instruction import parse  # noqa: E402
+
+@pytest.fixture(autouse=True, scope="module")
+def _keyword_rules_only():
+    """Parse-only: no embedding model loads (set for this module alone, not the worker's environment)."""
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("PIGEY_EMBEDDINGS", "none")
+        yield
 
 
 @pytest.mark.parametrize(

@@ -101,7 +101,6 @@ cases:
     goal: "seq(put(green cup, in_front_of, bottle), put(yellow cup, behind, bottle))"
   - text: "1) Check the bowl. 2) If it's empty, put the banana in it; if not, put the banana on the plate."
     goal: "if(empty(bowl), put(banana, in, bowl), put(banana, on, plate))"
-    bug: "first run: silently wrong: goal.condition: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape']"
   - text: "Steps: (1) put the tape in the box (2) put the glue in the box (3) put the scissors in the box"
     goal: "seq(put(tape, in, box), put(glue, in, box), put(scissors, in, box))"
   - text: "- put the largest block on the plate - then hand me the smallest block"
@@ -275,7 +274,6 @@ cases:
     goal: "hold(largest bowl)"
   - text: "Put the purple doll (sorry, the pink one) in the cup."
     goal: "put(pink doll, in, cup)"
-    bug: "first run: silently wrong: goal.obj: colours ['purple'], expected ['pink']"
 
   # --- long requests with reasons or asides ---
   - text: "We're setting the table for dinner, so could you put the banana on the plate."
@@ -356,7 +354,6 @@ cases:
     goal: "if(exists(red block), stack(all red block))"
   - text: "Put the banana on the plate, or in the bowl if the plate isn't empty."
     goal: "if(empty(plate), put(banana, on, plate), put(banana, in, bowl))"
-    bug: "first run: silently wrong: goal.then.obj: selects kinds ['banana', 'plate'], expected ['banana']; goal.otherwise: expected a placement, got None"
   - text: "Put every block except the green one in the box."
     goal: "put(all block except[green], in, box)"
   - text: "Stack all the cups except the white one."

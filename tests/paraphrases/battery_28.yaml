@@ -379,7 +379,6 @@ cases:
     goal: "put(banana, in, left bowl)"
   - text: "Move the cup in the middle to the right of the bottle."
     goal: "put(middle cup, right_of, bottle)"
-    bug: "first run: silently wrong: goal.obj: sides [], expected ['middle']; goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', '"
   - text: "Put the front block in the basket at the back."
     goal: "put(front block, in, back basket)"
   - text: "Put the bunny next to the bowl that's nearest the basket."

@@ -242,7 +242,6 @@ cases:
     goal: 'if(occupied(cup), put(bunny, on, plate))'
   - text: "The bowl might already be in use from the last run. If it's empty, put the banana in it; if it isn't, put the banana on the plate."
     goal: 'if(empty(bowl), put(banana, in, bowl), put(banana, on, plate))'
-    bug: "refused: 'it' in 'If it's empty, put the banana in it' does not reach the bowl named in the sentence before"
   - text: "If you can find a doll, put it in the bowl."
     goal: 'if(exists(doll), put(doll, in, bowl))'
   - text: "if no cup then put the block on the plate"

@@ -52,9 +52,9 @@ _IDLE_ALL = re.compile(
     r"\beverything(?= (?:a|an|is|was|looks|seems|has)\b)"
 )
 _IDLE_CONDITION = re.compile(
-    r"\bonce (?:more|again)\b|\bat once\b|\bif (?:it is|that is|you|possible|poss|ok|okay|alright|so|not|any|"
-    r"needed|necessary)\b(?: (?:possible|ok|okay|alright|fine|can|could|would|want|like|please|mind|agree|"
-    r"fit|do not mind|have time|get a chance))?"
+    r"\bonce (?:more|again)\b|\bat once\b|\bif (?:possible|poss|needed|necessary|so|not|any|ever|ok|okay)\b|"
+    r"\bif (?:it is|that is|you|you are)\b (?:possible|ok|okay|alright|all right|fine|no trouble|no bother|not too "
+    r"much|can|could|would|want|like|please|mind|agree|fit|do not mind|have time|get a chance|are able|free)\b"
 )
 _REASON = re.compile(r"\b(?:because|since|cause|cos|coz|as)\b[^,]*")
 _HIDDEN = re.compile(

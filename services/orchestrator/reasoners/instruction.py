@@ -73,7 +73,7 @@ from .goal import (
 )
 from .knowledge import load
 from .lexicon import singular
-from .reader import read, suggest
+from .reader import Reading, read, suggest
 from .wording import normalise, sentences
 
 LEXICON = lexicon.load()
@@ -186,6 +186,7 @@ class ParseContext:
     purpose: str | None = None
     present: Selector | None = None  # inside "if there is a X, ...": the X, what "it" names first
     notes: list[str] = dataclasses.field(default_factory=list)
+    reading: Reading | None = None  # the whole instruction as the reader read it (set once, at the top)
 
 
 def parse(instruction: str) -> Goal:
@@ -217,7 +218,7 @@ def understand(instruction: str) -> tuple[Goal, list[str]]:
 def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
     """``goal``, unless the instruction names something it does not carry (:mod:`.coverage`): then refuse
     rather than act on part of the request."""
-    reading = read(ctx.instruction)
+    reading = ctx.reading or read(ctx.instruction)
     guessed = frozenset(m.group(1) for note in reading.notes if (m := re.fullmatch(r"read '.+' as '(.+)'", note)))
     left = unaccounted(normalise(reading.text), goal, guessed)
     if left:
@@ -234,6 +235,8 @@ def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
 def _parse_sentences(ctx: ParseContext) -> Goal:
     instruction = ctx.instruction
     reading = read(instruction)
+    if ctx.reading is None:
+        ctx.reading = reading
     ctx.notes.extend(reading.notes)
     text = normalise(reading.text)
     if not text:
@@ -639,6 +642,8 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
     )
     if m:
         cond, negated = _condition(ctx, m.group("cond"))
+        if cond.subject.pronoun and ctx.named and not ctx.named[0].pronoun and cond.subject.one:
+            cond = Condition(cond.test, ctx.named[0])  # "check the bowl. if it is empty, ...": the bowl
         ctx.present = cond.subject if cond.test is Test.EXISTS and not negated else None
         try:
             then = _actions(ctx, m.group("then"), cond.subject)

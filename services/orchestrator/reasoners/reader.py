@@ -918,6 +918,19 @@ _NORMALISE = (
     (r"\b(one|two|three|four|\d) (?:is|are|will be|would be) (?:enough|plenty|fine|ok|okay)\b", r"\1"),
     (r"\b(?:itself|themselves)\b", ""),
     (r"\bat the side of\b", "beside"),
+    # "put the banana on the plate, or in the bowl if the plate isn't empty": the alternative when that holds
+    (
+        r"^(?P<verb>put|place|set|move|drop) (?P<obj>(?:the|a|an|my) [a-z ]+?) (?P<p1>in|into|on|onto|inside) "
+        r"(?P<d1>(?:the|a|an|my) [a-z ]+?),? or (?P<p2>in|into|on|onto|inside) (?P<d2>(?:the|a|an|my) [a-z ]+?) "
+        r"if (?P<cond>[^,.;!?]+?)\s*(?P<end>[.!?]*)$",
+        r"if \g<cond>, \g<verb> \g<obj> \g<p2> \g<d2>, otherwise \g<verb> \g<obj> \g<p1> \g<d1>\g<end>",
+    ),
+    # "move the cup in the middle to the right of the bottle": the middle cup (then where it goes)
+    (
+        r"\bthe ([a-z]+) (?:in|at) the (?:middle|centre|center)(?= (?:to|on|onto|into|in|inside|next|beside|behind|"
+        r"near|left|right|in front)\b)",
+        r"the middle \1",
+    ),
     # a comparison word before or after the noun, said by a learner: "the bunny most big", "the cup more small"
     (r"\bthe ([a-z]+) (?:most|more) (?:big|large)\b", r"the largest \1"),
     (r"\bthe ([a-z]+) (?:most|more) (?:small|little)\b", r"the smallest \1"),
@@ -2142,6 +2155,11 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
+    text = re.sub(  # a correction in brackets is a correction: "the purple doll (sorry, the pink one) in the cup"
+        r"\s*\(\s*(?P<fix>(?:sorry|no|nope|oops|wait|actually|correction|i mean|i meant|or rather|rather)\b[^)]*)\)\s*",
+        lambda m: f", {m.group('fix').strip()}, ",
+        text,
+    )
     text = re.sub(  # an aside in brackets that names nothing ("(in that order)"), not a list mark ("(1)", "(a)")
         r"\s*\((?![a-f0-9]\))(?P<aside>[^)]*)\)",
         lambda m: (
