@@ -42,8 +42,9 @@ test: setup-test
 	$(PY) -m pytest -m "not slow" $(XDIST) $(PYTEST_FLAGS)
 
 # marked slow, each beside the faster test in `make test` that keeps its contract covered:
-#   test_eval_ray: the CLI --ray auto vs --workers 2 comparison over PP (the 2-trial PP3 run on actors stays),
-#     a LIBERO-PRO episode on an actor
+#   test_eval_ray: the CLI --ray auto vs --workers 2 comparison over PP, the 2-trial PP3 run on actors vs local
+#     workers, a LIBERO-PRO episode on an actor (make test keeps the executor registry, the Ray flags' and a GPU
+#     request's refusals on a real local cluster, and run_eval's executor-independent resume in test_eval)
 #   test_heldout_tasks: the episodes of 41 of the 49 held-out files (the first file of each category that is
 #     not a known failure runs its episode, eight in all, and every file's instruction is read by the reader)
 #   test_libero: goal_swap/8 and spatial_swap/0 solved by the analytic tools (object_swap/1 stays)

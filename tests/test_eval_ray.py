@@ -124,6 +124,7 @@ def test_a_gpu_request_the_cluster_cannot_meet_is_refused_before_any_actor(ray_c
     assert not (tmp_path / "eval" / "runs.jsonl").exists()
 
 
+@pytest.mark.slow  # ~50 s of one worker in a clean-clone `make test` (2026-12-21): make test-slow runs it
 @pytest.mark.timeout(600)  # one local and one Ray stack round: ~45 s here; was 91 s for two local rounds at load 11
 def test_ray_actors_give_the_local_workers_outcomes_and_skip_finished_episodes(
     ray_cluster, tmp_path, caplog, monkeypatch

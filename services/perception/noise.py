@@ -23,7 +23,7 @@ SYNONYMS: dict[str, tuple[str, ...]] = {
     "block": ("cube", "brick"),
     "basket": ("bin", "hamper"),
     "container": ("box", "tub"),
-    "bottle": ("flask", "jar"),
+    "bottle": ("flask", "water bottle"),
     "knife": ("blade",),
     "scissors": ("shears",),
     "mouse": ("computer mouse",),

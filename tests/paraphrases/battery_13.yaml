@@ -525,7 +525,6 @@ refuse:
     names: pencil
   - text: "Put the jar in the basket, thanks."
     names: jar
-    bug: "first run: not refused as asked: accepted"
 near_repeats_allowed:
   - "1) Put the red block in the box. 2) Put the blue block in the basket."
   - "Cook the eggplant."

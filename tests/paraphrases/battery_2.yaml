@@ -1,6 +1,6 @@
 name: battery_2
 written: "2026-12-13 (cb302e1): blind, new instructions in the voices of different users (terse, chatty, non-native, multi-clause, British and American spelling, the knowledge file's synonyms), each goal written before the parser was run on any of them"
-at_least: {cases: 120, refuse: 10}
+at_least: {cases: 119, refuse: 11}  # 1 jar row became a refusal on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "doll in the bowl please"
@@ -31,8 +31,6 @@ cases:
     goal: 'hold(knife)'
   - text: "Lift up the cleaner bottle."
     goal: 'hold(bleach)'
-  - text: "Can I have the jar?"
-    goal: 'hold(bottle)'
   - text: "Pick up the plantain and place it in the bowl."
     goal: 'put(banana, in, bowl)'
   - text: "Put the eggplant down on the plate."
@@ -430,6 +428,9 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Can I have the jar?"
+    names: jar
   # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
   # replaced): cases that read it as the plate until 2026-12-20
   - text: "Put the beaker on the saucer."

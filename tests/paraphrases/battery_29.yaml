@@ -455,7 +455,6 @@ refuse:
     names: sponge
   - text: "hand me teh jar pls"
     names: jar
-    bug: "first run: not refused as asked: accepted"
 near_repeats_allowed:
   - "1. If the basket is empty, put the elephant in it. 2. Put the bunny in the box."
   - "1. Put everything that's on the plate into the basket. 2. Put the banana on the plate."

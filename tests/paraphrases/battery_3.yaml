@@ -1,6 +1,6 @@
 name: battery_3
 written: "2026-12-14 (10cac8b): blind, 200 instructions in the voices of different users and 16 refusals, all written before the parser was run on any of them; seven near-repeat drafts reworded before the parser saw any case"
-at_least: {cases: 198, refuse: 15}  # 200 as written; 2 saucer rows became refusals on 2026-12-20
+at_least: {cases: 197, refuse: 16}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "Could you drop the glass into the hamper?"
@@ -51,8 +51,6 @@ cases:
     goal: 'put(tape, in, bowl)'
   - text: "Take the computer mouse and pop it in the hamper."
     goal: 'put(mouse, in, basket)'
-  - text: "Move the jar onto the plate."
-    goal: 'put(bottle, on, plate)'
   - text: "Would you mind dropping the brick into the bucket?"
     goal: 'put(block, in, box)'
   - text: "Retrieve the cleaner and place it in the crate."
@@ -429,6 +427,9 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Move the jar onto the plate."
+    names: jar
   # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
   # replaced): cases that read it as the plate until 2026-12-20
   - text: "Place the rabbit on the saucer."

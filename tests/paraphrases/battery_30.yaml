@@ -431,7 +431,6 @@ refuse:
     names: ball
   - text: "1. Cook the eggplant. 2. Put it on the plate."
     names: cook
-    bug: "first run: not refused as asked: accepted"
   - text: "Tear the tape into small pieces."
     names: tear
 near_repeats_allowed:

@@ -1,6 +1,6 @@
 name: battery_5
 written: "2026-12-14 (944a841): blind, without reading the parser or its wording module, mixing the voices of all earlier batteries in about the fourth's proportions per category; all written before the parser ran on any; fourteen near-repeat drafts reworded first"
-at_least: {cases: 197, refuse: 15}  # 200 as written; 3 saucer rows became refusals on 2026-12-20
+at_least: {cases: 196, refuse: 16}  # 200 as written; 3 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "mug to the hamper, thanks"
@@ -63,8 +63,6 @@ cases:
     goal: 'put(knife, in, box)'
   - text: "Would you pick up the action figure and put it in the bin?"
     goal: 'put(doll, in, basket)'
-  - text: "Put the jar into the bucket, then you're done."
-    goal: 'put(bottle, in, box)'
 
   # ---- world knowledge ----
   - text: "I'm making ratatouille tonight — put the veg for it on the plate."
@@ -437,6 +435,9 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Put the jar into the bucket, then you're done."
+    names: jar
   # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
   # replaced): cases that read it as the plate until 2026-12-20
   - text: "Is it possible to move the doll onto the saucer?"

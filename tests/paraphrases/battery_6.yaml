@@ -1,6 +1,6 @@
 name: battery_6
 written: "2026-12-14 (f8a73c9): blind, without reading the parser or its wording module, mixing the voices of the earlier batteries in about the fifth's proportions per category; all written before the parser ran on any; five near-repeat drafts reworded first"
-at_least: {cases: 198, refuse: 15}  # 200 as written; 2 saucer rows became refusals on 2026-12-20
+at_least: {cases: 197, refuse: 16}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "Bunny on the plate."
@@ -55,8 +55,6 @@ cases:
     goal: 'put(block, in, cup)'
   - text: "Would it be possible for you to place the flask on the plate?"
     goal: 'put(bottle, on, plate)'
-  - text: "Hold the jar for me, please."
-    goal: 'hold(bottle)'
   - text: "Where's the tape? Hand it to me."
     goal: 'hold(tape)'
   - text: "I need the computer mouse on the plate for the next photo."
@@ -449,6 +447,9 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Hold the jar for me, please."
+    names: jar
   # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
   # replaced): cases that read it as the plate until 2026-12-20
   - text: "Please move the adhesive onto the saucer."

@@ -535,7 +535,6 @@ refuse:
     names: shake
   - text: "Put the jar behind the bowl."
     names: jar
-    bug: "first run: not refused as asked: accepted"
   - text: "Please wipe the plate."
     names: wipe
   - text: "Put the sponge next to the bleach."

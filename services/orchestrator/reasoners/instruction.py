@@ -371,6 +371,16 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
         if step is None:
             if steps and _SEQUENCING.match(sentence):  # "... Then dance.": an order it cannot follow
                 raise _error(ctx, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'")
+            asked = _UNSUPPORTED_REQUEST.match(_SEQUENCING.sub("", sentence).strip())
+            # "1. cook the eggplant. 2. put it on the plate": not the second step without the first (a saying
+            # quoted, "measure twice, cut once, my boss used to say", asks nothing)
+            if asked and not re.search(r"\b(?:say|says|said|saying)\b", sentence):
+                raise _error(
+                    ctx,
+                    _SEQUENCING.sub("", sentence).strip(),
+                    f"the robot cannot {asked.group('verb')}; it can pick things up, put them somewhere, stack "
+                    "them, hand them over, put things back and copy a demonstration",
+                )
             unused.append(sentence)
             continue
         if (
@@ -394,6 +404,10 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
     return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
 
 
+_UNSUPPORTED_REQUEST = re.compile(
+    r"^(?:(?:please|just|now|and|then|also|can you|could you|would you)\s+)*"
+    rf"(?P<verb>{LEXICON.verb_pattern('unsupported')})\b"
+)
 _OPERATE = re.compile(
     r"^(?:please |can you |could you )?(?P<verb>open|close|shut|turn on|turn off|switch on|switch off|push|pull|press)"
     r"\s+(?P<x>(?:the|a|an|my)\b.+?)(?:,? please)?\??$"

@@ -128,7 +128,7 @@ kinds:
     properties: {toxic: 1.0, hazard: 1.0, cleaning: 1.0}
     size_class: medium
   bottle:
-    synonyms: [flask, jar, water bottle]
+    synonyms: [flask, water bottle]  # not a jar: a related kind is refused, not replaced
     categories: [container, drinkware]
     properties: {drinkware: 0.8}
     size_class: medium
