@@ -26,9 +26,10 @@ from services.orchestrator.reasoners.offline import OfflineReasoner
 
 INSTRUCTION = "Pick up the cup and put it in the basket."
 KILL_WITHIN_S = 30.0  # the episode must end this soon after the kill (RPC calls fail fast on a dead service)
-# robot_bridge receives the stop this close to the episode's end: it came from the episode's own end (not a later
-# call); not a latency figure (0.28 s was seen on a loaded 2-core clean-clone run, so 0.1 s flaked)
-STOP_WITHIN_S = 1.0
+# robot_bridge counted the stop this close to when the episode recorded it (its "stop" event): the stop came from
+# the episode's own end, not a later call. Not a latency figure: against the episode_end event, written after the
+# trace is finished, a loaded 2-core clean-clone run saw 0.28 s and then 1.6 s.
+STOP_WITHIN_S = 2.0
 
 
 @pytest.fixture(scope="module")
@@ -83,23 +84,24 @@ def test_a_killed_service_ends_the_episode_typed_and_a_restart_recovers(
         bridge = None if service == "robot_bridge" else robot.health()[0].stats
     finally:
         connections.close()
-    assert killed_at, "the kill never happened"
-    assert result.final_status == "error", (result.final_status, result.message)
-    assert service in result.message or "unavailable" in result.message or "timeout" in result.message
-    assert time.monotonic() - killed_at[0] < KILL_WITHIN_S
-    trace = Path(result.trace_dir)
-    events = [json.loads(line) for line in (trace / "events.jsonl").read_text().splitlines()]
-    assert events[-1]["kind"] == "episode_end" and events[-1]["final_status"] == "error"
-    assert json.loads((trace / "result.json").read_text())["final_status"] == "error"
-    stop = next(e for e in reversed(events) if e["kind"] == "stop")
-    if bridge is None:  # the bridge is dead: the stop was retried, never acknowledged, and said so
-        assert result.stop == "stop_unconfirmed" and not stop["robot_acknowledged"] and stop["attempts"] > 1
-    else:
-        assert result.stop == "stopped" and stop["robot_acknowledged"]
-        assert bridge["stops_received"] == stops_before + 1
-        assert abs(bridge["last_stop_unix_s"] - events[-1]["t"]) < STOP_WITHIN_S, (bridge, events[-1]["t"])
-
-    stack.restart(service)
+    try:
+        assert killed_at, "the kill never happened"
+        assert result.final_status == "error", (result.final_status, result.message)
+        assert service in result.message or "unavailable" in result.message or "timeout" in result.message
+        assert time.monotonic() - killed_at[0] < KILL_WITHIN_S
+        trace = Path(result.trace_dir)
+        events = [json.loads(line) for line in (trace / "events.jsonl").read_text().splitlines()]
+        assert events[-1]["kind"] == "episode_end" and events[-1]["final_status"] == "error"
+        assert json.loads((trace / "result.json").read_text())["final_status"] == "error"
+        stop = next(e for e in reversed(events) if e["kind"] == "stop")
+        if bridge is None:  # the bridge is dead: the stop was retried, never acknowledged, and said so
+            assert result.stop == "stop_unconfirmed" and not stop["robot_acknowledged"] and stop["attempts"] > 1
+        else:
+            assert result.stop == "stopped" and stop["robot_acknowledged"]
+            assert bridge["stops_received"] == stops_before + 1
+            assert abs(bridge["last_stop_unix_s"] - stop["t"]) < STOP_WITHIN_S, (bridge, stop["t"])
+    finally:
+        stack.restart(service)  # the next case needs the full stack, whatever this one found
     again, connections = episode(stack, tmp_path)
     try:
         assert again.run().final_status == "done"

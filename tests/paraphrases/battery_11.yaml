@@ -410,7 +410,6 @@ cases:
     goal: "put(largest banana, in, smallest bowl)"
   - text: "Put the cup that's on the right behind the bottle."
     goal: "put(right cup, behind, bottle)"
-    bug: "first run: silently wrong: goal.obj: sides [], expected ['right']; goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'm"
   - text: "Grab the block in the middle."
     goal: "hold(middle block)"
   - text: "Put the leftmost doll in the box."

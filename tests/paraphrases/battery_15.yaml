@@ -400,7 +400,6 @@ cases:
     goal: "put(block in_front_of[box], in, bowl)"
   - text: "Put the bowl that's behind the basket to the left of the plate."
     goal: "put(bowl behind[basket], left_of, plate)"
-    bug: "first run: silently wrong: goal.obj: relations [], expected ['behind']; goal.dest: selects kinds ['basket'], expected ['plate']; goal.dest: relations ['left_of'], expected []; goal: relation 'behind', expected 'left_of'"
   - text: "Put the doll that's in the bowl on the plate."
     goal: "put(doll in[bowl], on, plate)"
   - text: "Move the cup nearest the bottle to the right of the box."

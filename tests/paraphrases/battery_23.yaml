@@ -494,7 +494,6 @@ cases:
     goal: "put(bowl behind[basket], on, plate)"
   - text: "Put the box that's in front of the bottle beside the plate."
     goal: "put(box in_front_of[bottle], beside, plate)"
-    bug: "first run: silently wrong: goal.obj: relations [], expected ['in_front_of']; goal.dest: selects kinds ['bottle'], expected ['plate']; goal.dest: relations ['next_to'], expected []; goal: relation 'in_front_of', expected 'beside'"
   - text: "Give me a toy that isn't a block."
     goal: "hold(doll|bunny|elephant)"
     bug: "first run: refused: the offline reasoner did not understand 'that is not a block' in \"Give me a toy that isn't a block.\": no object knowledge rule matches this description"

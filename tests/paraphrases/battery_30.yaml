@@ -392,7 +392,6 @@ cases:
     goal: "put(right block, in, left bowl)"
   - text: "Put the block that's in front of the cup behind the cup."
     goal: "put(block in_front_of[cup], behind, cup)"
-    bug: "first run: silently wrong: goal.obj: relations [], expected ['in_front_of']; goal.dest: relations ['behind'], expected []; goal: relation 'in_front_of', expected 'behind'"
   - text: "Put the eggplant beside the bowl nearest the plate."
     goal: "put(eggplant, beside, bowl next_to[plate])"
   - text: "Put the knife in the box and make sure nothing sticky stays in there."

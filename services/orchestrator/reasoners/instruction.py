@@ -1335,6 +1335,10 @@ _SIDE_PLACE = re.compile(
     r"^(?P<obj>.+?)\s+(?:so that it is |so it is |so that it's |so it's )?(?:right |just |directly )?"
     r"(?P<rel>next to|beside|near|by|alongside|close to|left_of|right_of|in_front_of|behind_of)\s+(?P<dest>.+)$"
 )
+_SIDE_WORD = re.compile(
+    r"\s(?P<rel>next to|beside|near|by|alongside|close to|left_of|right_of|in_front_of|behind_of)\s"
+)
+_RELATIVE_END = re.compile(r"\b(?:that|which) (?:is|are)$")  # "the cup that is": a relative clause of place
 PLACE_SIDES = {
     "next to": "beside", "beside": "beside", "near": "beside", "by": "beside", "alongside": "beside",
     "close to": "beside", "left_of": "left_of", "right_of": "right_of", "in_front_of": "in_front_of",
@@ -1348,6 +1352,19 @@ def _split_at_side(ctx: ParseContext, rest: str) -> tuple[Selector, str, Selecto
     m = _SIDE_PLACE.match(rest)
     if m is None:
         return None
+    if _RELATIVE_END.search(m.group("obj")):
+        # "the cup that is left_of the bottle in_front_of the box": that side says where the cup is; the
+        # place is the next one
+        later = None
+        for n in _SIDE_WORD.finditer(rest, m.end("rel")):
+            head, tail = rest[: n.start()].strip(), rest[n.end() :].strip()
+            if head and tail and not _RELATIVE_END.search(head):
+                later = (head, n.group("rel"), tail)
+                break
+        if later is None:
+            return None
+        obj = _selector(ctx, later[0])
+        return obj, PLACE_SIDES[later[1]], _selector(ctx, later[2], reference=obj)
     obj = _selector(ctx, m.group("obj"))
     ref = _selector(ctx, m.group("dest"), reference=obj)
     return obj, PLACE_SIDES[m.group("rel")], ref

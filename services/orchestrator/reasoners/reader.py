@@ -918,6 +918,10 @@ _NORMALISE = (
     (r"\b(one|two|three|four|\d) (?:is|are|will be|would be) (?:enough|plenty|fine|ok|okay)\b", r"\1"),
     (r"\b(?:itself|themselves)\b", ""),
     (r"\bat the side of\b", "beside"),
+    (
+        r"\bthe ([a-z]+) (?:that is|that's|thats|which is) (?:on|at|to) the (left|right)\b(?!-| (?:of|hand|side)\b)",
+        r"the \2 \1",
+    ),
     # "put the banana on the plate, or in the bowl if the plate isn't empty": the alternative when that holds
     (
         r"^(?P<verb>put|place|set|move|drop) (?P<obj>(?:the|a|an|my) [a-z ]+?) (?P<p1>in|into|on|onto|inside) "
