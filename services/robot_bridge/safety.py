@@ -38,6 +38,8 @@ from collections.abc import Callable
 import numpy as np
 from pigey_protocol.errors import Refused
 
+from pigey.trajectory import finite_differences
+
 from .robot import RobotLimits
 
 START_TOLERANCE_RAD = 0.05
@@ -124,8 +126,7 @@ class SafetyGuard:
             self._check_links(point, f"point {i} of the trajectory")
 
     def _check_derivatives(self, times: np.ndarray, q: np.ndarray) -> None:
-        dt = np.diff(times)  # (N-1,)
-        velocity = np.diff(q, axis=0) / dt[:, None]  # (N-1, 7)
+        velocity = finite_differences(times, q, 1)  # (N-1, 7)
         over = np.abs(velocity) > self.velocity_max * (1 + NUMERIC_TOLERANCE)
         if np.any(over):
             i, j = np.argwhere(over)[0]
@@ -134,15 +135,9 @@ class SafetyGuard:
                 f"the limit is {self.velocity_max[j]:.2f} rad/s ({self.limits.joint_velocity_max_rad_s[j]:.2f} "
                 f"less a {VELOCITY_MARGIN_RAD_S} rad/s margin): slow the trajectory down"
             )
-        if len(q) < 3:
-            return
-        mid = (times[:-1] + times[1:]) / 2  # (N-1,) where each velocity applies
-        acceleration = np.diff(velocity, axis=0) / np.diff(mid)[:, None]  # (N-2, 7)
+        acceleration = finite_differences(times, q, 2)  # (N-2, 7)
         self._check_limit(acceleration, self.limits.joint_acceleration_max_rad_s2, "accelerate", "rad/s^2", 1)
-        if len(q) < 4:
-            return
-        mid2 = (mid[:-1] + mid[1:]) / 2
-        jerk = np.diff(acceleration, axis=0) / np.diff(mid2)[:, None]  # (N-3, 7)
+        jerk = finite_differences(times, q, 3)  # (N-3, 7)
         self._check_limit(jerk, self.limits.joint_jerk_max_rad_s3, "change its acceleration", "rad/s^3", 1)
 
     @staticmethod

@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from pigey.trajectory import finite_differences
+
 
 def time_parameterize(
     path: np.ndarray,
@@ -31,8 +33,8 @@ def time_parameterize(
     for _ in range(3):  # the stretch is exact for a uniform scaling; repeat only for rounding
         k = max(
             1.0,
-            np.sqrt(_excess(_derivative(times, positions, 2), acceleration_max)) * SAFETY,
-            np.cbrt(_excess(_derivative(times, positions, 3), jerk_max)) * SAFETY,
+            np.sqrt(_excess(finite_differences(times, positions, 2), acceleration_max)) * SAFETY,
+            np.cbrt(_excess(finite_differences(times, positions, 3), jerk_max)) * SAFETY,
         )
         if k <= 1.0:
             break
@@ -41,17 +43,6 @@ def time_parameterize(
 
 
 SAFETY = 1.02  # stretch a little past the limit, for numerical noise
-
-
-def _derivative(times: np.ndarray, q: np.ndarray, order: int) -> np.ndarray:
-    """Finite differences of ``q`` (N, 7) over ``times`` (N,), each taken at the midpoints of the last."""
-    t, values = np.asarray(times, dtype=float), np.asarray(q, dtype=float)
-    for _ in range(order):
-        if len(values) < 2:
-            return np.zeros((0, values.shape[1]))
-        values = np.diff(values, axis=0) / np.diff(t)[:, None]
-        t = (t[:-1] + t[1:]) / 2
-    return values
 
 
 def _excess(values: np.ndarray, limit: np.ndarray | None) -> float:

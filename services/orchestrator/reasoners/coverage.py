@@ -35,10 +35,9 @@ from collections.abc import Iterator
 
 from . import knowledge as knowledge_mod
 from . import lexicon as lexicon_mod
-from .goal import Conditional, Hold, Imitate, InOrder, Operate, Place, Restore, Selector, Stack
+from .goal import Conditional, Hold, Imitate, Operate, Place, Restore, Selector, Stack
 
 _COUNT_WORDS = frozenset({"all", "every", "everything", "both", "each"})
-_NUMBER_WORDS = frozenset({"two", "three", "four", "five", "2", "3", "4", "5"})
 _CONDITION_WORDS = frozenset({"if", "unless", "once", "provided", "whenever"})
 # a phrase read as an object whose head is a relation word: the relation was not read
 _RELATION_AS_NOUN = re.compile(
@@ -136,7 +135,7 @@ def unaccounted(text: str, goal, guessed: frozenset[str] = frozenset()) -> list[
                 missing.append(word)
             elif word in _COUNT_WORDS and not said.many:
                 missing.append(word)
-            elif word in _NUMBER_WORDS and _counts_a_noun(words, i, know) and not said.many:
+            elif _number(word, lex) > 1 and _counts_a_noun(words, i, know) and not said.many:
                 missing.append(word)
             elif word in _CONDITION_WORDS and not said.conditional:
                 missing.append(word)
@@ -226,6 +225,11 @@ def _attributive(words: list[str], i: int, know, lex) -> bool:
     return False
 
 
+def _number(word: str, lex) -> int:
+    """The count a word says ("two", "3"), else 0."""
+    return int(word) if word.isdigit() else lex.numbers.get(word, 0)
+
+
 def _counts_a_noun(words: list[str], i: int, know) -> bool:
     follow = words[i + 1 : i + 3]
     return bool(follow) and (follow[0] == "of" or any(know.noun_span([w]) or know.category_members(w) for w in follow))
@@ -250,12 +254,9 @@ def _said(nodes: list) -> _Said:
 
 
 def _walk(node) -> Iterator:
+    """``node`` and every goal part inside it (steps, selectors, conditions, relations)."""
     yield node
-    if isinstance(node, (Selector, Place, Hold, Stack, Conditional, InOrder, Operate)) or dataclasses.is_dataclass(
-        node
-    ):
-        if isinstance(node, type):
-            return
+    if dataclasses.is_dataclass(node) and not isinstance(node, type):
         for field in dataclasses.fields(node):
             yield from _walk(getattr(node, field.name))
     elif isinstance(node, (list, tuple, frozenset, set)):

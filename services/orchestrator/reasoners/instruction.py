@@ -1331,13 +1331,12 @@ def _same_destination(ctx: ParseContext, rest: str) -> tuple[Selector, str, Sele
     return _selector(ctx, m.group("obj")), prep, before[1]
 
 
+_SIDE_RELATIONS = r"next to|beside|near|by|alongside|close to|left_of|right_of|in_front_of|behind_of"
 _SIDE_PLACE = re.compile(
     r"^(?P<obj>.+?)\s+(?:so that it is |so it is |so that it's |so it's )?(?:right |just |directly )?"
-    r"(?P<rel>next to|beside|near|by|alongside|close to|left_of|right_of|in_front_of|behind_of)\s+(?P<dest>.+)$"
+    rf"(?P<rel>{_SIDE_RELATIONS})\s+(?P<dest>.+)$"
 )
-_SIDE_WORD = re.compile(
-    r"\s(?P<rel>next to|beside|near|by|alongside|close to|left_of|right_of|in_front_of|behind_of)\s"
-)
+_SIDE_WORD = re.compile(rf"\s(?P<rel>{_SIDE_RELATIONS})\s")
 _RELATIVE_END = re.compile(r"\b(?:that|which) (?:is|are)$")  # "the cup that is": a relative clause of place
 PLACE_SIDES = {
     "next to": "beside", "beside": "beside", "near": "beside", "by": "beside", "alongside": "beside",
@@ -1352,22 +1351,18 @@ def _split_at_side(ctx: ParseContext, rest: str) -> tuple[Selector, str, Selecto
     m = _SIDE_PLACE.match(rest)
     if m is None:
         return None
-    if _RELATIVE_END.search(m.group("obj")):
+    obj_text, rel, dest_text = m.group("obj"), m.group("rel"), m.group("dest")
+    if _RELATIVE_END.search(obj_text):
         # "the cup that is left_of the bottle in_front_of the box": that side says where the cup is; the
-        # place is the next one
-        later = None
+        # place is the next side word whose object part is not a relative clause left open
         for n in _SIDE_WORD.finditer(rest, m.end("rel")):
-            head, tail = rest[: n.start()].strip(), rest[n.end() :].strip()
-            if head and tail and not _RELATIVE_END.search(head):
-                later = (head, n.group("rel"), tail)
+            if not _RELATIVE_END.search(rest[: n.start()].strip()):
+                obj_text, rel, dest_text = rest[: n.start()].strip(), n.group("rel"), rest[n.end() :].strip()
                 break
-        if later is None:
+        else:
             return None
-        obj = _selector(ctx, later[0])
-        return obj, PLACE_SIDES[later[1]], _selector(ctx, later[2], reference=obj)
-    obj = _selector(ctx, m.group("obj"))
-    ref = _selector(ctx, m.group("dest"), reference=obj)
-    return obj, PLACE_SIDES[m.group("rel")], ref
+    obj = _selector(ctx, obj_text)
+    return obj, PLACE_SIDES[rel], _selector(ctx, dest_text, reference=obj)
 
 
 def _relation(prep: str, dest: Selector) -> Placement:

@@ -612,7 +612,7 @@ def _split_nouns_joined(text: str) -> str:
         r"\b([a-z]{2,}) (?=([a-z]{2,})\b)",
         lambda m: (
             m.group(1)
-            if {m.group(1) + m.group(2)} <= words - {m.group(1), m.group(2)} and not ({m.group(1), m.group(2)} & words)
+            if m.group(1) + m.group(2) in words and m.group(1) not in words and m.group(2) not in words
             else m.group(0)
         ),
         text,
