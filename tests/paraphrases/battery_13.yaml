@@ -211,7 +211,6 @@ cases:
     bug: "first run: silently wrong: goal.condition: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape']"
   - text: "I want the bowl with the fewest things in it on the plate."
     goal: "put(bowl fewest_items, on, plate)"
-    bug: "first run: silently wrong: goal: relation 'in', expected 'on'"
   - text: "Excuse me, the tape is better at the left side of the glue, I think."
     goal: "put(tape, left_of, glue)"
 

@@ -202,7 +202,6 @@ cases:
     goal: "put(tape, in, basket)"
   - text: "I'd like the bowl with the most stuff in it to be put on the plate."
     goal: "put(bowl most_items, on, plate)"
-    bug: "first run: refused: the offline reasoner did not understand 'i would like put the bowl with the most stuff in it on the plate' in \"I'd like the bowl with the most stuff in it to be put on the plate.\": expected an action such as 'p"
   - text: "The cup should be left of the plate, not right of it."
     goal: "put(cup, left_of, plate)"
   - text: "Mouse is to be put on the box top."

@@ -1305,6 +1305,10 @@ def _place(
             raise _error(ctx, text, "the destination 'it' refers to nothing named before")
         receptacles = [c for c in candidates if c.kinds and all(load().kinds[x].receptacle for x in c.kinds)]
         dest = (receptacles or candidates)[0]
+        sides = {"left_of", "right_of", "in_front_of", "behind"}  # a contrast of directions, said in parallel
+        before = ctx.last_place
+        if before and {PLACE_SIDES.get(prep), PLACE_SIDES.get(before[0])} <= sides and before[1] != obj:
+            dest = before[1]  # "the glue left of the tape, and the scissors right of it": the tape
     if obj == dest:
         raise _error(ctx, text, f"it would put {obj.text!r} into itself; name the object to move")
     ctx.named[:] = [obj]
@@ -1400,6 +1404,9 @@ def _split_at_preposition(
         excluded = _EXCLUDE.search(obj_text)
         if excluded and _PREP_SPLIT.search(re.sub(r"\b(?:on|from|in) the table\b", "", obj_text[: excluded.start()])):
             continue  # "all the toys in the hamper except the one | in the bowl": inside the exclusion
+        pronoun = re.match(r"(?:it|them)\s+", dest_text)
+        if pronoun and _PREP_SPLIT.match(dest_text[pronoun.end() :]):
+            continue  # "the bowl that has the most in | it on the plate": "in it" belongs to the object
         if re.search(r"\b(?:is|are|sits|sit|lies|lie|was|were)$|\s(?:that|which)$", obj_text):
             continue  # "the cup that is on the plate": the preposition belongs to the object
         try:

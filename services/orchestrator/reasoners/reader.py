@@ -362,7 +362,8 @@ def _apply_corrections(text: str) -> str:
             # a correction mends the sentence it is said in (or, said as a sentence of its own, the one before)
             boundary = [b.end() for b in re.finditer(r"[.!?]\s+", before.rstrip())]
             head, last = (before[: boundary[-1]], before[boundary[-1] :]) if boundary else ("", before)
-            mended = _replace_last(last, right, kind, verbs)
+            mended = _restated_placement(last, right, after, verbs) if kind == "object" else None
+            mended = mended or _replace_last(last, right, kind, verbs)
             new_before = None if mended is None else head + mended
             if new_before is None:
                 continue
@@ -376,6 +377,25 @@ def _apply_corrections(text: str) -> str:
         if not changed:
             break
     return text
+
+
+def _restated_placement(before: str, right: str, after: str, verbs: str) -> str | None:
+    """ "put the glue on the plate, no, the tape on the plate": a correction that says the object and where it
+    goes again replaces both (not the destination alone, which made "the glue on the tape on the plate")."""
+    said = re.fullmatch(rf"(?P<np>{_NP}) (?P<prep>{_CORRECTED_PREP}) (?P<dest>{_NP})", right.strip())
+    if not said or not _names_an_object(said.group("dest").split()[-1]):
+        return None
+    if re.search(rf"\b{_CORRECTED_PREP}\b", re.split(r"[.!?;]", after)[0]):
+        return None  # "the purple bowl next to the bottle, in the box": a located object, its destination after
+    spots = list(re.finditer(rf"\s+\b(?P<prep>{_CORRECTED_PREP})\b", before))
+    if not spots or _prep_family(spots[-1].group("prep")) != _prep_family(said.group("prep")):
+        return None  # "put the tape in the cup, wait, the bowl next to the cup": where it goes, with a locator
+    moved = _replace_last(before[: spots[-1].start()], said.group("np"), "object", verbs)
+    return None if moved is None else f"{moved} {said.group('prep')} {said.group('dest')}"
+
+
+def _prep_family(prep: str) -> str:
+    return {"into": "in", "inside": "in", "onto": "on", "on top of": "on"}.get(prep, prep)
 
 
 def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
@@ -437,12 +457,20 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
             right = re.sub(r"\b(?:it|them)\b", said.group("obj"), right, count=1)  # "..., actually put it on Y"
         return before[: spots[-1].end()] + right
     # an object: the noun phrase before the mark it corrects (from its determiner to a preposition or the end)
-    spans = []
+    spans: list[tuple[int, int]] = []
     located = re.search(r"\b(?:next to|beside|near|by|behind|in front of|left of|right of)\b", right)
-    for m in re.finditer(r"\b(?:the|a|an|my|your|that|this|those|these|all|every)\b", before):
+    for m in re.finditer(rf"\b(?:the|a|an|my|your|that|this|those|these|all|every|both|{_NUMBER_WORDS})\b", before):
+        if re.fullmatch(_NUMBER_WORDS, m.group(0)) and not re.search(
+            rf"(?:^|[,;:]|\b(?:{verbs}|and|then))\s*$", before[: m.start()]
+        ):
+            continue  # a count word starts a phrase only after its verb ("put one block"), not "the red one"
         stop = r",|$" if located else rf"\s+(?:{_PREP}|to|from|onto|into)\s|,|$"  # "the bowl next to the bottle"
         end = re.search(stop, before[m.start() + 1 :])
-        spans.append((m.start(), m.start() + 1 + end.start()))
+        span = (m.start(), m.start() + 1 + end.start())
+        quantifier = rf"(?:all|every|both|each|{_NUMBER_WORDS})(?: of)?\s+"
+        if spans and re.fullmatch(quantifier, before[spans[-1][0] : m.start()]):
+            continue  # "all the toys": one phrase, its quantifier with it ("..., no, just the doll": the doll)
+        spans.append(span)
     if not spans:
         return None
     right = re.sub(r"^the ([a-z]+) (?:on|at|to) the (left|right)$", r"the \2 \1", right.strip())
