@@ -264,6 +264,12 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             return Restore()  # the other sentences are the setting ("remember the scene. ...")
         steps = [*([parts.pop(0)] if before else []), Restore(), *parts]
         return InOrder(tuple(s for step in steps for s in (step.steps if isinstance(step, InOrder) else (step,))))
+    explained = re.search(r"\bdo (?:exactly )?the same(?: thing)?\s*[:\u2014\u2013-]\s*(?P<what>\S.*)$", text)
+    if explained:  # "I'd like you to do the same: stack the blocks": what 'the same' is, said after the colon
+        try:
+            return _parse_sentences(dataclasses.replace(ctx, instruction=explained.group("what")))
+        except ReasonerError:
+            pass
     if _IMITATE.search(text):
         said = sentences(text)
         copying = [i for i, sentence in enumerate(said) if _IMITATE.search(sentence)]
@@ -1206,6 +1212,18 @@ def _action(ctx: ParseContext, text: str, context: Selector | None) -> Step:
     raise _error(ctx, text, "expected a clause starting with a verb such as pick up, put, place or stack")
 
 
+def _examples_of(obj: Selector, named: list[Selector]) -> bool:
+    """Whether ``named`` (said after a placement of ``obj``) only lists members of the description moved: an
+    apposition naming examples ("everything sharp in the box, the knife and the scissors"), not more objects."""
+    if obj.quantity != ALL or not (obj.predicates or (obj.kinds and len(obj.kinds) > 1)):
+        return False
+    k = load()
+    members = set(obj.kinds or k.kinds)
+    for predicate in obj.predicates:
+        members &= k.members(predicate)
+    return all(n.kinds and n.kinds <= members for n in named)
+
+
 def _conjoined(ctx: ParseContext, text: str) -> list[Selector]:
     """ "the knife and the scissors": the named objects, when each part names a kind; else []."""
     parts = [p for p in re.split(r",\s*(?:and\s+)?|\s+and\s+", text) if p.strip()]
@@ -1269,6 +1287,8 @@ def _place(
     if dest.exclude and not obj.exclude and obj.universal:  # "put everything in the basket except the mouse"
         obj, dest = dataclasses.replace(obj, exclude=dest.exclude), dataclasses.replace(dest, exclude=())
     also = _conjoined(ctx, dest.text) if prep not in PLACE_SIDES.values() else []
+    if also and _examples_of(obj, also[1:]):  # "anything dangerous in the box - the knife and the bleach"
+        return Place(obj, also[0], _relation(prep, also[0]))
     if also and not obj.pronoun:  # "put the knife in the box and the scissors (too)": both go in the box
         dest, more = also[0], also[1:]
         relation = _relation(prep, dest)
@@ -1706,6 +1726,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
     relations: list[Relation] = []
     exclude: list[Selector] = []
     predicates: list[str] = []
+    either: tuple[str, ...] = ()
     odd = False
     m = _EXCLUDE.search(t)
     if m:
@@ -1783,6 +1804,8 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         if not found:
             raise _error(ctx, clause, _NO_RULE)
         if len(found) > 1 and not frozenset.intersection(*(k.members(p) for p in found)):
+            if re.search(r"\bor\b", clause) and not re.search(r"\band\b", clause):
+                either = tuple(found)  # "something you can eat or cuddle": one use or the other
             found = found[:1]  # no kind is all of them: "for cutting vegetables" asks for a cutting tool
         predicates.extend(found)
         t = m.group("head")
@@ -1911,7 +1934,9 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             # a describing word the reasoner cannot check ("the shiny cup"): the object is still the cup
             ctx.notes.append(f"ignored {w!r} in {original!r}: not an attribute perception reports")
     any_of: tuple[str, ...] = ()
-    if len(predicates) > 1 and re.search(r"\bor\b", t) and not re.search(r"\band\b", t) and not kinds:
+    if either and not kinds:
+        any_of, predicates = either, [p for p in predicates if p not in either]
+    elif len(predicates) > 1 and re.search(r"\bor\b", t) and not re.search(r"\band\b", t) and not kinds:
         any_of, predicates = tuple(predicates), []  # "anything sharp or poisonous": either property
     elif predicates and kinds and re.search(r"\bor\b", t) and not re.search(r"\band\b", t):
         # "a fruit or a vegetable", "anything electronic or sticky": a kind or a property, either

@@ -1079,7 +1079,12 @@ _NORMALISE = (
     (r",\s*(?:the|a|an|my) [a-z]+ too\s*(?=$|[.!?])", ""),
     (
         r",?\s*(?:\b[a-z]{3,}ly\b,?\s*(?:and\s+)?)+(?=\s*(?:$|[.!?]))",
-        lambda m: m.group(0) if re.search(r"\b(?:only|early|family|jelly|belly|holy)\b", m.group(0)) else "",
+        lambda m: (
+            m.group(0)
+            if re.search(r"\b(?:only|early|family|jelly|belly|holy)\b", m.group(0))
+            or load_knowledge().predicates_for(m.group(0))  # "something edible or cuddly": a property, kept
+            else ""
+        ),
     ),
     (r",?\s*but (?:the|a|an|my) [a-z]+ (?:stays?|remains?) (?:out|where (?:it|they) (?:is|are)|put)\b[^.;!?]*", ""),
     (r",\s*which (?:i|we) (?:still )?(?:need|want|use)\b[^.;!?]*", ""),
@@ -2052,6 +2057,23 @@ def _lettered_numbered(text: str) -> str:
     return text
 
 
+_ORDER_LABEL = re.compile(
+    rf"^(?:(?:do|doing) (?:this|it) |this (?:one )?|step )?(?P<n>{'|'.join(_ORDINALS)}|last)(?: step)?\s*[:,-]\s*"
+)
+
+
+def _in_labelled_order(items: list[str]) -> list[str]:
+    """Bullets that each say when they are done ("- do this second: ...", "- do this first: ...") in that
+    order, their labels dropped; any other list as written."""
+    labels = [_ORDER_LABEL.match(i) for i in items]
+    if len(items) < 2 or not all(labels):
+        return items
+    ranks = [len(_ORDINALS) if m.group("n") == "last" else _ORDINALS.index(m.group("n")) for m in labels]
+    if len(set(ranks)) < len(ranks):
+        return items
+    return [i[m.end() :] for _, i, m in sorted(zip(ranks, items, labels, strict=True), key=lambda x: x[0])]
+
+
 def _bullets_numbered(text: str) -> str:
     """A bulleted list ("- put the cups away - hand me the knife", one bullet per line with "-", "*" or a bullet
     sign) as the numbered steps it is; a dash inside a sentence that opens with no bullet stays a dash."""
@@ -2063,6 +2085,7 @@ def _bullets_numbered(text: str) -> str:
         items = re.split(r"\s[-*\u2022]\s", bullet.sub("", text.strip()))
     else:
         return text
+    items = _in_labelled_order([i.strip() for i in items])
     items = [
         re.sub(r"^(?:first|second|third|fourth|fifth|then|next|finally|last)\s*[:,]\s*", "", i.strip()) for i in items
     ]
