@@ -450,7 +450,6 @@ cases:
     goal: "seq(put(bunny, on, plate), put(elephant, in, basket))"
   - text: "Put mouse to left side of box."
     goal: "put(mouse, left_of, box)"
-    bug: "first run: silently wrong: goal.dest: sides ['left'], expected []; goal: relation 'in', expected 'left_of'"
   - text: "Eggplant to the basket, please, and then nothing more."
     goal: "put(eggplant, in, basket)"
   - text: "Give me the arts-and-crafts thing that cuts."

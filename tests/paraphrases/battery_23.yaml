@@ -508,7 +508,6 @@ cases:
     goal: "put(all cutting, in, basket)"
   - text: "Put something to drink from beside the plate."
     goal: "put(drinkware, beside, plate)"
-    bug: "first run: silently wrong: goal.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], expe"
   - text: "If there's no doll, hand me the bunny."
     goal: "if(absent(doll), hold(bunny))"
   - text: "Put the cup in the bowl if the bowl is empty, and if not, put the cup on the plate."

@@ -1419,11 +1419,22 @@ def _split_at_preposition(
         if prep not in allow:
             continue
         obj_text, dest_text = rest[: m.start()].strip(" ,"), rest[m.end() :].strip(" ,")
+        obj_text = re.sub(r"\s+to (?:sit|stand|be|go|stay|rest|lie|end up)$", "", obj_text)  # "the doll to sit | on"
         if not obj_text or not dest_text or _PREP_SPLIT.match(dest_text):
             continue  # "something i could munch on | in the bowl": a destination never starts with a preposition
         excluded = _EXCLUDE.search(obj_text)
         if excluded and _PREP_SPLIT.search(re.sub(r"\b(?:on|from|in) the table\b", "", obj_text[: excluded.start()])):
             continue  # "all the toys in the hamper except the one | in the bowl": inside the exclusion
+        if (
+            prep == "to"
+            and not re.match(
+                r"(?:the|a|an|my|your|his|her|our|their|me|him|us|it|them|this|that|these|those|both|each|every|all|"
+                r"either|whichever|whatever|where|wherever|one|two|three|\d)\b",
+                dest_text,
+            )
+            and not _names_object(load(), dest_text.split()[:1])
+        ):
+            continue  # "something to drink from | beside the plate": an infinitive, not where it goes
         pronoun = re.match(r"(?:it|them)\s+", dest_text)
         if pronoun and _PREP_SPLIT.match(dest_text[pronoun.end() :]):
             continue  # "the bowl that has the most in | it on the plate": "in it" belongs to the object

@@ -873,7 +873,7 @@ def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
             start -= 1
         if start > 0 and words[start - 1] in _PHRASE_STARTS:
             start -= 1
-        elif any(not (_attribute_types(words[i]) or words[i] in _attribute_words()) for i in range(start, noun)):
+        elif any(not _describes(words[i]) for i in range(start, noun)):
             start = noun  # no determiner, and a word before the noun that is no attribute of it
     end = start + 1
     while end < len(words) and words[end] not in _PHRASE_STOPS:
@@ -884,6 +884,12 @@ def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
     if not _names_a_thing(phrase) or _names_an_object(" ".join(before + after)):
         return None
     return before, phrase, after
+
+
+def _describes(word: str) -> bool:
+    """``word`` says what an object is like: an attribute perception reports ("red", "largest") or a property
+    the knowledge knows ("cuddly", "dangerous")."""
+    return bool(_attribute_types(word) or word in _attribute_words() or load_knowledge().predicates_for(word))
 
 
 def _names_a_thing(phrase: str) -> bool:
