@@ -471,7 +471,6 @@ cases:
     goal: "put(right tool, in, basket)"
   - text: "Put the eggplant in the bowl unless there's already a banana in it."
     goal: "if(exists(banana in[bowl]), none, put(eggplant, in, bowl))"
-    bug: "first run: silently wrong: goal.condition: relations [], expected ['located_in']"
   - text: "Please you put the banana inside of bowl, obrigado."
     goal: "put(banana, in, bowl)"
   - text: "You can to give me scissor? The small one."

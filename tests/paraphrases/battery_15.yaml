@@ -134,7 +134,6 @@ cases:
     goal: "seq(put(block in[cup], in, basket), put(doll, in, cup))"
   - text: "Step one, put the purple block on the plate. Step two, stack the rest of the blocks."
     goal: "seq(put(purple block, on, plate), stack(all block except[purple]))"
-    bug: "first run: silently wrong: goal[1].obj: 0 exclude, expected 1"
   - text: "a) the scissors in the left basket b) the knife in the right basket"
     goal: "seq(put(scissors, in, basket left), put(knife, in, basket right))"
   - text: "1. you take banana, put in the bowl. 2. after, you take eggplant, put in bowl also."

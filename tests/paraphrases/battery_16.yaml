@@ -122,7 +122,6 @@ cases:
     goal: "seq(put(all toy except[all block], in, basket), stack(all block))"
   - text: "- first put the bleach behind the bottle\n- then, only if the knife is on the plate, put the knife in the box"
     goal: "seq(put(bleach, behind, bottle), if(exists(knife on[plate]), put(knife on[plate], in, box)))"
-    bug: "first run: silently wrong: goal[1].then.obj: relations [], expected ['located_on']"
   - text: "1. Take the doll out of the box. 2. Put it on the plate."
     goal: "put(doll in[box], on, plate)"
   - text: "1) Put the glue stick in the cup. 2) Put the tape next to the cup."

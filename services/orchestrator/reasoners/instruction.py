@@ -556,18 +556,34 @@ def _yes_no_question(ctx: ParseContext, sentence: str) -> Condition | None:
     return _negate(cond) if negated else cond
 
 
-def _subject_from(cond: Condition, then: Step) -> Condition:
+def _subject_from(cond: Condition, then: Step, *, alternative: bool = False) -> Condition:
     """ "put the block in the cup if it is empty": a condition said after its action tests the action's
-    destination (the object, for "if it is there")."""
+    destination (the object, for "if it is there"). ``alternative``: an otherwise-clause follows."""
     if not cond.subject.pronoun or not isinstance(then, Place):
         return cond
     # "put X in the red bowl if there is one": the phrase that describes more than a kind (the brown block,
-    # the red bowl)
+    # the red bowl); of two plain kinds, the object ("the banana on the plate, but only if there is one"),
+    # unless another destination is offered ("..., otherwise the plate")
     one = re.fullmatch(r"(?:one|any|some)", cond.subject.text.strip())
-    if one and _described(then.obj) and not _described(then.dest):
+    plain = not _described(then.obj) and not _described(then.dest) and not alternative
+    if one and (_described(then.obj) or plain) and not _described(then.dest):
         return Condition(cond.test, then.obj)
     subject = then.dest if cond.test in (Test.EMPTY, Test.OCCUPIED) or one else then.obj
     return Condition(cond.test, subject)
+
+
+def _the_one_tested(cond: Condition, then: Step) -> Step:
+    """ "if the knife is on the plate, put the knife in the box": the knife moved is the one found on the plate
+    (the condition's subject where it is said to be), when the action names the same kind plainly."""
+    if cond.test is not Test.EXISTS or not isinstance(then, Place):
+        return then
+    tested, moved = cond.subject, then.obj
+    located = tuple(r for r in tested.relations if r.kind in LOCATORS)
+    if not located or moved.pronoun or moved.relations or not moved.kinds or moved.kinds != tested.kinds:
+        return then
+    if moved.colours != tested.colours or moved.size != tested.size or moved.quantity != tested.quantity:
+        return then
+    return dataclasses.replace(then, obj=dataclasses.replace(moved, relations=located))
 
 
 def _described(sel: Selector) -> bool:
@@ -621,7 +637,7 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
     if m:
         cond, negated = _condition(ctx, m.group("cond"))
         then = _actions(ctx, m.group("then"), cond.subject)
-        cond = _subject_from(cond, then)
+        cond = _subject_from(cond, then, alternative=bool(m.groupdict().get("else")))
         other = _verbless_otherwise(m.groupdict().get("else"))
         otherwise = _actions(ctx, other, cond.subject) if other else None
         return Conditional(cond if negated else _negate(cond), then, otherwise)
@@ -633,7 +649,7 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
     if m:
         cond, negated = _condition(ctx, m.group("cond"))
         then = _actions(ctx, m.group("then"), cond.subject)
-        cond = _subject_from(cond, then)
+        cond = _subject_from(cond, then, alternative=bool(m.group("else")))
         other = _verbless_otherwise(m.group("else"))
         otherwise = _actions(ctx, other, cond.subject) if other else None
         return Conditional(_negate(cond) if negated else cond, then, otherwise)
@@ -671,6 +687,8 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
             ctx.present = None
         other = _verbless_otherwise(m.group("else"))
         otherwise = _actions(ctx, other, cond.subject) if other else None
+        if not negated:
+            then = _the_one_tested(cond, then)
         if cond.test is Test.ABSENT and otherwise is None:  # "if there is no X, B": B is the fallback
             return Conditional(Condition(Test.EXISTS, cond.subject), None, then)  # type: ignore[arg-type]
         if negated:

@@ -1854,8 +1854,9 @@ def _one_score(item: tuple[int, tuple[str, str]], role: str, counts: dict[str, i
 def _other_named(text: str) -> str:
     """ "the red cup on the plate and the other cup in the basket": the other of a left/right or colour pair, else
     the cup except the red cup."""
-    for m in reversed(list(re.finditer(r"\bthe other ([a-z]+)\b(?! of)", text))):
-        noun = lexicon.singular(m.group(1))
+    others = r"\b(?P<which>the other|the rest of the|the remaining) ([a-z]+)\b(?! of)"
+    for m in reversed(list(re.finditer(others, text))):
+        noun = lexicon.singular(m.group(2))
         if _is_container(noun) is None:
             continue
         said = re.findall(rf"\bthe ([a-z]+) (?:{noun}|{lexicon_plural(noun)})\b", text[: m.start()])
@@ -1864,15 +1865,16 @@ def _other_named(text: str) -> str:
             continue
         adj = said[-1]
         pair = re.search(rf"\b(?:a|the) (?P<a>[a-z]+) {noun} and (?:a|the) (?P<b>[a-z]+) {noun}\b", text)
-        if adj in ("left", "right", "leftmost", "rightmost"):
+        plural = m.group(2) != noun
+        rest = m.group("which") != "the other"  # "the rest of the blocks": every one but the one named
+        if adj in ("left", "right", "leftmost", "rightmost") and not rest:
             phrase = f"the {'right' if adj.startswith('left') else 'left'} {noun}"
-        elif pair and adj in (pair.group("a"), pair.group("b")):
+        elif pair and adj in (pair.group("a"), pair.group("b")) and not rest:
             phrase = f"the {pair.group('b') if adj == pair.group('a') else pair.group('a')} {noun}"
+        elif plural or rest:
+            phrase = f"all the {m.group(2)} except the {adj} {noun}"
         else:
-            plural = m.group(1) != noun
-            phrase = (
-                f"all the {m.group(1)} except the {adj} {noun}" if plural else f"the {noun} except the {adj} {noun}"
-            )
+            phrase = f"the {noun} except the {adj} {noun}"
         text = text[: m.start()] + phrase + text[m.end() :]
     return text
 
@@ -2201,6 +2203,18 @@ def _hidden_one_named(text: str) -> str:
     )
 
 
+def _up_to_noun(phrase: str, after: str) -> str:
+    """``phrase`` ("the large") continued from ``after`` to its object noun ("the large basket"), at most three
+    words on; ``phrase`` itself when it already ends with one or none follows."""
+    if _names_an_object(phrase.split()[-1]):
+        return phrase
+    words = after.split()[:3]
+    for i, w in enumerate(words):
+        if _names_an_object(w):
+            return " ".join([phrase, *words[: i + 1]])
+    return phrase
+
+
 def read(instruction: str) -> Reading:
     """The instruction with texting, typos, numbered steps, corrections and wishes read (see the module)."""
     reading = Reading("")
@@ -2304,9 +2318,10 @@ def read(instruction: str) -> Reading:
     # "put the banana in the basket only if there's no eggplant in it": in the basket, not anywhere
     text = re.sub(
         r"(?P<head>\b(?:in|into|inside|on|onto) (?P<dest>the (?:[a-z]+ ){0,2}?[a-z]+)\b[^.;!?]*?\b(?:if|unless) "
-        r"there(?: is|'s| are) (?:no|not an?|not any|nothing|something|anything|an?|any)\b[^.;!?,]*?"
+        r"there(?: is|'s| are) (?:already |still )?(?:no|not an?|not any|nothing|something|anything|an?|any)\b"
+        r"[^.;!?,]*?"
         r"\b(?:in|on|inside|on top of)) (?:it|there|that|them)\b",
-        lambda m: f"{m.group('head')} {m.group('dest')}",
+        lambda m: f"{m.group('head')} {_up_to_noun(m.group('dest'), m.string[m.end('dest') :])}",
         text,
     )
     pieces = _sentence_pieces(text)
