@@ -301,7 +301,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the bowl, the kids reach the basket' in 'Put the scissors in the basket, oh no wait, the bowl, the kids reach the basket.': it names two objects ('bowl' and 'basket')"
   - text: "Put the knife left of the plate - other side, sorry."
     goal: "put(knife, right_of, plate)"
-    bug: "first run: silently wrong: goal: relation 'left_of', expected 'right_of'"
   - text: "Put the yellow block in the cup, no, the orange block."
     goal: "put(orange block, in, cup)"
   - text: "Put the doll on the box and then the bunny in the basket - no, do the bunny first."

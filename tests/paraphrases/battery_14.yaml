@@ -306,7 +306,6 @@ cases:
     goal: "put(bottle, beside, basket)"
   - text: "Put both blocks, uh, just one block, in the cup."
     goal: "put(one|1 block, in, cup)"
-    bug: "first run: silently wrong: goal: expected a placement, got InOrder(steps=(Place(obj=Selector(text='all the blocks', kinds=frozenset({'block'}), colours=frozenset(), size=None, superlative=None, predicates=(), any_of=(), exclude=()"
   - text: "Put the banana on the plate and then the eggplant, no, the other way round, eggplant first."
     goal: "seq(put(eggplant, on, plate), put(banana, on, plate))"
   - text: "Put the knife in the bowl, wait no, knives don't go in bowls, put it in the box."

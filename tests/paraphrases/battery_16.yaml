@@ -278,7 +278,6 @@ cases:
     goal: "put(blue bowl, on, plate)"
   - text: "Put the yellow block on the red block, no, other way round: red on yellow."
     goal: "put(red block, on, yellow block)"
-    bug: "first run: silently wrong: goal: expected a placement, got InOrder(steps=(Place(obj=Selector(text='the yellow block', kinds=frozenset({'block'}), colours=frozenset({'yellow'}), size=None, superlative=None, predicates=(), any_of=()"
   - text: "Put one banana on the plate, actually make that two."
     goal: "put(2 banana, on, plate)"
   - text: "Put the doll in the bowl next to the bottle, sorry, the bowl next to the mug."

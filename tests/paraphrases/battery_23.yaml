@@ -300,7 +300,6 @@ cases:
     goal: "put(bottle, in_front_of, plate)"
   - text: "Knife to the left of the plate. Correction: scissors, not knife."
     goal: "put(scissors, left_of, plate)"
-    bug: "first run: silently wrong: goal.obj: selects kinds ['knife'], expected ['scissors']"
   - text: "Put the bunny in the cup, oops, I meant the bowl by the bottle."
     goal: "put(bunny, in, bowl next_to[bottle])"
   - text: "Put one banana on the plate, actually, put both."
@@ -320,7 +319,6 @@ cases:
     goal: "put(black bowl, on, plate)"
   - text: "The elephant goes in the box! No no no, he goes in the basket, the box is scary."
     goal: "put(elephant, in, basket)"
-    bug: "first run: silently wrong: goal.dest: selects kinds ['container'], expected ['basket']"
 
   # ---------------- voice: long requests with reasons or asides ----------------
   - text: "We're setting the table for dinner, so could you put the cup on the right of the plate?"

@@ -412,7 +412,6 @@ cases:
     goal: "put(banana, on, plate)"
   - text: "1. put the bunny in the box 2. actually forget step 1 and just give me the bunny"
     goal: "hold(bunny)"
-    bug: "first run: silently wrong: goal: expected Hold, got InOrder(steps=(Place(obj='the bunny' ..."
   - text: "pick up the bottle, wait, don't pick it up, put it beside the bowl"
     goal: "put(bottle, beside, bowl)"
     bug: "first run: refused: the offline reasoner did not understand 'the bottle, wait, do not pick it' in \"pick up the bottle, wait, don't pick it up, put it beside the bowl\": no known object, category or description in it (unkn"
@@ -421,7 +420,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the cup, no, block in cup' in 'put the cup on the plate and then the block in the cup, no, block in cup first, then cup on plate': the word 'no' is not an attr"
   - text: "put the doll in the bowl closest to the box, no, the one farthest from it"
     goal: "put(doll, in, bowl far_from[box])"
-    bug: "first run: silently wrong: goal.dest: relations ['next_to'], expected ['far_from']"
 
   # (i) words trailing after the destination
   - text: "put the mug in the basket, please and thank you"

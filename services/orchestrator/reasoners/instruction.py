@@ -318,6 +318,9 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             steps.extend(reversed(last.steps) if isinstance(last, InOrder) else (last,))
             if not isinstance(last, InOrder) and len(steps) > 1:
                 steps[-2:] = steps[-2:][::-1]
+            elif isinstance(last, Place) and len(steps) == 1 and last.dest.kinds and not last.obj.universal:
+                # "put the yellow block on the red block - no, the other way round": the red one on the yellow
+                steps[-1] = dataclasses.replace(last, obj=last.dest, dest=last.obj)
             continue
         m = re.fullmatch(r"do (?P<x>(?:the |a |an |my )?[a-z]+) first", sentence)
         if m and steps:  # "A, then B - no, B goes first" (the reader's "do B first")

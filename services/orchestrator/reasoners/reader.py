@@ -331,6 +331,7 @@ def _apply_corrections(text: str) -> str:
             # the corrected phrase: up to the next clause break
             cut = re.search(r"\s*(?:[,;.!?]|\band then\b|\bthen\b|\band\b(?=\s+(?:" + verbs + r")\b))", rest)
             right, after = (rest[: cut.start()], rest[cut.start() :]) if cut else (rest, "")
+            right = re.sub(rf"^\s*(?:just|only) (?={_NUMBER_WORDS}\b)", "", right)  # "both blocks, uh, just one"
             kind = _correction_kind(right, verbs)
             if kind in ("object", None):  # "..., sorry, i mean the doll goes in the bowl": a clause said as a statement
                 stated = _request(right)
@@ -362,7 +363,9 @@ def _apply_corrections(text: str) -> str:
             # a correction mends the sentence it is said in (or, said as a sentence of its own, the one before)
             boundary = [b.end() for b in re.finditer(r"[.!?]\s+", before.rstrip())]
             head, last = (before[: boundary[-1]], before[boundary[-1] :]) if boundary else ("", before)
-            mended = _restated_placement(last, right, after, verbs) if kind == "object" else None
+            mended = _relocated(last, right) or (
+                _restated_placement(last, right, after, verbs) if kind == "object" else None
+            )
             mended = mended or _replace_last(last, right, kind, verbs)
             new_before = None if mended is None else head + mended
             if new_before is None:
@@ -377,6 +380,27 @@ def _apply_corrections(text: str) -> str:
         if not changed:
             break
     return text
+
+
+_LOCATOR_WORDS = (
+    r"(?:closest to|nearest to|nearest|next to|close to|farthest from|furthest from|far from|farthest away from|"
+    r"furthest away from|beside|near|by|behind|in front of|(?:to the )?(?:left|right) of)"
+)
+
+
+def _relocated(before: str, right: str) -> str | None:
+    """ "in the bowl closest to the box, no, the one farthest from it": the same noun, by another relation to
+    the same (or another) reference."""
+    said = re.fullmatch(
+        rf"the one (?P<rel>{_LOCATOR_WORDS}) (?P<ref>it|that one|that|(?:the|a|an) [a-z ]+)", right.strip()
+    )
+    if not said:
+        return None
+    located = re.search(rf"(?P<np>the (?:[a-z]+ )?[a-z]+) {_LOCATOR_WORDS} (?P<ref>(?:the|a|an) [a-z ]+?)\s*$", before)
+    if not located or not _names_an_object(located.group("np").split()[-1]):
+        return None
+    ref = located.group("ref") if said.group("ref") in ("it", "that", "that one") else said.group("ref")
+    return f"{before[: located.start()]}{located.group('np')} {said.group('rel')} {ref}"
 
 
 def _restated_placement(before: str, right: str, after: str, verbs: str) -> str | None:
@@ -432,7 +456,7 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
             right = f"to {right.strip()}"
         return before[: spots[-1].start()] + right
     if kind == "count":
-        spots = list(re.finditer(rf"\b{_NUMBER_WORDS}\b(?P<noun> [a-z]+)?", before))
+        spots = list(re.finditer(rf"\b(?:{_NUMBER_WORDS}|both)\b(?P<noun> [a-z]+)?", before))
         every = re.search(r"\ball (?:the )?(?P<noun>[a-z]+)", before)
         of_them = re.match(rf"^(?:just |only )?(?P<n>{_NUMBER_WORDS}) of them$", right.strip())
         if of_them and every:  # "all the blocks in the bowl, no, just one of them": one block
@@ -1572,6 +1596,23 @@ _NORMALISE = (
         r"put \g<obj> \g<prep> ",
     ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
+    (  # "put the knife left of the plate - other side, sorry": right of the plate
+        r"\b(?P<side>left|right|in front of|behind)\b(?P<mid>[^.!?]*?)\s*(?:[-;.!]\s*|,\s*(?=(?:no|sorry|oops|wait)\b))"
+        r"(?:(?:no|sorry|oops|wait),?\s*)*(?:the )?other side\b(?:\s*,?\s*(?:sorry|please|i mean|thanks))*",
+        lambda m: (
+            {"left": "right", "right": "left", "in front of": "behind", "behind": "in front of"}[m.group("side")]
+            + m.group("mid")
+        ),
+    ),
+    (  # "the yellow block on the red block, no, other way round: red on yellow": the red one on the yellow one
+        r"[,;.-]?\s*(?:no,?\s*)?(?:the )?other way (?:a)?round\s*[:,-]\s*(?:(?:put|place|move) )?(?P<a>[a-z]+) "
+        r"(?P<p>on top of|onto|on|into|in) (?P<b>[a-z]+)(?=\s*(?:[.!?]|$))",
+        lambda m: (
+            f", no, put the {m.group('a')} one {m.group('p')} the {m.group('b')} one"
+            if _attribute_types(m.group("a")) and _attribute_types(m.group("b"))
+            else m.group(0)
+        ),
+    ),
     (  # "the red block in the blue bowl, no, the other way round: the blue block in the red bowl"
         r"[,;.-]?\s*(?:no,?\s*)?(?:the )?other way (?:a)?round\s*[:,-]\s*(?:(?:put|place|move) )?(?=(?:the|a|an)\b)",
         ", no, put ",
@@ -1633,6 +1674,13 @@ def _redone(m: re.Match) -> str:
         return f"{verb.group('v')} {y}"  # the object and the place said again
     if re.fullmatch(_NP, y) and _names_an_object(y):
         return f"{prev}, no, {y}"  # one phrase: the phrase-level correction
+    said, _, aside = y.partition(",")
+    asked, before = _request(said.strip()), _request(prev.strip())
+    moved = re.match(rf"(?:please |just )?{verbs} (?P<obj>.+?) {_PREP} ", before)
+    again = re.match(rf"(?P<v>{verbs}) (?:it|him|her|them) (?P<rest>{_PREP} .+)$", asked)
+    if moved and again and _names_an_object(moved.group("obj")):
+        # "the elephant goes in the box! no no no, he goes in the basket, the box is scary": the basket
+        return f"{again.group('v')} {moved.group('obj')} {again.group('rest')}{',' + aside if aside else ''}"
     return m.group(0)
 
 
@@ -1672,6 +1720,18 @@ _NOT_THIS_BUT = re.compile(
 )
 
 
+def _not_that(m: re.Match) -> str:
+    """ "knife to the left of the plate. correction: scissors, not knife.": the word it is not, in the sentence
+    before, replaced (its last mention); else the correction of that sentence's last object."""
+    x, y, prev = m.group("x"), m.group("y"), m.group("prev")
+    if not _names_an_object(y):
+        return m.group(0)
+    said = list(re.finditer(rf"\b{re.escape(x)}\b", prev))
+    if said:
+        return prev[: said[-1].start()] + y + prev[said[-1].end() :]
+    return f"{prev}, no, the {y}"
+
+
 def _corrections_said_apart(text: str) -> str:
     """Corrections the phrase-level pass cannot see, as the phrase-level corrections they are: one said in the
     next sentence ("stack the cups. wait, not the cups, the bowls", "... hmm, no, the bunny after all"), an
@@ -1682,9 +1742,7 @@ def _corrections_said_apart(text: str) -> str:
     text = _NEXT_SENTENCE_REDO.sub(lambda m: f"{m.group('prev')}, no, {m.group('next')}", text)
     text = _NEXT_SENTENCE_I_MEANT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     text = _NEXT_SENTENCE_NOT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
-    text = _NEXT_SENTENCE_NOT_THAT.sub(
-        lambda m: f"{m.group('prev')}, no, the {m.group('y')}" if _names_an_object(m.group("y")) else m.group(0), text
-    )
+    text = _NEXT_SENTENCE_NOT_THAT.sub(_not_that, text)
     text = _SED.sub(
         lambda m: re.sub(
             rf"\b{re.escape(m.group('x'))}\b(?!.*\b{re.escape(m.group('x'))}\b)", m.group("y"), m.group("prev")
@@ -2013,6 +2071,29 @@ def _numbered_step(m: re.Match) -> str:
     return ". first " if m.group(1) == "1" else ". then "
 
 
+_CANCEL_STEP = re.compile(
+    r"(?:(?:actually|no|wait|oh|sorry),?\s*)*(?:forget|scratch|cancel|skip|ignore|never mind|don't do|do not do)"
+    r"(?: about)? (?:step|item|number|no\.?) ?(?P<n>\d)\b(?:,?\s*(?:and|then)\b)?(?:\s*just\b)?\s*"
+)
+
+
+def _without_cancelled_steps(text: str) -> str:
+    """ "1. put the bunny in the box 2. actually forget step 1 and just give me the bunny": the step called off
+    is dropped, with the words that call it off."""
+    parts = re.split(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*[.)]\s+(?=[a-z(])", text)
+    if len(parts) < 5 or parts[0].strip():
+        return text
+    numbers, items = [int(n) for n in parts[1::2]], parts[2::2]
+    cancelled = {int(m.group("n")) for item in items for m in _CANCEL_STEP.finditer(item)}
+    if not cancelled or not cancelled <= set(numbers):
+        return text
+    kept = [
+        (n, _CANCEL_STEP.sub("", item).strip()) for n, item in zip(numbers, items, strict=True) if n not in cancelled
+    ]
+    kept = [(n, item) for n, item in kept if item]
+    return " ".join(f"{i}. {item}" for i, (_, item) in enumerate(kept, 1))
+
+
 def _in_number_order(text: str) -> str:
     """Numbered items written out of order ("2. put the cup ... 1. put the block ...") in the order of their
     numbers, when they are a complete list 1..n."""
@@ -2147,7 +2228,7 @@ def _without_hedges(text: str) -> str:
     hesitation between two phrases, "behind the box, uh, in front of it", marks a correction and stays one)."""
     text = re.sub(
         r"[,-]\s*(?:uh+|um+|erm+|hmm+|er+|eh+|ah+)\s*[,-]+\s*(?=(?:not |in|into|on|onto|behind|beside|next to|"
-        r"in front of|to the|left of|right of|the|a|an|one|two|three|all)\b)",
+        r"in front of|to the|left of|right of|the|a|an|one|two|three|all|both|every|just|only|\d+)\b)",
         ", sorry, ",
         text,
     )
@@ -2253,7 +2334,7 @@ def read(instruction: str) -> Reading:
         lambda m: f"{('one', 'two', 'three', 'four', 'five', 'six').index(m.group(1)) + 1}. ",
         text,
     )
-    text = _NUMBERED.sub(_numbered_step, _in_number_order(text))
+    text = _NUMBERED.sub(_numbered_step, _in_number_order(_without_cancelled_steps(text)))
     tokens = _words_of_tokens(_tokens(text), reading)
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
