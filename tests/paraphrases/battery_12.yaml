@@ -205,7 +205,6 @@ cases:
     goal: "put(smallest block, in, cup)"
   - text: "If it's empty, the bowl is where the banana goes."
     goal: "if(empty(bowl), put(banana, in, bowl))"
-    bug: "first run: silently wrong: goal.condition: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape']"
 
   # ---- voice: hedges and politeness ----
   - text: "Could you maybe put the bunny in the bowl?"

@@ -374,7 +374,6 @@ cases:
     goal: "put(banana, in, blue box)"
   - text: "The kids knocked the tower over again, so please stack the yellow blocks back up."
     goal: "stack(all yellow block)"
-    bug: "first run: silently wrong: goal.obj: sides ['back'], expected []"
   - text: "My grandson wants to see the bunny ride in the basket, can you put it in there for him, he'll be delighted."
     goal: "put(bunny, in, basket)"
   - text: "I think the green cup is cracked so I don't want to drink from it; hand me the white one instead."

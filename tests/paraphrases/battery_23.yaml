@@ -501,7 +501,6 @@ cases:
     goal: "hold(electronic)"
   - text: "Put something you could wrap a parcel with next to the box."
     goal: "put(wrap, beside, box)"
-    bug: "first run: silently wrong: goal: relation 'in', expected 'beside'"
   - text: "Put the cutting tools in the basket."
     goal: "put(all cutting, in, basket)"
   - text: "Put something to drink from beside the plate."

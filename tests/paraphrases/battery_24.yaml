@@ -345,7 +345,6 @@ cases:
     goal: "hold(elephant)"
   - text: "As the plate's already crowded, put the banana in the bowl instead, the one on the right."
     goal: "put(banana, in, right bowl)"
-    bug: "first run: silently wrong: goal.dest: sides [], expected ['right']"
   - text: "The photographer wants the white cup in front of the bottle for the shot, so could you move it there?"
     goal: "put(white cup, in_front_of, bottle)"
     bug: "first run: silently wrong: goal.obj: relations ['in_front_of'], expected []"

@@ -289,7 +289,6 @@ cases:
     goal: 'seq(put(bottle, in, basket), put(glue, on, plate), put(tape, in, bowl))'
   - text: "I need two things done: the doll in the basket, and then the block in the bowl."
     goal: 'seq(put(doll, in, basket), put(block, in, bowl))'
-    bug: "refused: the frame 'I need two things done:' before verbless steps is not read"
   - text: "Move the bowl onto the plate after you've put the mug in it."
     goal: 'seq(put(cup, in, bowl), put(bowl, on, plate))'
   - text: "The banana goes on the plate first; after that, the mouse goes in the basket."

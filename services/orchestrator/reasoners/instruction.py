@@ -688,6 +688,8 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
             then = _actions(ctx, m.group("then"), cond.subject)
         finally:
             ctx.present = None
+        if cond.subject.pronoun and cond.subject.one:  # "if it's empty, the bowl is where the banana goes"
+            cond = _subject_from(cond, then)
         other = _verbless_otherwise(m.group("else"))
         otherwise = _actions(ctx, other, cond.subject) if other else None
         if not negated:
@@ -1446,6 +1448,8 @@ def _split_at_preposition(
         excluded = _EXCLUDE.search(obj_text)
         if excluded and _PREP_SPLIT.search(re.sub(r"\b(?:on|from|in) the table\b", "", obj_text[: excluded.start()])):
             continue  # "all the toys in the hamper except the one | in the bowl": inside the exclusion
+        if prep == "to" and re.search(r"\b(?:next|close|closer|near|nearer)$", obj_text):
+            continue  # "the bowl with the most stuff in it next | to the plate": a locator, said by the side split
         if (
             prep == "to"
             and not re.match(
@@ -1457,7 +1461,8 @@ def _split_at_preposition(
         ):
             continue  # "something to drink from | beside the plate": an infinitive, not where it goes
         pronoun = re.match(r"(?:it|them)\s+", dest_text)
-        if pronoun and _PREP_SPLIT.match(dest_text[pronoun.end() :]):
+        locator = r"(?:next to|beside|behind|in front of|near|by|left_of|right_of|in_front_of|behind_of)\b"
+        if pronoun and (_PREP_SPLIT.match(dest_text[pronoun.end() :]) or re.match(locator, dest_text[pronoun.end() :])):
             continue  # "the bowl that has the most in | it on the plate": "in it" belongs to the object
         if re.search(r"\b(?:is|are|sits|sit|lies|lie|was|were)$|\s(?:that|which)$", obj_text):
             continue  # "the cup that is on the plate": the preposition belongs to the object
@@ -1621,6 +1626,14 @@ _STRUCTURAL = frozenset(
 def _is_head(k, word: str) -> bool:
     """``word`` can be the noun of a phrase: a kind, a category or a generic noun ("thing")."""
     return bool(k.noun([word]) or k.category_members(word) or singular(word) in GENERIC)
+
+
+def _in_clause_after_noun(words: list[str]) -> bool:
+    """``words`` (those before some word of a phrase) hold a head noun and, after it, a clause opener: the word
+    belongs to that clause ("the bowl quick | i am mid order"), not to the phrase."""
+    k = load()
+    heads = [i for i, w in enumerate(words) if _is_head(k, w)]
+    return bool(heads) and any(w in LEXICON.clause_openers for w in words[heads[0] + 1 :])
 
 
 def _phrase_end(ctx: ParseContext, k, words: list[str]) -> list[str]:
@@ -1890,8 +1903,8 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         if w == "least" and j + 1 < len(ws) and ws[j + 1] in ("big", "large"):
             superlative = "min"
             continue
-        if w in SIZE_WORDS and j + 1 < len(ws):
-            size = SIZE_WORDS[w]
+        if w in SIZE_WORDS and j + 1 < len(ws) and not _in_clause_after_noun(ws[:j]):
+            size = SIZE_WORDS[w]  # of the noun it is said before, not "the bowl quick | i am mid order"
             continue
         if w in ("all", "every", "each", "exactly", "precisely", "or", "and", "nor", "either", "a", "an", "any",
                  "some", "the", "both", "of", "color", "colored", "coloured"):  # fmt: skip

@@ -1596,6 +1596,26 @@ _NORMALISE = (
         r"put \g<obj> \g<prep> ",
     ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
+    (  # "bleach in the box please, it's too close to the banana": a reason, not where it goes
+        r"\s*,?\s*(?:because |as |since |cause |cuz |coz )?(?:it is|it's|its|they are|they're|theyre) (?:too|so|way "
+        r"too|really|very|a bit|kind of|much too) (?:close|near|far|much)\b[^.;!?]*",
+        "",
+    ),
+    (
+        r",?\s*and (?:then )?leave (?:it|them)(?: there| alone| be| in place| (?:in|on|inside) the [a-z]+)?"
+        r"\s*(?=[.!?]|$)",
+        lambda m: (  # "put them in the basket and leave them there"; not "take the glue and leave it on the plate"
+            "" if re.search(r"\b(?:put|place|set|move|drop|pop|stick)\b", m.string[: m.start()]) else m.group(0)
+        ),
+    ),
+    (r"\b(stack|pile up|pile) ([^.;!?]+?) back (?:up|together)\b", r"\1 \2"),  # "stack the blocks back up"
+    (  # "put the banana in the bowl instead, the one on the right": the right bowl
+        r"\bthe (?P<n>[a-z]+)(?P<mid>(?: instead| please| too)?)\s*,\s*the one (?:on the |to the )?(?P<side>left|right)"
+        r"(?: side| hand side)?\s*(?=[.!?]|$)",
+        lambda m: (
+            f"the {m.group('side')} {m.group('n')}{m.group('mid')}" if _names_an_object(m.group("n")) else m.group(0)
+        ),
+    ),
     (  # "put the knife left of the plate - other side, sorry": right of the plate
         r"\b(?P<side>left|right|in front of|behind)\b(?P<mid>[^.!?]*?)\s*(?:[-;.!]\s*|,\s*(?=(?:no|sorry|oops|wait)\b))"
         r"(?:(?:no|sorry|oops|wait),?\s*)*(?:the )?other side\b(?:\s*,?\s*(?:sorry|please|i mean|thanks))*",
@@ -2113,7 +2133,9 @@ _COUNTED = ("one", "two", "three", "four", "five", "six")
 _LIST_HEADER = re.compile(
     r"^(?:(?:(?:two|three|four|five|the|my|some) )?steps|[a-z]+ plan|(?:do |please do )?(?:these|this|"
     r"the following)(?: things| steps)?(?: in (?:this )?order)?|"
-    r"(?:here is|here's) (?:the|my) (?:plan|list|order)|(?:the )?plan|(?:the )?order|to do|todo)\s*:\s*"
+    r"(?:here is|here's) (?:the|my) (?:plan|list|order)|(?:the )?plan|(?:the )?order|to do|todo|"
+    r"(?:i|we) (?:need|want|have|would like|'d like) (?:two|three|four|2|3|4|a few|some|a couple of) (?:things|jobs|"
+    r"tasks|steps)(?: done| for you| to do| doing)?)\s*:\s*"
 )
 
 
