@@ -499,7 +499,6 @@ refuse:
     names: apple
   - text: "Put the lid on the box."
     names: lid
-    bug: "first run: not refused as asked: accepted"
   - text: "Put the carrot on the plate beside the eggplant."
     names: carrot
   - text: "Put the sponge beside the bleach."

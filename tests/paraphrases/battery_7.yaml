@@ -284,7 +284,6 @@ cases:
     goal: 'hold(glue)'
   - text: "Since the bowl on the left is already full of fruit, put the eggplant in the one on the right instead."
     goal: 'put(eggplant, in, right bowl)'
-    bug: "first run: silently wrong: goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], "
   - text: "I'm having friends over for lunch and the table needs to look tidy, so put the toys in the hamper and then the food on the plate."
     goal: 'seq(put(all toy, in, basket), put(all food, on, plate))'
   - text: "That bleach is really nasty and my toddler crawls around here, so put it behind the box where she can't see it."
@@ -294,7 +293,6 @@ cases:
     bug: "first run: silently wrong: goal.obj: 0 exclude, expected 1"
   - text: "Because the blue bowl is my favourite, I'd like the banana in it rather than in the white one."
     goal: 'put(banana, in, blue bowl)'
-    bug: "first run: refused: the offline reasoner did not understand 'because the blue bowl is my favourite, i would like the banana in it rather than in the white one' in \"Because the blue bowl is my favourite, I'd like the bana"
   - text: "I'm colour-coding my desk today, so the red block goes in whichever cup has the same colour as it."
     goal: 'put(red block, in, cup matches_colour)'
   - text: "The grey mouse is the one I use for work and I keep losing it, so put it right next to the tape where I'll see it."
@@ -366,7 +364,6 @@ cases:
     goal: 'put(red bowl, on, plate)'
   - text: "Put everything from the bowl into the basket, all of it, don't leave anything behind."
     goal: 'put(all * in[bowl], in, basket)'
-    bug: "first run: refused: the offline reasoner did not understand 'the basket, all of it, do not leave anything behind_of' in \"Put everything from the bowl into the basket, all of it, don't leave anything behind.\": no known ob"
   - text: "Put the tape in the box, then the glue in the box, in that order, thanks."
     goal: 'seq(put(tape, in, box), put(glue, in, box))'
 
@@ -528,7 +525,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'anything electronic or used for cleaning' in 'Put anything electronic or used for cleaning into the box.': no known object, category or description in it (unkn"
   - text: "Oops, the doll fell out of the bowl; it's under the box now, can you get it?"
     goal: 'hold(doll)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['container'], expected ['doll']"
   - text: "The glue rolled off - put it in the cup, or the bowl if the cup is taken."
     goal: 'if(occupied(cup), put(glue, in, bowl), put(glue, in, cup))'
     bug: "first run: refused: the offline reasoner did not understand 'the cup, or the bowl if the cup is taken' in 'The glue rolled off - put it in the cup, or the bowl if the cup is taken.': no known object, category or descript"

@@ -920,8 +920,9 @@ def _fronted_subject(clause: str) -> list[str]:
         return []
     for n in range(2, min(5, len(words))):
         head = words[n - 1].removesuffix("'s")
-        if _is_head(k, head) and words[n] not in _NOT_VERBS:
-            return [" ".join([*words[: n - 1], head])]
+        compound = _is_head(k, words[n].removesuffix("'s")) and not words[n].endswith("s")  # not "the glue | rolls"
+        if _is_head(k, head) and words[n] not in _NOT_VERBS and not compound:
+            return [" ".join([*words[: n - 1], head])]  # "the fruit bowl | looks ...": the bowl, not the fruit
     return []
 
 
@@ -1352,7 +1353,7 @@ def _place(
         before = ctx.last_place
         if before and {PLACE_SIDES.get(prep), PLACE_SIDES.get(before[0])} <= sides and before[1] != obj:
             dest = before[1]  # "the glue left of the tape, and the scissors right of it": the tape
-    if obj == dest:
+    if dataclasses.replace(obj, text="") == dataclasses.replace(dest, text=""):
         raise _error(ctx, text, f"it would put {obj.text!r} into itself; name the object to move")
     ctx.named[:] = [obj]
     ctx.last_place = (prep, dest)
@@ -1603,7 +1604,9 @@ def _located(ctx: ParseContext, text: str) -> Selector | None:
         return None
     if head.pronoun or where.pronoun or not where.one or where.generic:
         return None
-    kind = "located_in" if m.group("prep") in (*PREP_IN, "out of") else "located_on"  # from/off: in or on
+    kind = "located_in" if m.group("prep") in (*PREP_IN, "out of") else "located_on"
+    if m.group("prep") == "from" and where.kinds and all(load().kinds[x].receptacle == "in" for x in where.kinds):
+        kind = "located_in"  # "everything from the bowl": in it; from a plate or a tray: on it
     return dataclasses.replace(head, text=text, relations=(*head.relations, _rel(kind, where)))
 
 
@@ -1966,6 +1969,14 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             size = SIZE_WORDS[w]
         elif w in ("near", "far"):
             continue
+        elif (
+            kinds
+            and k.category_members(w)
+            and not kinds & set(k.category_members(w))
+            and not re.search(r"\b(?:or|and|nor)\b", t)
+        ):
+            # "the fruit bowl", "the toy box": a noun that says what the receptacle is for, not what it is
+            ctx.notes.append(f"read {w!r} in {original!r} as what it holds, not an attribute")
         elif k.predicates_for(w):  # "dangerous things", "edible items", "soft toys"
             predicates.extend(p for p in k.predicates_for(w) if p not in predicates)
         elif k.noun([w]) not in (None, *(kinds or ())) and kinds and re.search(r"\bor\b", t):

@@ -1596,6 +1596,15 @@ _NORMALISE = (
         r"put \g<obj> \g<prep> ",
     ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
+    (  # "the banana in it rather than in the white one": where it is not to go, said to contrast
+        r"\s*,?\s*(?:rather than|instead of|and not|but not) (?:in|on|into|onto|inside|next to|beside) (?:the|a|an) "
+        r"[a-z ]+?(?=[.!?,;]|$)",
+        "",
+    ),
+    (
+        r",\s*all of (?:it|them)\b\s*(?=,|[.!?]|$)",  # "everything from the bowl into the basket, all of it"
+        lambda m: "" if re.search(r"\b(?:everything|all|every)\b", m.string[: m.start()]) else m.group(0),
+    ),
     (  # "bleach in the box please, it's too close to the banana": a reason, not where it goes
         r"\s*,?\s*(?:because |as |since |cause |cuz |coz )?(?:it is|it's|its|they are|they're|theyre) (?:too|so|way "
         r"too|really|very|a bit|kind of|much too) (?:close|near|far|much)\b[^.;!?]*",
@@ -1963,6 +1972,10 @@ def _ones_named(text: str) -> str:
     plate" or "except the orange one"), then the one named as several ("the two bowls", "the blocks", "a red
     bowl and a green bowl"), then the latest. "The other one" after "the left one" is the right one; after "the
     red one", of "a red X and a green X", the green one; else the X except the first."""
+    # "put the eggplant in the one on the right": the right one
+    text = re.sub(
+        r"\b(?<=in|on|to) the (one|ones) (?:on|to|at) the (left|right)(?: side| hand side)?\b", r" the \2 \1", text
+    )
     out, last_one = text, None
     for _ in range(4):
         m = next(
@@ -2060,6 +2073,12 @@ def _reason_then_request(body: str) -> str:
     m = re.match(r"^(?P<reason>.+?),? (?P<so>so|but) (?:that )?(?:please,? |just |now,? )*(?P<request>.+)$", body)
     if m and m.group("so") == "but" and not _is_request(_without_preamble(m.group("request"))):
         m = None  # "everything but the mouse goes on the plate": an exception, not a reason
+    if (
+        m
+        and m.group("so") == "so"
+        and re.search(r"\b(?:looks?|seems?|is|are|was|were|feels?|gets?|got|been|'s)$", m.group("reason"))
+    ):
+        m = None  # "the fruit bowl looks so sad and empty, ...": 'so' says how sad, it joins no clauses
     m = m or re.match(
         r"^(?P<reason>(?:for|because|since|given|now that|seeing as|to (?!the\b)[a-z]+) [^,]+), (?P<request>.+)$", body
     )
@@ -2300,7 +2319,9 @@ def _hidden_one_named(text: str) -> str:
     ]
     if not named:
         return text
-    noun = named[-1].group("noun")
+    # "the doll fell out of the bowl; it's under the box": the doll, not the bowl it fell from
+    things = [n for n in named if not re.search(rf"\b(?:{_CORRECTED_PREP}|out of|of|from|off)\s+$", text[: n.start()])]
+    noun = (things or named)[-1].group("noun")
     return text[: m.end()] + _FETCH_IT.sub(
         lambda f: f"{f.group('v')}{f.group('me') or ''} the {noun}", text[m.end() :], count=1
     )
