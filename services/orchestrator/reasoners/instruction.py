@@ -1971,6 +1971,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             continue
         elif (
             kinds
+            and k.noun([w]) is None
             and k.category_members(w)
             and not kinds & set(k.category_members(w))
             and not re.search(r"\b(?:or|and|nor)\b", t)
