@@ -1,6 +1,6 @@
 name: battery_2
 written: "2026-12-13 (cb302e1): blind, new instructions in the voices of different users (terse, chatty, non-native, multi-clause, British and American spelling, the knowledge file's synonyms), each goal written before the parser was run on any of them"
-at_least: {cases: 119, refuse: 11}  # 1 jar row became a refusal on 2026-12-21
+at_least: {cases: 118, refuse: 12}  # 1 jar row became a refusal on 2026-12-21; 1 glass/tumbler/beaker row on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "doll in the bowl please"
@@ -9,8 +9,6 @@ cases:
     goal: 'put(banana, on, plate)'
   - text: "Could you kindly place the rabbit into the bin?"
     goal: 'put(bunny, in, basket)'
-  - text: "Shift the tumbler onto the platter."
-    goal: 'put(cup, on, plate)'
   - text: "Pop the shears in the tub."
     goal: 'put(scissors, in, box)'
   - text: "Chuck the cube in the basin."
@@ -428,13 +426,16 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a glass, a tumbler or a beaker is not a cup (OBJECTS.md: a cup or mug; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Shift the tumbler onto the platter."
+    names: tumbler
   # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
   - text: "Can I have the jar?"
     names: jar
   # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
   # replaced): cases that read it as the plate until 2026-12-20
   - text: "Put the beaker on the saucer."
-    names: saucer
+    names: beaker  # was saucer: the beaker named first is no longer a cup (2026-12-21)
   - text: "Put the three mugs onto the saucer."
     names: saucer
   - text: "Dance for me."

@@ -517,7 +517,6 @@ refuse:
     names: pencil
   - text: "For the toast, please put the wine glass on the plate."
     names: glass
-    bug: "first run: not refused as asked: accepted"
   - text: "Put the candle on the plate."
     names: candle
   - text: "Please you mash the banana for the baby."

@@ -1,10 +1,8 @@
 name: battery_3
 written: "2026-12-14 (10cac8b): blind, 200 instructions in the voices of different users and 16 refusals, all written before the parser was run on any of them; seven near-repeat drafts reworded before the parser saw any case"
-at_least: {cases: 197, refuse: 16}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21
+at_least: {cases: 195, refuse: 18}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21; 2 glass/tumbler/beaker rows on 2026-12-21
 cases:
   # ---- pick and place ----
-  - text: "Could you drop the glass into the hamper?"
-    goal: 'put(cup, in, basket)'
   - text: "Put the water bottle in the crate."
     goal: 'put(bottle, in, basket)'
   - text: "Stick the toy block on the plate."
@@ -37,8 +35,6 @@ cases:
     goal: 'put(eggplant, in, box)'
   - text: "Lay the banana down on the dish plate."
     goal: 'put(banana, on, plate)'
-  - text: "Put the tumbler into the crate, cheers."
-    goal: 'put(cup, in, basket)'
   - text: "Hi robot! Please place the cube on the platter."
     goal: 'put(block, on, plate)'
   - text: "Put the bleach bottle inside the tub."
@@ -427,6 +423,11 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a glass, a tumbler or a beaker is not a cup (OBJECTS.md: a cup or mug; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Could you drop the glass into the hamper?"
+    names: glass
+  - text: "Put the tumbler into the crate, cheers."
+    names: tumbler
   # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
   - text: "Move the jar onto the plate."
     names: jar

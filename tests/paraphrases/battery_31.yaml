@@ -432,7 +432,6 @@ refuse:
     names: carrot
   - text: "Could you put the glass on the plate?"
     names: glass
-    bug: "first run: not refused as asked: accepted"
   - text: "Shake the bottle, would you?"
     names: shake
   - text: "Put the kettle next to the cup."

@@ -1,6 +1,6 @@
 name: battery_4
 written: "2026-12-14 (8dd3fd9): blind, without reading the parser, in voices the earlier batteries used little (a researcher in a hurry, a child, long requests with a reason, questions, hedges, corrections mid-sentence, digits); new category: objects chosen by where they are now; all written before the parser ran on any; eleven near-repeat drafts reworded first"
-at_least: {cases: 195, refuse: 15}  # 200 as written; 5 saucer rows became refusals on 2026-12-20
+at_least: {cases: 192, refuse: 18}  # 200 as written; 5 saucer rows became refusals on 2026-12-20; 3 glass/tumbler/beaker rows on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "banana onto plate, quick"
@@ -9,8 +9,6 @@ cases:
     goal: 'put(elephant, in, basket)'
   - text: "Can you put my bunny in the toy box? Pretty please?"
     goal: 'put(bunny, in, basket)'
-  - text: "Would you mind popping the glass onto the platter?"
-    goal: 'put(cup, on, plate)'
   - text: "Maybe put the glue in the bowl?"
     goal: 'put(glue, in, bowl)'
   - text: "Perhaps you could set the flask down in the crate."
@@ -45,12 +43,8 @@ cases:
     goal: 'hold(tape)'
   - text: "I need the detergent. Could you hand it over?"
     goal: 'hold(bleach)'
-  - text: "Put the beaker into the hamper."
-    goal: 'put(cup, in, basket)'
   - text: "Set the water bottle on the dish plate."
     goal: 'put(bottle, on, plate)'
-  - text: "Drop the building block in the tumbler."
-    goal: 'put(block, in, cup)'
   - text: "Move the puppet to the basin."
     goal: 'put(doll, in, bowl)'
   - text: "Place the cleaning product into the bucket, carefully."
@@ -426,6 +420,13 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a glass, a tumbler or a beaker is not a cup (OBJECTS.md: a cup or mug; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Would you mind popping the glass onto the platter?"
+    names: glass
+  - text: "Put the beaker into the hamper."
+    names: beaker
+  - text: "Drop the building block in the tumbler."
+    names: tumbler
   # a saucer is not a plate (OBJECTS.md names no saucer; issue 15: a related kind is refused, not
   # replaced): cases that read it as the plate until 2026-12-20
   - text: "Lay the kitchen knife on the saucer."

@@ -1,6 +1,6 @@
 name: battery_5
 written: "2026-12-14 (944a841): blind, without reading the parser or its wording module, mixing the voices of all earlier batteries in about the fourth's proportions per category; all written before the parser ran on any; fourteen near-repeat drafts reworded first"
-at_least: {cases: 196, refuse: 16}  # 200 as written; 3 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21
+at_least: {cases: 194, refuse: 18}  # 200 as written; 3 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21; 2 glass/tumbler/beaker rows on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "mug to the hamper, thanks"
@@ -41,8 +41,6 @@ cases:
     goal: 'hold(knife)'
   - text: "Right, can you grab the figurine and stick it in the bucket for me?"
     goal: 'put(doll, in, box)'
-  - text: "Put the beaker and the flask on the platter."
-    goal: 'put(all drinkware, on, plate)'
   - text: "Take the elephant and the rabbit and drop them in the bin."
     goal: 'put(all animal, in, basket)'
   - text: "The computer mouse belongs on the plate."
@@ -57,8 +55,6 @@ cases:
     goal: 'put(eggplant, on, plate)'
   - text: "Chuck the duct tape in the crate."
     goal: 'put(tape, in, basket)'
-  - text: "put the brick in the glass"
-    goal: 'put(block, in, cup)'
   - text: "Hey robot, the knife goes in the box please, it's not safe out."
     goal: 'put(knife, in, box)'
   - text: "Would you pick up the action figure and put it in the bin?"
@@ -435,6 +431,11 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a glass, a tumbler or a beaker is not a cup (OBJECTS.md: a cup or mug; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Put the beaker and the flask on the platter."
+    names: beaker
+  - text: "put the brick in the glass"
+    names: glass
   # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
   - text: "Put the jar into the bucket, then you're done."
     names: jar
@@ -457,7 +458,7 @@ refuse:
   - text: "Please feed the rabbit now."
     names: "feed"
   - text: "Could you put the glass in the cupboard?"
-    names: "cupboard"
+    names: glass  # was cupboard: the glass named first is no longer a cup (2026-12-21)
   - text: "Put the doll on the sofa."
     names: "sofa"
   - text: "Hand over my phone charger."

@@ -1,6 +1,6 @@
 name: battery_6
 written: "2026-12-14 (f8a73c9): blind, without reading the parser or its wording module, mixing the voices of the earlier batteries in about the fifth's proportions per category; all written before the parser ran on any; five near-repeat drafts reworded first"
-at_least: {cases: 197, refuse: 16}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21
+at_least: {cases: 195, refuse: 18}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21; 2 glass/tumbler/beaker rows on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "Bunny on the plate."
@@ -29,8 +29,6 @@ cases:
     goal: 'put(eggplant, in, bowl)'
   - text: "trial 3: mouse into crate"
     goal: 'put(mouse, in, basket)'
-  - text: "Put the tumbler in the bowl, would you?"
-    goal: 'put(cup, in, bowl)'
   - text: "I'm clearing up, so the detergent needs to go in the bucket."
     goal: 'put(bleach, in, box)'
   - text: "Put the banana on the plate. Thanks a lot!"
@@ -41,8 +39,6 @@ cases:
     goal: 'hold(tape)'
   - text: "Get the cleaning product, please, and put it in the crate."
     goal: 'put(bleach, in, basket)'
-  - text: "Hmm, put the glass in the basket, I guess."
-    goal: 'put(cup, in, basket)'
   - text: "Put the knife on the plate — actually, no, put it in the box."
     goal: 'put(knife, in, box)'
   - text: "Put the stuffed bunny in the basket — wait, I meant the elephant."
@@ -446,6 +442,11 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a glass, a tumbler or a beaker is not a cup (OBJECTS.md: a cup or mug; issue 15: a related kind is refused), since 2026-12-21
+  - text: "Put the tumbler in the bowl, would you?"
+    names: tumbler
+  - text: "Hmm, put the glass in the basket, I guess."
+    names: glass
   # a jar is not a bottle (OBJECTS.md names no jar; issue 15: a related kind is refused), since 2026-12-21
   - text: "Hold the jar for me, please."
     names: jar

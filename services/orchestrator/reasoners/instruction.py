@@ -1721,10 +1721,16 @@ def _unknown_object(ctx: ParseContext, phrase: str, words: list[str]) -> Reasone
     hint = suggest(word)
     mean = f"; did you mean {hint!r}?" if hint else ""
     known = ", ".join(sorted(k.kinds))
+    others = [  # "put the beaker on the saucer": every object named that is not here, not only the first
+        w
+        for w in dict.fromkeys(re.findall(r"\b(?:the|a|an|my|your|this|that) ([a-z]+)\b", ctx.instruction.lower()))
+        if w != word and w in LEXICON.known_words and not _is_head(k, w)
+    ]
+    also = f"; nor is there {', '.join(repr(w) for w in others)}" if others else ""
     return _error(
         ctx,
         phrase,
-        f"no known object, category or description in it (unknown word {word!r}{mean} known objects: {known})",
+        f"no known object, category or description in it (unknown word {word!r}{also}{mean} known objects: {known})",
     )
 
 
@@ -1985,6 +1991,8 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         elif k.noun([w]) not in (None, *(kinds or ())) and kinds and not re.search(r"\b(?:and|nor)\b", t):
             # "the scissors in the box, the knife": two objects in one phrase, not a knife
             raise _error(ctx, original, f"it names two objects ({w!r} and {sorted(kinds)[0]!r})")
+        elif k.noun([w]) is None and k.category_members(w) is None and w in LEXICON.known_words and " and " in f" {t} ":
+            raise _unknown_object(ctx, original, [w])  # "the beaker and the flask": no beaker here, not the flask alone
         elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC and w in _STRUCTURAL:
             raise _error(ctx, original, f"the word {w!r} is not an attribute the reasoner knows")
         elif k.noun([w]) is None and k.category_members(w) is None and w not in GENERIC:

@@ -77,7 +77,7 @@ kinds:
     properties: {computer_input: 1.0, electronic: 1.0, office: 0.6}
     size_class: small
   cup:
-    synonyms: [mug, beaker, glass, tumbler]
+    synonyms: [mug]  # not a glass, a beaker or a tumbler: OBJECTS.md says a cup or mug; a related kind is refused
     categories: [container, dish, drinkware, kitchenware]
     properties: {drinkware: 1.0, kitchenware: 1.0, stackable: 1.0}
     receptacle: in

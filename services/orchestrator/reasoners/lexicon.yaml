@@ -301,7 +301,7 @@ known_words: [jug, pan, pot, kettle, spoon, fork, chopsticks, ladle, spatula, wh
               eggs, bread, cheese, cake, cookie, candy, sandwich, pizza, water, milk, juice, coffee, tea, soup,
               soap, shampoo, toothbrush, comb, brush, mirror, candle, lamp, vase, flower, flowers, plant, pillow,
               blanket, chair, sofa, drawer, shelf, door, window, floor, sink, fridge, oven, stove, microwave,
-              dishwasher, bin, bag, backpack, jar, can, tin, lid, cork, straw, bucket, hammer, screwdriver, wrench,
+              dishwasher, bin, bag, backpack, jar, glass, tumbler, beaker, can, tin, lid, cork, straw, bucket, hammer, screwdriver, wrench,
               nail, screw, drill, saw, rope, string, thread, needle, button, zipper, sticker, stamp, clip, pin,
               magnet, sponge, rag, cloth, doll, bunny, mouse, cube, mug, cup, plate, bowl, basket, box, knife,
               scissors, glue, tape, banana, eggplant, bottle, bleach]
