@@ -480,7 +480,6 @@ cases:
     goal: "if(absent(bleach), hold(bottle))"
   - text: "Put the doll in a storage container."
     goal: "put(doll, in, storage)"
-    bug: "first run: silently wrong: goal.dest: selects kinds ['basket', 'bottle', 'bowl', 'container', 'cup'], expected ['basket', 'container']"
 
 refuse:
   - text: "pls hand me my laptop"

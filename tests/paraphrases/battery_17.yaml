@@ -185,7 +185,6 @@ cases:
     goal: "put(bottle, left_of, bowl)"
   - text: "The toys all belong in the basket, except the blocks, which go in the box."
     goal: "seq(put(all toy except[all block], in, basket), put(all block, in, box))"
-    bug: "first run: silently wrong: goal: expected steps in order, got Place(obj=Selector(text='the toys all', kinds=frozenset({'doll', 'block', 'bunny', 'elephant'}), colours=frozenset(), size=None, superlative=None, predicates=(), any_of"
   - text: "I want you holding the scissors when I come back."
     goal: "hold(scissors)"
     bug: "first run: refused: the offline reasoner did not understand 'i want you hold the scissors when i come back' in 'I want you holding the scissors when I come back.': expected an action such as 'put the X in the Y', 'pick up the X', "

@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+from typing import Any
 
 from ..errors import ReasonerError
 from . import lexicon
@@ -215,9 +216,40 @@ def understand(instruction: str) -> tuple[Goal, list[str]]:
             raise first from None
 
 
+def _said_once(goal: Goal) -> Goal:
+    """A step said twice in a row is done once ("put the glue in the basket, the glue goes in the basket": the
+    request and its restatement; doing it again would move nothing, or pick it up and put it back)."""
+    if not isinstance(goal, InOrder):
+        return goal
+    steps: list[Step] = []
+    for step in goal.steps:
+        if not steps or _wordless(step) != _wordless(steps[-1]) or not isinstance(step, (Place, Stack)):
+            steps.append(step)
+    return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
+
+
+def _wordless(node: Any) -> Any:
+    """``node`` with the wording of its phrases blanked (the same goal said in other words compares equal)."""
+    if isinstance(node, Selector):
+        return dataclasses.replace(
+            node,
+            text="",
+            exclude=tuple(_wordless(x) for x in node.exclude),
+            relations=tuple(dataclasses.replace(r, ref=_wordless(r.ref)) for r in node.relations),
+        )
+    if dataclasses.is_dataclass(node) and not isinstance(node, type):
+        return dataclasses.replace(
+            node, **{f.name: _wordless(getattr(node, f.name)) for f in dataclasses.fields(node) if f.init}
+        )
+    if isinstance(node, tuple):
+        return tuple(_wordless(x) for x in node)
+    return node
+
+
 def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
     """``goal``, unless the instruction names something it does not carry (:mod:`.coverage`): then refuse
     rather than act on part of the request."""
+    goal = _said_once(goal)
     reading = ctx.reading or read(ctx.instruction)
     guessed = frozenset(m.group(1) for note in reading.notes if (m := re.fullmatch(r"read '.+' as '(.+)'", note)))
     left = unaccounted(normalise(reading.text), goal, guessed)
@@ -889,6 +921,9 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
     )
     if m:  # "the box is hiding the glue stick": what it hides
         texts.insert(0, m.group("x"))
+    # "a doll in the blue bowl that my son left there": the phrase without the relative clause about someone
+    said = r"\s+(?:that|which) (?:my|his|her|our|their|your|the|a|i|you|we|they|he|she|someone|somebody)\b.*$"
+    texts = [t2 for t in texts for t2 in dict.fromkeys((re.sub(said, "", t), t))]
     for text in texts + _named_phrases(clause) + ending:
         try:
             subject = _selector(ctx, text)
@@ -1522,11 +1557,13 @@ _MATCH = re.compile(
     r"same color as|in the same color as|same color as|the color of|"
     r"whose color (?:matches|is the same as|is that of|is)|"
     r"(?:that is |which is |that has |which has )?"
-    r"(?:of|in|with|having) (?:the same|a matching|its|their) color|(?:that is |which is )?(?:the )?same color)"
+    r"(?:of|in|with|having) (?:the same|a matching|its|their|its own|their own) color|"
+    r"(?:that is |which is )?(?:the )?same color)"
     r"\s*(?:as\s+)?(?P<x>.*)$"
 )
 _HOLDS_IT = re.compile(
-    r"\s*(?:that|which) (?:can|could|will|would) (?:still )?(?:hold|take|contain|fit) (?:it|them)$|"
+    r"\s*(?:that|which) (?:can |could |will |would )?(?:still )?(?:hold|take|contain|fit|holds|takes|contains|fits) "
+    r"(?:it|them)$|"
     r"\s*(?:that is |which is )?(?:big|large|wide|deep) enough (?:for (?:it|them)|to (?:hold|take) (?:it|them))$"
 )
 _FITS = re.compile(
@@ -1975,6 +2012,15 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             size = SIZE_WORDS[w]
         elif w in ("near", "far"):
             continue
+        elif (
+            kinds
+            and len(kinds) > 1
+            and k.noun([w]) is None
+            and k.category_members(w)
+            and set(k.category_members(w)) < kinds
+            and not re.search(r"\b(?:or|and|nor)\b", t)
+        ):
+            kinds &= set(k.category_members(w))  # "the storage containers": the containers that are for storage
         elif (
             kinds
             and k.noun([w]) is None

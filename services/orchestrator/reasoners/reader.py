@@ -352,7 +352,7 @@ def _apply_corrections(text: str) -> str:
                     if there and prep and re.search(r"\bthere\b", right):  # "the box is safer, put it there"
                         right = re.sub(r"\bthere\b", f"{prep[-1]} {there.group('np')}", right, count=1)
             fragment = re.match(
-                rf"^(?P<reason>(?:it|they|that|this) [^,;.!?]+),\s*(?P<np>{_NP})(?: then| instead| please)?\s*"
+                rf"^(?P<reason>(?:it|they|that|this|i|we) [^,;.!?]+),\s*(?P<np>{_NP})(?: then| instead| please)?\s*"
                 r"(?P<after>[.!?;].*|$)",
                 rest,
             )
@@ -1596,6 +1596,24 @@ _NORMALISE = (
         r"put \g<obj> \g<prep> ",
     ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
+    (  # "leave the mouse alone and put the tape in the box": what stays needs no step
+        r"\bleave (?:the|a|an|my) [a-z ]+? (?:alone|be|where (?:it is|they are)|in place|there) and (?=(?:put|place|"
+        r"move|set|give|hand|stack)\b)",
+        lambda m: (  # but "leave the knife alone and put everything else ...": what "else" leaves out
+            m.group(0)
+            if re.search(r"\b(?:other|else|rest|remaining)\b", re.split(r"[.!?;]", m.string[m.end() :])[0])
+            else ""
+        ),
+    ),
+    (  # "put a banana in the basket, and if there's an eggplant, put it in too": a step, then a condition's own
+        r",\s*(?:and|and then|then) (?=if [^,]+,\s*(?:put|place|give|hand|stack|move|drop|pop)\b)",
+        ". ",
+    ),
+    (  # "all the toys in the hamper except the blocks, those go in the box": the exception placed after
+        r"\bexcept (?P<x>(?:the|all the) [a-z ]+?),\s*(?:those|they|these|which|them) (?:go|belong|should go|can go|"
+        r"need to go|have to go) (?P<p>in|into|on|onto|inside) (?P<d>(?:the|a) [a-z ]+?)(?=\s*(?:[.!?;]|$))",
+        r"except \g<x>. then put \g<x> \g<p> \g<d>",
+    ),
     (  # "the banana in it rather than in the white one": where it is not to go, said to contrast
         r"\s*,?\s*(?:rather than|instead of|and not|but not) (?:in|on|into|onto|inside|next to|beside) (?:the|a|an) "
         r"[a-z ]+?(?=[.!?,;]|$)",
@@ -2285,7 +2303,7 @@ def _without_hedges(text: str) -> str:
 
 _HIDDEN_IT = re.compile(
     r"\b(?:it|they)(?:'s| is| are| was| were| ended up| has ended up| got| went| rolled| fell| must be| might be|"
-    r" may be| should be| has gone)?(?: hidden| stuck| somewhere)? (?:under|underneath|beneath|below) "
+    r" may be| should be| has gone)?(?: hidden| stuck| somewhere)? (?:under|underneath|beneath|below|behind) "
     r"(?:the|a|an) [a-z]+"
 )
 _FETCH_IT = re.compile(
@@ -2327,6 +2345,19 @@ def _hidden_one_named(text: str) -> str:
     )
 
 
+_FIX_MARK = r"(?:sorry|no|nope|oops|wait|actually|i mean|i meant|or rather|rather|correction)"
+
+
+def _dashed_correction(m: re.Match) -> str:
+    """A correction said between dashes as the comma-separated correction it is, its mark first ("- smallest,
+    sorry -": ", sorry, smallest,"); any other dashed aside stays."""
+    fix = m.group("fix").strip()
+    if re.match(rf"{_FIX_MARK}\b", fix):
+        return f", {fix}, "
+    said = re.fullmatch(rf"(?P<x>.+?),?\s+{_FIX_MARK}", fix)
+    return f", sorry, {said.group('x')}, " if said else m.group(0)
+
+
 def _up_to_noun(phrase: str, after: str) -> str:
     """``phrase`` ("the large") continued from ``after`` to its object noun ("the large basket"), at most three
     words on; ``phrase`` itself when it already ends with one or none follows."""
@@ -2358,6 +2389,14 @@ def read(instruction: str) -> Reading:
         r"\s*\(\s*(?P<fix>(?:sorry|no|nope|oops|wait|actually|correction|i mean|i meant|or rather|rather)\b[^)]*)\)\s*",
         lambda m: f", {m.group('fix').strip()}, ",
         text,
+    )
+    text = re.sub(  # a phrase said more exactly between dashes: "the cup - the red one - in the bowl"
+        r"\bthe (?:[a-z]+ )?(?P<n>[a-z]+)\s+-\s+the (?P<adj>[a-z]+) (?:one|(?P=n))\s+-\s+",
+        lambda m: f"the {m.group('adj')} {m.group('n')} " if _attribute_types(m.group("adj")) else m.group(0),
+        text,
+    )
+    text = re.sub(  # a correction between dashes: "the largest box - smallest, sorry - in the basket"
+        r"\s+-\s+(?P<fix>[^-.!?;]{1,50}?)\s+-\s+", _dashed_correction, text
     )
     text = re.sub(  # an aside in brackets that names nothing ("(in that order)"), not a list mark ("(1)", "(a)")
         r"\s*\((?![a-f0-9]\))(?P<aside>[^)]*)\)",
