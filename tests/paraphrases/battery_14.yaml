@@ -346,7 +346,6 @@ cases:
     goal: "put(banana, on, plate)"
   - text: "I spilled water everywhere last time, so please put the water bottle in the basket rather than near the mouse."
     goal: "put(bottle, in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'the water bottle in the basket rather than' in 'I spilled water everywhere last time, so please put the water bottle in the basket rather than near the mouse.': no known"
   - text: "The red cup is the one I always use for tea, so put it on the right of the plate like usual."
     goal: "put(red cup, right_of, plate)"
   - text: "We had a bit of chaos in here with the kids running around and everything got moved, could you put it all back where it was?"

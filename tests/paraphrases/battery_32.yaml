@@ -155,10 +155,8 @@ cases:
     goal: "put(red block, in, yellow cup)"
   - text: "I'd love to see the green blocks in one tall stack."
     goal: "stack(all green block)"
-    bug: "first run: refused: the offline reasoner did not understand 'all the to see the green blocks' in \"I'd love to see the green blocks in one tall stack.\": the word 'to' is not an attribute the reasoner knows"
   - text: "The eggplant doesn't belong on the plate, it belongs in the bowl."
     goal: "put(eggplant, in, bowl)"
-    bug: "first run: refused: the offline reasoner did not understand 'the eggplant does not' in \"The eggplant doesn't belong on the plate, it belongs in the bowl.\": no known object, category or description in it (unknown word 'not' known o"
   - text: "My stuffed animals should all be in the hamper."
     goal: "put(all animal, in, basket)"
   - text: "It'd be nice to have the tape to the left of the mouse."
@@ -307,7 +305,6 @@ cases:
   # === VOICE: long requests with reasons or asides ===
   - text: "We're setting the table for dinner, so please put the bowl on the plate and leave everything else where it is."
     goal: "put(bowl, on, plate)"
-    bug: "first run: refused: the offline reasoner did not understand 'leave everything else where it is' in \"We're setting the table for dinner, so please put the bowl on the plate and leave everything else where it is.\": expected 'put <ob"
   - text: "The bunny keeps falling off the edge of the table, so could you put it in the basket where it's safe?"
     goal: "put(bunny, in, basket)"
   - text: "My little sister is coming over and I don't want her near anything that could hurt her, so please put all the sharp things in the box and give me the bleach so I can put it away myself."

@@ -228,7 +228,6 @@ cases:
   # ---- conditions ----
   - text: "If the hamper's got nothing in it, put the bunny there; otherwise just put the bunny on the plate."
     goal: 'if(empty(basket), put(bunny, in, basket), put(bunny, on, plate))'
-    bug: "refused: 'there' in 'put the bunny there' does not refer to the hamper of the condition"
   - text: "Is there anything in the bowl? If not, put the banana in it."
     goal: 'if(empty(bowl), put(banana, in, bowl))'
   - text: "Put the mouse on the plate if you see one."

@@ -1339,7 +1339,7 @@ def _place(
         split = None
         if not _SIDE_PLACE.match(rest) and not _IMPLICIT_DEST.match(rest):
             raise
-    split = split or _split_at_side(ctx, rest) or _same_destination(ctx, rest)
+    split = split or _split_at_side(ctx, rest) or _same_destination(ctx, rest, context)
     if split is None:
         raise _error(ctx, text, "expected 'put <object> in/on/next to <destination>'")
     obj, prep, dest = split
@@ -1400,14 +1400,20 @@ _IMPLICIT_DEST = re.compile(
 )
 
 
-def _same_destination(ctx: ParseContext, rest: str) -> tuple[Selector, str, Selector] | None:
-    """ "put the scissors in too", "the tape there as well": where the placement before it went."""
+def _same_destination(
+    ctx: ParseContext, rest: str, context: Selector | None = None
+) -> tuple[Selector, str, Selector] | None:
+    """ "put the scissors in too", "the tape there as well": where the placement before it went; with none
+    before, the receptacle a condition tested ("if there's room in the cup, drop the block in")."""
     m = _IMPLICIT_DEST.match(rest)
     if m is None:
         return None
     before = ctx.last_place
     if before is None and m.group("prep") is None and ctx.named and not ctx.named[0].pronoun:
         before = ("in", ctx.named[0])  # "Which bowl has the fewest things? Put the mouse there."
+    k = load()
+    if before is None and context is not None and context.kinds and all(k.kinds[x].receptacle for x in context.kinds):
+        before = (k.kinds[sorted(context.kinds)[0]].receptacle or "in", context)
     if before is None:
         raise _error(ctx, rest, "it names no destination, and no placement before it says where")
     prep = {"on top": "on"}.get(m.group("prep") or "", m.group("prep") or before[0])

@@ -1614,8 +1614,31 @@ _NORMALISE = (
         r"need to go|have to go) (?P<p>in|into|on|onto|inside) (?P<d>(?:the|a) [a-z ]+?)(?=\s*(?:[.!?;]|$))",
         r"except \g<x>. then put \g<x> \g<p> \g<d>",
     ),
+    (
+        r",?\s*(?:i want|i'd like|i would like|i need) (?:it|them) in my hands?\b",
+        "",
+    ),  # "i need the mouse, i want it in my hand"
+    (  # "the bleach really ought to sit ...": the adverb before the modal says nothing of where
+        r"(?<=[a-z]) (?:really|honestly|definitely|probably|truly|actually) (?=(?:ought to|should|must|needs to|has to|"
+        r"would|will|belongs|goes)\b)",
+        " ",
+    ),
+    (  # "i'd love to see the green blocks in one tall stack"
+        r"\b(?:i'd|i would|we'd|we would) (?:love|like) to see (?P<x>(?:the|all the|all) [a-z ]+?) in "
+        r"(?:one|a|a single)(?: [a-z]+)? (?:stack|pile|tower)\b",
+        r"stack \g<x>",
+    ),
+    (  # "the eggplant doesn't belong on the plate, it belongs in the bowl": where it does
+        r"^(?P<x>(?:the|a|an|my) [a-z ]+?) (?:doesn't|does not|don't|do not|shouldn't|should not) (?:belong|go|sit|be) "
+        r"(?:on|in|near|next to|beside|by) (?:the|a|an) [a-z ]+?,\s*(?:it|they) "
+        r"(?:belongs?|goes|go|should go|should be) "
+        r"(?=(?:in|into|on|onto|inside|next to|beside|behind|in front of)\b)",
+        r"put \g<x> ",
+    ),
+    (r",?\s*and leave everything else (?:where it is|as it is|alone|untouched|in place)\s*(?=[.!?]|$)", ""),
     (  # "the banana in it rather than in the white one": where it is not to go, said to contrast
-        r"\s*,?\s*(?:rather than|instead of|and not|but not) (?:in|on|into|onto|inside|next to|beside) (?:the|a|an) "
+        r"\s*,?\s*(?:rather than|instead of|and not|but not) (?:anywhere )?"
+        r"(?:in|on|into|onto|inside|next to|beside|near|by) (?:the|a|an) "
         r"[a-z ]+?(?=[.!?,;]|$)",
         "",
     ),
@@ -2420,6 +2443,9 @@ def read(instruction: str) -> Reading:
     tokens = _words_of_tokens(_tokens(text), reading)
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
+    text = re.sub(  # "i'd like to have the banana": the banana
+        r"\b((?:i'd|i would|we'd|we would) like|i want|i need|we need) to have (?=(?:the|a|an|my|some)\b)", r"\1 ", text
+    )
     text = _without_hedges(text)
     text = re.sub(
         r"\b(?:start|begin) (?:off )?(?:by|with) "
