@@ -20,6 +20,7 @@ from sim_motion import joint_path
 from pigey.task import Placement
 from services.orchestrator.trace import VIDEO_FPS, TraceWriter
 from services.robot_bridge.core import SimulatedBridgeCore
+from services.robot_bridge.robot import downscale_rgb
 from services.robot_bridge.sim.mujoco_robot import make_robot
 from services.vla_server.backends.scripted import ScriptedPolicy
 from services.vla_server.core import VlaServerCore
@@ -65,6 +66,23 @@ def test_a_step_log_round_trips_and_its_rows_must_agree(codec):
     joined = StepLog.concatenate([_log(2), _log(3)])
     assert joined is not None and len(joined) == 5 and joined.images["wrist"].shape == (5, 6, 8, 3)
     assert StepLog.concatenate([]) is None
+
+
+@pytest.mark.parametrize(("shape", "factor"), [((240, 320, 3), 2), ((7, 9, 3), 2), ((31, 25, 3), 3), ((16, 16, 3), 4)])
+def test_a_recorded_frame_is_the_rounded_mean_of_each_block(shape, factor):
+    rng = np.random.default_rng(factor)
+    rgb = rng.integers(0, 256, shape, dtype=np.uint8)
+    rgb[:factor, :factor] = 0
+    rgb[0, :2] = [1, 3, 5]  # with factor 2 the block's means are 0.5, 1.5 and 2.5: rounded half to even, 0, 2, 2
+    h, w = shape[0] // factor * factor, shape[1] // factor * factor
+    blocks = rgb[:h, :w].reshape(h // factor, factor, w // factor, factor, 3).astype(np.float64)
+    expected = np.round(blocks.mean(axis=(1, 3))).astype(np.uint8)
+    small = downscale_rgb(rgb, factor)
+    assert small.dtype == np.uint8 and small.shape == (shape[0] // factor, shape[1] // factor, 3)
+    np.testing.assert_array_equal(small, expected)
+    if factor == 2:
+        assert small[0, 0].tolist() == [0, 2, 2]
+    assert downscale_rgb(rgb, 1) is rgb
 
 
 def test_a_named_move_records_rows_at_15_hz_of_robot_time_with_the_commanded_targets():
