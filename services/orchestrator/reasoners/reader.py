@@ -602,7 +602,6 @@ _BACK = re.compile(
 )
 
 
-@functools.lru_cache(maxsize=1)
 def _split_nouns_joined(text: str) -> str:
     """ "the egg plant": two words that are one object noun written apart (dictation, autocorrect) are joined;
     neither word may be an object word on its own."""
@@ -619,6 +618,7 @@ def _split_nouns_joined(text: str) -> str:
     )
 
 
+@functools.lru_cache(maxsize=1)
 def _object_words() -> frozenset[str]:
     k = load_knowledge()
     words: set[str] = set()
