@@ -19,29 +19,32 @@ from pigey_protocol import ServiceClient
 from pigey_protocol.services import ServiceSpec
 from pigey_protocol.testing import TRANSPORT_KINDS, local_router, served_service
 
-# measured with `make test` on 2 cores (a full run at load ~8, seconds per file): the files above ~25 s,
-# longest first; every other file follows in collection order. Only the order changes, never what runs.
+# measured on 2 cores (the not-slow suite on 2 xdist workers, load ~3, 2026-12-21: seconds per file, setup + call +
+# teardown); the files above ~20 s, longest first; every other file follows in collection order. Only the order
+# changes, never what runs. The two LIBERO files are skipped without .venv-libero: their figures are a clean clone's.
 LONGEST_FIRST = (
-    "tests/test_fault_tolerance.py",  # ~90
+    "tests/test_paraphrases.py",  # ~125 (~6,800 parse cases)
+    "tests/test_fault_tolerance.py",  # ~95
     "tests/test_libero.py",  # ~75 (clean clone, with .venv-libero)
-    "tests/test_lerobot_vla_backend.py",  # ~75
     "tests/test_eval.py",  # ~70
-    "tests/test_eval_ray.py",  # ~65
-    "tests/test_pigey_run.py",  # ~60
-    "tests/test_heldout_tasks.py",  # ~60
+    "tests/test_heldout_tasks.py",  # ~65
     "tests/test_libero_vla.py",  # ~60 (clean clone)
-    "tests/test_paraphrases.py",  # ~55
     "tests/test_bringup.py",  # ~50
-    "tests/test_orchestrator_sim.py",  # ~50
-    "tests/test_vla_rollout.py",  # ~45
-    "tests/test_tamp_core.py",  # ~45
-    "tests/test_lerobot_export.py",  # ~40
-    "tests/test_http_fuzz.py",  # ~35
-    "tests/test_tamp_sim.py",  # ~35
-    "tests/test_motion_faults.py",  # ~35
-    "tests/test_split_deployment.py",  # ~33
-    "tests/test_rpc_fuzz.py",  # ~30
-    "tests/test_rerun_recording.py",  # ~25
+    "tests/test_lerobot_vla_backend.py",  # ~50
+    "tests/test_orchestrator_http.py",  # ~48
+    "tests/test_orchestrator_reasoners.py",  # ~43
+    "tests/test_vla_rollout.py",  # ~42
+    "tests/test_rerun_recording.py",  # ~40
+    "tests/test_orchestrator_sim.py",  # ~39
+    "tests/test_robot_bridge.py",  # ~36
+    "tests/test_pigey_run.py",  # ~36
+    "tests/test_lerobot_export.py",  # ~36
+    "tests/test_tamp_core.py",  # ~35
+    "tests/test_motion_faults.py",  # ~34
+    "tests/test_split_deployment.py",  # ~29
+    "tests/test_perception.py",  # ~26
+    "tests/test_http_fuzz.py",  # ~21
+    "tests/test_rpc_fuzz.py",  # ~21
 )
 
 
