@@ -371,14 +371,12 @@ class MujocoRobot(Robot):
         velocities = np.gradient(q, times, axis=0) if len(times) > 1 else np.zeros_like(q)
         duration = float(times[-1])
         steps = int(np.ceil(duration / m.opt.timestep))
+        ctrl = _trajectory_controls(times, q, velocities, np.minimum(np.arange(steps + 1) * m.opt.timestep, duration))
         for i in range(steps + 1):
             if self._stop.is_set() or (_poll_due(i, m.opt.timestep) and should_stop()):
                 self._hold()
                 return MotionOutcome(False, "stopped", float(d.time - start))
-            t = min(i * m.opt.timestep, duration)
-            target = np.array([np.interp(t, times, q[:, j]) for j in range(7)])
-            qdot = np.array([np.interp(t, times, velocities[:, j]) for j in range(7)])
-            d.ctrl[self.world.arm_actuators] = target + FEED_FORWARD_S * qdot
+            d.ctrl[self.world.arm_actuators] = ctrl[i]
             self._physics_step()
         d.ctrl[self.world.arm_actuators] = q[-1]
         self._step_for(0.15)  # settle on the final waypoint
@@ -543,6 +541,17 @@ class MujocoRobot(Robot):
         """Let moved objects come to rest, the arm holding still."""
         self._hold()
         self._step_for(seconds)
+
+
+def _trajectory_controls(
+    times_s: np.ndarray, positions_rad: np.ndarray, velocities_rad_s: np.ndarray, at_s: np.ndarray
+) -> np.ndarray:
+    """(len(at_s), 7) arm position commands (rad) at the times ``at_s`` (s, from the trajectory's start): the
+    linearly interpolated position plus :data:`FEED_FORWARD_S` times the interpolated velocity. One ``np.interp``
+    per joint over every physics step at once, the same values as one call per joint and step (~14 calls a step)."""
+    target = np.stack([np.interp(at_s, times_s, positions_rad[:, j]) for j in range(7)], axis=1)
+    qdot = np.stack([np.interp(at_s, times_s, velocities_rad_s[:, j]) for j in range(7)], axis=1)
+    return target + FEED_FORWARD_S * qdot
 
 
 def _poll_due(i: int, timestep: float) -> bool:
