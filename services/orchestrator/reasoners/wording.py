@@ -9,6 +9,7 @@ conditions worded as "in case", "should X be", "provided". Applied sentence by s
 
 from __future__ import annotations
 
+import functools
 import re
 
 # a side phrase ends the noun phrase ("the bowl on the left", "the cup on the left, then ..."), unlike
@@ -337,9 +338,11 @@ REPLACEMENTS = (
 _COMPILED_REPLACEMENTS = tuple((re.compile(pattern), repl) for pattern, repl in REPLACEMENTS)
 
 
+@functools.lru_cache(maxsize=256)
 def normalise(text: str) -> str:
     """One spelling for the many ways of saying a thing, sentence by sentence (so ``^`` and ``$`` in the
-    replacements mean the start and end of a sentence)."""
+    replacements mean the start and end of a sentence). A pure function of ``text``, cached: a parse
+    normalises its reading twice (the clause grammar, then the coverage check), ~300 substitutions each."""
     text = text.strip().lower().replace("\u2019", "'")
     out = []
     for piece in re.split(r"((?<!\d)[.!?]+(?!\d))", text):
