@@ -1300,7 +1300,8 @@ _NORMALISE = (
     # verbless steps joined by "and" or "then": "scisors in the basket n knife in the box"
     (
         r"^(?P<a>(?:the |a |my )?[a-z]+ (?:in|into|on|onto|inside|next to|beside|behind) (?:the |a |my )?[a-z]+)"
-        r"(?:,\s*(?:and |and then |then )?| (?:and |and then |then ))(?P<b>(?:the |a |my )?[a-z]+ (?:in|into|on|onto|inside|next to|beside|behind) "
+        r"(?:,\s*(?:and |and then |then )?| (?:and |and then |then ))"
+        r"(?P<b>(?:the |a |my )?[a-z]+ (?:in|into|on|onto|inside|next to|beside|behind) "
         r"(?:the |a |my )?[a-z]+)(?=\s*[.!?]*\s*$)",
         lambda m: (
             m.group(0)
