@@ -43,7 +43,7 @@ from pigey.errors import ConfigError
 from pigey.runtime.config import RuntimeConfig
 from pigey.runtime.connections import ServiceConnections
 from pigey.settings import AppSettings
-from pigey.task.predicates import And, parse
+from pigey.task.predicates import And, Unmoved, parse
 from services.orchestrator.rerun_recorder import require_rerun, rerun_enabled
 
 from .executors import Executor, LocalExecutor, Recipe, Worker
@@ -311,16 +311,31 @@ def run_job(stack_config: RuntimeConfig, robot: Any, job: Job, options: EvalOpti
 
 def _failed_parts(robot: Any, success: str) -> list[str]:
     """The top-level conjuncts of a false predicate that are false (harness-side diagnosis: which
-    part of the goal was missed, e.g. a non-target object displaced)."""
+    part of the goal was missed, e.g. a non-target object displaced); a false ``unmoved`` over every
+    object also names the objects that moved ("unmoved(*, tol=0.03): moved plate")."""
     pred = parse(success)
     failed = []
     for part in pred.items if isinstance(pred, And) else (pred,):
         try:
             if not robot.call(robot_bridge.SIM_EVALUATE, EvaluateRequest(predicate=str(part))).holds:
-                failed.append(str(part))
+                failed.append(str(part) + _moved(robot, part))
         except Exception as exc:  # noqa: BLE001 - a diagnosis only
             log.warning("could not evaluate %s: %s", part, exc)
     return failed
+
+
+def _moved(robot: Any, part: Any) -> str:
+    """For a false ``unmoved(*, ...)``: ": moved A, B", the objects now listed that fail it alone."""
+    if not isinstance(part, Unmoved) or part.objects is not None:
+        return ""
+    excluded = {str(r) for r in part.excluded}
+    names = [o.object_id for o in robot.call(robot_bridge.SIM_STATE).objects if o.object_id not in excluded]
+    moved = [
+        n
+        for n in names
+        if not robot.call(robot_bridge.SIM_EVALUATE, EvaluateRequest(predicate=f"unmoved({n}, tol={part.tol:g})")).holds
+    ]
+    return f": moved {', '.join(moved)}" if moved else ""
 
 
 class _Budget:

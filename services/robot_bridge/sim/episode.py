@@ -10,7 +10,8 @@ conditions, once each, and are logged as events (``perturbation`` with the kind 
 * ``remove_on_contact``: at the first gripper contact with the object (``any``: with any object),
   the object leaves the scene (parked far off the table; predicates skip it).
 * ``drop_onto``: while the gripper holds something within :data:`PLACING_XY_M` (xy) of ``target``,
-  ``object`` is dropped onto ``target`` from 5 cm above its top.
+  ``object`` is dropped onto ``target`` from 5 cm above its top, on the side of the top away from the
+  gripper (not into the gripper or what it holds).
 * ``displace_after_release``: at the first release, ``object`` (the receptacle) jumps
   ``distance_m`` in a seeded direction, before the released object lands.
 * ``shuffle_while_blind``: when the arm reaches the look-away pose, panels cover the exterior
@@ -199,8 +200,24 @@ class SimEpisode:
                 self.pending.remove(p)
                 top = robot.object_aabb(p.target)[1][2]
                 _, _, _, yaw = robot.object_pose(p.object)
-                robot.teleport(p.object, tx, ty, top + 0.05, yaw)
+                x, y = self._drop_spot(robot, p.object, p.target, (float(tcp[0]), float(tcp[1])))
+                robot.teleport(p.object, x, y, top + 0.05, yaw)
                 self.log(robot, "perturbation", (p.object, p.target), "drop_onto")
+
+    @staticmethod
+    def _drop_spot(robot: MujocoRobot, obj: str, target: str, tcp: tuple[float, float]) -> tuple[float, float]:
+        """Where on ``target`` the dropped ``obj`` lands (x, y, metres): on its top, on the side away from the
+        gripper, so the object appears on the target without being put inside the gripper or the object it
+        is placing (a teleport into occupied space makes MuJoCo push the bodies apart, shoving the target)."""
+        tx, ty, _, _ = robot.object_pose(target)
+        lo, hi = robot.object_aabb(target)
+        olo, ohi = robot.object_aabb(obj)
+        room = max(0.0, min(hi[0] - lo[0], hi[1] - lo[1]) / 2 - max(ohi[0] - olo[0], ohi[1] - olo[1]) / 2 - 0.01)
+        dx, dy = tx - tcp[0], ty - tcp[1]
+        norm = math.hypot(dx, dy)
+        if norm < 1e-3:
+            dx, dy, norm = 1.0, 0.0, 1.0
+        return tx + dx / norm * room, ty + dy / norm * room
 
     def _fire_displace(self, robot: MujocoRobot) -> None:
         p = self._take(DisplaceAfterRelease, lambda p: p.object not in self.removed)
