@@ -396,6 +396,11 @@ def test_sides_ground_on_centroids_in_the_base_frame():
     blocks = [det("red block", 0.40, 0.20), det("blue block", 0.42, 0.12), det("green block", 0.40, -0.18)]
     plural = parse("Put the blocks on the left in the bowl.").obj
     assert {d["label"] for d in g.select(plural, blocks)} == {"red block", "blue block"}
+    # "all but two of the blocks": two of them stay, not every block
+    four = [*blocks, det("yellow block", 0.5, 0.0)]
+    kept_back = parse("Put all but two of the blocks in the box.").obj
+    assert len(g.select(kept_back, four)) == 2
+    assert len(g.select(parse("Put all the blocks except the red block in the box.").obj, four)) == 3
     # perception's own side labels ("left yellow block") win over geometry
     labelled = [det("left yellow block", 0.4, -0.1), det("right yellow block", 0.4, 0.1)]
     assert g.select(parse("Pick up the left yellow block.").obj, labelled)[0]["label"] == "left yellow block"

@@ -80,7 +80,6 @@ cases:
     goal: "put(white cup, in, basket)"
   - text: "mouse in box, tape on plate"
     goal: "seq(put(mouse, in, box), put(tape, on, plate))"
-    bug: "first run: refused: the offline reasoner did not understand 'mouse in box, tape on plate' in 'mouse in box, tape on plate': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/replay requ"
   - text: "put teh brwn bunny behind the blk box"
     goal: "put(brown bunny, behind, black box)"
   - text: "elephant go sleep in the box now"

@@ -370,7 +370,6 @@ cases:
     goal: "put(2 banana, in, bowl)"
   - text: "Put all but two of the blocks in the box."
     goal: "put(all block except[2 block], in, box)"
-    bug: "first run: silently wrong: goal.obj: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], expe"
   - text: "Hand me three blocks."
     goal: "hold(3 block)"
   - text: "Put every toy except the elephant in the basket."

@@ -13,7 +13,7 @@ import re
 from typing import Any
 
 from . import lexicon
-from .goal import LOCATORS, Extreme, Rel
+from .goal import LOCATORS, Exactly, Extreme, Rel
 from .knowledge import STRONG
 from .knowledge import load as load_knowledge
 from .lexicon import singular
@@ -282,7 +282,10 @@ def select(
                 scores[d["label"]] = scores.get(d["label"], 1.0) * strength
         cands = kept
     for ex in sel.exclude:
-        named = {d["label"] for d in select(ex, detections, subject=subject)}  # "except the cup": every cup
+        found = select(ex, detections, subject=subject)  # "except the cup": every cup
+        if isinstance(ex.quantity, Exactly):  # "all but two of the blocks": two of them stay
+            found = found[: ex.quantity.n]
+        named = {d["label"] for d in found}
         cands = [d for d in cands if d["label"] not in named]
     before_relations = cands
     for rel in sel.relations:

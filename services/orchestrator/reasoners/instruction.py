@@ -1263,7 +1263,9 @@ def _action(ctx: ParseContext, text: str, context: Selector | None) -> Step:
             ctx.named[:] = [obj]
             return Place(obj, dest, _relation(prep, dest))
         obj = _selector(ctx, re.sub(r"\s+up$", "", rest))
-        obj = _antecedent(ctx, obj, [*ctx.named[:1], *([context] if context else [])])
+        # "if there's a banana on the table, give it to me": what the condition found, before the step before
+        found = [ctx.present] if ctx.present is not None else []
+        obj = _antecedent(ctx, obj, [*found, *ctx.named[:1], *([context] if context else [])])
         ctx.named[:] = [obj]
         return Hold(obj)
     if re.match(rf"^{PLACE}\b", text):
@@ -2063,7 +2065,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         quantity = "all"
     if (
         quantity == "one"
-        and not re.match(r"^(?:a|an|one|some|any|this|that)\b", t)
+        and not re.match(r"^(?:a|an|one|some|any|this|that|something|a thing)\b", t)
         and re.search(rf"\b(?:{'|'.join(MASS_NOUNS)})$", t)
     ):
         quantity = "all"  # "the food", "food on the plate": all of it

@@ -1183,6 +1183,15 @@ _NORMALISE = (
         r"(?=\s*(?:$|[.!?,;]))",
         r"\1",
     ),
+    (  # "all but two of the blocks": all the blocks except two of them
+        r"\ball but (?P<k>one|two|three|four|1|2|3|4) (?:of )?(?:the )?(?P<n>[a-z]+)\b",
+        lambda m: (
+            f"all the {m.group('n')} except {m.group('k')} "
+            + (lexicon.singular(m.group("n")) if m.group("k") in ("one", "1") else m.group("n"))
+            if _names_an_object(m.group("n"))
+            else m.group(0)
+        ),
+    ),
     (
         r"\ball but (?:the )?(?P<adj>[a-z]+) (?P<n>[a-z]+)\b",
         lambda m: (
@@ -1597,6 +1606,11 @@ _NORMALISE = (
         r"put \g<obj> \g<prep> ",
     ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
+    (  # "why's the tape on the plate?? put it in the box": the question says where it is, it asks for nothing
+        r"^(?:why|how come)(?:'s| is|s)? (?P<np>(?:the|my|a) [a-z ]+?) (?P<rest>(?:on|in|under|next to|by|behind|"
+        r"inside) (?:the|a|my) [a-z ]+?)\s*\?+",
+        r"\g<np> is \g<rest>.",
+    ),
     (  # "leave the mouse alone and put the tape in the box": what stays needs no step
         r"\bleave (?:the|a|an|my) [a-z ]+? (?:alone|be|where (?:it is|they are)|in place|there) and (?=(?:put|place|"
         r"move|set|give|hand|stack)\b)",
@@ -1690,7 +1704,8 @@ _NORMALISE = (
     ),
     (
         r"[,;.-]?\s*(?:no,?\s*)?(?:reverse that|the other way (?:a)?round|other way (?:a)?round|in the opposite order|"
-        r"in reverse order|reverse the order)\b[:,.]?",
+        r"in reverse order|reverse the order|swap (?:those|them|these|the order|the two|that)(?: round| around)?)"
+        r"\b[:,.]?",
         ". reverse the order. ",
     ),
 )
@@ -2342,8 +2357,20 @@ def _that_named(text: str) -> str:
         noun = m.group("noun")
         if not _names_an_object(noun):
             return m.group(0)
-        said = re.findall(rf"\bthe ((?:[a-z]+ ){{1,2}}){noun}\b", text[: m.start()])
-        return f"the {said[-1]}{noun}" if said else m.group(0)
+        before = text[: m.start()]
+        said = [
+            (a.start(), f"the {a.group(1)}{noun}") for a in re.finditer(rf"\bthe ((?:[a-z]+ ){{1,2}}){noun}\b", before)
+        ]
+        # "the bowl with the fewest things in it ..., so put the eggplant in that bowl": described after the noun
+        said += [
+            (a.start(), a.group(0))
+            for a in re.finditer(
+                rf"\bthe {noun} (?:(?:with|that has|which has) the (?:most|fewest|least)(?: [a-z]+)?(?: in it)?|"
+                rf"(?:on|to) the (?:left|right)|(?:next to|closest to|nearest to|nearest|beside) the [a-z]+)",
+                before,
+            )
+        ]
+        return max(said)[1] if said else m.group(0)
 
     return re.sub(r"\b(?:that|this|the same) (?P<noun>[a-z]+)\b(?! (?:is|are|was|were|has|goes|should)\b)", named, text)
 

@@ -318,7 +318,11 @@ REPLACEMENTS = (
         r"put \1 \2 \3, then ",
     ),
     # after the politeness is gone ("could you empty the plate into the bowl")
-    (r"^\s*empty (?:out )?(the [a-z]+) (?=(?:into|in|onto|on)\b)", r"put everything from \1 "),  # its contents
+    (  # its contents ("first empty the bowl into the basket" in a list too)
+        r"^\s*((?:first|then|next|and then|after that|finally|lastly)\s+)?empty (?:out )?(the [a-z]+) "
+        r"(?=(?:into|in|onto|on)\b)",
+        r"\1put everything from \2 ",
+    ),
     (r"^\s*(?:do not|never) (?:touch|move|take|disturb) (the [a-z ]+?)\s*[;,:]\s*(.+)$", r"\2 except \1"),
     (
         r"^\s*(?:check|see|find out|look) (?:whether|if) (.+?),? and,? if (?:it is|so|yes|they are|there is),?\s+",
