@@ -169,3 +169,32 @@ def test_protected_objects_come_from_the_non_target_rule():
     assert protected_ids("and(in(doll, cup), unmoved(cup))", ids) == {"cup"}
     assert protected_ids("and(unmoved(*, tol=0.05), ever(not(unmoved(*))))", ids) == set()
     assert protected_ids("grasped(doll)", ids) == set()
+
+
+class _MovedScene:
+    """A bridge's answers for the diagnosis of a false ``unmoved(*)``: the plate moved, the bowl did not."""
+
+    def __init__(self) -> None:
+        from types import SimpleNamespace
+
+        self.asked: list[str] = []
+        self._objects = [SimpleNamespace(object_id=i) for i in ("doll", "plate", "bowl")]
+
+    def call(self, method, request=None):
+        from types import SimpleNamespace
+
+        from pigey_protocol.services import robot_bridge
+
+        if method is robot_bridge.SIM_STATE:
+            return SimpleNamespace(objects=self._objects)
+        self.asked.append(request.predicate)
+        return SimpleNamespace(holds=not (request.predicate.startswith("unmoved(*") or "plate" in request.predicate))
+
+
+def test_a_false_unmoved_names_the_objects_that_moved():
+    from apps.eval.runner import _failed_parts
+
+    robot = _MovedScene()
+    parts = _failed_parts(robot, "and(in(doll, bowl), unmoved(*, except=[doll]))")
+    assert parts == ["unmoved(*, except=[doll], tol=0.03): moved plate"]
+    assert "unmoved(doll, tol=0.03)" not in robot.asked  # the excluded object is not tested
