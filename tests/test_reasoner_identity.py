@@ -47,8 +47,8 @@ def test_a_measured_colour_that_flips_does_not_make_a_new_object():
     # LM2 under label drift: the cup, measured white on the plate, read grey back at its start after the
     # reset; as a new object its demonstrated move was lost from the replay
     ids = Identities()
-    ids.observe([det("beaker", 0.58, -0.24, colour="white")])
-    assert labels(ids.observe([det("cup", 0.36, -0.3, colour="grey")])) == ["beaker"]
+    ids.observe([det("coffee mug", 0.58, -0.24, colour="white")])
+    assert labels(ids.observe([det("cup", 0.36, -0.3, colour="grey")])) == ["coffee mug"]
 
 
 def test_the_nearest_missing_object_of_the_description_is_the_one():

@@ -16,7 +16,7 @@ from pigey_protocol.messages.common import Observation
 from .detector import Detector, InstanceMask
 
 SYNONYMS: dict[str, tuple[str, ...]] = {
-    "cup": ("mug", "beaker"),
+    "cup": ("mug", "coffee mug"),  # not a beaker or a glass: the reasoner refuses those as other objects
     "bowl": ("dish", "basin"),
     "plate": ("platter", "dish plate"),
     "doll": ("toy figure", "figurine"),
