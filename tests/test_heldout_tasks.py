@@ -29,10 +29,10 @@ EPISODE_TIMEOUT_S = 90
 
 # first run of H01-H12 (blind, 36 episodes over seeds 0-2): 18/36, H01, H03, H06, H08 and these two 0/3 each;
 # H01, H03, H06 and H08 were fixed afterwards (the reader's texting, asides, 'from you', 'last, ...'), H10 later
-# (its "it" after "it ended up under the box" was read as the box: now the tape)
-KNOWN_FAILURES = {
-    "H07": "refused: the frame 'I only want one thing sitting in the green bowl, if ...' is not read",
-}
+# (its "it" after "it ended up under the box" was read as the box: now the tape), H07 last (2026-12-21: "if
+# there's already something in it ..., but if the bowl's empty you can go ahead and put ...": the other case
+# read as "otherwise", the permission as the request)
+KNOWN_FAILURES: dict[str, str] = {}
 
 
 @pytest.fixture(scope="module")

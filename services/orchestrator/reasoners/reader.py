@@ -1606,6 +1606,24 @@ _NORMALISE = (
         r"put \g<obj> \g<prep> ",
     ),
     (r"\b(with|has|having|holding) (most|fewest|least) (?=[a-z])", r"\1 the \2 "),
+    (  # "if the bowl's empty you can go ahead and put the block in the bowl": the permission is the request
+        r"(?<=[a-z,])(?<!\bif)(?<!whether)(?<!\bwhen)\s+you (?:can|could|may|might)"
+        r"(?: (?:go ahead and|just|always|then))?\s+"
+        r"(?=(?:put|place|move|give|hand|stack|drop|set|pop)\b)",
+        " ",
+    ),
+    (r"\bgo ahead and (?=(?:put|place|move|give|hand|stack|drop|set|pop)\b)", ""),
+    (  # "if there's already something in the bowl, A, but if the bowl's empty B": the other case is "otherwise"
+        r"\b(?P<head>if there(?:'s| is) (?:already )?(?:something|anything) (?:in|on) "
+        r"(?P<x>it|the (?:[a-z]+ )?[a-z]+)\b"
+        r"[^.;!?]+?),?\s*but if (?:the (?:[a-z]+ )?[a-z]+|it)(?:'s| is) empty,?\s*",
+        r"\g<head>, otherwise ",
+    ),
+    (
+        r"\b(?P<head>if (?P<x>the (?:[a-z]+ )?[a-z]+|it)(?:'s| is) empty\b[^.;!?]+?),?\s*but if there(?:'s| is) "
+        r"(?:already )?(?:something|anything) (?:in|on) (?:it|the (?:[a-z]+ )?[a-z]+),?\s*",
+        r"\g<head>, otherwise ",
+    ),
     (  # "why's the tape on the plate?? put it in the box": the question says where it is, it asks for nothing
         r"^(?:why|how come)(?:'s| is|s)? (?P<np>(?:the|my|a) [a-z ]+?) (?P<rest>(?:on|in|under|next to|by|behind|"
         r"inside) (?:the|a|my) [a-z ]+?)\s*\?+",
