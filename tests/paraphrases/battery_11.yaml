@@ -304,7 +304,6 @@ cases:
     goal: "put(largest block, in, basket)"
   - text: "Stack the red blocks, no, all the blocks."
     goal: "stack(all block)"
-    bug: "passed on the first run, fails since: the offline reasoner did not understand 'the red blocks, no, all the blocks' in 'Stack the red blocks, no, all the blocks.': the word 'no' is not an attribute the reasoner knows"
   - text: "Put the eggplant on the plate, then the banana -- no, the banana goes first."
     goal: "seq(put(banana, on, plate), put(eggplant, on, plate))"
   - text: "Put the pink bunny, not the pink one, the purple one, in the bowl."

@@ -335,7 +335,6 @@ cases:
     goal: "hold(scissors)"
   - text: "We're tidying up the playroom: all the toys go in the hamper, but leave the blocks out."
     goal: "put(all toy except[all block], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'leave the blocks out' in \"We're tidying up the playroom: all the toys go in the hamper, but leave the blocks out.\": expected 'put <object> in/on/next to <destination>'"
   - text: "The glue dries out if it stays in the sun, so put it in the box please."
     goal: "put(glue, in, box)"
   - text: "For the photo I'm taking, the red block should be to the left of the blue block."

@@ -141,7 +141,6 @@ cases:
     goal: "stack(all cup)"
   - text: "My plan is for the bottle to end up behind the box."
     goal: "put(bottle, behind, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'my plan is for the bottle to end up behind_of the box' in 'My plan is for the bottle to end up behind the box.': expected an action such as 'put the X in the Y', 'pick u"
   - text: "I want the mouse to the right of the tape."
     goal: "put(mouse, right_of, tape)"
   - text: "The glue lives in the basket."

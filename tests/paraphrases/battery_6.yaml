@@ -168,7 +168,6 @@ cases:
     bug: "refused: a fronted 'Except for the X,' before 'all the Ys go on the Z' is not read"
   - text: "Put everything into the hamper but leave the mug out."
     goal: 'put(all * except[cup], in, basket)'
-    bug: "refused: 'but leave the X out' is not read as an exclusion"
   - text: "Could you put the food on the plate, but not the aubergine?"
     goal: 'put(all food except[eggplant], on, plate)'
   - text: "Put all cups except the red one in the basket"

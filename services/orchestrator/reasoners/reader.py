@@ -269,7 +269,7 @@ _MARK = (
     r"rather\b))|(?<=\bwait )no\b|(?<=\bsorry )no\b|(?<=\boh )no\b|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
     r"just kidding|kidding|jk|never mind|nvm|false(?=\s*[,!.:;-])|"
-    r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+)"
+    r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+|(?:don't|do not)(?=\s*,))"
 )
 _CORRECTION = re.compile(
     rf"\s*(?:,|;|:|-|\.\.\.|!)?\s*\b(?:{_MARK})\b(?:\s*[,!.:;-]?\s*\b(?:{_MARK})\b)*\s*[,!.:;-]*\s*"
@@ -291,7 +291,7 @@ _ALL_OF_THEM = re.compile(
     r"^(?:all|every one|each one|each|both|the lot|the whole lot)(?: of (?:them|it|those|these))?"
     r"(?P<x> (?:except|but|apart from|other than|besides|save)\b.+)?$"
 )
-_SIDE_ONLY = re.compile(r"^(?:(?:on|to) )?(?:the )?(?P<side>left|right)(?: one| side| hand side)?$")
+_SIDE_ONLY = re.compile(r"^(?:the one )?(?:(?:on|to) )?(?:the )?(?P<side>left|right)(?: one| side| hand side)?$")
 
 
 def _correction_kind(right: str, verbs: str) -> str | None:
@@ -367,6 +367,8 @@ def _apply_corrections(text: str) -> str:
                 _restated_placement(last, right, after, verbs) if kind == "object" else None
             )
             mended = mended or _replace_last(last, right, kind, verbs)
+            if mended is None and kind == "count":  # "stack the red blocks, no, make that all the blocks"
+                mended = _replace_last(last, right, "object", verbs)
             new_before = None if mended is None else head + mended
             if new_before is None:
                 continue
@@ -1624,6 +1626,53 @@ _NORMALISE = (
         r"(?:already )?(?:something|anything) (?:in|on) (?:it|the (?:[a-z]+ )?[a-z]+),?\s*",
         r"\g<head>, otherwise ",
     ),
+    # what is said after the request and asks for nothing more: a deadline, a route, an all-right, a reason
+    (r"\s+by (?:tonight|tomorrow|later|the weekend|this evening|this afternoon|lunch|dinner)\b", ""),
+    (r"\s+(?:on your way|on the way|while you're at it|while you are at it)\b", ""),
+    (r",?\s*and that(?:'ll| will) (?:do|be all|be it)\b", ""),
+    (
+        r",?\s*that(?:'d| would|'ll| will) be (?:lovely|great|nice|perfect|wonderful|brilliant|amazing|helpful|"
+        r"good|fantastic|super)\b[^.;!?]*",
+        "",
+    ),
+    (r",?\s*that(?:'d| would) be\s*(?=[.!?]|$)", ""),  # "... that'd be lovely" with the praise gone
+    (r",\s*(?:well |far )?away from (?:the|a|an) [a-z ]+?(?=\s*(?:[.!?]|$))", ""),  # "in the box, well away from ..."
+    (  # "put all the toys in the basket, actually leave the blocks out of it": all the toys except the blocks
+        r",?\s*(?:(?:actually|but|oh|and|just),?\s+)*leave (?P<x>(?:the|all the) [a-z ]+?) out(?: of (?:it|them|that|"
+        r"there|the [a-z]+))?\s*(?=[.!?]|$)",
+        r" except \g<x>",
+    ),
+    (  # "my wish is for the blocks to be in one stack": a stack
+        r"^(?:my|our|the) (?:wish|plan|idea|hope) is (?:for|that) (?P<x>(?:the|all the|all) [a-z ]+?) "
+        r"(?:to be|to end up|are|be) (?:in|as) (?:one|a|a single)(?: [a-z]+)? (?:stack|pile|tower)\b",
+        r"stack \g<x>",
+    ),
+    (r"^(?:my|our) (plan|wish|idea) is\b", r"the \1 is"),  # "my plan is for the eggplant to end up in ..."
+    (  # "what i'd really like is the eggplant, handed to me"
+        r"^what (?:i|we)(?:'d| would)?(?: really)? (?:like|want|need) is (?P<x>(?:the|a|an|my) [a-z ]+?),? "
+        r"(?:handed|given|passed|brought) (?:over )?to me\b",
+        r"give me \g<x>",
+    ),
+    (  # "i'd rather the eggplant went in the green bowl": where it should go
+        r"\b(?:i'd|i would|we'd|we would) rather (?P<x>(?:the|a|an|my) [a-z ]+?) (?:went|were|was|be|go|sat|stayed) "
+        r"(?P<p>in|into|on|onto|inside|next to|beside|behind|in front of)\b",
+        r"put \g<x> \g<p>",
+    ),
+    (
+        r"(?<!rather)\s+than (?:in|on|into|onto|inside|next to|beside|near) (?:the|a|an) [a-z ]+?"
+        r"(?=\s*(?:[.!?,;]|$))",
+        "",
+    ),
+    (  # "everything should go back to where it was": a restore
+        r"^(?:everything|it all|things|all of it) (?:should|must|needs to|has to|could) go back (?:to )?"
+        r"(?:where (?:it|they) (?:was|were)|(?:its|their) (?:place|places|spot|spots))\b",
+        "put everything back where it was",
+    ),
+    (  # "i'd like everything put back exactly where it was": a restore
+        r"\b(?:i'd|i would|we'd|we would) like (?:everything|it all|things) put back(?: exactly)? where (?:it|they) "
+        r"(?:was|were)\b",
+        "put everything back where it was",
+    ),
     (  # "why's the tape on the plate?? put it in the box": the question says where it is, it asks for nothing
         r"^(?:why|how come)(?:'s| is|s)? (?P<np>(?:the|my|a) [a-z ]+?) (?P<rest>(?:on|in|under|next to|by|behind|"
         r"inside) (?:the|a|my) [a-z ]+?)\s*\?+",
@@ -1774,8 +1823,9 @@ def _redone(m: re.Match) -> str:
     if re.match(rf"(?:please |just )?{verbs}\b", y) and not re.search(r"\b(?:it|them|that|this)\b", y):
         return y  # a whole request: it replaces the one before (with "it" it also names what it corrects)
     verb = re.match(rf"\s*(?:please |just )?(?P<v>{verbs})\b", prev)
-    if verb and re.fullmatch(rf"{_NP} {_CORRECTED_PREP} {_NP}", y):
-        return f"{verb.group('v')} {y}"  # the object and the place said again
+    said = re.fullmatch(rf"(?P<a>{_NP}) {_CORRECTED_PREP} (?P<b>{_NP})", y)
+    if verb and said and _names_an_object(said.group("a")) and _names_an_object(said.group("b")):
+        return f"{verb.group('v')} {y}"  # the object and the place said again (not "the one on the right")
     if re.fullmatch(_NP, y) and _names_an_object(y):
         return f"{prev}, no, {y}"  # one phrase: the phrase-level correction
     said, _, aside = y.partition(",")
