@@ -255,7 +255,6 @@ cases:
     goal: "put(bleach, beside, cup)"
   - text: "Put the doll on the plate. No, hold on: the doll in the bowl, and the bunny on the plate."
     goal: "seq(put(doll, in, bowl), put(bunny, on, plate))"
-    bug: "first run: silently wrong: goal[0]: expected a placement, got Hold(obj=Selector(text='on: the doll in the bowl', kinds=frozenset({'doll'}), colours=frozenset(), size=None, superlative=None, predicates=(), any_of=(), exclude=(), qu"
   - text: "Put the elephant in the small box, no, the big one, it won't fit in the small one."
     goal: "put(elephant, in, large box)"
   - text: "Hand me the tape. Hmm, no, the glue. Yes, the glue."
@@ -266,7 +265,6 @@ cases:
     goal: "seq(put(eggplant, in, bowl), put(banana, in, bowl))"
   - text: "Put the block in front of the basket, not behind it, in front."
     goal: "put(block, in_front_of, basket)"
-    bug: "first run: silently wrong: goal.obj: relations ['in_front_of'], expected []; goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', '"
   - text: "Put two cups on the plate, no, just one cup."
     goal: "put(one|1 cup, on, plate)"
 
@@ -279,7 +277,6 @@ cases:
     goal: "hold(eggplant)"
   - text: "The kids left toys everywhere again. Put all of them in the basket, please, I'm exhausted."
     goal: "put(all toy, in, basket)"
-    bug: "first run: silently wrong: goal.obj: sides ['left'], expected []"
   - text: "I spilled something on the plate earlier, so don't put anything on it; put the banana in the bowl instead."
     goal: "put(banana, in, bowl)"
   - text: "Since the cat likes to knock things off the edge, put the cup behind the basket where it's sheltered."

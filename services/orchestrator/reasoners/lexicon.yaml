@@ -54,8 +54,9 @@ sizes:
   large: [large, big, huge, giant, massive, biggish, largish]
 
 superlatives:
-  min: [smallest, tiniest, teeniest, weeniest, littlest, least big, shortest, lightest]
-  max: [biggest, largest, tallest, heaviest, hugest]
+  # a comparative names the one of a pair ("there are two bowls, the bigger one"): read as the superlative
+  min: [smallest, tiniest, teeniest, weeniest, littlest, least big, shortest, lightest, smaller, tinier, littler]
+  max: [biggest, largest, tallest, heaviest, hugest, bigger, larger, taller, heavier]
 
 sides:
   left: [left, leftmost]

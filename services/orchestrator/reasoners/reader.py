@@ -763,7 +763,7 @@ def _request(sentence: str) -> str:
     )
     if said:  # "no no no, he goes in the basket"
         return f"put it {said.group('rest')}"
-    header = re.match(r"^[^:]{3,60}:\s+(?P<rest>.+)$", s)
+    header = re.match(r"^[^:]{3,90}:\s+(?P<rest>.+)$", s)
     if header:  # "my accountant brain needs order: the blocks must be stacked"
         asked = _request(header.group("rest"))
         if asked != header.group("rest") and re.match(lexicon.load().verb_pattern("hold", "place", "stack"), asked):
@@ -1673,6 +1673,28 @@ _NORMALISE = (
         r"(?:was|were)\b",
         "put everything back where it was",
     ),
+    (  # "in front of the basket, not behind it, in front": the relation said again after the one it is not
+        r"\b(?P<rel>in front of|behind|to the left of|to the right of|next to|beside) (?P<np>the [a-z]+),\s*not "
+        r"(?:in front of|behind|to the left of|to the right of|next to|beside|on|in) (?:it|that|the [a-z]+),\s*"
+        r"(?:in front|behind|to the left|to the right|next to it|beside it|at the front|at the back)\s*(?=[.!?]|$)",
+        r"\g<rel> \g<np>",
+    ),
+    (  # "the kids left toys everywhere again": 'left' the verb, not the side
+        r"\b(?P<s>kids|children|someone|somebody|he|she|they|i|we|you|(?:the|my|our) [a-z]+) left (?=(?:the |a |some "
+        r"|all |my |his |her |their )?[a-z]+(?: [a-z]+)? (?:everywhere|around|lying|out|behind|there|here|again|on the|"
+        r"in the)\b)",
+        r"\g<s> dropped ",
+    ),
+    (  # "put the banana on it, and the eggplant too": the same destination again
+        r"\b(?P<head>(?:put|place|set|move|drop|pop) (?:the|a|an|my) [a-z ]+? (?P<rest>(?:in|on|into|onto|inside) "
+        r"(?:it|them|the [a-z ]+?))),?\s*and (?P<b>(?:the|a|an|my) [a-z]+) (?:too|as well|also)\s*(?=[.!?]|$)",
+        r"\g<head>, then put \g<b> \g<rest>",
+    ),
+    (  # "hand me something that can fix it, the glue will do": the glue
+        r"\b(?P<v>hand|give|pass|bring) me (?:something|anything)[^,.;!?]*,\s*(?P<x>(?:the|a|an) [a-z]+) "
+        r"(?:will|would|should) do\b",
+        r"\g<v> me \g<x>",
+    ),
     (  # "why's the tape on the plate?? put it in the box": the question says where it is, it asks for nothing
         r"^(?:why|how come)(?:'s| is|s)? (?P<np>(?:the|my|a) [a-z ]+?) (?P<rest>(?:on|in|under|next to|by|behind|"
         r"inside) (?:the|a|my) [a-z ]+?)\s*\?+",
@@ -1809,6 +1831,7 @@ _NEXT_SENTENCE_CORRECTION = re.compile(
 # behind the glue", "put the yellow block on the plate. sorry, typo, the yellow doll": the sentence redone
 _REDO_MARKS = (
     r"(?:(?:oh|hmm+|um+|uh+|er+|wait|no|nope|sorry|actually|oops|typo|scratch that|my bad|my mistake|correction|"
+    r"hold on|hang on|"
     r"wrong (?:thing|one|object|way round|way around)|i said (?:it|that) wrong|i got (?:it|that) wrong|"
     r"(?:that is|that was|that's) wrong|let me (?:rephrase|try again|say (?:it|that) again)|i meant to say)"
     r"\s*[,.!:;-]*\s*)+"
@@ -1823,7 +1846,7 @@ def _redone(m: re.Match) -> str:
     if re.match(rf"(?:please |just )?{verbs}\b", y) and not re.search(r"\b(?:it|them|that|this)\b", y):
         return y  # a whole request: it replaces the one before (with "it" it also names what it corrects)
     verb = re.match(rf"\s*(?:please |just )?(?P<v>{verbs})\b", prev)
-    said = re.fullmatch(rf"(?P<a>{_NP}) {_CORRECTED_PREP} (?P<b>{_NP})", y)
+    said = re.match(rf"(?P<a>{_NP}) {_CORRECTED_PREP} (?P<b>{_NP})(?=\s*(?:,|\band\b|\bthen\b|$))", y)
     if verb and said and _names_an_object(said.group("a")) and _names_an_object(said.group("b")):
         return f"{verb.group('v')} {y}"  # the object and the place said again (not "the one on the right")
     if re.fullmatch(_NP, y) and _names_an_object(y):
@@ -2114,7 +2137,8 @@ def _ones_named(text: str) -> str:
                     r"my bad|my mistake)\b[\s,!.;:-]*$",
                     out[: m.start()],
                 )
-                and "superlatives" not in _attribute_types(m.group("adj"))  # "of all the bowls, the largest one"
+                # "of all the bowls, the largest one" is the parser's; a comparative names one of a pair here
+                and ("superlatives" not in _attribute_types(m.group("adj")) or m.group("adj").endswith("er"))
             ),
             None,
         )
