@@ -244,7 +244,6 @@ cases:
     goal: "hold(largest block)"
   - text: "put the bunny in the box oops i meant basket"
     goal: "put(bunny, in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'the box oops i meant basket' in 'put the bunny in the box oops i meant basket': it names two objects ('box' and 'basket')"
   - text: "Put all the toys in the box, well, all except the blocks."
     goal: "put(all toy except[all block], in, box)"
   - text: "Put the yellow banana, correction, the green banana, on the plate."

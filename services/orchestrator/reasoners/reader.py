@@ -230,7 +230,7 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
         if t == "its":
             if nxt in _ITS_IS:
                 out.extend(["it", "is"])
-            elif nxt == "been":
+            elif nxt in ("been", "got"):  # "its got something in it": it has got
                 out.extend(["it", "has"])
             else:
                 out.append("its")
@@ -332,6 +332,8 @@ def _apply_corrections(text: str) -> str:
             cut = re.search(r"\s*(?:[,;.!?]|\band then\b|\bthen\b|\band\b(?=\s+(?:" + verbs + r")\b))", rest)
             right, after = (rest[: cut.start()], rest[cut.start() :]) if cut else (rest, "")
             right = re.sub(rf"^\s*(?:just|only) (?={_NUMBER_WORDS}\b)", "", right)  # "both blocks, uh, just one"
+            if re.fullmatch(r"\s*[a-z]+\s*", right) and _names_an_object(right) and not _attribute_types(right.strip()):
+                right = f"the {right.strip()}"  # "in the box oops i meant basket": the basket
             kind = _correction_kind(right, verbs)
             if kind in ("object", None):  # "..., sorry, i mean the doll goes in the bowl": a clause said as a statement
                 stated = _request(right)
@@ -1695,6 +1697,23 @@ _NORMALISE = (
         r"(?:will|would|should) do\b",
         r"\g<v> me \g<x>",
     ),
+    (r",?\s*if you (?:have|'ve got|got|get) a (?:sec|second|minute|moment|mo)\b", ""),  # "..., if you have a sec"
+    (  # "only if it's easy for you, pop the glue ...": politeness, no condition on the scene
+        r",?\s*(?:only )?if (?:it's|it is) (?:easy|ok|okay|no trouble|not too much trouble|convenient)"
+        r"(?: for you)?\s*,?",
+        "",
+    ),
+    (  # "the tape should be on the plate, and the glue should be in the bowl": two statements, two requests
+        r",\s*and (?=(?:the|a|an|my) [a-z ]+? (?:should|must|needs to|has to|ought to) (?:be|go)\b)",
+        ". ",
+    ),
+    (r"\b(?:i'd|i would|we'd|we would) (?:love|like) it if\b", "it would be lovely if"),
+    (  # "stack the boxes in one pile": the stack
+        r"\b(stack|pile up|pile) (?P<x>[^.;!?]+?) (?:in|into) (?:one|a|a single)(?: neat| tall| big| little)? "
+        r"(?:pile|stack|tower)\b",
+        r"\1 \g<x>",
+    ),
+    (r"\bline up (?=(?:the|a|an|my) )", "put "),  # "line up the bunny beside the elephant"
     (  # "why's the tape on the plate?? put it in the box": the question says where it is, it asks for nothing
         r"^(?:why|how come)(?:'s| is|s)? (?P<np>(?:the|my|a) [a-z ]+?) (?P<rest>(?:on|in|under|next to|by|behind|"
         r"inside) (?:the|a|my) [a-z ]+?)\s*\?+",
