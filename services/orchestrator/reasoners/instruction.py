@@ -1492,18 +1492,8 @@ def _split_at_preposition(
         excluded = _EXCLUDE.search(obj_text)
         if excluded and _PREP_SPLIT.search(re.sub(r"\b(?:on|from|in) the table\b", "", obj_text[: excluded.start()])):
             continue  # "all the toys in the hamper except the one | in the bowl": inside the exclusion
-        if prep == "to" and re.search(r"\b(?:next|close|closer|near|nearer)$", obj_text):
-            continue  # "the bowl with the most stuff in it next | to the plate": a locator, said by the side split
-        if (
-            prep == "to"
-            and not re.match(
-                r"(?:the|a|an|my|your|his|her|our|their|me|him|us|it|them|this|that|these|those|both|each|every|all|"
-                r"either|whichever|whatever|where|wherever|one|two|three|\d)\b",
-                dest_text,
-            )
-            and not _names_object(load(), dest_text.split()[:1])
-        ):
-            continue  # "something to drink from | beside the plate": an infinitive, not where it goes
+        if prep == "to" and not _to_a_destination(obj_text, dest_text):
+            continue
         pronoun = re.match(r"(?:it|them)\s+", dest_text)
         locator = r"(?:next to|beside|behind|in front of|near|by|left_of|right_of|in_front_of|behind_of)\b"
         if pronoun and (_PREP_SPLIT.match(dest_text[pronoun.end() :]) or re.match(locator, dest_text[pronoun.end() :])):
@@ -1526,6 +1516,22 @@ def _split_at_preposition(
     if first_error is not None:
         raise first_error
     return None
+
+
+def _to_a_destination(obj_text: str, dest_text: str) -> bool:
+    """Whether a "to" between ``obj_text`` and ``dest_text`` says where the object goes: not after "next" or
+    "close" ("the bowl ... next | to the plate": a locator, read by the side split), nor before a verb ("something
+    to drink from | beside the plate": an infinitive)."""
+    if re.search(r"\b(?:next|close|closer|near|nearer)$", obj_text):
+        return False
+    return bool(
+        re.match(
+            r"(?:the|a|an|my|your|his|her|our|their|me|him|us|it|them|this|that|these|those|both|each|every|all|"
+            r"either|whichever|whatever|where|wherever|one|two|three|\d)\b",
+            dest_text,
+        )
+        or _names_object(load(), dest_text.split()[:1])
+    )
 
 
 # -- noun phrases -----------------------------------------------------------------------------------

@@ -1573,7 +1573,16 @@ _NORMALISE = (
     (r",?\s*(?:whichever|i do not care which|i don't care which|either one|any one|either is fine)\s*$", ""),
     (r"\b(?:first|second|third|fourth|last|final|next) step\s*[:,.-]\s*", ". then "),
     (r"\bthe odd (?!one\b)([a-z]+) out\b", r"the \1 that does not belong"),
-    (r",?\s*and (?:then )?leave (?:it|them)(?: there| alone| be| where (?:it is|they are))?\s*(?=$|[.!?])", ""),
+    (
+        r",?\s*and (?:then )?leave (?:it|them)(?: there| alone| be| in place| where (?:it is|they are)|"
+        r" (?:in|on|inside) the [a-z]+)?\s*(?=$|[.!?])",
+        lambda m: (  # "put them in the basket and leave them there" ('there' already read as the basket); but
+            m.group(0)  # "take the glue and leave it on the plate" places it
+            if " the " in m.group(0)
+            and not re.search(r"\b(?:put|place|set|move|drop|pop|stick)\b", m.string[: m.start()])
+            else ""
+        ),
+    ),
     (r"^should there be (.+?),", r"if there is \1,"),
     # what is handed over, or called "it" after, is one thing whichever it is; what is moved, all of it
     (
@@ -1659,11 +1668,6 @@ _NORMALISE = (
         r"\b(?:i'd|i would|we'd|we would) rather (?P<x>(?:the|a|an|my) [a-z ]+?) (?:went|were|was|be|go|sat|stayed) "
         r"(?P<p>in|into|on|onto|inside|next to|beside|behind|in front of)\b",
         r"put \g<x> \g<p>",
-    ),
-    (
-        r"(?<!rather)\s+than (?:in|on|into|onto|inside|next to|beside|near) (?:the|a|an) [a-z ]+?"
-        r"(?=\s*(?:[.!?,;]|$))",
-        "",
     ),
     (  # "everything should go back to where it was": a restore
         r"^(?:everything|it all|things|all of it) (?:should|must|needs to|has to|could) go back (?:to )?"
@@ -1759,8 +1763,8 @@ _NORMALISE = (
         r"put \g<x> ",
     ),
     (r",?\s*and leave everything else (?:where it is|as it is|alone|untouched|in place)\s*(?=[.!?]|$)", ""),
-    (  # "the banana in it rather than in the white one": where it is not to go, said to contrast
-        r"\s*,?\s*(?:rather than|instead of|and not|but not) (?:anywhere )?"
+    (  # "the banana in it rather than in the white one", "in the basket than on the plate": where it is not to go
+        r"\s*,?\s*(?:rather than|instead of|and not|but not|than) (?:anywhere )?"
         r"(?:in|on|into|onto|inside|next to|beside|near|by) (?:the|a|an) "
         r"[a-z ]+?(?=[.!?,;]|$)",
         "",
@@ -1773,13 +1777,6 @@ _NORMALISE = (
         r"\s*,?\s*(?:because |as |since |cause |cuz |coz )?(?:it is|it's|its|they are|they're|theyre) (?:too|so|way "
         r"too|really|very|a bit|kind of|much too) (?:close|near|far|much)\b[^.;!?]*",
         "",
-    ),
-    (
-        r",?\s*and (?:then )?leave (?:it|them)(?: there| alone| be| in place| (?:in|on|inside) the [a-z]+)?"
-        r"\s*(?=[.!?]|$)",
-        lambda m: (  # "put them in the basket and leave them there"; not "take the glue and leave it on the plate"
-            "" if re.search(r"\b(?:put|place|set|move|drop|pop|stick)\b", m.string[: m.start()]) else m.group(0)
-        ),
     ),
     (r"\b(stack|pile up|pile) ([^.;!?]+?) back (?:up|together)\b", r"\1 \2"),  # "stack the blocks back up"
     (  # "put the banana in the bowl instead, the one on the right": the right bowl
