@@ -1,7 +1,7 @@
 """The offline reader's last check (``reasoners/coverage.py``): a reading that leaves out an object, colour,
-size, count, condition or exclusion the instruction names is refused, naming the word, instead of acting
-on part of the request; the statements around a request (the setting, reasons, where a hidden object
-lies, what stays put) are not requests and are not checked."""
+size, count, condition, exclusion, relation or colour match the instruction names, or a correction it makes,
+is refused, naming the word, instead of acting on part of the request; the statements around a request
+(the setting, reasons, where a hidden object lies, what stays put) are not requests and are not checked."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import pytest
 
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import grounding
-from services.orchestrator.reasoners.coverage import unaccounted
+from services.orchestrator.reasoners.coverage import unaccounted, unapplied_corrections
 from services.orchestrator.reasoners.instruction import parse
 
 
@@ -31,10 +31,16 @@ def _keyword_rules_only():
         ("once the small bowl is empty, put the block in it.", "put the block in the small bowl", ["once"]),
         ("put all the toys in the basket except the doll", "put all the toys in the basket", ["except"]),
         ("put the cup on the plate", "put the cup on the plate", []),
+        # a sense of size, a relation of direction or a colour match the goal does not say
+        ("put the largest box , smallest, sorry , in the basket.", "put the largest box in the basket", ["smallest"]),
+        ("put the block in_front_of the basket, behind_of it.", "put the block in front of the basket", ["behind_of"]),
+        ("put the elephant in a box of its own color.", "put the elephant in a box", ["own color"]),
+        ("put the glue in the tiniest container that is big enough for it.", None, []),
+        ("put the cup left_of the plate, not right_of it.", "put the cup left of the plate", []),
     ],
 )
 def test_what_the_goal_does_not_carry_is_named(said, read_as, left_out):
-    assert unaccounted(said, parse(read_as)) == left_out
+    assert unaccounted(said, parse(said if read_as is None else read_as)) == left_out
 
 
 @pytest.mark.parametrize(
@@ -61,6 +67,42 @@ def test_a_guess_inside_the_request_itself_still_counts():
 def test_the_parser_refuses_a_reading_that_drops_a_sentence_and_names_what_it_dropped():
     with pytest.raises(ReasonerError, match=r"leaves out 'red', 'blue'"):
         parse("Put the cup on the plate. The red one and the blue one.")
+
+
+@pytest.mark.parametrize(
+    ("said", "read_as", "marks"),
+    [
+        # the replacement after the mark is lost, or the mark is left before words that name something
+        ("Put the purple doll (sorry, the pink one) in the cup.", "put the purple doll in the cup.", ["sorry"]),
+        ("Put one block, actually make it all the blocks, in the basket.", None, ["actually"]),
+        (
+            "Stack the cups, no, the bowls... no, I was right the first time, the cups.",
+            "stack the bowls... no, i was right the first time, the cups.",
+            ["no"],
+        ),
+        # applied corrections, and marks that correct nothing
+        ("Put the purple doll (sorry, the pink one) in the cup.", "put the pink doll in the cup.", []),
+        ("Give me the scissors. No, the knife. Actually no, the scissors after all.", "give me the scissors.", []),
+        ("Put the block in the cup - actually, only if the cup is empty.", None, []),
+        ("Put the banana in the bowl on the left... no, the one on the right.", "put the banana in the right bowl", []),
+        ("Put three cups, no, just two, in the basket.", "put two cups in the basket", []),
+        (
+            "Put the tape on the plate. Hmm, no, leave the tape, put the glue on the plate.",
+            "put the glue on the plate",
+            [],
+        ),
+        ("Oh no, sorry, I typed it wrong: put the bunny in the box.", "put the bunny in the box.", []),
+        ("if there is no bowl, put the banana on the plate", None, []),
+        ("put the purple cup in the basket, sorry, i am colour-blind.", None, []),
+    ],
+)
+def test_a_correction_the_reading_does_not_carry_is_named(said, read_as, marks):
+    assert unapplied_corrections(said, said if read_as is None else read_as) == marks
+
+
+def test_the_parser_refuses_a_correction_it_did_not_apply():
+    with pytest.raises(ReasonerError, match=r"'actually'.*what the correction changes"):
+        parse("put the bunny on the plate. actually let's do the elephant instead")
 
 
 def test_restore_and_imitate_are_not_checked():

@@ -8,7 +8,11 @@ carries:
 
 * object nouns (a kind, "the box") and category nouns ("food") with no selector of that kind;
 * colours and sizes said of a noun ("the black one", "the big box") with no selector of that colour
-  or with no size;
+  or with no size; a size or superlative whose sense no selector has ("the largest box - smallest, sorry -"
+  read as the largest);
+* a relation of direction ("left of", "behind") that no placement, relation or side of the goal says
+  ("in front of the basket, not behind it, in front" read with a relation "behind");
+* words of a colour match ("a box of its own colour", "the same colour as") with no colour rule;
 * words of number ("all", "both", "every", "two blocks") when every selector is of one object and
   there is one step;
 * words of condition ("if", "unless", "once", "provided") when the goal has no condition;
@@ -36,6 +40,7 @@ from collections.abc import Iterator
 from . import knowledge as knowledge_mod
 from . import lexicon as lexicon_mod
 from .goal import Conditional, Hold, Imitate, Operate, Place, Restore, Selector, Stack
+from .wording import normalise
 
 _COUNT_WORDS = frozenset({"all", "every", "everything", "both", "each"})
 _CONDITION_WORDS = frozenset({"if", "unless", "once", "provided", "whenever"})
@@ -61,7 +66,31 @@ _HIDDEN = re.compile(
     r"(?: (?:the|a|an|one of the|that|this|my|some))?(?: [a-z-]+){0,2}"
 )
 _STAYS = re.compile(r"[^,]*\b(?:stays?|remains?|stay put|where it is|where they are|alone)\b[^,]*")
-_NOT_MEANT = re.compile(r"\bnot (?:the|a|an|in|on|into|onto|in the|on the|into the|onto the) (?:[a-z]+ ){0,2}[a-z]+")
+_NOT_MEANT = re.compile(
+    r"\bnot (?:(?:left_of|right_of|behind_of|in_front_of|next_to) (?:it|them)\b|"
+    r"(?:(?:left_of|right_of|behind_of|in_front_of|next_to) )?"
+    r"(?:the|a|an|in|on|into|onto|in the|on the|into the|onto the) (?:[a-z]+ ){0,2}[a-z]+)"
+)
+# a relation word of the normalised text, and the direction it says (as a side word says it)
+_DIRECTION_WORDS = {
+    "left_of": "left",
+    "right_of": "right",
+    "in_front_of": "front",
+    "behind_of": "back",
+    "next_to": "beside",
+}
+_DIRECTION_OF = {
+    "left_of": "left",
+    "right_of": "right",
+    "in_front_of": "front",
+    "behind": "back",
+    "beside": "beside",
+    "next_to": "beside",
+    "far_from": "beside",
+}
+# the colour of one thing chosen by another's: "a box of its own colour", "the bowl that matches it"
+_COLOUR_MATCH = re.compile(r"\b(?:same colou?r|own colou?r|matching|match(?:es)? (?:it|its|the|that)\b(?! rest))")
+_POLARITY = {"small": "low", "medium": "mid", "large": "high", "min": "low", "max": "high"}
 _UNCOVER = re.compile(
     r"\b(?:lift|raise|take|remove|move)(?: up| away| off)? (?:the|a|an|that) (?:[a-z]+ ){0,2}[a-z]+"
     r"(?= off\b|,| and\b|$)|"
@@ -91,6 +120,8 @@ class _Said:
     colours: frozenset[str]
     by_colour_rule: bool  # a predicate or colour relation chooses colours
     sized: bool
+    polarities: frozenset[str]  # of the sizes and superlatives: low (small, smallest), mid, high; any (odd one out)
+    directions: frozenset[str]  # of placements, relations and sides: left, right, front, back, beside
     many: bool
     conditional: bool
     excluding: bool
@@ -115,7 +146,14 @@ def unaccounted(text: str, goal, guessed: frozenset[str] = frozenset()) -> list[
     for clause, asking in _requests(text):
         if _EXCLUSION.search(clause) and not said.excluding:
             missing.append(_EXCLUSION.search(clause).group(0))
+        if _COLOUR_MATCH.search(clause) and not said.by_colour_rule:
+            missing.append(_COLOUR_MATCH.search(clause).group(0))
         clause = _IDLE_ALL.sub(" ", _IDLE_CONDITION.sub(" ", clause))
+        missing.extend(  # "in front of the basket, behind it" read with one relation
+            token
+            for token in re.findall(r"[a-z_]+", clause)
+            if token in _DIRECTION_WORDS and _DIRECTION_WORDS[token] not in said.directions
+        )
         words = re.findall(r"[a-z0-9]+", clause)
         for i, word in enumerate(words):
             if word in guessed and not asking:
@@ -133,6 +171,12 @@ def unaccounted(text: str, goal, guessed: frozenset[str] = frozenset()) -> list[
                     missing.append(word)
             elif word in lex.sizes and _attributive(words, i, know, lex) and not said.sized:
                 missing.append(word)
+            elif (polarity := _said_polarity(word, words[i + 1 : i + 2], lex)) is not None and not (
+                polarity in said.polarities
+                or "any" in said.polarities
+                or (not said.polarities and word not in lex.superlatives)
+            ):
+                missing.append(word)  # "the largest box - smallest, sorry -" read as the largest
             elif word in _COUNT_WORDS and not said.many:
                 missing.append(word)
             elif _number(word, lex) > 1 and _counts_a_noun(words, i, know) and not said.many:
@@ -225,6 +269,16 @@ def _attributive(words: list[str], i: int, know, lex) -> bool:
     return False
 
 
+def _said_polarity(word: str, following: list[str], lex) -> str | None:
+    """Whether a size or superlative word asks for small things (low), middling (mid) or large (high);
+    None for other words and for a size that is a bar to clear ("big enough")."""
+    if word in lex.superlatives:
+        return _POLARITY[str(lex.superlatives[word])]
+    if word in lex.sizes and following != ["enough"]:
+        return _POLARITY[str(lex.sizes[word])]
+    return None
+
+
 def _number(word: str, lex) -> int:
     """The count a word says ("two", "3"), else 0."""
     return int(word) if word.isdigit() else lex.numbers.get(word, 0)
@@ -247,6 +301,16 @@ def _said(nodes: list) -> _Said:
             s.predicates or s.any_of or any(r.kind == "matches_colour" for r in s.relations) for s in selectors
         ),
         sized=any(s.size is not None or s.superlative is not None for s in selectors),
+        polarities=frozenset(_POLARITY[str(x)] for s in selectors for x in (s.size, s.superlative) if x is not None)
+        | ({"any"} if any(s.odd_one_out for s in selectors) else set()),
+        directions=frozenset(
+            _DIRECTION_OF.get(str(d), str(d))
+            for d in (
+                *(n.relation for n in nodes if isinstance(n, Place)),
+                *(r.kind for s in selectors for r in s.relations),
+                *(side for s in selectors for side in s.sides),
+            )
+        ),
         many=len(steps) > 1 or any(isinstance(n, Stack) for n in nodes) or any(not s.one for s in selectors),
         conditional=any(isinstance(n, Conditional) for n in nodes),
         excluding=any(s.exclude for s in selectors) or any(isinstance(n, Place) and n.keep_out for n in nodes),
@@ -271,3 +335,107 @@ def _lexicon():
 
 def _knowledge():
     return knowledge_mod.load()  # cached by its files; PIGEY_OFFLINE_KNOWLEDGE chooses them
+
+
+# -- corrections -------------------------------------------------------------------------------------
+
+# a mark that takes back what was just said, where a clause may begin (", sorry, the pink one",
+# "the bowls... no, the cups", "or rather the glue"); "no" only where it is no determiner ("no banana")
+_TAKEN_BACK = re.compile(
+    r"(?:[,;:.!?(-]|\b(?:or|oh|hmm+|um+|uh+|er+|well))\s*"
+    r"\b(?P<mark>sorry|oops|i mean|i meant|actually|wait|hold on|hang on|scratch that|make that|make it|or rather|"
+    r"on second thoughts?|my bad|my mistake|correction|nope|"
+    r"no(?=\s*(?:[,.!:;)-]|$|(?:the|a|an|just|only|wait|sorry|actually|i mean)\b)))\b"
+)
+# what a correction says is not meant, or drops: "not the red one", "forget the glue", "leave the tape"
+_DROPPED = re.compile(
+    r"\b(?:not|except|but|forget|leave|never mind|skip|without|instead of|rather than|other than)\b[^,]*"
+)
+# "- actually, only if the cup is empty": a condition added to the request, not a correction of it
+_ADDS_CONDITION = re.compile(r"[\s,]*(?:only |but only |just )?(?:if|unless|once|provided|when|as long as)\b")
+_DIRECTIONS = {
+    "left_of": "left",
+    "leftmost": "left",
+    "right_of": "right",
+    "rightmost": "right",
+    "in_front_of": "front",
+    "frontmost": "front",
+    "behind_of": "back",
+    "backmost": "back",
+    "next_to": "beside",
+}
+
+
+def unapplied_corrections(instruction: str, read_text: str) -> list[str]:
+    """The correction marks of ``instruction`` ("sorry", "no", "i mean", ...) whose correction the reader's
+    text (``read_text``) does not carry: a mark left in the read text before words that name something
+    ("put one block, actually make it all of the blocks, in the basket": nothing was taken back), or a
+    replacement said after a mark that the read text lost ("the purple doll (sorry, the pink one)" read
+    as the purple doll). Both texts are normalised here."""
+    said = normalise(instruction)
+    read = normalise(read_text)
+    found = [
+        m.group("mark")
+        for m in _marks(read)
+        if _names(after := _clause_after(read, m.end())) and not _ADDS_CONDITION.match(after)
+    ]
+    in_read = _names(read)
+    marks = list(_marks(said))
+    if marks:  # the last correction: an earlier one may itself be taken back ("no, the knife. actually no, ...")
+        replacement = _replacement(said, marks[-1].end())
+        if not _FINITE.search(replacement) and not _names(replacement) <= in_read:
+            found.append(marks[-1].group("mark"))  # (a finite verb: "no, the cup is too small": a reason)
+    return list(dict.fromkeys(found))
+
+
+def _marks(text: str) -> Iterator[re.Match]:
+    """The marks of ``text`` said after something that names a thing (not "oh no, sorry, i typed it wrong:")."""
+    for m in _TAKEN_BACK.finditer(text):
+        if _names(text[: m.start("mark")]):
+            yield m
+
+
+def _clause_after(text: str, start: int) -> str:
+    rest = text[start:]
+    end = re.search(r"[.;!?]", rest)
+    return rest[: end.start()] if end else rest
+
+
+def _replacement(text: str, start: int) -> str:
+    """What a correction says instead: the words after its mark up to the next mark or sentence end, and
+    up to the first comma after a word that names something ("no, just two, in the basket": "just two"),
+    without what it says is not meant."""
+    clause = _clause_after(text, start)
+    following = _TAKEN_BACK.search(clause)
+    if following:
+        clause = clause[: following.start()]
+    pieces, kept = clause.split(","), []
+    for piece in pieces:
+        kept.append(_DROPPED.sub(" ", piece))
+        if _names(kept[-1]):
+            break
+    return " , ".join(kept)
+
+
+def _names(text: str) -> set[tuple[str, str]]:
+    """What ``text`` names: object kinds and categories, colours, sizes and superlatives (by their sense)
+    and relations of direction."""
+    know, lex = _knowledge(), _lexicon()
+    words = re.findall(r"[a-z0-9_]+", text)
+    out: set[tuple[str, str]] = set()
+    for i, word in enumerate(words):
+        span = know.noun_span(words[max(0, i - 2) : i + 1])
+        if span is not None:
+            if not _inside_longer_noun(words, i, know):
+                out.add(("kind", span[0]))
+        elif know.category_members(word):
+            out.add(("category", word))
+        elif word in lex.colours:
+            out.add(("colour", lex.colours[word]))
+        elif (polarity := _said_polarity(word, words[i + 1 : i + 2], lex)) is not None:
+            out.add(("size", polarity))
+        elif word in _DIRECTIONS:
+            out.add(("direction", _DIRECTIONS[word]))
+        elif word in lex.sides:
+            out.add(("direction", str(lex.sides[word])))
+    return out

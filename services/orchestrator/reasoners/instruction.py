@@ -45,7 +45,7 @@ from typing import Any
 
 from ..errors import ReasonerError
 from . import lexicon
-from .coverage import unaccounted
+from .coverage import unaccounted, unapplied_corrections
 from .goal import (
     ALL,
     LOCATORS,
@@ -228,6 +228,23 @@ def _said_once(goal: Goal) -> Goal:
     return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
 
 
+def _instead_replaces(goal: Goal, text: str) -> Goal:
+    """A later step that moves an object "instead" replaces the earlier step on that object ("put the banana
+    in the bowl - oh, the bowl is full - put it on the plate instead": the plate alone)."""
+    if not isinstance(goal, InOrder) or not re.search(r"\binstead\b(?! of)", text):
+        return goal
+    last = goal.steps[-1]
+    if not isinstance(last, (Place, Hold)):
+        return goal
+    steps = [
+        step
+        for step in goal.steps[:-1]
+        if not (isinstance(step, (Place, Hold)) and _wordless(step.obj) == _wordless(last.obj))
+    ]
+    steps.append(last)
+    return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
+
+
 def _wordless(node: Any) -> Any:
     """``node`` with the wording of its phrases blanked (the same goal said in other words compares equal)."""
     if isinstance(node, Selector):
@@ -247,11 +264,19 @@ def _wordless(node: Any) -> Any:
 
 
 def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
-    """``goal``, unless the instruction names something it does not carry (:mod:`.coverage`): then refuse
-    rather than act on part of the request."""
-    goal = _said_once(goal)
+    """``goal``, unless the instruction names something it does not carry, or takes back something the
+    reading still does (:mod:`.coverage`): then refuse rather than act on part of the request."""
     reading = ctx.reading or read(ctx.instruction)
+    goal = _said_once(goal)
     guessed = frozenset(m.group(1) for note in reading.notes if (m := re.fullmatch(r"read '.+' as '(.+)'", note)))
+    marks = unapplied_corrections(ctx.instruction, reading.text)
+    if marks:
+        raise _error(
+            ctx,
+            marks[0],
+            "the reading found does not carry what the correction changes, so the robot could act on what was "
+            "taken back; say the request again as it should be done, e.g. 'put the pink doll in the cup'",
+        )
     left = unaccounted(normalise(reading.text), goal, guessed)
     if left:
         words = ", ".join(repr(w) for w in left)
@@ -261,7 +286,7 @@ def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
             f"the only reading found leaves out {words}, so the robot would do only part of what was asked; "
             "say each request in full, e.g. 'put the glue on the box, then put the tape on the box'",
         )
-    return goal
+    return _instead_replaces(goal, ctx.instruction.lower())  # after the check: the replaced step's words were read
 
 
 def _parse_sentences(ctx: ParseContext) -> Goal:

@@ -268,6 +268,7 @@ _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
     r"rather\b))|(?<=\bwait )no\b|(?<=\bsorry )no\b|(?<=\boh )no\b|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
+    r"on second thoughts?|second thoughts?|"
     r"just kidding|kidding|jk|never mind|nvm|false(?=\s*[,!.:;-])|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+|(?:don't|do not)(?=\s*,))"
 )
@@ -1816,10 +1817,14 @@ _NORMALISE = (
 )
 
 
-_MARKS = r"(?:(?:hmm+|oh|um+|uh+|er+|wait|no|nope|sorry|actually|oops|scratch that|my bad)\s*[,.!-]*\s*)+"
+_MARKS = (
+    r"(?:(?:hmm+|oh|um+|uh+|er+|wait|no|nope|sorry|actually|oops|scratch that|my bad|on second thoughts?)"
+    r"\s*[,.!-]*\s*)+"
+)
 # "put the elephant on the plate. oh wait, it won't fit. put it in the basket": the later request replaces it
 _NEXT_SENTENCE_REDO = re.compile(
-    r"(?P<prev>[^.!?]+)[.!?]+\s+(?:oh,? |hmm,? |um,? )?(?:wait|no|sorry|actually|oops|scratch that)\b[^.!?]*[.!?]+\s+"
+    r"(?P<prev>[^.!?]+)[.!?]+\s+(?:oh,? |hmm,? |um,? )?"
+    r"(?:wait|no|sorry|actually|oops|scratch that|on second thoughts?)\b[^.!?]*[.!?]+\s+"
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
 _NEXT_SENTENCE_NOT = re.compile(  # "stack the bowls. (oh,) not the bowls, the cups."
