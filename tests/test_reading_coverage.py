@@ -10,6 +10,7 @@ import pytest
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import grounding
 from services.orchestrator.reasoners.coverage import unaccounted, unapplied_corrections
+from services.orchestrator.reasoners.goal import ALL, Hold, Selector
 from services.orchestrator.reasoners.instruction import parse
 
 
@@ -58,6 +59,12 @@ def test_what_the_goal_does_not_carry_is_named(said, read_as, left_out):
 def test_statements_reasons_and_asides_are_not_requests(said, read_as):
     guessed = frozenset({"bucket"})  # as the spelling tolerance reports a guess
     assert unaccounted(said, parse(read_as), guessed) == []
+
+
+def test_a_phrase_that_names_one_thing_read_as_many_is_named():
+    many = Hold(obj=Selector(text="something toy or food", kinds=frozenset({"doll", "banana"}), quantity=ALL))
+    assert unaccounted("hand me something toy or food.", many) == ["something"]
+    assert unaccounted("hand me something toy or food.", parse("hand me something that is a toy or food")) == []
 
 
 def test_a_guess_inside_the_request_itself_still_counts():

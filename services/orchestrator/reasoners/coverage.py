@@ -14,7 +14,7 @@ carries:
   ("in front of the basket, not behind it, in front" read with a relation "behind");
 * words of a colour match ("a box of its own colour", "the same colour as") with no colour rule;
 * words of number ("all", "both", "every", "two blocks") when every selector is of one object and
-  there is one step;
+  there is one step, and a phrase that names one thing ("something that's a toy or food") read as many;
 * words of condition ("if", "unless", "once", "provided") when the goal has no condition;
 * words of exclusion ("except", "other than") when nothing is excluded or kept out.
 
@@ -42,6 +42,8 @@ from . import lexicon as lexicon_mod
 from .goal import Conditional, Hold, Imitate, Operate, Place, Restore, Selector, Stack
 from .wording import normalise
 
+# a phrase that names one thing, whatever its description covers
+_ONE_THING = re.compile(r"(?:something|a thing|one thing|an item|an object|one of|a single|just one)\b")
 _COUNT_WORDS = frozenset({"all", "every", "everything", "both", "each"})
 _CONDITION_WORDS = frozenset({"if", "unless", "once", "provided", "whenever"})
 # a phrase read as an object whose head is a relation word: the relation was not read
@@ -143,6 +145,9 @@ def unaccounted(text: str, goal, guessed: frozenset[str] = frozenset()) -> list[
         if isinstance(n, Selector) and n.kinds is None and not n.pronoun and (m := _RELATION_AS_NOUN.match(n.text))
         # "put mouse to left_of box": the destination read as "anything left of the box"
     ]
+    missing.extend(  # "hand me something that's a toy or food" read as every toy and food
+        m.group(0) for n in nodes if isinstance(n, Selector) and not n.one and (m := _ONE_THING.match(n.text))
+    )
     for clause, asking in _requests(text):
         if _EXCLUSION.search(clause) and not said.excluding:
             missing.append(_EXCLUSION.search(clause).group(0))
