@@ -139,7 +139,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the cup (do this one first)' in '2. hand me the tape (do this one second)\\n1. put the glue in the cup (do this one first)': no known object, category or description in i"
   - text: "First step: the green bottle you put beside the basket. Second step: the grey bottle also beside basket."
     goal: "seq(put(green bottle, beside, basket), put(grey bottle, beside, basket))"
-    bug: "first run: silently wrong: goal[1].obj: relations ['next_to'], expected []"
 
   # --- voice: statements and wishes (33) ---
   - text: "The banana, its place is the basket, please."

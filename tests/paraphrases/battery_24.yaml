@@ -347,7 +347,6 @@ cases:
     goal: "put(banana, in, right bowl)"
   - text: "The photographer wants the white cup in front of the bottle for the shot, so could you move it there?"
     goal: "put(white cup, in_front_of, bottle)"
-    bug: "first run: silently wrong: goal.obj: relations ['in_front_of'], expected []"
   - text: "Old habit from my navy days: sharp things get stowed, always. Put the knife in the black box."
     goal: "put(knife, in, black box)"
     bug: "first run: refused: the offline reasoner did not understand 'stowed, always' in 'Old habit from my navy days: sharp things get stowed, always. Put the knife in the black box.': no known object, category or description in it (unkno"

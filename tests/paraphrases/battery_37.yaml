@@ -324,7 +324,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'everything out of it' in 'I need the bowl free later, so take everything out of it and put it all in the box.': no known object, category or description in it (unknown w"
   - text: "The kids mixed everything up; the banana should be in the bowl that matches its colour, so move it there."
     goal: "put(banana, in, bowl matches_colour)"
-    bug: "first run: silently wrong: goal: expected a placement, got InOrder(steps=(Place(obj=Selector(text='the banana', kinds=frozenset({'banana'}), colours=frozenset(), size=None, superlative=None, predicates=(), any_of=(), exclude=(), q"
   - text: "I'm leaving for a bit, so while I'm gone, if there's a banana, put it on the plate; I'll want it when I'm back."
     goal: "if(exists(banana), put(banana, on, plate))"
     bug: "first run: refused: the offline reasoner did not understand 'if' in \"I'm leaving for a bit, so while I'm gone, if there's a banana, put it on the plate; I'll want it when I'm back.\": the only reading found leaves out 'if', so the "

@@ -39,7 +39,7 @@ from collections.abc import Iterator
 
 from . import knowledge as knowledge_mod
 from . import lexicon as lexicon_mod
-from .goal import Conditional, Hold, Imitate, Operate, Place, Restore, Selector, Stack
+from .goal import Conditional, Hold, Imitate, Operate, Place, Rel, Restore, Selector, Stack
 from .wording import normalise
 
 # a phrase that names one thing, whatever its description covers
@@ -92,6 +92,12 @@ _DIRECTION_OF = {
 }
 # the colour of one thing chosen by another's: "a box of its own colour", "the bowl that matches it"
 _COLOUR_MATCH = re.compile(r"\b(?:same colou?r|own colou?r|matching|match(?:es)? (?:it|its|the|that)\b(?! rest))")
+# a state said of a receptacle ("the empty bowl", "whichever is full"), not "empty" the verb ("empty the bowl")
+_STATE = re.compile(
+    r"(?<!^)(?<!then )(?<!and )(?<!please )(?<!, )\b(?:empty|full|occupied|vacant)\b"
+    r"(?! (?:the|it|them|out|all|everything)\b)"
+)
+_STATE_RELATIONS = frozenset({Rel.EMPTY, Rel.OCCUPIED, Rel.MOST_ITEMS, Rel.FEWEST_ITEMS, Rel.FITS})
 _POLARITY = {"small": "low", "medium": "mid", "large": "high", "min": "low", "max": "high"}
 _UNCOVER = re.compile(
     r"\b(?:lift|raise|take|remove|move)(?: up| away| off)? (?:the|a|an|that) (?:[a-z]+ ){0,2}[a-z]+"
@@ -121,6 +127,7 @@ class _Said:
     any_kind: bool
     colours: frozenset[str]
     by_colour_rule: bool  # a predicate or colour relation chooses colours
+    by_state: bool  # a relation or condition tests what a receptacle holds (empty, occupied, most, fewest, fits)
     sized: bool
     polarities: frozenset[str]  # of the sizes and superlatives: low (small, smallest), mid, high; any (odd one out)
     directions: frozenset[str]  # of placements, relations and sides: left, right, front, back, beside
@@ -153,6 +160,8 @@ def unaccounted(text: str, goal, guessed: frozenset[str] = frozenset()) -> list[
             missing.append(_EXCLUSION.search(clause).group(0))
         if _COLOUR_MATCH.search(clause) and not said.by_colour_rule:
             missing.append(_COLOUR_MATCH.search(clause).group(0))
+        if (state := _STATE.search(clause)) and not said.by_state:
+            missing.append(state.group(0))  # "the cup or the bowl, whichever one is empty" read as either
         clause = _IDLE_ALL.sub(" ", _IDLE_CONDITION.sub(" ", clause))
         missing.extend(  # "in front of the basket, behind it" read with one relation
             token
@@ -306,6 +315,8 @@ def _said(nodes: list) -> _Said:
             s.predicates or s.any_of or any(r.kind == "matches_colour" for r in s.relations) for s in selectors
         ),
         sized=any(s.size is not None or s.superlative is not None for s in selectors),
+        by_state=any(isinstance(n, Conditional) for n in nodes)
+        or any(r.kind in _STATE_RELATIONS for s in selectors for r in s.relations),
         polarities=frozenset(_POLARITY[str(x)] for s in selectors for x in (s.size, s.superlative) if x is not None)
         | ({"any"} if any(s.odd_one_out for s in selectors) else set()),
         directions=frozenset(

@@ -228,6 +228,36 @@ def _said_once(goal: Goal) -> Goal:
     return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
 
 
+# a relation an object is chosen by, and the placement that would leave it where it is
+_SAME_PLACE = {
+    Rel.NEXT_TO: Placement.BESIDE,
+    Rel.LEFT_OF: Placement.LEFT_OF,
+    Rel.RIGHT_OF: Placement.RIGHT_OF,
+    Rel.IN_FRONT_OF: Placement.IN_FRONT_OF,
+    Rel.BEHIND: Placement.BEHIND,
+}
+
+
+def _wish_not_description(goal: Goal) -> Goal:
+    """An object chosen as already standing where it is to be put is the wish said twice ("want the tape next to
+    the glue, so put it beside the glue": the tape, put beside the glue), not a description: moving the one
+    already there would do nothing."""
+    if isinstance(goal, InOrder):
+        return InOrder(tuple(_wish_not_description(step) for step in goal.steps))
+    if not isinstance(goal, Place):
+        return goal
+    kept = tuple(
+        r
+        for r in goal.obj.relations
+        if not (
+            r.ref is not None and _SAME_PLACE.get(r.kind) == goal.relation and _wordless(r.ref) == _wordless(goal.dest)
+        )
+    )
+    if kept == goal.obj.relations:
+        return goal
+    return dataclasses.replace(goal, obj=dataclasses.replace(goal.obj, relations=kept))
+
+
 def _instead_replaces(goal: Goal, text: str) -> Goal:
     """A later step that moves an object "instead" replaces the earlier step on that object ("put the banana
     in the bowl - oh, the bowl is full - put it on the plate instead": the plate alone)."""
@@ -267,7 +297,7 @@ def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
     """``goal``, unless the instruction names something it does not carry, or takes back something the
     reading still does (:mod:`.coverage`): then refuse rather than act on part of the request."""
     reading = ctx.reading or read(ctx.instruction)
-    goal = _said_once(goal)
+    goal = _said_once(_wish_not_description(goal))
     guessed = frozenset(m.group(1) for note in reading.notes if (m := re.fullmatch(r"read '.+' as '(.+)'", note)))
     marks = unapplied_corrections(ctx.instruction, reading.text)
     if marks:
@@ -2004,6 +2034,14 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         name, n = k.noun_span(noun_words) or (None, 0)
         if name is not None and singular(noun_words[-1]) == name and k.category_members(name) not in (None, {name}):
             name = None  # "a container": the category (cups, bowls, baskets, covers), not only the cover kind
+        elif (
+            name is not None
+            and n == 1
+            and noun_words[-1] != singular(noun_words[-1])
+            and singular(noun_words[-1]) != name
+            and (k.category_members(noun_words[-1]) or set()) - {name}
+        ):
+            name = None  # "all the dishes": the category (cups, plates, bowls); "a dish" alone is a bowl
         if name is not None:
             kinds = {name}
             leftover = noun_words[:-n]

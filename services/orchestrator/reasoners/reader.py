@@ -1686,11 +1686,21 @@ _NORMALISE = (
         r"(?:in front|behind|to the left|to the right|next to it|beside it|at the front|at the back)\s*(?=[.!?]|$)",
         r"\g<rel> \g<np>",
     ),
-    (  # "the kids left toys everywhere again": 'left' the verb, not the side
-        r"\b(?P<s>kids|children|someone|somebody|he|she|they|i|we|you|(?:the|my|our) [a-z]+) left (?=(?:the |a |some "
-        r"|all |my |his |her |their )?[a-z]+(?: [a-z]+)? (?:everywhere|around|lying|out|behind|there|here|again|on the|"
-        r"in the)\b)",
+    (  # "the kids left toys everywhere again", "my daughter left her toys all over": 'left' the verb, not the side
+        r"\b(?P<s>kids|children|someone|somebody|he|she|they|i|we|you|who|(?:the|my|our|his|her|their) [a-z]+)"
+        r"(?P<aux> (?:has|have|had|just|already|always))* left (?=(?:the|a|an|some|all|my|his|her|their|our|its|your|"
+        r"this|that|these|those|everything|stuff|things|it|them)\b|[a-z]+(?: [a-z]+)? (?:everywhere|around|lying|out|"
+        r"behind|there|here|again|on the|in the)\b)",
         r"\g<s> dropped ",
+    ),
+    (  # "in the cup or the bowl, whichever one is empty": the empty one of them
+        r"\b(?:the|a|an) (?P<a>[a-z]+) or (?:the |a |an )?(?P<b>[a-z]+),? whichever(?: one)?(?: of them| of the two)? "
+        r"(?:is|'s) (?:empty|free|clear)\b",
+        r"the empty \g<a> or the empty \g<b>",
+    ),
+    (  # "my little one is scared of the elephant": a child, not the elephant's size
+        r"\b(?:my|our|his|her|their) little (?:ones?|guy|girl|boy)\b",
+        "my child",
     ),
     (  # "put the banana on it, and the eggplant too": the same destination again
         r"\b(?P<head>(?:put|place|set|move|drop|pop) (?:the|a|an|my) [a-z ]+? (?P<rest>(?:in|on|into|onto|inside) "
@@ -1981,7 +1991,8 @@ _THERE = re.compile(
     r"(?:the|a|an|my) [a-z ]+?)) (?:(?P<prep>in|into|on|onto|inside) )?there\b(?! (?:is|are|was|were)\b)(?!')"
 )
 _PLACE_SAID = re.compile(
-    rf"\b(?P<prep>{_CORRECTED_PREP}|out of|off of|off|from) (?P<np>{_NP}(?: (?:next to|beside|near|by) the [a-z]+)?)"
+    rf"\b(?P<prep>{_CORRECTED_PREP}|out of|off of|off|from) (?P<np>{_NP}(?: (?:next to|beside|near|by) the [a-z]+|"
+    r" (?:that|which) (?:matches|is|has)\b[^,;.!?]*)?)"  # "the bowl that matches its colour, so move it there"
 )
 
 
