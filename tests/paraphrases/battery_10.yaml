@@ -64,7 +64,6 @@ cases:
     goal: "put(all toy except[all block], in, basket)"
   - text: "need the tape asap"
     goal: "hold(tape)"
-    bug: "first run: refused: the offline reasoner did not understand 'need the tape' in 'need the tape asap': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/replay request"
   - text: "put the mouse on the plate lol"
     goal: "put(mouse, on, plate)"
   - text: "put the bunny in the basket n the elephant in the box"

@@ -310,7 +310,6 @@ cases:
     goal: "imitate"
   - text: "The plate is getting crowded, so take everything off it and put it in the basket, I'll sort it out later."
     goal: "put(all * on[plate], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'everything off it' in \"The plate is getting crowded, so take everything off it and put it in the basket, I'll sort it out later.\": no known object, category or descripti"
   - text: "There's one thing on the table that doesn't fit in with the rest and it's bugging me, put the odd one out in the basket."
     goal: "put(odd, in, basket)"
   - text: "Lunch is in ten minutes and I want the fruit close by, so put the banana next to the plate."

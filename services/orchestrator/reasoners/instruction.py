@@ -186,6 +186,7 @@ class ParseContext:
     last_place: tuple[str, Selector] | None = None
     purpose: str | None = None
     present: Selector | None = None  # inside "if there is a X, ...": the X, what "it" names first
+    stated: Selector | None = None  # the subject of the latest statement ("i finished my drink"), set in ``named``
     notes: list[str] = dataclasses.field(default_factory=list)
     reading: Reading | None = None  # the whole instruction as the reader read it (set once, at the top)
 
@@ -921,6 +922,7 @@ def _note_subject(ctx: ParseContext, sentence: str) -> None:
         subject = _subject_of(ctx, clause.strip())
         if subject is not None:
             ctx.named[:] = [subject]
+            ctx.stated = subject
             return
 
 
@@ -961,7 +963,8 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
         texts.append(m.group("x"))
     texts.append(clause)  # a noun phrase alone
     for m in re.finditer(
-        r"\b(?P<x>(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+) (?:needs to|should|must|has to|goes|belongs|wants to)\b",
+        r"\b(?P<x>(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+) (?:needs to|should|must|has to|goes|belongs|wants to|"
+        r"(?:is|are) (?:everywhere|all over|lying|scattered|around))\b",
         clause,
     ):  # the subject of a clause inside: "... and for the shot the bunny needs to be left of the elephant"
         if _is_head(load(), m.group("x").split()[-1]):
@@ -1423,7 +1426,10 @@ def _place(
     # subject ("if there is a knife, put it in the box")
     said_it = obj.pronoun
     # "2. if there's a banana too, put it on the plate": what the condition found, before the step before
-    obj = _antecedent(ctx, obj, [c for c in (default_obj, ctx.present, *ctx.named[:1], context) if c is not None])
+    before = ctx.named[:1]
+    if context is not None and before and before[0] is ctx.stated and before[0].kinds is None:
+        before = [context, *before]  # "i finished my drink; if the cup is empty, put it on the plate": the cup
+    obj = _antecedent(ctx, obj, [c for c in (default_obj, ctx.present, *before, context) if c is not None])
     if (
         not said_it
         and obj.one

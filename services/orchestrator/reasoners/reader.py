@@ -244,6 +244,10 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
         if t in lex.contractions:
             out.extend(lex.contractions[t].split())
             continue
+        stem, clitic = t.split("'", 1) if "'" in t else (t, None)
+        if clitic is not None and stem in lex.texting and len(lex.texting[stem].split()) == 1:
+            out.append(f"{lex.texting[stem]}'{clitic}")  # "ther's no banana": there's
+            continue
         if t.endswith("'s") or t.endswith("'re") or t.endswith("'ll") or "'" in t:
             out.append(t)
             continue
@@ -702,7 +706,8 @@ def _names_an_object(phrase: str) -> bool:
 
 
 _NEED = re.compile(
-    r"^(?:(?:i|we)\s+(?:really\s+)?(?:need|want|would like|'d like|would love)|can i have|could i have|can i get|"
+    r"^(?:(?:i|we)\s+(?:really\s+)?(?:need|want)|need|(?:i|we)\s+(?:would like|'d like|would love)|can i have|"
+    r"could i have|can i get|"
     r"may i have|may i get|might i have|"
     rf"could i get|i'll take|i will take)\s+(?P<obj>(?:{_DETERMINER}|something|anything)\b.*)$"
 )
@@ -1693,6 +1698,12 @@ _NORMALISE = (
         r"behind|there|here|again|on the|in the)\b)",
         r"\g<s> dropped ",
     ),
+    (  # "if the bowl is empty, put it in the basket; if not, leave it": nothing to do otherwise
+        r"\s*[,;]?\s*(?:and )?(?:otherwise|if not|else|or else|if it is not|if it isn't)[,]?\s*(?:just )?"
+        r"(?:leave|keep) (?:it|them|that|this)(?: alone| be| there| as it is| as they are| where (?:it|they) "
+        r"(?:is|are))?\s*(?=[.!?]|$)",
+        "",
+    ),
     (  # "in the cup or the bowl, whichever one is empty": the empty one of them
         r"\b(?:the|a|an) (?P<a>[a-z]+) or (?:the |a |an )?(?P<b>[a-z]+),? whichever(?: one)?(?: of them| of the two)? "
         r"(?:is|'s) (?:empty|free|clear)\b",
@@ -2013,6 +2024,25 @@ def _there_named(text: str) -> str:
         return f"{m.group('head')} {prep} {last.group('np')}"
 
     return _THERE.sub(named, text)
+
+
+_CONTENTS_OF_IT = re.compile(
+    r"\b(?P<what>(?:take|put|move|clear|remove|get|place|grab|lift|set|drop|pick up) (?:everything|all the things|"
+    r"all the stuff|the stuff|the things|whatever is)(?: that is| that's| which is)?) "
+    r"(?P<prep>on|off|off of|in|inside|out of|from) it\b"
+)
+_OBJECT_SAID = re.compile(rf"\b(?P<np>{_NP})")
+
+
+def _contents_named(text: str) -> str:
+    """ "clear the plate, put everything on it in the basket", "the plate needs clearing, so take everything off it":
+    "it" of what is on or in it is the last object named before it."""
+
+    def named(m: re.Match) -> str:
+        said = [n.group("np") for n in _OBJECT_SAID.finditer(text, 0, m.start()) if _names_an_object(n.group("np"))]
+        return f"{m.group('what')} {m.group('prep')} {said[-1]}" if said else m.group(0)
+
+    return _CONTENTS_OF_IT.sub(named, text)
 
 
 _PUT_INTO = r"(?P<put>(?:put|place|move|set|drop|stick|pop) [a-z ]+? (?:in|into|on|onto|inside) (?P<y>the [a-z]+))"
@@ -2615,7 +2645,7 @@ def read(instruction: str) -> Reading:
         }[m.group(1)],
         text,
     )
-    text = _that_named(_there_named(text))
+    text = _contents_named(_that_named(_there_named(text)))
     # "put the glue on the box. the tape too.": the same again for the tape
     text = re.sub(
         r"(?<=[.!?;] )(?:and |oh,? )?(?P<np>(?:the|a|an|my) [a-z ]+?),? (?:too|as well|also)\s*(?=[.!?]|$)",
