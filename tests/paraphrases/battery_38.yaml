@@ -131,7 +131,6 @@ cases:
     goal: "seq(put(yellow cup, on, plate), put(bottle, behind, yellow cup))"
   - text: "Do these in the numbered order: 3. hand me the tape, 1. put the glue in the box, 2. put the scissors in the box"
     goal: "seq(put(glue, in, box), put(scissors, in, box), hold(tape))"
-    bug: "first run: silently wrong: goal[0]: expected a placement, got Hold(obj=Selector(text='the tape', kinds=frozenset({'tape'}), colours=frozenset(), size=None, superlative=None, predicates=(), any_of=(), exclude=(), quantity=One(), re"
 
   # --- statements and wishes ---
   - text: "My other hand is busy, I'd love it if you held the mouse for me."

@@ -2348,13 +2348,14 @@ def _in_number_order(text: str) -> str:
     """Numbered items written out of order ("2. put the cup ... 1. put the block ...") in the order of their
     numbers, when they are a complete list 1..n."""
     parts = re.split(r"(?:^|(?<=[\s.!?;:,]))\(?(\d{1,2})\s*[.)]\s+(?=[a-z(])", text)
-    if len(parts) < 5 or parts[0].strip():
-        return text
+    header = parts[0].strip()
+    if len(parts) < 5 or (header and not (header.endswith(":") and len(header) <= 60)):
+        return text  # "do these in the numbered order: 3. ..., 1. ...": a list after its header
     numbers = [int(n) for n in parts[1::2]]
     if sorted(numbers) != list(range(1, len(numbers) + 1)) or numbers == sorted(numbers):
         return text
     items = sorted(zip(numbers, parts[2::2], strict=True))
-    return " ".join(f"{n}. {item.strip()}" for n, item in items)
+    return " ".join([header, *(f"{n}. {item.strip().rstrip(',;')}" for n, item in items)]).strip()
 
 
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
