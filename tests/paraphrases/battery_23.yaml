@@ -295,7 +295,6 @@ cases:
     bug: "first run: silently wrong: goal.dest: selects kinds ['banana', 'basket', 'bleach', 'block', 'bottle', 'bowl', 'bunny', 'container', 'cup', 'doll', 'eggplant', 'elephant', 'glue', 'knife', 'mouse', 'plate', 'scissors', 'tape'], exp"
   - text: "Put all the blocks in the box. Well, all except the yellow one."
     goal: "put(all block except[yellow], in, box)"
-    bug: "first run: silently wrong: goal.obj: 0 exclude, expected 1"
   - text: "Put the bottle on the plate. Hmm, no, in front of the plate."
     goal: "put(bottle, in_front_of, plate)"
   - text: "Knife to the left of the plate. Correction: scissors, not knife."

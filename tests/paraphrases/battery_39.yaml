@@ -237,7 +237,6 @@ cases:
     goal: "put(glue, in, box)"
   - text: "Put the doll behind, I mean in front of, the box."
     goal: "put(doll, in_front_of, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'put the doll in_front_of, the box' in 'Put the doll behind, I mean in front of, the box.': expected 'put <object> in/on/next to <destination>'"
   - text: "Put the red cup on the plate — sorry, the blue cup."
     goal: "put(blue cup, on, plate)"
   - text: "Put the elephant in the basket, oops, I meant the box."
@@ -272,7 +271,6 @@ cases:
     goal: "hold(white bowl)"
   - text: "Grab the scissors. Actually, put them in the box instead."
     goal: "put(scissors, in, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'put the scissors' in 'Grab the scissors. Actually, put them in the box instead.': expected 'put <object> in/on/next to <destination>'"
 
   # ---- voice: long requests with reasons or asides (30) ----
   - text: "The blocks keep falling over when they're scattered like that, so just stack them please."
@@ -318,7 +316,6 @@ cases:
     goal: "put(elephant, beside, bunny)"
   - text: "There are too many bowls cluttering the table, which is annoying, so stack them all together."
     goal: "stack(all bowl)"
-    bug: "first run: refused: the offline reasoner did not understand 'them all' in 'There are too many bowls cluttering the table, which is annoying, so stack them all together.': 'it' refers to nothing named before; name the object"
   - text: "If the box is empty—I think it is, but I'm not sure—put the doll in it; otherwise put the doll in the basket."
     goal: "if(empty(box), put(doll, in, box), put(doll, in, basket))"
   - text: "I'm left-handed, so I'd like the scissors on the left of the plate, please."

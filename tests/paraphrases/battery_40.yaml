@@ -261,7 +261,6 @@ cases:
     goal: "put(mouse, in, basket)"
   - text: "Put all the toys in the box — well, all except the elephant."
     goal: "put(all toy except[elephant], in, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'the box, well, all except the elephant' in 'Put all the toys in the box — well, all except the elephant.': no known object, category or description in it (unknown word '"
   - text: "Put the bottle beside the cup, er, beside the bowl."
     goal: "put(bottle, beside, bowl)"
   - text: "Give me the knife. Actually no, the scissors are safer, give me those."
@@ -281,7 +280,6 @@ cases:
     goal: "stack(all box)"
   - text: "Put the banana on the plate, sorry I misspoke, the eggplant on the plate."
     goal: "put(eggplant, on, plate)"
-    bug: "first run: refused: the offline reasoner did not understand 'sorry' in 'Put the banana on the plate, sorry I misspoke, the eggplant on the plate.': the reading found does not carry what the correction changes, so the robot could a"
   - text: "Put the green bowl, sorry, the yellow bowl, to the left of the basket."
     goal: "put(yellow bowl, left_of, basket)"
 

@@ -363,6 +363,10 @@ _TAKEN_BACK = re.compile(
     r"on second thoughts?|my bad|my mistake|correction|nope|"
     r"no(?=\s*(?:[,.!:;)-]|$|(?:the|a|an|just|only|wait|sorry|actually|i mean)\b)))\b"
 )
+# any word a mark begins with, wherever it stands (a quick test before normalising: most instructions have none)
+_ANY_MARK = re.compile(
+    r"\b(?:sorry|oops|mean|meant|actually|wait|hold|hang|scratch|make|rather|second|bad|mistake|correction|nope|no)\b"
+)
 # what a correction says is not meant, or drops: "not the red one", "forget the glue", "leave the tape"
 _DROPPED = re.compile(
     r"\b(?:not|except|but|forget|leave|never mind|skip|without|instead of|rather than|other than)\b[^,]*"
@@ -388,6 +392,8 @@ def unapplied_corrections(instruction: str, read_text: str) -> list[str]:
     ("put one block, actually make it all of the blocks, in the basket": nothing was taken back), or a
     replacement said after a mark that the read text lost ("the purple doll (sorry, the pink one)" read
     as the purple doll). Both texts are normalised here."""
+    if not _ANY_MARK.search(instruction.lower()):
+        return []  # no mark at all (most instructions): nothing to normalise
     said = normalise(instruction)
     read = normalise(read_text)
     found = [

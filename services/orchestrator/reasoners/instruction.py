@@ -936,6 +936,13 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
         m = pattern.match(clause)
         if m:
             texts.append(m.group("x"))
+    m = re.match(
+        r"^there (?:is|are) (?:too many|so many|lots of|a lot of|loads of|a few|several|a bunch of) "
+        r"(?P<x>(?P<head>[a-z]+)(?: (?:on|in|inside|next to|beside) the [a-z]+)?)\b",
+        clause,
+    )
+    if m and _is_head(load(), m.group("head")):  # "there are too many bowls cluttering the table; stack them"
+        texts.append(f"the {m.group('x')}")
     m = re.match(r"^(?:which|what|where) (?:is|are) (?P<x>(?:the|my|your) .+)$", clause) or re.match(
         r"^(?:it|that|this) (?:is|was|must be) (?P<x>(?:the|a|an) .+)$", clause
     )

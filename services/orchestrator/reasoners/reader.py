@@ -272,7 +272,7 @@ _MARK = (
     r"(?:(?<!\bif )(?<!\bor )no+(?=\s*(?:[,!.:;-]|wait\b|sorry\b|actually\b|i mean\b|make that\b|scratch that\b|"
     r"rather\b))|(?<=\bwait )no\b|(?<=\bsorry )no\b|(?<=\boh )no\b|"
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
-    r"on second thoughts?|second thoughts?|"
+    r"on second thoughts?|second thoughts?|i misspoke|misspoke|"
     r"just kidding|kidding|jk|never mind|nvm|false(?=\s*[,!.:;-])|"
     r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+|(?:don't|do not)(?=\s*,))"
 )
@@ -1704,6 +1704,12 @@ _NORMALISE = (
         r"(?:is|are))?\s*(?=[.!?]|$)",
         "",
     ),
+    (r"\b(in front of|to the left of|to the right of|on top of|next to),\s+(?=(?:the|a|an|my)\b)", r"\1 "),
+    (  # "put all the toys in the box - well, all except the elephant": the toys but the elephant
+        r"\s*(?:[,.;]|\s-)\s*(?:well|ok|okay|hmm+|actually),?\s+all (?=(?:except|but|apart from|other than|besides)\b)",
+        " ",
+    ),
+    (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
     (  # "in the cup or the bowl, whichever one is empty": the empty one of them
         r"\b(?:the|a|an) (?P<a>[a-z]+) or (?:the |a |an )?(?P<b>[a-z]+),? whichever(?: one)?(?: of them| of the two)? "
         r"(?:is|'s) (?:empty|free|clear)\b",
@@ -2591,6 +2597,12 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"\bw/o\b", " without ", text)
     text = re.sub(r"\bw/", " with ", text)
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
+    text = re.sub(  # "grab the scissors. actually, put them in the box": a correction of the sentence before, as "..."
+        r"(?<=[a-z])\.\s+(?=(?:(?:oh|hmm+|um+),?\s+)?(?:actually|no|nope|sorry|wait|oops)\b,?\s*(?:no,?\s*)?"
+        r"(?:just |instead |rather )?(?:put|place|move|set|drop) (?:it|them)\b)",
+        "... ",
+        text,
+    )
     text = re.sub(  # a correction in brackets is a correction: "the purple doll (sorry, the pink one) in the cup"
         r"\s*\(\s*(?P<fix>(?:sorry|no|nope|oops|wait|actually|correction|i mean|i meant|or rather|rather)\b[^)]*)\)\s*",
         lambda m: f", {m.group('fix').strip()}, ",
