@@ -29,7 +29,7 @@ def _keyword_rules_only():
         ("hand me the mouse, it is the black mouse.", "hand me the mouse", ["black"]),
         ("give me the scissors, the big scissors.", "give me the scissors", ["big"]),
         ("put both bunnies in the basket", "put the bunny in the basket", ["both"]),
-        ("once the small bowl is empty, put the block in it.", "put the block in the small bowl", ["once"]),
+        ("once the small bowl is empty, put the block in it.", "put the block in the small bowl", ["empty", "once"]),
         ("put all the toys in the basket except the doll", "put all the toys in the basket", ["except"]),
         ("put the cup on the plate", "put the cup on the plate", []),
         # a sense of size, a relation of direction or a colour match the goal does not say

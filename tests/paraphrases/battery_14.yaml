@@ -507,7 +507,6 @@ refuse:
     names: carrot
   - text: "Put the lid on the bowl."
     names: lid
-    bug: "first run: not refused as asked: accepted"
   - text: "Peel the eggplant for me."
     names: peel
   - text: "could u maybe put the apple on the plate"

@@ -482,7 +482,6 @@ refuse:
     names: carrot
   - text: "Put the lid on the cup."
     names: lid
-    bug: "first run: not refused as asked: accepted"
   - text: "Would you mind sharpening the knife?"
     names: sharpen
   - text: "Put the keyboard to the left of the mouse."

@@ -66,7 +66,6 @@ cases:
     goal: "put(mouse, in, empty box)"
   - text: "wht ever is on the plate, put it in the bin"
     goal: "put(all * on[plate], in, basket)"
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "put the block in the bowl thats the same colour as it"
     goal: "put(block, in, bowl matches_colour)"
   - text: "lol just stack the bowls"

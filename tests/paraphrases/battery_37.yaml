@@ -40,7 +40,6 @@ cases:
     goal: "put(doll in[bowl], in, box)"
   - text: "wat ever is on the plate put it in the basket"
     goal: "put(all * on[plate], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'everything on the plate put it in the basket' in 'wat ever is on the plate put it in the basket': expected an action such as 'put the X in the Y', 'pick up the X', 'stac"
   - text: "pls stack the cups"
     goal: "stack(all cup)"
   - text: "put the grn block on the red one"

@@ -1,6 +1,6 @@
 name: battery_6
 written: "2026-12-14 (f8a73c9): blind, without reading the parser or its wording module, mixing the voices of the earlier batteries in about the fifth's proportions per category; all written before the parser ran on any; five near-repeat drafts reworded first"
-at_least: {cases: 195, refuse: 18}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21; 2 glass/tumbler/beaker rows on 2026-12-21
+at_least: {cases: 194, refuse: 19}  # 200 as written; 2 saucer rows became refusals on 2026-12-20; 1 jar row on 2026-12-21; 2 glass/tumbler/beaker rows on 2026-12-21; 1 lid row on 2026-12-21
 cases:
   # ---- pick and place ----
   - text: "Bunny on the plate."
@@ -387,8 +387,6 @@ cases:
     goal: 'hold(doll)'
   - text: "The tape's been covered up by the box. Move it onto the plate."
     goal: 'put(tape, on, plate)'
-  - text: "Take the lid off the elephant and put the elephant in the basket."
-    goal: 'put(elephant, in, basket)'
 
   # ---- stacking ----
   - text: "Stack all the blocks on top of each other."
@@ -440,6 +438,9 @@ cases:
     goal: 'imitate'
 
 refuse:
+  # a case until 2026-12-21: OBJECTS.md has no lid (the knowledge file had it as a word for the box); refused since
+  - text: "Take the lid off the elephant and put the elephant in the basket."
+    names: lid
   # a glass, a tumbler or a beaker is not a cup (OBJECTS.md: a cup or mug; issue 15: a related kind is refused), since 2026-12-21
   - text: "Put the tumbler in the bowl, would you?"
     names: tumbler

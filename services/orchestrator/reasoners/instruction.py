@@ -187,6 +187,8 @@ class ParseContext:
     purpose: str | None = None
     present: Selector | None = None  # inside "if there is a X, ...": the X, what "it" names first
     stated: Selector | None = None  # the subject of the latest statement ("i finished my drink"), set in ``named``
+    described: Selector | None = None  # a statement's subject with a colour or size, said before any action
+    acted: bool = False  # an action clause has been read
     notes: list[str] = dataclasses.field(default_factory=list)
     reading: Reading | None = None  # the whole instruction as the reader read it (set once, at the top)
 
@@ -237,6 +239,30 @@ _SAME_PLACE = {
     Rel.IN_FRONT_OF: Placement.IN_FRONT_OF,
     Rel.BEHIND: Placement.BEHIND,
 }
+
+
+def _as_stated(goal: Goal, stated: Selector | None) -> Goal:
+    """A bare "the X" of a step is the X a statement described ("the pink bunny is her favourite, so put the bunny
+    to the right of the basket": the pink bunny)."""
+    if stated is None:
+        return goal
+
+    def described(s: Selector) -> Selector:
+        bare = (
+            s.kinds == stated.kinds
+            and s.one
+            and not (s.colours or s.size or s.superlative or s.relations or s.sides or s.predicates or s.pronoun)
+            and not (s.exclude or s.any_of or s.odd_one_out)
+        )
+        return dataclasses.replace(stated, quantity=s.quantity) if bare else s
+
+    if isinstance(goal, InOrder):
+        return InOrder(tuple(_as_stated(step, stated) for step in goal.steps))
+    if isinstance(goal, Place):
+        return dataclasses.replace(goal, obj=described(goal.obj), dest=described(goal.dest))
+    if isinstance(goal, Hold):
+        return dataclasses.replace(goal, obj=described(goal.obj))
+    return goal
 
 
 def _wish_not_description(goal: Goal) -> Goal:
@@ -298,7 +324,7 @@ def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
     """``goal``, unless the instruction names something it does not carry, or takes back something the
     reading still does (:mod:`.coverage`): then refuse rather than act on part of the request."""
     reading = ctx.reading or read(ctx.instruction)
-    goal = _said_once(_wish_not_description(goal))
+    goal = _said_once(_as_stated(_wish_not_description(goal), ctx.described))
     guessed = frozenset(m.group(1) for note in reading.notes if (m := re.fullmatch(r"read '.+' as '(.+)'", note)))
     marks = unapplied_corrections(ctx.instruction, reading.text)
     if marks:
@@ -923,6 +949,8 @@ def _note_subject(ctx: ParseContext, sentence: str) -> None:
         if subject is not None:
             ctx.named[:] = [subject]
             ctx.stated = subject
+            if not ctx.acted and subject.kinds and len(subject.colours) + (subject.size is not None) == 1:
+                ctx.described = subject  # "the pink bunny is her favourite, so put the bunny ..."
             return
 
 
@@ -1109,6 +1137,7 @@ _KEEP_OUT = re.compile(
 
 def _actions(ctx: ParseContext, text: str, context: Selector | None) -> Step:
     """One clause, possibly "A, then B" / "A and then B"."""
+    ctx.acted = True
     m = _KEEP_OUT.search(text)
     if m and m.start() > 0:
         keep_out = _selector(ctx, m.group("x"))
@@ -1374,7 +1403,25 @@ def _both(ctx: ParseContext, text: str) -> Selector | None:
         n.colours == frozenset() and n.size is None and not n.superlative and not n.sides for n in named
     ):
         return None
-    return Selector(text, kinds=frozenset().union(*(n.kinds or () for n in named)), quantity=ALL)
+    kinds = [_kinds_described(n) for n in named]
+    if not all(kinds):
+        return None
+    return Selector(text, kinds=frozenset().union(*kinds), quantity=ALL)
+
+
+def _kinds_described(s: Selector) -> frozenset[str]:
+    """The kinds a selector's kinds and knowledge predicates name ("every soft toy": the doll, the bunny and the
+    elephant), for joining it with another ("and every piece of food")."""
+    if not s.predicates and not s.any_of:
+        return s.kinds or frozenset()
+    k = load()
+    return frozenset(
+        name
+        for name in s.kinds or k.kinds
+        if (record := k.kinds.get(name)) is not None
+        and all(record.has(p) >= 0.5 for p in s.predicates)
+        and (not s.any_of or any(record.has(p) >= 0.5 for p in s.any_of))
+    )
 
 
 def _antecedent(ctx: ParseContext, obj: Selector, named: list[Selector]) -> Selector:
@@ -2068,6 +2115,9 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
             kinds = set(members)
             leftover = noun_words[:-1]
             plural = last != singular(last)
+            member = k.noun_span(leftover) if leftover else None
+            if member is not None and member[0] in kinds:  # "the elephant toy": the elephant, one of the toys
+                kinds, leftover = {member[0]}, leftover[: -member[1]]
             break
         if singular(last) in GENERIC:
             generic = True

@@ -106,7 +106,7 @@ kinds:
     receptacle: in
     size_class: large
   container:
-    synonyms: [box, tub, cover, lid, bucket]
+    synonyms: [box, tub, cover, bucket]  # not a lid: OBJECTS.md says a box; a lid on a cup is refused
     categories: [container, storage]
     properties: {storage: 1.0, stackable: 1.0}
     receptacle: in

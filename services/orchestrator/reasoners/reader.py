@@ -1498,7 +1498,10 @@ _NORMALISE = (
         r"\1 the \3 \2",
     ),
     # "the knife, the large one": the large knife
-    (r"(?<!\bof )(?<!\ball )\bthe ([a-z]*[a-rt-z]),\s*the ((?!other\b)[a-z]+) one\b", r"the \2 \1"),
+    (  # not "not the red, the blue one": a colour taken back, not a noun said more exactly
+        r"(?<!\bof )(?<!\ball )\bthe ([a-z]*[a-rt-z]),\s*the ((?!other\b)[a-z]+) one\b",
+        lambda m: m.group(0) if _attribute_types(m.group(1)) else f"the {m.group(2)} {m.group(1)}",
+    ),
     (
         r"\b(?:(?:do not|don't|dont|never) (?:put|place|move) )(?P<obj>(?:the|a|an|my) [a-z ]+?) "
         r"(?:anywhere|down|away)\b,?\s*"
@@ -1592,14 +1595,15 @@ _NORMALISE = (
     (r"^should there be (.+?),", r"if there is \1,"),
     # what is handed over, or called "it" after, is one thing whichever it is; what is moved, all of it
     (
-        r"\b(hand me|give me|pass me|bring me|grab|get me|fetch) whatever (?:is|sits|lies) (in|on|inside|on top of)\b",
+        r"\b(hand me|give me|pass me|bring me|grab|get me|fetch) whatever(?: is|'s| sits| lies) "
+        r"(in|on|inside|on top of)\b",
         r"\1 the thing \2",
     ),
-    (
-        r"^whatever (?:is|sits|lies) (in|on|inside|on top of) ([a-z ]+), (put|move|place|set) it\b",
-        r"\3 the thing \1 \2",
+    (  # "whatever is on the plate, put it in the bin": all of it (the batteries' writers read it so)
+        r"^whatever(?: is|'s| sits| lies) (in|on|inside|on top of) ([a-z ]+),? (put|move|place|set) (?:it|them)\b",
+        r"\3 everything \1 \2",
     ),
-    (r"\bwhatever (?:is|sits|lies) (in|on|inside|on top of)\b", r"everything \1"),
+    (r"\bwhatever(?: is|'s| sits| lies) (in|on|inside|on top of)\b", r"everything \1"),
     (r"\bwhatever (?:are) (in|on|inside|on top of)\b", r"everything \1"),
     (r"^make (.+?) on top of each other\b", r"stack \1"),
     (
@@ -1710,6 +1714,7 @@ _NORMALISE = (
         " ",
     ),
     (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
+    (r"\bexcept(?:[,\s]+(?:hmm+|um+|uh+|er+|well|i mean))*[,\s]+except\b", "except"),  # "except, hmm, leave X out"
     (  # "in the cup or the bowl, whichever one is empty": the empty one of them
         r"\b(?:the|a|an) (?P<a>[a-z]+) or (?:the |a |an )?(?P<b>[a-z]+),? whichever(?: one)?(?: of them| of the two)? "
         r"(?:is|'s) (?:empty|free|clear)\b",
@@ -1854,6 +1859,24 @@ _NEXT_SENTENCE_REDO = re.compile(
     r"(?:wait|no|sorry|actually|oops|scratch that|on second thoughts?)\b[^.!?]*[.!?]+\s+"
     r"(?P<next>(?:put|place|move|set|drop) (?:it|them)\b[^.!?]*)"
 )
+# "put the yellow cup on the plate. no not yellow, orange.": a colour or size taken back in the next sentence
+_NEXT_SENTENCE_ATTRIBUTE = re.compile(
+    r"(?P<prev>[^.!?]+)[.!?]+\s+(?:(?:no|nope|sorry|oops|wait|actually|oh),?\s+)*not (?:the )?(?P<a>[a-z]+),?\s+"
+    r"(?:the )?(?P<b>[a-z]+)(?: one)?\s*(?=[.!?]|$)"
+)
+
+
+def _attribute_corrected(m: re.Match) -> str:
+    lex = lexicon.load()
+    a, b, prev = m.group("a"), m.group("b"), m.group("prev")
+    same_sort = (a in lex.colours and b in lex.colours) or (a in lex.sizes and b in lex.sizes)
+    said = list(re.finditer(rf"\b{a}\b", prev))
+    if not same_sort or not said:
+        return m.group(0)
+    last = said[-1]
+    return prev[: last.start()] + b + prev[last.end() :]
+
+
 _NEXT_SENTENCE_NOT = re.compile(  # "stack the bowls. (oh,) not the bowls, the cups."
     rf"(?P<prev>[^.!?]+)[.!?]+\s+(?:{_MARKS})?not (?P<x>{_NP}|[a-z]+),\s*(?P<y>{_NP}(?: (?:next to|beside|near|behind|"
     rf"in front of) {_NP})?)"
@@ -1978,6 +2001,7 @@ def _corrections_said_apart(text: str) -> str:
         lambda m: f"{m.group('prev')}, no, the {m.group('y')}" if _names_an_object(m.group("y")) else m.group(0), text
     )
     text = _NEXT_SENTENCE_CORRECTION.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
+    text = _NEXT_SENTENCE_ATTRIBUTE.sub(_attribute_corrected, text)
     # "hand me the tape, not the glue, the tape", "in the box, eh, not in the box, on the box": what it is
     text = _NOT_THIS_BUT.sub(
         lambda m: (
@@ -2533,7 +2557,15 @@ def _that_named(text: str) -> str:
         ]
         return max(said)[1] if said else m.group(0)
 
-    return re.sub(r"\b(?:that|this|the same) (?P<noun>[a-z]+)\b(?! (?:is|are|was|were|has|goes|should)\b)", named, text)
+    def named_unless_said_of(m: re.Match) -> str:
+        """Not "that bowl is the biggest" (a statement about it), but "only if that bowl is empty"."""
+        if re.match(r" (?:is|are|was|were|has|goes|should)\b", text[m.end() :]) and not re.search(
+            r"\b(?:if|unless|once|when|whether|provided|as long as)\s*$", text[: m.start()]
+        ):
+            return m.group(0)
+        return named(m)
+
+    return re.sub(r"\b(?:that|this|the same) (?P<noun>[a-z]+)\b", named_unless_said_of, text)
 
 
 def _hidden_one_named(text: str) -> str:
