@@ -335,7 +335,6 @@ cases:
     goal: "put(all sticky, in, bowl next_to[box])"
   - text: "I need the plate free for later, so take everything off it and put it all in the basket."
     goal: "put(all * on[plate], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'everything off it' in 'I need the plate free for later, so take everything off it and put it all in the basket.': no known object, category or description in it (unknown"
   # ---------------------------------------------------------------- everything else: conditions
   - text: "Unless the bowl already has something in it, put the banana in it."
     goal: "if(empty(bowl), put(banana, in, bowl))"

@@ -392,7 +392,6 @@ cases:
     goal: "put(doll, in, bowl, keep_out=elephant)"
   - text: "Put the banana on the plate after taking the knife off it."
     goal: "put(banana, on, plate, keep_out=knife)"
-    bug: "first run: refused: the offline reasoner did not understand 'the plate after take the knife off it' in 'Put the banana on the plate after taking the knife off it.': no known object, category or description in it (unknown word 'it'"
   - text: "If the basket is empty, stack the blocks; if not, hand me the largest block."
     goal: "if(empty(basket), stack(all block), hold(largest block))"
   - text: "Put the eggplant in the basket; anything sharp in there has to come out first."

@@ -318,7 +318,6 @@ cases:
     goal: "put(block, in, green cup)"
   - text: "I need the bowl free later, so take everything out of it and put it all in the box."
     goal: "put(all * in[bowl], in, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'everything out of it' in 'I need the bowl free later, so take everything out of it and put it all in the box.': no known object, category or description in it (unknown w"
   - text: "The kids mixed everything up; the banana should be in the bowl that matches its colour, so move it there."
     goal: "put(banana, in, bowl matches_colour)"
   - text: "I'm leaving for a bit, so while I'm gone, if there's a banana, put it on the plate; I'll want it when I'm back."

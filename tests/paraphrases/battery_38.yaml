@@ -307,7 +307,6 @@ cases:
     goal: "put(all cutting, in, box)"
   - text: "The plate needs to be cleared before lunch, so take everything off it and put it all in the basket."
     goal: "put(all * on[plate], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'everything off it' in 'The plate needs to be cleared before lunch, so take everything off it and put it all in the basket.': no known object, category or description in "
   - text: "The eggplant and the banana are for tonight, but only the eggplant gets cooked, so put just the eggplant in the bowl."
     goal: "put(eggplant, in, bowl)"
   - text: "Quick favour before my meeting: my computer mouse has wandered off behind the basket, could you grab it and hand it to me?"

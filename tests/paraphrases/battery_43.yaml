@@ -404,7 +404,6 @@ cases:
     goal: "put(banana, in, basket, keep_out=knife)"
   - text: "Put the doll in the box after clearing anything sharp out of the box."
     goal: "put(doll, in, box, keep_out=sharp)"
-    bug: "first run: silently wrong: goal.dest: relations ['located_in'], expected []; goal: 0 keep_out, expected 1"
   - text: "Hand me the block in the cup."
     goal: "hold(block in[cup])"
   - text: "Put the doll from the box onto the plate."
@@ -458,7 +457,6 @@ refuse:
     names: apple
   - text: "where's my wallet? give it to me"
     names: wallet
-    bug: "first run: not refused as asked: the offline reasoner did not understand 'it' in \"where's my wallet? give it to me\": 'it' refers to nothing named before; name the object"
   - text: "We're making dinner, so could you sharpen the knife for me?"
     names: sharpen
 near_repeats_allowed:

@@ -676,6 +676,8 @@ def _yes_no_question(ctx: ParseContext, sentence: str) -> Condition | None:
 def _subject_from(cond: Condition, then: Step, *, alternative: bool = False) -> Condition:
     """ "put the block in the cup if it is empty": a condition said after its action tests the action's
     destination (the object, for "if it is there"). ``alternative``: an otherwise-clause follows."""
+    if cond.subject.pronoun and isinstance(then, Hold) and re.fullmatch(r"(?:one|any|some)", cond.subject.text.strip()):
+        return Condition(cond.test, then.obj)  # "hand me the knife if there is one": a knife
     if not cond.subject.pronoun or not isinstance(then, Place):
         return cond
     # "put X in the red bowl if there is one": the phrase that describes more than a kind (the brown block,
@@ -707,8 +709,11 @@ def _described(sel: Selector) -> bool:
     return bool(sel.colours or sel.size or sel.superlative or sel.relations or sel.predicates)
 
 
-def _verbless_otherwise(other: str | None) -> str | None:
-    """ "..., otherwise on the plate" / "..., otherwise the basket": the same object goes there."""
+def _verbless_otherwise(other: str | None, then: Step | None = None) -> str | None:
+    """ "..., otherwise on the plate" / "..., otherwise the basket": the same object goes there; after a hand-over,
+    "..., otherwise the scissors": the scissors handed over instead."""
+    if other and isinstance(then, Hold) and re.match(r"^(?:the|a|an|any|some)\s+[a-z ]+$", other):
+        return f"give me {other}"
     if other and re.match(r"^(?:in|into|inside|on|onto|on top of|next to|beside)\b", other):
         return f"put it {other}"
     if other and re.match(r"^(?:the|a|an|any|some)\s+[a-z ]+$", other) and not re.search(rf"\b{_VERB}", other):
@@ -755,7 +760,7 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
         cond, negated = _condition(ctx, m.group("cond"))
         then = _actions(ctx, m.group("then"), cond.subject)
         cond = _subject_from(cond, then, alternative=bool(m.groupdict().get("else")))
-        other = _verbless_otherwise(m.groupdict().get("else"))
+        other = _verbless_otherwise(m.groupdict().get("else"), then)
         otherwise = _actions(ctx, other, cond.subject) if other else None
         return Conditional(cond if negated else _negate(cond), then, otherwise)
     # "A if C[; otherwise B]": the condition after the action
@@ -767,7 +772,7 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
         cond, negated = _condition(ctx, m.group("cond"))
         then = _actions(ctx, m.group("then"), cond.subject)
         cond = _subject_from(cond, then, alternative=bool(m.group("else")))
-        other = _verbless_otherwise(m.group("else"))
+        other = _verbless_otherwise(m.group("else"), then)
         otherwise = _actions(ctx, other, cond.subject) if other else None
         return Conditional(_negate(cond) if negated else cond, then, otherwise)
     # order by "before"/"after": "before you A, B" (B first), "A after you B" (B first)
@@ -804,7 +809,7 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
             ctx.present = None
         if cond.subject.pronoun and cond.subject.one:  # "if it's empty, the bowl is where the banana goes"
             cond = _subject_from(cond, then)
-        other = _verbless_otherwise(m.group("else"))
+        other = _verbless_otherwise(m.group("else"), then)
         otherwise = _actions(ctx, other, cond.subject) if other else None
         if not negated:
             then = _the_one_tested(cond, then)
@@ -989,6 +994,13 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
         texts.append(f"the {q.group('x')} that {q.group('rest')}")
     m = _STATEMENT.match(clause)
     if m and not re.search(r"\b(?:that|which|who)$", m.group("x")):  # not "the bowl that | is the smallest"
+        texts.append(m.group("x"))
+    m = re.match(
+        r"^(?P<x>(?:the|my) (?:[a-z]+ ){0,2}?(?P<head>[a-z]+) (?:on|to|at) the "
+        r"(?:far )?(?:left|right|front|back|middle))(?: side)? [a-z]",
+        clause,
+    )
+    if m and _is_head(load(), m.group("head")):  # "the cup on the right has a chip in it": that cup, by its side
         texts.append(m.group("x"))
     texts.extend(_fronted_subject(clause))  # the clause's subject: "the bleach smells awful and ... near the banana"
     m = re.match(
@@ -1436,6 +1448,19 @@ def _antecedent(ctx: ParseContext, obj: Selector, named: list[Selector]) -> Sele
             if obj.universal or (plural and candidate.quantity == ONE):  # "some bananas ... put them": all of them
                 return dataclasses.replace(candidate, quantity=ALL)
             return candidate
+    k = load()
+    unknown = [  # "where's my wallet? give it to me": what 'it' means is no object here; say which
+        m
+        for m in re.finditer(r"\b(?:the|a|an|my|your|our) (?P<w>[a-z]+)\b", ctx.instruction.lower())
+        if m.group("w") in LEXICON.known_words and not _is_head(k, m.group("w"))
+    ]
+    if unknown:
+        known = ", ".join(sorted(k.kinds))
+        raise _error(
+            ctx,
+            unknown[0].group(0),
+            f"there is no {unknown[0].group('w')} here, so '{obj.text}' names nothing to pick (known objects: {known})",
+        )
     raise _error(ctx, obj.text, "'it' refers to nothing named before; name the object")
 
 

@@ -256,6 +256,9 @@ texting:
   carefull: carefully
   carefuly: carefully
   nxt: next
+  colr: colour
+  colur: colour
+  clr: colour
 
 contractions:
   dont: do not

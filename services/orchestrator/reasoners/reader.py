@@ -1714,6 +1714,7 @@ _NORMALISE = (
         " ",
     ),
     (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
+    (r"\b(put|place|move|set|drop|stick|pop|stack) it all\b", r"\1 them"),  # "take everything off it, put it all in"
     (r"\bexcept(?:[,\s]+(?:hmm+|um+|uh+|er+|well|i mean))*[,\s]+except\b", "except"),  # "except, hmm, leave X out"
     (  # "in the cup or the bowl, whichever one is empty": the empty one of them
         r"\b(?:the|a|an) (?P<a>[a-z]+) or (?:the |a |an )?(?P<b>[a-z]+),? whichever(?: one)?(?: of them| of the two)? "
@@ -2018,8 +2019,11 @@ def _corrections_said_apart(text: str) -> str:
     text = _APPOSED_NOT.sub(
         lambda m: m.group(0) if lexicon.singular(m.group("head")) != m.group("head") else f"{m.group('np')} ", text
     )
-    return _DESTINATION_NOT.sub(
-        lambda m: m.group("dest") if _is_container(lexicon.singular(m.group("x"))) else m.group(0), text
+    return _DESTINATION_NOT.sub(  # "in the blue cup instead of the green one": the blue cup
+        lambda m: (
+            m.group("dest") if m.group("x") == "one" or _is_container(lexicon.singular(m.group("x"))) else m.group(0)
+        ),
+        text,
     )
 
 
@@ -2058,7 +2062,10 @@ def _there_named(text: str) -> str:
 
 _CONTENTS_OF_IT = re.compile(
     r"\b(?P<what>(?:take|put|move|clear|remove|get|place|grab|lift|set|drop|pick up) (?:everything|all the things|"
-    r"all the stuff|the stuff|the things|whatever is)(?: that is| that's| which is)?) "
+    r"all the stuff|the stuff|the things|whatever is)(?: that is| that's| which is)?|"
+    # "put the doll that's sitting on it in the basket"
+    r"(?:put|move|place|take|grab|give me|hand me) the [a-z]+ (?:that is|that's|which is|that are|which are)"
+    r"(?: sitting| lying| standing| resting)?) "
     r"(?P<prep>on|off|off of|in|inside|out of|from) it\b"
 )
 _OBJECT_SAID = re.compile(rf"\b(?P<np>{_NP})")
@@ -2069,7 +2076,11 @@ def _contents_named(text: str) -> str:
     "it" of what is on or in it is the last object named before it."""
 
     def named(m: re.Match) -> str:
-        said = [n.group("np") for n in _OBJECT_SAID.finditer(text, 0, m.start()) if _names_an_object(n.group("np"))]
+        said = [  # a receptacle: what things are on or in ("the plate is for the food, ... sitting on it": the plate)
+            n.group("np")
+            for n in _OBJECT_SAID.finditer(text, 0, m.start())
+            if any(_is_container(lexicon.singular(w)) is not None for w in n.group("np").split())
+        ]
         return f"{m.group('what')} {m.group('prep')} {said[-1]}" if said else m.group(0)
 
     return _CONTENTS_OF_IT.sub(named, text)
@@ -2095,6 +2106,13 @@ _KEEP_OUT_SAID = (
         rf"{_PUT_INTO},? (?:but |and )?(?:first )?{_TAKE_OUT} (?P<x>[a-z ]+?) (?:out|{_OUT_OF}) "
         r"(?P<from>it|there|the [a-z]+|that [a-z]+)"
         r"(?: first| beforehand| before that)?\b"
+    ),
+    # "put the doll in the box after clearing anything sharp out of the box"
+    re.compile(
+        rf"{_PUT_INTO},? (?:but )?(?:only )?(?:after|once) (?:you have |you've |you |having )?"
+        r"(?:clearing|clear|cleared|removing|remove|removed|taking|take|taken|getting|get|got) (?P<x>[a-z ]+?) "
+        r"(?:out|out of|off of|off|from|"
+        r"away from) (?P<from>it|there|the [a-z]+)\b"
     ),
     # "put the cup on the plate, and make sure nothing sharp is left on the plate"
     re.compile(
@@ -2137,7 +2155,7 @@ def _keep_out_said(text: str) -> str:
         said_from = re.sub(r"^that ", "the ", m.group("from"))
         if said_from not in ("it", "there", m.group("y")) and m.group("y") not in ("it", "there"):
             continue
-        x = m.group("x").strip()
+        x = re.sub(r"^anything\b", "everything", m.group("x").strip())
         if not x:
             x = "everything"  # whatever is in it
         elif not re.match(r"(?:the|a|an|any|all|every|everything|my)\b", x):
