@@ -73,23 +73,23 @@ _NOT_MEANT = re.compile(
     r"(?:(?:left_of|right_of|behind_of|in_front_of|next_to) )?"
     r"(?:the|a|an|in|on|into|onto|in the|on the|into the|onto the) (?:[a-z]+ ){0,2}[a-z]+)"
 )
-# a relation word of the normalised text, and the direction it says (as a side word says it)
-_DIRECTION_WORDS = {
+# the direction a relation or side says, by its word in the normalised text ("left_of", "leftmost") or in the goal
+# (a placement "behind", a relation "next_to", a side "left")
+_DIRECTION = {
     "left_of": "left",
+    "leftmost": "left",
     "right_of": "right",
+    "rightmost": "right",
     "in_front_of": "front",
+    "frontmost": "front",
     "behind_of": "back",
-    "next_to": "beside",
-}
-_DIRECTION_OF = {
-    "left_of": "left",
-    "right_of": "right",
-    "in_front_of": "front",
     "behind": "back",
-    "beside": "beside",
+    "backmost": "back",
     "next_to": "beside",
+    "beside": "beside",
     "far_from": "beside",
 }
+_RELATION_TOKENS = frozenset({"left_of", "right_of", "in_front_of", "behind_of", "next_to"})
 # the colour of one thing chosen by another's: "a box of its own colour", "the bowl that matches it"
 _COLOUR_MATCH = re.compile(r"\b(?:same colou?r|own colou?r|matching|match(?:es)? (?:it|its|the|that)\b(?! rest))")
 # a state said of a receptacle ("the empty bowl", "whichever is full"), not "empty" the verb ("empty the bowl")
@@ -166,7 +166,7 @@ def unaccounted(text: str, goal, guessed: frozenset[str] = frozenset()) -> list[
         missing.extend(  # "in front of the basket, behind it" read with one relation
             token
             for token in re.findall(r"[a-z_]+", clause)
-            if token in _DIRECTION_WORDS and _DIRECTION_WORDS[token] not in said.directions
+            if token in _RELATION_TOKENS and _DIRECTION[token] not in said.directions
         )
         words = re.findall(r"[a-z0-9]+", clause)
         for i, word in enumerate(words):
@@ -320,7 +320,7 @@ def _said(nodes: list) -> _Said:
         polarities=frozenset(_POLARITY[str(x)] for s in selectors for x in (s.size, s.superlative) if x is not None)
         | ({"any"} if any(s.odd_one_out for s in selectors) else set()),
         directions=frozenset(
-            _DIRECTION_OF.get(str(d), str(d))
+            _DIRECTION.get(str(d), str(d))
             for d in (
                 *(n.relation for n in nodes if isinstance(n, Place)),
                 *(r.kind for s in selectors for r in s.relations),
@@ -373,17 +373,6 @@ _DROPPED = re.compile(
 )
 # "- actually, only if the cup is empty": a condition added to the request, not a correction of it
 _ADDS_CONDITION = re.compile(r"[\s,]*(?:only |but only |just )?(?:if|unless|once|provided|when|as long as)\b")
-_DIRECTIONS = {
-    "left_of": "left",
-    "leftmost": "left",
-    "right_of": "right",
-    "rightmost": "right",
-    "in_front_of": "front",
-    "frontmost": "front",
-    "behind_of": "back",
-    "backmost": "back",
-    "next_to": "beside",
-}
 
 
 def unapplied_corrections(instruction: str, read_text: str) -> list[str]:
@@ -456,8 +445,8 @@ def _names(text: str) -> set[tuple[str, str]]:
             out.add(("colour", lex.colours[word]))
         elif (polarity := _said_polarity(word, words[i + 1 : i + 2], lex)) is not None:
             out.add(("size", polarity))
-        elif word in _DIRECTIONS:
-            out.add(("direction", _DIRECTIONS[word]))
+        elif word in _DIRECTION:
+            out.add(("direction", _DIRECTION[word]))
         elif word in lex.sides:
             out.add(("direction", str(lex.sides[word])))
     return out
