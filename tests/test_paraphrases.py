@@ -5,8 +5,8 @@ each with the goal a careful reader finds in it in the goal notation (``tests/pa
 parsed and compared by ``tests/paraphrases/notation.py``), and instructions the robot must refuse with
 a word the refusal must name. A case is compared with the parse result by meaning (a selector by the
 kinds it can select, a conditional up to its complementary test with swapped branches, ...). A case or
-refusal with a ``bug`` is one the parser gets wrong: ``xfail(strict=True)`` with that reason, so a fix
-shows up as an XPASS. Every battery must be as large as it says and repeat, or nearly repeat, no probe,
+refusal with a ``bug`` is one the parser gets wrong: it must still fail (strictly, so a fix says to remove
+the line). Every battery must be as large as it says and repeat, or nearly repeat, no probe,
 held-out task or instruction of an earlier battery. The first-run figures of each battery (how the
 parser did before it was fixed against it) are in ``tests/paraphrases/RESULTS.md``. Parse-only and fast:
 no model loads (``PIGEY_EMBEDDINGS=none``).
@@ -27,30 +27,18 @@ from services.orchestrator.reasoners.instruction import parse
 from services.orchestrator.reasoners.knowledge import load
 
 BATTERIES = notation.batteries()
-# a case's bug makes its test xfail only for a failed expectation, never for a goal not in the notation
-_EXPECTED_FAILURE = (AssertionError, pytest.fail.Exception)
 
 
 @pytest.fixture(autouse=True, scope="module")
 def _no_embeddings():
-    # once for the module's ~5,800 cases (a function-scoped monkeypatch cost a setup and teardown each)
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("PIGEY_EMBEDDINGS", "none")
         yield
 
 
-def _params(rows: str) -> list:
-    out = []
-    for battery in BATTERIES:
-        for row in getattr(battery, rows):
-            marks = [pytest.mark.xfail(strict=True, reason=row.bug, raises=_EXPECTED_FAILURE)] if row.bug else []
-            out.append(pytest.param(battery, row, id=f"{battery.name}: {row.text}", marks=marks))
-    return out
-
-
 class GoalLostInJson(Exception):
     """A parsed goal that ``goal.to_json`` and ``goal.from_json`` do not give back: not an expected failure
-    of a case's known bug, so it fails the case even where the case is marked xfail."""
+    of a case's known bug, so it fails the battery even where the case has one."""
 
 
 KINDS, PREDICATES = frozenset(load().kinds), frozenset(load().descriptions)
@@ -68,31 +56,45 @@ def _round_trip(goal: g.Step) -> None:
         raise GoalLostInJson(f"{goal!r} came back from JSON as {back!r}: {data}")
 
 
-@pytest.mark.parametrize("battery, case", _params("cases"))
-def test_paraphrase(battery, case):
-    """The instruction parses into the goal its notation describes (compared by meaning), and that goal
-    survives a JSON round trip."""
+def _case_fails(battery: notation.Battery, case: notation.Case) -> str | None:
+    """Why the case's instruction does not parse into the goal its notation describes (compared by meaning),
+    or None. A goal not in the notation, or one lost in JSON, raises: no ``bug`` excuses those."""
     expected = battery.expected(case)
     try:
         goal = parse(case.text)
     except ReasonerError as exc:
-        # a known bug's refusal is reported by its message alone: formatting the parser's traceback for each
-        # of the xfails took ~0.1 s apiece; any other case keeps the traceback
-        pytest.fail(f"{case.text!r}: {exc}", pytrace=not case.bug)
+        return f"refused: {exc}"
     _round_trip(goal)
     bad = notation.check(goal, expected)
-    assert not bad, f"{case.text!r} parsed as {goal!r}, expected {case.goal}:\n  " + "\n  ".join(bad)
+    return f"parsed as {goal!r}, expected {case.goal}: " + "; ".join(bad) if bad else None
 
 
-@pytest.mark.parametrize("battery, refusal", _params("refuse"))
-def test_refusal_names_what_was_not_understood(battery, refusal):
-    """Parsing fails with a ReasonerError that names ``names`` as what it did not understand."""
-    with pytest.raises(ReasonerError) as info:
+def _refusal_fails(refusal: notation.Refusal) -> str | None:
+    """Why parsing the instruction does not fail with a ReasonerError naming ``names`` as what it did not
+    understand, or None."""
+    try:
         parse(refusal.text)
-    message = str(info.value)
-    assert repr(refusal.text) in message
-    named = message.split(f" in {refusal.text!r}")[0]  # "... did not understand '<part>'" before the instruction
-    assert refusal.names.lower() in named.lower(), message
+    except ReasonerError as exc:
+        message = str(exc)
+        named = message.split(f" in {refusal.text!r}")[0]  # "... did not understand '<part>'" before the instruction
+        if repr(refusal.text) in message and refusal.names.lower() in named.lower():
+            return None
+        return f"refused without naming {refusal.names!r}: {message}"
+    return "accepted"
+
+
+@pytest.mark.parametrize("battery", BATTERIES, ids=lambda b: b.name)
+def test_paraphrases(battery):
+    """Every case without a ``bug`` parses into its goal and every refusal without one is refused naming its
+    word; every row with a ``bug`` still fails (strictly: a fix must remove the bug line, as an XPASS would
+    ask). One test per battery, not per row: ~10,000 rows cost ~4 ms each in pytest's bookkeeping alone."""
+    rows = [(row, _case_fails(battery, row)) for row in battery.cases]
+    rows += [(row, _refusal_fails(row)) for row in battery.refuse]
+    wrong = [f"line {row.line}: {row.text!r}: {why}" for row, why in rows if why and not row.bug]
+    fixed = [
+        f"line {row.line}: {row.text!r} passes; remove its bug ({row.bug})" for row, why in rows if row.bug and not why
+    ]
+    assert not wrong and not fixed, "\n".join([*wrong, *fixed])
 
 
 # -- each battery is as large as it says and new --------------------------------------------------
