@@ -220,13 +220,14 @@ def understand(instruction: str) -> tuple[Goal, list[str]]:
 
 
 def _said_once(goal: Goal) -> Goal:
-    """A step said twice in a row is done once ("put the glue in the basket, the glue goes in the basket": the
-    request and its restatement; doing it again would move nothing, or pick it up and put it back)."""
+    """A step said twice in a row is done once ("put the glue in the basket, the glue goes in the basket", "need the
+    mouse, pass it over": the request and its restatement; doing it again would move nothing, or pick it up and put
+    it back)."""
     if not isinstance(goal, InOrder):
         return goal
     steps: list[Step] = []
     for step in goal.steps:
-        if not steps or _wordless(step) != _wordless(steps[-1]) or not isinstance(step, (Place, Stack)):
+        if not steps or _wordless(step) != _wordless(steps[-1]) or not isinstance(step, (Place, Stack, Hold)):
             steps.append(step)
     return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
 

@@ -137,6 +137,11 @@ REPLACEMENTS = (
         r"sorry|wait|i mean|actually))*\s*,?\s*(?=(?:in|into|on|onto|inside) the )",
         "",
     ),
+    (  # "the yellow banana, no the brown one": the brown banana (the one corrected keeps its noun)
+        r"\bthe (?:[a-z]+ )*?(?P<noun>[a-z]+)\s*,?\s*(?:no|sorry|i mean|actually)(?:\s*,?\s*(?:no|sorry|wait|i mean|"
+        r"actually))*\s*,?\s*the (?P<adj>[a-z]+) one\b",
+        lambda m: f"the {m.group('adj')} {m.group('noun')}",
+    ),
     (r"\bthe [a-z ]+?\s*,?\s*no(?:\s*,?\s*(?:sorry|wait|i mean|actually))*\s*,?\s*(?=the )", ""),
     (r"\b(in|into|on|onto|inside) the [a-z ]+?\s*,?\s*(?:no,?\s*)?(?:sorry,?\s*)?i (?:meant|mean)\s+(?=the )", r"\1 "),
     (r"^\s*you (?:could|can|might|should|would)\s+", ""),  # "perhaps you could set ..."
@@ -210,6 +215,8 @@ REPLACEMENTS = (
     (r"\s+(?:too|as well|also)(?=\s*(?:$|[,.;!?]))", ""),
     (r"\bover\s+(to|into|onto)\b", r"\1"),
     (r"\bpick\s+out\b", "pick up"),
+    # "take it out of the basket and put it on the plate": it (what was named), not "it of the basket"
+    (r"\b(get|take|pull|lift)\s+(it|them)\s+out(?: of| from) (?:the|a|an|my) [a-z]+\b", r"\1 \2"),
     (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b", r"\1 \2"),
     (r"^\s*(?:in the event that|in case|if ever|supposing|suppose|assuming|assume|given that)\s+", "if "),
     (
