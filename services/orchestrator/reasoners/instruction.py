@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+from collections.abc import Callable
 from typing import Any
 
 from ..errors import ReasonerError
@@ -219,6 +220,18 @@ def understand(instruction: str) -> tuple[Goal, list[str]]:
             raise first from None
 
 
+def _as_goal(steps: list[Step]) -> Goal:
+    """The steps as one goal: the step itself when there is one."""
+    return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
+
+
+def _per_step(goal: Goal, change: Callable[[Step], Step]) -> Goal:
+    """``goal`` with ``change`` applied to its step, or to each step of a sequence."""
+    if isinstance(goal, InOrder):
+        return InOrder(tuple(change(step) for step in goal.steps))
+    return change(goal)
+
+
 def _said_once(goal: Goal) -> Goal:
     """A step said twice in a row is done once ("put the glue in the basket, the glue goes in the basket", "need the
     mouse, pass it over": the request and its restatement; doing it again would move nothing, or pick it up and put
@@ -229,7 +242,7 @@ def _said_once(goal: Goal) -> Goal:
     for step in goal.steps:
         if not steps or _wordless(step) != _wordless(steps[-1]) or not isinstance(step, (Place, Stack, Hold)):
             steps.append(step)
-    return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
+    return _as_goal(steps)
 
 
 # a relation an object is chosen by, and the placement that would leave it where it is
@@ -257,33 +270,40 @@ def _as_stated(goal: Goal, stated: Selector | None) -> Goal:
         )
         return dataclasses.replace(stated, quantity=s.quantity) if bare else s
 
-    if isinstance(goal, InOrder):
-        return InOrder(tuple(_as_stated(step, stated) for step in goal.steps))
-    if isinstance(goal, Place):
-        return dataclasses.replace(goal, obj=described(goal.obj), dest=described(goal.dest))
-    if isinstance(goal, Hold):
-        return dataclasses.replace(goal, obj=described(goal.obj))
-    return goal
+    def step_described(step: Step) -> Step:
+        if isinstance(step, Place):
+            return dataclasses.replace(step, obj=described(step.obj), dest=described(step.dest))
+        if isinstance(step, Hold):
+            return dataclasses.replace(step, obj=described(step.obj))
+        return step
+
+    return _per_step(goal, step_described)
 
 
 def _wish_not_description(goal: Goal) -> Goal:
     """An object chosen as already standing where it is to be put is the wish said twice ("want the tape next to
     the glue, so put it beside the glue": the tape, put beside the glue), not a description: moving the one
     already there would do nothing."""
-    if isinstance(goal, InOrder):
-        return InOrder(tuple(_wish_not_description(step) for step in goal.steps))
-    if not isinstance(goal, Place):
-        return goal
-    kept = tuple(
-        r
-        for r in goal.obj.relations
-        if not (
-            r.ref is not None and _SAME_PLACE.get(r.kind) == goal.relation and _wordless(r.ref) == _wordless(goal.dest)
+
+    def without_standing(step: Step) -> Step:
+        if not isinstance(step, Place):
+            return step
+        kept = tuple(
+            r
+            for r in step.obj.relations
+            if not (
+                r.ref is not None
+                and _SAME_PLACE.get(r.kind) == step.relation
+                and _wordless(r.ref) == _wordless(step.dest)
+            )
         )
-    )
-    if kept == goal.obj.relations:
-        return goal
-    return dataclasses.replace(goal, obj=dataclasses.replace(goal.obj, relations=kept))
+        return (
+            step
+            if kept == step.obj.relations
+            else dataclasses.replace(step, obj=dataclasses.replace(step.obj, relations=kept))
+        )
+
+    return _per_step(goal, without_standing)
 
 
 def _instead_replaces(goal: Goal, text: str) -> Goal:
@@ -300,7 +320,7 @@ def _instead_replaces(goal: Goal, text: str) -> Goal:
         if not (isinstance(step, (Place, Hold)) and _wordless(step.obj) == _wordless(last.obj))
     ]
     steps.append(last)
-    return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
+    return _as_goal(steps)
 
 
 def _wordless(node: Any) -> Any:
