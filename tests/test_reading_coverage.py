@@ -9,8 +9,8 @@ import pytest
 
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import grounding
-from services.orchestrator.reasoners.coverage import unaccounted, unapplied_corrections
-from services.orchestrator.reasoners.goal import ALL, Hold, Selector
+from services.orchestrator.reasoners.coverage import unaccounted, unapplied_corrections, unnamed_ones
+from services.orchestrator.reasoners.goal import ALL, Hold, Relation, Selector
 from services.orchestrator.reasoners.instruction import parse
 
 
@@ -65,6 +65,19 @@ def test_a_phrase_that_names_one_thing_read_as_many_is_named():
     many = Hold(obj=Selector(text="something toy or food", kinds=frozenset({"doll", "banana"}), quantity=ALL))
     assert unaccounted("hand me something toy or food.", many) == ["something"]
     assert unaccounted("hand me something toy or food.", parse("hand me something that is a toy or food")) == []
+
+
+def test_one_read_as_any_object_is_named_unless_it_is_the_odd_one_a_colour_or_an_exclusion():
+    bowl = Selector(text="the bowl", kinds=frozenset({"bowl"}))
+    closest = Selector(text="the one closest to the bowl", generic=True, relations=(Relation("next_to", bowl),))
+    assert unnamed_ones(Hold(obj=closest)) == ["the one"]
+    assert unnamed_ones(Hold(obj=Selector(text="that one", generic=True))) == ["that one"]
+    assert unnamed_ones(Hold(obj=Selector(text="the odd one out", generic=True, odd_one_out=True))) == []
+    assert unnamed_ones(Hold(obj=Selector(text="the red one", generic=True, colours=frozenset({"red"})))) == []
+    assert unnamed_ones(Hold(obj=Selector(text="one thing in the box", generic=True))) == []
+    assert unnamed_ones(parse("Stack all the cups except the smallest one.")) == []
+    with pytest.raises(ReasonerError, match=r"'the one' stands for an object said elsewhere"):
+        parse("There are a few green cups around; take the one closest to the bowl and put it in the basket.")
 
 
 def test_a_guess_inside_the_request_itself_still_counts():

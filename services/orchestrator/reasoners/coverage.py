@@ -44,6 +44,9 @@ from .wording import normalise
 
 # a phrase that names one thing, whatever its description covers
 _ONE_THING = re.compile(r"(?:something|a thing|one thing|an item|an object|one of|a single|just one)\b")
+# 'one' standing for a noun said elsewhere ("the one closest to the bowl", "that one", "the brown ones")
+_ONE_ANAPHOR = re.compile(r"\b(?:[a-z]+ )?ones?\b")
+_ONE_NOT_ANAPHOR = re.compile(r"\b(?:odd|one (?:thing|item|object)s?|ones? of|no one|any ?one|every ?one|some ?one)\b")
 _COUNT_WORDS = frozenset({"all", "every", "everything", "both", "each"})
 _CONDITION_WORDS = frozenset({"if", "unless", "once", "provided", "whenever"})
 # a phrase read as an object whose head is a relation word: the relation was not read
@@ -296,6 +299,35 @@ def _said_polarity(word: str, following: list[str], lex) -> str | None:
 def _number(word: str, lex) -> int:
     """The count a word says ("two", "3"), else 0."""
     return int(word) if word.isdigit() else lex.numbers.get(word, 0)
+
+
+def unnamed_ones(goal) -> list[str]:
+    """The phrases "the one ..."/"that one" the goal reads as any object at all ("there are a few green cups;
+    take the one closest to the bowl" read as whatever is closest to the bowl): 'one' stands for a noun said
+    elsewhere, and a reading that lost it would move anything. Not counted: the odd one out, "one thing"/"one
+    of", a colour ("the red one": what the user sees is red), and what an exclusion leaves out ("all the cups
+    except the smallest one": its kinds are the whole phrase's)."""
+    return list(dict.fromkeys(_unnamed_ones(goal)))
+
+
+def _unnamed_ones(node) -> Iterator[str]:
+    if isinstance(node, Selector):
+        if (
+            node.kinds is None
+            and not (node.predicates or node.any_of or node.odd_one_out or node.pronoun or node.colours)
+            and (m := _ONE_ANAPHOR.search(node.text))
+            and not _ONE_NOT_ANAPHOR.search(node.text)
+        ):
+            yield m.group(0)
+        for relation in node.relations:
+            yield from _unnamed_ones(relation.ref)
+        return
+    if dataclasses.is_dataclass(node) and not isinstance(node, type):
+        for field in dataclasses.fields(node):
+            yield from _unnamed_ones(getattr(node, field.name))
+    elif isinstance(node, (list, tuple)):
+        for item in node:
+            yield from _unnamed_ones(item)
 
 
 def _counts_a_noun(words: list[str], i: int, know) -> bool:

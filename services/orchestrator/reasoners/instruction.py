@@ -46,7 +46,7 @@ from typing import Any
 
 from ..errors import ReasonerError
 from . import lexicon
-from .coverage import unaccounted, unapplied_corrections
+from .coverage import unaccounted, unapplied_corrections, unnamed_ones
 from .goal import (
     ALL,
     LOCATORS,
@@ -354,6 +354,14 @@ def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
             marks[0],
             "the reading found does not carry what the correction changes, so the robot could act on what was "
             "taken back; say the request again as it should be done, e.g. 'put the pink doll in the cup'",
+        )
+    ones = unnamed_ones(goal)
+    if ones:
+        raise _error(
+            ctx,
+            ones[0],
+            f"{ones[0]!r} stands for an object said elsewhere, and the reading found would take any object at all; "
+            "name it, e.g. 'take the green cup closest to the bowl'",
         )
     left = unaccounted(normalise(reading.text), goal, guessed)
     if left:
