@@ -75,7 +75,7 @@ cases:
   - text: "put bunny n elephant next to each other"
     goal: "put(bunny, beside, elephant)"
   - text: "wat ever is in the cup, put it on the plate"
-    goal: "put(all * in[cup], on, plate)"  # all of it since 2026-12-21, as the blind writers of 33, 37 and 41 read it
+    goal: "put(* in[cup], on, plate)"  # as written: a cup holds one thing (the writers of 7, 46 and 48 read it so too)
   - text: "put the scisors on the rigth side of the mouse"
     goal: "put(scissors, right_of, mouse)"
   - text: "put teh white cup in the box if the box is empty"

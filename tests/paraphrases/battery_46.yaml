@@ -26,7 +26,6 @@ cases:
     goal: "put(elephant, behind, box)"
   - text: "put watever is in the cup on the plate"
     goal: "put(* in[cup], on, plate)"
-    bug: "first run: silently wrong: goal.obj: quantity All(), expected one"
   - text: "dont put the doll in the box put it in the basket"
     goal: "put(doll, in, basket)"
   - text: "the smalest bowl goes on the plate"

@@ -258,7 +258,6 @@ cases:
     goal: "seq(put(doll, in, box), stack(all block))"
   - text: "Put one banana in the bowl, no, put all the bananas in it."
     goal: "put(all banana, in, bowl)"
-    bug: "first run: silently wrong: goal.dest: selects kinds ['banana'], expected ['bowl']"
 
   # ---- voice: long requests with reasons or asides ----
   - text: "The bottle keeps falling over on that side, so please move it behind the basket where it's sheltered."
@@ -325,7 +324,6 @@ cases:
   # ---- voice: everything else (conditions, counts, exclusions, superlatives, sides, relations, stacks, hand-me, restore, imitate, discourse, "or") ----
   - text: "If the bowl's empty, the eggplant goes in it, and if not, beside it."
     goal: "if(empty(bowl), put(eggplant, in, bowl), put(eggplant, beside, bowl))"
-    bug: "first run: silently wrong: goal.then: relation 'beside', expected 'in'; goal.otherwise: expected a placement, got None"
   - text: "Unless something's already in the box, put the doll in it."
     goal: "if(occupied(box), none, put(doll, in, box))"
   - text: "Put the doll in the basket only if there is no bunny."

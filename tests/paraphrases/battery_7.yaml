@@ -104,7 +104,6 @@ cases:
     goal: 'seq(put(bunny, in, basket), stack(all block), hold(glue))'
   - text: "1) Take whatever is in the cup and put it on the plate 2) then put the doll in the cup"
     goal: 'seq(put(* in[cup], on, plate), put(doll, in, cup))'
-    bug: "first run: crashed: AssertionError: "
   - text: "1. The white elephant goes in the basket. 2. The grey elephant goes beside the basket."
     goal: 'seq(put(white elephant, in, basket), put(grey elephant, beside, basket))'
 

@@ -54,10 +54,10 @@ _RELATION_AS_NOUN = re.compile(
     r"^(?:the |a |an )?(?P<rel>left_of|right_of|behind_of|in_front_of|next to|on top of|left|right|side)\b(?! one\b)"
 )
 _EXCLUSION = re.compile(r"\b(?:except|but not|other than|apart from|excluding|save for)\b")
-# "all" that counts nothing: "all day", "that is all", "all over", "all at once"
+# "all" that counts nothing: "all day", "that is all", "all over", "all at once", "no rush at all"
 _IDLE_ALL = re.compile(
     r"\ball (?=day|night|week|weekend|morning|afternoon|evening|year|the time|over|around|along|right|set|good|"
-    r"done|in all|at once|is\b|i\b|you\b|we\b)|\b(?:is|that is|this is|that's|thats|and) all\b|\ball$|"
+    r"done|in all|at once|is\b|i\b|you\b|we\b)|\b(?:is|that is|this is|that's|thats|and|at) all\b|\ball$|"
     r"\beverything(?= (?:a|an|is|was|looks|seems|has)\b)"
 )
 _IDLE_CONDITION = re.compile(

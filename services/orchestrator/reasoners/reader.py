@@ -124,12 +124,14 @@ def _max_edits(word: str) -> int:
     return 1 if len(word) <= 5 else 2
 
 
-def correct(word: str) -> str | None:
+def correct(word: str, before_noun: bool = False) -> str | None:
     """The vocabulary word a misspelt ``word`` stands for, or None (a known word, or no single nearest).
 
     Nearest by edit distance; candidates that are one word in two numbers ("mug", "mugs" for "mugg") are
     one candidate, in the number the typed word has. A word with at most one vowel may also be an
-    abbreviation: the one target whose letters it keeps in order ("blks" -> blocks, "nxt" -> next)."""
+    abbreviation: the one target whose letters it keeps in order ("blks" -> blocks, "nxt" -> next).
+    ``before_noun``: the next word names a kind, so of several nearest a colour or size is meant ("the blck
+    cup": black, not block)."""
     known, targets = _vocabulary()
     if len(word) < 3 or word in known or not word.isalpha():
         return None
@@ -145,12 +147,22 @@ def correct(word: str) -> str | None:
         if len(nearest) > 1:  # a letter left out is the likeliest slip ("frm": from, not fry)
             kept = [t for t in nearest if _keeps_in_order(word, t)]
             same_start = [t for t in nearest if t[0] == word[0]]
-            for group in (kept, same_start):
+            attributes = [t for t in kept if before_noun and t in _attribute_words()]
+            for group in (attributes, kept, same_start):
                 if len({lexicon.singular(t) for t in group}) == 1:
                     return _in_number_of(word, group)
             return None
         return _in_number_of(word, [nearest[0], lexicon.singular(nearest[0])], limit)
     return _abbreviation(word, targets)
+
+
+def _names_kind(word: str) -> bool:
+    """``word`` (as typed, perhaps misspelt) names a kind of object: "cup", "cups", "cupp"."""
+    k = load_knowledge()
+    if k.noun([word]) is not None or k.noun([lexicon.singular(word)]) is not None:
+        return True
+    fixed = correct(word) if word.isalpha() else None
+    return fixed is not None and k.noun([lexicon.singular(fixed)]) is not None
 
 
 def _in_number_of(word: str, candidates: list[str], limit: int | None = None) -> str:
@@ -251,7 +263,7 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
         if t.endswith("'s") or t.endswith("'re") or t.endswith("'ll") or "'" in t:
             out.append(t)
             continue
-        fixed = correct(t)
+        fixed = correct(t, before_noun=_names_kind(nxt))
         if fixed is not None:
             reading.corrections[t] = fixed
             reading.notes.append(f"read {t!r} as {fixed!r}")
@@ -485,8 +497,12 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
         if not spots:
             return None
         replaced = before[spots[-1].end() :]
-        said = re.match(rf"^{verbs}\s+(?P<obj>.+?)(?:\s+{_PREP}\s.*)?$", replaced)
-        if said and re.search(r"\b(?:it|them)\b", right) and not re.match(r"^(?:it|them)\b", said.group("obj")):
+        said = re.match(rf"^{verbs}\s+(?P<obj>.+?)(?:\s+{_PREP}\s+(?P<dest>.+?))?\s*$", replaced)
+        there = re.search(rf"\b{_PREP}\s+(?:it|them)\b", right)
+        if said and there and said.group("dest") and not re.match(rf"^{verbs}\s+(?:it|them)\b", right):
+            # "put one banana in the bowl, no, put all the bananas in it": 'it' is where the first one went
+            right = right[: there.end() - len(there.group(0).split()[-1])] + said.group("dest") + right[there.end() :]
+        elif said and re.search(r"\b(?:it|them)\b", right) and not re.match(r"^(?:it|them)\b", said.group("obj")):
             right = re.sub(r"\b(?:it|them)\b", said.group("obj"), right, count=1)  # "..., actually put it on Y"
         return before[: spots[-1].end()] + right
     # an object: the noun phrase before the mark it corrects (from its determiner to a preposition or the end)
@@ -738,6 +754,10 @@ def _requests(sentence: str) -> str:
     if cond and not re.match(lexicon.load().verb_pattern("hold", "place", "stack") + r"\b", cond.group("rest")):
         head = cond.group("cond") if cond.group("cond").rstrip().endswith(",") else cond.group("cond") + ", "
         return head + _requests(cond.group("rest"))
+    otherwise = re.match(r"^(?P<a>.+?)(?P<b>,?\s*(?:and\s+)?(?:if not|otherwise|or else)\b.*)$", sentence)
+    if otherwise and _request(otherwise.group("a")) != otherwise.group("a"):
+        # "the eggplant goes in it, and if not, beside it": the statement before the otherwise is the request
+        return _requests(otherwise.group("a")) + otherwise.group("b")
     request = _request(sentence)
     hands = re.match(r"^put (?P<obj>.+?) (?:in|into|inside|on) (?:my|your|the|his|her) hands?$", request)
     return f"give me {hands.group('obj')}" if hands else request
@@ -765,12 +785,12 @@ _NEGATED = re.compile(
 def _request(sentence: str) -> str:
     s = sentence
     said = re.match(
-        r"^(?:he|she|it|they) (?:goes|go|belongs?|should go|needs to go|has to go|must go|lives|sits) "
+        r"^(?P<who>he|she|it|they) (?:goes|go|belongs?|should go|needs to go|has to go|must go|lives|sits) "
         r"(?P<rest>(?:in|into|on|onto|inside|beside|next to|behind|in front of)\b.+)$",
         s,
     )
     if said:  # "no no no, he goes in the basket"
-        return f"put it {said.group('rest')}"
+        return f"put {'them' if said.group('who') == 'they' else 'it'} {said.group('rest')}"
     header = re.match(r"^[^:]{3,90}:\s+(?P<rest>.+)$", s)
     if header:  # "my accountant brain needs order: the blocks must be stacked"
         asked = _request(header.group("rest"))
@@ -871,6 +891,8 @@ def _general_wish(s: str) -> str | None:
     names no cue, or its object or destination names no object."""
     if re.search(r"(?<![a-z'])" + lexicon.load().verb_pattern("hold", "place", "stack", "unsupported") + r"\b", s):
         return None  # a request with a verb of its own is the grammar's to read
+    if _gerunds().search(s):
+        return None  # "would you mind grabbing the doll that's in the box": the verb said as a gerund
     stacked = re.match(r"^(?P<head>.+?)\s+(?:all\s+)?stacked(?:\s+up)?(?:\s+neatly)?$", s)
     if stacked:
         obj = _object_phrase(stacked.group("head").split())
@@ -888,6 +910,15 @@ def _general_wish(s: str) -> str | None:
             return f"give me {obj[1]}"
         return f"put {_universal(obj[1])} {m.group('prep')} {dest}"
     return None
+
+
+@functools.cache
+def _gerunds() -> re.Pattern[str]:
+    """The -ing forms of the request verbs ("putting", "grabbing", "placing", "handing")."""
+    lex = lexicon.load()
+    words = {p.split()[0] for frame in ("hold", "place", "stack") for p in lex.verbs[frame]}
+    forms = {f for w in words for f in (w + "ing", w[:-1] + "ing", w + w[-1] + "ing") if len(w) > 2}
+    return re.compile(r"\b(?:" + "|".join(sorted(forms, key=len, reverse=True)) + r")\b")
 
 
 def _object_phrase(words: list[str]) -> tuple[list[str], str, list[str]] | None:
@@ -937,12 +968,37 @@ def _generic_nouns() -> frozenset[str]:
     return frozenset(lexicon.load().generic) - {"one", "ones"}  # "one" is a pronoun here, not a thing
 
 
+def _whatever_in(place: str) -> str:
+    """What "whatever is in <place>" names: the thing, where the place holds one (a cup: "put whatever is in the
+    cup on the plate"), else everything there ("whatever is on the plate")."""
+    k = load_knowledge()
+    words = re.findall(r"[a-z]+", place)[:4]
+    kinds = [name for i in range(len(words)) if (name := k.noun([lexicon.singular(words[i])])) is not None]
+    return "the thing" if kinds and k.kinds[kinds[0]].capacity == 1 else "everything"
+
+
+def _says_placements(text: str) -> bool:
+    """``text`` says where named things go ("eggplant on the plate and banana in the bowl"), not an order ("bunny
+    first") or a short swap ("red on yellow")."""
+    if re.search(r"\b(?:first|before|after|then)\b", text):
+        return False
+    dests = re.findall(r"\b(?:in|into|on|onto|beside|behind|next to|in front of) the ([a-z]+)(?: ([a-z]+))?", text)
+    return bool(dests) and all(_names_an_object(a) or (b and _names_an_object(b)) for a, b in dests)
+
+
 def _cued(before: list[str], after: list[str]) -> bool:
     return any(w.strip(",;:") in _WISH_CUES for w in before + after)
 
 
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
+    # "put the banana on the plate and the eggplant in the bowl, sorry, other way round: eggplant on the plate and
+    # banana in the bowl": what follows says the whole request again, and replaces it
+    (
+        r"(?:^|(?<=[.!?] ))[^.!?]*?[,;.!-]\s*(?:(?:sorry|no|nope|oops|wait|actually|i mean|ugh|er+|um+|oh)[,!.]?\s*)*"
+        r"(?:no,? )?(?:the |it's the |it is the |its the )?other way (?:round|around)\s*[:,;-]+\s*(?=[a-z])",
+        lambda m: "" if _says_placements(re.split(r"[.!?]", m.string[m.end() :])[0]) else m.group(0),
+    ),
     # a position said as a state the object is to be in: "the bottle shall stand behind the bowl", "the white
     # block is belonging on top of the yellow block", "mouse is to be put on the box top"
     (
@@ -1116,7 +1172,7 @@ _NORMALISE = (
         r"inside) (?=(?:the|a|an|my)\b)",
         r"put \g<x> \g<p> ",
     ),
-    (r",\s*(?:the|a|an|my) [a-z]+ too\s*(?=$|[.!?])", ""),
+    (r",\s*(?P<np>(?:the|a|an|my) [a-z]+),? (?:too|as well)\s*(?=$|[.!?])", r" and \g<np> too"),  # ", the knife too"
     (
         r",?\s*(?:\b[a-z]{3,}ly\b,?\s*(?:and\s+)?)+(?=\s*(?:$|[.!?]))",
         lambda m: (
@@ -1601,9 +1657,12 @@ _NORMALISE = (
     ),
     (  # "whatever is on the plate, put it in the bin": all of it (the batteries' writers read it so)
         r"^whatever(?: is|'s| sits| lies) (in|on|inside|on top of) ([a-z ]+),? (put|move|place|set) (?:it|them)\b",
-        r"\3 everything \1 \2",
+        lambda m: f"{m.group(3)} {_whatever_in(m.group(2))} {m.group(1)} {m.group(2)}",
     ),
-    (r"\bwhatever(?: is|'s| sits| lies) (in|on|inside|on top of)\b", r"everything \1"),
+    (
+        r"\bwhatever(?: is|'s| sits| lies) (in|on|inside|on top of)\b(?= ([a-z ]+))",
+        lambda m: f"{_whatever_in(m.group(2))} {m.group(1)}",
+    ),
     (r"\bwhatever (?:are) (in|on|inside|on top of)\b", r"everything \1"),
     (r"^make (.+?) on top of each other\b", r"stack \1"),
     (
@@ -1726,8 +1785,9 @@ _NORMALISE = (
         "my child",
     ),
     (  # "put the banana on it, and the eggplant too": the same destination again
-        r"\b(?P<head>(?:put|place|set|move|drop|pop) (?:the|a|an|my) [a-z ]+? (?P<rest>(?:in|on|into|onto|inside) "
-        r"(?:it|them|the [a-z ]+?))),?\s*and (?P<b>(?:the|a|an|my) [a-z]+) (?:too|as well|also)\s*(?=[.!?]|$)",
+        r"\b(?P<head>(?:put|place|set|move|drop|pop) (?:(?:the|a|an|my) [a-z ]+?|it|them) (?P<rest>(?:in|on|into|onto|"
+        r"inside) (?:it|them|the [a-z ]+?))),?\s*(?:and\s+)+(?P<b>(?:the|a|an|my) [a-z]+) (?:too|as well|also)\s*"
+        r"(?=[.!?]|$)",
         r"\g<head>, then put \g<b> \g<rest>",
     ),
     (  # "hand me something that can fix it, the glue will do": the glue
