@@ -265,7 +265,6 @@ cases:
     goal: "hold(bleach)"
   - text: "Put the tape on the box. Wait, no, don't — just give it to me."
     goal: "hold(tape)"
-    bug: "first run: silently wrong: goal: expected Hold, got InOrder(steps=(Place(obj=Selector(text='the tape', kinds=frozenset({'tape'}), colours=frozenset(), size=None, superlative=None, predicates=(), any_of=(), exclude=(), quantity=One"
   - text: "Put the bunny in the bowl; actually the biggest bowl, not just any."
     goal: "put(bunny, in, largest bowl)"
     bug: "first run: refused: the offline reasoner did not understand 'the biggest bowl, not any' in 'Put the bunny in the bowl; actually the biggest bowl, not just any.': no known object, category or description in it (unknown word 'not' k"

@@ -863,11 +863,15 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
                 return _actions(ctx, s, None)
             if _MODAL.search(s) and previous:
                 return None  # a constraint restating the goal ("every container must be in the stack")
-            if re.match(
-                r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to|beside|next to|near|behind_of|in_front_of|left_of|"
-                r"right_of) [a-z]",
-                s,
-            ) and (not _STATEMENT.match(s) or re.search(r"\b(?:if|unless)\b", s)):
+            if (
+                re.match(
+                    r"^[a-z0-9 ]+? (?:in|into|inside|on|onto|to|beside|next to|near|behind_of|in_front_of|left_of|"
+                    r"right_of) [a-z]",
+                    s,
+                )
+                and (not _STATEMENT.match(s) or re.search(r"\b(?:if|unless)\b", s))
+                and not _SAID_NOT.search(s)
+            ):
                 try:  # "doll in the bowl please", "banana in the bowl first, then ...": placements without a verb
                     said = _sentence(ctx, f"put {s}", previous)
                     if said is not None:
@@ -909,6 +913,11 @@ def _inner_action(ctx: ParseContext, s: str) -> str | None:
     return None
 
 
+# "the bleach does not belong next to the food": where something is not to be asks for no placement there
+_SAID_NOT = re.compile(
+    r"\b(?:does not|do not|should not|must not|cannot|can not|is not|are not|never|shall not|may not|ought not to)"
+    r" (?:belong|go|be|sit|stay|stand|lie|end up|live)\b"
+)
 _STATEMENT = re.compile(
     r"^(?:(?:i think|i believe|note that|remember that|by the way|fyi)\s*,?\s*)?(?P<x>.+?)\s+"
     r"(?:is|are|was|were|has been|have been|got|lies|lie|sits|sit|"
@@ -1556,10 +1565,13 @@ def _place(
         if not candidates:
             raise _error(ctx, text, "the destination 'it' refers to nothing named before")
         receptacles = [c for c in candidates if c.kinds and all(load().kinds[x].receptacle for x in c.kinds)]
-        dest = (receptacles or candidates)[0]
-        sides = {"left_of", "right_of", "in_front_of", "behind"}  # a contrast of directions, said in parallel
+        # "put the elephant on the plate, then the bunny next to it": beside the elephant (but "the tape in the
+        # cup and the glue beside it": the cup, which holds the tape); into 'it', a receptacle
         before = ctx.last_place
-        if before and {PLACE_SIDES.get(prep), PLACE_SIDES.get(before[0])} <= sides and before[1] != obj:
+        inside = before is not None and before[0] in PREP_IN
+        dest = candidates[0] if prep in PLACE_SIDES.values() and not inside else (receptacles or candidates)[0]
+        sides = {"left_of", "right_of", "in_front_of", "behind"}  # a contrast of directions, said in parallel
+        if before and {prep, PLACE_SIDES.get(before[0], before[0])} <= sides and before[1] != obj:
             dest = before[1]  # "the glue left of the tape, and the scissors right of it": the tape
     if dataclasses.replace(obj, text="") == dataclasses.replace(dest, text=""):
         raise _error(ctx, text, f"it would put {obj.text!r} into itself; name the object to move")
@@ -1581,11 +1593,15 @@ def _same_destination(
     m = _IMPLICIT_DEST.match(rest)
     if m is None:
         return None
-    before = ctx.last_place
-    if before is None and m.group("prep") is None and ctx.named and not ctx.named[0].pronoun:
-        before = ("in", ctx.named[0])  # "Which bowl has the fewest things? Put the mouse there."
     k = load()
-    if before is None and context is not None and context.kinds and all(k.kinds[x].receptacle for x in context.kinds):
+    tested = context is not None and bool(context.kinds) and all(k.kinds[x].receptacle for x in context.kinds)
+    again = re.search(r"\b(?:too|as well|also)$", rest)
+    before = ctx.last_place
+    if tested and not again:  # "1) ... in the large bowl 2) unless the small bowl is full, put the eggplant there"
+        before = None  # where the clause's own condition looked, not where the placement before went
+    if before is None and m.group("prep") is None and ctx.named and not ctx.named[0].pronoun and not tested:
+        before = ("in", ctx.named[0])  # "Which bowl has the fewest things? Put the mouse there."
+    if before is None and tested:
         before = (k.kinds[sorted(context.kinds)[0]].receptacle or "in", context)
     if before is None:
         raise _error(ctx, rest, "it names no destination, and no placement before it says where")

@@ -286,7 +286,7 @@ _MARK = (
     r"nope|sorry|oops|wait|actually|i mean|i meant|or rather|rather|make that|make it|scratch that|forgive me|"
     r"on second thoughts?|second thoughts?|i misspoke|misspoke|"
     r"just kidding|kidding|jk|never mind|nvm|false(?=\s*[,!.:;-])|"
-    r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+|(?:don't|do not)(?=\s*,))"
+    r"correction|my bad|my mistake|hang on|hold on|err*|um+|uh+|(?:don't|do not|dont)(?=\s*(?:,|-\s)))"
 )
 _CORRECTION = re.compile(
     rf"\s*(?:,|;|:|-|\.\.\.|!)?\s*\b(?:{_MARK})\b(?:\s*[,!.:;-]?\s*\b(?:{_MARK})\b)*\s*[,!.:;-]*\s*"
@@ -557,6 +557,20 @@ def _is_container(word: str) -> bool | None:
     return None if name is None else bool(k.kinds[name].receptacle or k.kinds[name].cover)
 
 
+def _can_be(words: list[str], noun: str) -> bool:
+    """One of ``words`` is a category or property ("soft", "sharp") some kind ``noun`` names has ("toys": yes)."""
+    k = load_knowledge()
+    named = k.noun([lexicon.singular(noun)])
+    kinds = {named} if named else set(k.category_members(noun) or ())
+
+    def members(word: str) -> set[str]:
+        predicates = k.predicates_for(word)
+        having = {x for x, kind in k.kinds.items() if any(kind.properties.get(p, 0.0) >= 0.5 for p in predicates)}
+        return set(k.category_members(word) or ()) | having
+
+    return any(kinds & members(w) for w in words if w not in ("the", "a", "an", "just", "only"))
+
+
 def _corrected_span(before: str, spans: list[tuple[int, int]], right: str) -> tuple[int, int]:
     """Which noun phrase a correction replaces: the last of the same sort (a container for a container: "put
     the doll in the basket, no wait, the bunny" corrects the doll), or, for "the X one", the last with an
@@ -577,7 +591,9 @@ def _corrected_span(before: str, spans: list[tuple[int, int]], right: str) -> tu
     if noun in ("one", "ones") or _attribute_types(noun):
         wanted = _attribute_types(right)
         alike = [sp for sp in spans if wanted & _attribute_types(before[sp[0] : sp[1]])]
-        return (alike or spans)[-1]
+        # "all the toys into the basket, scratch that, just the soft ones": of the phrases, the toys can be soft
+        fits = [sp for sp in spans if _can_be(right.split()[:-1], head(before[sp[0] : sp[1]]))]
+        return (alike or (fits if not wanted else []) or spans)[-1]
     sort = _is_container(noun)
     if sort is None:
         return spans[-1]
@@ -990,8 +1006,15 @@ def _cued(before: list[str], after: list[str]) -> bool:
     return any(w.strip(",;:") in _WISH_CUES for w in before + after)
 
 
+_BEING = r"(?: is|'s| sits| lies| is sitting| is lying| is left| are sitting| are lying)"  # "whatever is sitting on"
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
+    # "if there are no bananas left": remaining, not the left side
+    (
+        r"\b(there (?:is|are|'s|isn't|aren't|is not|are not) (?:no|any|none|nothing|some|only|just|one|two|three|\d+)\b"
+        r"[^,.;!?]*?) left\b(?! of\b| side\b| hand\b| one\b)",
+        r"\1",
+    ),
     # "put the banana on the plate and the eggplant in the bowl, sorry, other way round: eggplant on the plate and
     # banana in the bowl": what follows says the whole request again, and replaces it
     (
@@ -1651,16 +1674,16 @@ _NORMALISE = (
     (r"^should there be (.+?),", r"if there is \1,"),
     # what is handed over, or called "it" after, is one thing whichever it is; what is moved, all of it
     (
-        r"\b(hand me|give me|pass me|bring me|grab|get me|fetch) whatever(?: is|'s| sits| lies) "
+        rf"\b(hand me|give me|pass me|bring me|grab|get me|fetch) whatever{_BEING} "
         r"(in|on|inside|on top of)\b",
         r"\1 the thing \2",
     ),
     (  # "whatever is on the plate, put it in the bin": all of it (the batteries' writers read it so)
-        r"^whatever(?: is|'s| sits| lies) (in|on|inside|on top of) ([a-z ]+),? (put|move|place|set) (?:it|them)\b",
+        rf"^whatever{_BEING} (in|on|inside|on top of) ([a-z ]+),? (put|move|place|set) (?:it|them)\b",
         lambda m: f"{m.group(3)} {_whatever_in(m.group(2))} {m.group(1)} {m.group(2)}",
     ),
     (
-        r"\bwhatever(?: is|'s| sits| lies) (in|on|inside|on top of)\b(?= ([a-z ]+))",
+        rf"\bwhatever{_BEING} (in|on|inside|on top of)\b(?= ([a-z ]+))",
         lambda m: f"{_whatever_in(m.group(2))} {m.group(1)}",
     ),
     (r"\bwhatever (?:are) (in|on|inside|on top of)\b", r"everything \1"),
@@ -2304,7 +2327,7 @@ def _ones_named(text: str) -> str:
                 and not re.search(  # "the small bowl, no, the large one": the correction's to read
                     r"\b(?:no|nope|sorry|oops|wait|actually|i mean|i meant|rather|make that|make it|correction|"
                     r"scratch that|"
-                    r"my bad|my mistake)\b[\s,!.;:-]*$",
+                    r"my bad|my mistake)\b[\s,!.;:-]*(?:(?:just|only|rather|instead)\s+)?$",
                     out[: m.start()],
                 )
                 # "of all the bowls, the largest one" is the parser's; a comparative names one of a pair here
