@@ -9,8 +9,13 @@ import pytest
 
 from services.orchestrator.errors import ReasonerError
 from services.orchestrator.reasoners import grounding
-from services.orchestrator.reasoners.coverage import unaccounted, unapplied_corrections, unnamed_ones
-from services.orchestrator.reasoners.goal import ALL, Hold, Relation, Selector
+from services.orchestrator.reasoners.coverage import (
+    unaccounted,
+    unapplied_corrections,
+    unnamed_ones,
+    unplaceable_destinations,
+)
+from services.orchestrator.reasoners.goal import ALL, Hold, Place, Relation, Selector
 from services.orchestrator.reasoners.instruction import parse
 
 
@@ -78,6 +83,15 @@ def test_one_read_as_any_object_is_named_unless_it_is_the_odd_one_a_colour_or_an
     assert unnamed_ones(parse("Stack all the cups except the smallest one.")) == []
     with pytest.raises(ReasonerError, match=r"'the one' stands for an object said elsewhere"):
         parse("There are a few green cups around; take the one closest to the bowl and put it in the basket.")
+
+
+def test_a_destination_of_several_places_or_of_any_object_is_named():
+    cup, box = Selector(text="the cup", kinds=frozenset({"cup"})), Selector(text="the box", kinds=frozenset({"box"}))
+    sticky = Selector(text="everything sticky", predicates=("adhesive",), quantity=ALL, generic=True)
+    assert unplaceable_destinations(Place(cup, sticky, "in")) == ["everything sticky"]
+    assert unplaceable_destinations(Place(cup, Selector(text="anything", generic=True), "on")) == ["anything"]
+    assert unplaceable_destinations(Place(cup, box, "in")) == []
+    assert unplaceable_destinations(Place(cup, Selector(text="it", pronoun=True), "in")) == []
 
 
 def test_a_guess_inside_the_request_itself_still_counts():

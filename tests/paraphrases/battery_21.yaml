@@ -159,7 +159,6 @@ cases:
     goal: "stack(all bowl)"
   - text: "Having the water bottle next to the cup would be perfect."
     goal: "put(bottle, beside, cup)"
-    bug: "first run: refused: the offline reasoner did not understand 'having the water bottle next to the cup would be perfect' in 'Having the water bottle next to the cup would be perfect.': expected an action such as 'put the X in the Y'"
   - text: "The red block should end up in the blue bowl."
     goal: "put(red block, in, blue bowl)"
   - text: "I want the mouse sitting in front of the basket."

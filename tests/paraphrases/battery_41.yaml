@@ -164,7 +164,6 @@ cases:
     goal: "put(doll in[box], on, plate)"
   - text: "Two bananas on the plate would be perfect."
     goal: "put(2 banana, on, plate)"
-    bug: "first run: refused: the offline reasoner did not understand 'two bananas on the plate would be perfect' in 'Two bananas on the plate would be perfect.': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the "
   - text: "The cuddly animals go in the large basket."
     goal: "put(all animal, in, large basket)"
   - text: "The largest bowl should be on the plate."

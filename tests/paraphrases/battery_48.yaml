@@ -312,7 +312,6 @@ cases:
     goal: "put(eggplant, in, white bowl)"
   - text: "The elephant and the bunny are my niece's favourites, and she's visiting, so put them both on the plate where she'll see them."
     goal: "seq(put(elephant, on, plate), put(bunny, on, plate))"
-    bug: "first run: refused: the offline reasoner did not understand 'them both' in \"The elephant and the bunny are my niece's favourites, and she's visiting, so put them both on the plate where she'll see them.\": no known object, category"
   - text: "My partner always leaves the scissors lying around; can you put them in the box, and while you're at it, the knife too."
     goal: "seq(put(scissors, in, box), put(knife, in, box))"
   - text: "To make things look neat before the guests arrive, stack the large blocks."

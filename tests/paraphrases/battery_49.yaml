@@ -177,7 +177,6 @@ cases:
     goal: "put(all craft, in, box)"
   - text: "I'd really like the scissors handed to me."
     goal: "hold(scissors)"
-    bug: "first run: refused: the offline reasoner did not understand 'i would really like the scissors handed to me' in \"I'd really like the scissors handed to me.\": expected an action such as 'put the X in the Y', 'pick up the X', 'stack "
   - text: "The block on the far left should go into the cup."
     goal: "put(left block, in, cup)"
   - text: "It would help if the bottle were behind the bleach."

@@ -66,7 +66,6 @@ cases:
     goal: "seq(put(purple block, on, plate), put(orange block, in, bowl))"
   - text: "need the bleach handed 2 me asap"
     goal: "hold(bleach)"
-    bug: "first run: refused: the offline reasoner did not understand 'need the bleach handed to me' in 'need the bleach handed 2 me asap': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/repla"
   - text: "put the bannana in the bowl with the most stuff"
     goal: "put(banana, in, bowl most_items)"
   - text: "put teh blue block in the cup thats the same colour"
@@ -152,7 +151,6 @@ cases:
     goal: "put(bleach, in, box)"
   - text: "Bunny in the bowl would be nice."
     goal: "put(bunny, in, bowl)"
-    bug: "first run: refused: the offline reasoner did not understand 'bunny in the bowl would be nice' in 'Bunny in the bowl would be nice.': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/re"
   - text: "I want all the sharp things in the box."
     goal: "put(all sharp, in, box)"
   - text: "What I want is the bottle behind the basket."
@@ -191,7 +189,6 @@ cases:
     goal: "put(scissors, in, smallest box)"
   - text: "I'd like the rightmost block handed to me."
     goal: "hold(right block)"
-    bug: "first run: refused: the offline reasoner did not understand 'i would like the rightmost block handed to me' in \"I'd like the rightmost block handed to me.\": expected an action such as 'put the X in the Y', 'pick up the X', 'stack "
   - text: "The bottle should stand in front of the box."
     goal: "put(bottle, in_front_of, box)"
 
@@ -409,7 +406,6 @@ cases:
     goal: "if(occupied(basket), put(doll, in, box), put(doll, in, basket))"
   - text: "Move the cup that's in the box so it's left of the plate."
     goal: "put(cup in[box], left_of, plate)"
-    bug: "first run: silently wrong: goal.obj: relations [], expected ['located_in']; goal.dest: selects kinds ['container'], expected ['plate']; goal.dest: relations ['left_of'], expected []; goal: relation 'in', expected 'left_of'"
 
 refuse:
   - text: "pls hand me teh towel"

@@ -301,6 +301,18 @@ def _number(word: str, lex) -> int:
     return int(word) if word.isdigit() else lex.numbers.get(word, 0)
 
 
+def unplaceable_destinations(goal) -> list[str]:
+    """Destinations a placement cannot go to: several places at once ("put everything sharp in everything
+    sticky", a correction read as the destination's) or any object at all. No reading of the batteries has one
+    that is right."""
+    return [
+        n.dest.text
+        for n in _walk(goal)
+        if isinstance(n, Place)
+        and (not n.dest.one or (n.dest.kinds is None and not (n.dest.predicates or n.dest.any_of or n.dest.pronoun)))
+    ]
+
+
 def unnamed_ones(goal) -> list[str]:
     """The phrases "the one ..."/"that one" the goal reads as any object at all ("there are a few green cups;
     take the one closest to the bowl" read as whatever is closest to the bowl): 'one' stands for a noun said
@@ -379,6 +391,12 @@ def _walk(node) -> Iterator:
 @functools.cache
 def _lexicon():
     return lexicon_mod.load()
+
+
+@functools.cache
+def _verb_words() -> frozenset[str]:
+    lex = _lexicon()
+    return frozenset(w for phrases in lex.verbs.values() for p in phrases for w in p.split())
 
 
 def _knowledge():
@@ -461,8 +479,8 @@ def _replacement(text: str, start: int) -> str:
 
 
 def _names(text: str) -> set[tuple[str, str]]:
-    """What ``text`` names: object kinds and categories, colours, sizes and superlatives (by their sense)
-    and relations of direction."""
+    """What ``text`` names: object kinds and categories, colours, sizes and superlatives (by their sense),
+    relations of direction and properties ("sticky": the knowledge predicates a word asks for)."""
     know, lex = _knowledge(), _lexicon()
     words = re.findall(r"[a-z0-9_]+", text)
     out: set[tuple[str, str]] = set()
@@ -481,4 +499,6 @@ def _names(text: str) -> set[tuple[str, str]]:
             out.add(("direction", _DIRECTION[word]))
         elif word in lex.sides:
             out.add(("direction", str(lex.sides[word])))
+        elif word not in _verb_words() and (predicates := know.predicates_for(word)):
+            out.update(("property", p) for p in predicates)  # "i mean everything sticky" (not "you cut out")
     return out

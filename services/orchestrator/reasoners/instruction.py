@@ -46,7 +46,7 @@ from typing import Any
 
 from ..errors import ReasonerError
 from . import lexicon
-from .coverage import unaccounted, unapplied_corrections, unnamed_ones
+from .coverage import unaccounted, unapplied_corrections, unnamed_ones, unplaceable_destinations
 from .goal import (
     ALL,
     LOCATORS,
@@ -354,6 +354,14 @@ def _accounted(ctx: ParseContext, goal: Goal) -> Goal:
             marks[0],
             "the reading found does not carry what the correction changes, so the robot could act on what was "
             "taken back; say the request again as it should be done, e.g. 'put the pink doll in the cup'",
+        )
+    places = unplaceable_destinations(goal)
+    if places:
+        raise _error(
+            ctx,
+            places[0],
+            f"{places[0]!r} is read as where the object goes, and it names no one place; say where it goes, e.g. "
+            "'put everything sticky in the box'",
         )
     ones = unnamed_ones(goal)
     if ones:

@@ -326,8 +326,8 @@ def _correction_kind(right: str, verbs: str) -> str | None:
         return "count"
     if re.match(rf"^{verbs}\b", right):
         return "clause"
-    if re.match(rf"^{_DETERMINER}\b", right):
-        return "object"
+    if re.match(rf"^(?:{_DETERMINER}|everything|anything|something)\b", right):
+        return "object"  # "everything sharp in the box, i mean everything sticky"
     return None
 
 
@@ -508,7 +508,10 @@ def _replace_last(before: str, right: str, kind: str, verbs: str) -> str | None:
     # an object: the noun phrase before the mark it corrects (from its determiner to a preposition or the end)
     spans: list[tuple[int, int]] = []
     located = re.search(r"\b(?:next to|beside|near|by|behind|in front of|left of|right of)\b", right)
-    for m in re.finditer(rf"\b(?:the|a|an|my|your|that|this|those|these|all|every|both|{_NUMBER_WORDS})\b", before):
+    starts = (
+        rf"\b(?:the|a|an|my|your|that|this|those|these|all|every|both|everything|anything|something|{_NUMBER_WORDS})\b"
+    )
+    for m in re.finditer(starts, before):
         if re.fullmatch(_NUMBER_WORDS, m.group(0)) and not re.search(
             rf"(?:^|[,;:]|\b(?:{verbs}|and|then))\s*$", before[: m.start()]
         ):
@@ -581,6 +584,11 @@ def _corrected_span(before: str, spans: list[tuple[int, int]], right: str) -> tu
         return said.split()[-1]
 
     noun = head(right)
+    quantifier = right.split()[0] if right.split() else ""
+    if quantifier in ("everything", "anything", "something"):  # "everything sharp ..., i mean everything sticky"
+        alike = [sp for sp in spans if before[sp[0] : sp[1]].split()[0] == quantifier]
+        if alike:
+            return alike[-1]
     same_head = [sp for sp in spans if lexicon.singular(head(before[sp[0] : sp[1]])) == lexicon.singular(noun)]
     if same_head and _names_an_object(noun):  # "the blue bowl, i mean the purple bowl"
         return same_head[-1]
@@ -627,6 +635,10 @@ _SHOULD_BE = re.compile(
     + r")\s+(?P<dest>.+)$"
 )
 _OBJ = r"(?P<obj>[a-z][a-z' ]*?)"
+_GOOD = (
+    r"nice|nicer|great|good|lovely|better|best|ideal|perfect|cool|helpful|handy|super|fantastic|wonderful|awesome|"
+    r"brilliant|neat|grand|amazing"
+)
 _STATEMENT_FORMS = tuple(
     re.compile(p)
     for p in (
@@ -637,20 +649,22 @@ _STATEMENT_FORMS = tuple(
         r"end up |ends up |be |is |are )?"
         rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^i wish {_OBJ} (?:were|was|would be|could be|would go) (?P<prep>{_PREP}) (?P<dest>.+)$",
-        rf"^it(?: would|'d| will) be (?:nice|great|good|lovely|better|best|ideal|perfect|cool) (?:if {_OBJ} "
+        rf"^it(?: would|'d| will) be (?:{_GOOD}) (?:if {_OBJ} "
         r"(?:were|was|went|could be|would be|is|are|ended up|sat)|to have (?P<obj2>[a-z][a-z' ]*?)) "
         rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^{_OBJ}(?:'s)? (?:place|spot|home|proper place|right place|rightful place) is (?P<prep>{_PREP}) "
         rf"(?P<dest>.+)$",
-        rf"^(?:i'd|i would|we'd|we would) (?:love|like|prefer) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) "
-        rf"(?P<dest>.+)$",
+        rf"^(?:i'd|i would|we'd|we would) (?:love|like|prefer) (?:for )?{_OBJ} to (?:be|go|sit|end up) "
+        rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^(?:i|we) (?:want|need) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^(?:i'd|i would|we'd|we would|i|we) (?:love|like|prefer|want|need) {_OBJ} (?:put|placed|moved|kept|set|left|"
         rf"stored|shut away|put away|tucked away|locked away) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^{_OBJ} would (?:look|be|fit|sit) (?:nice|nicer|better|good|great|best|happier) (?P<prep>{_PREP}) "
         rf"(?P<dest>.+)$",
-        rf"^{_OBJ} (?P<prep>{_PREP}) (?P<dest>.+?),? (?:is|would be) (?:what|all) (?:i am|i'm|we are|we're|i|we) "
-        r"(?:after|looking for|hoping for|want|need|would like|'d like|ask)$",
+        rf"^{_OBJ} (?P<prep>{_PREP}) (?P<dest>.+?),? (?:is|would be|that is|that's) (?:what|all) "
+        r"(?:i am|i'm|we are|we're|i|we) (?:after|looking for|hoping for|want|need|would like|'d like|ask)$",
+        rf"^{_OBJ} (?P<prep>{_PREP}) (?P<dest>.+?),? (?:would|will) (?:be|look) (?:{_GOOD})$",  # "bunny in the bowl
+        # would be nice"
     )
 )
 # where something should be, said of the destination: "the bowl on the left is where the banana should end up",
@@ -1009,6 +1023,19 @@ def _cued(before: list[str], after: list[str]) -> bool:
 _BEING = r"(?: is|'s| sits| lies| is sitting| is lying| is left| are sitting| are lying)"  # "whatever is sitting on"
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
+    (r"\b(?:them both|both of them)\b", "them"),  # "take the elephant and the bunny and put them both in the basket"
+    # "i'd like the rightmost block handed to me", "need the bleach handed to me": a hand-over
+    (
+        r"^(?:i'd|i would|we'd|we would|i|we)? ?(?:really )?(?:like|want|need|love) (?P<x>(?:the|a|an|my) "
+        r"[a-z ]+?) (?:handed|given|passed|brought)(?: over)? to (?:me|us)\b",
+        r"give me \g<x>",
+    ),
+    # "move the cup that's in the box so it's left of the plate": where it is, then where it is to be
+    (
+        r"\b(?:that's|that is|which is|which's) (?:in|inside|on|on top of) (?P<ref>(?:the|a|an|my) (?:[a-z]+ ){0,2}?"
+        r"[a-z]+),? so (?:that )?(?:it|they)(?:'s| is| are|'re| ends up| end up| sits| sit)? ",
+        r"from \g<ref> ",
+    ),
     # "if there are no bananas left": remaining, not the left side
     (
         r"\b(there (?:is|are|'s|isn't|aren't|is not|are not) (?:no|any|none|nothing|some|only|just|one|two|three|\d+)\b"
