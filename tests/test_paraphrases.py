@@ -206,6 +206,13 @@ def test_the_checker_compares_by_meaning():
     assert not notation.check(g.Hold(_sel(kinds=None)), "hold(box+)")
     assert notation.check(g.Hold(CUP), "hold(box+)")
     assert not notation.check(g.InOrder((g.Restore(), g.Imitate())), "seq(restore, imitate)")
+    # "the same colour as the doll", the doll being the one moved, is the moved object's own colour
+    own = _sel(kinds=frozenset({"bowl"}), relations=(g.Relation(g.Rel.MATCHES_COLOUR, None),))
+    of_doll = _sel(kinds=frozenset({"bowl"}), relations=(g.Relation(g.Rel.MATCHES_COLOUR, DOLL),))
+    for dest in (own, of_doll):
+        for written in ("put(doll, in, bowl matches_colour)", "put(doll, in, bowl matches_colour[doll])"):
+            assert not notation.check(g.Place(DOLL, dest, g.Placement.IN), written)
+    assert notation.check(g.Place(DOLL, own, g.Placement.IN), "put(doll, in, bowl matches_colour[cup])")
 
 
 def test_the_parser_benchmark_reports_its_figures(monkeypatch):

@@ -444,7 +444,6 @@ cases:
     goal: "put(red block, in, cup matches_colour[bowl])"
   - text: "Put the bunny in a bowl of the same colour as the bunny."
     goal: "put(bunny, in, bowl matches_colour)"
-    bug: "first run: silently wrong: goal.dest.relations: relation matches_colour has a reference 'the bunny', expected none"
   - text: "Put everything on the plate except the banana into the basket."
     goal: "put(all * on[plate] except[banana], in, basket)"
     bug: "first run: refused: the offline reasoner did not understand 'the banana into the basket' in 'Put everything on the plate except the banana into the basket.': it names two objects ('banana' and 'basket')"

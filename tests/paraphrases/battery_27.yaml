@@ -381,7 +381,6 @@ cases:
     goal: "put(bunny, in, fewest_items basket)"
   - text: "Put the block in the bowl that's the same colour as the block."
     goal: "put(block, in, bowl matches_colour)"
-    bug: "first run: silently wrong: goal.dest.relations: relation matches_colour has a reference 'the block', expected none"
   - text: "Put the cup in the box that matches the colour of the plate."
     goal: "put(cup, in, box matches_colour[plate])"
   - text: "The block that's the odd one out goes in the cup."

@@ -386,7 +386,6 @@ cases:
     goal: "put(glue, in, bowl most_items)"
   - text: "Put the eggplant in a bowl of the same colour as the eggplant."
     goal: "put(eggplant, in, bowl matches_colour)"
-    bug: "first run: silently wrong: goal.dest.relations: relation matches_colour has a reference 'the eggplant', expected none"
   - text: "Put the block in the cup that's the same colour as the plate."
     goal: "put(block, in, cup matches_colour[plate])"
   - text: "Find the odd one out and give it to me."

@@ -314,10 +314,8 @@ cases:
     goal: "hold(mouse in_front_of[box])"
   - text: "I'm going to use the large bowl for salad later, so whatever is in it now should go into the basket."
     goal: "put(all * in[large bowl], in, basket)"
-    bug: "first run: silently wrong: goal.obj: relations [], expected ['located_in']"
   - text: "The little one keeps chewing on the tape, so put it in the box; she can't open that."
     goal: "put(tape, in, box)"
-    bug: "first run: silently wrong: goal.obj: size 'small', expected None"
   - text: "I'm making a display of the stuffed animals for the school fair, so set the bunny to the right of the elephant."
     goal: "put(bunny, right_of, elephant)"
 
@@ -360,7 +358,6 @@ cases:
     goal: "put(glue, in, box fewest_items)"
   - text: "Put the doll in the bowl that's the same colour as the doll."
     goal: "put(doll, in, bowl matches_colour)"
-    bug: "first run: silently wrong: goal.dest.relations: relation matches_colour has a reference 'the doll', expected none"
   - text: "Put the bunny in the basket that matches the colour of the plate."
     goal: "put(bunny, in, basket matches_colour[plate])"
   - text: "Undo the mess: return every object to its starting spot."

@@ -583,7 +583,9 @@ def check(goal: Any, expected: XStep | str | None, where: str = "goal") -> list[
         if not isinstance(goal, g.Place):
             return [f"{where}: expected a placement, got {goal!r}"]
         bad = check_selector(goal.obj, expected.obj, f"{where}.obj")
-        bad += check_selector(goal.dest, expected.dest, f"{where}.dest")
+        bad += check_selector(
+            _own_colour(goal.dest, goal.obj), _own_colour_x(expected.dest, expected.obj), f"{where}.dest"
+        )
         if _value(goal.relation) != expected.relation:
             bad.append(f"{where}: relation {_value(goal.relation)!r}, expected {expected.relation!r}")
         return bad + _as_sets(goal.keep_out, expected.keep_out, _uncounted, where, "keep_out")
@@ -620,6 +622,26 @@ def check(goal: Any, expected: XStep | str | None, where: str = "goal") -> list[
         return bad + check(goal.otherwise, otherwise, f"{where}.otherwise")
     want = g.Restore if isinstance(expected, XRestore) else g.Imitate
     return [] if isinstance(goal, want) else [f"{where}: expected {want.__name__}, got {goal!r}"]
+
+
+def _own_colour(dest: g.Selector, obj: g.Selector) -> g.Selector:
+    """``dest`` with "the same colour as <the moved object>" said as the moved object's own colour: the same rule
+    ("put the doll in the box that's the colour of the doll")."""
+    bare = dataclasses.replace(obj, text="")
+    relations = tuple(
+        g.Relation(r.kind, None)
+        if _value(r.kind) == "matches_colour" and r.ref is not None and dataclasses.replace(r.ref, text="") == bare
+        else r
+        for r in dest.relations
+    )
+    return dataclasses.replace(dest, relations=relations)
+
+
+def _own_colour_x(dest: XSel, obj: XSel) -> XSel:
+    """The expectation's side of :func:`_own_colour`: ``matches_colour[OBJ]`` with OBJ the moved object is
+    ``matches_colour``."""
+    relations = tuple((k, None) if k == "matches_colour" and ref == obj else (k, ref) for k, ref in dest.relations)
+    return dataclasses.replace(dest, relations=relations)
 
 
 def _joint_placement(seq: XSeq) -> XPut | None:

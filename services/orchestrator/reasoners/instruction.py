@@ -1828,7 +1828,7 @@ def _adjectives_first(text: str) -> str:
 _LOCATED = re.compile(
     r"^(?P<head>.+?)\s+(?:that is |which is |that are |which are |sitting |lying |resting |standing |currently |"
     r"already )*(?P<prep>in|inside|within|on|onto|atop|out of|from|off)\s+(?P<where>(?:the|a|an|that|this|each|every) "
-    r"[a-z ]+)$"
+    r"[a-z ]+|it|them)(?:\s+(?:now|right now|currently|still|at the moment))?$"
 )
 
 
@@ -1848,6 +1848,9 @@ def _located(ctx: ParseContext, text: str) -> Selector | None:
         where = _selector(ctx, m.group("where"))
     except ReasonerError:
         return None
+    if where.pronoun and head.universal and not head.pronoun:
+        # "the large bowl is for salad, so put everything in it into the basket": in the bowl (not everything)
+        where = _antecedent(ctx, where, [c for c in (*ctx.named[:1], ctx.stated) if c is not None])
     if head.pronoun or where.pronoun or not where.one or where.generic:
         return None
     kind = "located_in" if m.group("prep") in (*PREP_IN, "out of") else "located_on"
@@ -1980,6 +1983,11 @@ def _unknown_object(ctx: ParseContext, phrase: str, words: list[str]) -> Reasone
     )
 
 
+def _same(a: Selector, b: Selector) -> bool:
+    """``a`` and ``b`` describe the same objects (as said; the words may differ)."""
+    return dataclasses.replace(a, text="") == dataclasses.replace(b, text="")
+
+
 def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -> Selector:
     original = text.strip(" ,")
     t = " " + _without_aside(ctx, original) + " "
@@ -2067,6 +2075,8 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         ).strip()
         ref_text = re.sub(r"^(?:the )?colou?r of\s+", "", ref_text)  # "matches the colour of the bowl"
         ref = _selector(ctx, ref_text) if ref_text else None
+        if ref is not None and reference is not None and _same(ref, reference):
+            ref = None  # "put the doll in the box that's the colour of the doll": the moved doll's own colour
         relations.append(_rel("matches_colour", ref))
         t = t[: m.start()]
     m = _HOLDS_IT.search(t)

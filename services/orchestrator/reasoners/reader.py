@@ -1023,6 +1023,13 @@ def _cued(before: list[str], after: list[str]) -> bool:
 _BEING = r"(?: is|'s| sits| lies| is sitting| is lying| is left| are sitting| are lying)"  # "whatever is sitting on"
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
+    # "put the mouse on the box, clearing off anything that's already on it": cleared first
+    (
+        r",?\s*(?:after |first )?(?:clearing|emptying|removing|taking|moving)(?: off| out| away)? "
+        r"(?:anything|everything|whatever|all)(?: that's| that is| which is| else)?(?: already| still)?"
+        r"(?: (?:on|in|inside|off|out of) (?:it|there))?(?: first)?\s*(?=[.!?]|$)",
+        ", keep everything out of it",
+    ),
     (r"\b(?:them both|both of them)\b", "them"),  # "take the elephant and the bunny and put them both in the basket"
     # "i'd like the rightmost block handed to me", "need the bleach handed to me": a hand-over
     (
@@ -1833,6 +1840,11 @@ _NORMALISE = (
     (  # "my little one is scared of the elephant": a child, not the elephant's size
         r"\b(?:my|our|his|her|their) little (?:ones?|guy|girl|boy)\b",
         "my child",
+    ),
+    (  # "the little one keeps chewing on the tape": the child, said doing what children do
+        r"\bthe little (?:ones?|guy|girl|boy) (?=(?:always |often |still )?(?:keeps|keep|wants|likes|loves|hates|cries|"
+        r"chews|bites|plays|grabs|might|could|will|can't|cannot|is scared|is afraid|gets|tries|has been)\b)",
+        "the child ",
     ),
     (  # "put the banana on it, and the eggplant too": the same destination again
         r"\b(?P<head>(?:put|place|set|move|drop|pop) (?:(?:the|a|an|my) [a-z ]+?|it|them) (?P<rest>(?:in|on|into|onto|"
