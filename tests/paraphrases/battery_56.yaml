@@ -299,7 +299,6 @@ cases:
     goal: "hold(bottle in[basket])"
   - text: "We're running out of room on the desk; could you put the mouse behind the box to free things up?"
     goal: "put(mouse, behind, box)"
-    bug: "first run: silently wrong: goal.dest: relations ['empty'], expected []"
   - text: "It's my niece's birthday and she loves animals, so put the stuffed animals on the plate as a little display."
     goal: "put(all animal, on, plate)"
   - text: "So the tape roll keeps rolling off, it's driving me crazy, put it in the cup so it stays put."

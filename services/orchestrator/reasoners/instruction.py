@@ -1490,7 +1490,9 @@ def _antecedent(ctx: ParseContext, obj: Selector, named: list[Selector]) -> Sele
     for candidate in named:
         if not candidate.pronoun:
             head = (re.findall(r"[a-z]+", candidate.text) or [""])[-1]
-            plural = obj.text.strip() in ("them", "they", "those", "these") and singular(head) != head
+            plural = obj.text.strip() in ("them", "they", "those", "these") and (
+                singular(head) != head or re.match(r"(?:any|anything|every|everything|all)\b", candidate.text)
+            )  # "anything dangerous ..., so put them in the box": all of it
             if obj.text.strip() == "it" and singular(head) != head and candidate.quantity != ONE:
                 continue  # "the cleaners are coming and want the bleach, so leave it ...": 'it' is not the cleaners
             if obj.universal or (plural and candidate.quantity == ONE):  # "some bananas ... put them": all of them

@@ -1023,6 +1023,19 @@ def _cued(before: list[str], after: list[str]) -> bool:
 _BEING = r"(?: is|'s| sits| lies| is sitting| is lying| is left| are sitting| are lying)"  # "whatever is sitting on"
 # wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
+    # "pass me the glue stick, the one that's yellow": the yellow glue stick
+    (
+        r"\b(?P<det>the|a|an) (?P<np>[a-z]+(?: [a-z]+)?),? the one (?:that's|that is|which is) (?P<adj>[a-z]+)\b",
+        lambda m: (
+            f"{m.group('det')} {m.group('adj')} {m.group('np')}" if _attribute_types(m.group("adj")) else m.group(0)
+        ),
+    ),
+    # "put the mouse behind the box to free things up": what it is for, not an empty box
+    (
+        r",?\s+(?:to|so as to|in order to) (?:free|clear|open) (?:up )?(?:things|some space|space|room|the desk|the "
+        r"table|it|them)?(?: up)?\s*(?=[.!?]|$)",
+        "",
+    ),
     # "put the mouse on the box, clearing off anything that's already on it": cleared first
     (
         r",?\s*(?:after |first )?(?:clearing|emptying|removing|taking|moving)(?: off| out| away)? "
@@ -1830,7 +1843,8 @@ _NORMALISE = (
         " ",
     ),
     (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
-    (r"\b(put|place|move|set|drop|stick|pop|stack) it all\b", r"\1 them"),  # "take everything off it, put it all in"
+    # "take everything off it, put it all in", "... and put all of it in the basket"
+    (r"\b(put|place|move|set|drop|stick|pop|stack) (?:it all|all of it)\b", r"\1 them"),
     (r"\bexcept(?:[,\s]+(?:hmm+|um+|uh+|er+|well|i mean))*[,\s]+except\b", "except"),  # "except, hmm, leave X out"
     (  # "in the cup or the bowl, whichever one is empty": the empty one of them
         r"\b(?:the|a|an) (?P<a>[a-z]+) or (?:the |a |an )?(?P<b>[a-z]+),? whichever(?: one)?(?: of them| of the two)? "
@@ -2687,6 +2701,13 @@ def _that_named(text: str) -> str:
             (a.start(), f"the {a.group(1)}{noun}") for a in re.finditer(rf"\bthe ((?:[a-z]+ ){{1,2}}){noun}\b", before)
         ]
         # "the bowl with the fewest things in it ..., so put the eggplant in that bowl": described after the noun
+        said += [  # "my son left his doll on the plate; put that doll in the basket": the doll on the plate
+            (a.start(), f"the {noun} {a.group('where')}")
+            for a in re.finditer(
+                rf"\b(?:his|her|my|our|their|your|the) {noun} (?P<where>(?:on|in|inside) the [a-z]+)\b", before
+            )
+            if _names_an_object(a.group("where").split()[-1])
+        ]
         said += [
             (a.start(), a.group(0))
             for a in re.finditer(
