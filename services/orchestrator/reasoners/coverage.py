@@ -307,10 +307,19 @@ def unplaceable_destinations(goal) -> list[str]:
     that is right."""
     return [
         n.dest.text
-        for n in _walk(goal)
+        for n in _steps(goal)
         if isinstance(n, Place)
         and (not n.dest.one or (n.dest.kinds is None and not (n.dest.predicates or n.dest.any_of or n.dest.pronoun)))
     ]
+
+
+def _steps(goal) -> Iterator:
+    """The steps of ``goal``: itself, those in order, and a condition's branches."""
+    if goal is None:
+        return
+    yield goal
+    for part in (*getattr(goal, "steps", ()), getattr(goal, "then", None), getattr(goal, "otherwise", None)):
+        yield from _steps(part)
 
 
 def unnamed_ones(goal) -> list[str]:
@@ -391,6 +400,17 @@ def _walk(node) -> Iterator:
 @functools.cache
 def _lexicon():
     return lexicon_mod.load()
+
+
+_PREDICATES_OF: dict[tuple[int, str], tuple[str, ...]] = {}
+
+
+def _word_predicates(know, word: str) -> tuple[str, ...]:
+    """``know.predicates_for(word)``, kept per knowledge base and word (one word's rules do not change)."""
+    key = (id(know), word)
+    if key not in _PREDICATES_OF:
+        _PREDICATES_OF[key] = know.predicates_for(word)
+    return _PREDICATES_OF[key]
 
 
 @functools.cache
@@ -499,6 +519,6 @@ def _names(text: str) -> set[tuple[str, str]]:
             out.add(("direction", _DIRECTION[word]))
         elif word in lex.sides:
             out.add(("direction", str(lex.sides[word])))
-        elif word not in _verb_words() and (predicates := know.predicates_for(word)):
+        elif word not in _verb_words() and (predicates := _word_predicates(know, word)):
             out.update(("property", p) for p in predicates)  # "i mean everything sticky" (not "you cut out")
     return out

@@ -124,14 +124,14 @@ def _max_edits(word: str) -> int:
     return 1 if len(word) <= 5 else 2
 
 
-def correct(word: str, before_noun: bool = False) -> str | None:
+def correct(word: str, next_word: str = "") -> str | None:
     """The vocabulary word a misspelt ``word`` stands for, or None (a known word, or no single nearest).
 
     Nearest by edit distance; candidates that are one word in two numbers ("mug", "mugs" for "mugg") are
     one candidate, in the number the typed word has. A word with at most one vowel may also be an
     abbreviation: the one target whose letters it keeps in order ("blks" -> blocks, "nxt" -> next).
-    ``before_noun``: the next word names a kind, so of several nearest a colour or size is meant ("the blck
-    cup": black, not block)."""
+    ``next_word``: the word after it; where that names a kind, of several nearest a colour or size is meant
+    ("the blck cup": black, not block)."""
     known, targets = _vocabulary()
     if len(word) < 3 or word in known or not word.isalpha():
         return None
@@ -147,7 +147,8 @@ def correct(word: str, before_noun: bool = False) -> str | None:
         if len(nearest) > 1:  # a letter left out is the likeliest slip ("frm": from, not fry)
             kept = [t for t in nearest if _keeps_in_order(word, t)]
             same_start = [t for t in nearest if t[0] == word[0]]
-            attributes = [t for t in kept if before_noun and t in _attribute_words()]
+            attributes = [t for t in kept if t in _attribute_words()]
+            attributes = attributes if next_word and _names_kind(next_word) else []
             for group in (attributes, kept, same_start):
                 if len({lexicon.singular(t) for t in group}) == 1:
                     return _in_number_of(word, group)
@@ -263,7 +264,7 @@ def _words_of_tokens(tokens: list[str], reading: Reading) -> list[str]:
         if t.endswith("'s") or t.endswith("'re") or t.endswith("'ll") or "'" in t:
             out.append(t)
             continue
-        fixed = correct(t, before_noun=_names_kind(nxt))
+        fixed = correct(t, next_word=nxt)
         if fixed is not None:
             reading.corrections[t] = fixed
             reading.notes.append(f"read {t!r} as {fixed!r}")
