@@ -1583,7 +1583,7 @@ def _place(
         sides = {"left_of", "right_of", "in_front_of", "behind"}  # a contrast of directions, said in parallel
         if before and {prep, PLACE_SIDES.get(before[0], before[0])} <= sides and before[1] != obj:
             dest = before[1]  # "the glue left of the tape, and the scissors right of it": the tape
-    if dataclasses.replace(obj, text="") == dataclasses.replace(dest, text=""):
+    if _same(obj, dest):
         raise _error(ctx, text, f"it would put {obj.text!r} into itself; name the object to move")
     ctx.named[:] = [obj]
     ctx.last_place = (prep, dest)
