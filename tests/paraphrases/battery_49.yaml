@@ -437,7 +437,6 @@ refuse:
     names: shake
   - text: "I'd like the tape torn into strips, so tear it up."
     names: tear
-    bug: "first run: not refused as asked: the offline reasoner did not understand 'the tape torn' in \"I'd like the tape torn into strips, so tear it up.\": no known object, category or description in it (unknown word 'torn'; did you mean 's"
 near_repeats_allowed:
   - "1. put every toy in the basket except the blocks 2. stack the blocks"
   - "1. Put the doll in the basket.\n2. Put the bunny in the basket too."

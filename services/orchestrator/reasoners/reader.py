@@ -1023,7 +1023,18 @@ def _cued(before: list[str], after: list[str]) -> bool:
 
 _BEING = r"(?: is|'s| sits| lies| is sitting| is lying| is left| are sitting| are lying)"  # "whatever is sitting on"
 # wordings of learners and hurried typists, to the spelling the grammar reads
+# the past participles of actions no skill does, said as a wish ("i'd like the tape torn into strips")
+_DONE_TO = {
+    "torn": "tear", "ripped": "rip", "cut": "cut", "sliced": "slice", "chopped": "chop", "washed": "wash",
+    "cleaned": "clean", "cooked": "cook", "peeled": "peel", "painted": "paint", "broken": "break", "opened": "open",
+    "poured": "pour", "thrown": "throw", "wrapped": "wrap", "folded": "fold", "boiled": "boil", "heated": "heat",
+}  # fmt: skip
 _NORMALISE = (
+    (  # "i'd like the tape torn into strips": a request to tear it, which the robot refuses by name
+        r"^(?:i'd|i would|we'd|we would|i|we)? ?(?:really )?(?:like|want|need|love) (?P<x>(?:the|a|an|my) [a-z ]+?) "
+        rf"(?P<done>{'|'.join(_DONE_TO)})\b",
+        lambda m: f"{_DONE_TO[m.group('done')]} {m.group('x')}",
+    ),
     # "pass me the glue stick, the one that's yellow": the yellow glue stick
     (
         r"\b(?P<det>the|a|an) (?P<np>[a-z]+(?: [a-z]+)?),? the one (?:that's|that is|which is) (?P<adj>[a-z]+)\b",
