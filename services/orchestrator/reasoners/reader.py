@@ -568,9 +568,7 @@ def _can_be(words: list[str], noun: str) -> bool:
     kinds = {named} if named else set(k.category_members(noun) or ())
 
     def members(word: str) -> set[str]:
-        predicates = k.predicates_for(word)
-        having = {x for x, kind in k.kinds.items() if any(kind.properties.get(p, 0.0) >= 0.5 for p in predicates)}
-        return set(k.category_members(word) or ()) | having
+        return set(k.category_members(word) or ()).union(*(k.members(p) for p in k.predicates_for(word)))
 
     return any(kinds & members(w) for w in words if w not in ("the", "a", "an", "just", "only"))
 
@@ -1022,17 +1020,18 @@ def _cued(before: list[str], after: list[str]) -> bool:
 
 
 _BEING = r"(?: is|'s| sits| lies| is sitting| is lying| is left| are sitting| are lying)"  # "whatever is sitting on"
-# wordings of learners and hurried typists, to the spelling the grammar reads
+# "i'd like the X ...", "need the X ...": a wish about one thing
+_WISHED = r"^(?:i'd|i would|we'd|we would|i|we)? ?(?:really )?(?:like|want|need|love) (?P<x>(?:the|a|an|my) [a-z ]+?) "
 # the past participles of actions no skill does, said as a wish ("i'd like the tape torn into strips")
 _DONE_TO = {
     "torn": "tear", "ripped": "rip", "cut": "cut", "sliced": "slice", "chopped": "chop", "washed": "wash",
     "cleaned": "clean", "cooked": "cook", "peeled": "peel", "painted": "paint", "broken": "break", "opened": "open",
     "poured": "pour", "thrown": "throw", "wrapped": "wrap", "folded": "fold", "boiled": "boil", "heated": "heat",
 }  # fmt: skip
+# wordings of learners and hurried typists, to the spelling the grammar reads
 _NORMALISE = (
     (  # "i'd like the tape torn into strips": a request to tear it, which the robot refuses by name
-        r"^(?:i'd|i would|we'd|we would|i|we)? ?(?:really )?(?:like|want|need|love) (?P<x>(?:the|a|an|my) [a-z ]+?) "
-        rf"(?P<done>{'|'.join(_DONE_TO)})\b",
+        rf"{_WISHED}(?P<done>{'|'.join(_DONE_TO)})\b",
         lambda m: f"{_DONE_TO[m.group('done')]} {m.group('x')}",
     ),
     # "pass me the glue stick, the one that's yellow": the yellow glue stick
@@ -1057,11 +1056,7 @@ _NORMALISE = (
     ),
     (r"\b(?:them both|both of them)\b", "them"),  # "take the elephant and the bunny and put them both in the basket"
     # "i'd like the rightmost block handed to me", "need the bleach handed to me": a hand-over
-    (
-        r"^(?:i'd|i would|we'd|we would|i|we)? ?(?:really )?(?:like|want|need|love) (?P<x>(?:the|a|an|my) "
-        r"[a-z ]+?) (?:handed|given|passed|brought)(?: over)? to (?:me|us)\b",
-        r"give me \g<x>",
-    ),
+    (rf"{_WISHED}(?:handed|given|passed|brought)(?: over)? to (?:me|us)\b", r"give me \g<x>"),
     # "move the cup that's in the box so it's left of the plate": where it is, then where it is to be
     (
         r"\b(?:that's|that is|which is|which's) (?:in|inside|on|on top of) (?P<ref>(?:the|a|an|my) (?:[a-z]+ ){0,2}?"
