@@ -180,7 +180,6 @@ cases:
     goal: "put(elephant, in, largest box)"
   - text: "I'm hoping the blue block ends up on the green block."
     goal: "put(blue block, on, green block)"
-    bug: "first run: refused: the offline reasoner did not understand 'i am hoping the blue block ends up on the green block' in \"I'm hoping the blue block ends up on the green block.\": expected an action such as 'put the X in the Y', 'pick"
   - text: "Sharp things shouldn't be lying about; they go in the basket."
     goal: "put(all sharp, in, basket)"
   - text: "I'd like the scissors in my hand."

@@ -317,7 +317,6 @@ cases:
     goal: "put(all dangerous, in, box)"
   - text: "I keep losing the tape, so hand it to me now before it disappears again."
     goal: "hold(tape)"
-    bug: "first run: refused: the offline reasoner did not understand 'it now before it disappears again' in 'I keep losing the tape, so hand it to me now before it disappears again.': no known object, category or description in it (unknown"
   - text: "Because the blue bowl is cracked, I'd rather you put the banana in the red bowl."
     goal: "put(banana, in, red bowl)"
   - text: "My desk is a disaster, I'm behind on grading lab reports, so please put all the office supplies in the basket."

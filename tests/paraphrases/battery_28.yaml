@@ -321,7 +321,6 @@ cases:
     goal: "hold(knife)"
   - text: "I'm packing up my workspace, so all the office supplies go in the box, except the mouse, which I'm still using."
     goal: "put(all office except[mouse], in, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'which i am still using' in \"I'm packing up my workspace, so all the office supplies go in the box, except the mouse, which I'm still using.\": no known object, category o"
   - text: "The green block belongs with the other green things, so put it in the green bowl."
     goal: "put(green block, in, green bowl)"
   - text: "It's lunchtime and I'm starving, give me the banana, the yellow one, not the green one."

@@ -215,7 +215,6 @@ cases:
     goal: "put(green block, in_front_of, yellow block)"
   - text: "If it's no bother, I'd appreciate the largest bowl being put in the basket."
     goal: "put(largest bowl, in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'i would appreciate the largest bowl being put in the basket' in \"If it's no bother, I'd appreciate the largest bowl being put in the basket.\": expected an action such as"
   - text: "Pardon me, would you grab the doll that's in the bowl?"
     goal: "hold(doll in[bowl])"
   - text: "Could you please, whenever you're ready, put the white mug to the right of the bottle?"

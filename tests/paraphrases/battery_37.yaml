@@ -274,7 +274,6 @@ cases:
     goal: "put(eggplant, in, large bowl)"
   - text: "Since we're cleaning up the play area, put all the toys in the hamper, except the doll, which my son still wants."
     goal: "put(all toy except[doll], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'which my son still wants' in \"Since we're cleaning up the play area, put all the toys in the hamper, except the doll, which my son still wants.\": no known object, catego"
   - text: "I've been shuffling things around for an experiment and now it's a mess; please put everything back exactly where it was at the start."
     goal: "restore"
   - text: "I'm going to show you how I like things arranged, so watch closely and then do the same thing yourself."

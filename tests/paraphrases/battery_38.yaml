@@ -266,7 +266,6 @@ cases:
     goal: "put(tape, in, cup)"
   - text: "Grab the doll. Actually no, don't hold it, put it in the box."
     goal: "put(doll, in, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'put the doll' in \"Grab the doll. Actually no, don't hold it, put it in the box.\": expected 'put <object> in/on/next to <destination>'"
 
   # --- long requests with reasons or asides ---
   - text: "The knife keeps rolling towards the edge and my toddler is around, please put it in the box."

@@ -334,7 +334,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'after you have stack the cups put the banana on the plate' in \"After you've stacked the cups, which is the main thing, put the banana on the plate, because I'll eat it l"
   - text: "The desk is cluttered and I can't find anything, so put all the office supplies into the box, except the mouse, which I'm using."
     goal: "put(all office except[mouse], in, box)"
-    bug: "first run: refused: the offline reasoner did not understand 'which i am using' in \"The desk is cluttered and I can't find anything, so put all the office supplies into the box, except the mouse, which I'm using.\": no known object,"
   - text: "Every time I put the bottle on the left it gets knocked over by my elbow, so put it to the right of the bowl."
     goal: "put(bottle, right_of, bowl)"
   - text: "I'm teaching my kid which things are dangerous, and first I want them out of reach: put all the dangerous things in the box."

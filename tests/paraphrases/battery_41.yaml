@@ -270,7 +270,6 @@ cases:
     goal: "hold(eggplant)"
   - text: "We're tidying up for the day, so all the toys go in the basket, except the elephant, which my son wants to keep out."
     goal: "put(all toy except[elephant], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'which my son wants to keep out' in \"We're tidying up for the day, so all the toys go in the basket, except the elephant, which my son wants to keep out.\": no known objec"
   - text: "The desk is a mess after the meeting; put all the sticky things into the brown box, the scissors can stay where they are."
     goal: "put(all sticky, in, brown box)"
   - text: "The blocks are scattered everywhere and my back hurts, so could you stack them into a single tower for me?"

@@ -175,7 +175,6 @@ cases:
     goal: "hold(black scissors)"
   - text: "I'm hoping the block nearest the plate ends up in the basket."
     goal: "put(block next_to[plate], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'i am hoping the block nearest the plate ends up in the basket' in \"I'm hoping the block nearest the plate ends up in the basket.\": expected an action such as 'put the X "
   - text: "The tape and the glue both belong in the box."
     goal: "seq(put(tape, in, box), put(glue, in, box))"
 

@@ -309,7 +309,6 @@ cases:
     goal: 'put(banana, in, box)'
   - text: "We're doing crafts with the kids later, so gather the arts and crafts things into the basket, except the scissors, which I'll hand out myself."
     goal: 'put(all craft except[scissors], in, basket)'
-    bug: "first run: refused: the offline reasoner did not understand 'we are doing crafts with the kids later, gather the arts and crafts things into the basket, except the scissors, which i will hand out myself' in \"We're doing "
   - text: "The plate in the middle is the one the guests will use, so put the banana on the middle plate, not the others."
     goal: 'put(banana, on, middle plate)'
   - text: "I'm about to put my shopping down and need room, so before you stack the bowls, move the eggplant out of the bowl and onto the plate."

@@ -464,7 +464,15 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             steps.append(Conditional(asked, None, otherwise))  # type: ignore[arg-type]
             asked = None
             continue
-        if re.fullmatch(r"reverse the order", sentence) and steps:  # "A, then B - no, reverse that"
+        swapped = (
+            _destinations_swapped(steps[-1])
+            if steps and sentence == "reverse the placements" and not _ORDER_SAID.search(ctx.instruction.lower())
+            else None
+        )
+        if swapped is not None:  # "the tape in the bowl and the glue in the box - other way round": tape in the box
+            steps[-1] = swapped
+            continue
+        if re.fullmatch(r"reverse the (?:order|placements)", sentence) and steps:  # "A, then B - no, reverse that"
             last = steps.pop()
             steps.extend(reversed(last.steps) if isinstance(last, InOrder) else (last,))
             if not isinstance(last, InOrder) and len(steps) > 1:
@@ -480,7 +488,8 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
                 steps[:] = moved
                 continue
         m = re.match(
-            r"^(?:then |and |oh |also )*(?:but )?(?:before (?:that|this|doing that|you do that|you do)|first of all|"
+            r"^(?:(?:then|and|oh|also|wait|actually|sorry|oops|hmm+|um+)\b,? )*(?:but )?"
+            r"(?:before (?:that|this|doing that|you do that|you do)|first of all|"
             r"but first),? (?P<rest>.+)$",
             sentence,
         )
@@ -762,6 +771,27 @@ def _negate(cond: Condition) -> Condition:
     return cond.negated()
 
 
+# words that make an order of steps part of the request ("A, then B - no, the other way round": B, then A)
+_ORDER_SAID = re.compile(r"\b(?:then|first|after|afterwards|before|next|order|last|lastly|finally)\b|\d\.")
+
+
+def _destinations_swapped(step: Step) -> InOrder | None:
+    """Two placements of different objects to different places, each object sent where the other was to go
+    ("the other way round" of them), or None for anything else (where it is the order that is turned round)."""
+    if not (isinstance(step, InOrder) and len(step.steps) == 2 and all(isinstance(s, Place) for s in step.steps)):
+        return None
+    a, b = step.steps
+    assert isinstance(a, Place) and isinstance(b, Place)
+    if _same(a.obj, b.obj) or _same(a.dest, b.dest) or a.obj.universal or b.obj.universal:
+        return None
+    return InOrder(
+        (
+            dataclasses.replace(a, dest=b.dest, relation=b.relation),
+            dataclasses.replace(b, dest=a.dest, relation=a.relation),
+        )
+    )
+
+
 def _in_order(first: Step, second: Step) -> InOrder:
     steps: list[Step] = []
     for step in (first, second):
@@ -993,16 +1023,43 @@ def _note_subject(ctx: ParseContext, sentence: str) -> None:
         m = _PURPOSE.match(clause.strip())
         if m:
             ctx.purpose = m.group("purpose")
-    for clause in reversed(clauses):
+    for i in reversed(range(len(clauses))):
+        clause = clauses[i]
         if ctx.named and re.match(r"^(?:it|they|she|he) (?:is|are|was|were)\b", clause.strip()):
             continue  # "where's my doll? it's under the box": still the doll
-        subject = _subject_of(ctx, clause.strip())
+        subject = _contents_of(ctx, clause.strip(), clauses[:i]) or _subject_of(ctx, clause.strip())
         if subject is not None:
             ctx.named[:] = [subject]
             ctx.stated = subject
             if not ctx.acted and subject.kinds and len(subject.colours) + (subject.size is not None) == 1:
                 ctx.described = subject  # "the pink bunny is her favourite, so put the bunny ..."
             return
+
+
+_CONTENTS = re.compile(
+    r"^(?:so |and |but )?(?:everything|anything|all|whatever|what)(?: that)?(?: is| are| was|'s)? "
+    r"(?P<prep>in|inside|on|on top of) (?P<x>it|them|(?:the|my|your|our) (?:[a-z]+ ){0,2}?[a-z]+)\b"
+)
+
+
+def _contents_of(ctx: ParseContext, clause: str, before: list[str]) -> Selector | None:
+    """ "everything that's in it has to come out", "whatever is on the plate is dirty": what the clause is about
+    is what the container holds (all of it), 'it' being what an earlier clause of the sentence, or an earlier
+    sentence, named ("i'm taking the basket to the market, so everything in it has to come out")."""
+    m = _CONTENTS.match(clause)
+    if m is None:
+        return None
+    where = m.group("x")
+    if where in ("it", "them"):
+        ref = next((r for c in reversed(before) if (r := _subject_of(ctx, c.strip())) is not None), None)
+        ref = ref or (ctx.named[0] if ctx.named else None)
+        if ref is None or not ref.kinds:
+            return None
+        where = ref.text if re.match(r"(?:the|my|your|our) ", ref.text) else f"the {ref.text}"
+    try:
+        return _selector(ctx, f"everything {m.group('prep')} {where}")
+    except ReasonerError:
+        return None
 
 
 def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
@@ -1053,6 +1110,13 @@ def _subject_of(ctx: ParseContext, clause: str) -> Selector | None:
         r"^(?:i|we) (?:need|want|would like|am looking for|are looking for) (?P<x>(?:the|a|an|some|my|our) .+)$", clause
     )
     if m:  # "I need the detergent. Could you hand it over?"
+        texts.append(m.group("x"))
+    m = re.search(
+        r"(?:^|\b(?:and|but|so) )(?:i|we) (?:do not|don't|dont) want (?P<x>(?:any|anything|the|a|an|my|our|all)\b.+?)"
+        r"(?: (?:lying|left|sitting|standing|out|around|anywhere|near|close)\b.*)?$",
+        clause,
+    )
+    if m:  # "i don't want anything dangerous lying around, so put all of that in the box"
         texts.append(m.group("x"))
     texts.append(clause)  # a noun phrase alone
     for m in re.finditer(
@@ -1491,7 +1555,8 @@ def _antecedent(ctx: ParseContext, obj: Selector, named: list[Selector]) -> Sele
         if not candidate.pronoun:
             head = (re.findall(r"[a-z]+", candidate.text) or [""])[-1]
             plural = obj.text.strip() in ("them", "they", "those", "these") and (
-                singular(head) != head or re.match(r"(?:any|anything|every|everything|all)\b", candidate.text)
+                singular(head) != head
+                or re.match(r"(?:any|anything|every|everything|all|what|whatever)\b", candidate.text)
             )  # "anything dangerous ..., so put them in the box": all of it
             if obj.text.strip() == "it" and singular(head) != head and candidate.quantity != ONE:
                 continue  # "the cleaners are coming and want the bleach, so leave it ...": 'it' is not the cleaners

@@ -305,6 +305,13 @@ _CORRECTED_PREP = (
     r"to the (?:front|back) of|at the (?:front|back) of|behind|beside|near|by|under|underneath|beneath|below|"
     r"inside|into|onto|in|on)"
 )
+# a correction whose mark follows it at the end of the sentence: "the left bowl - the right bowl, my mistake" (read as
+# "the left bowl - my mistake, the right bowl")
+_MARK_SAID_AFTER = re.compile(
+    rf"\s*(?:,|\s-)\s*(?P<new>(?:{_CORRECTED_PREP} )?(?:the|a|an|my) (?:[a-z]+ ){{0,2}}?"
+    r"(?!too\b|also\b|please\b)[a-z]+)"
+    r"\s*,?\s*(?P<mark>sorry|my mistake|my bad|oops|i mean|i meant)\s*(?=[.!?]|$)"
+)
 _ALL_OF_THEM = re.compile(
     r"^(?:all|every one|each one|each|both|the lot|the whole lot)(?: of (?:them|it|those|these))?"
     r"(?P<x> (?:except|but|apart from|other than|besides|save)\b.+)?$"
@@ -346,6 +353,8 @@ def _apply_corrections(text: str) -> str:
             ):
                 continue  # a bare "no" without a pause is not a correction ("no knife")
             before, rest = text[: m.start()], text[m.end() :]
+            if re.match(r"(?:before (?:that|this|doing that|you do that)|after (?:that|this)|then|also)\b,?", rest):
+                continue  # "put the knife in the box. oh wait, before that, put the scissors in": a step added
             # the corrected phrase: up to the next clause break
             cut = re.search(r"\s*(?:[,;.!?]|\band then\b|\bthen\b|\band\b(?=\s+(?:" + verbs + r")\b))", rest)
             right, after = (rest[: cut.start()], rest[cut.start() :]) if cut else (rest, "")
@@ -634,6 +643,10 @@ _SHOULD_BE = re.compile(
     + r")\s+(?P<dest>.+)$"
 )
 _OBJ = r"(?P<obj>[a-z][a-z' ]*?)"
+_PRESENT = {"copied": "copy", "moved": "move", "placed": "place", "stacked": "stack", "handed": "hand", "gave": "give",
+            "passed": "pass", "brought": "bring", "grabbed": "grab", "took": "take", "dropped": "drop",
+            "restored": "restore", "repeated": "repeat", "mirrored": "mirror", "imitated": "imitate",
+            "picked": "pick"}  # fmt: skip
 _GOOD = (
     r"nice|nicer|great|good|lovely|better|best|ideal|perfect|cool|helpful|handy|super|fantastic|wonderful|awesome|"
     r"brilliant|neat|grand|amazing"
@@ -658,7 +671,12 @@ _STATEMENT_FORMS = tuple(
         rf"^(?:i|we) (?:want|need) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^(?:i'd|i would|we'd|we would|i|we) (?:love|like|prefer|want|need) {_OBJ} (?:put|placed|moved|kept|set|left|"
         rf"stored|shut away|put away|tucked away|locked away) (?P<prep>{_PREP}) (?P<dest>.+)$",
-        rf"^{_OBJ} would (?:look|be|fit|sit) (?:nice|nicer|better|good|great|best|happier) (?P<prep>{_PREP}) "
+        rf"^(?:i'm hoping|i am hoping|i hope|hopefully)(?: that)? {_OBJ} (?:ends up|will end up|can end up|goes|"
+        r"will go|can go|gets put|will get put|will be|can be|is) "
+        rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^(?:i'd|i would|we'd|we would) appreciate {_OBJ} (?:being|getting) (?:put|placed|moved|set) "
+        rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^{_OBJ} would (?:look|be|fit|sit) (?:nice|nicer|better|good|great|best|happier)(?: off)? (?P<prep>{_PREP}) "
         rf"(?P<dest>.+)$",
         rf"^{_OBJ} (?P<prep>{_PREP}) (?P<dest>.+?),? (?:is|would be|that is|that's) (?:what|all) "
         r"(?:i am|i'm|we are|we're|i|we) (?:after|looking for|hoping for|want|need|would like|'d like|ask)$",
@@ -687,7 +705,8 @@ _STACK_WISH = tuple(
         rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?(?:be |go |end up )?"
         r"(?:in|into) (?:one|a|a single|one single|the same|one big|a big)(?: [a-z]+)? (?:stack|pile|tower)$",
         rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?be stacked(?: up)?"
-        r"(?:,? (?:in|into) (?:one|a|a single)(?: [a-z]+)? (?:stack|pile|tower))?$",
+        r"(?:,? (?:in|into) (?:one|a|a single)(?: [a-z]+)? (?:stack|pile|tower))?"
+        r"(?:,? (?:with )?(?:the )?(?:largest|biggest|smallest)(?: one)? (?:at|on) the (?:bottom|top))?$",
         rf"^(?:i'd|i would|we'd|we would) (?:love|like) (?:a|one) (?:tower|stack|pile) (?:made )?(?:of|from|"
         rf"out of) {_OBJ}$",
     )
@@ -927,7 +946,10 @@ def _general_wish(s: str) -> str | None:
         obj = _object_phrase(stacked.group("head").split())
         return f"stack {_universal(obj[1])}" if obj and _cued(obj[0], obj[2]) else None
     for m in reversed(list(re.finditer(rf"\s(?P<prep>{_PREP})\s+(?=(?P<dest>.+)$)", s))):
-        dest = re.split(r"\s+(?:would|will|is|are|could|should|might)\b", m.group("dest").strip())[0]
+        dest = m.group("dest").strip()
+        cut = re.split(r"\s+(?:would|will|is|are|could|should|might)\b", dest)[0]
+        if not (re.search(r"\b(?:that|which)$", cut) or re.match(r"(?:whichever|whatever)\b", dest)):
+            dest = cut  # "... in the bowl would be nice", not "in whichever bowl is empty" (a relative clause)
         if not (_names_an_object(dest) or _HANDS.match(dest) or re.match(r"(?:it|them|there)\b", dest)):
             continue
         obj = _object_phrase(s[: m.start()].split())
@@ -1115,6 +1137,13 @@ _NORMALISE = (
     ),
     (r"\b(?:really|actually|definitely|usually|always|normally|properly|truly) (?=(?:belongs?|goes|go|lives?)\b)", ""),
     (r"^(?:(?:i|we) )?(?:want|would like|'d like|i'd like|wanna) (?:to )?(?:see|watch) you (?=[a-z])", ""),
+    # "it'd be nice if you copied what i'm about to do": the request, its verb in the present
+    (
+        rf"^(?:it'd|it would|it will|it'll) be (?:{_GOOD}|really {_GOOD}|so {_GOOD}) if you (?P<v>copied|moved|placed|"
+        r"stacked|handed|gave|passed|brought|grabbed|took|set|dropped|restored|repeated|mirrored|imitated|picked|"
+        r"put)\b",
+        lambda m: _PRESENT.get(m.group("v"), m.group("v")),
+    ),
     (r",?\s+rather\s*(?=[.!?]*$)", ""),  # "put it in the cup rather"
     (r"\b(one|two|three|four|\d) (?:is|are|will be|would be) (?:enough|plenty|fine|ok|okay)\b", r"\1"),
     (r"\b(?:itself|themselves)\b", ""),
@@ -1749,8 +1778,9 @@ _NORMALISE = (
     ),
     (r",?\s*(?:and )?nothing (?:more|else)\s*(?=$|[.!?])", ""),
     (  # "don't put the knife in the bowl, put it in the box": the knife, in the box
-        r"^(?:do not|dont|don't|never) (?:put|place|move|drop|set) (?P<obj>[a-z ]+?) (?:in|into|on|onto) (?:the|a) "
-        r"[a-z]+,?\s+(?:but |instead |rather |just )?(?P<verb>put|place|move|drop|set) (?:it|them)\b",
+        r"^(?:do not|dont|don't|never) (?:put|place|move|drop|set) (?P<obj>[a-z ]+?) (?:in|into|on|onto|with|next to|"
+        r"beside|near|by|behind) (?:the|a|an|my) [a-z]+,?\s+(?:but |instead |rather |just )?"
+        r"(?P<verb>put|place|move|drop|set) (?:it|them)\b",
         r"\g<verb> \g<obj>",
     ),
     (
@@ -1851,7 +1881,13 @@ _NORMALISE = (
     ),
     (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
     # "take everything off it, put it all in", "... and put all of it in the basket"
-    (r"\b(put|place|move|set|drop|stick|pop|stack) (?:it all|all of it)\b", r"\1 them"),
+    # a reason after the request: "..., it saves space", "..., that keeps the table clear"
+    (r",\s*(?:it|that|this) (?:saves|will save|makes|keeps|frees|helps|gives)\b[^,.;!?]*(?=[.;!?]|$)", ""),
+    (
+        r"\b(put|place|move|set|drop|stick|pop|stack) (?:it all|all of it|all of that|all of this|all of those|"
+        r"all of these)\b",
+        r"\1 them",
+    ),
     (r"\bexcept(?:[,\s]+(?:hmm+|um+|uh+|er+|well|i mean))*[,\s]+except\b", "except"),  # "except, hmm, leave X out"
     (  # "in the cup or the bowl, whichever one is empty": the empty one of them
         r"\b(?:the|a|an) (?P<a>[a-z]+) or (?:the |a |an )?(?P<b>[a-z]+),? whichever(?: one)?(?: of them| of the two)? "
@@ -1984,10 +2020,14 @@ _NORMALISE = (
         r"[,;.-]?\s*(?:no,?\s*)?(?:the )?other way (?:a)?round\s*[:,-]\s*(?:(?:put|place|move) )?(?=(?:the|a|an)\b)",
         ", no, put ",
     ),
+    (  # "the other way round" of two placements: each object where the other was to go (the parser's to decide)
+        r"[,;.-]?\s*(?:no,?\s*)?(?:the other way (?:a)?round|other way (?:a)?round|"
+        r"swap (?:those|them|these|the two|that)(?: round| around)?)\b[:,.]?",
+        ". reverse the placements. ",
+    ),
     (
-        r"[,;.-]?\s*(?:no,?\s*)?(?:reverse that|the other way (?:a)?round|other way (?:a)?round|in the opposite order|"
-        r"in reverse order|reverse the order|swap (?:those|them|these|the order|the two|that)(?: round| around)?)"
-        r"\b[:,.]?",
+        r"[,;.-]?\s*(?:no,?\s*)?(?:reverse that|in the opposite order|in reverse order|reverse the order|"
+        r"swap the order)\b[:,.]?",
         ". reverse the order. ",
     ),
 )
@@ -2314,6 +2354,24 @@ def _keep_out_said(text: str) -> str:
 _ONE = re.compile(r"\b(?P<det>the|a|an) (?P<adj>[a-z]+) (?P<ones>ones?)\b(?! of)")
 _PLACING_PREP = frozenset("in into inside on onto under underneath to".split())  # "next to the green one": a peer
 _NP_WORDS = frozenset("the a an my your two both all every each some any".split())
+
+
+_BARE_ONE = re.compile(
+    r"\b(?P<verb>put|place|move|set|drop|stick|pop) one\b(?= (?:in|into|inside|on|onto|beside|next to|near|by|behind|"
+    r"in front of|to the)\b)"
+)
+
+
+def _bare_one_named(text: str) -> str:
+    """ "there are two cups; put one in the basket and the other one in the box": 'one' moved is one of the
+    kind named as several just before (one cup); left as it is where no plural object noun comes before."""
+
+    def named(m: re.Match) -> str:
+        words = re.findall(r"[a-z]+", text[: m.start()])
+        plural = [w for i, w in enumerate(words) if lexicon.singular(w) != w and _noun_at(words, i)]
+        return f"{m.group('verb')} one {lexicon.singular(plural[-1])}" if plural else m.group(0)
+
+    return _BARE_ONE.sub(named, text)
 
 
 def _noun_at(words: list[str], i: int) -> tuple[str, str] | None:
@@ -2799,10 +2857,12 @@ def read(instruction: str) -> Reading:
     text = re.sub(r"(?<=[a-z])\s*\+\s*(?=[a-z])", " and ", text)
     text = re.sub(  # "grab the scissors. actually, put them in the box": a correction of the sentence before, as "..."
         r"(?<=[a-z])\.\s+(?=(?:(?:oh|hmm+|um+),?\s+)?(?:actually|no|nope|sorry|wait|oops)\b,?\s*(?:no,?\s*)?"
+        r"(?:(?:do not|don't|dont) (?:hold|grab|take|keep|pick up) (?:it|them),?\s*)?"
         r"(?:just |instead |rather )?(?:put|place|move|set|drop) (?:it|them)\b)",
         "... ",
         text,
     )
+    text = _MARK_SAID_AFTER.sub(r" - \g<mark>, \g<new>", text)
     text = re.sub(  # a correction in brackets is a correction: "the purple doll (sorry, the pink one) in the cup"
         r"\s*\(\s*(?P<fix>(?:sorry|no|nope|oops|wait|actually|correction|i mean|i meant|or rather|rather)\b[^)]*)\)\s*",
         lambda m: f", {m.group('fix').strip()}, ",
@@ -2893,7 +2953,7 @@ def read(instruction: str) -> Reading:
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
         text,
     )
-    text = _other_named(_keep_out_said(_apply_corrections(_ones_named(_corrections_said_apart(text)))))
+    text = _other_named(_keep_out_said(_apply_corrections(_ones_named(_bare_one_named(_corrections_said_apart(text))))))
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
         "if",

@@ -117,11 +117,27 @@ REPLACEMENTS = (
         r"lies?) (?:next|beside|near|in|on|to|at|by|inside|onto|behind|alongside)\b)[a-z' ]+|before (?:we|i|"
         r"you) (?:start|begin|go|leave|eat|arrive)\b[a-z ]*|for a (?:moment|second|bit|while|minute)|carefully|"
         r"gently|slowly|quickly|quick|asap|at once|after all|immediately|if you can|if possible|when you can|"
-        r"when you get a chance)\s*$",
+        r"when you get a chance|for now|just this once|this once|for once)\s*$",
         "",
     ),
-    (r",\s*(?:i am|we are|i'm) (?:starving|hungry|peckish|tired|bored|busy|late|in a hurry|in a rush)\s*$", ""),
-    (r",\s*not the [a-z ]+?(?: one)?\s*$", ""),  # "grab the grey bottle, not the black one"
+    (
+        r"(?:,\s*|\s+)(?:i am|we are|i'm) (?:so |really )?(?:starving|hungry|peckish|tired|bored|busy|late|in a hurry|"
+        r"in a rush)\s*$",
+        "",
+    ),
+    # "hand it to me now"; not "the way it is now"
+    (r"(?<!\bis)(?<!\bare)(?<!\bdoes)(?<!\bdo)(?<!\blook)(?<!\blooks)(?<!\bwas),?\s+(?:right )?now\s*$", ""),
+    (r"(?:,\s*|(?<!\bbut)(?<!\bor)\s+)not the [a-z ]+?(?: one)?\s*$", ""),  # "grab the grey bottle, not the black one"
+    # "stack the bowls, largest at the bottom": the order of a stack is the planner's (largest first)
+    (r",\s*(?:with )?(?:the )?(?:largest|biggest|smallest|heaviest)(?: one)? (?:at|on) the (?:bottom|top)\s*$", ""),
+    # what someone does with it, after a comma: "except the blocks, which my daughter is still building with"
+    (r",\s*(?:which|who) (?:my|his|her|our|their|your|i|you|we|they|he|she)\b[^,.;!?]*$", ""),
+    (r"(except (the [a-z ]+?))\s*,\s*leave \2(?: (?:out|alone|be|there|where it is))?\s*$", r"\1"),
+    # a relation corrected between commas: "move the knife beside, i mean behind, the box"
+    (
+        r"\b(behind|beside|next to|in front of|inside|into|onto|in|on|near|left of|right of),\s+(?=(?:the|a|an|my)\b)",
+        r"\1 ",
+    ),
     (r"(except (the [a-z ]+?))\s*,\s*\2 (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r"\1"),
     # "put everything in the box, the knife stays where it is": all but the knife; after one object, nothing to add
     (
