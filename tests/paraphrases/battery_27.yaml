@@ -175,7 +175,6 @@ cases:
     goal: "if(empty(basket), put(elephant, in, basket))"
   - text: "I'd like to show you something, and then you repeat it."
     goal: "imitate"
-    bug: "first run: refused: the offline reasoner did not understand 'i would like to show you something, and then you repeat it' in \"I'd like to show you something, and then you repeat it.\": expected an action such as 'put the X in the Y'"
   - text: "The green cup needs to be left of the bottle."
     goal: "put(green cup, left_of, bottle)"
   - text: "The office stuff goes in the box."

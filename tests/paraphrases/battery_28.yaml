@@ -60,7 +60,6 @@ cases:
     goal: "put(bunny, in, basket fewest_items)"
   - text: "hold the knife pls dont drop it"
     goal: "hold(knife)"
-    bug: "first run: refused: the offline reasoner did not understand 'the knife not drop it' in 'hold the knife pls dont drop it': no known object, category or description in it (unknown word 'drop' known objects: banana, basket, bleach, b"
   - text: "put the doll on teh plate n then the bunny"
     goal: "seq(put(doll, on, plate), put(bunny, on, plate))"
   - text: "banana in the white bowl"

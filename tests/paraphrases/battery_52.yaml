@@ -76,7 +76,6 @@ cases:
     goal: "put(brown elephant, behind, box)"
   - text: "scissor in the cup"
     goal: "put(scissors, in, cup)"
-    bug: "first run: refused: the offline reasoner did not understand 'scissor in the cup' in 'scissor in the cup': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/replay request"
   - text: "plz put the white bowl on the plate"
     goal: "put(white bowl, on, plate)"
   - text: "can the bunny go in the basket pleeease"

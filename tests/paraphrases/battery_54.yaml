@@ -55,7 +55,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'knife in box first then scissors' in 'knife in box first then scisors': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/re"
   - text: "pls dont put the knife in the bowl put it in the basket"
     goal: "put(knife, in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'the bowl put it in the basket' in 'pls dont put the knife in the bowl put it in the basket': it names two objects ('bowl' and 'basket')"
   - text: "stack the red blocks only"
     goal: "stack(all red block)"
   - text: "put teh yelow banana next to the eggplant"

@@ -336,7 +336,6 @@ cases:
     goal: "if(exists(bleach), put(bleach, in, basket))"
   - text: "Put the block in the cup, but if the cup already has something in it, use the bowl."
     goal: "if(occupied(cup), put(block, in, bowl), put(block, in, cup))"
-    bug: "first run: refused: the offline reasoner did not understand 'the cup is not empty, put it in the bowl' in 'Put the block in the cup, but if the cup already has something in it, use the bowl.': conditions can test 'the X is empty/full', 'the"
   - text: "Put every block but the red one and the blue one in the box."
     goal: "put(all block except[red, blue], in, box)"
   - text: "Move all the dishes except the plate into the basket."

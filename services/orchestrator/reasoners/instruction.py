@@ -169,7 +169,8 @@ _IMITATE = re.compile(
     r"follow my (?:example|lead)|repeat the same|same steps|copy me|do it the same way|"
     r"the same way (?:as )?i (?:do|did)|"
     r"(?:look at|see|watch) how i (?:rearrange|arrange|move|place|put|do)|what my hands do|copy (?:exactly )?what i do|"
-    r"replicate (?:them|it|my|the|what)|do as i do|do as i did)"
+    r"replicate (?:them|it|my|the|what)|do as i do|do as i did|"
+    r"(?:show you|do it once|watch)\b.*?\byou (?:repeat|copy|redo) (?:it|that|them|the same))"
 )
 
 
@@ -536,20 +537,18 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             otherwise = _actions(ctx, m.group("rest"), cond.condition.subject)
             steps[-1] = Conditional(cond.condition, cond.then, otherwise)
             continue
+        asked = _UNSUPPORTED_REQUEST.match(_SEQUENCING.sub("", sentence).strip())
+        # "plug in the mouse": an action no skill does, on an object, is that action (not "a plug in the mouse")
+        # (unless it is a skill on a seen object for the VLA: "open the top drawer")
+        if asked and _ON_AN_OBJECT.match(_SEQUENCING.sub("", sentence).strip(), asked.end()):
+            if _operate(ctx, sentence) is None:
+                _cannot(ctx, sentence, asked)
         step = _sentence(ctx, sentence, steps) or _operate(ctx, sentence)
         if step is None:
             if steps and _SEQUENCING.match(sentence):  # "... Then dance.": an order it cannot follow
                 raise _error(ctx, _SEQUENCING.sub("", sentence), "expected an action such as 'put the X in the Y'")
-            asked = _UNSUPPORTED_REQUEST.match(_SEQUENCING.sub("", sentence).strip())
-            # "1. cook the eggplant. 2. put it on the plate": not the second step without the first (a saying
-            # quoted, "measure twice, cut once, my boss used to say", asks nothing)
-            if asked and not re.search(r"\b(?:say|says|said|saying)\b", sentence):
-                raise _error(
-                    ctx,
-                    _SEQUENCING.sub("", sentence).strip(),
-                    f"the robot cannot {asked.group('verb')}; it can pick things up, put them somewhere, stack "
-                    "them, hand them over, put things back and copy a demonstration",
-                )
+            if asked:
+                _cannot(ctx, sentence, asked)
             unused.append(sentence)
             continue
         if (
@@ -573,6 +572,24 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
     return steps[0] if len(steps) == 1 else InOrder(tuple(steps))
 
 
+def _cannot(ctx: ParseContext, sentence: str, asked: re.Match) -> None:
+    """Refuse an action no skill does, by name ("1. cook the eggplant. 2. put it on the plate": not the second
+    step without the first), unless the sentence quotes a saying ("measure twice, cut once, my boss used to say"
+    asks nothing)."""
+    if re.search(r"\b(?:say|says|said|saying)\b", sentence):
+        return
+    raise _error(
+        ctx,
+        _SEQUENCING.sub("", sentence).strip(),
+        f"the robot cannot {asked.group('verb')}; it can pick things up, put them somewhere, stack "
+        "them, hand them over, put things back and copy a demonstration",
+    )
+
+
+# what follows an action's verb when it is done to an object: "plug in the mouse", "wash the cup"
+_ON_AN_OBJECT = re.compile(
+    r"\s+(?:(?:in|up|out|away|on|off|down)\s+)?(?:the|a|an|my|your|this|that|these|those|all|every|both|it|them)\b"
+)
 _UNSUPPORTED_REQUEST = re.compile(
     r"^(?:(?:please|just|now|and|then|also|can you|could you|would you)\s+)*"
     rf"(?P<verb>{LEXICON.verb_pattern('unsupported')})\b"
@@ -1721,12 +1738,12 @@ def _split_at_side(ctx: ParseContext, rest: str) -> tuple[Selector, str, Selecto
 def _relation(prep: str, dest: Selector) -> Placement:
     if prep in PLACE_SIDES.values():
         return Placement(prep)
-    if prep in PREP_IN:
-        return Placement.IN
-    if prep in PREP_ON:
-        return Placement.ON
     kinds = dest.kinds or frozenset()
     k = load()
+    if prep in PREP_IN and not (kinds and all(k.kinds[x].receptacle == "on" for x in kinds)):
+        return Placement.IN  # (but "in the plate", of a thing nothing goes into, is on it)
+    if prep in PREP_ON or prep in PREP_IN:
+        return Placement.ON
     return Placement.IN if kinds and all(k.kinds[x].receptacle == "in" for x in kinds) else Placement.ON
 
 

@@ -67,7 +67,7 @@ kinds:
     properties: {adhesive: 1.0, repair: 1.0, office: 0.8, craft: 0.9, hazard: 0.2}
     size_class: small
   tape:
-    synonyms: [tape roll, roll, duct tape, sticky tape]
+    synonyms: [tape roll, roll of tape, roll, duct tape, sticky tape]
     categories: [office supply, stationery]
     properties: {adhesive: 0.6, repair: 0.6, office: 0.8, craft: 0.7, wrap: 1.0}
     size_class: small
@@ -113,7 +113,7 @@ kinds:
     cover: true
     size_class: medium
   scissors:
-    synonyms: [shears, pair of scissors]
+    synonyms: [shears, pair of scissors, scissor]
     categories: [tool, office supply, sharp object]
     properties: {sharp: 1.0, hazard: 1.0, cutting: 1.0, office: 0.6, craft: 0.6}
     size_class: small

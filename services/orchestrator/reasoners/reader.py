@@ -671,6 +671,8 @@ _STATEMENT_FORMS = tuple(
         rf"^(?:i|we) (?:want|need) {_OBJ} to (?:be|go|sit|end up) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^(?:i'd|i would|we'd|we would|i|we) (?:love|like|prefer|want|need) {_OBJ} (?:put|placed|moved|kept|set|left|"
         rf"stored|shut away|put away|tucked away|locked away) (?P<prep>{_PREP}) (?P<dest>.+)$",
+        rf"^(?:i'd|i would|we'd|we would) (?:feel|be|sleep) (?:better|happier|safer|calmer|more comfortable|relieved) "
+        rf"if {_OBJ} (?:were|was|went|are|is|ended up|could be|would be) (?P<prep>{_PREP}) (?P<dest>.+)$",
         rf"^(?:i'm hoping|i am hoping|i hope|hopefully)(?: that)? {_OBJ} (?:ends up|will end up|can end up|goes|"
         r"will go|can go|gets put|will get put|will be|can be|is) "
         rf"(?P<prep>{_PREP}) (?P<dest>.+)$",
@@ -693,6 +695,10 @@ _DESTINATION_FIRST = (
         r"(?:go|goes|end up|ends up|belongs?|be|live|lives|sit|sits|stay|stays)$"
     ),
     re.compile(rf"^(?P<dest>(?:{_DETERMINER}) [a-z' ]+?) is (?:for|meant for|reserved for) {_OBJ}$"),
+    re.compile(
+        rf"^(?P<dest>(?:{_DETERMINER}) [a-z' ]+?) (?:should|must|can|could|will|is to|needs to|has to) "
+        rf"(?:hold|contain|take|get|have) {_OBJ}$"
+    ),
 )
 _STACK_WISH = tuple(
     re.compile(p)
@@ -707,6 +713,8 @@ _STACK_WISH = tuple(
         rf"^{_OBJ} (?:should|must|need to|needs to|has to|have to|ought to) (?:all |both )?be stacked(?: up)?"
         r"(?:,? (?:in|into) (?:one|a|a single)(?: [a-z]+)? (?:stack|pile|tower))?"
         r"(?:,? (?:with )?(?:the )?(?:largest|biggest|smallest)(?: one)? (?:at|on) the (?:bottom|top))?$",
+        rf"^(?:i'd|i would|we'd|we would|i|we) (?:love|like|want|need|prefer) (?!to\b){_OBJ} (?:all )?stacked(?: up)?"
+        r"(?: neatly)?$",
         rf"^(?:i'd|i would|we'd|we would) (?:love|like) (?:a|one) (?:tower|stack|pile) (?:made )?(?:of|from|"
         rf"out of) {_OBJ}$",
     )
@@ -725,6 +733,30 @@ _BACK = re.compile(
     rf"\s+back\s+"
     rf"(?P<prep>{_PREP})\s+(?!where\b)"
 )
+
+
+def _but_if(first: str, condition: str, other: str) -> str:
+    """ "A, but if C, B" as "if C, B; otherwise, A"; "use the bowl" as B is A with the bowl where it goes. The
+    text as it was when B is neither a request of its own nor "use/try the X"."""
+    use = re.fullmatch(r"(?:use|try|pick|choose|go with) (?P<np>(?:the|a|an|my) [a-z ]+?)", other.strip())
+    if use:
+        place = list(re.finditer(rf"\b{_CORRECTED_PREP} (?=(?:the|a|an|my)\b)", first))
+        if not place:
+            return f"{first}, but if {condition}, {other}"
+        other = f"{first[: place[-1].end()]}{use.group('np')}"
+    elif not re.match(r"(?:put|place|move|set|drop|stick|hand|give|stack|leave)\b", other.strip()):
+        return f"{first}, but if {condition}, {other}"
+    obj = re.match(rf"^\S+ (?P<obj>.+?) {_CORRECTED_PREP} (?:the|a|an|my)\b", first)
+    dest = re.findall(rf"\b{_CORRECTED_PREP} ((?:the|a|an|my) [a-z ]+)$", first)
+    if re.match(r"(?:it|they)\b", condition):  # "but if it is already full": where A puts it
+        if not dest:
+            return f"{first}, but if {condition}, {other}"
+        condition = re.sub(r"^(?:it|they)\b", dest[-1], condition)
+    if re.search(r"\b(?:it|them)\b", other):  # "..., put it in the basket": A's object, said before B now
+        if obj is None:
+            return f"{first}, but if {condition}, {other}"
+        other = re.sub(r"\b(?:it|them)\b", obj.group("obj"), other, count=1)
+    return f"if {condition}, {other}; otherwise, {first}"
 
 
 def _split_nouns_joined(text: str) -> str:
@@ -1130,7 +1162,8 @@ _NORMALISE = (
     # "i'd like the banana, please": the thing wished for, handed over
     (
         r"^(?:i'd like|i would like|i'd love|i would love|i'll have|i will have) "
-        r"(?!.*\b(?:in|on|into|onto|to|at|behind|beside|next|near|under|with|made|sitting|of|that|which)\b)"
+        r"(?!.*\b(?:in|on|into|onto|to|at|behind|beside|next|near|under|with|made|sitting|that|which|stacked|piled|"
+        r"stacks?|piles?|towers?|all|both|each|every)\b)"
         r"((?:the|a|an|my|some) (?:[a-z]+ ){0,2}[a-z]+)"
         r"(?:,? (?:please|for me))*[\s.!?,]*$",
         r"give me \1",
@@ -1599,6 +1632,11 @@ _NORMALISE = (
         "",
     ),
     (r"[,;]\s*but if (?:it|they) (?:is|are|'s) (?:occupied|full|not empty|taken|in use)\b,?", ", otherwise,"),
+    (  # "put the block in the cup, but if the cup already has something in it, use the bowl": B if C, else A
+        r"(?:^|(?<=[.!?;] ))(?P<a>(?:put|place|move|set|drop|stick) [^,.;!?]+?),\s*but if (?P<c>[^,.;!?]+?),\s*"
+        r"(?P<b>[^,.;!?]+?)(?:,? instead)?\s*(?=[.;!?]|$)",
+        lambda m: _but_if(m.group("a"), m.group("c"), m.group("b")),
+    ),
     (  # "put the eggplant and then the banana in the basket": each in the basket, in that order
         r"\b(put|place|move|set) (?P<a>(?:the|a|an|my) [a-z]+) and then (?P<b>(?:the|a|an|my) [a-z]+) "
         r"(?P<dest>(?:in|into|on|onto|inside|next to|beside|behind) (?:(?:the|a|an|my) [a-z]+|it|them))\b",
@@ -1778,9 +1816,9 @@ _NORMALISE = (
     ),
     (r",?\s*(?:and )?nothing (?:more|else)\s*(?=$|[.!?])", ""),
     (  # "don't put the knife in the bowl, put it in the box": the knife, in the box
-        r"^(?:do not|dont|don't|never) (?:put|place|move|drop|set) (?P<obj>[a-z ]+?) (?:in|into|on|onto|with|next to|"
-        r"beside|near|by|behind) (?:the|a|an|my) [a-z]+,?\s+(?:but |instead |rather |just )?"
-        r"(?P<verb>put|place|move|drop|set) (?:it|them)\b",
+        r"^(?:please |just )?(?:do not|dont|don't|never) (?:put|place|move|drop|set|leave) (?P<obj>[a-z ]+?) "
+        r"(?:(?:in|into|on|onto|with|next to|beside|near|by|behind) (?:the|a|an|my) [a-z]+|out|lying around|around)"
+        r",?\s+(?:but |instead |rather |just )?(?P<verb>put|place|move|drop|set) (?:it|them)\b",
         r"\g<verb> \g<obj>",
     ),
     (
@@ -1881,6 +1919,13 @@ _NORMALISE = (
     ),
     (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
     # "take everything off it, put it all in", "... and put all of it in the basket"
+    # "put the glue in the cup... actually the basket is better": a correction of where, said as a judgement
+    (
+        r"\b(?P<mark>actually|no|sorry|wait|hmm+|on second thought),?\s+(?P<np>the [a-z ]+?) "
+        r"(?:is|would be|'s|might be) "
+        r"(?:better|best|nicer|safer|a better (?:place|spot|idea))\s*(?=[.!?]|$)",
+        r"\g<mark>, \g<np>",
+    ),
     # a reason after the request: "..., it saves space", "..., that keeps the table clear"
     (r",\s*(?:it|that|this) (?:saves|will save|makes|keeps|frees|helps|gives)\b[^,.;!?]*(?=[.;!?]|$)", ""),
     (
@@ -2356,6 +2401,12 @@ _PLACING_PREP = frozenset("in into inside on onto under underneath to".split()) 
 _NP_WORDS = frozenset("the a an my your two both all every each some any".split())
 
 
+# a statement that something got into a container ("the bunny fell in the bowl again")
+_FELL_IN = re.compile(
+    r"(?:^|(?<=[.!?;] ))(?:[a-z]+,\s*)?(?P<x>the [a-z]+) (?:fell|has fallen|rolled|slid|dropped|tipped|tumbled|"
+    r"ended up|got|went|"
+    r"is stuck|keeps falling)(?: back)? (?:in|into|inside) (?P<y>the [a-z]+)\b"
+)
 _BARE_ONE = re.compile(
     r"\b(?P<verb>put|place|move|set|drop|stick|pop) one\b(?= (?:in|into|inside|on|onto|beside|next to|near|by|behind|"
     r"in front of|to the)\b)"
@@ -2540,7 +2591,10 @@ def _reason_then_request(body: str) -> str:
     ):
         m = None  # "the fruit bowl looks so sad and empty, ...": 'so' says how sad, it joins no clauses
     m = m or re.match(
-        r"^(?P<reason>(?:for|because|since|given|now that|seeing as|to (?!the\b)[a-z]+) [^,]+), (?P<request>.+)$", body
+        r"^(?P<reason>(?:for|because|since|given|now that|seeing as|to (?!the\b)[a-z]+) [^,]+|"
+        r"before (?:my|our|his|her|their|we|i|he|she|they|the (?:kids?|guests?|meeting|call|party))(?: [a-z]+)*? "
+        r"(?:starts|begins|arrives?|comes?|gets? here|leaves?|wakes? up|is over|ends)(?: [^,]*)?), (?P<request>.+)$",
+        body,
     )
     if m is None:
         return body
@@ -2722,7 +2776,8 @@ def _hedge_pattern() -> re.Pattern[str]:
     """Any hedge as a whole phrase, with a comma either side; alternatives in the lexicon's order (longest first),
     so at each position the longest hedge there is the one removed."""
     hedges = "|".join(re.escape(hedge) for hedge in lexicon.load().hedges)
-    return re.compile(rf"(?:,\s*)?(?<![a-z'])(?:{hedges})(?![a-z'])(?:\s*,)?")
+    # (not before "not": "please do not put ...", where "please do" is no hedge)
+    return re.compile(rf"(?:,\s*)?(?<![a-z'])(?:{hedges})(?![a-z'])(?!\s+not\b)(?:\s*,)?")
 
 
 def _without_hedges(text: str) -> str:
@@ -2741,6 +2796,7 @@ def _without_hedges(text: str) -> str:
         if text == before:
             break
     text = re.sub(r"^[\s,;:]+", "", text)  # a hedge that opened the sentence leaves no pause before it
+    text = re.sub(r"^(?:and|also)\s*,\s*", "", text)  # "oh, and while you're at it, put ...": what was left of it
     return re.sub(r"([.!?;:])\s*,\s*", r"\1 ", text)
 
 
@@ -2934,6 +2990,13 @@ def read(instruction: str) -> Reading:
             rf"\1 \2 \3 {fell.group(1)}",
             text,
         )
+    fell_in = _FELL_IN.search(text)
+    if fell_in and _names_an_object(fell_in.group("x")):  # "the bunny fell in the bowl. take it out and put it ...":
+        text = re.sub(  # the bunny in the bowl is what is taken out
+            rf"\b(take|get|pull|lift) (?:it|him|her) out(?: of {fell_in.group('y')}\b)?(?! of\b| from\b)",
+            rf"\1 {fell_in.group('x')} out of {fell_in.group('y')}",
+            text[fell_in.end() :],
+        ).join([text[: fell_in.end()], ""])
     text = _hidden_one_named(text)
     for pattern, repl in _COMPILED_NORMALISE:
         text = pattern.sub(repl, text)

@@ -125,6 +125,25 @@ REPLACEMENTS = (
         r"in a rush)\s*$",
         "",
     ),
+    # "exactly 2 bananas in the basket; no more, no fewer": the count said again
+    (r"[;,]\s*no more,? no (?:fewer|less)\s*$", ""),
+    # "..., that's where my hand goes", "..., that's why i ask": a reason after the request
+    (r",\s*(?:that is|that's|thats) (?:where|why|how|what|because)\b[^.;!?]*$", ""),
+    # "pile the bowls up, otherwise they take up the whole table": what happens if not, no other request
+    (
+        r",\s*(?:or|otherwise|or else)\s+(?:they|it|he|she|we|i|you|the [a-z]+) (?:take|takes|get|gets|will|would|"
+        r"might|could|make|makes|fall|falls|roll|rolls|break|breaks|clutter|clutters|block|blocks|are|is)\b[^.;!?]*$",
+        "",
+    ),
+    # "put the knife in the basket now b4 the baby grabs it": when, not which
+    (
+        r",?\s+(?:now\s+)?(?:before|b4) (?:the [a-z]+|my [a-z]+|he|she|they|someone|anyone|somebody|anybody|the kids?) "
+        r"(?:grabs|gets|comes|wakes|sees|finds|arrives|starts|eats|knocks|takes|breaks|spills|touches|goes|returns|"
+        r"can|could|will|does|tries|notices)\b[^,.;!?]*$",
+        "",
+    ),
+    # "..., and that's all for now": the end of the request, not 'all' of anything
+    (r",?\s*(?:and )?(?:that is|that's|thats) (?:all|it|everything)(?: for (?:now|today|the moment))?\s*$", ""),
     # "hand it to me now"; not "the way it is now"
     (r"(?<!\bis)(?<!\bare)(?<!\bdoes)(?<!\bdo)(?<!\blook)(?<!\blooks)(?<!\bwas),?\s+(?:right )?now\s*$", ""),
     (r"(?:,\s*|(?<!\bbut)(?<!\bor)\s+)not the [a-z ]+?(?: one)?\s*$", ""),  # "grab the grey bottle, not the black one"
