@@ -310,7 +310,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'i am rewiring a socket up here and i have only has one hand free; if the scissors are down there, pass them up to me' in \"I'm rewiring a socket up here and I've only got"
   - text: "The bunny is my nephew's favourite and he'll cry for an hour if it gets lost, so put it in the basket with the other toys."
     goal: "put(bunny, in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'the basket with the other toys' in \"The bunny is my nephew's favourite and he'll cry for an hour if it gets lost, so put it in the basket with the other toys.\": it names"
   - text: "We're packing up for the office move tomorrow, so put all the office supplies in the box."
     goal: "put(all office, in, box)"
   - text: "The plate is getting crowded and I keep bumping things, so move the cup from the plate into the basket."

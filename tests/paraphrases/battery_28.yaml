@@ -425,7 +425,6 @@ cases:
     goal: "seq(stack(all block), put(doll, in, cup))"
   - text: "There's an elephant under the box somewhere, can you find it and grab it?"
     goal: "hold(elephant)"
-    bug: "first run: refused: the offline reasoner did not understand 'it and grab it' in \"There's an elephant under the box somewhere, can you find it and grab it?\": no known object, category or description in it (unknown word 'it'; did yo"
   - text: "Put the toys that aren't animals in the basket."
     goal: "put(all toy except[all animal], in, basket)"
   - text: "Put the dangerous things other than the bleach in the box."

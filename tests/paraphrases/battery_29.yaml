@@ -316,7 +316,6 @@ cases:
     bug: "first run: refused: the offline reasoner did not understand 'the eggplant in' in 'I keep mixing up which bowl is which, but the one with the most stuff in it is the one I want you to put the eggplant in.': it names no destination,"
   - text: "There's a block hidden under the upside-down box, my daughter hid it there as a joke, can you find it and pick it up?"
     goal: "hold(block)"
-    bug: "first run: refused: the offline reasoner did not understand 'it and pick it' in \"There's a block hidden under the upside-down box, my daughter hid it there as a joke, can you find it and pick it up?\": no known object, category or "
   - text: "I'm about to go on a video call and I need my mouse handy, so please put it to the right of the bottle."
     goal: "put(mouse, right_of, bottle)"
   - text: "Tomorrow is the school art fair and I need the glue ready to grab, so put it in the box at the front."

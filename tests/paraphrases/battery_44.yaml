@@ -391,7 +391,6 @@ cases:
     bug: "first run: silently wrong: goal.then: expected a placement, got None"
   - text: "The bunny's under the upside-down box. Find it and grab it."
     goal: "hold(bunny)"
-    bug: "first run: refused: the offline reasoner did not understand 'it and grab it' in \"The bunny's under the upside-down box. Find it and grab it.\": no known object, category or description in it (unknown word 'it'; did you mean 'art'? "
   - text: "Put the food in the largest basket."
     goal: "put(all food, in, largest basket)"
   - text: "Stack every bowl except the purple one."

@@ -302,7 +302,6 @@ cases:
     goal: "stack(all white cup)"
   - text: "My grandson left his doll in the bowl again, bless him; could you take it out and put it in the basket with his other toys?"
     goal: "put(doll in[bowl], in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'the basket with his other toys' in 'My grandson left his doll in the bowl again, bless him; could you take it out and put it in the basket with his other toys?': it name"
   - text: "If the basket already has stuff in it, which it probably does after the kids, then put the bunny on the plate; otherwise in the basket is fine."
     goal: "if(occupied(basket), put(bunny, on, plate), put(bunny, in, basket))"
     bug: "first run: refused: the offline reasoner did not understand 'the basket is fine' in 'If the basket already has stuff in it, which it probably does after the kids, then put the bunny on the plate; otherwise in the basket is fine.':"

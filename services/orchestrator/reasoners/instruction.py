@@ -736,6 +736,13 @@ def _yes_no_question(ctx: ParseContext, sentence: str) -> Condition | None:
     return _negate(cond) if negated else cond
 
 
+# a condition that finds a thing in a container: what a later "it" names is that thing, not the container
+_SOMETHING_IN = re.compile(
+    r"^there(?: is|'s| are) (?:already )?(?:something|anything|an object|a thing|an item|stuff) "
+    r"(?P<prep>in|inside|on|on top of) (?P<x>(?:the|a|an|my) (?:[a-z]+ ){0,2}?[a-z]+)$"
+)
+
+
 def _subject_from(cond: Condition, then: Step, *, alternative: bool = False) -> Condition:
     """ "put the block in the cup if it is empty": a condition said after its action tests the action's
     destination (the object, for "if it is there"). ``alternative``: an otherwise-clause follows."""
@@ -887,6 +894,12 @@ def _sentence(ctx: ParseContext, sentence: str, previous: list[Step]) -> Step | 
         if cond.subject.pronoun and ctx.named and not ctx.named[0].pronoun and cond.subject.one:
             cond = Condition(cond.test, ctx.named[0])  # "check the bowl. if it is empty, ...": the bowl
         ctx.present = cond.subject if cond.test is Test.EXISTS and not negated else None
+        held = _SOMETHING_IN.match(m.group("cond"))
+        if held and cond.test is Test.OCCUPIED and not negated:  # "if there's something in the cup, hand it to me"
+            try:
+                ctx.present = _selector(ctx, f"something {held.group('prep')} {held.group('x')}")
+            except ReasonerError:
+                ctx.present = None
         try:
             then = _actions(ctx, m.group("then"), cond.subject)
         finally:
@@ -1475,7 +1488,9 @@ def _action(ctx: ParseContext, text: str, context: Selector | None) -> Step:
         if m2:
             saved = list(ctx.named)
             try:
-                obj = _selector(ctx, re.sub(r"\s+up$", "", m2.group("obj")))
+                obj = _taken_out(ctx, m2.group("obj"), context) or _selector(
+                    ctx, re.sub(r"\s+up$", "", m2.group("obj"))
+                )
                 obj = _antecedent(ctx, obj, [*ctx.named[:1], *([context] if context else [])])
                 ctx.named[:] = [obj]
                 return _place(ctx, m2.group("place"), context, default_obj=obj)
@@ -1495,7 +1510,7 @@ def _action(ctx: ParseContext, text: str, context: Selector | None) -> Step:
             obj, prep, dest = split
             ctx.named[:] = [obj]
             return Place(obj, dest, _relation(prep, dest))
-        obj = _selector(ctx, re.sub(r"\s+up$", "", rest))
+        obj = _taken_out(ctx, rest, context) or _selector(ctx, re.sub(r"\s+up$", "", rest))
         # "if there's a banana on the table, give it to me": what the condition found, before the step before
         found = [ctx.present] if ctx.present is not None else []
         obj = _antecedent(ctx, obj, [*found, *ctx.named[:1], *([context] if context else [])])
@@ -1504,6 +1519,20 @@ def _action(ctx: ParseContext, text: str, context: Selector | None) -> Step:
     if re.match(rf"^{PLACE}\b", text):
         return _place(ctx, text, context)
     raise _error(ctx, text, "expected a clause starting with a verb such as pick up, put, place or stack")
+
+
+def _taken_out(ctx: ParseContext, text: str, context: Selector | None) -> Selector | None:
+    """ "it out of the box" (the reader keeps where "take it out of ..." takes it from): what "it" names, the one in
+    that container ("the elephant got squashed in the box, so take it out of the box": the elephant in the box);
+    None for any other text."""
+    m = re.fullmatch(r"(?:it|them|him|her) out of (?P<where>(?:the|a|an|my) [a-z]+)", text.strip())
+    if m is None:
+        return None
+    obj = _antecedent(ctx, _selector(ctx, "it"), [*ctx.named[:1], *([context] if context else [])])
+    where = _selector(ctx, m.group("where"))
+    if not obj.kinds or obj.relations or not where.kinds:
+        return obj
+    return dataclasses.replace(obj, relations=(_rel("located_in", where),))
 
 
 def _examples_of(obj: Selector, named: list[Selector]) -> bool:
@@ -1573,8 +1602,11 @@ def _antecedent(ctx: ParseContext, obj: Selector, named: list[Selector]) -> Sele
             head = (re.findall(r"[a-z]+", candidate.text) or [""])[-1]
             plural = obj.text.strip() in ("them", "they", "those", "these") and (
                 singular(head) != head
-                or re.match(r"(?:any|anything|every|everything|all|what|whatever)\b", candidate.text)
-            )  # "anything dangerous ..., so put them in the box": all of it
+                or (
+                    re.match(r"(?:any|anything|every|everything|all|what|whatever)\b", candidate.text)
+                    and not (candidate.kinds and head.endswith("s") and singular(head) == head)
+                )
+            )  # "anything dangerous ..., so put them in the box": all of it (but "any scissors ... hand them": a pair)
             if obj.text.strip() == "it" and singular(head) != head and candidate.quantity != ONE:
                 continue  # "the cleaners are coming and want the bleach, so leave it ...": 'it' is not the cleaners
             if obj.universal or (plural and candidate.quantity == ONE):  # "some bananas ... put them": all of them

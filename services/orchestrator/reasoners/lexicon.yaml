@@ -328,7 +328,7 @@ clause_openers: [where, so, because, since, for, like, without, cause, coz, cuz,
 #              (whole words only; longest first).
 hedges: [excuse me, is it alright if you, is it all right if you, is it ok if you, is it okay if you, do the needful and, whenever you feel ready, and with a soft breath, if it were up to me, if it was up to me, if you could be so kind, if you would be so kind, 'if you could,', 'if you can,', 'if you are able,', "if you're able,", if it is possible for you, if it's possible for you, if you'd be so kind, if you would be so kind, and i mean only if you can, if it's not a bother, if it is not a bother, po, when you are ready, when you're ready, whenever you are ready, whenever you're ready, if you are not busy, if you're not busy, krub, krap, for the record, if it isn't a bother, if it isn't any bother, if it is not any bother, if it's not any bother, if it is not a bother, if it is not too much trouble, if it's not too much trouble, if that is not too much trouble, if you do not mind,
          if you don't mind, if you dont mind, if you would not mind, if that is okay, if that is ok, if that's ok,
-         if that's okay, what are you waiting for, what r u waiting for, only if you want to, only if you want,
+         if that's okay, this time, what are you waiting for, what r u waiting for, only if you want to, only if you want,
          if you want to, if you want, while you're at it, while you are at it, if you've got a moment,
          if you have got a moment, lol, lmao, haha, if that's all right, if that is all right, if it's all right, if it is all right,
          if that's fine, if that is fine, if that works, just this once, if possible, when you have a moment,

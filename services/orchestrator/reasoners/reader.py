@@ -1919,15 +1919,57 @@ _NORMALISE = (
     ),
     (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
     # "take everything off it, put it all in", "... and put all of it in the basket"
+    # "find it and pick it up": the hidden thing, fetched
+    (
+        r"\bfind (it|them) and (?:pick|grab|take|get|fetch|hand|give|bring)(?: me)? (?:it|them)(?: up| out)?"
+        r"(?: to me| over| for me)?\b",
+        r"get \1",
+    ),
+    # "im hungry give me a snack", "cant find the glue can u get it for me": the statement, then the request
+    (
+        r"^(?:i am|i'm|im) (?:so |really |very )?(?:hungry|starving|thirsty|tired|bored|cold|late),?\s+"
+        r"(?=(?:please |can you |could you )?(?:give|hand|pass|get|grab|put|fetch|bring)\b)",
+        "",
+    ),
+    (
+        r"^(?P<s>(?:i )?(?:can not|cannot|can't|cant) find (?:the|my) [a-z ]+?),?\s+"
+        r"(?=(?:please |can you |could you )?(?:get|grab|fetch|find|bring|give|hand|pass)\b)",
+        r"\g<s>. ",
+    ),
+    # "put the doll in a bowl or in the basket": one destination of either kind
+    (
+        r"\b(?P<p>in|into|on|onto) (?P<a>(?:the|a|an|my) [a-z]+) or (?:in |into |on |onto )"
+        r"(?P<b>(?:the|a|an|my) [a-z]+)\b",
+        r"\g<p> \g<a> or \g<b>",
+    ),
+    # "something from the craft supplies": one of them
+    (
+        r"\b(?:something|anything|one thing|an item|a thing) (?:from|out of|among) "
+        r"(?=(?:the|my|your) [a-z]+ (?:supplies|things|stuff|items|objects|toys|tools)\b)",
+        "one of ",
+    ),
+    (r"\b(?:to |in |into )?(?:a |the )?(?:position|place|spot|location) (?:adjacent|next|close) to\b", "next to"),
+    (r"\badjacent to\b", "next to"),
+    # "give me the glue, or if there isn't any, the tape": the glue if there is some, else the tape
+    (
+        r"^(?P<verb>give me|hand me|pass me|get me|bring me|grab|fetch) (?P<a>(?:the|a|an|some) (?:[a-z]+ )?[a-z]+),? "
+        r"or,? if there (?:is not|isn't|is no|are not|aren't|are no)(?: any| one)?(?: of (?:it|them))?,? "
+        r"(?P<b>(?:the|a|an|some) (?:[a-z]+ )?[a-z]+)\s*(?=[.!?]|$)",
+        r"if there is \g<a>, \g<verb> \g<a>; otherwise, \g<verb> \g<b>",
+    ),
     # "put the glue in the cup... actually the basket is better": a correction of where, said as a judgement
     (
-        r"\b(?P<mark>actually|no|sorry|wait|hmm+|on second thought),?\s+(?P<np>the [a-z ]+?) "
+        r"\b(?P<mark>actually|no|sorry|wait|hmm+|on second thought|scratch that),?\s+(?P<np>the [a-z ]+?) "
         r"(?:is|would be|'s|might be) "
         r"(?:better|best|nicer|safer|a better (?:place|spot|idea))\s*(?=[.!?]|$)",
         r"\g<mark>, \g<np>",
     ),
     # a reason after the request: "..., it saves space", "..., that keeps the table clear"
-    (r",\s*(?:it|that|this) (?:saves|will save|makes|keeps|frees|helps|gives)\b[^,.;!?]*(?=[.;!?]|$)", ""),
+    (
+        r",\s*(?:it|that|this) (?:usually |always |really |just |will |should |would )?(?:saves?|makes?|keeps?|frees?|"
+        r"helps?|gives?)\b[^,.;!?]*(?=[.;!?]|$)",
+        "",
+    ),
     (
         r"\b(put|place|move|set|drop|stick|pop|stack) (?:it all|all of it|all of that|all of this|all of those|"
         r"all of these)\b",
@@ -2209,6 +2251,13 @@ def _not_that(m: re.Match) -> str:
     return f"{prev}, no, the {y}"
 
 
+# "put the glue in the box, then stack the cups. wait, stack the cups first": a step said again with "first" moves it
+_STEP_FIRST_AFTER_ALL = re.compile(
+    r"(?P<prev>[^.!?]*\b(?P<step>[a-z]+ (?P<np>(?:the|a|an|my) [a-z]+(?: [a-z]+)?))\b[^.!?]*)[.!?]\s+"
+    r"(?:(?:oh|hmm+|um+),?\s+)?(?:wait|no|actually|sorry|oops)\b,?\s*(?P=step) first\s*(?=[.!?]|$)"
+)
+
+
 def _corrections_said_apart(text: str) -> str:
     """Corrections the phrase-level pass cannot see, as the phrase-level corrections they are: one said in the
     next sentence ("stack the cups. wait, not the cups, the bowls", "... hmm, no, the bunny after all"), an
@@ -2216,6 +2265,7 @@ def _corrections_said_apart(text: str) -> str:
     then the banana - no, the banana goes first": a sentence "do the banana first"), an object named and then
     one it is not ("the elephant, not the bunny, in the box") and a destination and one it is not ("in the box
     not the basket", "in the bowl instead of the basket")."""
+    text = _STEP_FIRST_AFTER_ALL.sub(lambda m: f"{m.group('prev')}. do {m.group('np')} first", text)
     text = _NEXT_SENTENCE_REDO.sub(lambda m: f"{m.group('prev')}, no, {m.group('next')}", text)
     text = _NEXT_SENTENCE_I_MEANT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
     text = _NEXT_SENTENCE_NOT.sub(lambda m: f"{m.group('prev')}, no, {m.group('y')}", text)
@@ -2945,6 +2995,7 @@ def read(instruction: str) -> Reading:
     text = _lettered_numbered(_bullets_numbered(text))
     text = re.sub(r"[\"*_~`]", " ", text)
     text = re.sub(r"(?<![a-z])(?:step|item)\s+(\d)\s*[:.)-]\s*", r"\1. ", text)  # "step 1: ..." a numbered step
+    text = re.sub(r"(?:^|(?<=\n))\s*(?:step|item)\s+(\d)\s+(?=[a-z])", r"\1. ", text)  # "step 1 stack the cups\n..."
     text = re.sub(
         r"(?<![a-z])step (one|two|three|four|five|six)\s*[:.,;)-]?\s*",
         lambda m: f"{('one', 'two', 'three', 'four', 'five', 'six').index(m.group(1)) + 1}. ",

@@ -112,6 +112,14 @@ REPLACEMENTS = (
         r"alongside)\b",
         r"\1",
     ),
+    # words after the request that ask nothing: "..., would you?", "... k", "... at some point", "..., he'll be happy",
+    # "... with her other toys", "..., the kids like that"
+    (r",?\s*(?:would|will|could|can) you\s*\??\s*$", ""),
+    (r",?\s+(?:ok|okay|kk|k)\s*$", ""),
+    (r",?\s+(?:at some point|sometime|some time|later on|later|today|tonight)\s*$", ""),
+    (r",\s*(?:he|she|they|i|we)(?:'ll| will) be (?:so )?(?:happy|pleased|glad|thrilled|grateful)\s*$", ""),
+    (r"\s+with (?:her|his|their|the|my|our|your) other [a-z]+(?=[\s,.!?]*$)", ""),
+    (r",\s*(?:the kids?|he|she|they|my [a-z]+) (?:like|love|likes|loves|enjoy|enjoys) (?:that|it)\s*$", ""),
     (
         r",?\s+(?:so (?:that )?(?:it|they|we|i|you|he|she|the \w+) (?!(?:is|are|sits?|rests?|ends? up|stands?|"
         r"lies?) (?:next|beside|near|in|on|to|at|by|inside|onto|behind|alongside)\b)[a-z' ]+|before (?:we|i|"
@@ -250,9 +258,9 @@ REPLACEMENTS = (
     (r"\s+(?:too|as well|also)(?=\s*(?:$|[,.;!?]))", ""),
     (r"\bover\s+(to|into|onto)\b", r"\1"),
     (r"\bpick\s+out\b", "pick up"),
-    # "take it out of the basket and put it on the plate": it (what was named), not "it of the basket"
-    (r"\b(get|take|pull|lift)\s+(it|them)\s+out(?: of| from) (?:the|a|an|my) [a-z]+\b", r"\1 \2"),
-    (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b", r"\1 \2"),
+    # "take it out of the basket and put it on the plate": it (what was named), the one in the basket
+    (r"\b(get|take|pull|lift)\s+(it|them)\s+out(?: of| from) ((?:the|a|an|my) [a-z]+)\b", r"\1 \2 out of \3"),
+    (r"\b(get|take|pull|lift)\s+(it|them)\s+out\b(?! of\b)", r"\1 \2"),
     (r"^\s*(?:in the event that|in case|if ever|supposing|suppose|assuming|assume|given that)\s+", "if "),
     (
         r"^\s*(?:in case|when|whenever|provided that|as long as|once|as soon as)\s+(?!you\b|i\b|we\b|more\b|again\b)",
