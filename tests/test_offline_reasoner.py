@@ -207,6 +207,36 @@ def test_order_words_inside_a_sentence_reorder_its_steps():
     assert [p[0] for p in _placements(three)] == [{"cup"}, {"block"}, {"doll"}]  # before the step just said
 
 
+def test_the_other_way_round_swaps_destinations_unless_an_order_was_said():
+    swapped = [({"tape"}, {"container"}, "in"), ({"glue"}, {"bowl"}, "in")]
+    assert _placements(parse("Put the tape in the bowl and the glue in the box - other way round actually.")) == swapped
+    reordered = [({"doll"}, {"container"}, "in"), ({"cup"}, {"bowl"}, "in")]
+    assert (
+        _placements(parse("Put the cup in the bowl, then the doll in the box. No, the other way round.")) == reordered
+    )
+    same_place = parse("Put the elephant in the basket, then the bunny. Actually the other way round.")
+    assert [p[0] for p in _placements(same_place)] == [{"bunny"}, {"elephant"}]
+
+
+def test_a_but_if_after_a_placement_is_its_other_branch():
+    goal = parse("Put the block in the cup, but if the cup already has something in it, use the bowl.")
+    assert goal.condition.kind == "empty" and goal.condition.subject.kinds == {"cup"}
+    assert goal.then.dest.kinds == {"cup"} and goal.otherwise.obj.kinds == {"block"}
+    assert goal.otherwise.dest.kinds == {"bowl"}
+    goal = parse("Put the doll in the box, but if the box is full, put it in the basket instead.")
+    assert goal.condition.kind == "occupied" and goal.then.obj.kinds == {"doll"}  # 'it': the doll, not the box
+    assert goal.then.dest.kinds == {"basket"} and goal.otherwise.dest.kinds == {"container"}
+
+
+@pytest.mark.parametrize(
+    "text, verb",
+    [("Please plug in the mouse.", "plug in"), ("wash the cup then put it in the basket", "wash")],
+)
+def test_an_action_no_skill_does_on_an_object_is_refused_by_name(text, verb):
+    with pytest.raises(ReasonerError, match=f"the robot cannot {verb}"):
+        parse(text)
+
+
 def test_an_implicit_destination_is_the_one_placed_in_before():
     both = [({"knife"}, {"container"}, "in"), ({"scissors"}, {"container"}, "in")]
     assert _placements(parse("Put the knife in the box. Once that's done, put the scissors in too.")) == both

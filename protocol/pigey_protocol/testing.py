@@ -9,6 +9,7 @@ from __future__ import annotations
 import contextlib
 import socket
 import threading
+import time
 import uuid
 from collections.abc import Iterator
 from typing import Any, Literal
@@ -17,6 +18,7 @@ import numpy as np
 import zenoh
 
 from .client import ServiceClient
+from .errors import Unavailable
 from .message import Message
 from .server import ServiceServer
 from .services import ServiceSpec
@@ -121,12 +123,28 @@ def served_service(
                 client_transport = JsonLinesClientTransport("127.0.0.1", server_transport.port, **limit)
             client = ServiceClient(spec, client_transport)
             try:
+                _wait_until_it_answers(client)
                 yield client
             finally:
                 client.close()
     finally:
         for session in sessions:
             session.close()
+
+
+def _wait_until_it_answers(client: ServiceClient, within_s: float = 15.0) -> None:
+    """Block until the service answers ``health`` (at most ``within_s`` seconds). A zenoh queryable declared
+    through the router reaches a client session that has just opened a moment later; a first call made
+    before that finds no service at all (``Unavailable``), where a test means to talk to a running one."""
+    deadline = time.monotonic() + within_s
+    while True:
+        try:
+            client.health(timeout_s=2.0)
+            return
+        except Unavailable:
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(0.05)
 
 
 def messages_equal(a: Any, b: Any) -> bool:

@@ -1525,10 +1525,11 @@ def _taken_out(ctx: ParseContext, text: str, context: Selector | None) -> Select
     """ "it out of the box" (the reader keeps where "take it out of ..." takes it from): what "it" names, the one in
     that container ("the elephant got squashed in the box, so take it out of the box": the elephant in the box);
     None for any other text."""
-    m = re.fullmatch(r"(?:it|them|him|her) out of (?P<where>(?:the|a|an|my) [a-z]+)", text.strip())
+    m = re.fullmatch(r"(?P<pronoun>it|them|him|her) out of (?P<where>(?:the|a|an|my) [a-z]+)", text.strip())
     if m is None:
         return None
-    obj = _antecedent(ctx, _selector(ctx, "it"), [*ctx.named[:1], *([context] if context else [])])
+    said = _selector(ctx, m.group("pronoun"))
+    obj = _antecedent(ctx, said, [*ctx.named[:1], *([context] if context else [])])
     where = _selector(ctx, m.group("where"))
     if not obj.kinds or obj.relations or not where.kinds:
         return obj

@@ -3043,11 +3043,14 @@ def read(instruction: str) -> Reading:
         )
     fell_in = _FELL_IN.search(text)
     if fell_in and _names_an_object(fell_in.group("x")):  # "the bunny fell in the bowl. take it out and put it ...":
-        text = re.sub(  # the bunny in the bowl is what is taken out
-            rf"\b(take|get|pull|lift) (?:it|him|her) out(?: of {fell_in.group('y')}\b)?(?! of\b| from\b)",
-            rf"\1 {fell_in.group('x')} out of {fell_in.group('y')}",
-            text[fell_in.end() :],
-        ).join([text[: fell_in.end()], ""])
+        text = (
+            text[: fell_in.end()]
+            + re.sub(  # the bunny in the bowl is what is taken out
+                rf"\b(take|get|pull|lift) (?:it|him|her) out(?: of {fell_in.group('y')}\b)?(?! of\b| from\b)",
+                rf"\1 {fell_in.group('x')} out of {fell_in.group('y')}",
+                text[fell_in.end() :],
+            )
+        )
     text = _hidden_one_named(text)
     for pattern, repl in _COMPILED_NORMALISE:
         text = pattern.sub(repl, text)
