@@ -70,7 +70,6 @@ cases:
     goal: "put(grey mouse, beside, tape)"
   - text: "toys in box food in basket"
     goal: "seq(put(all toy, in, box), put(all food, in, basket))"
-    bug: "first run: refused: the offline reasoner did not understand 'toys in box food in basket' in 'toys in box food in basket': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/replay reques"
   - text: "put teh knife left of the plate n the cup right of it"
     goal: "seq(put(knife, left_of, plate), put(cup, right_of, plate))"
   - text: "pls stack the bowls thx"

@@ -56,7 +56,6 @@ cases:
     goal: "hold(cutting)"
   - text: "put teh snacks in the bowl"
     goal: "put(all snack, in, bowl)"
-    bug: "first run: silently wrong: goal.obj: quantity One(), expected all"
   - text: "put the cup nearest the knife on the plate"
     goal: "put(cup next_to[knife], on, plate)"
   - text: "put the tape in the cup if its empty"

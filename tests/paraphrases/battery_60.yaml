@@ -77,7 +77,6 @@ cases:
     goal: "put(all sharp, in, box)"
   - text: "dont need the eggplant anymore put it in teh bin"
     goal: "put(eggplant, in, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'do not need the eggplant anymore put it in the bin' in 'dont need the eggplant anymore put it in teh bin': expected an action such as 'put the X in the Y', 'pick up the X', 'stack"
   - text: "put teh block in the bowl thats closest to the basket"
     goal: "put(block, in, bowl next_to[basket])"
   - text: "pass me da botle"

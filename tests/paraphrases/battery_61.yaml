@@ -62,7 +62,6 @@ cases:
     goal: "put(pink bowl, in, basket)"
   - text: "bunny in basket elephant in box"
     goal: "seq(put(bunny, in, basket), put(elephant, in, box))"
-    bug: "first run: refused: the offline reasoner did not understand 'bunny in basket elephant in box' in 'bunny in basket elephant in box': expected an action such as 'put the X in the Y', 'pick up the X', 'stack the Xs', or a restore/replay reques"
   - text: "put all the blocks in da biggest bowl"
     goal: "put(all block, in, largest bowl)"
   - text: "hey can u put the mouse on the box"

@@ -2296,6 +2296,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
     # ("the basket where it belongs", "the plate again"): skipped, and noted for the trace
     noun_words = _phrase_end(ctx, k, noun_words)
     head_word = noun_words[-1] if noun_words else None
+    described_many = False  # the phrase's noun is a description in the plural ("the snacks", "the electronics")
     # the head noun: the longest known noun phrase at the end; earlier words must be known too
     while noun_words:
         name, n = k.noun_span(noun_words) or (None, 0)
@@ -2341,6 +2342,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         described = k.predicates_for(last)
         if described:  # "something sticky", "anything poisonous", "a veggie"
             predicates.extend(p for p in described if p not in predicates)
+            described_many = described_many or (last == head_word and singular(last) != last)  # "the snacks"
             noun_words = noun_words[:-1]
             continue
         if last in LEXICON.skippable and any(_is_head(k, w) for w in noun_words[:-1]):
@@ -2350,7 +2352,7 @@ def _selector(ctx: ParseContext, text: str, reference: Selector | None = None) -
         raise _unknown_object(ctx, original, noun_words)
     else:
         if predicates or colours or superlative or relations or odd or sides or quantity == "all" or exclude:
-            generic, plural = True, False
+            generic, plural = True, described_many
         else:
             raise _error(ctx, original, "it names no object")
     extra = [w for w in leftover if w not in FILLER and w not in PRONOUNS]

@@ -797,6 +797,49 @@ def _object_words() -> frozenset[str]:
     }  # "bottle of bleach"
 
 
+_RUN_ON_VERB = re.compile(
+    r"(?<=[a-z]) (?=(?:put|place|move|give|hand|grab|take|pass|stack|drop) "
+    r"(?:it|them|the|a|an|my|me|all|every|everything)\b)"
+)
+# a clause a request continues rather than follows ("if theres a banana put it in the bowl")
+_LEADS_INTO = re.compile(
+    r"\b(?:if|unless|when|whenever|once|whatever|ever|whichever|as long as|so long as|after|before)\b"
+)
+_RUN_ON_NOUN = re.compile(
+    r"\b(?:in|into|on|onto|inside|behind|beside|next to) (?:the |a |da |teh )?(?P<dest>[a-z]+) (?=(?P<next>[a-z]+) "
+    r"(?:in|into|on|onto|inside|behind|beside|next to)\b)"
+)
+# the words a request may follow in a run-on without it being part of the clause before ("... anymore put it ...")
+_ENDS_A_CLAUSE = frozenset("anymore again now already today here there thx thanks lol ok okay".split())
+
+
+def _run_on_split(text: str) -> str:
+    """Texting without any sentence mark, several sentences run on: "dont need the eggplant anymore put it in the
+    bin", "bunny in basket elephant in box". A sentence break goes before a request verb that follows an object
+    noun or a word that ends a clause, and between a destination noun and an object noun that opens a placement
+    of its own. Text with a sentence mark anywhere is left as it is."""
+    if re.search(r"[.!?;\n]", text.strip().rstrip(".!?")):
+        return text
+
+    def verb(m: re.Match) -> str:
+        before = re.findall(r"[a-z']+", text[: m.start()])
+        if len(before) < 3 or not (before[-1] in _ENDS_A_CLAUSE or _names_an_object(before[-1])):
+            return m.group(0)
+        if _LEADS_INTO.search(text[: m.start()].rsplit(". ", 1)[-1]):
+            return m.group(0)
+        return ". "
+
+    text = _RUN_ON_VERB.sub(verb, text)
+    return _RUN_ON_NOUN.sub(
+        lambda m: (
+            f"{m.group(0).rstrip()}. "
+            if _names_an_object(m.group("dest")) and _names_an_object(m.group("next"))
+            else m.group(0)
+        ),
+        text,
+    )
+
+
 def _names_an_object(phrase: str) -> bool:
     return any(lexicon.singular(w) in _object_words() for w in re.findall(r"[a-z]+", phrase))
 
@@ -3005,6 +3048,7 @@ def read(instruction: str) -> Reading:
     tokens = _words_of_tokens(_tokens(text), reading)
     text = _join(tokens)
     text = re.sub(r"^[.\s]+", "", text)
+    text = _run_on_split(text)
     text = re.sub(  # "i'd like to have the banana": the banana
         r"\b((?:i'd|i would|we'd|we would) like|i want|i need|we need) to have (?=(?:the|a|an|my|some)\b)", r"\1 ", text
     )
