@@ -28,7 +28,6 @@ cases:
     goal: "put(banana, right_of, plate)"
   - text: "dont need the knife just hand me teh scissors"
     goal: "hold(scissors)"
-    bug: "first run: refused: the offline reasoner did not understand 'do not need the knife hand me the scissors' in 'dont need the knife just hand me teh scissors': expected an action such as 'put the X in the Y', 'pick up the X', 'stack "
   - text: "if teh bowl is empty put the doll in it"
     goal: "if(empty(bowl), put(doll, in, bowl))"
   - text: "put evrything sharp in the box pls"

@@ -302,7 +302,6 @@ cases:
     goal: 'imitate'
   - text: "I think my nephew hid the doll - it's under the box, I believe - could you get it out for me?"
     goal: 'hold(doll)'
-    bug: "first run: silently wrong: goal.obj: selects kinds ['container'], expected ['doll']"
   - text: "Since the small box is too tiny for the elephant, put it in the smallest container it actually fits in."
     goal: 'put(elephant, in, smallest container fits)'
   - text: "My flatmate keeps stealing my snacks, so hide the banana in the box."

@@ -354,7 +354,6 @@ cases:
     goal: "put(bottle, right_of, basket)"
   - text: "I guess it might be best to put the bleach behind the basket, if you can"
     goal: "put(bleach, behind, basket)"
-    bug: "first run: refused: the offline reasoner did not understand 'it might be best to put the bleach behind_of the basket' in 'I guess it might be best to put the bleach behind the basket, if you can': expected an action such"
   - text: "kindly place the eggplant in the bowl nearest to the plate"
     goal: "put(eggplant, in, bowl next_to[plate])"
   - text: "it'd be great if you could put the blue cup on the plate, no rush"

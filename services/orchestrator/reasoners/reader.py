@@ -135,6 +135,9 @@ def correct(word: str, next_word: str = "") -> str | None:
     known, targets = _vocabulary()
     if len(word) < 3 or word in known or not word.isalpha():
         return None
+    for fewer in (re.sub(r"(.)\1{2,}", r"\1\1", word), re.sub(r"(.)\1{2,}", r"\1", word)):
+        if fewer != word and fewer in targets:  # a key held down: "dolll", "boxxx"
+            return fewer
     limit = _max_edits(word)
     found = process.extract(word, targets, scorer=OSA.distance, score_cutoff=limit, limit=12)
     if found:
@@ -798,8 +801,8 @@ def _object_words() -> frozenset[str]:
 
 
 _RUN_ON_VERB = re.compile(
-    r"(?<=[a-z]) (?=(?:put|place|move|give|hand|grab|take|pass|stack|drop) "
-    r"(?:it|them|the|a|an|my|me|all|every|everything)\b)"
+    r"(?<=[a-z]) (?=(?:(?:just|now|so|can u|can you|could u|could you) )?(?:put|place|move|give|hand|grab|take|pass|"
+    r"stack|drop|get) (?:it|them|the|a|an|my|me|all|every|everything)\b)"
 )
 # a clause a request continues rather than follows ("if theres a banana put it in the bowl")
 _LEADS_INTO = re.compile(
@@ -810,7 +813,7 @@ _RUN_ON_NOUN = re.compile(
     r"(?:in|into|on|onto|inside|behind|beside|next to)\b)"
 )
 # the words a request may follow in a run-on without it being part of the clause before ("... anymore put it ...")
-_ENDS_A_CLAUSE = frozenset("anymore again now already today here there thx thanks lol ok okay".split())
+_ENDS_A_CLAUSE = frozenset("anymore again now already today here there thx thanks lol ok okay quick quickly".split())
 
 
 def _run_on_split(text: str) -> str:
@@ -1962,6 +1965,14 @@ _NORMALISE = (
     ),
     (r"\b(them|those|these) all(?: together)?\b", r"\1"),  # "stack them all together"
     # "take everything off it, put it all in", "... and put all of it in the basket"
+    # texting: "put the bottle n front of the basket" (its "n" read as "and")
+    (r"\b((?:put|place|move|set) (?:the|a|an|my) [a-z]+) (?:n|and) (front|back) of\b", r"\1 in \2 of"),
+    # "put the glue in the box but not the tape": not the tape in the box either, which asks nothing more
+    (
+        r"^(?P<head>(?:put|place|move|set|drop) (?:the|a|an|my) [a-z]+ (?:in|into|on|onto) (?:the|a|an|my) [a-z]+),? "
+        r"but not (?:the|a|an|my) (?P<z>[a-z]+)\s*(?=[.!?]|$)",
+        lambda m: m.group(0) if _is_container(lexicon.singular(m.group("z"))) else m.group("head"),
+    ),
     # "find it and pick it up": the hidden thing, fetched
     (
         r"\bfind (it|them) and (?:pick|grab|take|get|fetch|hand|give|bring)(?: me)? (?:it|them)(?: up| out)?"
@@ -2113,7 +2124,8 @@ _NORMALISE = (
         "",
     ),
     (
-        r",\s*all of (?:it|them)\b\s*(?=,|[.!?]|$)",  # "everything from the bowl into the basket, all of it"
+        # "everything from the bowl into the basket, all of it"
+        r"(?:,\s*|\s+)(?:please |pls )?all of (?:it|them)\b\s*(?=,|[.!?]|$)",
         lambda m: "" if re.search(r"\b(?:everything|all|every)\b", m.string[: m.start()]) else m.group(0),
     ),
     (  # "bleach in the box please, it's too close to the banana": a reason, not where it goes
@@ -2569,6 +2581,26 @@ def _other_named(text: str) -> str:
     return text
 
 
+_PAIR_THEN_SIDE = re.compile(
+    r"\b(?:a|an|the) (?P<a>[a-z]+) and (?:a|an|the) (?P<b>[a-z]+)\b(?P<mid>[^.?!]*?[.;:,]\s*[^.?!]*?)"
+    r"\bthe (?:one (?:on|to|at) the (?P<side>left|right)|(?P<side2>left|right) one)\b"
+)
+
+
+def _pair_side_named(text: str) -> str:
+    """ "there's a cup and a bowl; put the block in the one on the left": whichever of the two is on the left (the
+    cup or bowl on the left), not the one named last."""
+
+    def either(m: re.Match) -> str:
+        a, b = m.group("a"), m.group("b")
+        if a == b or not (_names_an_object(a) and _names_an_object(b)):
+            return m.group(0)
+        head = m.group(0)[: m.start("mid") - m.start()]
+        return f"{head}{m.group('mid')}the {a} or {b} on the {m.group('side') or m.group('side2')}"
+
+    return _PAIR_THEN_SIDE.sub(either, text)
+
+
 def _ones_named(text: str) -> str:
     """ "the red one", "the small one", "the other one": the kind they stand for. Of the kinds named before,
     the one in the same role (a destination for "in the left one", a moved object for "the green one on the
@@ -2896,10 +2928,13 @@ def _without_hedges(text: str) -> str:
 _HIDDEN_IT = re.compile(
     r"\b(?:it|they)(?:'s| is| are| was| were| ended up| has ended up| got| went| rolled| fell| must be| might be|"
     r" may be| should be| has gone)?(?: hidden| stuck| somewhere)? (?:under|underneath|beneath|below|behind) "
-    r"(?:the|a|an) [a-z]+"
+    r"(?:the|a|an) [a-z]+|"
+    # "where's the doll? under the box? get it out": the place asked about, said alone
+    r"(?<=[.?!] )(?:maybe |probably |perhaps )?(?:under|underneath|beneath|behind) (?:the|a|an) [a-z]+(?=\s*\?)"
 )
 _FETCH_IT = re.compile(
-    r"\b(?P<v>find|get|take|fetch|grab|give|hand|pick up|lift|retrieve|bring|dig)(?P<me> me)? (?:it|them)\b"
+    r"\b(?P<v>find|get|take|fetch|grab|give|hand|pick up|lift|retrieve|bring|dig|fish)(?P<me> me)? (?:it|them)\b"
+    r"(?P<out> out\b(?! of\b))?"
 )
 
 
@@ -2960,7 +2995,13 @@ def _hidden_one_named(text: str) -> str:
     things = [n for n in named if not re.search(rf"\b(?:{_CORRECTED_PREP}|out of|of|from|off)\s+$", text[: n.start()])]
     noun = (things or named)[-1].group("noun")
     return text[: m.end()] + _FETCH_IT.sub(
-        lambda f: f"{f.group('v')}{f.group('me') or ''} the {noun}", text[m.end() :], count=1
+        # ("get it out": get it; "dig it out", "fish it out": the verb is both words)
+        lambda f: (
+            f"{f.group('v')}{f.group('me') or ''} the {noun}"
+            + (f.group("out") or "" if f.group("v") in ("dig", "fish") else "")
+        ),
+        text[m.end() :],
+        count=1,
     )
 
 
@@ -3114,7 +3155,11 @@ def read(instruction: str) -> Reading:
         lambda m: f"{m.group('verb')} {m.group('obj')} except {m.group('x')} {m.group('dest')}",
         text,
     )
-    text = _other_named(_keep_out_said(_apply_corrections(_ones_named(_bare_one_named(_corrections_said_apart(text))))))
+    text = _other_named(
+        _keep_out_said(
+            _apply_corrections(_ones_named(_bare_one_named(_pair_side_named(_corrections_said_apart(text)))))
+        )
+    )
     text = re.sub(
         r"\b(?:as long as|so long as|provided that|providing that|provided|assuming that|assuming|in case)\b",
         "if",

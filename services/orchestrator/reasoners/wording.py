@@ -115,6 +115,8 @@ REPLACEMENTS = (
     # words after the request that ask nothing: "..., would you?", "... k", "... at some point", "..., he'll be happy",
     # "... with her other toys", "..., the kids like that"
     (r",?\s*(?:would|will|could|can) you\s*\??\s*$", ""),
+    (r",\s*(?:it )?(?:does not|doesn't|doesnt) matter which(?: one)?\s*$", ""),  # "the basket or the box, doesn't ..."
+    (r",\s*the [a-z]+(?:'s| is)? (?:for|meant for) [a-z ]+$", ""),  # "in the box, the basket's for toys": a reason
     (r",?\s+(?:ok|okay|kk|k)\s*$", ""),
     (r",?\s+(?:at some point|sometime|some time|later on|later|today|tonight)\s*$", ""),
     (r",\s*(?:he|she|they|i|we)(?:'ll| will) be (?:so )?(?:happy|pleased|glad|thrilled|grateful)\s*$", ""),
@@ -165,7 +167,11 @@ REPLACEMENTS = (
         r"\b(behind|beside|next to|in front of|inside|into|onto|in|on|near|left of|right of),\s+(?=(?:the|a|an|my)\b)",
         r"\1 ",
     ),
-    (r"(except (the [a-z ]+?))\s*,\s*\2 (?:stays?|remains?|is staying) (?:put|where it is|there|in place)\s*$", r"\1"),
+    (
+        r"((?:except|but not) (the [a-z ]+?))\s*,\s*\2 (?:stays?|remains?|is staying)(?: put| where it is| there|"
+        r" in place)?\s*$",
+        r"\1",
+    ),
     # "put everything in the box, the knife stays where it is": all but the knife; after one object, nothing to add
     (
         r"^(?=.*\b(?:all|every|everything|each|both|anything|things|stuff)\b)(.*?),\s*(the [a-z ]+?) "
