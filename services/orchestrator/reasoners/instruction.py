@@ -75,7 +75,8 @@ from .goal import (
 )
 from .knowledge import load
 from .lexicon import singular
-from .reader import Reading, read, suggest
+from .reader import Reading, read
+from .spelling import suggest
 from .wording import normalise, sentences
 
 LEXICON = lexicon.load()
