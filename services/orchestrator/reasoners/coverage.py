@@ -444,7 +444,7 @@ _DROPPED = re.compile(
 # "- actually, only if the cup is empty": a condition added to the request, not a correction of it
 _ADDS_CONDITION = re.compile(r"[\s,]*(?:only |but only |just )?(?:if|unless|once|provided|when|as long as)\b")
 # "oh wait, before that, put the scissors in the box": a step added, not a correction
-_ADDS_STEP = re.compile(r"[\s,]*(?:before (?:that|this|doing that|you do that)|after (?:that|this)|then|also)\b")
+ADDS_STEP = re.compile(r"[\s,]*(?:before (?:that|this|doing that|you do that)|after (?:that|this)|then|also)\b")
 
 
 def unapplied_corrections(instruction: str, read_text: str) -> list[str]:
@@ -462,13 +462,13 @@ def unapplied_corrections(instruction: str, read_text: str) -> list[str]:
         for m in _marks(read)
         if _names(after := _clause_after(read, m.end()))
         and not _ADDS_CONDITION.match(after)
-        and not _ADDS_STEP.match(after)
+        and not ADDS_STEP.match(after)
     ]
     in_read = _names(read)
     marks = list(_marks(said))
     if marks:  # the last correction: an earlier one may itself be taken back ("no, the knife. actually no, ...")
         replacement = _replacement(said, marks[-1].end())
-        adds_step = _ADDS_STEP.match(said, marks[-1].end())
+        adds_step = ADDS_STEP.match(said, marks[-1].end())
         if not _FINITE.search(replacement) and not _names(replacement) <= in_read and not adds_step:
             found.append(marks[-1].group("mark"))  # (a finite verb: "no, the cup is too small": a reason)
     return list(dict.fromkeys(found))

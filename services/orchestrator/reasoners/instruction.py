@@ -538,10 +538,11 @@ def _parse_sentences(ctx: ParseContext) -> Goal:
             otherwise = _actions(ctx, m.group("rest"), cond.condition.subject)
             steps[-1] = Conditional(cond.condition, cond.then, otherwise)
             continue
-        asked = _UNSUPPORTED_REQUEST.match(_SEQUENCING.sub("", sentence).strip())
+        request = _SEQUENCING.sub("", sentence).strip()
+        asked = _UNSUPPORTED_REQUEST.match(request)
         # "plug in the mouse": an action no skill does, on an object, is that action (not "a plug in the mouse")
         # (unless it is a skill on a seen object for the VLA: "open the top drawer")
-        if asked and _ON_AN_OBJECT.match(_SEQUENCING.sub("", sentence).strip(), asked.end()):
+        if asked and _ON_AN_OBJECT.match(request, asked.end()):
             if _operate(ctx, sentence) is None:
                 _cannot(ctx, sentence, asked)
         step = _sentence(ctx, sentence, steps) or _operate(ctx, sentence)

@@ -21,7 +21,7 @@
 
 verbs:
   hold: [grab hold of, take hold of, get hold of, catch hold of, pick up, pick out, spot, identify, rescue, pick, grab,
-         take, lift up, lift, grasp, fetch, get, hold, retrieve, collect, hand me, give me, pass me, remove, find, locate,
+         take, lift up, lift, grasp, fetch, get, hold, retrieve, collect, hand me, give me, remove, find, locate,
          uncover, pass]
   place: [put, place, set, drop, move, leave, lay, tuck, transfer, stick, toss, store, deposit, bring, carry, relocate,
           shift, pop, chuck, lower, slide, plop, stash, park, return]

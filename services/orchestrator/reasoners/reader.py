@@ -35,6 +35,7 @@ import functools
 import re
 
 from . import lexicon
+from .coverage import ADDS_STEP
 from .knowledge import load as load_knowledge
 from .spelling import attribute_words, lexicon_plural, typed_words
 
@@ -127,7 +128,7 @@ def _apply_corrections(text: str) -> str:
             ):
                 continue  # a bare "no" without a pause is not a correction ("no knife")
             before, rest = text[: m.start()], text[m.end() :]
-            if re.match(r"(?:before (?:that|this|doing that|you do that)|after (?:that|this)|then|also)\b,?", rest):
+            if ADDS_STEP.match(rest):
                 continue  # "put the knife in the box. oh wait, before that, put the scissors in": a step added
             # the corrected phrase: up to the next clause break
             cut = re.search(r"\s*(?:[,;.!?]|\band then\b|\bthen\b|\band\b(?=\s+(?:" + verbs + r")\b))", rest)
@@ -2896,9 +2897,9 @@ def read(instruction: str) -> Reading:
     if fell_in and _names_an_object(fell_in.group("x")):  # "the bunny fell in the bowl. take it out and put it ...":
         text = (
             text[: fell_in.end()]
-            + re.sub(  # the bunny in the bowl is what is taken out
-                rf"\b(take|get|pull|lift) (?:it|him|her) out(?: of {fell_in.group('y')}\b)?(?! of\b| from\b)",
-                rf"\1 {fell_in.group('x')} out of {fell_in.group('y')}",
+            + re.sub(  # taken out of the bowl (what "it" is, the grammar resolves)
+                r"\b(take|get|pull|lift) (it|him|her) out\b(?! of\b| from\b)",
+                rf"\1 \2 out of {fell_in.group('y')}",
                 text[fell_in.end() :],
             )
         )
